@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(sumonav VERSION 0.1.0 DESCRIPTION "Land-vehicle integrated navigation testbed" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SUMONAV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(SUMONAV_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SUMONAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" /usr/share/cmake/geographiclib)
+include(SumonavModule)
+
+# Every dependency comes from Debian packages installed by scripts/bootstrap.sh; nothing is
+# downloaded at configure time.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GeographicLib REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(cxxopts 3 REQUIRED)
+
+if(NOT TARGET GeographicLib::GeographicLib)
+  add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
+  set_target_properties(GeographicLib::GeographicLib PROPERTIES
+    IMPORTED_LOCATION "${GeographicLib_LIBRARIES}"
+    INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
+endif()
+
+# Module order follows the dependency table of DESIGN.md: no target links "up".
+add_subdirectory(core)
+add_subdirectory(maps)
+add_subdirectory(nav)
+add_subdirectory(sensors)
+add_subdirectory(results)
+add_subdirectory(sim)
+add_subdirectory(apps)
+
+if(SUMONAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SUMONAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

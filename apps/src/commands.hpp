@@ -1,0 +1,13 @@
+#pragma once
+// Subcommands of the sumonav binary. Each takes its arguments with args[0] = its own name,
+// prints to stdout, throws on failure (main maps exceptions to exit codes) and returns 0.
+
+#include <string>
+#include <vector>
+
+namespace sumonav::cli {
+
+int run_pci(const std::vector<std::string>& args);
+int run_demo(const std::vector<std::string>& args);
+
+}  // namespace sumonav::cli

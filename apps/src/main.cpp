@@ -1,0 +1,71 @@
+// sumonav: the command-line front end. The only place that prints for the library and picks
+// exit codes: 0 ok, 1 runtime failure, 2 bad input or usage.
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "sumonav/core/errors.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "sumonav: land-vehicle integrated navigation testbed (SUMO traffic, synthetic sensors, KF "
+    "vs KF-PCI)\n"
+    "\n"
+    "usage: sumonav <command> [options]      sumonav <command> --help\n"
+    "\n"
+    "commands:\n"
+    "  demo          PCI on a record generated from a known nonlinear system (main job for now)\n"
+    "  pci fit       identify a parallel-cascade model from a CSV record\n"
+    "  pci predict   evaluate a saved parallel-cascade model on a CSV record\n"
+    "\n"
+    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage\n";
+
+int dispatch(const std::vector<std::string>& args) {
+  if (args.size() < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string& cmd = args[1];
+  if (cmd == "-h" || cmd == "--help" || cmd == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::cout << "sumonav 0.1.0\n";
+    return 0;
+  }
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  rest[0] = "sumonav " + cmd;
+  if (cmd == "pci") return sumonav::cli::run_pci(rest);
+  if (cmd == "demo") return sumonav::cli::run_demo(rest);
+  throw sumonav::cli::UsageError("sumonav", "unknown command '" + cmd + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv, argv + argc);
+  try {
+    return dispatch(args);
+  } catch (const sumonav::cli::UsageError& e) {
+    std::cerr << e.command() << ": " << e.what() << "\n(see '" << e.command() << " --help')\n";
+    return 2;
+  } catch (const sumonav::ConfigError& e) {
+    std::cerr << "sumonav: error: " << e.what() << "\n";
+    return 2;
+  } catch (const sumonav::DataError& e) {
+    std::cerr << "sumonav: error: " << e.what() << "\n";
+    return 2;
+  } catch (const sumonav::Error& e) {
+    std::cerr << "sumonav: failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sumonav: failed: " << e.what() << "\n";
+    return 1;
+  }
+}

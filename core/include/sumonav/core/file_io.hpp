@@ -1,0 +1,50 @@
+#pragma once
+// Writing result files so that a reader never sees half a file: content goes to a temporary
+// file in the same directory, is flushed, and is renamed over the target in one step.
+
+#include <string>
+#include <string_view>
+
+namespace sumonav {
+
+/// Checks that `path` can be created: its directory exists and is a directory. Throws
+/// ConfigError naming `option` (e.g. "--model") and the path otherwise.
+void check_writable_target(const std::string& path, const std::string& option);
+
+/// Writes `content` to `path` atomically (temporary file + rename). Throws Error with the path
+/// and the system's reason when the directory is unwritable or the disk is full; the target is
+/// then left as it was.
+void write_file_atomically(const std::string& path, std::string_view content);
+
+/// The whole content of a file. Throws DataError naming the path when it cannot be read.
+std::string read_file(const std::string& path);
+
+}  // namespace sumonav
+
+namespace sumonav {
+
+/// An output folder that appears complete or not at all: files are written into a staging
+/// folder beside the target, and commit() renames it into place. Destroying it uncommitted
+/// removes the staging folder, so a failed run never leaves a half-written result.
+class StagedDirectory {
+ public:
+  /// Throws ConfigError naming `option` when `final_path` exists and is not an empty folder,
+  /// or its parent folder does not exist or is not writable.
+  StagedDirectory(std::string final_path, const std::string& option);
+  ~StagedDirectory();
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+  /// Path of a file inside the staging folder.
+  std::string file(const std::string& name) const;
+  /// Moves the staging folder to the final path. Throws Error when the rename fails.
+  void commit();
+  const std::string& final_path() const noexcept { return final_; }
+
+ private:
+  std::string final_;
+  std::string staging_;
+  bool committed_ = false;
+};
+
+}  // namespace sumonav

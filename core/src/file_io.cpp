@@ -1,0 +1,115 @@
+#include "sumonav/core/file_io.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "sumonav/core/errors.hpp"
+
+namespace sumonav {
+
+namespace fs = std::filesystem;
+
+void check_writable_target(const std::string& path, const std::string& option) {
+  if (path.empty()) throw ConfigError(option, "output path is empty");
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() +
+                                  "' does not exist");
+  }
+  if (fs::is_directory(target, ec)) {
+    throw ConfigError(option, "cannot write '" + path + "': it is a directory");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() +
+                                  "' is not writable");
+  }
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) {
+    throw Error("cannot create '" + tmp + "': " + std::strerror(errno));
+  }
+  const std::size_t written = std::fwrite(content.data(), 1, content.size(), f);
+  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const int saved_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (written != content.size() || !flushed || !closed) {
+    std::remove(tmp.c_str());
+    throw Error("cannot write '" + path + "': " + std::strerror(saved_errno));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int rename_errno = errno;
+    std::remove(tmp.c_str());
+    throw Error("cannot move '" + tmp + "' to '" + path + "': " + std::strerror(rename_errno));
+  }
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path, "cannot open file (does it exist and is it readable?)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace sumonav
+
+namespace sumonav {
+
+StagedDirectory::StagedDirectory(std::string final_path, const std::string& option)
+    : final_(std::move(final_path)) {
+  if (final_.empty()) throw ConfigError(option, "output folder path is empty");
+  while (final_.size() > 1 && final_.back() == '/') final_.pop_back();
+  const fs::path target(final_);
+  std::error_code ec;
+  if (fs::exists(target, ec)) {
+    if (!fs::is_directory(target, ec) || !fs::is_empty(target, ec)) {
+      throw ConfigError(option, "output folder '" + final_ +
+                                    "' already exists and is not empty; choose another --out");
+    }
+  }
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) {
+    fs::create_directories(parent, ec);
+    if (ec) {
+      throw ConfigError(option, "cannot create folder '" + parent.string() + "': " + ec.message());
+    }
+  }
+  if (::access(parent.c_str(), W_OK) != 0) {
+    throw ConfigError(option, "folder '" + parent.string() + "' is not writable");
+  }
+  staging_ = final_ + ".partial-" + std::to_string(::getpid());
+  fs::remove_all(staging_, ec);
+  fs::create_directory(staging_, ec);
+  if (ec) throw Error("cannot create folder '" + staging_ + "': " + ec.message());
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+std::string StagedDirectory::file(const std::string& name) const {
+  return (fs::path(staging_) / name).string();
+}
+
+void StagedDirectory::commit() {
+  std::error_code ec;
+  if (fs::is_directory(final_, ec)) fs::remove(final_, ec);  // empty, checked at construction
+  fs::rename(staging_, final_, ec);
+  if (ec) throw Error("cannot move '" + staging_ + "' to '" + final_ + "': " + ec.message());
+  committed_ = true;
+}
+
+}  // namespace sumonav

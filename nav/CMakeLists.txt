@@ -1,0 +1,7 @@
+sumonav_module(nav
+  SOURCES
+    src/pci/pci_config.cpp src/pci/pci_model.cpp src/pci/pci_kernels.cpp
+    src/pci/pci_joint_basis.cpp src/pci/pci_fit.cpp src/pci/pci_json.cpp
+    src/pci/pci_synthetic.cpp
+  DEPS sumonav::core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,2 @@
+# IMU, odometer and GNSS synthesis: code arrives with the sensor issue.
+sumonav_module(sensors DEPS sumonav::core sumonav::maps)

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# External reference data lives beside the repository (../shared/data/gnss); tests that need it
+# skip with a message when it is absent.
+set(SUMONAV_GNSS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/gnss")
+
+function(sumonav_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SUMONAV_GNSS_DATA_DIR="${SUMONAV_GNSS_DATA_DIR}"
+    SUMONAV_BINARY="$<TARGET_FILE:sumonav>")
+  sumonav_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+sumonav_test(core_tests
+  SOURCES
+    core/rng_test.cpp core/chi_square_test.cpp core/earth_test.cpp core/geodesy_test.cpp
+    core/gps_time_test.cpp core/csv_test.cpp core/file_io_test.cpp
+  DEPS sumonav::core)
+
+sumonav_test(nav_pci_tests
+  SOURCES
+    nav/pci_kernels_test.cpp nav/pci_fit_test.cpp nav/pci_predict_test.cpp nav/pci_json_test.cpp
+    nav/pci_errors_test.cpp
+  DEPS sumonav::nav)
+target_include_directories(nav_pci_tests PRIVATE "${PROJECT_SOURCE_DIR}/nav/src/pci")
+
+sumonav_test(cli_tests SOURCES apps/cli_test.cpp DEPS sumonav::nav)
+add_dependencies(cli_tests sumonav)
