@@ -5,3 +5,6 @@ sumonav_module(nav
     src/pci/pci_synthetic.cpp
   DEPS sumonav::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
+# The PCI kernels use '#pragma omp simd' reductions (no OpenMP runtime is linked).
+set_source_files_properties(src/pci/pci_kernels.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)

@@ -26,7 +26,7 @@ struct PolyFit {
 
 /// Workspace reused across candidates so the fit allocates nothing per candidate.
 struct PolyWorkspace {
-  Eigen::MatrixXd p;      ///< N x (D + 1) orthogonal polynomial values
+  Eigen::MatrixXd p;      ///< N x (D + 1) orthogonal polynomial values (column 0, p_0 = 1, unused)
   Eigen::VectorXd raw;    ///< N
   Eigen::MatrixXd basis;  ///< (D + 1) x (D + 1) monomial coefficients of each p_d
   void resize(Eigen::Index n, int degree);
