@@ -31,3 +31,10 @@ target_include_directories(nav_pci_tests PRIVATE "${PROJECT_SOURCE_DIR}/nav/src/
 
 sumonav_test(cli_tests SOURCES apps/cli_test.cpp DEPS sumonav::nav)
 add_dependencies(cli_tests sumonav)
+
+# Suites of the other modules live in their own folders, each with its own CMakeLists.txt.
+foreach(module maps sim sensors results)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
