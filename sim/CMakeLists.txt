@@ -1,3 +1,7 @@
-# SUMO adapter (the only code that includes libsumo), truth builder and fleet runner: code
-# arrives with the SUMO issue.
-sumonav_module(sim DEPS sumonav::core sumonav::maps sumonav::sensors sumonav::nav sumonav::results)
+# The SUMO adapter links libsumo (Debian's sumo package: libsumocpp.so, /usr/include/libsumo).
+find_library(SUMONAV_LIBSUMO sumocpp REQUIRED)
+
+sumonav_module(sim
+  SOURCES src/net_projection.cpp src/sumo_simulation.cpp src/uniform_bspline.cpp src/truth_builder.cpp
+  DEPS sumonav::core sumonav::maps sumonav::sensors sumonav::nav sumonav::results
+  PRIVATE_DEPS GeographicLib::GeographicLib ${SUMONAV_LIBSUMO})

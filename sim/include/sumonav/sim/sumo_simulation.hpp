@@ -1,0 +1,71 @@
+#pragma once
+// SUMO embedded through libsumo: the only part of sumonav that talks to SUMO. libsumo is a
+// process-wide singleton, so at most one SumoSimulation may exist in a process at a time;
+// Monte Carlo studies reuse one traffic run through TrafficRecorder / TrafficReplay, and
+// parallel traffic runs use separate processes.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sumonav/core/geodesy.hpp"
+#include "sumonav/sim/traffic_source.hpp"
+
+namespace sumonav::sim {
+
+/// How vehicle states are read each step.
+enum class StateExtraction {
+  getters,        ///< one libsumo getter call per variable (measured fastest, docs/performance.md)
+  subscriptions,  ///< variable subscriptions, one result map per vehicle
+};
+
+struct SumoConfig {
+  std::string sumocfg;                        ///< a .sumocfg, or else the files below
+  std::string net_file;
+  std::vector<std::string> route_files;
+  std::vector<std::string> additional_files;
+  double step_s = 0.1;                        ///< SUMO step length [s]
+  double begin_s = 0.0;
+  double end_s = -1.0;                        ///< < 0: run until no vehicle is left
+  /// Lateral lane changes take this long [s] (SUMO --lanechange.duration); 0 makes vehicles
+  /// jump a lane width in one step, which no real vehicle does.
+  double lanechange_duration_s = 3.0;
+  std::uint64_t seed = 42;                    ///< SUMO's own random seed
+  std::vector<std::string> extra_args;        ///< passed to SUMO unchanged
+  std::optional<Geodetic> origin;             ///< places an unprojected network
+  StateExtraction extraction = StateExtraction::getters;
+  /// When not empty, only these vehicles' states are read (all are still simulated).
+  std::vector<std::string> only_vehicles;
+};
+
+/// The SUMO command-line arguments a config stands for (without the program name).
+std::vector<std::string> sumo_arguments(const SumoConfig& config, const std::string& error_log);
+
+class SumoSimulation final : public TrafficSource {
+ public:
+  /// Loads the simulation. Throws ConfigError when another SumoSimulation is alive in this
+  /// process or the config names no network, and DataError with SUMO's own message when SUMO
+  /// rejects the input.
+  explicit SumoSimulation(const SumoConfig& config);
+  ~SumoSimulation() override;
+  SumoSimulation(const SumoSimulation&) = delete;
+  SumoSimulation& operator=(const SumoSimulation&) = delete;
+
+  bool step(TrafficStep& out) override;
+  double step_length_s() const override;
+  const NetProjection& projection() const override;
+
+  /// One SUMO step and nothing else, for measuring SUMO's own cost. Returns the number of
+  /// vehicles in the network afterwards.
+  int bare_step();
+  double time_s() const;
+  /// SUMO's own conversion of network x/y [m] to WGS84 (for checking NetProjection).
+  Geodetic sumo_geo(double x_m, double y_m) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sumonav::sim

@@ -1,0 +1,271 @@
+#include "sumonav/sim/truth_builder.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "sumonav/core/earth.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/units.hpp"
+#include "uniform_bspline.hpp"
+
+namespace sumonav::sim {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// Below this travelled distance a vehicle is treated as never having moved [m].
+constexpr double kStationaryDistanceM = 0.05;
+
+double wrap_two_pi(double a) {
+  const double two_pi = 2.0 * units::kPi;
+  a = std::fmod(a, two_pi);
+  return a < 0.0 ? a + two_pi : a;
+}
+
+}  // namespace
+
+struct TruthTrajectory::Impl {
+  std::string id;
+  TruthConfig config;
+  double t0 = 0.0;
+  double t1 = 0.0;
+  LocalEnuFrame frame{Geodetic{}};
+  Matrix3d c_0_e = Matrix3d::Identity();  // tangent-frame components -> ECEF
+  bool stationary = false;
+  Vector3d fixed_position = Vector3d::Zero();
+  Vector3d fixed_direction = Vector3d::UnitY();
+  detail::UniformCubicBSpline path;   // r(s), 3 components
+  detail::UniformCubicBSpline speed;  // v(t) = sigma'(t)
+  std::unique_ptr<detail::BSplineIntegral> distance;  // sigma(t)
+  std::vector<double> sumo_s;
+  std::vector<Vector3d> sumo_p;
+
+  void motion(double t, double& sigma, double& sigma_dot, double& sigma_ddot) const {
+    if (stationary) {
+      sigma = sigma_dot = sigma_ddot = 0.0;
+      return;
+    }
+    double v = 0.0, dv = 0.0, d2v = 0.0;
+    speed.evaluate1(t, 0, v, dv, d2v);
+    sigma = (*distance)(t);
+    // Exact zeros while waiting: every overlapping coefficient is zero there.
+    sigma_dot = v;
+    sigma_ddot = dv;
+  }
+
+  void geometry(double s, Vector3d& r, Vector3d& r1, Vector3d& r2) const {
+    if (stationary) {
+      r = fixed_position;
+      r1 = fixed_direction;
+      r2.setZero();
+      return;
+    }
+    Eigen::Matrix<double, 3, 3> out;
+    path.evaluate(s, out);
+    r = out.row(0).transpose();
+    r1 = out.row(1).transpose();
+    r2 = out.row(2).transpose();
+  }
+};
+
+TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.id = track.vehicle_id;
+  m.config = config;
+  const std::string where = "truth for vehicle '" + track.vehicle_id + "'";
+  const std::size_t n = track.states.size();
+  if (n < 2) throw DataError(where, "needs at least two traffic states, got " + std::to_string(n));
+  if (!(config.rate_hz > 0.0) || !(config.speed_knot_s > 0.0) || !(config.path_knot_m > 0.0) ||
+      !(config.path_smoothing > 0.0)) {
+    throw ConfigError("truth", "rate, knot spacings and smoothing must be > 0");
+  }
+  const double step = track.states[1].t_s - track.states[0].t_s;
+  if (!(step > 0.0)) throw DataError(where, "states are not in increasing time order");
+  for (std::size_t k = 0; k < n; ++k) {
+    const VehicleState& s = track.states[k];
+    if (k > 0 && std::abs(s.t_s - track.states[k - 1].t_s - step) > 1e-6) {
+      throw DataError(where, "states are not equally spaced: step " + std::to_string(step) +
+                                 " s, but state " + std::to_string(k) + " comes after " +
+                                 std::to_string(s.t_s - track.states[k - 1].t_s) + " s");
+    }
+    if (!std::isfinite(s.position.lat_rad) || !std::isfinite(s.position.lon_rad) ||
+        !std::isfinite(s.position.h_m) || !std::isfinite(s.heading_rad)) {
+      throw DataError(where, "non-finite position at t = " + std::to_string(s.t_s) + " s");
+    }
+  }
+  m.t0 = track.states.front().t_s;
+  m.t1 = track.states.back().t_s;
+
+  Geodetic origin = track.states.front().position;
+  origin.h_m += config.height_offset_m;
+  m.frame = LocalEnuFrame(origin);
+  m.c_0_e = rot_ecef_to_enu(origin.lat_rad, origin.lon_rad).transpose();
+
+  // Positions in the tangent frame and travelled distance along them.
+  std::vector<double> s_at(n, 0.0);
+  std::vector<Vector3d> p(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    Geodetic g = track.states[k].position;
+    g.h_m += config.height_offset_m;
+    p[k] = m.frame.to_enu(g);
+    if (k > 0) s_at[k] = s_at[k - 1] + (p[k] - p[k - 1]).norm();
+  }
+  m.sumo_s = s_at;
+  m.sumo_p = p;
+  const double total = s_at.back();
+  if (total < kStationaryDistanceM) {
+    m.stationary = true;
+    m.fixed_position = p.front();
+    const double a = track.states.front().heading_rad;
+    m.fixed_direction = Vector3d(std::sin(a), std::cos(a), 0.0);
+    return;
+  }
+
+  // Path: one point per distinct travelled distance (waiting adds none).
+  std::vector<double> xs;
+  std::vector<Vector3d> ys;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0 || s_at[k] > xs.back() + 1e-9) {
+      xs.push_back(s_at[k]);
+      ys.push_back(p[k]);
+    }
+  }
+  Eigen::MatrixXd ymat(static_cast<Eigen::Index>(ys.size()), 3);
+  for (std::size_t i = 0; i < ys.size(); ++i) ymat.row(static_cast<Eigen::Index>(i)) = ys[i].transpose();
+  // Pad the range by one knot each side so the ends are interior.
+  xs.push_back(-config.path_knot_m);
+  ymat.conservativeResize(ymat.rows() + 2, 3);
+  const Vector3d first_dir = (ys[std::min<std::size_t>(1, ys.size() - 1)] - ys[0]).normalized();
+  const Vector3d last_dir = (ys.back() - ys[ys.size() >= 2 ? ys.size() - 2 : 0]).normalized();
+  ymat.row(ymat.rows() - 2) = (ys.front() - config.path_knot_m * first_dir).transpose();
+  xs.push_back(total + config.path_knot_m);
+  ymat.row(ymat.rows() - 1) = (ys.back() + config.path_knot_m * last_dir).transpose();
+  m.path = detail::fit_pspline(xs, ymat, config.path_knot_m, config.path_smoothing);
+
+  // Along-track speed: distance travelled in windows of one knot spacing, as coefficients.
+  const double h = config.speed_knot_s;
+  const double v_first = (s_at[1] - s_at[0]) / step;
+  const double v_last = (s_at[n - 1] - s_at[n - 2]) / step;
+  const auto s_of_t = [&](double t) {
+    if (t <= m.t0) return v_first * (t - m.t0);
+    if (t >= m.t1) return total + v_last * (t - m.t1);
+    const double u = (t - m.t0) / step;
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(u), n - 2);
+    const double f = u - static_cast<double>(k);
+    return s_at[k] + f * (s_at[k + 1] - s_at[k]);
+  };
+  const double x0 = m.t0 - 2.0 * h;
+  const auto intervals = static_cast<Eigen::Index>(std::ceil((m.t1 - x0) / h)) + 2;
+  Eigen::MatrixXd coef(intervals + 3, 1);
+  for (Eigen::Index j = 0; j < coef.rows(); ++j) {
+    const double centre = x0 + static_cast<double>(j - 1) * h;
+    const double d = s_of_t(centre + 0.5 * h) - s_of_t(centre - 0.5 * h);
+    coef(j, 0) = d > 0.0 ? d / h : 0.0;
+  }
+  m.speed = detail::UniformCubicBSpline(x0, h, std::move(coef));
+  m.distance = std::make_unique<detail::BSplineIntegral>(m.speed, m.t0, 0.0);
+}
+
+TruthTrajectory::~TruthTrajectory() = default;
+TruthTrajectory::TruthTrajectory(TruthTrajectory&&) noexcept = default;
+TruthTrajectory& TruthTrajectory::operator=(TruthTrajectory&&) noexcept = default;
+
+double TruthTrajectory::start_s() const noexcept { return impl_->t0; }
+double TruthTrajectory::end_s() const noexcept { return impl_->t1; }
+const std::string& TruthTrajectory::vehicle_id() const noexcept { return impl_->id; }
+
+TruthSample TruthTrajectory::at(double t_s) const {
+  const Impl& m = *impl_;
+  double sigma = 0.0, sigma_dot = 0.0, sigma_ddot = 0.0;
+  m.motion(t_s, sigma, sigma_dot, sigma_ddot);
+  Vector3d r, r1, r2;
+  m.geometry(sigma, r, r1, r2);
+  const Vector3d r_dot = r1 * sigma_dot;
+  const Vector3d r_ddot = r2 * (sigma_dot * sigma_dot) + r1 * sigma_ddot;
+
+  TruthSample out;
+  out.t_s = t_s;
+  out.position = m.frame.to_geodetic(r);
+  const double lat = out.position.lat_rad;
+  const double h = out.position.h_m;
+  const Matrix3d c_0_n = rot_ecef_to_enu(lat, out.position.lon_rad) * m.c_0_e;
+  out.v_enu = c_0_n * r_dot;
+  const Vector3d w_ie = earth::w_ie_enu(lat);
+  const Vector3d w_en = earth::w_en_enu(out.v_enu, lat, h);
+  const Vector3d g = earth::gravity_enu(lat, h);
+
+  // Attitude from the path tangent; its rate from the tangent's rate in the rotating frame.
+  const Vector3d u = c_0_n * r1;
+  const Vector3d du = -w_en.cross(u) + c_0_n * r2 * sigma_dot;
+  const double norm_u = u.norm();
+  const Vector3d f = u / norm_u;
+  const Vector3d df = (du - f * f.dot(du)) / norm_u;
+  const double horiz2 = f.x() * f.x() + f.y() * f.y();
+  const double azimuth = std::atan2(f.x(), f.y());
+  const double azimuth_rate = (f.y() * df.x() - f.x() * df.y()) / horiz2;
+  const double pitch = std::asin(std::clamp(f.z(), -1.0, 1.0));
+  const double pitch_rate = df.z() / std::sqrt(horiz2);
+  const double sa = std::sin(azimuth);
+  const double ca = std::cos(azimuth);
+  const double sp = std::sin(pitch);
+  const double cp = std::cos(pitch);
+  Matrix3d c_b_n;  // columns: body x (right), y (forward), z (up) in ENU
+  c_b_n.col(0) = Vector3d(ca, -sa, 0.0);
+  c_b_n.col(1) = Vector3d(sa * cp, ca * cp, sp);
+  c_b_n.col(2) = Vector3d(-sa * sp, -ca * sp, cp);
+  const Vector3d w_nb_n = -azimuth_rate * Vector3d::UnitZ() + pitch_rate * c_b_n.col(0);
+  out.w_ib_b = c_b_n.transpose() * (w_nb_n + w_ie + w_en);
+  const Vector3d f_n = c_0_n * r_ddot + 2.0 * w_ie.cross(out.v_enu) - g;
+  out.f_b = c_b_n.transpose() * f_n;
+  out.roll_rad = 0.0;
+  out.pitch_rad = pitch;
+  out.azimuth_rad = wrap_two_pi(azimuth);
+  out.forward_speed_mps = r_dot.norm();
+  return out;
+}
+
+std::vector<TruthSample> TruthTrajectory::sample_all() const {
+  const double dt = 1.0 / impl_->config.rate_hz;
+  const auto count = static_cast<std::size_t>(std::floor((impl_->t1 - impl_->t0) / dt + 1e-9)) + 1;
+  std::vector<TruthSample> out;
+  out.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) out.push_back(at(impl_->t0 + static_cast<double>(k) * dt));
+  return out;
+}
+
+TruthExtremes TruthTrajectory::extremes() const {
+  TruthExtremes e;
+  const Impl& m = *impl_;
+  const double dt = 1.0 / m.config.rate_hz;
+  for (double t = m.t0; t <= m.t1 + 1e-9; t += dt) {
+    double sigma = 0.0, sd = 0.0, sdd = 0.0;
+    m.motion(t, sigma, sd, sdd);
+    Vector3d r, r1, r2;
+    m.geometry(sigma, r, r1, r2);
+    const Vector3d fwd = r1.normalized();
+    const Vector3d acc = r2 * (sd * sd) + r1 * sdd;
+    const double along = acc.dot(fwd);
+    const Vector3d horiz_fwd = Vector3d(fwd.x(), fwd.y(), 0.0).normalized();
+    const Vector3d right(horiz_fwd.y(), -horiz_fwd.x(), 0.0);
+    // Yaw rate: heading change of the horizontal tangent per unit time.
+    const double dx = r1.x();
+    const double dy = r1.y();
+    const double yaw_rate = std::abs((dy * r2.x() - dx * r2.y()) / (dx * dx + dy * dy)) * sd;
+    e.max_speed_mps = std::max(e.max_speed_mps, r1.norm() * sd);
+    e.max_longitudinal_accel_mps2 = std::max(e.max_longitudinal_accel_mps2, std::abs(along));
+    e.max_lateral_accel_mps2 = std::max(e.max_lateral_accel_mps2, std::abs(acc.dot(right)));
+    e.max_yaw_rate_radps = std::max(e.max_yaw_rate_radps, yaw_rate);
+  }
+  if (!m.stationary) {
+    for (std::size_t k = 0; k < m.sumo_s.size(); ++k) {
+      Vector3d r, r1, r2;
+      m.geometry(m.sumo_s[k], r, r1, r2);
+      e.max_path_deviation_m = std::max(e.max_path_deviation_m, (r - m.sumo_p[k]).norm());
+    }
+  }
+  return e;
+}
+
+}  // namespace sumonav::sim

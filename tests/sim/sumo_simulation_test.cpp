@@ -1,0 +1,128 @@
+#include "sumonav/sim/sumo_simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "sumonav/core/errors.hpp"
+
+namespace sumonav::sim {
+namespace {
+
+const std::string kGridDir = std::string(SUMONAV_SIM_DATA_DIR) + "/grid";
+
+SumoConfig grid_config() {
+  SumoConfig c;
+  c.sumocfg = kGridDir + "/grid.sumocfg";
+  c.end_s = 200.0;
+  return c;
+}
+
+TEST(SumoSimulation, StepsVehiclesAppearAndLeave) {
+  SumoSimulation sim(grid_config());
+  TrafficStep step;
+  std::set<std::string> departed;
+  std::set<std::string> arrived;
+  std::size_t max_vehicles = 0;
+  int steps = 0;
+  double last_t = 0.0;
+  while (sim.step(step)) {
+    ++steps;
+    EXPECT_NEAR(step.t_s - last_t, 0.1, 1e-9);
+    last_t = step.t_s;
+    departed.insert(step.departed.begin(), step.departed.end());
+    arrived.insert(step.arrived.begin(), step.arrived.end());
+    max_vehicles = std::max(max_vehicles, step.vehicles.size());
+    for (const VehicleState& v : step.vehicles) {
+      ASSERT_GE(v.speed_mps, 0.0);
+      ASSERT_GE(v.heading_rad, 0.0);
+      ASSERT_LT(v.heading_rad, 2 * 3.14159266);
+      ASSERT_FALSE(v.edge_id.empty());
+    }
+  }
+  EXPECT_EQ(steps, 2000);
+  EXPECT_TRUE(departed.count("probe"));
+  EXPECT_TRUE(departed.count("probe2"));
+  EXPECT_TRUE(arrived.count("probe2"));  // its 1.75 km route takes about 130 s
+  EXPECT_FALSE(arrived.count("probe"));  // its route takes about 1070 s
+  EXPECT_GT(max_vehicles, 10u);
+}
+
+TEST(SumoSimulation, GeoConversionEqualsTheNetworksOwn) {
+  SumoSimulation sim(grid_config());
+  TrafficStep step;
+  int checked = 0;
+  for (int k = 0; k < 300 && sim.step(step); ++k) {
+    for (const VehicleState& v : step.vehicles) {
+      const Geodetic s = sim.sumo_geo(v.x_m, v.y_m);
+      ASSERT_NEAR(v.position.lat_rad, s.lat_rad, 1e-11);  // 0.06 mm
+      ASSERT_NEAR(v.position.lon_rad, s.lon_rad, 1e-11);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(SumoSimulation, SubscriptionsGiveTheSameStatesAsGetters) {
+  std::vector<TrafficStep> by_getters;
+  {
+    SumoSimulation sim(grid_config());
+    TrafficStep s;
+    for (int k = 0; k < 400 && sim.step(s); ++k) by_getters.push_back(s);
+  }
+  SumoConfig c = grid_config();
+  c.extraction = StateExtraction::subscriptions;
+  SumoSimulation sim(c);
+  TrafficStep s;
+  for (std::size_t k = 0; k < by_getters.size(); ++k) {
+    ASSERT_TRUE(sim.step(s));
+    ASSERT_EQ(s.vehicles.size(), by_getters[k].vehicles.size()) << "step " << k;
+    for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+      const VehicleState& a = s.vehicles[i];
+      const VehicleState& b = by_getters[k].vehicles[i];
+      ASSERT_EQ(a.vehicle_id, b.vehicle_id);
+      ASSERT_EQ(a.x_m, b.x_m);
+      ASSERT_EQ(a.y_m, b.y_m);
+      ASSERT_EQ(a.speed_mps, b.speed_mps);
+      ASSERT_EQ(a.heading_rad, b.heading_rad);
+      ASSERT_EQ(a.edge_id, b.edge_id);
+      ASSERT_EQ(a.lane_index, b.lane_index);
+    }
+  }
+}
+
+TEST(SumoSimulation, OnlyOneSimulationPerProcess) {
+  SumoSimulation sim(grid_config());
+  EXPECT_THROW(SumoSimulation second(grid_config()), ConfigError);
+}
+
+TEST(SumoSimulation, SelectedVehiclesOnly) {
+  SumoConfig c = grid_config();
+  c.only_vehicles = {"probe"};
+  SumoSimulation sim(c);
+  TrafficStep s;
+  for (int k = 0; k < 100 && sim.step(s); ++k) {
+    ASSERT_EQ(s.vehicles.size(), 1u);
+    EXPECT_EQ(s.vehicles[0].vehicle_id, "probe");
+  }
+}
+
+TEST(SumoSimulation, BrokenInputGivesSumosMessage) {
+  SumoConfig c;
+  c.net_file = kGridDir + "/grid.net.xml";
+  c.route_files = {kGridDir + "/does-not-exist.rou.xml"};
+  try {
+    SumoSimulation sim(c);
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("does-not-exist.rou.xml"), std::string::npos) << e.what();
+  }
+  // The process can load SUMO again afterwards.
+  SumoSimulation ok(grid_config());
+  TrafficStep s;
+  EXPECT_TRUE(ok.step(s));
+}
+
+}  // namespace
+}  // namespace sumonav::sim
