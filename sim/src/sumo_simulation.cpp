@@ -13,6 +13,7 @@
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -115,7 +116,8 @@ struct SumoSimulation::Impl {
         s.edge_id = result_as<libsumo::TraCIString>(r, libsumo::VAR_ROAD_ID, id).value;
         s.lane_index = result_as<libsumo::TraCIInt>(r, libsumo::VAR_LANE_INDEX, id).value;
       }
-      s.position = projection.to_geodetic(s.x_m, s.y_m, s.z_m);
+      // Deliver states at the recording resolution, so that a replay equals the live run.
+      quantize(s, projection);
       out.vehicles.push_back(std::move(s));
     }
   }

@@ -1,0 +1,7 @@
+# The scenario loader (YAML through yaml-cpp) and, beside it, the shipped scenario files.
+find_package(yaml-cpp REQUIRED)
+
+sumonav_module(scenarios
+  SOURCES src/scenario_loader.cpp src/yaml_reader.cpp
+  DEPS sumonav::core sumonav::sim
+  PRIVATE_DEPS yaml-cpp)

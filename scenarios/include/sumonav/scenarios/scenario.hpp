@@ -1,0 +1,47 @@
+#pragma once
+// A scenario: everything one sumonav run needs, validated and in SI units. Loaded from YAML
+// (docs/scenarios.md) by load_scenario(), the one loader; later issues add their sections
+// (sensors, GNSS, outages, navigation) to it.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sumonav/core/gps_time.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sim/truth_builder.hpp"
+
+namespace sumonav::scenarios {
+
+/// Which vehicles carry the sensors and are studied.
+struct Equipped {
+  std::vector<std::string> vehicles;  ///< named vehicles (SUMO ids)
+  /// Additionally this many other vehicles: the first to depart whose seeded per-vehicle draw
+  /// (RngStream::derive(seed, 0, hash(id), "equip")) falls below 0.5.
+  int random = 0;
+};
+
+struct Scenario {
+  std::string source;            ///< the YAML file it came from
+  std::string name;
+  std::uint64_t seed = 42;
+  UtcTime start_utc;
+  GpsTime start_gps;             ///< start_utc in GPS time
+  double duration_s = 0.0;       ///< simulated time after which the run stops [s]
+  sim::SumoConfig traffic;       ///< input files resolved against the scenario's folder
+  Equipped equipped;
+  std::string buildings;         ///< SUMO polygon file (resolved), or empty
+  sim::TruthConfig truth;
+};
+
+/// Reads and validates a scenario file. Every problem is a ConfigError whose location is
+/// "file:line:column" and whose message names the key, the expected type or range, and for
+/// an unknown key the closest known one.
+Scenario load_scenario(const std::string& path);
+
+/// Whether vehicle `id` is equipped by the random rule of `equipped` for `seed` (the count
+/// limit is the caller's).
+bool random_draw_equips(std::uint64_t seed, const std::string& id);
+
+}  // namespace sumonav::scenarios

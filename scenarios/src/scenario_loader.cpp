@@ -1,0 +1,126 @@
+#include <yaml-cpp/yaml.h>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/rng.hpp"
+#include "sumonav/core/units.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "yaml_reader.hpp"
+
+namespace sumonav::scenarios {
+namespace {
+
+using detail::YamlReader;
+
+void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
+  rd.expect_keys(t, "traffic",
+                 {"sumocfg", "net", "routes", "additional", "step_s", "lanechange_duration_s",
+                  "sumo_seed", "extraction", "equipped", "origin", "sumo_args"});
+  sim::SumoConfig& c = s.traffic;
+  if (t["sumocfg"]) c.sumocfg = rd.existing_path(t["sumocfg"], "sumocfg");
+  if (t["net"]) c.net_file = rd.existing_path(t["net"], "net");
+  if (c.sumocfg.empty() && c.net_file.empty()) rd.fail(t, "traffic needs 'sumocfg' or 'net'");
+  if (!c.sumocfg.empty() && !c.net_file.empty()) rd.fail(t["net"], "give 'sumocfg' or 'net', not both");
+  const auto paths = [&](const char* key, std::vector<std::string>& out) {
+    if (!t[key]) return;
+    const YAML::Node n = t[key];
+    if (n.IsScalar()) {
+      out.push_back(rd.existing_path(n, key));
+    } else if (n.IsSequence()) {
+      for (const auto& item : n) out.push_back(rd.existing_path(item, key));
+    } else {
+      rd.fail(n, std::string("'") + key + "' must be a file or a list of files");
+    }
+  };
+  paths("routes", c.route_files);
+  paths("additional", c.additional_files);
+  if (t["step_s"]) c.step_s = rd.number(t["step_s"], "step_s", 0.001, 1.0);
+  if (t["lanechange_duration_s"]) {
+    c.lanechange_duration_s = rd.number(t["lanechange_duration_s"], "lanechange_duration_s", 0.0, 30.0);
+  }
+  c.seed = s.seed;
+  if (t["sumo_seed"]) c.seed = static_cast<std::uint64_t>(rd.integer(t["sumo_seed"], "sumo_seed", 0, 2147483647));
+  if (t["extraction"]) {
+    const std::string e = rd.text(t["extraction"], "extraction");
+    if (e == "getters") {
+      c.extraction = sim::StateExtraction::getters;
+    } else if (e == "subscriptions") {
+      c.extraction = sim::StateExtraction::subscriptions;
+    } else {
+      rd.fail(t["extraction"], "'extraction' must be getters or subscriptions, got '" + e + "'");
+    }
+  }
+  if (t["sumo_args"]) c.extra_args = rd.text_list(t["sumo_args"], "sumo_args");
+  if (t["origin"]) {
+    const YAML::Node o = t["origin"];
+    rd.expect_keys(o, "traffic.origin", {"lat_deg", "lon_deg", "h_m"});
+    if (!o["lat_deg"] || !o["lon_deg"]) rd.fail(o, "origin needs lat_deg and lon_deg");
+    Geodetic g;
+    g.lat_rad = units::deg_to_rad(rd.number(o["lat_deg"], "lat_deg", -90.0, 90.0));
+    g.lon_rad = units::deg_to_rad(rd.number(o["lon_deg"], "lon_deg", -180.0, 180.0));
+    if (o["h_m"]) g.h_m = rd.number(o["h_m"], "h_m", -500.0, 9000.0);
+    c.origin = g;
+  }
+  if (t["equipped"]) {
+    const YAML::Node e = t["equipped"];
+    rd.expect_keys(e, "traffic.equipped", {"vehicles", "random"});
+    if (e["vehicles"]) s.equipped.vehicles = rd.text_list(e["vehicles"], "vehicles");
+    if (e["random"]) s.equipped.random = static_cast<int>(rd.integer(e["random"], "random", 0, 100000));
+  }
+  if (s.equipped.vehicles.empty() && s.equipped.random == 0) {
+    rd.fail(t, "no vehicle is equipped: give traffic.equipped.vehicles and/or traffic.equipped.random");
+  }
+}
+
+void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) {
+  rd.expect_keys(t, "truth", {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing", "height_offset_m"});
+  if (t["rate_hz"]) c.rate_hz = rd.number(t["rate_hz"], "rate_hz", 1.0, 1000.0);
+  if (t["speed_knot_s"]) c.speed_knot_s = rd.number(t["speed_knot_s"], "speed_knot_s", 0.05, 5.0);
+  if (t["path_knot_m"]) c.path_knot_m = rd.number(t["path_knot_m"], "path_knot_m", 0.1, 50.0);
+  if (t["path_smoothing"]) c.path_smoothing = rd.number(t["path_smoothing"], "path_smoothing", 1e-6, 1e6);
+  if (t["height_offset_m"]) c.height_offset_m = rd.number(t["height_offset_m"], "height_offset_m", -500.0, 9000.0);
+}
+
+}  // namespace
+
+bool random_draw_equips(std::uint64_t seed, const std::string& id) {
+  return RngStream::derive(seed, 0, hash_name(id), "equip").uniform() < 0.5;
+}
+
+Scenario load_scenario(const std::string& path) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path, "cannot read the scenario file (does it exist?)");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+                      "not valid YAML: " + e.msg);
+  }
+  const YamlReader rd(path);
+  if (!doc.IsMap()) throw ConfigError(path, "a scenario must be a YAML mapping (key: value lines)");
+  rd.expect_keys(doc, "the scenario",
+                 {"name", "seed", "start_time", "duration_s", "traffic", "buildings", "truth"});
+  Scenario s;
+  s.source = path;
+  const auto required = [&](const char* key) {
+    if (!doc[key]) throw ConfigError(path, std::string("missing required key '") + key + "'");
+    return doc[key];
+  };
+  s.name = rd.text(required("name"), "name");
+  if (doc["seed"]) s.seed = static_cast<std::uint64_t>(rd.integer(doc["seed"], "seed", 0, INT64_MAX));
+  const YAML::Node start = required("start_time");
+  s.start_utc = parse_utc_iso8601(rd.text(start, "start_time"), rd.where(start));
+  try {
+    s.start_gps = gps_from_utc(s.start_utc);
+  } catch (const ConfigError& e) {
+    rd.fail(start, e.what());
+  }
+  s.duration_s = rd.number(required("duration_s"), "duration_s", 1.0, 30.0 * 86400.0);
+  load_traffic(rd, required("traffic"), s);
+  s.traffic.end_s = s.traffic.begin_s + s.duration_s;
+  if (doc["buildings"]) s.buildings = rd.existing_path(doc["buildings"], "buildings");
+  if (doc["truth"]) load_truth(rd, doc["truth"], s.truth);
+  return s;
+}
+
+}  // namespace sumonav::scenarios

@@ -1,0 +1,41 @@
+#pragma once
+// Typed access to a YAML document with file:line:column in every error (internal to the
+// scenario loader).
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+namespace sumonav::scenarios::detail {
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  /// "file:line:column" of a node (1-based).
+  std::string where(const YAML::Node& node) const;
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const;
+
+  /// Checks that `map` is a mapping with only `allowed` keys; an unknown key fails with the
+  /// closest allowed one.
+  void expect_keys(const YAML::Node& map, const std::string& what,
+                   const std::vector<std::string>& allowed) const;
+
+  double number(const YAML::Node& node, const std::string& key, double lo, double hi) const;
+  long long integer(const YAML::Node& node, const std::string& key, long long lo, long long hi) const;
+  std::string text(const YAML::Node& node, const std::string& key) const;
+  std::vector<std::string> text_list(const YAML::Node& node, const std::string& key) const;
+  /// A path relative to the YAML file's folder, which must exist.
+  std::string existing_path(const YAML::Node& node, const std::string& key) const;
+
+  const std::string& file() const noexcept { return file_; }
+
+ private:
+  std::string file_;
+};
+
+/// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace sumonav::scenarios::detail

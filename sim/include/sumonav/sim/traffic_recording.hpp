@@ -1,0 +1,73 @@
+#pragma once
+// Recording of a traffic run and its replay without SUMO (format: docs/formats.md, "traffic
+// recording"). States are stored at the resolution the adapter delivers them (quantize()):
+// 1 mm, 1e-4 m/s, 1e-4 m/s^2, 1e-6 rad, delta-coded per vehicle with variable-length
+// integers, so a replay reproduces the live run's states bit for bit.
+
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "sumonav/sim/traffic_source.hpp"
+
+namespace sumonav::sim {
+
+/// Rounds a state to the recording resolution (what SumoSimulation delivers), recomputing its
+/// geodetic position from the rounded x/y/z with `projection`.
+void quantize(VehicleState& state, const NetProjection& projection);
+
+/// Writes a recording. The file appears (atomically) at finish(); a recorder destroyed
+/// without finish() leaves nothing behind.
+class TrafficRecorder {
+ public:
+  /// Throws ConfigError when the target folder does not exist or is not writable.
+  TrafficRecorder(const std::string& path, double step_s, const NetProjection& projection);
+  ~TrafficRecorder();
+  TrafficRecorder(const TrafficRecorder&) = delete;
+  TrafficRecorder& operator=(const TrafficRecorder&) = delete;
+
+  /// Appends one step (its states must already be quantized, as SumoSimulation gives them).
+  void record(const TrafficStep& step);
+  /// Completes the file and moves it into place. Throws Error on a write failure.
+  void finish();
+  std::uint64_t steps() const noexcept { return steps_; }
+
+ private:
+  struct Last {
+    std::int64_t q[7];
+  };
+  void write_bytes(const std::string& bytes);
+  std::uint64_t index_of(std::unordered_map<std::string, std::uint64_t>& table,
+                         const std::string& name, std::uint8_t tag, std::string& out);
+  std::string path_;
+  std::string tmp_;
+  std::ofstream out_;
+  std::unordered_map<std::string, std::uint64_t> vehicles_;
+  std::unordered_map<std::string, std::uint64_t> edges_;
+  std::unordered_map<std::uint64_t, Last> last_;
+  std::uint64_t steps_ = 0;
+  bool finished_ = false;
+};
+
+/// Replays a recording as a TrafficSource.
+class TrafficReplay final : public TrafficSource {
+ public:
+  /// Reads the header. Throws DataError for a missing, foreign or damaged file.
+  explicit TrafficReplay(const std::string& path);
+  ~TrafficReplay() override;
+
+  bool step(TrafficStep& out) override;
+  double step_length_s() const override { return step_s_; }
+  const NetProjection& projection() const override { return *projection_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double step_s_ = 0.1;
+  std::unique_ptr<NetProjection> projection_;
+};
+
+}  // namespace sumonav::sim

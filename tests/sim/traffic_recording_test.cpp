@@ -1,0 +1,127 @@
+#include "sumonav/sim/traffic_recording.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
+
+namespace sumonav::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp_path(const std::string& name) {
+  return (fs::temp_directory_path() / ("sumonav_rec_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+void expect_same(const TrafficStep& a, const TrafficStep& b) {
+  ASSERT_EQ(a.t_s, b.t_s);
+  ASSERT_EQ(a.departed, b.departed);
+  ASSERT_EQ(a.arrived, b.arrived);
+  ASSERT_EQ(a.vehicles.size(), b.vehicles.size());
+  for (std::size_t i = 0; i < a.vehicles.size(); ++i) {
+    const VehicleState& x = a.vehicles[i];
+    const VehicleState& y = b.vehicles[i];
+    ASSERT_EQ(x.vehicle_id, y.vehicle_id);
+    ASSERT_EQ(x.t_s, y.t_s);
+    ASSERT_EQ(x.x_m, y.x_m);
+    ASSERT_EQ(x.y_m, y.y_m);
+    ASSERT_EQ(x.z_m, y.z_m);
+    ASSERT_EQ(x.speed_mps, y.speed_mps);
+    ASSERT_EQ(x.accel_mps2, y.accel_mps2);
+    ASSERT_EQ(x.heading_rad, y.heading_rad);
+    ASSERT_EQ(x.slope_rad, y.slope_rad);
+    ASSERT_EQ(x.edge_id, y.edge_id);
+    ASSERT_EQ(x.lane_index, y.lane_index);
+    ASSERT_EQ(x.position.lat_rad, y.position.lat_rad);
+    ASSERT_EQ(x.position.lon_rad, y.position.lon_rad);
+    ASSERT_EQ(x.position.h_m, y.position.h_m);
+  }
+}
+
+TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {
+  const std::string path = temp_path("grid.bin");
+  std::vector<TrafficStep> live;
+  std::size_t vehicle_steps = 0;
+  {
+    SumoConfig c;
+    c.sumocfg = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+    c.end_s = 300.0;
+    SumoSimulation sim(c);
+    TrafficRecorder rec(path, sim.step_length_s(), sim.projection());
+    TrafficStep s;
+    while (sim.step(s)) {
+      rec.record(s);
+      vehicle_steps += s.vehicles.size();
+      live.push_back(s);
+    }
+    rec.finish();
+  }
+  TrafficReplay replay(path);
+  EXPECT_EQ(replay.step_length_s(), 0.1);
+  TrafficStep s;
+  for (const TrafficStep& expected : live) {
+    ASSERT_TRUE(replay.step(s));
+    expect_same(expected, s);
+  }
+  EXPECT_FALSE(replay.step(s));
+  const auto bytes = fs::file_size(path);
+  RecordProperty("bytes_per_vehicle_step", std::to_string(static_cast<double>(bytes) / static_cast<double>(vehicle_steps)));
+  EXPECT_LT(static_cast<double>(bytes) / static_cast<double>(vehicle_steps), 20.0);
+  fs::remove(path);
+}
+
+TEST(TrafficRecording, UnfinishedRecordingLeavesNothing) {
+  const std::string path = temp_path("unfinished.bin");
+  {
+    TrafficRecorder rec(path, 0.1, NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
+    TrafficStep s;
+    s.t_s = 0.1;
+    rec.record(s);
+  }
+  EXPECT_FALSE(fs::exists(path));
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_EQ(e.path().filename().string().find("sumonav_rec_" + std::to_string(::getpid()) + "_unfinished"),
+              std::string::npos);
+  }
+}
+
+TEST(TrafficRecording, DamagedFilesAreDataErrors) {
+  const std::string path = temp_path("bad.bin");
+  write_file_atomically(path, "not a recording");
+  EXPECT_THROW(TrafficReplay r(path), DataError);
+  // A truncated recording: the header survives, the steps do not.
+  {
+    TrafficRecorder rec(path, 0.1, NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
+    TrafficStep s;
+    s.t_s = 0.1;
+    VehicleState v;
+    v.vehicle_id = "a";
+    v.edge_id = "e";
+    s.vehicles.push_back(v);
+    rec.record(s);
+    rec.finish();
+  }
+  std::string data = read_file(path);
+  data.resize(data.size() - 4);
+  write_file_atomically(path, data);
+  TrafficReplay r(path);
+  TrafficStep s;
+  try {
+    while (r.step(s)) {
+    }
+    FAIL() << "truncation not detected";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged traffic recording"), std::string::npos);
+  }
+  fs::remove(path);
+  EXPECT_THROW(TrafficReplay r2(path), DataError);
+}
+
+}  // namespace
+}  // namespace sumonav::sim
