@@ -2,6 +2,6 @@
 find_library(SUMONAV_LIBSUMO sumocpp REQUIRED)
 
 sumonav_module(sim
-  SOURCES src/net_projection.cpp src/sumo_simulation.cpp src/uniform_bspline.cpp src/truth_builder.cpp src/traffic_recording.cpp
+  SOURCES src/net_projection.cpp src/sumo_simulation.cpp src/uniform_bspline.cpp src/truth_builder.cpp src/traffic_recording.cpp src/route_validation.cpp src/track_collector.cpp
   DEPS sumonav::core sumonav::maps sumonav::sensors sumonav::nav sumonav::results
   PRIVATE_DEPS GeographicLib::GeographicLib ${SUMONAV_LIBSUMO})

@@ -1,7 +1,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sumonav/core/errors.hpp"
-#include "sumonav/core/rng.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 #include "yaml_reader.hpp"
@@ -81,10 +80,6 @@ void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) 
 }
 
 }  // namespace
-
-bool random_draw_equips(std::uint64_t seed, const std::string& id) {
-  return RngStream::derive(seed, 0, hash_name(id), "equip").uniform() < 0.5;
-}
 
 Scenario load_scenario(const std::string& path) {
   YAML::Node doc;

@@ -13,6 +13,7 @@
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
+#include "sumonav/sim/route_validation.hpp"
 #include "sumonav/sim/traffic_recording.hpp"
 
 namespace sumonav::sim {
@@ -153,6 +154,11 @@ SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_uniqu
     const std::string net =
         config.net_file.empty() ? net_file_of_sumocfg(config.sumocfg) : config.net_file;
     impl_->projection = NetProjection::from_net_file(net, config.origin);
+    std::vector<std::string> routes = config.route_files;
+    if (!config.sumocfg.empty()) {
+      for (const std::string& r : route_files_of_sumocfg(config.sumocfg)) routes.push_back(r);
+    }
+    for (const std::string& r : routes) validate_route_file(r);
     libsumo::Simulation::load(sumo_arguments(config, impl_->error_log));
   } catch (const libsumo::TraCIException& e) {
     const std::string msg = impl_->sumo_message(e.what());

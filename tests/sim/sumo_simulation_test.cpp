@@ -6,6 +6,8 @@
 #include <set>
 
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/sim/route_validation.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -122,6 +124,46 @@ TEST(SumoSimulation, BrokenInputGivesSumosMessage) {
   SumoSimulation ok(grid_config());
   TrafficStep s;
   EXPECT_TRUE(ok.step(s));
+}
+
+}  // namespace
+}  // namespace sumonav::sim
+
+namespace sumonav::sim {
+namespace {
+
+TEST(RouteValidation, NonFiniteValuesAndUnsortedDeparturesAreCaughtBeforeSumo) {
+  const std::string dir = ::testing::TempDir();
+  const std::string nan_file = dir + "/nan.rou.xml";
+  write_file_atomically(nan_file,
+                        "<routes>\n  <vType id=\"t\" accel=\"2.6\"/>\n  <vehicle id=\"a\" depart=\"0\" "
+                        "departSpeed=\"nan\" route=\"r\"/>\n</routes>\n");
+  try {
+    validate_route_file(nan_file);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.rou.xml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("departSpeed"), std::string::npos) << e.what();
+  }
+  const std::string unsorted = dir + "/unsorted.rou.xml";
+  write_file_atomically(unsorted,
+                        "<routes>\n  <vehicle id=\"a\" depart=\"5\" route=\"r\"/>\n  <flow id=\"f\" "
+                        "begin=\"0\" end=\"9\" period=\"2\" route=\"r\"/>\n</routes>\n");
+  try {
+    validate_route_file(unsorted);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("unsorted.rou.xml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'f' departs at 0"), std::string::npos) << e.what();
+  }
+  // Through the adapter: SUMO is never started on the bad file.
+  SumoConfig c;
+  c.net_file = kGridDir + "/grid.net.xml";
+  c.route_files = {unsorted};
+  EXPECT_THROW(SumoSimulation sim(c), DataError);
+  EXPECT_NO_THROW(validate_route_file(kGridDir + "/grid.rou.xml"));
+  EXPECT_EQ(route_files_of_sumocfg(kGridDir + "/grid.sumocfg"),
+            std::vector<std::string>{kGridDir + "/grid.rou.xml"});
 }
 
 }  // namespace

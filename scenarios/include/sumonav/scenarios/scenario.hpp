@@ -17,8 +17,8 @@ namespace sumonav::scenarios {
 /// Which vehicles carry the sensors and are studied.
 struct Equipped {
   std::vector<std::string> vehicles;  ///< named vehicles (SUMO ids)
-  /// Additionally this many other vehicles: the first to depart whose seeded per-vehicle draw
-  /// (RngStream::derive(seed, 0, hash(id), "equip")) falls below 0.5.
+  /// Additionally this many other vehicles: the first to depart that sim::equipped_by_draw
+  /// picks (a seeded per-vehicle draw), so the choice does not depend on the order of ids.
   int random = 0;
 };
 
@@ -39,9 +39,5 @@ struct Scenario {
 /// "file:line:column" and whose message names the key, the expected type or range, and for
 /// an unknown key the closest known one.
 Scenario load_scenario(const std::string& path);
-
-/// Whether vehicle `id` is equipped by the random rule of `equipped` for `seed` (the count
-/// limit is the caller's).
-bool random_draw_equips(std::uint64_t seed, const std::string& id);
 
 }  // namespace sumonav::scenarios

@@ -1,0 +1,55 @@
+#pragma once
+// Gathers the traffic states of the equipped vehicles into whole tracks and hands each one
+// over as soon as it is complete (the vehicle arrived, or left the network for a while, e.g.
+// a SUMO teleport, which starts a new track "<id>#2"), so memory holds only running tracks.
+
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "sumonav/sim/traffic_source.hpp"
+#include "sumonav/sim/truth_builder.hpp"
+
+namespace sumonav::sim {
+
+/// Whether the seeded per-vehicle draw equips vehicle `id` (probability 1/2; used to pick
+/// "random" equipped vehicles independently of the order in which vehicles are seen).
+bool equipped_by_draw(std::uint64_t seed, const std::string& id);
+
+class TrackCollector {
+ public:
+  using Sink = std::function<void(VehicleTrack&&)>;
+
+  /// Equips the named vehicles, plus `random` others chosen by equipped_by_draw in departure
+  /// order; with no names and random == 0, every vehicle.
+  TrackCollector(std::vector<std::string> named, int random, std::uint64_t seed, Sink sink);
+
+  /// Feeds one traffic step.
+  void add(const TrafficStep& step);
+  /// Hands over every running track (end of the traffic).
+  void finish();
+  /// Named vehicles never seen so far.
+  std::vector<std::string> missing_named() const;
+  std::size_t tracks_completed() const noexcept { return completed_; }
+
+ private:
+  bool is_equipped(const std::string& id);
+  void complete(const std::string& id);
+  std::set<std::string> named_;
+  std::set<std::string> seen_named_;
+  int random_left_ = 0;
+  bool all_ = false;
+  std::uint64_t seed_ = 0;
+  Sink sink_;
+  std::unordered_map<std::string, bool> decided_;
+  std::unordered_map<std::string, VehicleTrack> running_;
+  std::unordered_map<std::string, int> segments_;
+  std::vector<std::string> order_;  // running track ids in start order (deterministic hand-over)
+  std::size_t completed_ = 0;
+  double step_s_ = 0.0;
+};
+
+}  // namespace sumonav::sim

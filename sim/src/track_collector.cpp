@@ -1,0 +1,90 @@
+#include "sumonav/sim/track_collector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sumonav/core/rng.hpp"
+
+namespace sumonav::sim {
+
+bool equipped_by_draw(std::uint64_t seed, const std::string& id) {
+  return RngStream::derive(seed, 0, hash_name(id), "equip").uniform() < 0.5;
+}
+
+TrackCollector::TrackCollector(std::vector<std::string> named, int random, std::uint64_t seed,
+                               Sink sink)
+    : named_(named.begin(), named.end()),
+      random_left_(random),
+      all_(named.empty() && random == 0),
+      seed_(seed),
+      sink_(std::move(sink)) {}
+
+bool TrackCollector::is_equipped(const std::string& id) {
+  const auto it = decided_.find(id);
+  if (it != decided_.end()) return it->second;
+  bool yes = all_ || named_.count(id) > 0;
+  if (!yes && random_left_ > 0 && equipped_by_draw(seed_, id)) {
+    yes = true;
+    --random_left_;
+  }
+  if (named_.count(id)) seen_named_.insert(id);
+  decided_.emplace(id, yes);
+  return yes;
+}
+
+void TrackCollector::complete(const std::string& key) {
+  auto it = running_.find(key);
+  if (it == running_.end()) return;
+  VehicleTrack track = std::move(it->second);
+  running_.erase(it);
+  order_.erase(std::find(order_.begin(), order_.end(), key));
+  ++completed_;
+  if (track.states.size() >= 2) sink_(std::move(track));
+}
+
+void TrackCollector::add(const TrafficStep& step) {
+  std::vector<std::string> present;
+  for (const VehicleState& s : step.vehicles) {
+    if (!is_equipped(s.vehicle_id)) continue;
+    present.push_back(s.vehicle_id);
+    auto it = running_.find(s.vehicle_id);
+    if (it != running_.end() && !it->second.states.empty()) {
+      const double gap = s.t_s - it->second.states.back().t_s;
+      if (step_s_ == 0.0) step_s_ = gap;
+      if (std::abs(gap - step_s_) > 1e-6) {
+        complete(s.vehicle_id);
+        it = running_.end();
+      }
+    }
+    if (it == running_.end()) {
+      const int segment = ++segments_[s.vehicle_id];
+      VehicleTrack t;
+      t.vehicle_id = segment == 1 ? s.vehicle_id : s.vehicle_id + "#" + std::to_string(segment);
+      it = running_.emplace(s.vehicle_id, std::move(t)).first;
+      order_.push_back(s.vehicle_id);
+    }
+    it->second.states.push_back(s);
+  }
+  for (const std::string& id : step.arrived) complete(id);
+  // A tracked vehicle absent from this step (left without arriving) ends its track.
+  std::sort(present.begin(), present.end());
+  const std::vector<std::string> running = order_;
+  for (const std::string& id : running) {
+    if (!std::binary_search(present.begin(), present.end(), id)) complete(id);
+  }
+}
+
+void TrackCollector::finish() {
+  const std::vector<std::string> running = order_;
+  for (const std::string& id : running) complete(id);
+}
+
+std::vector<std::string> TrackCollector::missing_named() const {
+  std::vector<std::string> out;
+  for (const std::string& n : named_) {
+    if (!seen_named_.count(n)) out.push_back(n);
+  }
+  return out;
+}
+
+}  // namespace sumonav::sim
