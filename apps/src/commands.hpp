@@ -9,5 +9,8 @@ namespace sumonav::cli {
 
 int run_pci(const std::vector<std::string>& args);
 int run_demo(const std::vector<std::string>& args);
+int run_map(const std::vector<std::string>& args);
+int run_truth(const std::vector<std::string>& args);
+int run_record(const std::vector<std::string>& args);
 
 }  // namespace sumonav::cli

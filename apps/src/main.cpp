@@ -22,6 +22,9 @@ constexpr const char* kUsage =
     "  demo          PCI on a record generated from a known nonlinear system (main job for now)\n"
     "  pci fit       identify a parallel-cascade model from a CSV record\n"
     "  pci predict   evaluate a saved parallel-cascade model on a CSV record\n"
+    "  truth         exact truth trajectories of SUMO-driven vehicles (CSV + GeoJSON)\n"
+    "  record        record a SUMO run for replay without SUMO\n"
+    "  map generate  synthetic urban canyon (street grid, buildings, demand) as a SUMO scenario\n"
     "\n"
     "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage\n";
 
@@ -43,6 +46,9 @@ int dispatch(const std::vector<std::string>& args) {
   rest[0] = "sumonav " + cmd;
   if (cmd == "pci") return sumonav::cli::run_pci(rest);
   if (cmd == "demo") return sumonav::cli::run_demo(rest);
+  if (cmd == "map") return sumonav::cli::run_map(rest);
+  if (cmd == "truth") return sumonav::cli::run_truth(rest);
+  if (cmd == "record") return sumonav::cli::run_record(rest);
   throw sumonav::cli::UsageError("sumonav", "unknown command '" + cmd + "'");
 }
 

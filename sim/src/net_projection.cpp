@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/maps/net_location.hpp"
 #include "sumonav/core/units.hpp"
 
 namespace sumonav::sim {
@@ -94,14 +96,9 @@ NetProjection NetProjection::from_location(const std::string& net_offset, const 
 NetProjection NetProjection::from_net_file(const std::string& net_path,
                                            const std::optional<Geodetic>& origin) {
   // <location> is among the first elements netconvert writes.
-  const std::string head = read_head(net_path, 1 << 16);
-  const auto offset = xml_attribute(head, "location", "netOffset");
-  const auto proj = xml_attribute(head, "location", "projParameter");
-  if (!offset || !proj) {
-    throw DataError(net_path, "no <location netOffset=... projParameter=...> element: is this a "
-                              "SUMO network file?");
-  }
-  return from_location(*offset, *proj, net_path, origin);
+  const maps::NetLocation loc = maps::parse_net_location(read_head(net_path, 1 << 16), net_path);
+  return from_location(format_number(loc.net_offset_x_m) + "," + format_number(loc.net_offset_y_m),
+                       loc.proj_parameter, net_path, origin);
 }
 
 Geodetic NetProjection::to_geodetic(double x_m, double y_m, double z_m) const {

@@ -41,6 +41,28 @@ struct TruthTrajectory::Impl {
   std::vector<double> sumo_s;
   std::vector<Vector3d> sumo_p;
 
+  // The Earth-model terms of the truth vary slowly along a drive: they are evaluated exactly
+  // (GeographicLib) at knots every kEarthKnotS and interpolated in between: geodetic position
+  // by cubic Hermite with the exact rates at both knots (error below 0.1 mm at city dynamics),
+  // gravity and radii of curvature linearly (error below 1e-9 m/s^2 and 1e-6 m).
+  struct EarthKnot {
+    double lat, lon, h, dlat, dlon, dh;
+    double sin_lat, cos_lat, sin_lon, cos_lon;
+    double rm, rn;
+    Vector3d g;
+  };
+  static constexpr double kEarthKnotS = 0.25;
+  std::vector<EarthKnot> knots;
+
+  void build_knots();
+  // Interpolated geodetic position with sin/cos of latitude and longitude, radii and gravity.
+  struct Earth {
+    Geodetic p;
+    double sin_lat, cos_lat, sin_lon, cos_lon, rm, rn;
+    Vector3d g;
+  };
+  Earth earth_at(double t) const;
+
   void motion(double t, double& sigma, double& sigma_dot, double& sigma_ddot) const {
     if (stationary) {
       sigma = sigma_dot = sigma_ddot = 0.0;
@@ -120,6 +142,7 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
     m.fixed_position = p.front();
     const double a = track.states.front().heading_rad;
     m.fixed_direction = Vector3d(std::sin(a), std::cos(a), 0.0);
+    m.build_knots();
     return;
   }
 
@@ -166,6 +189,68 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
   }
   m.speed = detail::UniformCubicBSpline(x0, h, std::move(coef));
   m.distance = std::make_unique<detail::BSplineIntegral>(m.speed, m.t0, 0.0);
+  m.build_knots();
+}
+
+void TruthTrajectory::Impl::build_knots() {
+  const auto count = static_cast<std::size_t>(std::ceil((t1 - t0) / kEarthKnotS)) + 2;
+  knots.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = t0 + static_cast<double>(k) * kEarthKnotS;
+    double sigma = 0.0, sigma_dot = 0.0, sigma_ddot = 0.0;
+    motion(t, sigma, sigma_dot, sigma_ddot);
+    Vector3d r, r1, r2;
+    geometry(sigma, r, r1, r2);
+    const Geodetic p = frame.to_geodetic(r);
+    const Vector3d v_n = rot_ecef_to_enu(p.lat_rad, p.lon_rad) * c_0_e * (r1 * sigma_dot);
+    EarthKnot& e = knots[k];
+    e.lat = p.lat_rad;
+    e.lon = p.lon_rad;
+    e.h = p.h_m;
+    e.rm = earth::r_meridian(p.lat_rad);
+    e.rn = earth::r_normal(p.lat_rad);
+    e.sin_lat = std::sin(p.lat_rad);
+    e.cos_lat = std::cos(p.lat_rad);
+    e.sin_lon = std::sin(p.lon_rad);
+    e.cos_lon = std::cos(p.lon_rad);
+    e.dlat = v_n.y() / (e.rm + p.h_m);
+    e.dlon = v_n.x() / ((e.rn + p.h_m) * e.cos_lat);
+    e.dh = v_n.z();
+    e.g = earth::gravity_enu(p.lat_rad, p.h_m);
+  }
+}
+
+TruthTrajectory::Impl::Earth TruthTrajectory::Impl::earth_at(double t) const {
+  const double u = std::max(0.0, (t - t0) / kEarthKnotS);
+  const std::size_t k = std::min(static_cast<std::size_t>(u), knots.size() - 2);
+  const double tau = u - static_cast<double>(k);
+  const EarthKnot& a = knots[k];
+  const EarthKnot& b = knots[k + 1];
+  const double tau2 = tau * tau;
+  const double tau3 = tau2 * tau;
+  const double h00 = 2.0 * tau3 - 3.0 * tau2 + 1.0;
+  const double h10 = (tau3 - 2.0 * tau2 + tau) * kEarthKnotS;
+  const double h01 = -2.0 * tau3 + 3.0 * tau2;
+  const double h11 = (tau3 - tau2) * kEarthKnotS;
+  Earth e;
+  e.p.lat_rad = h00 * a.lat + h10 * a.dlat + h01 * b.lat + h11 * b.dlat;
+  e.p.lon_rad = h00 * a.lon + h10 * a.dlon + h01 * b.lon + h11 * b.dlon;
+  e.p.h_m = h00 * a.h + h10 * a.dh + h01 * b.h + h11 * b.dh;
+  // sin/cos by angle addition from the knot: the offsets are below 1e-5 rad, so the series
+  // are exact to rounding.
+  const auto rotate = [](double s0, double c0, double d, double& s, double& c) {
+    const double d2 = d * d;
+    const double sd = d * (1.0 - d2 / 6.0);
+    const double cd = 1.0 - d2 / 2.0 + d2 * d2 / 24.0;
+    s = s0 * cd + c0 * sd;
+    c = c0 * cd - s0 * sd;
+  };
+  rotate(a.sin_lat, a.cos_lat, e.p.lat_rad - a.lat, e.sin_lat, e.cos_lat);
+  rotate(a.sin_lon, a.cos_lon, e.p.lon_rad - a.lon, e.sin_lon, e.cos_lon);
+  e.rm = a.rm + tau * (b.rm - a.rm);
+  e.rn = a.rn + tau * (b.rn - a.rn);
+  e.g = a.g + tau * (b.g - a.g);
+  return e;
 }
 
 TruthTrajectory::~TruthTrajectory() = default;
@@ -187,14 +272,20 @@ TruthSample TruthTrajectory::at(double t_s) const {
 
   TruthSample out;
   out.t_s = t_s;
-  out.position = m.frame.to_geodetic(r);
-  const double lat = out.position.lat_rad;
-  const double h = out.position.h_m;
-  const Matrix3d c_0_n = rot_ecef_to_enu(lat, out.position.lon_rad) * m.c_0_e;
+  const Impl::Earth e = m.earth_at(t_s);
+  out.position = e.p;
+  const double h = e.p.h_m;
+  Matrix3d c_e_n;
+  c_e_n << -e.sin_lon, e.cos_lon, 0.0,
+           -e.sin_lat * e.cos_lon, -e.sin_lat * e.sin_lon, e.cos_lat,
+           e.cos_lat * e.cos_lon, e.cos_lat * e.sin_lon, e.sin_lat;
+  const Matrix3d c_0_n = c_e_n * m.c_0_e;
   out.v_enu = c_0_n * r_dot;
-  const Vector3d w_ie = earth::w_ie_enu(lat);
-  const Vector3d w_en = earth::w_en_enu(out.v_enu, lat, h);
-  const Vector3d g = earth::gravity_enu(lat, h);
+  const Vector3d w_ie(0.0, earth::kOmegaIe * e.cos_lat, earth::kOmegaIe * e.sin_lat);
+  const double rn_h = e.rn + h;
+  const Vector3d w_en(-out.v_enu.y() / (e.rm + h), out.v_enu.x() / rn_h,
+                      out.v_enu.x() * (e.sin_lat / e.cos_lat) / rn_h);
+  const Vector3d& g = e.g;
 
   // Attitude from the path tangent; its rate from the tangent's rate in the rotating frame.
   const Vector3d u = c_0_n * r1;
@@ -207,14 +298,12 @@ TruthSample TruthTrajectory::at(double t_s) const {
   const double azimuth_rate = (f.y() * df.x() - f.x() * df.y()) / horiz2;
   const double pitch = std::asin(std::clamp(f.z(), -1.0, 1.0));
   const double pitch_rate = df.z() / std::sqrt(horiz2);
-  const double sa = std::sin(azimuth);
-  const double ca = std::cos(azimuth);
-  const double sp = std::sin(pitch);
-  const double cp = std::cos(pitch);
-  Matrix3d c_b_n;  // columns: body x (right), y (forward), z (up) in ENU
-  c_b_n.col(0) = Vector3d(ca, -sa, 0.0);
-  c_b_n.col(1) = Vector3d(sa * cp, ca * cp, sp);
-  c_b_n.col(2) = Vector3d(-sa * sp, -ca * sp, cp);
+  // Body axes in ENU: x right (horizontal, roll 0), y forward (the tangent), z = x cross y.
+  const double horiz = std::sqrt(horiz2);
+  Matrix3d c_b_n;
+  c_b_n.col(0) = Vector3d(f.y() / horiz, -f.x() / horiz, 0.0);
+  c_b_n.col(1) = f;
+  c_b_n.col(2) = c_b_n.col(0).cross(f);
   const Vector3d w_nb_n = -azimuth_rate * Vector3d::UnitZ() + pitch_rate * c_b_n.col(0);
   out.w_ib_b = c_b_n.transpose() * (w_nb_n + w_ie + w_en);
   const Vector3d f_n = c_0_n * r_ddot + 2.0 * w_ie.cross(out.v_enu) - g;

@@ -1,0 +1,218 @@
+// sumonav truth | record: SUMO-driven truth trajectories, and traffic recordings.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "sumonav/core/csv.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/core/units.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sim/track_collector.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
+#include "sumonav/sim/truth_builder.hpp"
+#include "traffic_input.hpp"
+
+namespace sumonav::cli {
+namespace {
+
+using units::rad_to_deg;
+
+constexpr const char* kTruthHeader =
+    "t_s,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,azimuth_deg,"
+    "w_ib_x_radps,w_ib_y_radps,w_ib_z_radps,f_x_mps2,f_y_mps2,f_z_mps2,forward_speed_mps\n";
+
+std::string file_safe(const std::string& id) {
+  std::string s = id;
+  for (char& c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '#')) c = '_';
+  }
+  return s;
+}
+
+// Writes one vehicle's truth CSV, streaming, and returns its 1 Hz track for the GeoJSON.
+nlohmann::json write_truth(const sim::TruthTrajectory& truth, double rate_hz, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw Error("cannot create '" + path + "'");
+  out << kTruthHeader;
+  nlohmann::json coords = nlohmann::json::array();
+  const double dt = 1.0 / rate_hz;
+  const auto count = static_cast<long long>(std::floor((truth.end_s() - truth.start_s()) / dt + 1e-9)) + 1;
+  const long long per_second = std::max(1LL, std::llround(rate_hz));
+  std::string line;
+  for (long long k = 0; k < count; ++k) {
+    const TruthSample s = truth.at(truth.start_s() + static_cast<double>(k) * dt);
+    line.clear();
+    const double values[17] = {s.t_s, rad_to_deg(s.position.lat_rad), rad_to_deg(s.position.lon_rad),
+                               s.position.h_m, s.v_enu.x(), s.v_enu.y(), s.v_enu.z(),
+                               rad_to_deg(s.roll_rad), rad_to_deg(s.pitch_rad), rad_to_deg(s.azimuth_rad),
+                               s.w_ib_b.x(), s.w_ib_b.y(), s.w_ib_b.z(), s.f_b.x(), s.f_b.y(), s.f_b.z(),
+                               s.forward_speed_mps};
+    for (int i = 0; i < 17; ++i) {
+      if (i) line += ',';
+      line += format_number(values[i]);
+    }
+    line += '\n';
+    out << line;
+    if (k % per_second == 0 || k == count - 1) {
+      coords.push_back({rad_to_deg(s.position.lon_rad), rad_to_deg(s.position.lat_rad)});
+    }
+  }
+  out.flush();
+  if (!out) throw Error("cannot write '" + path + "' (disk full?)");
+  return coords;
+}
+
+std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const std::string& replay,
+                                                bool only_equipped) {
+  if (!replay.empty()) return std::make_unique<sim::TrafficReplay>(replay);
+  sim::SumoConfig c = in.sumo;
+  if (only_equipped && in.equipped.random == 0) c.only_vehicles = in.equipped.vehicles;
+  return std::make_unique<sim::SumoSimulation>(c);
+}
+
+}  // namespace
+
+int run_truth(const std::vector<std::string>& args) {
+  cxxopts::Options o("sumonav truth",
+                     "Run the traffic (SUMO, or a recording) and write the exact truth trajectory of "
+                     "every equipped vehicle: truth_<id>.csv (units in the header) and tracks.geojson.");
+  o.add_options()
+    ("input", "scenario (.yaml) or SUMO configuration (.sumocfg)", cxxopts::value<std::string>())
+    ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
+    ("vehicles", "equip these vehicles (comma-separated ids) instead of the scenario's",
+     cxxopts::value<std::string>())
+    ("rate", "truth rate [Hz]", cxxopts::value<std::string>())
+    ("duration", "simulated seconds to run (default: the scenario's, or until the traffic ends)",
+     cxxopts::value<std::string>())
+    ("replay", "take the traffic from this recording (sumonav record) instead of running SUMO",
+     cxxopts::value<std::string>())
+    ("h,help", "show this help");
+  o.parse_positional({"input"});
+  o.positional_help("SCENARIO_OR_SUMOCFG");
+  const cxxopts::ParseResult a = parse(o, args);
+  if (a.count("help")) {
+    std::cout << o.help() << "\n";
+    return 0;
+  }
+  const std::string cmd = "sumonav truth";
+  const std::string input = required(a, "input", cmd);
+  const std::string out = required(a, "out", cmd);
+  const std::vector<std::string> vehicles =
+      a.count("vehicles") ? parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd)
+                          : std::vector<std::string>{};
+  const double duration = a.count("duration") ? double_in_range(a, "duration", 1.0, 30.0 * 86400.0) : 0.0;
+  TrafficInput in = traffic_input(input, vehicles, duration);
+  if (in.equipped.vehicles.empty() && in.equipped.random == 0) {
+    throw UsageError(cmd, "no vehicle to follow: give --vehicles ID,... (a .sumocfg names none)");
+  }
+  if (a.count("rate")) in.truth.rate_hz = double_in_range(a, "rate", 1.0, 1000.0);
+  StagedDirectory dir(out, "--out");
+  const std::string replay = a.count("replay") ? a["replay"].as<std::string>() : "";
+  std::unique_ptr<sim::TrafficSource> source = open_source(in, replay, true);
+
+  nlohmann::json features = nlohmann::json::array();
+  sim::TruthExtremes worst;
+  int written = 0;
+  char line[512];
+  sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, [&](sim::VehicleTrack&& track) {
+    const sim::TruthTrajectory truth(track, in.truth);
+    const sim::TruthExtremes e = truth.extremes();
+    const std::string file = "truth_" + file_safe(track.vehicle_id) + ".csv";
+    nlohmann::json coords = write_truth(truth, in.truth.rate_hz, dir.file(file));
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+                        {"properties",
+                         {{"vehicle", track.vehicle_id},
+                          {"kind", "truth"},
+                          {"start_s", truth.start_s()},
+                          {"end_s", truth.end_s()},
+                          {"file", file},
+                          {"max_speed_mps", e.max_speed_mps},
+                          {"max_lateral_accel_mps2", e.max_lateral_accel_mps2},
+                          {"max_longitudinal_accel_mps2", e.max_longitudinal_accel_mps2},
+                          {"max_yaw_rate_dps", rad_to_deg(e.max_yaw_rate_radps)},
+                          {"max_path_deviation_m", e.max_path_deviation_m}}}});
+    std::snprintf(line, sizeof line,
+                  "  %-24s %8.1f-%8.1f s  max speed %5.1f m/s, lateral %4.2f m/s^2, longitudinal %4.2f "
+                  "m/s^2, yaw rate %5.1f deg/s, path deviation %4.2f m\n",
+                  track.vehicle_id.c_str(), truth.start_s(), truth.end_s(), e.max_speed_mps,
+                  e.max_lateral_accel_mps2, e.max_longitudinal_accel_mps2, rad_to_deg(e.max_yaw_rate_radps),
+                  e.max_path_deviation_m);
+    std::cout << line;
+    worst.max_speed_mps = std::max(worst.max_speed_mps, e.max_speed_mps);
+    worst.max_lateral_accel_mps2 = std::max(worst.max_lateral_accel_mps2, e.max_lateral_accel_mps2);
+    worst.max_longitudinal_accel_mps2 = std::max(worst.max_longitudinal_accel_mps2, e.max_longitudinal_accel_mps2);
+    worst.max_yaw_rate_radps = std::max(worst.max_yaw_rate_radps, e.max_yaw_rate_radps);
+    worst.max_path_deviation_m = std::max(worst.max_path_deviation_m, e.max_path_deviation_m);
+    ++written;
+  });
+  std::cout << "truth of " << in.name << " at " << in.truth.rate_hz << " Hz:\n";
+  sim::TrafficStep step;
+  while (source->step(step)) collector.add(step);
+  collector.finish();
+  const std::vector<std::string> missing = collector.missing_named();
+  if (!missing.empty()) {
+    std::string list;
+    for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+    throw DataError(input, "these equipped vehicles never appeared in the traffic: " + list);
+  }
+  const nlohmann::json geo = {{"type", "FeatureCollection"}, {"features", features}};
+  write_file_atomically(dir.file("tracks.geojson"), geo.dump() + "\n");
+  dir.commit();
+  std::snprintf(line, sizeof line,
+                "%d truth trajectories in %s; maxima: speed %.1f m/s, lateral accel %.2f m/s^2, "
+                "longitudinal accel %.2f m/s^2, yaw rate %.1f deg/s, path deviation %.2f m\n",
+                written, dir.final_path().c_str(), worst.max_speed_mps, worst.max_lateral_accel_mps2,
+                worst.max_longitudinal_accel_mps2, rad_to_deg(worst.max_yaw_rate_radps),
+                worst.max_path_deviation_m);
+  std::cout << line;
+  return 0;
+}
+
+int run_record(const std::vector<std::string>& args) {
+  cxxopts::Options o("sumonav record",
+                     "Run SUMO and record the per-vehicle states into a compact file that "
+                     "'sumonav truth --replay' (and later runs) replay without SUMO, bit for bit.");
+  o.add_options()
+    ("input", "scenario (.yaml) or SUMO configuration (.sumocfg)", cxxopts::value<std::string>())
+    ("out", "recording file to write", cxxopts::value<std::string>())
+    ("vehicles", "record only these vehicles (default: every vehicle)", cxxopts::value<std::string>())
+    ("duration", "simulated seconds to record (default: the scenario's, or until the traffic ends)",
+     cxxopts::value<std::string>())
+    ("h,help", "show this help");
+  o.parse_positional({"input"});
+  o.positional_help("SCENARIO_OR_SUMOCFG");
+  const cxxopts::ParseResult a = parse(o, args);
+  if (a.count("help")) {
+    std::cout << o.help() << "\n";
+    return 0;
+  }
+  const std::string cmd = "sumonav record";
+  const std::string input = required(a, "input", cmd);
+  const std::string out = required(a, "out", cmd);
+  const std::vector<std::string> vehicles =
+      a.count("vehicles") ? parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd)
+                          : std::vector<std::string>{};
+  const double duration = a.count("duration") ? double_in_range(a, "duration", 1.0, 30.0 * 86400.0) : 0.0;
+  TrafficInput in = traffic_input(input, {}, duration);
+  in.sumo.only_vehicles = vehicles;
+  check_writable_target(out, "--out");
+  sim::SumoSimulation sim(in.sumo);
+  sim::TrafficRecorder rec(out, sim.step_length_s(), sim.projection());
+  sim::TrafficStep step;
+  std::size_t vehicle_steps = 0;
+  while (sim.step(step)) {
+    rec.record(step);
+    vehicle_steps += step.vehicles.size();
+  }
+  rec.finish();
+  std::cout << "recorded " << rec.steps() << " steps, " << vehicle_steps << " vehicle states, to " << out << "\n";
+  return 0;
+}
+
+}  // namespace sumonav::cli
