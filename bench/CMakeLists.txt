@@ -8,3 +8,16 @@ sumonav_warnings(pci_bench)
 add_executable(pci_acceptance_study pci_acceptance_study.cpp)
 target_link_libraries(pci_acceptance_study PRIVATE sumonav::nav)
 sumonav_warnings(pci_acceptance_study)
+
+add_executable(truth_bench truth_bench.cpp)
+target_link_libraries(truth_bench PRIVATE sumonav::sim benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(truth_bench PRIVATE
+  SUMONAV_GRID_SUMOCFG="${PROJECT_SOURCE_DIR}/tests/sim/data/grid/grid.sumocfg")
+sumonav_warnings(truth_bench)
+
+# Not a Google Benchmark: libsumo is one simulation per process, so the modes run in sequence.
+add_executable(sumo_adapter_bench sumo_adapter_bench.cpp)
+target_link_libraries(sumo_adapter_bench PRIVATE sumonav::sim)
+target_compile_definitions(sumo_adapter_bench PRIVATE
+  SUMONAV_KINGSTON_SUMOCFG="${PROJECT_SOURCE_DIR}/maps/kingston/kingston.sumocfg")
+sumonav_warnings(sumo_adapter_bench)

@@ -33,7 +33,7 @@ sumonav_test(cli_tests SOURCES apps/cli_test.cpp DEPS sumonav::nav)
 add_dependencies(cli_tests sumonav)
 
 # Suites of the other modules live in their own folders, each with its own CMakeLists.txt.
-foreach(module maps sim sensors results)
+foreach(module maps sim scenarios sensors results)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

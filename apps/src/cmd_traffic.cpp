@@ -67,12 +67,14 @@ nlohmann::json write_truth(const sim::TruthTrajectory& truth, double rate_hz, co
   return coords;
 }
 
+// SUMO reads only the equipped vehicles' states (the collector decides at departure), which
+// keeps the adapter's cost small; a replay delivers what was recorded.
 std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const std::string& replay,
-                                                bool only_equipped) {
+                                                sim::TrackCollector& collector) {
   if (!replay.empty()) return std::make_unique<sim::TrafficReplay>(replay);
-  sim::SumoConfig c = in.sumo;
-  if (only_equipped && in.equipped.random == 0) c.only_vehicles = in.equipped.vehicles;
-  return std::make_unique<sim::SumoSimulation>(c);
+  auto sumo = std::make_unique<sim::SumoSimulation>(in.sumo);
+  sumo->select([&collector](const std::string& id) { return collector.equips(id); });
+  return sumo;
 }
 
 }  // namespace
@@ -113,7 +115,6 @@ int run_truth(const std::vector<std::string>& args) {
   if (a.count("rate")) in.truth.rate_hz = double_in_range(a, "rate", 1.0, 1000.0);
   StagedDirectory dir(out, "--out");
   const std::string replay = a.count("replay") ? a["replay"].as<std::string>() : "";
-  std::unique_ptr<sim::TrafficSource> source = open_source(in, replay, true);
 
   nlohmann::json features = nlohmann::json::array();
   sim::TruthExtremes worst;
@@ -151,6 +152,7 @@ int run_truth(const std::vector<std::string>& args) {
     worst.max_path_deviation_m = std::max(worst.max_path_deviation_m, e.max_path_deviation_m);
     ++written;
   });
+  std::unique_ptr<sim::TrafficSource> source = open_source(in, replay, collector);
   std::cout << "truth of " << in.name << " at " << in.truth.rate_hz << " Hz:\n";
   sim::TrafficStep step;
   while (source->step(step)) collector.add(step);

@@ -50,7 +50,7 @@ void YamlReader::expect_keys(const YAML::Node& map, const std::string& what,
       }
     }
     std::string msg = "unknown key '" + key + "' in " + what;
-    if (best_d <= std::max<std::size_t>(2, key.size() / 3)) msg += "; did you mean '" + best + "'?";
+    if (best_d <= std::max<std::size_t>(2, key.size() / 2)) msg += "; did you mean '" + best + "'?";
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
     fail(kv.first, msg + " (known keys: " + list + ")");

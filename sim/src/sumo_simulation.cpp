@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -78,7 +79,25 @@ struct SumoSimulation::Impl {
   std::string error_log;
   NetProjection projection = NetProjection::from_location("0,0", "!", "", Geodetic{});
   std::unordered_set<std::string> selected;
+  std::function<bool(const std::string&)> selector;
+  // With a selection, only the selected vehicles in the network, in departure order.
+  std::vector<std::string> tracked;
   bool finished = false;
+
+  bool selecting() const { return !selected.empty() || static_cast<bool>(selector); }
+  bool wanted(const std::string& id) const {
+    if (!selected.empty() && selected.count(id) > 0) return true;
+    return selector && selector(id);
+  }
+  void update_tracked(const std::vector<std::string>& departed, const std::vector<std::string>& arrived) {
+    for (const std::string& id : departed) {
+      if (wanted(id)) tracked.push_back(id);
+    }
+    if (!arrived.empty()) {
+      const std::unordered_set<std::string> gone(arrived.begin(), arrived.end());
+      std::erase_if(tracked, [&](const std::string& id) { return gone.count(id) > 0; });
+    }
+  }
 
   std::string sumo_message(const std::string& fallback) const {
     const std::string log = read_log(error_log);
@@ -86,10 +105,9 @@ struct SumoSimulation::Impl {
   }
 
   void read_states(double t, TrafficStep& out) {
-    const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+    const std::vector<std::string> ids = selecting() ? tracked : libsumo::Vehicle::getIDList();
     out.vehicles.reserve(ids.size());
     for (const std::string& id : ids) {
-      if (!selected.empty() && selected.count(id) == 0) continue;
       VehicleState s;
       s.t_s = t;
       s.vehicle_id = id;
@@ -103,6 +121,7 @@ struct SumoSimulation::Impl {
         s.heading_rad = units::deg_to_rad(libsumo::Vehicle::getAngle(id));
         s.slope_rad = units::deg_to_rad(libsumo::Vehicle::getSlope(id));
         s.edge_id = libsumo::Vehicle::getRoadID(id);
+        if (s.edge_id.empty()) continue;  // teleporting: not on the road this step
         s.lane_index = libsumo::Vehicle::getLaneIndex(id);
       } else {
         const libsumo::TraCIResults r = libsumo::Vehicle::getSubscriptionResults(id);
@@ -115,6 +134,7 @@ struct SumoSimulation::Impl {
         s.heading_rad = units::deg_to_rad(result_as<libsumo::TraCIDouble>(r, libsumo::VAR_ANGLE, id).value);
         s.slope_rad = units::deg_to_rad(result_as<libsumo::TraCIDouble>(r, libsumo::VAR_SLOPE, id).value);
         s.edge_id = result_as<libsumo::TraCIString>(r, libsumo::VAR_ROAD_ID, id).value;
+        if (s.edge_id.empty()) continue;
         s.lane_index = result_as<libsumo::TraCIInt>(r, libsumo::VAR_LANE_INDEX, id).value;
       }
       // Deliver states at the recording resolution, so that a replay equals the live run.
@@ -125,7 +145,7 @@ struct SumoSimulation::Impl {
 
   void subscribe(const std::vector<std::string>& departed) {
     for (const std::string& id : departed) {
-      if (!selected.empty() && selected.count(id) == 0) continue;
+      if (selecting() && !wanted(id)) continue;
       libsumo::Vehicle::subscribe(id, {libsumo::VAR_POSITION3D, libsumo::VAR_SPEED,
                                        libsumo::VAR_ACCELERATION, libsumo::VAR_ANGLE,
                                        libsumo::VAR_SLOPE, libsumo::VAR_ROAD_ID,
@@ -194,6 +214,7 @@ bool SumoSimulation::step(TrafficStep& out) {
     out.departed = libsumo::Simulation::getDepartedIDList();
     out.arrived = libsumo::Simulation::getArrivedIDList();
     if (impl_->config.extraction == StateExtraction::subscriptions) impl_->subscribe(out.departed);
+    if (impl_->selecting()) impl_->update_tracked(out.departed, out.arrived);
     impl_->read_states(out.t_s, out);
     const bool past_end = impl_->config.end_s >= 0.0 && out.t_s >= impl_->config.end_s - 1e-9;
     if (past_end || libsumo::Simulation::getMinExpectedNumber() <= 0) impl_->finished = true;
@@ -205,8 +226,22 @@ bool SumoSimulation::step(TrafficStep& out) {
 
 int SumoSimulation::bare_step() {
   libsumo::Simulation::step();
+  // Keep the bookkeeping of departures (selection, subscriptions; about 1 us), so that
+  // stepping may alternate between step() and bare_step().
+  const bool subscribing = impl_->config.extraction == StateExtraction::subscriptions;
+  if (impl_->selecting() || subscribing) {
+    const std::vector<std::string> departed = libsumo::Simulation::getDepartedIDList();
+    if (subscribing) impl_->subscribe(departed);
+    if (impl_->selecting()) impl_->update_tracked(departed, libsumo::Simulation::getArrivedIDList());
+  }
   return libsumo::Vehicle::getIDCount();
 }
+
+void SumoSimulation::select(std::function<bool(const std::string&)> selector) {
+  impl_->selector = std::move(selector);
+}
+
+int SumoSimulation::vehicles_in_network() const { return libsumo::Vehicle::getIDCount(); }
 
 double SumoSimulation::time_s() const { return libsumo::Simulation::getTime(); }
 

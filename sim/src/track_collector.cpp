@@ -19,7 +19,7 @@ TrackCollector::TrackCollector(std::vector<std::string> named, int random, std::
       seed_(seed),
       sink_(std::move(sink)) {}
 
-bool TrackCollector::is_equipped(const std::string& id) {
+bool TrackCollector::equips(const std::string& id) {
   const auto it = decided_.find(id);
   if (it != decided_.end()) return it->second;
   bool yes = all_ || named_.count(id) > 0;
@@ -45,7 +45,7 @@ void TrackCollector::complete(const std::string& key) {
 void TrackCollector::add(const TrafficStep& step) {
   std::vector<std::string> present;
   for (const VehicleState& s : step.vehicles) {
-    if (!is_equipped(s.vehicle_id)) continue;
+    if (!equips(s.vehicle_id)) continue;
     present.push_back(s.vehicle_id);
     auto it = running_.find(s.vehicle_id);
     if (it != running_.end() && !it->second.states.empty()) {

@@ -4,6 +4,7 @@
 // Monte Carlo studies reuse one traffic run through TrafficRecorder / TrafficReplay, and
 // parallel traffic runs use separate processes.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,10 +57,18 @@ class SumoSimulation final : public TrafficSource {
   double step_length_s() const override;
   const NetProjection& projection() const override;
 
-  /// One SUMO step and nothing else, for measuring SUMO's own cost. Returns the number of
+  /// Reads states only of vehicles for which `selector(id)` is true, decided once, when the
+  /// vehicle departs (together with SumoConfig::only_vehicles). Call before the first step.
+  /// Reading fewer vehicles is what keeps the adapter cheap: see docs/performance.md.
+  void select(std::function<bool(const std::string&)> selector);
+
+  /// One SUMO step without reading any state, for measuring SUMO's own cost (it keeps only
+  /// the departure bookkeeping, so it may alternate with step()). Returns the number of
   /// vehicles in the network afterwards.
   int bare_step();
   double time_s() const;
+  /// Vehicles in the network now (selected or not).
+  int vehicles_in_network() const;
   /// SUMO's own conversion of network x/y [m] to WGS84 (for checking NetProjection).
   Geodetic sumo_geo(double x_m, double y_m) const;
 

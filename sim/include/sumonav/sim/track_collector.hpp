@@ -31,12 +31,14 @@ class TrackCollector {
   void add(const TrafficStep& step);
   /// Hands over every running track (end of the traffic).
   void finish();
+  /// Whether vehicle `id` is equipped; decided at its first query and kept (suitable as a
+  /// SumoSimulation selector, which asks at departure).
+  bool equips(const std::string& id);
   /// Named vehicles never seen so far.
   std::vector<std::string> missing_named() const;
   std::size_t tracks_completed() const noexcept { return completed_; }
 
  private:
-  bool is_equipped(const std::string& id);
   void complete(const std::string& id);
   std::set<std::string> named_;
   std::set<std::string> seen_named_;

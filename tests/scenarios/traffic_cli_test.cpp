@@ -1,0 +1,97 @@
+// `sumonav truth` and `sumonav record` end to end on the test grid.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "sumonav/core/csv.hpp"
+#include "sumonav/core/file_io.hpp"
+
+namespace sumonav {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int code;
+  std::string output;
+};
+
+CommandResult run(const std::string& args) {
+  const std::string cmd = std::string(SUMONAV_BINARY) + " " + args + " 2>&1";
+  std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+
+class TrafficCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("sumonav_tcli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& n) const { return (dir_ / n).string(); }
+  fs::path dir_;
+};
+
+TEST_F(TrafficCli, TruthWritesCsvWithUnitsAndGeoJsonAndReplayMatchesLive) {
+  CommandResult r = run("truth " + kGrid + " --vehicles probe2 --duration 200 --out " + path("live"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("maxima"), std::string::npos) << r.output;
+  const CsvFile csv = CsvFile::read(path("live") + "/truth_probe2.csv");
+  EXPECT_EQ(csv.columns().front(), "t_s");
+  EXPECT_EQ(csv.columns()[1], "lat_deg");
+  EXPECT_EQ(csv.columns()[13], "f_x_mps2");
+  // 100 Hz over the vehicle's ~155 s trip.
+  EXPECT_GT(csv.rows(), 14000u);
+  const Eigen::MatrixXd t = csv.numeric({"t_s"}, {0, 3});
+  EXPECT_NEAR(t(1, 0) - t(0, 0), 0.01, 1e-9);
+  const std::string geo = read_file(path("live") + "/tracks.geojson");
+  EXPECT_NE(geo.find("\"FeatureCollection\""), std::string::npos);
+  EXPECT_NE(geo.find("\"probe2\""), std::string::npos);
+
+  r = run("record " + kGrid + " --duration 200 --out " + path("traffic.bin"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("truth " + kGrid + " --vehicles probe2 --replay " + path("traffic.bin") + " --out " + path("replay"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(read_file(path("live") + "/truth_probe2.csv"), read_file(path("replay") + "/truth_probe2.csv"));
+}
+
+TEST_F(TrafficCli, BadInputExitsTwoAndLeavesNothing) {
+  struct Case {
+    std::string args;
+    std::string expect;
+  };
+  const std::string bad_cfg = path("bad.sumocfg");
+  write_file_atomically(bad_cfg, "<configuration><input><net-file value=\"missing.net.xml\"/></input></configuration>");
+  const std::vector<Case> cases = {
+      {"truth " + kGrid + " --out " + path("o"), "no vehicle to follow"},
+      {"truth " + path("nothing.sumocfg") + " --vehicles a --out " + path("o"), "does not exist"},
+      {"truth " + path("x.txt") + " --vehicles a --out " + path("o"), "expected a scenario"},
+      {"truth " + bad_cfg + " --vehicles a --out " + path("o"), "missing.net.xml"},
+      {"truth " + kGrid + " --vehicles nobody --duration 20 --out " + path("o"), "never appeared"},
+      {"truth " + kGrid + " --vehicles probe --rate 0 --out " + path("o"), "--rate"},
+      {"truth " + kGrid + " --vehicles probe --replay " + bad_cfg + " --out " + path("o"), "not a sumonav traffic recording"},
+      {"record " + kGrid + " --out /nonexistent-dir/t.bin", "does not exist"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(path("o"))) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace sumonav
