@@ -83,11 +83,7 @@ struct TruthTrajectory::Impl {
       r2.setZero();
       return;
     }
-    Eigen::Matrix<double, 3, 3> out;
-    path.evaluate(s, out);
-    r = out.row(0).transpose();
-    r1 = out.row(1).transpose();
-    r2 = out.row(2).transpose();
+    path.evaluate3(s, r.data(), r1.data(), r2.data());
   }
 };
 

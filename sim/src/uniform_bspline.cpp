@@ -66,6 +66,22 @@ void UniformCubicBSpline::evaluate(double x, Eigen::Ref<Eigen::MatrixXd> out) co
   }
 }
 
+void UniformCubicBSpline::evaluate3(double x, double f[3], double df[3], double d2f[3]) const {
+  double t = 0.0;
+  const Eigen::Index i = locate(x, t);
+  double b[4], db[4], d2b[4];
+  basis(t, b, db, d2b);
+  const double inv_h = 1.0 / h_;
+  const Eigen::Index m = coef_.rows();
+  const double* c = coef_.data();
+  for (Eigen::Index col = 0; col < 3; ++col) {
+    const double* cc = c + col * m + i;
+    f[col] = b[0] * cc[0] + b[1] * cc[1] + b[2] * cc[2] + b[3] * cc[3];
+    df[col] = (db[0] * cc[0] + db[1] * cc[1] + db[2] * cc[2] + db[3] * cc[3]) * inv_h;
+    d2f[col] = (d2b[0] * cc[0] + d2b[1] * cc[1] + d2b[2] * cc[2] + d2b[3] * cc[3]) * inv_h * inv_h;
+  }
+}
+
 void UniformCubicBSpline::evaluate1(double x, int col, double& f, double& df, double& d2f) const {
   double t = 0.0;
   const Eigen::Index i = locate(x, t);

@@ -20,6 +20,9 @@ class UniformCubicBSpline {
   /// Value and first two derivatives at x (extrapolates past the ends with the end intervals'
   /// polynomials). Returns rows: 0 value, 1 first, 2 second derivative.
   void evaluate(double x, Eigen::Ref<Eigen::MatrixXd> out) const;
+  /// Value, first and second derivative of the first three components at x (the hot path of
+  /// the truth: a 3-D curve), without dynamic-size temporaries.
+  void evaluate3(double x, double f[3], double df[3], double d2f[3]) const;
   /// Value, first and second derivative of component `col` at x.
   void evaluate1(double x, int col, double& f, double& df, double& d2f) const;
 
