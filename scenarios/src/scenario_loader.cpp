@@ -71,11 +71,15 @@ void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
 }
 
 void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) {
-  rd.expect_keys(t, "truth", {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing", "height_offset_m"});
+  rd.expect_keys(t, "truth", {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing",
+                              "smoothing_speed_mps", "height_offset_m"});
   if (t["rate_hz"]) c.rate_hz = rd.number(t["rate_hz"], "rate_hz", 1.0, 1000.0);
   if (t["speed_knot_s"]) c.speed_knot_s = rd.number(t["speed_knot_s"], "speed_knot_s", 0.05, 5.0);
   if (t["path_knot_m"]) c.path_knot_m = rd.number(t["path_knot_m"], "path_knot_m", 0.1, 50.0);
   if (t["path_smoothing"]) c.path_smoothing = rd.number(t["path_smoothing"], "path_smoothing", 1e-6, 1e6);
+  if (t["smoothing_speed_mps"]) {
+    c.smoothing_speed_mps = rd.number(t["smoothing_speed_mps"], "smoothing_speed_mps", 0.1, 100.0);
+  }
   if (t["height_offset_m"]) c.height_offset_m = rd.number(t["height_offset_m"], "height_offset_m", -500.0, 9000.0);
 }
 

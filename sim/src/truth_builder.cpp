@@ -1,6 +1,7 @@
 #include "sumonav/sim/truth_builder.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "sumonav/core/earth.hpp"
@@ -144,10 +145,12 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
 
   // Path: one point per distinct travelled distance (waiting adds none).
   std::vector<double> xs;
+  std::vector<double> ts;
   std::vector<Vector3d> ys;
   for (std::size_t k = 0; k < n; ++k) {
     if (k == 0 || s_at[k] > xs.back() + 1e-9) {
       xs.push_back(s_at[k]);
+      ts.push_back(track.states[k].t_s);
       ys.push_back(p[k]);
     }
   }
@@ -161,7 +164,31 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
   ymat.row(ymat.rows() - 2) = (ys.front() - config.path_knot_m * first_dir).transpose();
   xs.push_back(total + config.path_knot_m);
   ymat.row(ymat.rows() - 1) = (ys.back() + config.path_knot_m * last_dir).transpose();
-  m.path = detail::fit_pspline(xs, ymat, config.path_knot_m, config.path_smoothing);
+  // Each point stands for the stretch of road around it, so the fit is the same whether SUMO
+  // drove it fast (sparse points) or slowly (dense points).
+  std::vector<double> weights(xs.size(), 1.0);
+  const std::size_t real = ys.size();
+  for (std::size_t i = 0; i < real; ++i) {
+    const double before = i > 0 ? xs[i] - xs[i - 1] : 0.0;
+    const double after = i + 1 < real ? xs[i + 1] - xs[i] : 0.0;
+    weights[i] = 0.5 * (before + after) / config.path_knot_m;
+  }
+  // Lateral acceleration is v^2 times curvature, so the corners SUMO's polylines have must be
+  // rounded more where the vehicle drives fast: the penalty grows as (v / v_ref)^2 above
+  // v_ref.
+  const double lo = *std::min_element(xs.begin(), xs.end());
+  const auto rows = static_cast<std::size_t>(std::ceil((total + 2.0 * config.path_knot_m) / config.path_knot_m)) + 1;
+  std::vector<double> penalty(rows, 1.0);
+  for (std::size_t j = 0; j < rows; ++j) {
+    const double s_row = lo + static_cast<double>(j) * config.path_knot_m;
+    const auto it = std::lower_bound(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(real), s_row);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - xs.begin()), real - 1);
+    const std::size_t a = i > 0 ? i - 1 : 0;
+    const std::size_t b = std::min(i + 1, real - 1);
+    const double v = b > a ? (xs[b] - xs[a]) / (ts[b] - ts[a]) : 0.0;
+    penalty[j] = std::max(1.0, (v / config.smoothing_speed_mps) * (v / config.smoothing_speed_mps));
+  }
+  m.path = detail::fit_pspline(xs, ymat, config.path_knot_m, config.path_smoothing, weights, penalty);
 
   // Along-track speed: distance travelled in windows of one knot spacing, as coefficients.
   const double h = config.speed_knot_s;

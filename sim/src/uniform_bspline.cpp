@@ -100,7 +100,8 @@ void UniformCubicBSpline::evaluate1(double x, int col, double& f, double& df, do
 }
 
 UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::MatrixXd& y, double h,
-                                double lambda) {
+                                double lambda, const std::vector<double>& weights,
+                                const std::vector<double>& penalty_scale) {
   if (x.empty() || static_cast<Eigen::Index>(x.size()) != y.rows()) {
     throw DataError("spline fit", "no points, or point count differs from values");
   }
@@ -120,9 +121,10 @@ UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::Matri
     const double t = u - static_cast<double>(i);
     double b[4], db[4], d2b[4];
     basis(t, b, db, d2b);
+    const double w = weights.empty() ? 1.0 : weights[p];
     for (int a = 0; a < 4; ++a) {
-      rhs.row(i + a) += b[a] * y.row(static_cast<Eigen::Index>(p));
-      for (int c = 0; c < 4; ++c) diag_blocks(i + a, 3 + c - a) += b[a] * b[c];
+      rhs.row(i + a) += (w * b[a]) * y.row(static_cast<Eigen::Index>(p));
+      for (int c = 0; c < 4; ++c) diag_blocks(i + a, 3 + c - a) += w * b[a] * b[c];
     }
   }
   for (Eigen::Index r = 0; r < m; ++r) {
@@ -134,8 +136,10 @@ UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::Matri
   // Second-difference penalty D^T D: rows (1, -2, 1).
   for (Eigen::Index j = 0; j + 2 < m; ++j) {
     const double d[3] = {1.0, -2.0, 1.0};
+    const double lj =
+        lambda * (static_cast<std::size_t>(j) < penalty_scale.size() ? penalty_scale[static_cast<std::size_t>(j)] : 1.0);
     for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c) entries.emplace_back(j + a, j + c, lambda * d[a] * d[c]);
+      for (int c = 0; c < 3; ++c) entries.emplace_back(j + a, j + c, lj * d[a] * d[c]);
     }
   }
   Eigen::SparseMatrix<double> normal(m, m);

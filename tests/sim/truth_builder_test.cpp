@@ -140,7 +140,8 @@ TEST(TruthBuilder, CityDriveIsSelfConsistentSmoothAndStillWhenWaiting) {
   EXPECT_LT(error_m, 0.5);
   EXPECT_LT(e.max_lateral_accel_mps2, 8.0);
   EXPECT_LT(units::rad_to_deg(e.max_yaw_rate_radps), 60.0);
-  EXPECT_LT(e.max_path_deviation_m, 1.0);
+  // The path rounds the corners of SUMO's junction polylines; it stays within the junction.
+  EXPECT_LT(e.max_path_deviation_m, 2.5);
   EXPECT_GT(waiting, 1000);  // the probe waits at red lights
 }
 

@@ -33,8 +33,11 @@ struct TruthConfig {
   double path_knot_m = 2.0;        ///< knot spacing of the path spline [m]
   /// P-spline penalty weight per second difference of the path coefficients: 20 rounds the
   /// corners of SUMO's junction polylines to turns a car can drive (docs/truth.md) while
-  /// staying within 0.8 m of SUMO's positions on the test grid.
+  /// staying within about 2 m of SUMO's positions on the Kingston drives.
   double path_smoothing = 20.0;
+  /// Above this speed the path penalty grows as (v / smoothing_speed)^2, since lateral
+  /// acceleration is v^2 times curvature [m/s].
+  double smoothing_speed_mps = 6.0;
   double height_offset_m = 0.0;    ///< added to SUMO z to give ellipsoidal height [m]
 };
 
