@@ -69,7 +69,10 @@ std::vector<std::string> sumo_arguments(const SumoConfig& c, const std::string& 
                      std::to_string(c.seed), "--no-step-log", "true", "--duration-log.disable",
                      "true"});
   if (c.end_s >= 0.0) a.insert(a.end(), {"--end", format_seconds(c.end_s)});
-  if (!error_log.empty()) a.insert(a.end(), {"--error-log", error_log});
+  if (!error_log.empty()) {
+    // SUMO's informational messages go to a file beside the error log: only apps/ prints.
+    a.insert(a.end(), {"--error-log", error_log, "--message-log", error_log + ".messages"});
+  }
   a.insert(a.end(), c.extra_args.begin(), c.extra_args.end());
   return a;
 }
@@ -183,10 +186,12 @@ SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_uniqu
   } catch (const libsumo::TraCIException& e) {
     const std::string msg = impl_->sumo_message(e.what());
     std::filesystem::remove(impl_->error_log);
+    std::filesystem::remove(impl_->error_log + ".messages");
     g_simulation_alive = false;
     throw DataError("SUMO", msg);
   } catch (...) {
     std::filesystem::remove(impl_->error_log);
+    std::filesystem::remove(impl_->error_log + ".messages");
     g_simulation_alive = false;
     throw;
   }
@@ -200,6 +205,7 @@ SumoSimulation::~SumoSimulation() {
   }
   std::error_code ec;
   std::filesystem::remove(impl_->error_log, ec);
+  std::filesystem::remove(impl_->error_log + ".messages", ec);
   g_simulation_alive = false;
 }
 
