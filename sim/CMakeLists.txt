@@ -1,7 +1,9 @@
-# The SUMO adapter links libsumo (Debian's sumo package: libsumocpp.so, /usr/include/libsumo).
+# The SUMO adapter links libsumo and libtraci (Debian's sumo package: libsumocpp.so,
+# libtracicpp.so, headers in /usr/include/libsumo).
 find_library(SUMONAV_LIBSUMO sumocpp REQUIRED)
+find_library(SUMONAV_LIBTRACI tracicpp REQUIRED)
 
 sumonav_module(sim
-  SOURCES src/net_projection.cpp src/sumo_simulation.cpp src/uniform_bspline.cpp src/truth_builder.cpp src/traffic_recording.cpp src/route_validation.cpp src/track_collector.cpp
+  SOURCES src/net_projection.cpp src/sumo_simulation.cpp src/sumo_traci_simulation.cpp src/uniform_bspline.cpp src/truth_builder.cpp src/traffic_recording.cpp src/route_validation.cpp src/track_collector.cpp
   DEPS sumonav::core sumonav::maps sumonav::sensors sumonav::nav sumonav::results
-  PRIVATE_DEPS GeographicLib::GeographicLib ${SUMONAV_LIBSUMO})
+  PRIVATE_DEPS GeographicLib::GeographicLib ${SUMONAV_LIBSUMO} ${SUMONAV_LIBTRACI})

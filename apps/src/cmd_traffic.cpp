@@ -12,6 +12,7 @@
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sim/sumo_traci_simulation.hpp"
 #include "sumonav/sim/track_collector.hpp"
 #include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/sim/truth_builder.hpp"
@@ -67,13 +68,33 @@ nlohmann::json write_truth(const sim::TruthTrajectory& truth, double rate_hz, co
   return coords;
 }
 
+// How the traffic is obtained: a recording, SUMO over TraCI (a running sumo or sumo-gui, or
+// one launched for the purpose), or embedded SUMO (the default).
+struct SourceChoice {
+  std::string replay;
+  int traci_port = 0;
+  std::string traci_host = "localhost";
+  std::string launch;
+};
+
 // SUMO reads only the equipped vehicles' states (the collector decides at departure), which
 // keeps the adapter's cost small; a replay delivers what was recorded.
-std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const std::string& replay,
+std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const SourceChoice& choice,
                                                 sim::TrackCollector& collector) {
-  if (!replay.empty()) return std::make_unique<sim::TrafficReplay>(replay);
+  if (!choice.replay.empty()) return std::make_unique<sim::TrafficReplay>(choice.replay);
+  const auto equips = [&collector](const std::string& id) { return collector.equips(id); };
+  if (choice.traci_port > 0) {
+    auto traci = std::make_unique<sim::SumoTraciSimulation>(in.sumo, choice.traci_port, choice.traci_host);
+    traci->select(equips);
+    return traci;
+  }
+  if (!choice.launch.empty()) {
+    auto traci = sim::SumoTraciSimulation::launch(in.sumo, choice.launch);
+    traci->select(equips);
+    return traci;
+  }
   auto sumo = std::make_unique<sim::SumoSimulation>(in.sumo);
-  sumo->select([&collector](const std::string& id) { return collector.equips(id); });
+  sumo->select(equips);
   return sumo;
 }
 
@@ -92,6 +113,11 @@ int run_truth(const std::vector<std::string>& args) {
     ("duration", "simulated seconds to run (default: the scenario's, or until the traffic ends)",
      cxxopts::value<std::string>())
     ("replay", "take the traffic from this recording (sumonav record) instead of running SUMO",
+     cxxopts::value<std::string>())
+    ("traci-port", "read a SUMO or sumo-gui already running with --remote-port P (TraCI) instead "
+     "of embedding SUMO; it must run the same scenario", cxxopts::value<std::string>())
+    ("traci-host", "host of --traci-port (loopback)", cxxopts::value<std::string>()->default_value("localhost"))
+    ("launch", "start this SUMO binary (e.g. sumo-gui, to watch the fleet) and read it over TraCI",
      cxxopts::value<std::string>())
     ("h,help", "show this help");
   o.parse_positional({"input"});
@@ -114,7 +140,14 @@ int run_truth(const std::vector<std::string>& args) {
   }
   if (a.count("rate")) in.truth.rate_hz = double_in_range(a, "rate", 1.0, 1000.0);
   StagedDirectory dir(out, "--out");
-  const std::string replay = a.count("replay") ? a["replay"].as<std::string>() : "";
+  SourceChoice choice;
+  if (a.count("replay")) choice.replay = a["replay"].as<std::string>();
+  if (a.count("traci-port")) choice.traci_port = static_cast<int>(int_in_range(a, "traci-port", 1, 65535));
+  choice.traci_host = a["traci-host"].as<std::string>();
+  if (a.count("launch")) choice.launch = a["launch"].as<std::string>();
+  if ((choice.replay.empty() ? 0 : 1) + (choice.traci_port > 0 ? 1 : 0) + (choice.launch.empty() ? 0 : 1) > 1) {
+    throw UsageError(cmd, "give at most one of --replay, --traci-port and --launch");
+  }
 
   nlohmann::json features = nlohmann::json::array();
   sim::TruthExtremes worst;
@@ -152,7 +185,7 @@ int run_truth(const std::vector<std::string>& args) {
     worst.max_path_deviation_m = std::max(worst.max_path_deviation_m, e.max_path_deviation_m);
     ++written;
   });
-  std::unique_ptr<sim::TrafficSource> source = open_source(in, replay, collector);
+  std::unique_ptr<sim::TrafficSource> source = open_source(in, choice, collector);
   std::cout << "truth of " << in.name << " at " << in.truth.rate_hz << " Hz:\n";
   sim::TrafficStep step;
   while (source->step(step)) collector.add(step);

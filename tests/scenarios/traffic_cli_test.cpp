@@ -66,6 +66,10 @@ TEST_F(TrafficCli, TruthWritesCsvWithUnitsAndGeoJsonAndReplayMatchesLive) {
   r = run("truth " + kGrid + " --vehicles probe2 --replay " + path("traffic.bin") + " --out " + path("replay"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(read_file(path("live") + "/truth_probe2.csv"), read_file(path("replay") + "/truth_probe2.csv"));
+  // TraCI mode: a sumo process started for the purpose, read over loopback.
+  r = run("truth " + kGrid + " --vehicles probe2 --duration 200 --launch sumo --out " + path("traci"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(read_file(path("live") + "/truth_probe2.csv"), read_file(path("traci") + "/truth_probe2.csv"));
 }
 
 TEST_F(TrafficCli, BadInputExitsTwoAndLeavesNothing) {
@@ -84,6 +88,7 @@ TEST_F(TrafficCli, BadInputExitsTwoAndLeavesNothing) {
       {"truth " + kGrid + " --vehicles probe --rate 0 --out " + path("o"), "--rate"},
       {"truth " + kGrid + " --vehicles probe --replay " + bad_cfg + " --out " + path("o"), "not a sumonav traffic recording"},
       {"record " + kGrid + " --out /nonexistent-dir/t.bin", "does not exist"},
+      {"truth " + kGrid + " --vehicles probe --replay x.bin --launch sumo --out " + path("o"), "at most one of"},
   };
   for (const Case& c : cases) {
     const CommandResult r = run(c.args);

@@ -8,6 +8,7 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/sim/route_validation.hpp"
+#include "sumonav/sim/sumo_traci_simulation.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -164,6 +165,44 @@ TEST(RouteValidation, NonFiniteValuesAndUnsortedDeparturesAreCaughtBeforeSumo) {
   EXPECT_NO_THROW(validate_route_file(kGridDir + "/grid.rou.xml"));
   EXPECT_EQ(route_files_of_sumocfg(kGridDir + "/grid.sumocfg"),
             std::vector<std::string>{kGridDir + "/grid.rou.xml"});
+}
+
+}  // namespace
+}  // namespace sumonav::sim
+
+namespace sumonav::sim {
+namespace {
+
+// TraCI mode: a separate sumo process, read over loopback, gives the embedded run's states.
+TEST(SumoTraciSimulation, GivesTheEmbeddedRunsStates) {
+  SumoConfig c = grid_config();
+  c.end_s = 60.0;
+  std::vector<TrafficStep> embedded;
+  {
+    SumoSimulation sim(c);
+    TrafficStep s;
+    while (sim.step(s)) embedded.push_back(s);
+  }
+  std::unique_ptr<SumoTraciSimulation> traci = SumoTraciSimulation::launch(c, "sumo");
+  TrafficStep s;
+  std::size_t k = 0;
+  while (traci->step(s)) {
+    ASSERT_LT(k, embedded.size());
+    ASSERT_EQ(s.t_s, embedded[k].t_s);
+    ASSERT_EQ(s.vehicles.size(), embedded[k].vehicles.size()) << "step " << k;
+    for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+      ASSERT_EQ(s.vehicles[i].vehicle_id, embedded[k].vehicles[i].vehicle_id);
+      ASSERT_EQ(s.vehicles[i].x_m, embedded[k].vehicles[i].x_m);
+      ASSERT_EQ(s.vehicles[i].y_m, embedded[k].vehicles[i].y_m);
+      ASSERT_EQ(s.vehicles[i].heading_rad, embedded[k].vehicles[i].heading_rad);
+    }
+    ++k;
+  }
+  EXPECT_EQ(k, embedded.size());
+}
+
+TEST(SumoTraciSimulation, NoServerIsADataError) {
+  EXPECT_THROW(SumoTraciSimulation(grid_config(), 1, "localhost", 0), DataError);
 }
 
 }  // namespace

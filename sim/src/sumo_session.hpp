@@ -1,0 +1,206 @@
+#pragma once
+// One SUMO session, shared by the embedded adapter (libsumo) and the TraCI adapter
+// (libtraci): both libraries offer the same static Simulation and Vehicle members, so the
+// session is a class template over them. Included only by sumo_simulation.cpp and
+// sumo_traci_simulation.cpp, the adapter's translation units.
+
+#include <libsumo/TraCIConstants.h>
+#include <libsumo/TraCIDefs.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/units.hpp"
+#include "sumonav/sim/route_validation.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
+
+namespace sumonav::sim::detail {
+
+inline std::string read_log(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+inline std::string format_seconds(double s) {
+  std::ostringstream ss;
+  ss.precision(17);
+  ss << s;
+  return ss.str();
+}
+
+template <typename T>
+const T& result_as(const libsumo::TraCIResults& results, int var, const std::string& id) {
+  const auto it = results.find(var);
+  const T* value = it == results.end() ? nullptr : dynamic_cast<const T*>(it->second.get());
+  if (value == nullptr) {
+    throw Error("SUMO subscription of vehicle '" + id + "' lacks variable " + std::to_string(var));
+  }
+  return *value;
+}
+
+template <class Simulation, class Vehicle>
+class SumoSession {
+ public:
+  /// Checks the config, reads the network's projection and validates the demand files, all
+  /// before SUMO sees them. Throws ConfigError / DataError.
+  void prepare(const SumoConfig& c, const std::string& log_tag) {
+    if (c.sumocfg.empty() && c.net_file.empty()) {
+      throw ConfigError("traffic", "no SUMO input: give a .sumocfg or a network file");
+    }
+    if (!(c.step_s > 0.0 && c.step_s <= 1.0)) {
+      throw ConfigError("traffic.step_s", "step length must be in (0, 1] s, got " + format_seconds(c.step_s));
+    }
+    config = c;
+    selected.insert(c.only_vehicles.begin(), c.only_vehicles.end());
+    error_log = (std::filesystem::temp_directory_path() /
+                 ("sumonav-" + log_tag + "-" + std::to_string(::getpid()) + ".log")).string();
+    remove_logs();
+    const std::string net = c.net_file.empty() ? net_file_of_sumocfg(c.sumocfg) : c.net_file;
+    projection = NetProjection::from_net_file(net, c.origin);
+    std::vector<std::string> routes = c.route_files;
+    if (!c.sumocfg.empty()) {
+      for (const std::string& r : route_files_of_sumocfg(c.sumocfg)) routes.push_back(r);
+    }
+    for (const std::string& r : routes) validate_route_file(r);
+  }
+
+  void remove_logs() const {
+    std::error_code ec;
+    std::filesystem::remove(error_log, ec);
+    std::filesystem::remove(error_log + ".messages", ec);
+  }
+
+  /// SUMO's own words about what went wrong, or `fallback`.
+  std::string sumo_message(const std::string& fallback) const {
+    const std::string log = read_log(error_log);
+    return log.empty() ? fallback : log;
+  }
+
+  bool step(TrafficStep& out) {
+    out.vehicles.clear();
+    out.departed.clear();
+    out.arrived.clear();
+    if (finished) return false;
+    try {
+      Simulation::step();
+      out.t_s = Simulation::getTime();
+      out.departed = Simulation::getDepartedIDList();
+      out.arrived = Simulation::getArrivedIDList();
+      if (config.extraction == StateExtraction::subscriptions) subscribe(out.departed);
+      if (selecting()) update_tracked(out.departed, out.arrived);
+      read_states(out.t_s, out);
+      const bool past_end = config.end_s >= 0.0 && out.t_s >= config.end_s - 1e-9;
+      if (past_end || Simulation::getMinExpectedNumber() <= 0) finished = true;
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
+      throw Error("SUMO failed at t = " + format_seconds(out.t_s) + " s: " + sumo_message(e.what()));
+    }
+    return true;
+  }
+
+  int bare_step() {
+    Simulation::step();
+    // Keep the bookkeeping of departures (selection, subscriptions; about 1 us), so that
+    // stepping may alternate between step() and bare_step().
+    const bool subscribing = config.extraction == StateExtraction::subscriptions;
+    if (selecting() || subscribing) {
+      const std::vector<std::string> departed = Simulation::getDepartedIDList();
+      if (subscribing) subscribe(departed);
+      if (selecting()) update_tracked(departed, Simulation::getArrivedIDList());
+    }
+    return Vehicle::getIDCount();
+  }
+
+  Geodetic sumo_geo(double x_m, double y_m) const {
+    const libsumo::TraCIPosition p = Simulation::convertGeo(x_m, y_m, false);
+    return {units::deg_to_rad(p.y), units::deg_to_rad(p.x), 0.0};
+  }
+
+  SumoConfig config;
+  std::string error_log;
+  NetProjection projection = NetProjection::from_location("0,0", "!", "", Geodetic{});
+  std::function<bool(const std::string&)> selector;
+
+ private:
+  bool selecting() const { return !selected.empty() || static_cast<bool>(selector); }
+  bool wanted(const std::string& id) const {
+    if (!selected.empty() && selected.count(id) > 0) return true;
+    return selector && selector(id);
+  }
+  void update_tracked(const std::vector<std::string>& departed, const std::vector<std::string>& arrived) {
+    for (const std::string& id : departed) {
+      if (wanted(id)) tracked.push_back(id);
+    }
+    if (!arrived.empty()) {
+      const std::unordered_set<std::string> gone(arrived.begin(), arrived.end());
+      std::erase_if(tracked, [&](const std::string& id) { return gone.count(id) > 0; });
+    }
+  }
+
+  void read_states(double t, TrafficStep& out) {
+    const std::vector<std::string> ids = selecting() ? tracked : Vehicle::getIDList();
+    out.vehicles.reserve(ids.size());
+    for (const std::string& id : ids) {
+      VehicleState s;
+      s.t_s = t;
+      s.vehicle_id = id;
+      if (config.extraction == StateExtraction::getters) {
+        const libsumo::TraCIPosition p = Vehicle::getPosition3D(id);
+        s.x_m = p.x;
+        s.y_m = p.y;
+        s.z_m = p.z;
+        s.speed_mps = Vehicle::getSpeed(id);
+        s.accel_mps2 = Vehicle::getAcceleration(id);
+        s.heading_rad = units::deg_to_rad(Vehicle::getAngle(id));
+        s.slope_rad = units::deg_to_rad(Vehicle::getSlope(id));
+        s.edge_id = Vehicle::getRoadID(id);
+        if (s.edge_id.empty()) continue;  // teleporting: not on the road this step
+        s.lane_index = Vehicle::getLaneIndex(id);
+      } else {
+        const libsumo::TraCIResults r = Vehicle::getSubscriptionResults(id);
+        const auto& pos = result_as<libsumo::TraCIPosition>(r, libsumo::VAR_POSITION3D, id);
+        s.x_m = pos.x;
+        s.y_m = pos.y;
+        s.z_m = pos.z;
+        s.speed_mps = result_as<libsumo::TraCIDouble>(r, libsumo::VAR_SPEED, id).value;
+        s.accel_mps2 = result_as<libsumo::TraCIDouble>(r, libsumo::VAR_ACCELERATION, id).value;
+        s.heading_rad = units::deg_to_rad(result_as<libsumo::TraCIDouble>(r, libsumo::VAR_ANGLE, id).value);
+        s.slope_rad = units::deg_to_rad(result_as<libsumo::TraCIDouble>(r, libsumo::VAR_SLOPE, id).value);
+        s.edge_id = result_as<libsumo::TraCIString>(r, libsumo::VAR_ROAD_ID, id).value;
+        if (s.edge_id.empty()) continue;
+        s.lane_index = result_as<libsumo::TraCIInt>(r, libsumo::VAR_LANE_INDEX, id).value;
+      }
+      // Deliver states at the recording resolution, so that a replay equals the live run.
+      quantize(s, projection);
+      out.vehicles.push_back(std::move(s));
+    }
+  }
+
+  void subscribe(const std::vector<std::string>& departed) {
+    for (const std::string& id : departed) {
+      if (selecting() && !wanted(id)) continue;
+      Vehicle::subscribe(id, {libsumo::VAR_POSITION3D, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
+                              libsumo::VAR_ANGLE, libsumo::VAR_SLOPE, libsumo::VAR_ROAD_ID,
+                              libsumo::VAR_LANE_INDEX});
+    }
+  }
+
+  std::unordered_set<std::string> selected;
+  std::vector<std::string> tracked;  // with a selection: the selected vehicles, in departure order
+  bool finished = false;
+};
+
+}  // namespace sumonav::sim::detail
