@@ -98,43 +98,62 @@ std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const So
   return sumo;
 }
 
+// The arguments `truth` and `record` share: the input, --out, --vehicles and --duration.
+struct CommonArgs {
+  std::string input;
+  std::string out;
+  std::vector<std::string> vehicles;
+  double duration_s = 0.0;
+};
+
+void add_common_options(cxxopts::Options& o, const std::string& out_help, const std::string& vehicles_help) {
+  o.add_options()
+    ("input", "scenario (.yaml) or SUMO configuration (.sumocfg)", cxxopts::value<std::string>())
+    ("out", out_help, cxxopts::value<std::string>())
+    ("vehicles", vehicles_help, cxxopts::value<std::string>())
+    ("duration", "simulated seconds to run (default: the scenario's, or until the traffic ends)",
+     cxxopts::value<std::string>())
+    ("h,help", "show this help");
+  o.parse_positional({"input"});
+  o.positional_help("SCENARIO_OR_SUMOCFG");
+}
+
+CommonArgs common_args(const cxxopts::ParseResult& a, const std::string& cmd) {
+  CommonArgs c;
+  c.input = required(a, "input", cmd);
+  c.out = required(a, "out", cmd);
+  if (a.count("vehicles")) c.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
+  if (a.count("duration")) c.duration_s = double_in_range(a, "duration", 1.0, 30.0 * 86400.0);
+  return c;
+}
+
 }  // namespace
 
 int run_truth(const std::vector<std::string>& args) {
   cxxopts::Options o("sumonav truth",
                      "Run the traffic (SUMO, or a recording) and write the exact truth trajectory of "
                      "every equipped vehicle: truth_<id>.csv (units in the header) and tracks.geojson.");
+  add_common_options(o, "output folder (must not exist, or be empty)",
+                     "equip these vehicles (comma-separated ids) instead of the scenario's");
   o.add_options()
-    ("input", "scenario (.yaml) or SUMO configuration (.sumocfg)", cxxopts::value<std::string>())
-    ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
-    ("vehicles", "equip these vehicles (comma-separated ids) instead of the scenario's",
-     cxxopts::value<std::string>())
     ("rate", "truth rate [Hz]", cxxopts::value<std::string>())
-    ("duration", "simulated seconds to run (default: the scenario's, or until the traffic ends)",
-     cxxopts::value<std::string>())
     ("replay", "take the traffic from this recording (sumonav record) instead of running SUMO",
      cxxopts::value<std::string>())
     ("traci-port", "read a SUMO or sumo-gui already running with --remote-port P (TraCI) instead "
      "of embedding SUMO; it must run the same scenario", cxxopts::value<std::string>())
     ("traci-host", "host of --traci-port (loopback)", cxxopts::value<std::string>()->default_value("localhost"))
     ("launch", "start this SUMO binary (e.g. sumo-gui, to watch the fleet) and read it over TraCI",
-     cxxopts::value<std::string>())
-    ("h,help", "show this help");
-  o.parse_positional({"input"});
-  o.positional_help("SCENARIO_OR_SUMOCFG");
+     cxxopts::value<std::string>());
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
     return 0;
   }
   const std::string cmd = "sumonav truth";
-  const std::string input = required(a, "input", cmd);
-  const std::string out = required(a, "out", cmd);
-  const std::vector<std::string> vehicles =
-      a.count("vehicles") ? parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd)
-                          : std::vector<std::string>{};
-  const double duration = a.count("duration") ? double_in_range(a, "duration", 1.0, 30.0 * 86400.0) : 0.0;
-  TrafficInput in = traffic_input(input, vehicles, duration);
+  const CommonArgs c = common_args(a, cmd);
+  const std::string& input = c.input;
+  const std::string& out = c.out;
+  TrafficInput in = traffic_input(input, c.vehicles, c.duration_s);
   if (in.equipped.vehicles.empty() && in.equipped.random == 0) {
     throw UsageError(cmd, "no vehicle to follow: give --vehicles ID,... (a .sumocfg names none)");
   }
@@ -213,29 +232,16 @@ int run_record(const std::vector<std::string>& args) {
   cxxopts::Options o("sumonav record",
                      "Run SUMO and record the per-vehicle states into a compact file that "
                      "'sumonav truth --replay' (and later runs) replay without SUMO, bit for bit.");
-  o.add_options()
-    ("input", "scenario (.yaml) or SUMO configuration (.sumocfg)", cxxopts::value<std::string>())
-    ("out", "recording file to write", cxxopts::value<std::string>())
-    ("vehicles", "record only these vehicles (default: every vehicle)", cxxopts::value<std::string>())
-    ("duration", "simulated seconds to record (default: the scenario's, or until the traffic ends)",
-     cxxopts::value<std::string>())
-    ("h,help", "show this help");
-  o.parse_positional({"input"});
-  o.positional_help("SCENARIO_OR_SUMOCFG");
+  add_common_options(o, "recording file to write", "record only these vehicles (default: every vehicle)");
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
     return 0;
   }
-  const std::string cmd = "sumonav record";
-  const std::string input = required(a, "input", cmd);
-  const std::string out = required(a, "out", cmd);
-  const std::vector<std::string> vehicles =
-      a.count("vehicles") ? parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd)
-                          : std::vector<std::string>{};
-  const double duration = a.count("duration") ? double_in_range(a, "duration", 1.0, 30.0 * 86400.0) : 0.0;
-  TrafficInput in = traffic_input(input, {}, duration);
-  in.sumo.only_vehicles = vehicles;
+  const CommonArgs c = common_args(a, "sumonav record");
+  const std::string& out = c.out;
+  TrafficInput in = traffic_input(c.input, {}, c.duration_s);
+  in.sumo.only_vehicles = c.vehicles;
   check_writable_target(out, "--out");
   sim::SumoSimulation sim(in.sumo);
   sim::TrafficRecorder rec(out, sim.step_length_s(), sim.projection());

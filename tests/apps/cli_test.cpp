@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "run_command.hpp"
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/rng.hpp"
@@ -19,22 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int code;
-  std::string output;  // stdout and stderr
-};
+using test::CommandResult;
 
-CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(SUMONAV_BINARY) + " " + args + " 2>&1";
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CommandResult run(const std::string& args) { return test::sumonav(args); }
 
 class Cli : public ::testing::Test {
  protected:

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "run_command.hpp"
 #include "sumonav/core/file_io.hpp"
 
 namespace sumonav {
@@ -18,26 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult shell(const std::string& cmd) {
-  std::FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-// Runs sumonav with `env` (e.g. "PATH=/x") prepended to its environment.
-CommandResult sumonav(const std::string& args, const std::string& env = "") {
-  return shell((env.empty() ? "" : "env " + env + " ") + std::string(SUMONAV_BINARY) + " " + args);
-}
+using test::CommandResult;
+using test::shell;
+using test::sumonav;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;

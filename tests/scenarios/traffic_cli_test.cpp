@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "run_command.hpp"
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/file_io.hpp"
 
@@ -14,21 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int code;
-  std::string output;
-};
+using test::CommandResult;
 
-CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(SUMONAV_BINARY) + " " + args + " 2>&1";
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, got);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CommandResult run(const std::string& args) { return test::sumonav(args); }
 
 const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
 

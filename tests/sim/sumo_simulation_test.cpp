@@ -9,6 +9,7 @@
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/sim/route_validation.hpp"
 #include "sumonav/sim/sumo_traci_simulation.hpp"
+#include "traffic_step_equality.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -80,18 +81,7 @@ TEST(SumoSimulation, SubscriptionsGiveTheSameStatesAsGetters) {
   TrafficStep s;
   for (std::size_t k = 0; k < by_getters.size(); ++k) {
     ASSERT_TRUE(sim.step(s));
-    ASSERT_EQ(s.vehicles.size(), by_getters[k].vehicles.size()) << "step " << k;
-    for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-      const VehicleState& a = s.vehicles[i];
-      const VehicleState& b = by_getters[k].vehicles[i];
-      ASSERT_EQ(a.vehicle_id, b.vehicle_id);
-      ASSERT_EQ(a.x_m, b.x_m);
-      ASSERT_EQ(a.y_m, b.y_m);
-      ASSERT_EQ(a.speed_mps, b.speed_mps);
-      ASSERT_EQ(a.heading_rad, b.heading_rad);
-      ASSERT_EQ(a.edge_id, b.edge_id);
-      ASSERT_EQ(a.lane_index, b.lane_index);
-    }
+    test::expect_same_step(by_getters[k], s);
   }
 }
 
@@ -188,14 +178,7 @@ TEST(SumoTraciSimulation, GivesTheEmbeddedRunsStates) {
   std::size_t k = 0;
   while (traci->step(s)) {
     ASSERT_LT(k, embedded.size());
-    ASSERT_EQ(s.t_s, embedded[k].t_s);
-    ASSERT_EQ(s.vehicles.size(), embedded[k].vehicles.size()) << "step " << k;
-    for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-      ASSERT_EQ(s.vehicles[i].vehicle_id, embedded[k].vehicles[i].vehicle_id);
-      ASSERT_EQ(s.vehicles[i].x_m, embedded[k].vehicles[i].x_m);
-      ASSERT_EQ(s.vehicles[i].y_m, embedded[k].vehicles[i].y_m);
-      ASSERT_EQ(s.vehicles[i].heading_rad, embedded[k].vehicles[i].heading_rad);
-    }
+    test::expect_same_step(embedded[k], s);
     ++k;
   }
   EXPECT_EQ(k, embedded.size());

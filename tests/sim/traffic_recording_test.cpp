@@ -9,6 +9,7 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
+#include "traffic_step_equality.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -17,31 +18,6 @@ namespace fs = std::filesystem;
 
 std::string temp_path(const std::string& name) {
   return (fs::temp_directory_path() / ("sumonav_rec_" + std::to_string(::getpid()) + "_" + name)).string();
-}
-
-void expect_same(const TrafficStep& a, const TrafficStep& b) {
-  ASSERT_EQ(a.t_s, b.t_s);
-  ASSERT_EQ(a.departed, b.departed);
-  ASSERT_EQ(a.arrived, b.arrived);
-  ASSERT_EQ(a.vehicles.size(), b.vehicles.size());
-  for (std::size_t i = 0; i < a.vehicles.size(); ++i) {
-    const VehicleState& x = a.vehicles[i];
-    const VehicleState& y = b.vehicles[i];
-    ASSERT_EQ(x.vehicle_id, y.vehicle_id);
-    ASSERT_EQ(x.t_s, y.t_s);
-    ASSERT_EQ(x.x_m, y.x_m);
-    ASSERT_EQ(x.y_m, y.y_m);
-    ASSERT_EQ(x.z_m, y.z_m);
-    ASSERT_EQ(x.speed_mps, y.speed_mps);
-    ASSERT_EQ(x.accel_mps2, y.accel_mps2);
-    ASSERT_EQ(x.heading_rad, y.heading_rad);
-    ASSERT_EQ(x.slope_rad, y.slope_rad);
-    ASSERT_EQ(x.edge_id, y.edge_id);
-    ASSERT_EQ(x.lane_index, y.lane_index);
-    ASSERT_EQ(x.position.lat_rad, y.position.lat_rad);
-    ASSERT_EQ(x.position.lon_rad, y.position.lon_rad);
-    ASSERT_EQ(x.position.h_m, y.position.h_m);
-  }
 }
 
 TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {
@@ -67,7 +43,7 @@ TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {
   TrafficStep s;
   for (const TrafficStep& expected : live) {
     ASSERT_TRUE(replay.step(s));
-    expect_same(expected, s);
+    test::expect_same_step(expected, s);
   }
   EXPECT_FALSE(replay.step(s));
   const auto bytes = fs::file_size(path);
