@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -169,13 +170,18 @@ int run_truth(const std::vector<std::string>& args) {
   }
 
   nlohmann::json features = nlohmann::json::array();
+  std::set<std::string> used_files;
   sim::TruthExtremes worst;
   int written = 0;
   char line[512];
   sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, [&](sim::VehicleTrack&& track) {
     const sim::TruthTrajectory truth(track, in.truth);
     const sim::TruthExtremes e = truth.extremes();
-    const std::string file = "truth_" + file_safe(track.vehicle_id) + ".csv";
+    // Vehicle ids that differ only in characters a file name cannot carry get a suffix.
+    std::string file = "truth_" + file_safe(track.vehicle_id) + ".csv";
+    for (int n = 2; !used_files.insert(file).second; ++n) {
+      file = "truth_" + file_safe(track.vehicle_id) + "~" + std::to_string(n) + ".csv";
+    }
     nlohmann::json coords = write_truth(truth, in.truth.rate_hz, dir.file(file));
     features.push_back({{"type", "Feature"},
                         {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
@@ -207,7 +213,11 @@ int run_truth(const std::vector<std::string>& args) {
   std::unique_ptr<sim::TrafficSource> source = open_source(in, choice, collector);
   std::cout << "truth of " << in.name << " at " << in.truth.rate_hz << " Hz:\n";
   sim::TrafficStep step;
-  while (source->step(step)) collector.add(step);
+  const double end_s = in.sumo.end_s;  // a replay runs as long as its recording unless cut here
+  while (source->step(step)) {
+    if (end_s >= 0.0 && step.t_s > end_s + 1e-9) break;
+    collector.add(step);
+  }
   collector.finish();
   const std::vector<std::string> missing = collector.missing_named();
   if (!missing.empty()) {

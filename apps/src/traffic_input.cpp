@@ -22,6 +22,7 @@ TrafficInput traffic_input(const std::string& path, const std::vector<std::strin
       throw ConfigError(path, "SUMO configuration file does not exist");
     }
     in.sumo.sumocfg = path;
+    sim::adopt_sumocfg_settings(in.sumo);
     in.name = std::filesystem::path(path).stem().string();
   } else {
     throw ConfigError(path, "expected a scenario (.yaml, .yml) or a SUMO configuration (.sumocfg)");

@@ -15,7 +15,16 @@ void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
                  {"sumocfg", "net", "routes", "additional", "step_s", "lanechange_duration_s",
                   "sumo_seed", "extraction", "equipped", "origin", "sumo_args"});
   sim::SumoConfig& c = s.traffic;
-  if (t["sumocfg"]) c.sumocfg = rd.existing_path(t["sumocfg"], "sumocfg");
+  // The scenario's seed is SUMO's unless the .sumocfg or sumo_seed says otherwise.
+  c.seed = s.seed % 2147483648ULL;  // SUMO takes a 31-bit seed
+  if (t["sumocfg"]) {
+    c.sumocfg = rd.existing_path(t["sumocfg"], "sumocfg");
+    try {
+      sim::adopt_sumocfg_settings(c);
+    } catch (const DataError& e) {
+      rd.fail(t["sumocfg"], e.what());
+    }
+  }
   if (t["net"]) c.net_file = rd.existing_path(t["net"], "net");
   if (c.sumocfg.empty() && c.net_file.empty()) rd.fail(t, "traffic needs 'sumocfg' or 'net'");
   if (!c.sumocfg.empty() && !c.net_file.empty()) rd.fail(t["net"], "give 'sumocfg' or 'net', not both");
@@ -36,7 +45,6 @@ void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
   if (t["lanechange_duration_s"]) {
     c.lanechange_duration_s = rd.number(t["lanechange_duration_s"], "lanechange_duration_s", 0.0, 30.0);
   }
-  c.seed = s.seed;
   if (t["sumo_seed"]) c.seed = static_cast<std::uint64_t>(rd.integer(t["sumo_seed"], "sumo_seed", 0, 2147483647));
   if (t["extraction"]) {
     const std::string e = rd.text(t["extraction"], "extraction");

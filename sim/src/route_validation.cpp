@@ -33,9 +33,27 @@ void validate_route_file(const std::string& path) {
   int line_no = 0;
   double last_depart = -1e300;
   std::string last_id;
+  bool in_comment = false;
   while (std::getline(in, line)) {
     ++line_no;
     const std::string where = path + ":" + std::to_string(line_no);
+    // What SUMO reads: the line without XML comments (which may span lines).
+    std::string kept;
+    for (std::size_t i = 0; i < line.size();) {
+      if (in_comment) {
+        const std::size_t close = line.find("-->", i);
+        if (close == std::string::npos) break;
+        in_comment = false;
+        i = close + 3;
+      } else {
+        const std::size_t open = line.find("<!--", i);
+        kept += line.substr(i, open == std::string::npos ? std::string::npos : open - i);
+        if (open == std::string::npos) break;
+        in_comment = true;
+        i = open + 4;
+      }
+    }
+    line = kept;
     // Every attribute value on the line.
     for (std::size_t q = line.find("=\""); q != std::string::npos; q = line.find("=\"", q + 2)) {
       const std::size_t end = line.find('"', q + 2);

@@ -63,6 +63,7 @@ class SumoSession {
       throw ConfigError("traffic.step_s", "step length must be in (0, 1] s, got " + format_seconds(c.step_s));
     }
     config = c;
+    last_t = c.begin_s;
     selected.insert(c.only_vehicles.begin(), c.only_vehicles.end());
     error_log = (std::filesystem::temp_directory_path() /
                  ("sumonav-" + log_tag + "-" + std::to_string(::getpid()) + ".log")).string();
@@ -93,6 +94,7 @@ class SumoSession {
     out.departed.clear();
     out.arrived.clear();
     if (finished) return false;
+    out.t_s = last_t + config.step_s;  // for the message should SUMO fail in this step
     try {
       Simulation::step();
       out.t_s = Simulation::getTime();
@@ -101,6 +103,7 @@ class SumoSession {
       if (config.extraction == StateExtraction::subscriptions) subscribe(out.departed);
       if (selecting()) update_tracked(out.departed, out.arrived);
       read_states(out.t_s, out);
+      last_t = out.t_s;
       const bool past_end = config.end_s >= 0.0 && out.t_s >= config.end_s - 1e-9;
       if (past_end || Simulation::getMinExpectedNumber() <= 0) finished = true;
     } catch (const Error&) {
@@ -112,16 +115,21 @@ class SumoSession {
   }
 
   int bare_step() {
-    Simulation::step();
-    // Keep the bookkeeping of departures (selection, subscriptions; about 1 us), so that
-    // stepping may alternate between step() and bare_step().
-    const bool subscribing = config.extraction == StateExtraction::subscriptions;
-    if (selecting() || subscribing) {
-      const std::vector<std::string> departed = Simulation::getDepartedIDList();
-      if (subscribing) subscribe(departed);
-      if (selecting()) update_tracked(departed, Simulation::getArrivedIDList());
+    try {
+      Simulation::step();
+      last_t = Simulation::getTime();
+      // Keep the bookkeeping of departures (selection, subscriptions; about 1 us), so that
+      // stepping may alternate between step() and bare_step().
+      const bool subscribing = config.extraction == StateExtraction::subscriptions;
+      if (selecting() || subscribing) {
+        const std::vector<std::string> departed = Simulation::getDepartedIDList();
+        if (subscribing) subscribe(departed);
+        if (selecting()) update_tracked(departed, Simulation::getArrivedIDList());
+      }
+      return Vehicle::getIDCount();
+    } catch (const std::exception& e) {
+      throw Error("SUMO failed at t = " + format_seconds(last_t + config.step_s) + " s: " + sumo_message(e.what()));
     }
-    return Vehicle::getIDCount();
   }
 
   Geodetic sumo_geo(double x_m, double y_m) const {
@@ -201,6 +209,7 @@ class SumoSession {
   std::unordered_set<std::string> selected;
   std::vector<std::string> tracked;  // with a selection: the selected vehicles, in departure order
   bool finished = false;
+  double last_t = 0.0;  // simulation time after the last step [s]
 };
 
 }  // namespace sumonav::sim::detail

@@ -6,8 +6,11 @@
 #include <libsumo/libsumo.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdlib>
 
 #include "sumo_session.hpp"
+#include "sumonav/core/file_io.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -21,6 +24,27 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 }  // namespace
+
+void adopt_sumocfg_settings(SumoConfig& config) {
+  if (config.sumocfg.empty()) return;
+  const std::string text = read_file(config.sumocfg);
+  const auto number = [&](const char* tag, double& target) {
+    const auto v = xml_attribute(text, tag, "value");
+    if (!v) return;
+    char* end = nullptr;
+    const double d = std::strtod(v->c_str(), &end);
+    if (end == v->c_str() || *end != '\0' || !std::isfinite(d)) {
+      throw DataError(config.sumocfg, std::string("<") + tag + " value=\"" + *v + "\"> is not a number");
+    }
+    target = d;
+  };
+  number("begin", config.begin_s);
+  number("step-length", config.step_s);
+  number("lanechange.duration", config.lanechange_duration_s);
+  double seed = static_cast<double>(config.seed);
+  number("seed", seed);
+  config.seed = static_cast<std::uint64_t>(seed);
+}
 
 std::vector<std::string> sumo_arguments(const SumoConfig& c, const std::string& error_log) {
   using detail::format_seconds;

@@ -43,6 +43,9 @@ void TrackCollector::complete(const std::string& key) {
 }
 
 void TrackCollector::add(const TrafficStep& step) {
+  // Decide in departure order, as a live SUMO selector does, so that a replay (whose states
+  // come in another order) equips the same "random" vehicles.
+  for (const std::string& id : step.departed) equips(id);
   std::vector<std::string> present;
   for (const VehicleState& s : step.vehicles) {
     if (!equips(s.vehicle_id)) continue;

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 
@@ -87,8 +89,8 @@ TrafficRecorder::TrafficRecorder(const std::string& path, double step_s,
   std::string header(kMagic, sizeof kMagic);
   for (int i = 0; i < 4; ++i) header.push_back(static_cast<char>((kVersion >> (8 * i)) & 0xff));
   put_f64(header, step_s);
-  put_string(header, std::to_string(projection.net_offset().x()) + "," +
-                         std::to_string(projection.net_offset().y()));
+  put_string(header, format_number(projection.net_offset().x()) + "," +
+                         format_number(projection.net_offset().y()));
   put_string(header, projection.proj_parameter());
   const Geodetic& o = projection.plane_origin();
   put_f64(header, o.lat_rad);
@@ -176,6 +178,7 @@ struct TrafficReplay::Impl {
   std::unordered_map<std::uint64_t, std::array<std::int64_t, 7>> last;
   bool ended = false;
   std::uint64_t steps = 0;
+  double last_t = -std::numeric_limits<double>::infinity();
 
   [[noreturn]] void damaged(const std::string& what) const {
     throw DataError(path, "damaged traffic recording at byte " + std::to_string(pos) + ": " + what);
@@ -230,6 +233,7 @@ TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<I
                               " is not supported (this build reads " + std::to_string(kVersion) + ")");
   }
   step_s_ = m.f64();
+  if (!(std::isfinite(step_s_) && step_s_ > 0.0)) m.damaged("step length is not a positive number");
   const std::string offset = m.string();
   const std::string proj = m.string();
   Geodetic origin;
@@ -262,11 +266,16 @@ bool TrafficReplay::step(TrafficStep& out) {
     }
     if (tag != kTagStep) m.damaged("unknown record type " + std::to_string(tag));
     out.t_s = m.f64();
+    if (!std::isfinite(out.t_s) || out.t_s <= m.last_t) m.damaged("step times must be finite and increase");
+    m.last_t = out.t_s;
     for (std::vector<std::string>* list : {&out.departed, &out.arrived}) {
       const std::uint64_t n = m.uvarint();
+      if (n > m.data.size() - m.pos) m.damaged("count " + std::to_string(n) + " exceeds the file");
       for (std::uint64_t i = 0; i < n; ++i) list->push_back(m.name(m.vehicles, m.uvarint()));
     }
     const std::uint64_t n = m.uvarint();
+    // A state takes at least 10 bytes.
+    if (n > (m.data.size() - m.pos) / 10) m.damaged("state count " + std::to_string(n) + " exceeds the file");
     out.vehicles.reserve(n);
     for (std::uint64_t i = 0; i < n; ++i) {
       const std::uint64_t v = m.uvarint();
@@ -276,8 +285,11 @@ bool TrafficReplay::step(TrafficStep& out) {
       auto& last = m.last.try_emplace(v, std::array<std::int64_t, 7>{}).first->second;
       std::int64_t q[7];
       for (int k = 0; k < 7; ++k) {
-        last[static_cast<std::size_t>(k)] += m.svarint();
-        q[k] = last[static_cast<std::size_t>(k)];
+        // Wrapping (unsigned) addition: garbage deltas must not be undefined behaviour.
+        auto& value = last[static_cast<std::size_t>(k)];
+        value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) +
+                                          static_cast<std::uint64_t>(m.svarint()));
+        q[k] = value;
       }
       assign(s, q);
       s.edge_id = m.name(m.edges, m.uvarint());

@@ -104,7 +104,10 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
   if (!(step > 0.0)) throw DataError(where, "states are not in increasing time order");
   for (std::size_t k = 0; k < n; ++k) {
     const VehicleState& s = track.states[k];
-    if (k > 0 && std::abs(s.t_s - track.states[k - 1].t_s - step) > 1e-6) {
+    if (!std::isfinite(s.t_s)) {
+      throw DataError(where, "non-finite time in state " + std::to_string(k));
+    }
+    if (k > 0 && !(std::abs(s.t_s - track.states[k - 1].t_s - step) <= 1e-6)) {
       throw DataError(where, "states are not equally spaced: step " + std::to_string(step) +
                                  " s, but state " + std::to_string(k) + " comes after " +
                                  std::to_string(s.t_s - track.states[k - 1].t_s) + " s");
@@ -203,7 +206,9 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
     return s_at[k] + f * (s_at[k + 1] - s_at[k]);
   };
   const double x0 = m.t0 - 2.0 * h;
-  const auto intervals = static_cast<Eigen::Index>(std::ceil((m.t1 - x0) / h)) + 2;
+  // Cover the last Earth knot (up to one knot spacing past t1) with room to spare.
+  const double x_end = m.t1 + Impl::kEarthKnotS + 2.0 * h;
+  const auto intervals = static_cast<Eigen::Index>(std::ceil((x_end - x0) / h)) + 2;
   Eigen::MatrixXd coef(intervals + 3, 1);
   for (Eigen::Index j = 0; j < coef.rows(); ++j) {
     const double centre = x0 + static_cast<double>(j - 1) * h;
@@ -257,7 +262,11 @@ TruthTrajectory::Impl::Earth TruthTrajectory::Impl::earth_at(double t) const {
   const double h11 = (tau3 - tau2) * kEarthKnotS;
   Earth e;
   e.p.lat_rad = h00 * a.lat + h10 * a.dlat + h01 * b.lat + h11 * b.dlat;
-  e.p.lon_rad = h00 * a.lon + h10 * a.dlon + h01 * b.lon + h11 * b.dlon;
+  // Longitude difference across the antimeridian taken the short way.
+  double dlon = b.lon - a.lon;
+  if (dlon > units::kPi) dlon -= 2.0 * units::kPi;
+  if (dlon < -units::kPi) dlon += 2.0 * units::kPi;
+  e.p.lon_rad = a.lon + h10 * a.dlon + h01 * dlon + h11 * b.dlon;
   e.p.h_m = h00 * a.h + h10 * a.dh + h01 * b.h + h11 * b.dh;
   // sin/cos by angle addition from the knot: the offsets are below 1e-5 rad, so the series
   // are exact to rounding.
@@ -270,6 +279,8 @@ TruthTrajectory::Impl::Earth TruthTrajectory::Impl::earth_at(double t) const {
   };
   rotate(a.sin_lat, a.cos_lat, e.p.lat_rad - a.lat, e.sin_lat, e.cos_lat);
   rotate(a.sin_lon, a.cos_lon, e.p.lon_rad - a.lon, e.sin_lon, e.cos_lon);
+  if (e.p.lon_rad > units::kPi) e.p.lon_rad -= 2.0 * units::kPi;
+  if (e.p.lon_rad <= -units::kPi) e.p.lon_rad += 2.0 * units::kPi;
   e.rm = a.rm + tau * (b.rm - a.rm);
   e.rn = a.rn + tau * (b.rn - a.rn);
   e.g = a.g + tau * (b.g - a.g);
@@ -286,6 +297,11 @@ const std::string& TruthTrajectory::vehicle_id() const noexcept { return impl_->
 
 TruthSample TruthTrajectory::at(double t_s) const {
   const Impl& m = *impl_;
+  if (!(t_s >= m.t0 - 1e-9 && t_s <= m.t1 + 1e-9)) {
+    throw DataError("truth for vehicle '" + m.id + "'",
+                    "time " + std::to_string(t_s) + " s is outside the trajectory [" +
+                        std::to_string(m.t0) + ", " + std::to_string(m.t1) + "] s");
+  }
   double sigma = 0.0, sigma_dot = 0.0, sigma_ddot = 0.0;
   m.motion(t_s, sigma, sigma_dot, sigma_ddot);
   Vector3d r, r1, r2;

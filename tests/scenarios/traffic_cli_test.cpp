@@ -59,6 +59,25 @@ TEST_F(TrafficCli, TruthWritesCsvWithUnitsAndGeoJsonAndReplayMatchesLive) {
   r = run("truth " + kGrid + " --vehicles probe2 --duration 200 --launch sumo --out " + path("traci"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(read_file(path("live") + "/truth_probe2.csv"), read_file(path("traci") + "/truth_probe2.csv"));
+  // A replay stops at --duration like a live run.
+  r = run("truth " + kGrid + " --vehicles probe2 --duration 100 --replay " + path("traffic.bin") + " --out " +
+          path("short"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const CsvFile short_csv = CsvFile::read(path("short") + "/truth_probe2.csv");
+  EXPECT_LE(short_csv.numeric({"t_s"}, {short_csv.rows() - 1, short_csv.rows()})(0, 0), 100.0 + 1e-9);
+}
+
+// Paths with spaces reach SUMO intact in TraCI mode too (no shell in between).
+TEST_F(TrafficCli, LaunchedSumoCopesWithSpacesInPaths) {
+  const fs::path grid = dir_ / "my grid";
+  fs::create_directories(grid);
+  for (const char* f : {"grid.net.xml", "grid.rou.xml", "grid.sumocfg"}) {
+    fs::copy_file(fs::path(SUMONAV_SIM_DATA_DIR) / "grid" / f, grid / f);
+  }
+  const std::string cfg = "\"" + (grid / "grid.sumocfg").string() + "\"";
+  const CommandResult r = run("truth " + cfg + " --vehicles probe2 --duration 30 --launch sumo --out " + path("o"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("o") + "/truth_probe2.csv"));
 }
 
 TEST_F(TrafficCli, BadInputExitsTwoAndLeavesNothing) {

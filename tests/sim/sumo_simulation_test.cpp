@@ -190,3 +190,34 @@ TEST(SumoTraciSimulation, NoServerIsADataError) {
 
 }  // namespace
 }  // namespace sumonav::sim
+
+namespace sumonav::sim {
+namespace {
+
+TEST(RouteValidation, CommentedOutDemandIsIgnored) {
+  const std::string file = ::testing::TempDir() + "/commented.rou.xml";
+  write_file_atomically(file,
+                        "<routes>\n  <!-- <vehicle id=\"old\" depart=\"50\" departSpeed=\"nan\"/> -->\n"
+                        "  <!--\n  <vehicle id=\"older\" depart=\"90\"/>\n  -->\n"
+                        "  <vehicle id=\"a\" depart=\"10\" route=\"r\"/>\n</routes>\n");
+  EXPECT_NO_THROW(validate_route_file(file));
+}
+
+TEST(SumoConfigFile, SettingsOfTheSumocfgAreKept) {
+  const std::string file = ::testing::TempDir() + "/settings.sumocfg";
+  write_file_atomically(file,
+                        "<configuration><input><net-file value=\"x.net.xml\"/></input>"
+                        "<time><begin value=\"20\"/><step-length value=\"0.5\"/></time>"
+                        "<processing><lanechange.duration value=\"2\"/></processing>"
+                        "<random_number><seed value=\"7\"/></random_number></configuration>");
+  SumoConfig c;
+  c.sumocfg = file;
+  adopt_sumocfg_settings(c);
+  EXPECT_EQ(c.begin_s, 20.0);
+  EXPECT_EQ(c.step_s, 0.5);
+  EXPECT_EQ(c.lanechange_duration_s, 2.0);
+  EXPECT_EQ(c.seed, 7u);
+}
+
+}  // namespace
+}  // namespace sumonav::sim

@@ -95,6 +95,20 @@ TEST(TrafficRecording, DamagedFilesAreDataErrors) {
   } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find("damaged traffic recording"), std::string::npos);
   }
+  // A count far beyond the file's size is damage, not an allocation failure.
+  {
+    TrafficRecorder rec(path, 0.1, NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
+    TrafficStep empty;
+    empty.t_s = 0.1;
+    rec.record(empty);
+    rec.finish();
+  }
+  data = read_file(path);
+  // ... 03 <t> 00 00 00 | 04 01: replace the state count (third 00) by 2^58.
+  data.replace(data.size() - 3, 1, std::string("\x80\x80\x80\x80\x80\x80\x80\x80\x04", 9));
+  write_file_atomically(path, data);
+  TrafficReplay huge(path);
+  EXPECT_THROW(while (huge.step(s)) {}, DataError);
   fs::remove(path);
   EXPECT_THROW(TrafficReplay r2(path), DataError);
 }

@@ -147,3 +147,51 @@ TEST(TruthBuilder, CityDriveIsSelfConsistentSmoothAndStillWhenWaiting) {
 
 }  // namespace
 }  // namespace sumonav::sim
+
+namespace sumonav::sim {
+namespace {
+
+VehicleTrack straight_north(double speed_mps, double duration_s) {
+  const LocalEnuFrame frame(kKingston);
+  VehicleTrack t;
+  t.vehicle_id = "straight";
+  for (int k = 0; k * 0.1 <= duration_s + 1e-9; ++k) {
+    VehicleState s;
+    s.t_s = 0.1 * k;
+    s.position = frame.to_geodetic(Eigen::Vector3d(0.0, speed_mps * s.t_s, 0.0));
+    t.states.push_back(s);
+  }
+  return t;
+}
+
+// Every speed-knot spacing the scenario loader accepts keeps the end of the track exact.
+TEST(TruthBuilder, StraightLineIsExactToTheEndForEverySpeedKnot) {
+  const VehicleTrack track = straight_north(10.0, 10.0);
+  const LocalEnuFrame frame(track.states.front().position);
+  for (const double knot : {0.5, 0.1, 0.05}) {
+    TruthConfig c;
+    c.speed_knot_s = knot;
+    const TruthTrajectory truth(track, c);
+    double worst = 0.0;
+    for (const TruthSample& s : truth.sample_all()) {
+      worst = std::max(worst, std::abs(frame.to_enu(s.position).y() - 10.0 * s.t_s));
+    }
+    EXPECT_LT(worst, 1e-3) << "speed knot " << knot;
+  }
+}
+
+TEST(TruthBuilder, RejectsNonFiniteTimesAndQueriesOutsideTheTrack) {
+  VehicleTrack t = straight_north(10.0, 5.0);
+  t.states[20].t_s = std::nan("");
+  EXPECT_THROW(TruthTrajectory(t, TruthConfig{}), DataError);
+  t = straight_north(10.0, 5.0);
+  t.states.back().t_s = std::nan("");
+  EXPECT_THROW(TruthTrajectory(t, TruthConfig{}), DataError);
+  const TruthTrajectory truth(straight_north(10.0, 5.0), TruthConfig{});
+  EXPECT_THROW(truth.at(-1.0), DataError);
+  EXPECT_THROW(truth.at(5.5), DataError);
+  EXPECT_NO_THROW(truth.at(5.0));
+}
+
+}  // namespace
+}  // namespace sumonav::sim

@@ -40,6 +40,12 @@ struct SumoConfig {
   std::vector<std::string> only_vehicles;
 };
 
+/// Takes begin, step length, seed and lane-change duration from the .sumocfg that `config`
+/// names, where the file sets them, so that sumo_arguments() (which always passes them)
+/// repeats the file's values rather than overriding them. Throws DataError for a malformed
+/// value.
+void adopt_sumocfg_settings(SumoConfig& config);
+
 /// The SUMO command-line arguments a config stands for (without the program name).
 std::vector<std::string> sumo_arguments(const SumoConfig& config, const std::string& error_log);
 

@@ -20,8 +20,10 @@ class SumoTraciSimulation final : public TrafficSource {
   /// stdout). Throws DataError when no SUMO answers.
   SumoTraciSimulation(const SumoConfig& config, int port, const std::string& host = "localhost",
                       int retries = 10);
-  /// Starts `binary` ("sumo" or "sumo-gui", from PATH) with sumo_arguments(config) on a free
-  /// port and connects to it.
+  /// Starts `binary` ("sumo" or "sumo-gui", from PATH) directly (no shell) with
+  /// sumo_arguments(config) and --remote-port on a free loopback port, waits for it to listen
+  /// (at most 30 s; a SUMO that exits on bad input is reported at once with its message) and
+  /// connects to it. The SUMO process ends with this object.
   static std::unique_ptr<SumoTraciSimulation> launch(const SumoConfig& config,
                                                      const std::string& binary = "sumo");
   ~SumoTraciSimulation() override;
