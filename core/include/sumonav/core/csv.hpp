@@ -36,6 +36,9 @@ class CsvFile {
   RowRange all_rows() const noexcept { return {0, rows_.size()}; }
   RowRange check_range(const RowRange& range) const;
 
+  /// The raw text of one cell (0-based data row, column index from column_index()).
+  const std::string& cell(std::size_t row, std::size_t column) const { return rows_.at(row).at(column); }
+
   /// The named columns over `range` as a (rows x columns) matrix. Throws DataError for a
   /// non-numeric, NaN or infinite cell, naming its row and column.
   Eigen::MatrixXd numeric(const std::vector<std::string>& names, const RowRange& range) const;

@@ -1,0 +1,93 @@
+#include "sumonav/sensors/gps_ephemeris.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "sumonav/core/csv.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/units.hpp"
+#include "sumonav/sensors/rinex_nav.hpp"
+
+namespace sumonav::sensors {
+namespace {
+
+const std::string kData = SUMONAV_GNSS_DATA_DIR;
+
+// External vectors: Google's satellite positions and clocks for the GPS L1 rows of a real
+// Android log (../shared/data/gnss/device_gnss.csv), from the broadcast ephemerides of that
+// day (brdc1190.21n). Issue target: 0.01 m for both.
+TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
+  const std::string nav_path = kData + "/brdc1190.21n";
+  const std::string log_path = kData + "/device_gnss.csv";
+  if (!std::filesystem::exists(nav_path) || !std::filesystem::exists(log_path)) {
+    GTEST_SKIP() << "reference data absent: " << kData;
+  }
+  const RinexNav nav = read_rinex_nav(nav_path);
+  ASSERT_EQ(nav.version_major, 2);
+  ASSERT_GT(nav.gps.size(), 100u);
+  const CsvFile log = CsvFile::read(log_path);
+  const std::size_t signal = log.column_index("SignalType");
+  double worst_pos = 0.0;
+  double worst_clock = 0.0;
+  int rows = 0;
+  for (std::size_t row = 0; row < log.rows(); ++row) {
+    if (log.cell(row, signal) != "GPS_L1") continue;
+    const Eigen::MatrixXd m = log.numeric({"Svid", "ReceivedSvTimeNanosSinceGpsEpoch", "SvPositionXEcefMeters",
+                                           "SvPositionYEcefMeters", "SvPositionZEcefMeters", "SvClockBiasMeters"},
+                                          {row, row + 1});
+    const int prn = static_cast<int>(m(0, 0));
+    const double t_sv_s = m(0, 1) * 1e-9;
+    const double weeks = std::floor(t_sv_s / kSecondsPerWeek);
+    const GpsTime t_sv{static_cast<int>(weeks), t_sv_s - weeks * kSecondsPerWeek};
+    const GpsEphemeris* eph = nearest_ephemeris(nav.gps, prn, t_sv);
+    ASSERT_NE(eph, nullptr) << "PRN " << prn;
+    // IS-GPS-200 20.3.3.3.3.1: t = t_sv - dt_sv, dt_sv evaluated at t (one iteration suffices).
+    double dt_sv = gps_clock_correction_l1(*eph, t_sv);
+    dt_sv = gps_clock_correction_l1(*eph, t_sv.plus(-dt_sv));
+    const Eigen::Vector3d r_sat = gps_satellite_position(*eph, t_sv.plus(-dt_sv));
+    const Eigen::Vector3d expected(m(0, 2), m(0, 3), m(0, 4));
+    worst_pos = std::max(worst_pos, (r_sat - expected).norm());
+    worst_clock = std::max(worst_clock, std::abs(units::kSpeedOfLight * dt_sv - m(0, 5)));
+    ++rows;
+  }
+  std::cout << "[ GNSS     ] " << rows << " GPS L1 rows: satellite position within " << worst_pos
+            << " m, clock within " << worst_clock << " m\n";
+  EXPECT_GT(rows, 10);
+  EXPECT_LT(worst_pos, 0.01);
+  EXPECT_LT(worst_clock, 0.01);
+}
+
+TEST(RinexNav, ReadsMixedRinex3GpsRecordsAndKlobuchar) {
+  const std::string path = kData + "/BRDM00DLR_S_20230730000_01D_MN.rnx";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
+  const RinexNav nav = read_rinex_nav(path);
+  EXPECT_EQ(nav.version_major, 3);
+  ASSERT_TRUE(nav.has_klobuchar);
+  EXPECT_DOUBLE_EQ(nav.ion_alpha[0], 2.6077e-08);
+  EXPECT_DOUBLE_EQ(nav.ion_beta[3], 1.3107e+05);
+  ASSERT_FALSE(nav.gps.empty());
+  // The file's first GPS record (G01, 2023-03-14 00:00:00).
+  const GpsEphemeris& g = nav.gps.front();
+  EXPECT_EQ(g.prn, 1);
+  EXPECT_DOUBLE_EQ(g.af0_s, 2.030883915722e-04);
+  EXPECT_DOUBLE_EQ(g.sqrt_a, 5.153655818939e+03);
+  EXPECT_EQ(g.toe.week, 2253);
+  EXPECT_DOUBLE_EQ(g.toe.tow_s, 1.728e5);
+  EXPECT_EQ(g.toc.week, 2253);
+  EXPECT_DOUBLE_EQ(g.toc.tow_s, 2 * 86400.0);  // Tuesday 00:00
+  for (const GpsEphemeris& e : nav.gps) EXPECT_GE(e.prn, 1);
+}
+
+TEST(RinexNav, RejectsMissingAndForeignFiles) {
+  EXPECT_THROW(read_rinex_nav("/nonexistent.nav"), DataError);
+  const std::string path = ::testing::TempDir() + "/not_rinex.txt";
+  { std::ofstream(path) << "hello\n"; }
+  EXPECT_THROW(read_rinex_nav(path), DataError);
+}
+
+}  // namespace
+}  // namespace sumonav::sensors
