@@ -51,6 +51,21 @@ double gps_clock_correction_l1(const GpsEphemeris& eph, const GpsTime& t) {
   return eph.af0_s + eph.af1 * dt + eph.af2_per_s * dt * dt + relativistic - eph.tgd_s;
 }
 
+Eigen::Vector3d gps_satellite_velocity(const GpsEphemeris& eph, const GpsTime& t) {
+  constexpr double kHalfStep = 1e-3;
+  return (gps_satellite_position(eph, t.plus(kHalfStep)) - gps_satellite_position(eph, t.plus(-kHalfStep))) /
+         (2.0 * kHalfStep);
+}
+
+double gps_clock_drift(const GpsEphemeris& eph, const GpsTime& t) {
+  const double dt = since(t, eph.toc);
+  const double a = eph.sqrt_a * eph.sqrt_a;
+  const double n = std::sqrt(kGpsMu / (a * a * a)) + eph.delta_n_radps;
+  const double ek = eccentric_anomaly(eph.m0_rad + n * since(t, eph.toe), eph.e);
+  const double ek_dot = n / (1.0 - eph.e * std::cos(ek));
+  return eph.af1 + 2.0 * eph.af2_per_s * dt + kGpsRelativityF * eph.e * eph.sqrt_a * std::cos(ek) * ek_dot;
+}
+
 const GpsEphemeris* nearest_ephemeris(const std::vector<GpsEphemeris>& all, int prn, const GpsTime& t) {
   const GpsEphemeris* best = nullptr;
   double best_dt = 4.0 * 3600.0;

@@ -33,11 +33,15 @@ TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
   const std::size_t signal = log.column_index("SignalType");
   double worst_pos = 0.0;
   double worst_clock = 0.0;
+  double worst_vel = 0.0;
+  double worst_drift = 0.0;
   int rows = 0;
   for (std::size_t row = 0; row < log.rows(); ++row) {
     if (log.cell(row, signal) != "GPS_L1") continue;
     const Eigen::MatrixXd m = log.numeric({"Svid", "ReceivedSvTimeNanosSinceGpsEpoch", "SvPositionXEcefMeters",
-                                           "SvPositionYEcefMeters", "SvPositionZEcefMeters", "SvClockBiasMeters"},
+                                           "SvPositionYEcefMeters", "SvPositionZEcefMeters", "SvClockBiasMeters",
+                                           "SvVelocityXEcefMetersPerSecond", "SvVelocityYEcefMetersPerSecond",
+                                           "SvVelocityZEcefMetersPerSecond", "SvClockDriftMetersPerSecond"},
                                           {row, row + 1});
     const int prn = static_cast<int>(m(0, 0));
     const double t_sv_s = m(0, 1) * 1e-9;
@@ -52,13 +56,19 @@ TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
     const Eigen::Vector3d expected(m(0, 2), m(0, 3), m(0, 4));
     worst_pos = std::max(worst_pos, (r_sat - expected).norm());
     worst_clock = std::max(worst_clock, std::abs(units::kSpeedOfLight * dt_sv - m(0, 5)));
+    const Eigen::Vector3d v_sat = gps_satellite_velocity(*eph, t_sv.plus(-dt_sv));
+    worst_vel = std::max(worst_vel, (v_sat - Eigen::Vector3d(m(0, 6), m(0, 7), m(0, 8))).norm());
+    worst_drift = std::max(worst_drift, std::abs(units::kSpeedOfLight * gps_clock_drift(*eph, t_sv.plus(-dt_sv)) - m(0, 9)));
     ++rows;
   }
   std::cout << "[ GNSS     ] " << rows << " GPS L1 rows: satellite position within " << worst_pos
-            << " m, clock within " << worst_clock << " m\n";
+            << " m, clock within " << worst_clock << " m, velocity within " << worst_vel
+            << " m/s, clock drift within " << worst_drift << " m/s\n";
   EXPECT_GT(rows, 10);
   EXPECT_LT(worst_pos, 0.01);
   EXPECT_LT(worst_clock, 0.01);
+  EXPECT_LT(worst_vel, 2e-3);  // measured 0.9 mm/s
+  EXPECT_LT(worst_drift, 1e-3);
 }
 
 TEST(RinexNav, ReadsMixedRinex3GpsRecordsAndKlobuchar) {

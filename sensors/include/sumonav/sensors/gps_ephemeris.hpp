@@ -42,6 +42,14 @@ inline constexpr double kGpsRelativityF = -4.442807633e-10;  ///< [s/sqrt(m)]
 /// Satellite position [m] at GPS time t, in the ECEF frame of time t (Table 20-IV).
 Eigen::Vector3d gps_satellite_position(const GpsEphemeris& eph, const GpsTime& t);
 
+/// Satellite velocity [m/s] at GPS time t in the ECEF frame: the time derivative of
+/// gps_satellite_position (central difference over +-1 ms, truncation below 1e-7 m/s).
+Eigen::Vector3d gps_satellite_velocity(const GpsEphemeris& eph, const GpsTime& t);
+
+/// Satellite clock drift d(dt_sv)/dt [s/s] at GPS time t, including the relativistic term's
+/// rate.
+double gps_clock_drift(const GpsEphemeris& eph, const GpsTime& t);
+
 /// Satellite clock correction dt_sv [s] at GPS time t, including the relativistic term,
 /// for an L1 C/A user (TGD applied: dt_sv(L1) = dt_sv - TGD).
 double gps_clock_correction_l1(const GpsEphemeris& eph, const GpsTime& t);
