@@ -43,4 +43,58 @@ double saastamoinen_delay_m(double lat_rad, double h_m, double elevation_rad, do
   return dry + wet;
 }
 
+namespace {
+
+// Niell (1996), Table 3: coefficients at latitudes 15, 30, 45, 60 and 75 degrees.
+struct Abc {
+  double a, b, c;
+};
+constexpr std::array<Abc, 5> kDryAverage{{{1.2769934e-3, 2.9153695e-3, 62.610505e-3},
+                                          {1.2683230e-3, 2.9152299e-3, 62.837393e-3},
+                                          {1.2465397e-3, 2.9288445e-3, 63.721774e-3},
+                                          {1.2196049e-3, 2.9022565e-3, 63.824265e-3},
+                                          {1.2045996e-3, 2.9024912e-3, 64.258455e-3}}};
+constexpr std::array<Abc, 5> kDryAmplitude{{{0.0, 0.0, 0.0},
+                                            {1.2709626e-5, 2.1414979e-5, 9.0128400e-5},
+                                            {2.6523662e-5, 3.0160779e-5, 4.3497037e-5},
+                                            {3.4000452e-5, 7.2562722e-5, 84.795348e-5},
+                                            {4.1202191e-5, 11.723375e-5, 170.37206e-5}}};
+constexpr std::array<Abc, 5> kWet{{{5.8021897e-4, 1.4275268e-3, 4.3472961e-2},
+                                   {5.6794847e-4, 1.5138625e-3, 4.6729510e-2},
+                                   {5.8118019e-4, 1.4572752e-3, 4.3908931e-2},
+                                   {5.9727542e-4, 1.5007428e-3, 4.4626982e-2},
+                                   {6.1641693e-4, 1.7599082e-3, 5.4736038e-2}}};
+constexpr Abc kHeight{2.53e-5, 5.49e-3, 1.14e-3};
+
+// Linear in latitude between the table rows, constant beyond 15 and 75 degrees.
+Abc interpolate(const std::array<Abc, 5>& table, double abs_lat_deg) {
+  const int i = static_cast<int>(abs_lat_deg / 15.0);
+  if (i < 1) return table[0];
+  if (i > 4) return table[4];
+  const double f = abs_lat_deg / 15.0 - i;
+  const Abc& lo = table[static_cast<std::size_t>(i - 1)];
+  const Abc& hi = table[static_cast<std::size_t>(i)];
+  return {lo.a + f * (hi.a - lo.a), lo.b + f * (hi.b - lo.b), lo.c + f * (hi.c - lo.c)};
+}
+
+// Marini's continued fraction, normalised to 1 at zenith.
+double marini(double sin_el, const Abc& k) {
+  return (1.0 + k.a / (1.0 + k.b / (1.0 + k.c))) / (sin_el + k.a / (sin_el + k.b / (sin_el + k.c)));
+}
+
+}  // namespace
+
+NiellMapping niell_mapping(double day_of_year, double lat_rad, double h_m, double elevation_rad) {
+  if (elevation_rad <= 0.0) return {0.0, 0.0};
+  const double sin_el = std::sin(elevation_rad);
+  const double season = (day_of_year - 28.0) / 365.25 + (lat_rad < 0.0 ? 0.5 : 0.0);
+  const double cos_season = std::cos(2.0 * kPi * season);
+  const double abs_lat_deg = std::abs(units::rad_to_deg(lat_rad));
+  const Abc avg = interpolate(kDryAverage, abs_lat_deg);
+  const Abc amp = interpolate(kDryAmplitude, abs_lat_deg);
+  const Abc dry{avg.a - amp.a * cos_season, avg.b - amp.b * cos_season, avg.c - amp.c * cos_season};
+  const double height_correction = (1.0 / sin_el - marini(sin_el, kHeight)) * h_m / 1e3;
+  return {marini(sin_el, dry) + height_correction, marini(sin_el, interpolate(kWet, abs_lat_deg))};
+}
+
 }  // namespace sumonav::sensors

@@ -20,4 +20,15 @@ double klobuchar_delay_l1_m(const std::array<double, 4>& alpha, const std::array
 /// height outside [-100, 10000] m or a satellite at or below the horizon.
 double saastamoinen_delay_m(double lat_rad, double h_m, double elevation_rad, double humidity);
 
+/// Niell (1996) mapping functions: slant/zenith delay ratios.
+struct NiellMapping {
+  double dry = 1.0;  ///< hydrostatic, with Niell's height correction
+  double wet = 1.0;
+};
+
+/// Niell mapping at fractional day of year `day_of_year` (1.0 = 1 January 00:00; the seasonal
+/// term is shifted half a year in the southern hemisphere), geodetic latitude [rad], height
+/// [m] and elevation [rad]. Both are 0 at or below the horizon.
+NiellMapping niell_mapping(double day_of_year, double lat_rad, double h_m, double elevation_rad);
+
 }  // namespace sumonav::sensors
