@@ -18,15 +18,24 @@ double eccentric_anomaly(double mean_anomaly, double e) {
   return ek;
 }
 
+// Corrected mean motion n [rad/s] and eccentric anomaly E_k [rad] at t (Table 20-IV).
+struct Anomaly {
+  double n;
+  double ek;
+};
+
+Anomaly anomaly_at(const GpsEphemeris& eph, const GpsTime& t) {
+  const double a = eph.sqrt_a * eph.sqrt_a;
+  const double n = std::sqrt(kGpsMu / (a * a * a)) + eph.delta_n_radps;
+  return {n, eccentric_anomaly(eph.m0_rad + n * since(t, eph.toe), eph.e)};
+}
+
 }  // namespace
 
 Eigen::Vector3d gps_satellite_position(const GpsEphemeris& eph, const GpsTime& t) {
   const double a = eph.sqrt_a * eph.sqrt_a;
-  const double n0 = std::sqrt(kGpsMu / (a * a * a));
   const double tk = since(t, eph.toe);
-  const double n = n0 + eph.delta_n_radps;
-  const double mk = eph.m0_rad + n * tk;
-  const double ek = eccentric_anomaly(mk, eph.e);
+  const double ek = anomaly_at(eph, t).ek;
   const double nu = std::atan2(std::sqrt(1.0 - eph.e * eph.e) * std::sin(ek), std::cos(ek) - eph.e);
   const double phi = nu + eph.omega_rad;
   const double s2 = std::sin(2.0 * phi);
@@ -44,10 +53,7 @@ Eigen::Vector3d gps_satellite_position(const GpsEphemeris& eph, const GpsTime& t
 
 double gps_clock_correction_l1(const GpsEphemeris& eph, const GpsTime& t) {
   const double dt = since(t, eph.toc);
-  const double a = eph.sqrt_a * eph.sqrt_a;
-  const double n = std::sqrt(kGpsMu / (a * a * a)) + eph.delta_n_radps;
-  const double ek = eccentric_anomaly(eph.m0_rad + n * since(t, eph.toe), eph.e);
-  const double relativistic = kGpsRelativityF * eph.e * eph.sqrt_a * std::sin(ek);
+  const double relativistic = kGpsRelativityF * eph.e * eph.sqrt_a * std::sin(anomaly_at(eph, t).ek);
   return eph.af0_s + eph.af1 * dt + eph.af2_per_s * dt * dt + relativistic - eph.tgd_s;
 }
 
@@ -59,11 +65,9 @@ Eigen::Vector3d gps_satellite_velocity(const GpsEphemeris& eph, const GpsTime& t
 
 double gps_clock_drift(const GpsEphemeris& eph, const GpsTime& t) {
   const double dt = since(t, eph.toc);
-  const double a = eph.sqrt_a * eph.sqrt_a;
-  const double n = std::sqrt(kGpsMu / (a * a * a)) + eph.delta_n_radps;
-  const double ek = eccentric_anomaly(eph.m0_rad + n * since(t, eph.toe), eph.e);
-  const double ek_dot = n / (1.0 - eph.e * std::cos(ek));
-  return eph.af1 + 2.0 * eph.af2_per_s * dt + kGpsRelativityF * eph.e * eph.sqrt_a * std::cos(ek) * ek_dot;
+  const Anomaly an = anomaly_at(eph, t);
+  const double ek_dot = an.n / (1.0 - eph.e * std::cos(an.ek));
+  return eph.af1 + 2.0 * eph.af2_per_s * dt + kGpsRelativityF * eph.e * eph.sqrt_a * std::cos(an.ek) * ek_dot;
 }
 
 const GpsEphemeris* nearest_ephemeris(const std::vector<GpsEphemeris>& all, int prn, const GpsTime& t) {
