@@ -94,14 +94,16 @@ int gps_minus_utc_s(const UtcTime& t) {
   return offset;
 }
 
-GpsTime gps_from_utc(const UtcTime& t) {
-  check_calendar(t, "");
-  const int leap = gps_minus_utc_s(t);
+GpsTime gps_from_calendar(const UtcTime& t) {
   const std::int64_t days = days_from_civil(t.year, t.month, t.day) - kGpsEpochDays;
-  const std::int64_t week = days / 7;
   const double tow = static_cast<double>(days % 7) * 86400.0 + t.hour * 3600.0 + t.minute * 60.0 +
                      t.second;
-  return GpsTime{static_cast<int>(week), 0.0}.plus(tow + leap);
+  return GpsTime{static_cast<int>(days / 7), 0.0}.plus(tow);
+}
+
+GpsTime gps_from_utc(const UtcTime& t) {
+  check_calendar(t, "");
+  return gps_from_calendar(t).plus(gps_minus_utc_s(t));
 }
 
 }  // namespace sumonav

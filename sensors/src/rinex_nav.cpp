@@ -28,12 +28,6 @@ double field(const std::string& line, std::size_t start, std::size_t width, cons
   return v;
 }
 
-GpsTime gps_calendar(int year, int month, int day, int hour, int minute, double second) {
-  const std::int64_t days = days_from_civil(year, month, day) - days_from_civil(1980, 1, 6);
-  const double tow = static_cast<double>(days % 7) * 86400.0 + hour * 3600.0 + minute * 60.0 + second;
-  return GpsTime{static_cast<int>(days / 7), 0.0}.plus(tow);
-}
-
 }  // namespace
 
 RinexNav read_rinex_nav(const std::string& path) {
@@ -97,7 +91,7 @@ RinexNav read_rinex_nav(const std::string& path) {
     const int hour = static_cast<int>(field(first, o + 6, 3, w));
     const int minute = static_cast<int>(field(first, o + 9, 3, w));
     const double second = field(first, o + 12, v3 ? 3 : 5, w);
-    e.toc = gps_calendar(year, month, day, hour, minute, second);
+    e.toc = gps_from_calendar({year, month, day, hour, minute, second});
     e.af0_s = field(first, head, 19, w);
     e.af1 = field(first, head + 19, 19, w);
     e.af2_per_s = field(first, head + 38, 19, w);

@@ -39,8 +39,7 @@ TEST(Atmosphere, KlobucharAndSaastamoinenMatchRtklibVectors) {
       // The epoch is GPS time: "YYYY-MM-DD hh:mm:ss" read without leap seconds.
       UtcTime t;
       std::sscanf(f[1].c_str(), "%d-%d-%d %d:%d:%lf", &t.year, &t.month, &t.day, &t.hour, &t.minute, &t.second);
-      const std::int64_t days = days_from_civil(t.year, t.month, t.day) - days_from_civil(1980, 1, 6);
-      const double tow = static_cast<double>(days % 7) * 86400.0 + t.hour * 3600.0 + t.minute * 60.0 + t.second;
+      const double tow = gps_from_calendar(t).tow_s;
       EXPECT_NEAR(klobuchar_delay_l1_m(alpha, beta, lat, lon, az, el, tow), expected, 1e-8) << line;
       ++klobuchar;
     } else {

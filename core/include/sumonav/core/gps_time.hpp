@@ -42,6 +42,10 @@ std::string format_utc_iso8601(const UtcTime& t);
 /// date before 1980-01-06.
 int gps_minus_utc_s(const UtcTime& t);
 
+/// GPS time of a calendar date and time already in the GPS time scale (as RINEX navigation
+/// epochs are): no leap seconds applied. The calendar fields are not checked.
+GpsTime gps_from_calendar(const UtcTime& calendar_in_gps_scale);
+
 /// GPS time of a UTC instant. Throws ConfigError for a date before 1980-01-06 or an invalid
 /// calendar date.
 GpsTime gps_from_utc(const UtcTime& t);
