@@ -1,0 +1,111 @@
+#pragma once
+// What one `sumonav run` produced, in the form the results layer summarises, stores and
+// draws: per vehicle and scheme, every scored outage with each method's errors against truth,
+// plus the tracks and the sky the report draws. Plain values (degrees for latitudes and
+// longitudes, metres, seconds), filled in by the pipeline (sim/) and read by the writers here.
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sumonav::results {
+
+/// One method's horizontal error over one outage. The statistics cover the output instants
+/// inside [start, start + duration); with no instant (the run or the truth did not cover the
+/// outage) `samples` is 0 and the statistics are NaN (written as null).
+struct MethodOutageMetrics {
+  double rms_2d_m = std::nan("");
+  double max_2d_m = std::nan("");
+  double end_2d_m = std::nan("");  ///< at the last output instant inside the outage
+  int samples = 0;
+  /// The 2D error at whole seconds into the outage (0, 1, 2, ... s; at most one value per
+  /// second, the first output instant at or after it), for the error-vs-time figures [m].
+  std::vector<double> error_1hz_m;
+};
+
+/// One scored outage of one vehicle under one scheme and satellite count.
+struct OutageResult {
+  int id = 0;                ///< 1-based position of the outage in the vehicle's list
+  std::string vehicle;
+  std::string scheme;        ///< "lc2d" or "tc3d"
+  double start_s = 0.0;      ///< scenario time [s]
+  double duration_s = 0.0;   ///< [s]
+  int visible_sats = 0;      ///< satellites the outage kept
+  std::string placed_by;     ///< "explicit", or the condition that placed it ("high_speed", ...)
+  double mean_speed_mps = std::nan("");  ///< the truth's mean horizontal speed inside the outage
+  std::optional<MethodOutageMetrics> kf;      ///< absent when the scenario does not run the KF
+  std::optional<MethodOutageMetrics> kf_pci;  ///< absent when it does not run KF-PCI
+};
+
+/// A horizontal track sampled at the scenario's track rate.
+struct TrackPoint {
+  double t_s = 0.0;
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  int outage = 0;  ///< id of the outage the instant falls in, 0 outside every outage
+};
+
+struct Track {
+  std::string vehicle;
+  std::string scheme;   ///< "" for the truth
+  std::string method;   ///< "truth", "kf" or "kf_pci"
+  int visible_sats = -1;  ///< the satellite-count variant the track comes from; -1 for the truth
+  std::vector<TrackPoint> points;
+};
+
+/// One satellite's path across one vehicle's sky, for the sky plot.
+struct SkyPoint {
+  double t_s = 0.0;
+  double azimuth_deg = 0.0;    ///< clockwise from north
+  double elevation_deg = 0.0;
+  /// "los", "nlos", "blocked", "below_mask", "weak", "no_signal" or "outage"
+  std::string label;
+};
+
+struct SkyTrack {
+  int prn = 0;
+  std::vector<SkyPoint> points;
+};
+
+/// A road of the network as a polyline, for the map.
+struct RoadLine {
+  std::vector<std::pair<double, double>> lat_lon_deg;
+};
+
+/// Per vehicle: how its drive and its navigation went outside the outages.
+struct VehicleResult {
+  std::string vehicle;
+  double start_s = 0.0;      ///< first truth instant [s]
+  double end_s = 0.0;        ///< last truth instant [s]
+  double nav_start_s = std::nan("");  ///< the filters' start (first moving fix), NaN if none
+  long long gnss_epochs = 0;
+  long long fixes = 0;       ///< receiver fixes (before study outages)
+  double distance_m = 0.0;   ///< truth path length
+  /// "" when the vehicle ran; otherwise why it was not scored (e.g. "no valid fix while moving").
+  std::string skipped_reason;
+};
+
+/// Everything the writers need from one run.
+struct RunResults {
+  std::string scenario;      ///< its name
+  std::string scenario_file;
+  std::uint64_t seed = 0;
+  std::string start_utc;     ///< ISO 8601
+  int gps_week = 0;
+  double gps_tow_s = 0.0;
+  double duration_s = 0.0;
+  std::string imu_preset;
+  std::vector<std::string> schemes;  ///< in the order the scenario lists them
+  std::vector<std::string> methods;  ///< "kf", "kf_pci" (the ones run)
+  std::vector<VehicleResult> vehicles;
+  /// Every outage result, ordered by (scheme, vehicle order, id, visible_sats descending).
+  std::vector<OutageResult> outages;
+  std::vector<Track> tracks;
+  std::string sky_vehicle;   ///< whose sky is drawn
+  std::vector<SkyTrack> sky;
+  std::vector<RoadLine> roads;
+};
+
+}  // namespace sumonav::results
