@@ -7,5 +7,6 @@ sumonav_module(maps
     src/net_location.cpp src/net_projection.cpp
     src/footprint_ring.cpp src/xml_scanner.cpp src/building_polygons.cpp src/building_map.cpp
     src/building_reflection.cpp
+    src/road_shapes.cpp
   DEPS sumonav::core
   PRIVATE_DEPS GeographicLib::GeographicLib)

@@ -1,2 +1,11 @@
-# Metrics, outage tables, SQLite store and report: code arrives with the end-to-end issue.
-sumonav_module(results DEPS sumonav::core)
+# The results layer: summary.json, outages.csv, results.sqlite, tracks.geojson and the
+# self-contained report.html of a run (docs/results.md).
+find_package(SQLite3 REQUIRED)
+
+sumonav_module(results
+  SOURCES
+    src/outage_statistics.cpp src/run_summary.cpp src/results_store.cpp src/tracks_geojson.cpp
+    src/html_text.cpp src/svg_plot.cpp src/svg_map.cpp src/svg_charts.cpp src/svg_sky.cpp
+    src/report_tables.cpp src/report_html.cpp
+  DEPS sumonav::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS SQLite::SQLite3)

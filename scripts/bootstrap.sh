@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # GNSS export round trip: rnx2rtkp reads our RINEX files (tests/sensors/rtklib_round_trip_test)
   rtklib
+  # the report test renders report.html in a real browser (tests/results/report_browser_test)
+  chromium
 )
 
 missing=()

@@ -16,12 +16,11 @@
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/geodesy.hpp"
 #include "sumonav/core/units.hpp"
-#include "sumonav/nav/lc2d_kf_pci.hpp"
-#include "sumonav/nav/tc3d_kf_pci.hpp"
 #include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/gnss_fix.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
 #include "sumonav/sensors/sensor_log_reader.hpp"
+#include "sumonav/sim/nav_session.hpp"
 
 namespace sumonav::cli {
 namespace {
@@ -59,131 +58,22 @@ OutageSpec parse_outage(const std::string& text) {
   return o;
 }
 
-// One GNSS epoch as the filters get it: the observations that survive the outages, and the
-// receiver fix (recomputed from them when the log has observations).
-struct ReplayEpoch {
-  double t_s = 0.0;
-  GnssEpoch obs;
-  GnssFix fix;
-  int outage = -1;  // index into the outage list, -1 outside every outage
-};
-
-int outage_at(const std::vector<OutageSpec>& outages, double t_s) {
-  for (std::size_t i = 0; i < outages.size(); ++i) {
-    if (t_s >= outages[i].start_s && t_s < outages[i].start_s + outages[i].duration_s) return static_cast<int>(i);
-  }
-  return -1;
-}
-
-std::vector<ReplayEpoch> gnss_input(const std::optional<sensors::FixLog>& fixes,
-                                    const std::optional<sensors::ObsLog>& obs,
-                                    const std::vector<OutageSpec>& outages) {
-  std::vector<ReplayEpoch> out;
-  if (obs) {
-    Eigen::Vector3d last = Eigen::Vector3d::Zero();
-    for (const GnssEpoch& e : obs->epochs) {
-      ReplayEpoch r;
-      r.t_s = e.t_s;
-      r.obs = e;
-      r.outage = outage_at(outages, e.t_s);
-      if (r.outage >= 0) {
-        // The N highest satellites stay, as the seed's partial outages keep them.
-        std::vector<GnssSatObservation>& v = r.obs.observations;
-        std::stable_sort(v.begin(), v.end(), [](const GnssSatObservation& a, const GnssSatObservation& b) {
-          return a.elevation_rad > b.elevation_rad;
-        });
-        if (static_cast<int>(v.size()) > outages[static_cast<std::size_t>(r.outage)].visible) {
-          v.resize(static_cast<std::size_t>(outages[static_cast<std::size_t>(r.outage)].visible));
-        }
-        std::sort(v.begin(), v.end(), [](const GnssSatObservation& a, const GnssSatObservation& b) { return a.prn < b.prn; });
-      }
-      r.fix = sensors::receiver_fix(r.obs.observations, last, sensors::GnssConfig{}.max_pdop);
-      if (r.fix.valid) last = geodetic_to_ecef(r.fix.position);
-      r.obs.fix = r.fix;
-      out.push_back(std::move(r));
-    }
-    return out;
-  }
-  for (const sensors::TimedFix& f : fixes->fixes) {
-    ReplayEpoch r;
-    r.t_s = f.t_s;
-    r.fix = f.fix;
-    r.outage = outage_at(outages, f.t_s);
-    // A fix log cannot lose single satellites: an outage with fewer than 4 removes the fix.
-    if (r.outage >= 0 && outages[static_cast<std::size_t>(r.outage)].visible < 4) r.fix.valid = false;
-    out.push_back(r);
-  }
-  return out;
-}
-
-// The methods share one interface so the loop below treats LC and TC, KF and KF-PCI alike.
-class Method {
- public:
-  virtual ~Method() = default;
-  virtual void start(const NavSolution& s, double speed, const GnssFix& fix) = 0;
-  virtual void imu(const ImuSample& m) = 0;
-  virtual void odometer(const OdoSample& m) = 0;
-  virtual void gnss(const ReplayEpoch& e) = 0;
-  virtual NavSolution solution() const = 0;
-};
-
-// The update records are not kept by replay (the filters' rings would overwrite them anyway);
-// they are drained each epoch.
-nav::Lc2dFilter::RecordRing& records_of(nav::Lc2dFilter& f) { return f.records(); }
-nav::Lc2dFilter::RecordRing& records_of(nav::Lc2dKfPci& f) { return f.kf().records(); }
-nav::Tc3dFilter::RecordRing& records_of(nav::Tc3dFilter& f) { return f.records(); }
-nav::Tc3dFilter::RecordRing& records_of(nav::Tc3dKfPci& f) { return f.filter().records(); }
-
-/// One filter behind the Method interface; kTight: it takes observations (TC), else fixes.
-template <class Filter, bool kTight>
-class FilterMethod final : public Method {
- public:
-  template <class... Configs>
-  explicit FilterMethod(const Configs&... configs) : f_(configs...) {}
-  void start(const NavSolution& s, double speed, const GnssFix& fix) override {
-    if constexpr (kTight) {
-      f_.initialize(s, speed, fix.clock_bias_m, fix.clock_drift_mps);
-    } else {
-      f_.initialize(s, speed);
-    }
-  }
-  void imu(const ImuSample& m) override { f_.on_imu(m); }
-  void odometer(const OdoSample& m) override { f_.on_odometer(m); }
-  void gnss(const ReplayEpoch& e) override {
-    if constexpr (kTight) {
-      f_.on_gnss(e.obs);
-    } else {
-      f_.on_gnss_fix(e.t_s, e.fix);
-    }
-    records_of(f_).clear();
-  }
-  NavSolution solution() const override { return f_.solution(); }
-
- private:
-  Filter f_;
-};
-
-using LcKf = FilterMethod<nav::Lc2dFilter, false>;
-using LcKfPci = FilterMethod<nav::Lc2dKfPci, false>;
-using TcKf = FilterMethod<nav::Tc3dFilter, true>;
-using TcKfPci = FilterMethod<nav::Tc3dKfPci, true>;
-
-// Linear interpolation of the truth's position at t (nullopt outside it).
-std::optional<Eigen::Vector3d> truth_ecef_at(const sensors::TruthLog& truth, double t_s, std::size_t& cursor) {
+// The truth at t_s, linear between the log's samples (nullopt outside it).
+std::optional<TruthSample> truth_at(const sensors::TruthLog& truth, double t_s, std::size_t& cursor) {
   const std::vector<TruthSample>& v = truth.samples;
   if (v.empty() || t_s < v.front().t_s || t_s > v.back().t_s) return std::nullopt;
   while (cursor + 1 < v.size() && v[cursor + 1].t_s < t_s) ++cursor;
-  if (cursor + 1 >= v.size()) return geodetic_to_ecef(v.back().position);
-  const double f = (t_s - v[cursor].t_s) / (v[cursor + 1].t_s - v[cursor].t_s);
-  return (1.0 - f) * geodetic_to_ecef(v[cursor].position) + f * geodetic_to_ecef(v[cursor + 1].position);
+  if (cursor + 1 >= v.size()) return v.back();
+  const TruthSample& p = v[cursor];
+  const TruthSample& q = v[cursor + 1];
+  const double f = (t_s - p.t_s) / (q.t_s - p.t_s);
+  if (f == 0.0) return p;
+  TruthSample t = p;
+  t.t_s = t_s;
+  t.position = ecef_to_geodetic((1.0 - f) * geodetic_to_ecef(p.position) + f * geodetic_to_ecef(q.position));
+  t.v_enu = (1.0 - f) * p.v_enu + f * q.v_enu;
+  return t;
 }
-
-struct OutageScore {
-  double sum2 = 0.0;
-  double max = 0.0;
-  double end = 0.0;
-  int n = 0;
-};
 
 constexpr const char* kNavHeader =
     "t_s,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,azimuth_deg,outage,err_2d_m\n";
@@ -266,52 +156,22 @@ int run_replay(const std::vector<std::string>& args) {
   }
   if (fixes) for (const std::string& line : fixes->warnings) std::cerr << "warning: " << line << "\n";
   if (obs) for (const std::string& line : obs->warnings) std::cerr << "warning: " << line << "\n";
-  const std::vector<ReplayEpoch> epochs = gnss_input(fixes, obs, outages);
 
-  // Start at the first fix outside the outages with the vehicle moving, so that the GNSS
-  // velocity gives the azimuth.
-  constexpr double kStartSpeed_mps = 3.0;
-  std::size_t first = epochs.size();
-  for (std::size_t i = 0; i < epochs.size(); ++i) {
-    const GnssFix& f = epochs[i].fix;
-    if (epochs[i].outage < 0 && f.valid && f.velocity_valid && std::hypot(f.v_enu.x(), f.v_enu.y()) >= kStartSpeed_mps &&
-        epochs[i].t_s >= imu.samples.front().t_s) {
-      first = i;
-      break;
-    }
-  }
-  if (first == epochs.size()) {
-    throw DataError(obs ? a["gnss-obs"].as<std::string>() : a["gnss-fix"].as<std::string>(),
-                    "no valid fix with the vehicle moving (>= 3 m/s) outside the outages: nothing to start from");
-  }
-  const GnssFix& f0 = epochs[first].fix;
-  NavSolution start;
-  start.t_s = epochs[first].t_s;
-  start.position = f0.position;
-  start.v_enu = f0.v_enu;
-  start.azimuth_rad = std::atan2(f0.v_enu.x(), f0.v_enu.y());
-  if (start.azimuth_rad < 0.0) start.azimuth_rad += 2.0 * units::kPi;
-  const double start_speed = std::hypot(f0.v_enu.x(), f0.v_enu.y());
+  sim::NavSessionConfig config;
+  config.lc2d = scheme == "lc2d";
+  config.tc3d = scheme == "tc3d";
+  config.kf = method != "kf-pci";
+  config.kf_pci = method != "kf";
+  config.output_rate_hz = rate_hz;
+  config.imu_step_s = imu.step_s;
+  config.max_pdop = sensors::GnssConfig{}.max_pdop;
+  std::vector<sim::NavOutage> nav_outages;
+  for (const OutageSpec& w : outages) nav_outages.push_back({w.start_s, w.duration_s, {w.visible}});
+  sim::NavSession session(config, nav_outages, imu_path);
 
   std::vector<std::string> names;
-  std::vector<std::unique_ptr<Method>> methods;
-  for (const std::string& m : {std::string("kf"), std::string("kf-pci")}) {
-    if (method != "both" && method != m) continue;
-    names.push_back(m);
-    if (scheme == "lc2d") {
-      if (m == "kf") {
-        methods.push_back(std::make_unique<LcKf>(nav::Lc2dConfig{}));
-      } else {
-        methods.push_back(std::make_unique<LcKfPci>(nav::Lc2dConfig{}, nav::PciAidingConfig{}));
-      }
-    } else if (m == "kf") {
-      methods.push_back(std::make_unique<TcKf>(nav::Tc3dConfig{}));
-    } else {
-      methods.push_back(std::make_unique<TcKfPci>(nav::Tc3dKfPciConfig{}));
-    }
-  }
-  for (auto& m : methods) m->start(start, start_speed, f0);
-
+  if (config.kf) names.emplace_back("kf");
+  if (config.kf_pci) names.emplace_back("kf-pci");
   StagedDirectory dir(out, "--out");
   std::vector<std::ofstream> files;
   for (const std::string& m : names) {
@@ -320,108 +180,99 @@ int run_replay(const std::vector<std::string>& args) {
     if (!files.back()) throw Error("cannot create '" + path + "'");
     files.back() << kNavHeader;
   }
-  std::vector<std::vector<OutageScore>> scores(methods.size(), std::vector<OutageScore>(outages.size()));
-  std::vector<OutageScore> aided(methods.size());
-  std::size_t odo_next = 0;
-  std::size_t epoch_next = first + 1;
-  std::size_t truth_cursor = 0;
-  std::size_t epochs_in_gaps = 0;
-  const double out_step = 1.0 / rate_hz;
-  long long out_index = 0;  // output instants start + k / rate, computed, never accumulated
+  // Error while GNSS is available, per method (outside every outage).
+  std::vector<double> aided_sum2(names.size(), 0.0);
+  std::vector<long long> aided_n(names.size(), 0);
   std::string line;
-  while (odo_next < odo.samples.size() && odo.samples[odo_next].t_s <= start.t_s + 1e-9) {
-    for (auto& m : methods) m->odometer(odo.samples[odo_next]);
-    ++odo_next;
-  }
-  for (const ImuSample& s : imu.samples) {
-    if (s.t_s < start.t_s - 1e-9) continue;
-    while (odo_next < odo.samples.size() && odo.samples[odo_next].t_s <= s.t_s + 1e-9) {
-      for (auto& m : methods) m->odometer(odo.samples[odo_next]);
-      ++odo_next;
+  session.set_row_sink([&](const sim::NavRow& r) {
+    const std::size_t k = r.method == "kf" || names.size() == 1 ? 0 : 1;
+    const NavSolution& n = *r.solution;
+    line.clear();
+    for (const double v : {n.t_s, rad_to_deg(n.position.lat_rad), rad_to_deg(n.position.lon_rad), n.position.h_m,
+                           n.v_enu.x(), n.v_enu.y(), n.v_enu.z(), rad_to_deg(n.roll_rad), rad_to_deg(n.pitch_rad),
+                           rad_to_deg(n.azimuth_rad), static_cast<double>(r.outage)}) {
+      line += format_number(v);
+      line += ',';
     }
-    for (auto& m : methods) m->imu(s);
-    while (epoch_next < epochs.size() && epochs[epoch_next].t_s <= s.t_s + 1e-6) {
-      // The filters take an epoch at their own time; one that fell into a tolerated IMU gap
-      // would be fused at the wrong time and is skipped instead (counted, reported).
-      if (s.t_s - epochs[epoch_next].t_s <= 0.5 * imu.step_s + 1e-6) {
-        for (auto& m : methods) m->gnss(epochs[epoch_next]);
+    if (!std::isnan(r.err_2d_m)) {
+      line += format_number(r.err_2d_m);
+      if (r.outage == 0) {
+        aided_sum2[k] += r.err_2d_m * r.err_2d_m;
+        ++aided_n[k];
+      }
+    }
+    line += '\n';
+    files[k] << line;
+  });
+
+  std::size_t odo_next = 0;
+  std::size_t gnss_next = 0;
+  std::size_t truth_cursor = 0;
+  const std::size_t gnss_count = obs ? obs->epochs.size() : fixes->fixes.size();
+  const auto gnss_time = [&](std::size_t i) { return obs ? obs->epochs[i].t_s : fixes->fixes[i].t_s; };
+  for (const ImuSample& m : imu.samples) {
+    while (odo_next < odo.samples.size() && odo.samples[odo_next].t_s <= m.t_s + 1e-9) {
+      session.on_odometer(odo.samples[odo_next++]);
+    }
+    while (gnss_next < gnss_count && gnss_time(gnss_next) <= m.t_s + 1e-6) {
+      if (obs) {
+        session.on_gnss(obs->epochs[gnss_next]);
       } else {
-        ++epochs_in_gaps;
+        GnssEpoch e;
+        e.t_s = fixes->fixes[gnss_next].t_s;
+        e.fix = fixes->fixes[gnss_next].fix;
+        session.on_gnss(e, false);
       }
-      ++epoch_next;
+      ++gnss_next;
     }
-    if (s.t_s + 1e-9 < start.t_s + static_cast<double>(out_index) * out_step) continue;
-    out_index = static_cast<long long>(std::floor((s.t_s - start.t_s) / out_step + 1e-6)) + 1;
-    const int outage = outage_at(outages, s.t_s);
-    const std::optional<Eigen::Vector3d> r_true = truth ? truth_ecef_at(*truth, s.t_s, truth_cursor) : std::nullopt;
-    for (std::size_t k = 0; k < methods.size(); ++k) {
-      const NavSolution n = methods[k]->solution();
-      double err = std::nan("");
-      if (r_true) {
-        const Eigen::Matrix3d c = rot_ecef_to_enu(n.position.lat_rad, n.position.lon_rad);
-        const Eigen::Vector3d d = c * (geodetic_to_ecef(n.position) - *r_true);
-        err = std::hypot(d.x(), d.y());
-        OutageScore& sc = outage >= 0 ? scores[k][static_cast<std::size_t>(outage)] : aided[k];
-        sc.sum2 += err * err;
-        sc.max = std::max(sc.max, err);
-        sc.end = err;
-        ++sc.n;
-      }
-      line.clear();
-      for (const double v : {s.t_s, rad_to_deg(n.position.lat_rad), rad_to_deg(n.position.lon_rad), n.position.h_m,
-                             n.v_enu.x(), n.v_enu.y(), n.v_enu.z(), rad_to_deg(n.roll_rad), rad_to_deg(n.pitch_rad),
-                             rad_to_deg(n.azimuth_rad), static_cast<double>(outage + 1)}) {
-        line += format_number(v);
-        line += ',';
-      }
-      if (!std::isnan(err)) line += format_number(err);
-      line += '\n';
-      files[k] << line;
-    }
+    const std::optional<TruthSample> t = truth ? truth_at(*truth, m.t_s, truth_cursor) : std::nullopt;
+    session.on_imu(m, t ? &*t : nullptr);
+  }
+  if (!session.started()) {
+    throw DataError(obs ? a["gnss-obs"].as<std::string>() : a["gnss-fix"].as<std::string>(),
+                    "no valid fix with the vehicle moving (>= 3 m/s) outside the outages: nothing to start from");
   }
   for (std::size_t k = 0; k < files.size(); ++k) {
     files[k].flush();
     if (!files[k]) throw Error("cannot write '" + dir.file("nav_" + scheme + "_" + names[k] + ".csv") + "' (disk full?)");
   }
 
-  nlohmann::json summary = {{"scheme", scheme}, {"methods", names}, {"start_s", start.t_s}, {"imu", imu_path}};
+  nlohmann::json summary = {{"scheme", scheme}, {"methods", names}, {"start_s", session.start_s()}, {"imu", imu_path}};
   if (truth) {
+    const std::vector<results::OutageResult> scored = session.outage_results();
     std::string csv = "outage,start_s,duration_s,visible_sats,method,rms_2d_m,max_2d_m,end_2d_m,samples\n";
     nlohmann::json list = nlohmann::json::array();
     std::printf("%-3s %8s %6s %4s", "id", "start_s", "dur_s", "vis");
     for (const std::string& m : names) std::printf("  %-7s rms/max/end [m]     ", m.c_str());
     std::printf("\n");
-    for (std::size_t i = 0; i < outages.size(); ++i) {
-      nlohmann::json item = {{"id", i + 1},
-                             {"start_s", outages[i].start_s},
-                             {"duration_s", outages[i].duration_s},
-                             {"visible_sats", outages[i].visible}};
-      std::printf("%-3zu %8.1f %6.1f %4d", i + 1, outages[i].start_s, outages[i].duration_s, outages[i].visible);
-      for (std::size_t k = 0; k < methods.size(); ++k) {
-        const OutageScore& sc = scores[k][i];
-        const double rms = sc.n > 0 ? std::sqrt(sc.sum2 / sc.n) : std::nan("");
+    for (const results::OutageResult& x : scored) {
+      nlohmann::json item = {{"id", x.id}, {"start_s", x.start_s}, {"duration_s", x.duration_s}, {"visible_sats", x.visible_sats}};
+      std::printf("%-3d %8.1f %6.1f %4d", x.id, x.start_s, x.duration_s, x.visible_sats);
+      for (const std::string& m : names) {
+        const results::MethodOutageMetrics& sc = m == "kf" ? *x.kf : *x.kf_pci;
         // An outage the run or the truth does not cover has no statistics (null, not 0).
-        const auto stat = [&](double v) { return sc.n > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
-        item[names[k] == "kf" ? "kf" : "kf_pci"] = {
-            {"rms_2d_m", stat(rms)}, {"max_2d_m", stat(sc.max)}, {"end_2d_m", stat(sc.end)}, {"samples", sc.n}};
-        csv += std::to_string(i + 1) + "," + format_number(outages[i].start_s) + "," +
-               format_number(outages[i].duration_s) + "," + std::to_string(outages[i].visible) + "," + names[k] + "," +
-               (sc.n > 0 ? format_number(rms) + "," + format_number(sc.max) + "," + format_number(sc.end)
-                         : std::string(",,")) +
-               "," + std::to_string(sc.n) + "\n";
-        std::printf("  %7.2f / %7.2f / %7.2f", rms, sc.max, sc.end);
+        const auto stat = [&](double v) { return sc.samples > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        item[m == "kf" ? "kf" : "kf_pci"] = {{"rms_2d_m", stat(sc.rms_2d_m)}, {"max_2d_m", stat(sc.max_2d_m)},
+                                             {"end_2d_m", stat(sc.end_2d_m)}, {"samples", sc.samples}};
+        csv += std::to_string(x.id) + "," + format_number(x.start_s) + "," + format_number(x.duration_s) + "," +
+               std::to_string(x.visible_sats) + "," + m + "," +
+               (sc.samples > 0 ? format_number(sc.rms_2d_m) + "," + format_number(sc.max_2d_m) + "," +
+                                     format_number(sc.end_2d_m)
+                               : std::string(",,")) +
+               "," + std::to_string(sc.samples) + "\n";
+        std::printf("  %7.2f / %7.2f / %7.2f", sc.rms_2d_m, sc.max_2d_m, sc.end_2d_m);
       }
       std::printf("\n");
       list.push_back(item);
     }
     summary["outages"] = list;
-    for (std::size_t k = 0; k < methods.size(); ++k) {
-      const OutageScore& sc = aided[k];
+    for (std::size_t k = 0; k < names.size(); ++k) {
       summary["gnss_available_rms_2d_m"][names[k]] =
-          sc.n > 0 ? nlohmann::json(std::sqrt(sc.sum2 / sc.n)) : nlohmann::json(nullptr);
+          aided_n[k] > 0 ? nlohmann::json(std::sqrt(aided_sum2[k] / static_cast<double>(aided_n[k]))) : nlohmann::json(nullptr);
     }
     write_file_atomically(dir.file("outages.csv"), csv);
   }
+  const long long epochs_in_gaps = session.epochs_skipped_in_imu_gaps();
   summary["gnss_epochs_skipped_in_imu_gaps"] = epochs_in_gaps;
   if (epochs_in_gaps > 0) {
     std::cerr << "warning: " << epochs_in_gaps << " GNSS epochs fell into IMU gaps and were not used\n";

@@ -17,9 +17,6 @@
 #include "commands.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
-#include "sumonav/maps/building_polygons.hpp"
-#include "sumonav/maps/net_location.hpp"
-#include "sumonav/maps/net_projection.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 #include "sumonav/sensors/nmea_writer.hpp"
 #include "sumonav/sensors/rinex_nav_writer.hpp"
@@ -27,6 +24,7 @@
 #include "sumonav/sensors/sensor_csv.hpp"
 #include "sumonav/sensors/tracking_noise.hpp"
 #include "sumonav/sim/vehicle_sensors.hpp"
+#include "scenario_environment.hpp"
 #include "traffic_input.hpp"
 #include "truth_csv.hpp"
 
@@ -42,14 +40,6 @@ std::ofstream open_output(const std::string& path) {
 void close_output(std::ofstream& out, const std::string& path) {
   out.flush();
   if (!out) throw Error("cannot write '" + path + "' (disk full?)");
-}
-
-// The scenario's area: the middle of the network's converted boundary.
-Geodetic region_centre(const std::string& net_file, const maps::NetProjection& projection) {
-  const maps::NetLocation loc = maps::parse_net_location(read_file(net_file), net_file);
-  const double x = 0.5 * (loc.conv_boundary_m[0] + loc.conv_boundary_m[2]);
-  const double y = 0.5 * (loc.conv_boundary_m[1] + loc.conv_boundary_m[3]);
-  return projection.to_geodetic(x, y, 0.0);
 }
 
 // The ephemerides a receiver can use during the scenario (toe within 4 h of its span).
@@ -147,6 +137,30 @@ void print_fields() {
   print_table("gnss (besides constellation, canyon and errors)", sensors::gnss_fields(), {{"", sensors::GnssConfig{}}});
 }
 
+// The scenario's explicit outages applied inside the receiver. Several visible counts and
+// auto-placed outages are study variants scored by `sumonav run`, not sensor-level windows.
+std::vector<sensors::OutageWindow> receiver_windows(const scenarios::Scenario& s) {
+  if (!s.auto_outages.empty()) {
+    throw ConfigError(s.source, "auto-placed outages ('auto:' in outages) need 'sumonav run'; "
+                                "'sumonav sensors' applies only explicit windows and zones");
+  }
+  std::vector<sensors::OutageWindow> out;
+  for (const scenarios::StudyOutage& o : s.outages) {
+    if (o.visible.size() != 1) {
+      throw ConfigError(s.source, "the outage at " + shown(o.start_s) + " s lists " + std::to_string(o.visible.size()) +
+                                      " visible counts; several counts need 'sumonav run' ('sumonav sensors' "
+                                      "applies one count per window)");
+    }
+    sensors::OutageWindow w;
+    w.start_s = o.start_s;
+    w.duration_s = o.duration_s;
+    w.visible = o.visible.front();
+    w.selection = o.selection;
+    out.push_back(w);
+  }
+  return out;
+}
+
 }  // namespace
 
 int run_sensors(const std::vector<std::string>& args) {
@@ -184,38 +198,12 @@ int run_sensors(const std::vector<std::string>& args) {
   check_writable_target(out, "--out");
 
   const scenarios::Scenario s = scenarios::load_scenario(input);
+  const std::vector<sensors::OutageWindow> windows = receiver_windows(s);
   const TrafficInput in = traffic_input(s, vehicles);
-  const std::string net_file = s.traffic.net_file.empty() ? maps::net_file_of_sumocfg(s.traffic.sumocfg) : s.traffic.net_file;
-  const maps::NetProjection projection = maps::NetProjection::from_net_file(net_file, s.traffic.origin);
-
-  std::unique_ptr<maps::BuildingMap> buildings;
-  nlohmann::json building_report = nullptr;
-  if (!s.buildings.empty() && s.gnss.canyon) {
-    maps::BuildingReadOptions options;
-    options.projection = &projection;
-    maps::BuildingFile file = maps::read_building_polygons(s.buildings, options);
-    const maps::BuildingLoadReport& r = file.report;
-    building_report = {{"file", s.buildings}, {"buildings", r.buildings_kept}, {"missing_height", r.missing_height.size()},
-                       {"zero_area_dropped", r.zero_area.size()}, {"self_intersecting", r.self_intersecting.size()}};
-    std::cout << "buildings: " << r.buildings_kept << " from " << s.buildings;
-    if (!r.missing_height.empty()) std::cout << ", " << r.missing_height.size() << " without a height (default used)";
-    if (!r.zero_area.empty()) std::cout << ", " << r.zero_area.size() << " zero-area footprints dropped";
-    if (!r.self_intersecting.empty()) std::cout << ", " << r.self_intersecting.size() << " self-intersecting kept";
-    std::cout << "\n";
-    buildings = std::make_unique<maps::BuildingMap>(std::move(file.buildings));
-  }
-  const sensors::CanyonVisibility canyon(projection, buildings.get());
-  const sensors::OutageSchedule outages(s.outage_windows, s.outage_zones, s.seed, s.source);
-  const sensors::SatelliteSky sky(s.gnss.constellation, s.gnss.receiver, s.start_gps, s.duration_s,
-                                  region_centre(net_file, projection), RngStream::derive(s.seed, 0, 0, "gnss-space"));
-  sim::SensorSuite suite;
-  suite.imu = s.sensors.imu;
-  suite.odometer = s.sensors.odometer;
-  suite.gnss = s.gnss.receiver;
-  suite.sky = &sky;
-  suite.canyon = &canyon;
-  suite.outages = &outages;
-  suite.seed = s.seed;
+  const ScenarioEnvironment env(s, windows);
+  if (!env.building_summary().empty()) std::cout << env.building_summary() << "\n";
+  const nlohmann::json& building_report = env.building_report();
+  const sim::SensorSuite suite = env.suite(s);
 
   StagedDirectory dir(out, "--out");
   const int leap_s = gps_minus_utc_s(s.start_utc);

@@ -14,5 +14,7 @@ int run_truth(const std::vector<std::string>& args);
 int run_record(const std::vector<std::string>& args);
 int run_sensors(const std::vector<std::string>& args);
 int run_replay(const std::vector<std::string>& args);
+int run_validate(const std::vector<std::string>& args);
+int run_run(const std::vector<std::string>& args);
 
 }  // namespace sumonav::cli

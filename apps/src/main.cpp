@@ -19,7 +19,9 @@ constexpr const char* kUsage =
     "usage: sumonav <command> [options]      sumonav <command> --help\n"
     "\n"
     "commands:\n"
-    "  demo          PCI on a record generated from a known nonlinear system (main job for now)\n"
+    "  run           a scenario end to end: SUMO, sensors, KF vs KF-PCI per outage, report.html\n"
+    "  validate      check a scenario file and print what it resolves to\n"
+    "  demo          PCI on a record generated from a known nonlinear system\n"
     "  pci fit       identify a parallel-cascade model from a CSV record\n"
     "  pci predict   evaluate a saved parallel-cascade model on a CSV record\n"
     "  truth         exact truth trajectories of SUMO-driven vehicles (CSV + GeoJSON)\n"
@@ -53,6 +55,8 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "record") return sumonav::cli::run_record(rest);
   if (cmd == "sensors") return sumonav::cli::run_sensors(rest);
   if (cmd == "replay") return sumonav::cli::run_replay(rest);
+  if (cmd == "validate") return sumonav::cli::run_validate(rest);
+  if (cmd == "run") return sumonav::cli::run_run(rest);
   throw sumonav::cli::UsageError("sumonav", "unknown command '" + cmd + "'");
 }
 

@@ -96,7 +96,8 @@ std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const So
 }  // namespace
 
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
-                 const std::function<void(sim::VehicleTrack&&)>& sink) {
+                 const std::function<void(sim::VehicleTrack&&)>& sink,
+                 const std::function<void(double t_s)>& on_step) {
   sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, sink);
   std::unique_ptr<sim::TrafficSource> source = open_source(in, choice, collector);
   sim::TrafficStep step;
@@ -104,6 +105,7 @@ void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::
   while (source->step(step)) {
     if (end_s >= 0.0 && step.t_s > end_s + 1e-9) break;
     collector.add(step);
+    if (on_step) on_step(step.t_s);
   }
   collector.finish();
   const std::vector<std::string> missing = collector.missing_named();

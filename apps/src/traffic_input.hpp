@@ -45,8 +45,9 @@ SourceChoice source_choice(const cxxopts::ParseResult& a, const std::string& com
 
 /// Runs the traffic until it ends (or in.sumo.end_s) and hands every equipped vehicle's
 /// completed track to `sink`, in a deterministic order. Throws DataError naming `input` when
-/// a named equipped vehicle never appears.
+/// a named equipped vehicle never appears. `on_step` (optional) sees the time of every step.
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
-                 const std::function<void(sim::VehicleTrack&&)>& sink);
+                 const std::function<void(sim::VehicleTrack&&)>& sink,
+                 const std::function<void(double t_s)>& on_step = {});
 
 }  // namespace sumonav::cli

@@ -2,6 +2,7 @@
 
 #include "sumonav/nav/lc2d_kf_pci.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -140,6 +141,8 @@ std::string Lc2dKfPci::fit_window(double t_s, LcPciOutageReport& report) {
       rec.x(row, c) = ring_x_[k * static_cast<std::size_t>(channels_) + static_cast<std::size_t>(c)];
     }
   }
+  input_lo_ = rec.x.colwise().minCoeff().transpose();
+  input_hi_ = rec.x.colwise().maxCoeff().transpose();
   for (const LcPciInput in : pci_config_.inputs) rec.input_names.push_back(to_string(in));
   rec.output_name = "residual_azimuth_error_rad";
   report.training_span_s = ring_t_[(first + n - 1) % capacity_] - ring_t_[first];
@@ -201,6 +204,14 @@ void Lc2dKfPci::begin_outage(double t_s) {
 void Lc2dKfPci::outage_epoch(double) {
   if (!pci_active_) return;
   inputs_now(input_buffer_.data());
+  LcPciOutageReport& rep = reports_.back();
+  bool clamped = false;
+  for (int c = 0; c < channels_; ++c) {
+    const double v = std::clamp(input_buffer_(c), input_lo_(c), input_hi_(c));
+    clamped = clamped || v != input_buffer_(c);
+    input_buffer_(c) = v;
+  }
+  if (clamped) ++rep.inputs_clamped;
   const std::optional<double> y = predictor_->push(input_buffer_);
   if (!y) return;
   // Corrected azimuth = KF azimuth - predicted residual error; the PCI mechanization carries
@@ -208,7 +219,6 @@ void Lc2dKfPci::outage_epoch(double) {
   pci_state_.azimuth_rad = kf_.nominal().azimuth_rad - *y;
   pci_state_ = riss2d_reevaluate(pci_state_);
   current_correction_ = *y;
-  LcPciOutageReport& rep = reports_.back();
   ++rep.predictions;
   rep.max_abs_correction_rad = std::max(rep.max_abs_correction_rad, std::abs(*y));
 }

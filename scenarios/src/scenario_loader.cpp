@@ -1,9 +1,11 @@
 #include <yaml-cpp/yaml.h>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 #include "sensor_sections.hpp"
+#include "study_sections.hpp"
 #include "yaml_reader.hpp"
 
 namespace sumonav::scenarios {
@@ -108,7 +110,7 @@ Scenario load_scenario(const std::string& path) {
   if (!doc.IsMap()) throw ConfigError(path, "a scenario must be a YAML mapping (key: value lines)");
   rd.expect_keys(doc, "the scenario",
                  {"name", "seed", "start_time", "duration_s", "traffic", "buildings", "truth", "sensors",
-                  "gnss", "outages"});
+                  "gnss", "outages", "nav", "outputs"});
   Scenario s;
   s.source = path;
   const auto required = [&](const char* key) {
@@ -133,6 +135,21 @@ Scenario load_scenario(const std::string& path) {
   s.gnss.constellation = detail::nominal_constellation(s);
   if (doc["gnss"]) detail::load_gnss(rd, doc["gnss"], s);
   if (doc["outages"]) detail::load_outages(rd, doc["outages"], s);
+  // The LC PCI's ring buffer holds window_s of GNSS epochs.
+  s.nav.lc2d_pci.sample_interval_s = 1.0 / s.gnss.receiver.rate_hz;
+  if (doc["nav"]) {
+    detail::load_nav(rd, doc["nav"], s);
+  } else if (s.nav.output_rate_hz > s.sensors.imu.rate_hz) {
+    // Only an IMU rate set below the default output rate gets here: report it at that key.
+    const YAML::Node& cdoc = doc;
+    const YAML::Node sensors = cdoc["sensors"];
+    const YAML::Node imu = sensors && sensors.IsMap() ? sensors["imu"] : sensors;
+    const bool has_rate = imu && imu.IsMap() && imu["rate_hz"];
+    rd.fail(has_rate ? imu["rate_hz"] : cdoc, "the IMU rate of " + format_number(s.sensors.imu.rate_hz) +
+                                   " Hz is below the default nav.output_rate_hz of " +
+                                   format_number(s.nav.output_rate_hz) + " Hz; give nav: {output_rate_hz: ...}");
+  }
+  if (doc["outputs"]) detail::load_outputs(rd, doc["outputs"], s);
   return s;
 }
 

@@ -160,72 +160,41 @@ std::vector<std::string> nearest_ids(const std::vector<std::string>& ids, const 
 
 }  // namespace
 
-void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
-  if (!node.IsSequence()) rd.fail(node, "outages must be a list of windows {start_s, duration_s, visible} or zones");
-  std::vector<std::string> net_edges;
+int visible_count(const YamlReader& rd, const YAML::Node& node, const Scenario& s) {
+  const auto v = static_cast<int>(rd.integer(node, "visible", 0, 1000));
   std::set<int> prns;
   for (const auto& e : s.gnss.constellation.gps) prns.insert(e.prn);
-  const auto visible = [&](const YAML::Node& n) {
-    const auto v = static_cast<int>(rd.integer(n, "visible", 0, 1000));
-    if (v > static_cast<int>(prns.size())) {
-      rd.fail(n, "'visible' = " + std::to_string(v) + " is more than the constellation's " +
-                     std::to_string(prns.size()) + " satellites");
-    }
-    return v;
-  };
-  for (const auto& item : node) {
-    if (!item.IsMap()) rd.fail(item, "an outage must be a mapping");
-    if (item["zone"]) {
-      rd.expect_keys(item, "an outage zone", {"zone", "edges", "polygon", "visible"});
-      sensors::OutageZone z;
-      z.name = rd.text(item["zone"], "zone");
-      if (item["edges"]) {
-        z.edges = rd.text_list(item["edges"], "edges");
-        // A mistyped edge id would silently never match: every id must be one of the net's.
-        if (net_edges.empty()) net_edges = edge_ids_of(s);
-        for (const std::string& e : z.edges) {
-          if (std::find(net_edges.begin(), net_edges.end(), e) == net_edges.end()) {
-            rd.unknown_key(item["edges"], e, "the network's edges (zone '" + z.name + "')", nearest_ids(net_edges, e));
-          }
-        }
-      }
-      if (const YAML::Node poly = item["polygon"]) {
-        if (!poly.IsSequence() || poly.size() < 3) rd.fail(poly, "'polygon' must be a list of at least 3 [x, y] points (network metres)");
-        for (const auto& pt : poly) {
-          if (!pt.IsSequence() || pt.size() != 2) rd.fail(pt, "a polygon point must be [x, y]");
-          z.polygon_m.emplace_back(rd.number(pt[0], "x", -1e8, 1e8), rd.number(pt[1], "y", -1e8, 1e8));
-        }
-      }
-      if (z.edges.empty() && z.polygon_m.empty()) rd.fail(item, "outage zone '" + z.name + "' needs 'edges' or 'polygon'");
-      z.visible = item["visible"] ? visible(item["visible"]) : 0;
-      s.outage_zones.push_back(z);
-      continue;
-    }
-    rd.expect_keys(item, "an outage window", {"start_s", "duration_s", "visible", "selection"});
-    for (const char* key : {"start_s", "duration_s", "visible"}) {
-      if (!item[key]) rd.fail(item, std::string("an outage window needs '") + key + "'");
-    }
-    sensors::OutageWindow w;
-    w.start_s = rd.number(item["start_s"], "start_s", 0.0, s.duration_s);
-    w.duration_s = rd.number(item["duration_s"], "duration_s", 1e-3, s.duration_s);
-    if (w.start_s + w.duration_s > s.duration_s + 1e-9) {
-      rd.fail(item["duration_s"], "the outage at " + format_number(w.start_s) + " s lasting " +
-                                     format_number(w.duration_s) + " s ends after the scenario's duration_s = " +
-                                     format_number(s.duration_s) + " s");
-    }
-    w.visible = visible(item["visible"]);
-    if (item["selection"]) {
-      const std::string sel = rd.text(item["selection"], "selection");
-      if (sel == "highest") {
-        w.selection = sensors::OutageSelection::highest_elevation;
-      } else if (sel == "random") {
-        w.selection = sensors::OutageSelection::random;
-      } else {
-        rd.unknown_key(item["selection"], sel, "the outage selections", {"highest", "random"});
-      }
-    }
-    s.outage_windows.push_back(w);
+  if (v > static_cast<int>(prns.size())) {
+    rd.fail(node, "'visible' = " + std::to_string(v) + " is more than the constellation's " +
+                      std::to_string(prns.size()) + " satellites");
   }
+  return v;
+}
+
+void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s, std::vector<std::string>& net_edges) {
+  rd.expect_keys(item, "an outage zone", {"zone", "edges", "polygon", "visible"});
+  sensors::OutageZone z;
+  z.name = rd.text(item["zone"], "zone");
+  if (item["edges"]) {
+    z.edges = rd.text_list(item["edges"], "edges");
+    // A mistyped edge id would silently never match: every id must be one of the net's.
+    if (net_edges.empty()) net_edges = edge_ids_of(s);
+    for (const std::string& e : z.edges) {
+      if (!std::binary_search(net_edges.begin(), net_edges.end(), e)) {
+        rd.unknown_key(item["edges"], e, "the network's edges (zone '" + z.name + "')", nearest_ids(net_edges, e));
+      }
+    }
+  }
+  if (const YAML::Node poly = item["polygon"]) {
+    if (!poly.IsSequence() || poly.size() < 3) rd.fail(poly, "'polygon' must be a list of at least 3 [x, y] points (network metres)");
+    for (const auto& pt : poly) {
+      if (!pt.IsSequence() || pt.size() != 2) rd.fail(pt, "a polygon point must be [x, y]");
+      z.polygon_m.emplace_back(rd.number(pt[0], "x", -1e8, 1e8), rd.number(pt[1], "y", -1e8, 1e8));
+    }
+  }
+  if (z.edges.empty() && z.polygon_m.empty()) rd.fail(item, "outage zone '" + z.name + "' needs 'edges' or 'polygon'");
+  z.visible = item["visible"] ? visible_count(rd, item["visible"], s) : 0;
+  s.outage_zones.push_back(z);
 }
 
 }  // namespace sumonav::scenarios::detail

@@ -1,7 +1,11 @@
 #pragma once
-// The scenario's `sensors`, `gnss` and `outages` sections (internal to the loader).
+// The scenario's `sensors` and `gnss` sections and the outage zones of its `outages` list
+// (internal to the loader; study_sections.hpp has the outage windows).
 
 #include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
 
 #include "sumonav/scenarios/scenario.hpp"
 #include "yaml_reader.hpp"
@@ -15,7 +19,10 @@ sensors::GnssConstellation nominal_constellation(const Scenario& s);
 void load_sensors(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 /// Also loads the constellation (nominal, RINEX navigation or YUMA file) for s.start_gps.
 void load_gnss(const YamlReader& rd, const YAML::Node& node, Scenario& s);
-/// Needs s.duration_s and s.gnss loaded (checks windows against both).
-void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+/// A `visible` count: an integer from 0 to the constellation's satellite count (s.gnss loaded).
+int visible_count(const YamlReader& rd, const YAML::Node& node, const Scenario& s);
+/// One `{zone: NAME, edges: [...] | polygon: [...], visible: N}` entry, appended to
+/// s.outage_zones. `net_edges` caches the network's sorted edge ids (filled on first use).
+void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s, std::vector<std::string>& net_edges);
 
 }  // namespace sumonav::scenarios::detail

@@ -100,6 +100,29 @@ std::vector<std::string> YamlReader::text_list(const YAML::Node& node, const std
   return out;
 }
 
+bool YamlReader::boolean(const YAML::Node& node, const std::string& key) const {
+  bool v = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) {
+    fail(node, "'" + key + "' must be true or false, got '" + (node.IsScalar() ? node.Scalar() : "a collection") + "'");
+  }
+  return v;
+}
+
+std::vector<long long> YamlReader::integer_list(const YAML::Node& node, const std::string& key, long long lo,
+                                                long long hi) const {
+  if (node.IsScalar()) return {integer(node, key, lo, hi)};
+  if (!node.IsSequence() || node.size() == 0) fail(node, "'" + key + "' must be an integer or a non-empty list of integers");
+  std::vector<long long> out;
+  for (const auto& item : node) out.push_back(integer(item, key, lo, hi));
+  return out;
+}
+
+std::string YamlReader::resolved_path(const YAML::Node& node, const std::string& key) const {
+  std::filesystem::path p(text(node, key));
+  if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
 std::string YamlReader::existing_path(const YAML::Node& node, const std::string& key) const {
   const std::string value = text(node, key);
   std::filesystem::path p(value);

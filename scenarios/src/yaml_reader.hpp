@@ -29,8 +29,15 @@ class YamlReader {
   long long integer(const YAML::Node& node, const std::string& key, long long lo, long long hi) const;
   std::string text(const YAML::Node& node, const std::string& key) const;
   std::vector<std::string> text_list(const YAML::Node& node, const std::string& key) const;
+  /// true/false (also yes/no, on/off as YAML 1.1 spells them).
+  bool boolean(const YAML::Node& node, const std::string& key) const;
+  /// One integer or a list of integers, each in [lo, hi]; a list must be non-empty.
+  std::vector<long long> integer_list(const YAML::Node& node, const std::string& key, long long lo,
+                                      long long hi) const;
   /// A path relative to the YAML file's folder, which must exist.
   std::string existing_path(const YAML::Node& node, const std::string& key) const;
+  /// A path relative to the YAML file's folder that need not exist (an output folder).
+  std::string resolved_path(const YAML::Node& node, const std::string& key) const;
 
   const std::string& file() const noexcept { return file_; }
 

@@ -51,10 +51,11 @@ void synthesize_sensors(const TruthTrajectory& truth, const VehicleTrack& track,
     emit_epochs_until(t);  // GNSS epochs up to this IMU time first, so sinks see time order
     const TruthSample s = truth.at(t);
     const ImuSample m = imu.measure(s);
-    if (sinks.imu) sinks.imu(s, m, imu.last_error());
+    // A wheel-speed sample at t is known when the IMU interval ending at t is processed.
     if (const std::optional<OdoSample> o = odo.measure(s)) {
       if (sinks.odometer) sinks.odometer(*o, odo.last_error());
     }
+    if (sinks.imu) sinks.imu(s, m, imu.last_error());
   }
   emit_epochs_until(truth.end_s());
 }

@@ -307,6 +307,16 @@ TEST(Lc2dKfPci, CompositeNonlinearGyroErrorReportedHonestly) {
   for (const std::uint64_t seed : {21u, 22u, 23u}) {
     const OutageRms r = run_outages(em, seed, three_outages(), PciAidingConfig{});
     print("composite", seed, r);
+    // The accumulated azimuth correction leaves its training range during an outage (it
+    // integrates the bias estimate); the model is then evaluated at the range's edge, never
+    // extrapolated. (The bug: a cubic cascade extrapolated along the drifting input and made
+    // high-speed outages of the Kingston study 70 % worse than the KF.)
+    int clamped = 0;
+    for (const LcPciOutageReport& rep : r.reports) {
+      EXPECT_LE(rep.inputs_clamped, rep.predictions);
+      clamped += rep.inputs_clamped;
+    }
+    EXPECT_GT(clamped, 0);
     for (std::size_t i = 0; i < r.kf_rms.size(); ++i) {
       EXPECT_TRUE(std::isfinite(r.kf_rms[i]) && std::isfinite(r.pci_rms[i]));
       EXPECT_LT(r.kf_rms[i], 1000.0);

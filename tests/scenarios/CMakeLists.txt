@@ -1,5 +1,10 @@
-sumonav_test(scenario_tests SOURCES scenario_loader_test.cpp traffic_cli_test.cpp shipped_scenarios_test.cpp sensors_cli_test.cpp replay_cli_test.cpp DEPS sumonav::scenarios)
+sumonav_test(scenario_tests SOURCES scenario_loader_test.cpp traffic_cli_test.cpp shipped_scenarios_test.cpp sensors_cli_test.cpp replay_cli_test.cpp study_sections_test.cpp DEPS sumonav::scenarios)
 add_dependencies(scenario_tests sumonav)
 target_compile_definitions(scenario_tests PRIVATE
   SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data"
   SUMONAV_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# sumonav run end to end (SUMO on the test grid; about a minute).
+sumonav_test(run_tests SOURCES run_cli_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json)
+add_dependencies(run_tests sumonav)
+target_compile_definitions(run_tests PRIVATE SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data")

@@ -94,6 +94,10 @@ struct LcPciOutageReport {
   double fit_time_us = 0.0;      ///< wall time of pci::fit (not part of the navigation output)
   int predictions = 0;           ///< outage epochs with a PCI correction
   double max_abs_correction_rad = 0.0;
+  /// Outage epochs at which an input lay outside its training range and was held at the
+  /// range's edge: a polynomial cascade has no support beyond the inputs it was fitted on
+  /// (the accumulated azimuth correction drifts out of its range during every outage).
+  int inputs_clamped = 0;
 };
 
 class Lc2dKfPci {
@@ -149,6 +153,8 @@ class Lc2dKfPci {
   double current_correction_ = 0.0;
   Riss2dState pci_state_;
   Eigen::VectorXd input_buffer_;
+  Eigen::VectorXd input_lo_;  // per channel, the fitted record's range
+  Eigen::VectorXd input_hi_;
   std::vector<LcPciOutageReport> reports_;
 };
 

@@ -68,7 +68,7 @@ struct NavSettings {
   bool kf_pci = true;
   nav::Lc2dConfig lc2d_filter;
   nav::PciAidingConfig lc2d_pci;
-  nav::Tc3dKfPciConfig tc3d;        ///< filter and its PCI
+  nav::Tc3dKfPciConfig tc3d_config;  ///< TC filter and its PCI (named apart from the bool tc3d)
   double output_rate_hz = 10.0;     ///< scored instants and nav_*.csv rows [Hz]
   double start_speed_mps = 3.0;     ///< the filters start at the first fix at least this fast
 };

@@ -38,6 +38,13 @@ struct DriveProfileSample {
   double yaw_rate_radps = 0.0;  ///< rate of change of azimuth [rad/s]
 };
 
+class TruthTrajectory;
+
+/// The drive as the placement sees it: the truth at every whole second of scenario time in
+/// [truth.start_s(), truth.end_s()]; speed = |(v_e, v_n)|, yaw rate = the azimuth's rate of
+/// change (central difference over +-0.05 s, clamped to the truth's span; positive clockwise).
+std::vector<DriveProfileSample> drive_profile(const TruthTrajectory& truth);
+
 struct PlacedOutage {
   double start_s = 0.0;
   double duration_s = 0.0;

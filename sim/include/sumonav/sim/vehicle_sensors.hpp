@@ -34,7 +34,8 @@ struct SensorSuite {
   std::uint64_t run = 0;
 };
 
-/// Receives the measurements in time order (IMU, odometer and GNSS interleaved by time).
+/// Receives the measurements in time order: at each IMU instant t, first the GNSS epochs up to
+/// t, then the odometer sample at t (when one falls there), then the IMU sample at t.
 struct SensorSinks {
   std::function<void(const TruthSample&, const ImuSample&, const sensors::ImuTrueError&)> imu;
   std::function<void(const OdoSample&, const sensors::OdoTrueError&)> odometer;

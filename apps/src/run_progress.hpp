@@ -1,0 +1,29 @@
+#pragma once
+// Progress of a long command on stderr: a bar redrawn in place on a terminal, a line every
+// few seconds of wall time otherwise (logs, CI), nothing when quiet.
+
+#include <chrono>
+#include <string>
+
+namespace sumonav::cli {
+
+class RunProgress {
+ public:
+  /// `total_s`: the simulated duration the fraction refers to.
+  RunProgress(double total_s, bool quiet);
+  /// Simulated time reached and drives completed; redraws at most a few times a second.
+  void update(double t_s, std::size_t drives_done);
+  /// Ends the bar (a newline on a terminal).
+  void finish(std::size_t drives_done);
+
+ private:
+  void draw(double fraction, std::size_t drives_done, bool final);
+  double total_s_;
+  bool quiet_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+  double last_t_s_ = 0.0;
+};
+
+}  // namespace sumonav::cli

@@ -1,0 +1,68 @@
+#include "scenario_environment.hpp"
+
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/core/rng.hpp"
+#include "sumonav/maps/building_polygons.hpp"
+#include "sumonav/maps/net_location.hpp"
+
+namespace sumonav::cli {
+namespace {
+
+// The scenario's area: the middle of the network's converted boundary.
+Geodetic region_centre(const std::string& net_file, const maps::NetProjection& projection) {
+  const maps::NetLocation loc = maps::parse_net_location(read_file(net_file), net_file);
+  const double x = 0.5 * (loc.conv_boundary_m[0] + loc.conv_boundary_m[2]);
+  const double y = 0.5 * (loc.conv_boundary_m[1] + loc.conv_boundary_m[3]);
+  return projection.to_geodetic(x, y, 0.0);
+}
+
+std::string net_file_of(const scenarios::Scenario& s) {
+  return s.traffic.net_file.empty() ? maps::net_file_of_sumocfg(s.traffic.sumocfg) : s.traffic.net_file;
+}
+
+}  // namespace
+
+ScenarioEnvironment::ScenarioEnvironment(const scenarios::Scenario& s, std::vector<sensors::OutageWindow> windows)
+    : net_file_(net_file_of(s)),
+      projection_(maps::NetProjection::from_net_file(net_file_, s.traffic.origin)),
+      building_report_(nullptr) {
+  if (!s.buildings.empty() && s.gnss.canyon) {
+    maps::BuildingReadOptions options;
+    options.projection = &projection_;
+    maps::BuildingFile file = maps::read_building_polygons(s.buildings, options);
+    const maps::BuildingLoadReport& r = file.report;
+    building_report_ = {{"file", s.buildings},
+                        {"buildings", r.buildings_kept},
+                        {"missing_height", r.missing_height.size()},
+                        {"zero_area_dropped", r.zero_area.size()},
+                        {"self_intersecting", r.self_intersecting.size()}};
+    building_summary_ = "buildings: " + std::to_string(r.buildings_kept) + " from " + s.buildings;
+    if (!r.missing_height.empty()) {
+      building_summary_ += ", " + std::to_string(r.missing_height.size()) + " without a height (default used)";
+    }
+    if (!r.zero_area.empty()) building_summary_ += ", " + std::to_string(r.zero_area.size()) + " zero-area footprints dropped";
+    if (!r.self_intersecting.empty()) {
+      building_summary_ += ", " + std::to_string(r.self_intersecting.size()) + " self-intersecting kept";
+    }
+    buildings_ = std::make_unique<maps::BuildingMap>(std::move(file.buildings));
+  }
+  canyon_ = std::make_unique<sensors::CanyonVisibility>(projection_, buildings_.get());
+  outages_ = std::make_unique<sensors::OutageSchedule>(std::move(windows), s.outage_zones, s.seed, s.source);
+  sky_ = std::make_unique<sensors::SatelliteSky>(s.gnss.constellation, s.gnss.receiver, s.start_gps, s.duration_s,
+                                                 region_centre(net_file_, projection_),
+                                                 RngStream::derive(s.seed, 0, 0, "gnss-space"));
+}
+
+sim::SensorSuite ScenarioEnvironment::suite(const scenarios::Scenario& s) const {
+  sim::SensorSuite suite;
+  suite.imu = s.sensors.imu;
+  suite.odometer = s.sensors.odometer;
+  suite.gnss = s.gnss.receiver;
+  suite.sky = sky_.get();
+  suite.canyon = canyon_.get();
+  suite.outages = outages_.get();
+  suite.seed = s.seed;
+  return suite;
+}
+
+}  // namespace sumonav::cli

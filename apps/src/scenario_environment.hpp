@@ -1,0 +1,49 @@
+#pragma once
+// What every vehicle of a scenario shares, built once: the network's projection, the
+// buildings, the canyon model over them, the receiver-side outage schedule and the sky
+// (satellite states at every epoch). Used by `sumonav sensors` and `sumonav run`.
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sumonav/maps/building_map.hpp"
+#include "sumonav/maps/net_projection.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/sensors/canyon_visibility.hpp"
+#include "sumonav/sensors/outage_schedule.hpp"
+#include "sumonav/sensors/satellite_sky.hpp"
+#include "sumonav/sim/vehicle_sensors.hpp"
+
+namespace sumonav::cli {
+
+class ScenarioEnvironment {
+ public:
+  /// Loads the buildings (when the scenario has them and the canyon is on) and computes the
+  /// sky. `windows` are the outage windows the receiver itself applies (zones always are).
+  ScenarioEnvironment(const scenarios::Scenario& s, std::vector<sensors::OutageWindow> windows);
+
+  /// The sensor settings of every vehicle, pointing into this environment.
+  sim::SensorSuite suite(const scenarios::Scenario& s) const;
+
+  const std::string& net_file() const noexcept { return net_file_; }
+  const maps::NetProjection& projection() const noexcept { return projection_; }
+  const sensors::SatelliteSky& sky() const noexcept { return *sky_; }
+  /// {file, buildings, missing_height, zero_area_dropped, self_intersecting}, or null.
+  const nlohmann::json& building_report() const noexcept { return building_report_; }
+  /// One line on the buildings for the console ("" without buildings).
+  const std::string& building_summary() const noexcept { return building_summary_; }
+
+ private:
+  std::string net_file_;
+  maps::NetProjection projection_;
+  std::unique_ptr<maps::BuildingMap> buildings_;
+  nlohmann::json building_report_;
+  std::string building_summary_;
+  std::unique_ptr<sensors::CanyonVisibility> canyon_;
+  std::unique_ptr<sensors::OutageSchedule> outages_;
+  std::unique_ptr<sensors::SatelliteSky> sky_;
+};
+
+}  // namespace sumonav::cli

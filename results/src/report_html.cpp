@@ -1,0 +1,129 @@
+#include "sumonav/results/report_html.hpp"
+
+#include "html_text.hpp"
+#include "report_tables.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/results/outage_statistics.hpp"
+#include "svg_figures.hpp"
+
+namespace sumonav::results {
+
+namespace {
+
+constexpr const char* kStyle = R"css(
+body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif; margin: 1.5em auto;
+       max-width: 1100px; padding: 0 1em; color: #222; line-height: 1.4; }
+h1 { font-size: 1.6em; margin-bottom: 0.3em; }
+h2 { font-size: 1.3em; margin-top: 2em; border-bottom: 1px solid #ccc; }
+h3 { font-size: 1.05em; margin-top: 1.4em; }
+table { border-collapse: collapse; margin: 0.6em 0; font-size: 0.85em; }
+th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; }
+th { background: #f0f0f0; font-weight: 600; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+table.facts th { text-align: left; }
+tfoot th, tfoot td { background: #f7f7f7; font-weight: 600; }
+.paper { background: #fff6dd; }
+caption { caption-side: top; text-align: left; font-style: italic; padding: 0.3em 0; }
+figure { margin: 1.2em 0; overflow-x: auto; }
+figcaption { font-size: 0.85em; color: #444; max-width: 60em; }
+svg { font-size: 11px; }
+svg text.tick { fill: #555; font-size: 10px; }
+svg text.axis-title { fill: #333; font-size: 11px; }
+svg text.panel-title { fill: #222; font-size: 11px; font-weight: 600; }
+svg text.marker { font-size: 10px; font-weight: 700; fill: #222; }
+svg text.prn { font-size: 9px; fill: #444; }
+.note { font-size: 0.85em; color: #444; }
+)css";
+
+// Reports in the page title whether every figure rendered: a headless browser's --dump-dom
+// then tells a test whether the page works, script errors included.
+constexpr const char* kCheckScript = R"js(
+(function () {
+  var failed = false;
+  window.onerror = function (message) {
+    failed = true;
+    document.title = 'report-error: ' + message;
+  };
+  window.addEventListener('load', function () {
+    if (failed) return;
+    try {
+      var bad = [];
+      var svgs = document.querySelectorAll('figure svg');
+      for (var i = 0; i < svgs.length; i++) {
+        var svg = svgs[i];
+        var name = svg.parentNode.id || ('figure ' + i);
+        var box = svg.getBoundingClientRect();
+        if (svg.childElementCount === 0) { bad.push(name + ' is empty'); continue; }
+        if (!(box.width > 0 && box.height > 0)) { bad.push(name + ' has no size'); continue; }
+        var content = svg.getBBox();
+        if (!(content.width > 0 && content.height > 0)) bad.push(name + ' draws nothing');
+      }
+      document.title = bad.length === 0 ? 'report-ok' : 'report-error: ' + bad.join('; ');
+    } catch (e) {
+      document.title = 'report-error: ' + e.message;
+    }
+  });
+})();
+)js";
+
+std::string scheme_title(const std::string& scheme) {
+  if (scheme == "lc2d") return "lc2d: loosely coupled 2D RISS/GNSS";
+  if (scheme == "tc3d") return "tc3d: tightly coupled 3D RISS/GNSS";
+  return scheme;
+}
+
+std::string scheme_section(const RunResults& run, const SchemeStatistics& stats, const nlohmann::json& summary,
+                           const MethodsRun& methods, const ReportOptions& options) {
+  const nlohmann::json& js = summary.at("schemes").at(stats.scheme);
+  std::string s = "<section class=\"scheme\" id=\"scheme-" + html::id_token(stats.scheme) + "\"><h2>" +
+                  html::escape(scheme_title(stats.scheme)) + "</h2>\n";
+  if (stats.outages.empty()) return s + "<p>No outage was scored under this scheme.</p></section>\n";
+
+  if (stats.scheme == "tc3d" || stats.by_visible_sats.size() > 1) {
+    s += "<h3>RMS horizontal position error by number of visible satellites (layout of the paper's Table 3)</h3>\n";
+    s += report::visible_sats_table(js, methods);
+  }
+  s += "<h3>Per-outage 2D position errors (layout of the paper's Table 2)</h3>\n";
+  s += report::outage_table(js, methods);
+  if (stats.by_duration_s.size() > 1) {
+    s += "<h3>Averages by outage duration</h3>\n" + report::duration_table(js, methods);
+  }
+  if (options.paper_tables && stats.scheme == "lc2d") s += "<h3>Against the paper</h3>\n" + report::paper_table2(js);
+  if (options.paper_tables && stats.scheme == "tc3d") s += "<h3>Against the paper</h3>\n" + report::paper_table3(js);
+
+  s += svg::figure_html(svg::map_figure(run, stats.scheme));
+  s += svg::figure_html(svg::error_vs_time_figure(stats, methods));
+  s += svg::figure_html(svg::outage_bars_figure(stats, methods));
+  s += svg::figure_html(svg::visible_sats_figure(stats, methods));
+  s += "</section>\n";
+  return s;
+}
+
+}  // namespace
+
+std::string report_html(const RunResults& run, const nlohmann::json& summary, const ReportOptions& options) {
+  const MethodsRun methods = methods_run(run);
+  const std::vector<SchemeStatistics> stats = scheme_statistics(run);
+  std::string body;
+  try {
+    body += report::header_section(summary);
+    for (const SchemeStatistics& s : stats) body += scheme_section(run, s, summary, methods, options);
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError("report summary", std::string("not the summary of this run: ") + e.what());
+  }
+  const std::string sky = svg::figure_html(svg::sky_figure(run));
+  if (!sky.empty()) body += "<section id=\"sky\"><h2>GNSS sky</h2>\n" + sky + "</section>\n";
+
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
+  page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
+  page += "<meta name=\"generator\" content=\"sumonav\"/>\n";
+  page += "<title>sumonav report: " + html::escape(run.scenario) + "</title>\n";
+  page += "<style>" + std::string(kStyle) + "</style>\n";
+  page += "<script>" + std::string(kCheckScript) + "</script>\n";
+  page += "</head>\n<body>\n" + body + "<footer class=\"note\">Written by sumonav. Errors are horizontal (2D) position errors "
+          "against the truth in metres; the tables hold the numbers of summary.json (docs/results.md).</footer>\n";
+  page += "</body>\n</html>\n";
+  return page;
+}
+
+}  // namespace sumonav::results

@@ -1,0 +1,248 @@
+#include "report_tables.hpp"
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "html_text.hpp"
+
+namespace sumonav::results::report {
+
+namespace {
+
+using nlohmann::json;
+
+double number(const json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
+double number(const json& j, const char* key) { return number(j.at(key)); }
+
+std::vector<Method> shown(const MethodsRun& methods) {
+  std::vector<Method> out;
+  for (const Method m : kMethods) {
+    if (methods.has(m)) out.push_back(m);
+  }
+  return out;
+}
+
+std::string td(const std::string& content, const char* cls = "num") {
+  return std::string("<td class=\"") + cls + "\">" + content + "</td>";
+}
+std::string td_text(const std::string& content) { return "<td>" + html::escape(content) + "</td>"; }
+std::string th(const std::string& content, const std::string& attrs = "") {
+  return "<th" + (attrs.empty() ? "" : " " + attrs) + ">" + content + "</th>";
+}
+
+// The RMS of `method` in an outage object, NaN when absent or null.
+double outage_rms(const json& o, Method m) {
+  const char* key = method_key(m);
+  return o.contains(key) ? number(o.at(key), "rms_2d_m") : std::nan("");
+}
+
+std::string sats(int n) { return std::to_string(n); }
+
+std::string durations_text(const json& list) {
+  std::string s;
+  for (const json& d : list) s += (s.empty() ? "" : ", ") + html::trimmed(d.get<double>(), 2);
+  return s.empty() ? std::string("\u2014") : s;
+}
+
+// The two header rows of a table whose method columns come in groups: `lead` single columns,
+// then each titled group with one column per method, then `tail` single columns.
+std::string method_header(const std::vector<std::string>& lead, const std::vector<std::string>& groups,
+                          const std::vector<std::string>& tail, const MethodsRun& methods) {
+  const std::vector<Method> ms = shown(methods);
+  std::string row1 = "<tr>", row2 = "<tr>";
+  for (const std::string& l : lead) row1 += th(l, "rowspan=\"2\"");
+  for (const std::string& g : groups) {
+    if (ms.empty()) continue;
+    row1 += th(g, "colspan=\"" + std::to_string(ms.size()) + "\"");
+    for (const Method m : ms) row2 += th(method_label(m));
+  }
+  for (const std::string& t : tail) row1 += th(t, "rowspan=\"2\"");
+  return "<thead>" + row1 + "</tr>" + row2 + "</tr></thead>";
+}
+
+std::string improvement_cells(double pct, const MethodsRun& methods) {
+  return methods.both() ? td(html::cell(pct, 2)) : std::string();
+}
+
+std::vector<std::string> improvement_title(const MethodsRun& methods) {
+  return methods.both() ? std::vector<std::string>{"Improvement (%)"} : std::vector<std::string>{};
+}
+
+std::string averages_rows(const json& groups, const char* key, bool sats_key, const MethodsRun& methods) {
+  std::string s;
+  for (const json& g : groups) {
+    s += "<tr>";
+    s += sats_key ? td(sats(g.at(key).get<int>())) + td(durations_text(g.at("durations_s")))
+                  : td(html::trimmed(g.at(key).get<double>(), 2));
+    s += td(std::to_string(g.at("outages").get<int>())) + td(std::to_string(g.at("average").at("outages_scored").get<int>()));
+    for (const Method m : shown(methods)) s += td(html::cell(number(g.at("average"), method_key(m)), 2));
+    s += improvement_cells(number(g, "improvement_pct"), methods);
+    s += "</tr>";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string header_section(const json& summary) {
+  std::string schemes, methods;
+  for (const json& s : summary.at("scheme_order")) schemes += (schemes.empty() ? "" : ", ") + s.get<std::string>();
+  for (const json& m : summary.at("methods")) {
+    const std::string k = m.get<std::string>();
+    methods += (methods.empty() ? "" : ", ") + std::string(k == "kf" ? "KF" : k == "kf_pci" ? "KF-PCI" : k);
+  }
+  const json& vehicles = summary.at("vehicles");
+  const auto fact = [](const std::string& name, const std::string& value) {
+    return "<tr><th scope=\"row\">" + name + "</th><td>" + html::escape(value) + "</td></tr>";
+  };
+  std::string s = "<header><h1>sumonav report: " + html::escape(summary.at("scenario").get<std::string>()) +
+                  "</h1><table class=\"facts\"><tbody>";
+  s += fact("Scenario file", summary.at("scenario_file").get<std::string>());
+  s += fact("Seed", std::to_string(summary.at("seed").get<std::uint64_t>()));
+  s += fact("Start (UTC)", summary.at("start_utc").get<std::string>());
+  s += fact("GPS week, time of week (s)", std::to_string(summary.at("gps_week").get<int>()) + ", " +
+                                              html::trimmed(number(summary, "gps_tow_s"), 3));
+  s += fact("Duration (s)", html::trimmed(number(summary, "duration_s"), 3));
+  s += fact("IMU preset", summary.at("imu_preset").get<std::string>());
+  s += fact("Schemes", schemes.empty() ? "\u2014" : schemes);
+  s += fact("Methods", methods.empty() ? "\u2014" : methods);
+  s += fact("Vehicles", std::to_string(vehicles.size()));
+  s += "</tbody></table></header>\n";
+
+  if (vehicles.empty()) return s;
+  s += "<section id=\"vehicles\"><h2>Vehicles</h2><table class=\"data\"><thead><tr>" + th("Vehicle") +
+       th("Start (s)") + th("End (s)") + th("Navigation start (s)") + th("Distance (km)") + th("GNSS epochs") +
+       th("Fixes") + th("Status") + "</tr></thead><tbody>";
+  for (const json& v : vehicles) {
+    const std::string reason = v.at("skipped_reason").get<std::string>();
+    s += "<tr>" + td_text(v.at("vehicle").get<std::string>()) + td(html::cell(number(v, "start_s"), 1)) +
+         td(html::cell(number(v, "end_s"), 1)) + td(html::cell(number(v, "nav_start_s"), 1)) +
+         td(html::cell(number(v, "distance_m") / 1000.0, 3)) + td(std::to_string(v.at("gnss_epochs").get<long long>())) +
+         td(std::to_string(v.at("fixes").get<long long>())) + td_text(reason.empty() ? "scored" : "skipped: " + reason) +
+         "</tr>";
+  }
+  s += "</tbody></table></section>\n";
+  return s;
+}
+
+std::string outage_table(const json& scheme_summary, const MethodsRun& methods) {
+  const json& outages = scheme_summary.at("outages");
+  std::string s = "<table class=\"data outages\">";
+  s += method_header({"No.", "Vehicle", "Outage", "Start (s)", "Outage Dur. (s)", "Visible sats", "Placed by",
+                      "Mean speed (m/s)"},
+                     {"RMS error in position (m)", "Max error (m)", "End error (m)"}, improvement_title(methods),
+                     methods);
+  s += "<tbody>";
+  std::size_t number_in_table = 0;
+  for (const json& o : outages) {
+    ++number_in_table;
+    s += "<tr>" + td(std::to_string(number_in_table)) + td_text(o.at("vehicle").get<std::string>()) +
+         td(std::to_string(o.at("id").get<int>())) + td(html::cell(number(o, "start_s"), 1)) +
+         td(html::trimmed(number(o, "duration_s"), 2)) + td(sats(o.at("visible_sats").get<int>())) +
+         td_text(o.at("placed_by").get<std::string>()) + td(html::cell(number(o, "mean_speed_mps"), 1));
+    for (const char* stat : {"rms_2d_m", "max_2d_m", "end_2d_m"}) {
+      for (const Method m : shown(methods)) {
+        const char* key = method_key(m);
+        s += td(html::cell(o.contains(key) ? number(o.at(key), stat) : std::nan(""), 2));
+      }
+    }
+    s += improvement_cells(improvement_pct(outage_rms(o, Method::kf), outage_rms(o, Method::kf_pci)), methods);
+    s += "</tr>";
+  }
+  s += "</tbody>";
+  const json& avg = scheme_summary.at("average");
+  s += "<tfoot><tr><th scope=\"row\" colspan=\"8\">Average over " +
+       std::to_string(avg.at("outages_scored").get<int>()) + " scored outages</th>";
+  for (const Method m : shown(methods)) s += td(html::cell(number(avg, method_key(m)), 2));
+  for (std::size_t k = 0; k < 2 * shown(methods).size(); ++k) s += "<td></td>";
+  s += improvement_cells(number(scheme_summary, "improvement_pct"), methods);
+  s += "</tr></tfoot></table>\n";
+  return s;
+}
+
+std::string visible_sats_table(const json& scheme_summary, const MethodsRun& methods) {
+  std::string s = "<table class=\"data by-sats\">";
+  s += method_header({"The Number of Visible Satellites", "Outage Dur. (s)", "Outages", "Scored"},
+                     {"Average RMS error in position (m)"}, improvement_title(methods), methods);
+  s += "<tbody>" + averages_rows(scheme_summary.at("by_visible_sats"), "visible_sats", true, methods);
+  s += "</tbody></table>\n";
+  return s;
+}
+
+std::string duration_table(const json& scheme_summary, const MethodsRun& methods) {
+  std::string s = "<table class=\"data by-duration\">";
+  s += method_header({"Outage Dur. (s)", "Outages", "Scored"}, {"Average RMS error in position (m)"},
+                     improvement_title(methods), methods);
+  s += "<tbody>" + averages_rows(scheme_summary.at("by_duration_s"), "duration_s", false, methods);
+  s += "</tbody></table>\n";
+  return s;
+}
+
+namespace {
+
+// Iqbal et al., Future Internet 13, 191 (2021), Tables 2 and 3 and the text around them.
+constexpr std::array<double, 8> kPaperT2Kf = {20.3, 10.7, 17.6, 17.8, 35.9, 84.2, 62.9, 91.4};
+constexpr std::array<double, 8> kPaperT2KfPci = {11.1, 6.3, 8.8, 7.9, 10.9, 8.5, 16.5, 7.9};
+constexpr double kPaperT2AvgKf = 42.6, kPaperT2AvgKfPci = 9.7, kPaperT2Improvement = 77.91;
+struct PaperT3Row {
+  int visible;
+  double kf, kf_pci;
+};
+constexpr std::array<PaperT3Row, 4> kPaperT3 = {{{3, 7.5, 4.6}, {2, 10.4, 8.7}, {1, 15.8, 15.7}, {0, 15.6, 15.6}}};
+
+std::string paper_cell(double v) { return "<td class=\"num paper\">" + html::fixed(v, 1) + "</td>"; }
+
+}  // namespace
+
+std::string paper_table2(const json& lc2d_summary) {
+  const json& outages = lc2d_summary.at("outages");
+  std::string s =
+      "<table class=\"data paper-compare\"><caption>The paper's Table 2 (Iqbal et al. 2021, loosely coupled 2D, "
+      "eight 120 s outages) beside this run's first eight lc2d outages, in order</caption><thead><tr>" +
+      th("Outage No.", "rowspan=\"2\"") + th("Outage Dur. (s)", "rowspan=\"2\"") +
+      th("RMS error, paper (m)", "colspan=\"2\" class=\"paper\"") + th("RMS error, this run (m)", "colspan=\"2\"") +
+      "</tr><tr>" + th("KF", "class=\"paper\"") + th("KF-PCI", "class=\"paper\"") + th("KF") + th("KF-PCI") +
+      "</tr></thead><tbody>";
+  for (std::size_t i = 0; i < kPaperT2Kf.size(); ++i) {
+    const bool ours = i < outages.size();
+    s += "<tr>" + td(std::to_string(i + 1)) + td(ours ? html::trimmed(number(outages[i], "duration_s"), 2) : "120") +
+         paper_cell(kPaperT2Kf[i]) + paper_cell(kPaperT2KfPci[i]) +
+         td(html::cell(ours ? outage_rms(outages[i], Method::kf) : std::nan(""), 2)) +
+         td(html::cell(ours ? outage_rms(outages[i], Method::kf_pci) : std::nan(""), 2)) + "</tr>";
+  }
+  const json& avg = lc2d_summary.at("average");
+  s += "</tbody><tfoot><tr><th scope=\"row\" colspan=\"2\">Average</th>" + paper_cell(kPaperT2AvgKf) +
+       paper_cell(kPaperT2AvgKfPci) + td(html::cell(number(avg, "kf"), 2)) + td(html::cell(number(avg, "kf_pci"), 2)) +
+       "</tr><tr><th scope=\"row\" colspan=\"2\">Improvement (%)</th><td class=\"num paper\" colspan=\"2\">" +
+       html::fixed(kPaperT2Improvement, 2) + "</td><td class=\"num\" colspan=\"2\">" +
+       html::cell(number(lc2d_summary, "improvement_pct"), 2) + "</td></tr></tfoot></table>\n";
+  return s;
+}
+
+std::string paper_table3(const json& tc3d_summary) {
+  const json& groups = tc3d_summary.at("by_visible_sats");
+  std::string s =
+      "<table class=\"data paper-compare\"><caption>The paper's Table 3 (Iqbal et al. 2021, tightly coupled 3D, "
+      "60 s partial outages) beside this run's averages per satellite count</caption><thead><tr>" +
+      th("The Number of Visible Satellites", "rowspan=\"2\"") + th("Outage Dur. (s), paper", "rowspan=\"2\" class=\"paper\"") +
+      th("RMS error, paper (m)", "colspan=\"2\" class=\"paper\"") + th("RMS error, this run (m)", "colspan=\"3\"") +
+      "</tr><tr>" + th("KF", "class=\"paper\"") + th("KF-PCI", "class=\"paper\"") + th("KF") + th("KF-PCI") +
+      th("Improvement (%)") + "</tr></thead><tbody>";
+  for (const PaperT3Row& row : kPaperT3) {
+    const json* ours = nullptr;
+    for (const json& g : groups) {
+      if (g.at("visible_sats").get<int>() == row.visible) ours = &g;
+    }
+    const double kf = ours != nullptr ? number(ours->at("average"), "kf") : std::nan("");
+    const double kf_pci = ours != nullptr ? number(ours->at("average"), "kf_pci") : std::nan("");
+    const double pct = ours != nullptr ? number(*ours, "improvement_pct") : std::nan("");
+    s += "<tr>" + td(std::to_string(row.visible)) + "<td class=\"num paper\">60</td>" + paper_cell(row.kf) +
+         paper_cell(row.kf_pci) + td(html::cell(kf, 2)) + td(html::cell(kf_pci, 2)) + td(html::cell(pct, 2)) + "</tr>";
+  }
+  s += "</tbody></table>\n<p class=\"note\">The paper's text gives 38.68 % improvement with three satellites and "
+       "16.48 % with two, none with one, and identical KF and KF-PCI solutions with none.</p>\n";
+  return s;
+}
+
+}  // namespace sumonav::results::report

@@ -1,0 +1,146 @@
+#include "sumonav/results/run_summary.hpp"
+
+#include <cmath>
+
+#include "sumonav/core/csv.hpp"
+#include "sumonav/results/outage_statistics.hpp"
+
+namespace sumonav::results {
+
+namespace {
+
+using nlohmann::json;
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json metrics_json(const MethodOutageMetrics* m) {
+  if (m == nullptr) {
+    return {{"rms_2d_m", nullptr}, {"max_2d_m", nullptr}, {"end_2d_m", nullptr}, {"samples", 0}};
+  }
+  return {{"rms_2d_m", number_or_null(m->rms_2d_m)},
+          {"max_2d_m", number_or_null(m->max_2d_m)},
+          {"end_2d_m", number_or_null(m->end_2d_m)},
+          {"samples", m->samples}};
+}
+
+json average_json(const GroupAverage& a) {
+  return {{"kf", number_or_null(a.kf_rms_2d_m)},
+          {"kf_pci", number_or_null(a.kf_pci_rms_2d_m)},
+          {"outages_scored", a.outages_scored}};
+}
+
+json outage_json(const OutageResult& o, const MethodsRun& methods) {
+  json j = {{"id", o.id},
+            {"vehicle", o.vehicle},
+            {"start_s", number_or_null(o.start_s)},
+            {"duration_s", number_or_null(o.duration_s)},
+            {"visible_sats", o.visible_sats},
+            {"placed_by", o.placed_by},
+            {"mean_speed_mps", number_or_null(o.mean_speed_mps)}};
+  for (const Method m : kMethods) {
+    if (methods.has(m)) j[method_key(m)] = metrics_json(metrics_of(o, m));
+  }
+  return j;
+}
+
+json scheme_json(const SchemeStatistics& s, const MethodsRun& methods) {
+  json outages = json::array();
+  for (const OutageResult* o : s.outages) outages.push_back(outage_json(*o, methods));
+  json by_sats = json::array();
+  for (const VisibleSatsGroup& g : s.by_visible_sats) {
+    by_sats.push_back({{"visible_sats", g.visible_sats},
+                       {"outages", g.average.outages},
+                       {"durations_s", g.durations_s},
+                       {"average", average_json(g.average)},
+                       {"improvement_pct", number_or_null(g.average.improvement_pct)}});
+  }
+  json by_duration = json::array();
+  for (const DurationGroup& g : s.by_duration_s) {
+    by_duration.push_back({{"duration_s", g.duration_s},
+                           {"outages", g.average.outages},
+                           {"average", average_json(g.average)},
+                           {"improvement_pct", number_or_null(g.average.improvement_pct)}});
+  }
+  return {{"outages", std::move(outages)},
+          {"average", average_json(s.average)},
+          {"improvement_pct", number_or_null(s.average.improvement_pct)},
+          {"by_visible_sats", std::move(by_sats)},
+          {"by_duration_s", std::move(by_duration)}};
+}
+
+json vehicle_json(const VehicleResult& v) {
+  return {{"vehicle", v.vehicle},
+          {"start_s", number_or_null(v.start_s)},
+          {"end_s", number_or_null(v.end_s)},
+          {"nav_start_s", number_or_null(v.nav_start_s)},
+          {"gnss_epochs", v.gnss_epochs},
+          {"fixes", v.fixes},
+          {"distance_m", number_or_null(v.distance_m)},
+          {"skipped_reason", v.skipped_reason}};
+}
+
+// RFC 4180: quote a cell only when it would otherwise split or break the row.
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
+
+}  // namespace
+
+nlohmann::json summarize(const RunResults& run) {
+  const MethodsRun methods = methods_run(run);
+  const std::vector<SchemeStatistics> stats = scheme_statistics(run);
+  json vehicles = json::array();
+  for (const VehicleResult& v : run.vehicles) vehicles.push_back(vehicle_json(v));
+  json schemes = json::object();
+  for (const SchemeStatistics& s : stats) schemes[s.scheme] = scheme_json(s, methods);
+  return {{"scenario", run.scenario},
+          {"scenario_file", run.scenario_file},
+          {"seed", run.seed},
+          {"start_utc", run.start_utc},
+          {"gps_week", run.gps_week},
+          {"gps_tow_s", number_or_null(run.gps_tow_s)},
+          {"duration_s", number_or_null(run.duration_s)},
+          {"imu_preset", run.imu_preset},
+          {"methods", run.methods},
+          {"scheme_order", run.schemes},
+          {"vehicles", std::move(vehicles)},
+          {"schemes", std::move(schemes)}};
+}
+
+std::string outages_csv(const RunResults& run) {
+  const MethodsRun methods = methods_run(run);
+  scheme_statistics(run);  // the same consistency checks as summarize()
+  std::string csv =
+      "scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples\n";
+  for (const OutageResult& o : run.outages) {
+    const std::string head = csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' + std::to_string(o.id) + ',' +
+                             csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +
+                             std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
+    for (const Method m : kMethods) {
+      if (!methods.has(m)) continue;
+      const MethodOutageMetrics* mm = metrics_of(o, m);
+      csv += head;
+      csv += method_key(m);
+      csv += ',';
+      if (mm != nullptr) {
+        csv += csv_number(mm->rms_2d_m) + ',' + csv_number(mm->max_2d_m) + ',' + csv_number(mm->end_2d_m) + ',' +
+               std::to_string(mm->samples);
+      } else {
+        csv += ",,,0";
+      }
+      csv += '\n';
+    }
+  }
+  return csv;
+}
+
+}  // namespace sumonav::results

@@ -1,0 +1,56 @@
+#pragma once
+// The figures of report.html, each an inline <svg> inside a <figure>. A figure without data
+// comes back with an empty `svg` and is left out of the report rather than drawn empty.
+
+#include <string>
+#include <vector>
+
+#include "sumonav/results/outage_statistics.hpp"
+#include "sumonav/results/run_results.hpp"
+
+namespace sumonav::results::svg {
+
+struct Figure {
+  std::string id;       ///< unique in the report, e.g. "fig-map-lc2d"
+  std::string kind;     ///< data-figure attribute: "map", "error-vs-time", "outage-bars", ...
+  std::string caption;  ///< plain text (escaped when written)
+  std::string svg;      ///< the <svg> element; empty when there is nothing to draw
+};
+
+/// The <figure> element of `f` ("" when it has no svg).
+std::string figure_html(const Figure& f);
+
+/// Most error-vs-time panels drawn per scheme; the caption counts the ones left out.
+inline constexpr std::size_t kMaxErrorPanels = 24;
+/// Most outages drawn in a per-outage bar chart.
+inline constexpr std::size_t kMaxOutageBars = 48;
+/// Most points drawn per track on the map (outage boundaries are always kept) ...
+inline constexpr std::size_t kMaxTrackPoints = 2000;
+/// ... and about the most drawn on one map in all, so a fleet's map stays light: with many
+/// tracks each gets a share of this, but never fewer than kMinTrackPoints.
+inline constexpr std::size_t kMaxMapPoints = 60000;
+inline constexpr std::size_t kMinTrackPoints = 200;
+/// Most points drawn per satellite on the sky plot.
+inline constexpr std::size_t kMaxSkyPoints = 360;
+
+/// (a) Roads, truth and the scheme's KF / KF-PCI tracks, outages highlighted and numbered,
+/// on an equirectangular projection around the tracks' centre with a scale bar.
+Figure map_figure(const RunResults& run, const std::string& scheme);
+
+/// (b) 2D error against time into each outage (small multiples), KF and KF-PCI.
+Figure error_vs_time_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+
+/// (c) RMS error per outage, KF beside KF-PCI. Bars are numbered like the per-outage table.
+Figure outage_bars_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+
+/// (d) Average RMS error per number of visible satellites.
+Figure visible_sats_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+
+/// (e) Polar sky plot of RunResults::sky: azimuth clockwise from north, elevation rings.
+Figure sky_figure(const RunResults& run);
+
+/// Indices of the points of a track to draw: about every n / max_points-th point plus the
+/// first, the last and both sides of every change of outage, so outages keep their ends.
+std::vector<std::size_t> downsample(const std::vector<TrackPoint>& points, std::size_t max_points);
+
+}  // namespace sumonav::results::svg

@@ -1,0 +1,66 @@
+#pragma once
+// Small building blocks of the report's SVG figures: linear scales, "nice" ticks, axes,
+// polylines and legends. Coordinates are SVG user units (CSS pixels at 100 % zoom), y down.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sumonav::results::svg {
+
+/// Colours shared by every figure, so a method looks the same everywhere.
+inline constexpr const char* kColorTruth = "#222222";
+inline constexpr const char* kColorKf = "#d62728";
+inline constexpr const char* kColorKfPci = "#1f77b4";
+inline constexpr const char* kColorRoad = "#d0d0d0";
+inline constexpr const char* kColorOutage = "#ffcc33";
+
+/// Maps [d0, d1] onto [r0, r1] linearly (d0 == d1 maps everything onto r0).
+struct LinearScale {
+  double d0 = 0.0, d1 = 1.0, r0 = 0.0, r1 = 1.0;
+  double operator()(double v) const noexcept;
+};
+
+/// A 1, 2 or 5 times a power of ten close to `raw` (raw > 0).
+double nice_step(double raw) noexcept;
+
+/// Multiples of a nice step inside [lo, hi], about `target` of them.
+std::vector<double> nice_ticks(double lo, double hi, int target);
+
+/// The smallest multiple of nice_step(v / target) at or above v: the top of an axis starting at
+/// 0 that shows v. Returns 1 for a v that is not positive and finite.
+double nice_ceiling(double v, int target);
+
+/// A tick label for `v` with as many decimals as `step` needs.
+std::string tick_label(double v, double step);
+
+/// The rectangle a chart plots into.
+struct PlotArea {
+  double x = 0.0, y = 0.0, w = 0.0, h = 0.0;
+};
+
+/// A frame around `area` with ticks, tick labels and axis titles (escaped here).
+std::string axes(const PlotArea& area, const LinearScale& x, const std::vector<double>& x_ticks,
+                 const LinearScale& y, const std::vector<double>& y_ticks, const std::string& x_title,
+                 const std::string& y_title);
+
+/// A <polyline> through `points` (already in user units) with the given extra attributes.
+std::string polyline(const std::vector<std::pair<double, double>>& points, const std::string& attributes);
+
+/// `<text>` at (x, y) with escaped content and extra attributes.
+std::string text(double x, double y, const std::string& content, const std::string& attributes = "");
+
+/// The opening tag of a figure's <svg> of the given size, with an accessible label.
+std::string open(double width, double height, const std::string& label);
+
+/// One legend entry: a colour swatch (line or dot) and its label.
+struct LegendEntry {
+  std::string label;
+  std::string color;
+  bool dot = false;
+};
+
+/// A horizontal legend starting at (x, y); returns the markup.
+std::string legend(double x, double y, const std::vector<LegendEntry>& entries);
+
+}  // namespace sumonav::results::svg

@@ -1,0 +1,198 @@
+// The `nav` section: schemes, methods, output rate, start speed and the two KF-PCI
+// configurations (`pci` for the LC 2D filter, `tc3d_pci` for the TC 3D filter).
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "study_sections.hpp"
+#include "sumonav/core/csv.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/nav/lc2d_kf_pci.hpp"
+#include "sumonav/nav/tc3d_kf_pci.hpp"
+
+namespace sumonav::scenarios::detail {
+namespace {
+
+// The scenario's names for pci::FitConfig fields, and the library's.
+struct FitKey {
+  const char* scenario;
+  const char* library;
+};
+constexpr FitKey kFitKeys[] = {{"memory", "max_lag"},
+                               {"degree", "degree"},
+                               {"order", "max_order"},
+                               {"max_cascades", "max_cascades"},
+                               {"max_candidates", "max_candidates"},
+                               {"max_rejections", "max_consecutive_rejections"}};
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// A ConfigError of a nav validate() ("pci.max_lag: ...") turned into one at the scenario's
+// key (or the section when the key was not given), in the scenario's names.
+[[noreturn]] void rethrow_at(const YamlReader& rd, const YAML::Node& section, const std::string& section_name,
+                             const ConfigError& e) {
+  std::string message = e.what();
+  if (!e.where().empty() && message.rfind(e.where() + ": ", 0) == 0) message = message.substr(e.where().size() + 2);
+  std::string field = e.where().substr(e.where().rfind('.') == std::string::npos ? 0 : e.where().rfind('.') + 1);
+  for (const FitKey& k : kFitKeys) {
+    if (field == k.library) field = k.scenario;
+    message = replace_all(message, k.library, k.scenario);
+  }
+  const YAML::Node at = section[field] ? section[field] : section;
+  rd.fail(at, "'" + section_name + "." + field + "' " + message);
+}
+
+// Reads a pci::FitConfig key if `key` is one; false otherwise.
+bool fit_key(const YamlReader& rd, const std::string& key, const YAML::Node& value, pci::FitConfig& f) {
+  if (key == "memory") {
+    f.max_lag = static_cast<int>(rd.integer(value, key, 0, 100000));
+  } else if (key == "degree") {
+    f.degree = static_cast<int>(rd.integer(value, key, 1, 12));
+  } else if (key == "order") {
+    f.max_order = static_cast<int>(rd.integer(value, key, 1, 3));
+  } else if (key == "max_cascades") {
+    f.max_cascades = static_cast<int>(rd.integer(value, key, 1, 100000));
+  } else if (key == "max_candidates") {
+    f.max_candidates = static_cast<int>(rd.integer(value, key, 1, 10000000));
+  } else if (key == "max_rejections") {
+    f.max_consecutive_rejections = static_cast<int>(rd.integer(value, key, 1, 10000000));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> with_fit_keys(std::vector<std::string> keys) {
+  for (const FitKey& k : kFitKeys) keys.emplace_back(k.scenario);
+  return keys;
+}
+
+// A list of names from `known`, each at most once; returns their indices in `known`.
+std::vector<std::size_t> name_list(const YamlReader& rd, const YAML::Node& node, const std::string& key,
+                                   const std::vector<std::string>& known) {
+  if (!node.IsSequence() && !node.IsScalar()) rd.fail(node, "'" + key + "' must be a name or a list of names");
+  if (node.IsSequence() && node.size() == 0) rd.fail(node, "'" + key + "' must not be empty");
+  const std::vector<std::string> names = rd.text_list(node, key);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const YAML::Node at = node.IsSequence() ? node[i] : node;
+    const auto it = std::find(known.begin(), known.end(), names[i]);
+    if (it == known.end()) rd.unknown_key(at, names[i], "nav." + key, known);
+    const auto index = static_cast<std::size_t>(it - known.begin());
+    if (std::find(out.begin(), out.end(), index) != out.end()) rd.fail(at, "'" + key + "' lists '" + names[i] + "' twice");
+    out.push_back(index);
+  }
+  return out;
+}
+
+void load_lc_pci(const YamlReader& rd, const YAML::Node& node, nav::PciAidingConfig& c) {
+  const std::vector<std::string> keys = with_fit_keys(
+      {"window_s", "min_training_s", "min_speed_mps", "inputs", "refit", "refit_period_s"});
+  rd.expect_keys(node, "nav.pci", keys);
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node v = kv.second;
+    if (fit_key(rd, key, v, c.fit)) continue;
+    if (key == "window_s") {
+      c.window_s = rd.number(v, key, 1.0, 86400.0);
+    } else if (key == "min_training_s") {
+      c.min_training_s = rd.number(v, key, 0.0, 86400.0);
+    } else if (key == "min_speed_mps") {
+      c.min_speed_mps = rd.number(v, key, 0.0, 50.0);
+    } else if (key == "refit_period_s") {
+      c.refit_period_s = rd.number(v, key, 1.0, 86400.0);
+    } else if (key == "refit") {
+      const std::string r = rd.text(v, key);
+      if (r == "at_outage_start") {
+        c.refit = nav::LcPciRefit::at_outage_start;
+      } else if (r == "periodic") {
+        c.refit = nav::LcPciRefit::periodic;
+      } else {
+        rd.unknown_key(v, r, "nav.pci.refit", {"at_outage_start", "periodic"});
+      }
+    } else if (key == "inputs") {
+      const std::vector<nav::LcPciInput> all = {nav::LcPciInput::kf_azimuth_correction, nav::LcPciInput::gyro_rate,
+                                                nav::LcPciInput::forward_speed, nav::LcPciInput::time_since_outage};
+      std::vector<std::string> names;
+      for (nav::LcPciInput in : all) names.push_back(nav::to_string(in));
+      c.inputs.clear();
+      for (std::size_t i : name_list(rd, v, "pci.inputs", names)) c.inputs.push_back(all[i]);
+    }
+  }
+}
+
+void load_tc_pci(const YamlReader& rd, const YAML::Node& node, nav::Tc3dKfPciConfig& c) {
+  const std::vector<std::string> keys =
+      with_fit_keys({"window_s", "min_samples", "gap_reset_s", "inputs", "max_abs_correction_m"});
+  rd.expect_keys(node, "nav.tc3d_pci", keys);
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node v = kv.second;
+    if (fit_key(rd, key, v, c.fit)) continue;
+    if (key == "window_s") {
+      c.window_s = rd.number(v, key, 1.0, 86400.0);
+    } else if (key == "min_samples") {
+      c.min_samples = static_cast<int>(rd.integer(v, key, 1, 10000000));
+    } else if (key == "gap_reset_s") {
+      c.gap_reset_s = rd.number(v, key, 0.01, 86400.0);
+    } else if (key == "max_abs_correction_m") {
+      c.max_abs_correction_m = rd.number(v, key, 0.01, 1e6);
+    } else if (key == "inputs") {
+      const std::vector<unsigned> bits = {nav::kPciInputElevation, nav::kPciInputTime, nav::kPciInputPredictedRange};
+      c.inputs = 0u;
+      for (std::size_t i : name_list(rd, v, "tc3d_pci.inputs", {"elevation", "time", "predicted_range"})) {
+        c.inputs |= bits[i];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
+  rd.expect_keys(node, "nav", {"schemes", "methods", "output_rate_hz", "start_speed_mps", "pci", "tc3d_pci"});
+  NavSettings& n = s.nav;
+  if (const YAML::Node v = node["schemes"]) {
+    const std::vector<std::string> known = {"lc2d", "tc3d"};
+    n.lc2d = n.tc3d = false;
+    n.scheme_order.clear();
+    for (std::size_t i : name_list(rd, v, "schemes", known)) {
+      (i == 0 ? n.lc2d : n.tc3d) = true;
+      n.scheme_order.push_back(known[i]);
+    }
+  }
+  if (const YAML::Node v = node["methods"]) {
+    n.kf = n.kf_pci = false;
+    for (std::size_t i : name_list(rd, v, "methods", {"kf", "kf-pci"})) (i == 0 ? n.kf : n.kf_pci) = true;
+  }
+  if (const YAML::Node v = node["output_rate_hz"]) {
+    n.output_rate_hz = rd.number(v, "output_rate_hz", 0.1, 1000.0);
+    if (n.output_rate_hz > s.sensors.imu.rate_hz) {
+      rd.fail(v, "'output_rate_hz' = " + format_number(n.output_rate_hz) + " Hz is above the IMU rate of " +
+                     format_number(s.sensors.imu.rate_hz) + " Hz (the filters output at IMU instants)");
+    }
+  }
+  if (const YAML::Node v = node["start_speed_mps"]) n.start_speed_mps = rd.number(v, "start_speed_mps", 0.0, 50.0);
+  if (const YAML::Node v = node["pci"]) load_lc_pci(rd, v, n.lc2d_pci);
+  if (const YAML::Node v = node["tc3d_pci"]) load_tc_pci(rd, v, n.tc3d_config);
+  // The filters' own checks (cross-field ones included), at the section they concern.
+  try {
+    nav::validate(n.lc2d_filter);
+    nav::validate(n.lc2d_pci);
+  } catch (const ConfigError& e) {
+    rethrow_at(rd, node["pci"] ? node["pci"] : node, "nav.pci", e);
+  }
+  try {
+    const nav::Tc3dKfPci probe(n.tc3d_config);  // its constructor is the TC KF-PCI's validation
+  } catch (const ConfigError& e) {
+    rethrow_at(rd, node["tc3d_pci"] ? node["tc3d_pci"] : node, "nav.tc3d_pci", e);
+  }
+}
+
+}  // namespace sumonav::scenarios::detail

@@ -1,0 +1,21 @@
+#pragma once
+// The scenario's study sections (internal to the loader): the `outages` list (explicit study
+// windows, auto-placed outages, and the receiver's zones through sensor_sections.hpp), `nav`
+// and `outputs`.
+
+#include <yaml-cpp/yaml.h>
+
+#include "sumonav/scenarios/scenario.hpp"
+#include "yaml_reader.hpp"
+
+namespace sumonav::scenarios::detail {
+
+/// Needs s.duration_s and s.gnss loaded (checks windows and visible counts against both).
+/// Fills s.outages (sorted by start, no two overlapping), s.auto_outages and s.outage_zones.
+void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+/// Needs s.sensors loaded (the output rate is checked against the IMU rate) and
+/// s.nav.lc2d_pci.sample_interval_s set from the GNSS rate (the PCI validation sees it).
+void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+
+}  // namespace sumonav::scenarios::detail

@@ -1,0 +1,135 @@
+#pragma once
+// The navigation of one vehicle in a study: every requested scheme (LC 2D, TC 3D) x method
+// (KF, KF-PCI) x satellite-count variant on the very same sensor stream, with the study's
+// outages imposed on the GNSS the filters see, scored outage by outage against the truth.
+// Fed in time order by the sensor pipeline (sumonav run) or by recorded logs (sumonav
+// replay); both feeding paths go through the same calls, so a run and a replay of its logs
+// give the same numbers.
+//
+// Order of calls at one instant: odometer samples up to the IMU time, then the IMU sample,
+// with GNSS epochs given whenever they arrive (they are queued and fused after the first IMU
+// sample at or after their time, so every filter takes an epoch at its own time).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sumonav/core/types.hpp"
+#include "sumonav/nav/lc2d_kf_pci.hpp"
+#include "sumonav/nav/tc3d_kf_pci.hpp"
+#include "sumonav/results/run_results.hpp"
+#include "sumonav/sensors/outage_schedule.hpp"
+
+namespace sumonav::sim {
+
+/// A study outage of one vehicle with its satellite counts: variant k keeps
+/// visible[min(k, size - 1)] satellites.
+struct NavOutage {
+  double start_s = 0.0;     ///< scenario time [s]
+  double duration_s = 0.0;  ///< [s]
+  std::vector<int> visible{0};
+  sensors::OutageSelection selection = sensors::OutageSelection::highest_elevation;
+  std::string placed_by = "explicit";
+};
+
+struct NavSessionConfig {
+  bool lc2d = true;
+  bool tc3d = false;
+  bool kf = true;
+  bool kf_pci = true;
+  nav::Lc2dConfig lc2d_filter;
+  nav::PciAidingConfig lc2d_pci;
+  nav::Tc3dKfPciConfig tc3d_pci;    ///< its `filter` is the TC KF's configuration too
+  double output_rate_hz = 10.0;     ///< scored instants [Hz]
+  double start_speed_mps = 3.0;     ///< the filters start at the first fix this fast [m/s]
+  double imu_step_s = 0.01;         ///< nominal IMU interval; epochs inside larger gaps are skipped [s]
+  double max_pdop = 25.0;           ///< the receiver's PDOP mask for the recomputed fixes
+  double track_rate_hz = 0.0;       ///< 0: no tracks kept [Hz]
+  std::uint64_t seed = 0;           ///< ranks satellites for OutageSelection::random
+};
+
+/// One output instant of one filter, for callers that write navigation files.
+struct NavRow {
+  std::string_view scheme;   ///< "lc2d" / "tc3d"
+  std::string_view method;   ///< "kf" / "kf_pci"
+  int visible_variant = 0;   ///< index of the satellite-count variant
+  const NavSolution* solution = nullptr;
+  int outage = 0;            ///< 1-based outage id, 0 outside
+  double err_2d_m = 0.0;     ///< NaN without truth
+};
+
+class NavSession {
+ public:
+  /// `outages` must not overlap (ConfigError otherwise, naming `vehicle`).
+  NavSession(const NavSessionConfig& config, std::vector<NavOutage> outages, std::string vehicle);
+  ~NavSession();
+  NavSession(const NavSession&) = delete;
+  NavSession& operator=(const NavSession&) = delete;
+
+  /// A wheel-speed sample. Before the filters start only the last two are kept.
+  void on_odometer(const OdoSample& m);
+  /// An IMU sample; `truth` is the truth at m.t_s when known (scores and tracks need it).
+  void on_imu(const ImuSample& m, const TruthSample* truth);
+  /// A GNSS epoch. `has_observations` false: a fix-only log (the fix is used as it is and an
+  /// outage keeping fewer than four satellites removes it); otherwise the fix is recomputed
+  /// from the observations that survive the variant's outage.
+  void on_gnss(const GnssEpoch& e, bool has_observations = true);
+
+  /// Called at every output instant of every filter, after the filters have been fed.
+  void set_row_sink(std::function<void(const NavRow&)> sink) { row_sink_ = std::move(sink); }
+
+  bool started() const noexcept { return started_; }
+  double start_s() const noexcept { return start_s_; }
+  long long gnss_epochs() const noexcept { return gnss_epochs_; }
+  long long fixes() const noexcept { return fixes_; }
+  long long epochs_skipped_in_imu_gaps() const noexcept { return epochs_in_gaps_; }
+  int variants() const noexcept { return variants_; }
+  /// Satellite count of outage i (0-based) in variant k.
+  int visible_of(std::size_t outage, int variant) const;
+  const std::vector<NavOutage>& outages() const noexcept { return outages_; }
+
+  /// The scored outages, per scheme (lc2d first), outage and distinct satellite count (each
+  /// from the first variant with that count), in that order.
+  std::vector<results::OutageResult> outage_results() const;
+  /// Truth, then per scheme the variant-0 KF and KF-PCI tracks (empty when track_rate_hz is 0).
+  std::vector<results::Track> tracks() const;
+
+  /// Outage index (0-based) covering t_s, or -1.
+  int outage_at(double t_s) const noexcept;
+
+ private:
+  struct Filter;
+  struct Variant;
+  void start(const GnssEpoch& e);
+  void fuse(const GnssEpoch& e, bool has_observations);
+  void output(double t_s, const TruthSample* truth);
+
+  NavSessionConfig config_;
+  std::vector<NavOutage> outages_;
+  std::string vehicle_;
+  sensors::OutageSchedule ranks_;
+  int variants_ = 1;
+  std::vector<std::unique_ptr<Variant>> variant_states_;
+  std::deque<std::pair<GnssEpoch, bool>> pending_;
+  std::vector<OdoSample> odo_before_start_;
+  bool started_ = false;
+  double start_s_ = 0.0;
+  double last_imu_t_s_ = -1e300;
+  Eigen::Vector3d last_fix_ecef_ = Eigen::Vector3d::Zero();  // seeds the recomputed fixes
+  long long out_index_ = 0;
+  long long track_index_ = 0;
+  long long gnss_epochs_ = 0;
+  long long fixes_ = 0;
+  long long epochs_in_gaps_ = 0;
+  std::vector<double> speed_sum_;
+  std::vector<int> speed_n_;
+  results::Track truth_track_;
+  std::function<void(const NavRow&)> row_sink_;
+};
+
+}  // namespace sumonav::sim

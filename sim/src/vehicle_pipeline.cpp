@@ -1,0 +1,124 @@
+#include "sumonav/sim/vehicle_pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "sumonav/core/csv.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/units.hpp"
+#include "sumonav/sensors/sensor_csv.hpp"
+
+namespace sumonav::sim {
+namespace {
+
+double path_length_m(const std::vector<DriveProfileSample>& p) {
+  double d = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    d += 0.5 * (p[i].speed_mps + p[i - 1].speed_mps) * (p[i].t_s - p[i - 1].t_s);
+  }
+  return d;
+}
+
+// The satellites' paths across the sky, sampled every `interval_s`, labelled as received.
+class SkyRecorder {
+ public:
+  explicit SkyRecorder(double interval_s) : interval_s_(interval_s) {}
+  void add(const GnssEpoch& e) {
+    if (e.t_s + 1e-9 < next_s_) return;
+    next_s_ = (std::floor(e.t_s / interval_s_ + 1e-9) + 1.0) * interval_s_;
+    for (const GnssSatObservation& o : e.observations) {
+      point(o.prn, e.t_s, o.azimuth_rad, o.elevation_rad, sensors::label_name(o.path));
+    }
+    for (const GnssSatMissing& m : e.missing) {
+      point(m.prn, e.t_s, m.azimuth_rad, m.elevation_rad, sensors::label_name(m.reason));
+    }
+  }
+  std::vector<results::SkyTrack> tracks() const {
+    std::vector<results::SkyTrack> out;
+    for (const auto& [prn, points] : by_prn_) out.push_back({prn, points});
+    return out;
+  }
+
+ private:
+  void point(int prn, double t_s, double az_rad, double el_rad, const char* label) {
+    by_prn_[prn].push_back({t_s, units::rad_to_deg(az_rad), units::rad_to_deg(el_rad), label});
+  }
+  double interval_s_;
+  double next_s_ = -1e300;
+  std::map<int, std::vector<results::SkyPoint>> by_prn_;
+};
+
+}  // namespace
+
+std::vector<NavOutage> vehicle_outages(const TruthTrajectory& truth, const PipelineConfig& config,
+                                       const std::string& vehicle) {
+  std::vector<NavOutage> out;
+  std::vector<std::pair<double, double>> taken;
+  for (const NavOutage& o : config.explicit_outages) {
+    out.push_back(o);
+    taken.emplace_back(o.start_s, o.start_s + o.duration_s);
+  }
+  if (!config.auto_outages.empty()) {
+    const std::vector<DriveProfileSample> profile = drive_profile(truth);
+    double nav_start_s = truth.start_s();
+    for (const DriveProfileSample& p : profile) {
+      if (p.speed_mps >= config.nav.start_speed_mps) {
+        nav_start_s = p.t_s;
+        break;
+      }
+    }
+    for (const AutoOutages& spec : config.auto_outages) {
+      for (const PlacedOutage& p : place_outages(profile, nav_start_s, spec, taken, vehicle)) {
+        out.push_back({p.start_s, p.duration_s, spec.visible, spec.selection, p.placed_by});
+        taken.emplace_back(p.start_s, p.start_s + p.duration_s);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const NavOutage& a, const NavOutage& b) { return a.start_s < b.start_s; });
+  return out;
+}
+
+VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, const SensorSuite& suite,
+                       const PipelineConfig& config) {
+  VehicleRun run;
+  results::VehicleResult& v = run.vehicle;
+  v.vehicle = track.vehicle_id;
+  v.start_s = truth.start_s();
+  v.end_s = truth.end_s();
+  v.distance_m = path_length_m(drive_profile(truth));
+  std::vector<NavOutage> outages;
+  try {
+    outages = vehicle_outages(truth, config, track.vehicle_id);
+  } catch (const DataError& e) {
+    v.skipped_reason = e.what();
+    return run;
+  }
+  NavSessionConfig nav = config.nav;
+  nav.imu_step_s = 1.0 / suite.imu.rate_hz;
+  NavSession session(nav, std::move(outages), track.vehicle_id);
+  if (config.rows) session.set_row_sink(config.rows);
+  SkyRecorder sky(config.sky_interval_s);
+  SensorSinks sinks;
+  sinks.imu = [&](const TruthSample& t, const ImuSample& m, const sensors::ImuTrueError&) { session.on_imu(m, &t); };
+  sinks.odometer = [&](const OdoSample& m, const sensors::OdoTrueError&) { session.on_odometer(m); };
+  sinks.gnss = [&](const TruthSample&, const GnssEpoch& e) {
+    session.on_gnss(e);
+    if (config.keep_sky) sky.add(e);
+  };
+  synthesize_sensors(truth, track, suite, sinks);
+  v.gnss_epochs = session.gnss_epochs();
+  v.fixes = session.fixes();
+  if (!session.started()) {
+    v.skipped_reason = "no valid fix with the vehicle moving (>= " + format_number(nav.start_speed_mps) +
+                       " m/s) outside the outages: the filters never started";
+    return run;
+  }
+  v.nav_start_s = session.start_s();
+  run.outages = session.outage_results();
+  run.tracks = session.tracks();
+  if (config.keep_sky) run.sky = sky.tracks();
+  return run;
+}
+
+}  // namespace sumonav::sim

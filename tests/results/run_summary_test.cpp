@@ -1,0 +1,216 @@
+// summary.json and outages.csv against averages computed by hand (synthetic_results.hpp).
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/results/run_summary.hpp"
+#include "synthetic_results.hpp"
+
+namespace sumonav::results {
+namespace {
+
+using nlohmann::json;
+
+TEST(RunSummary, DescribesTheRun) {
+  const json s = summarize(test::synthetic_results());
+  EXPECT_EQ(s.at("scenario"), "synthetic <test> & co");
+  EXPECT_EQ(s.at("scenario_file"), "scenarios/synthetic.yaml");
+  EXPECT_EQ(s.at("seed"), 42);
+  EXPECT_EQ(s.at("start_utc"), "2021-06-16T14:00:00Z");
+  EXPECT_EQ(s.at("gps_week"), 2162);
+  EXPECT_EQ(s.at("gps_tow_s"), 309618.0);
+  EXPECT_EQ(s.at("duration_s"), 600.0);
+  EXPECT_EQ(s.at("imu_preset"), "adi-mems");
+  EXPECT_EQ(s.at("methods"), json({"kf", "kf_pci"}));
+  EXPECT_EQ(s.at("scheme_order"), json({"lc2d", "tc3d"}));
+  ASSERT_EQ(s.at("vehicles").size(), 2u);
+  const json& v = s.at("vehicles")[1];
+  EXPECT_EQ(v.at("vehicle"), test::kOddVehicle);
+  EXPECT_TRUE(v.at("nav_start_s").is_null());
+  EXPECT_EQ(v.at("gnss_epochs"), 600);
+  EXPECT_EQ(v.at("fixes"), 590);
+  EXPECT_EQ(v.at("distance_m"), 5432.1);
+  EXPECT_EQ(v.at("skipped_reason"), "");
+  EXPECT_EQ(s.at("vehicles")[0].at("nav_start_s"), 5.0);
+}
+
+TEST(RunSummary, SchemeAveragesOverOutagesScoredByBothMethods) {
+  const json lc = summarize(test::synthetic_results()).at("schemes").at("lc2d");
+  ASSERT_EQ(lc.at("outages").size(), 4u);
+  const json& avg = lc.at("average");
+  EXPECT_EQ(avg.at("outages_scored"), 3);  // outage 1 of the odd vehicle has no KF statistics
+  EXPECT_DOUBLE_EQ(avg.at("kf").get<double>(), 62.0 / 3.0);
+  EXPECT_DOUBLE_EQ(avg.at("kf_pci").get<double>(), 34.0 / 3.0);
+  EXPECT_NEAR(lc.at("improvement_pct").get<double>(), 100.0 * 28.0 / 62.0, 1e-12);
+
+  const json tc = summarize(test::synthetic_results()).at("schemes").at("tc3d");
+  EXPECT_EQ(tc.at("average").at("outages_scored"), 6);
+  EXPECT_DOUBLE_EQ(tc.at("average").at("kf").get<double>(), 68.0 / 6.0);
+  EXPECT_DOUBLE_EQ(tc.at("average").at("kf_pci").get<double>(), 57.0 / 6.0);
+  EXPECT_NEAR(tc.at("improvement_pct").get<double>(), 100.0 * 11.0 / 68.0, 1e-12);
+}
+
+TEST(RunSummary, OutageEntries) {
+  const json lc = summarize(test::synthetic_results()).at("schemes").at("lc2d");
+  const json& first = lc.at("outages")[0];
+  EXPECT_EQ(first.at("id"), 1);
+  EXPECT_EQ(first.at("vehicle"), "veh1");
+  EXPECT_EQ(first.at("start_s"), 100.0);
+  EXPECT_EQ(first.at("duration_s"), 120.0);
+  EXPECT_EQ(first.at("visible_sats"), 0);
+  EXPECT_EQ(first.at("placed_by"), "explicit");
+  EXPECT_EQ(first.at("mean_speed_mps"), 11.0);
+  EXPECT_EQ(first.at("kf"), json({{"rms_2d_m", 20.0}, {"max_2d_m", 30.0}, {"end_2d_m", 25.0}, {"samples", 120}}));
+  EXPECT_EQ(first.at("kf_pci").at("rms_2d_m"), 10.0);
+  EXPECT_FALSE(first.at("kf").contains("error_1hz_m"));
+
+  // NaN statistics and speeds are null, not 0 and not NaN.
+  const json& odd = lc.at("outages")[2];
+  EXPECT_EQ(odd.at("vehicle"), test::kOddVehicle);
+  EXPECT_TRUE(odd.at("mean_speed_mps").is_null());
+  EXPECT_TRUE(odd.at("kf").at("rms_2d_m").is_null());
+  EXPECT_TRUE(odd.at("kf").at("max_2d_m").is_null());
+  EXPECT_TRUE(odd.at("kf").at("end_2d_m").is_null());
+  EXPECT_EQ(odd.at("kf").at("samples"), 0);
+  EXPECT_EQ(odd.at("kf_pci").at("rms_2d_m"), 8.0);
+}
+
+TEST(RunSummary, NoOneHertzSeriesInTheSummary) {
+  const std::string text = summarize(test::synthetic_results()).dump();
+  EXPECT_EQ(text.find("error_1hz"), std::string::npos);
+  EXPECT_EQ(text.find("NaN"), std::string::npos);
+}
+
+TEST(RunSummary, GroupsByVisibleSatellitesDescending) {
+  const json groups = summarize(test::synthetic_results()).at("schemes").at("tc3d").at("by_visible_sats");
+  ASSERT_EQ(groups.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(groups[static_cast<std::size_t>(k)].at("visible_sats"), 3 - k);
+  EXPECT_EQ(groups[0].at("outages"), 2);
+  EXPECT_EQ(groups[0].at("durations_s"), json({60.0}));
+  EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf").get<double>(), 8.0);
+  EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf_pci").get<double>(), 4.5);
+  EXPECT_DOUBLE_EQ(groups[0].at("improvement_pct").get<double>(), 43.75);
+  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf").get<double>(), 10.5);
+  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf_pci").get<double>(), 8.5);
+  EXPECT_NEAR(groups[1].at("improvement_pct").get<double>(), 100.0 * 2.0 / 10.5, 1e-12);
+  EXPECT_EQ(groups[2].at("outages"), 1);
+  EXPECT_DOUBLE_EQ(groups[2].at("improvement_pct").get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(groups[3].at("average").at("kf").get<double>(), 15.0);
+
+  const json lc = summarize(test::synthetic_results()).at("schemes").at("lc2d").at("by_visible_sats");
+  ASSERT_EQ(lc.size(), 1u);
+  EXPECT_EQ(lc[0].at("visible_sats"), 0);
+  EXPECT_EQ(lc[0].at("outages"), 4);
+  EXPECT_EQ(lc[0].at("durations_s"), json({60.0, 120.0}));
+  EXPECT_EQ(lc[0].at("average").at("outages_scored"), 3);
+}
+
+TEST(RunSummary, GroupsByDurationAscending) {
+  const json groups = summarize(test::synthetic_results()).at("schemes").at("lc2d").at("by_duration_s");
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].at("duration_s"), 60.0);
+  EXPECT_EQ(groups[0].at("outages"), 2);
+  EXPECT_EQ(groups[0].at("average").at("outages_scored"), 1);
+  EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf").get<double>(), 12.0);
+  EXPECT_DOUBLE_EQ(groups[0].at("improvement_pct").get<double>(), 25.0);
+  EXPECT_EQ(groups[1].at("duration_s"), 120.0);
+  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf").get<double>(), 25.0);
+  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf_pci").get<double>(), 12.5);
+  EXPECT_DOUBLE_EQ(groups[1].at("improvement_pct").get<double>(), 50.0);
+}
+
+TEST(RunSummary, MethodNotRunIsAbsentAndItsAverageNull) {
+  RunResults r = test::synthetic_results();
+  r.methods = {"kf"};
+  for (OutageResult& o : r.outages) o.kf_pci.reset();
+  const json lc = summarize(r).at("schemes").at("lc2d");
+  EXPECT_FALSE(lc.at("outages")[0].contains("kf_pci"));
+  EXPECT_TRUE(lc.at("average").at("kf_pci").is_null());
+  EXPECT_TRUE(lc.at("improvement_pct").is_null());
+  // With the KF alone, every outage the KF scored counts (3 of 4: one has no KF sample).
+  EXPECT_EQ(lc.at("average").at("outages_scored"), 3);
+  EXPECT_DOUBLE_EQ(lc.at("average").at("kf").get<double>(), 62.0 / 3.0);
+  EXPECT_TRUE(lc.at("by_visible_sats")[0].at("improvement_pct").is_null());
+}
+
+TEST(RunSummary, NothingScoredGivesNulls) {
+  RunResults r = test::synthetic_results();
+  for (OutageResult& o : r.outages) o.kf = test::unscored();
+  const json tc = summarize(r).at("schemes").at("tc3d");
+  EXPECT_EQ(tc.at("average").at("outages_scored"), 0);
+  EXPECT_TRUE(tc.at("average").at("kf").is_null());
+  EXPECT_TRUE(tc.at("average").at("kf_pci").is_null());
+  EXPECT_TRUE(tc.at("improvement_pct").is_null());
+}
+
+TEST(RunSummary, SchemeWithoutOutagesIsListedEmpty) {
+  RunResults r = test::synthetic_results();
+  r.outages.resize(4);  // lc2d only
+  const json tc = summarize(r).at("schemes").at("tc3d");
+  EXPECT_TRUE(tc.at("outages").empty());
+  EXPECT_TRUE(tc.at("by_visible_sats").empty());
+  EXPECT_TRUE(tc.at("improvement_pct").is_null());
+}
+
+TEST(RunSummary, RejectsInconsistentResults) {
+  RunResults unknown = test::synthetic_results();
+  unknown.methods = {"kf", "kf-pci"};
+  EXPECT_THROW(summarize(unknown), DataError);
+  RunResults twice = test::synthetic_results();
+  twice.methods = {"kf", "kf"};
+  EXPECT_THROW(summarize(twice), DataError);
+  RunResults scheme = test::synthetic_results();
+  scheme.outages[0].scheme = "lc3d";
+  try {
+    summarize(scheme);
+    FAIL() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("lc3d"), std::string::npos) << e.what();
+  }
+  RunResults not_run = test::synthetic_results();
+  not_run.methods = {"kf"};
+  EXPECT_THROW(summarize(not_run), DataError);  // outages still carry kf_pci metrics
+  EXPECT_THROW(outages_csv(not_run), DataError);
+}
+
+TEST(RunSummary, Deterministic) {
+  EXPECT_EQ(summarize(test::synthetic_results()).dump(2), summarize(test::synthetic_results()).dump(2));
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(OutagesCsv, OneRowPerOutageAndMethod) {
+  RunResults r = test::synthetic_results();
+  r.outages[1].kf->max_2d_m = 0.1 + 0.2;  // needs all 17 significant digits
+  const std::vector<std::string> rows = lines(outages_csv(r));
+  ASSERT_EQ(rows.size(), 1u + 10u * 2u);
+  EXPECT_EQ(rows[0],
+            "scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples");
+  EXPECT_EQ(rows[1], "lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
+  EXPECT_EQ(rows[2], "lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+  EXPECT_EQ(rows[3], "lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120");
+  // A quote in the vehicle id is doubled inside a quoted cell; NaN statistics are empty cells.
+  EXPECT_EQ(rows[5], "lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0");
+  EXPECT_EQ(rows[6], "lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf_pci,8,12,10,60");
+  EXPECT_EQ(rows[9], "tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60");
+  EXPECT_EQ(rows[20], "tc3d,veh1,2,400,60,2,high_speed,kf_pci,8,12,10,60");
+}
+
+TEST(OutagesCsv, OnlyTheMethodsRun) {
+  RunResults r = test::synthetic_results();
+  r.methods = {"kf_pci"};
+  for (OutageResult& o : r.outages) o.kf.reset();
+  const std::vector<std::string> rows = lines(outages_csv(r));
+  ASSERT_EQ(rows.size(), 11u);
+  EXPECT_EQ(rows[1], "lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+}
+
+}  // namespace
+}  // namespace sumonav::results

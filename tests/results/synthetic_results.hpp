@@ -1,0 +1,160 @@
+#pragma once
+// A hand-made RunResults with round numbers, so every average the results layer computes can
+// be checked against arithmetic done by hand (see the comments on each outage).
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sumonav/results/run_results.hpp"
+
+namespace sumonav::test {
+
+inline constexpr const char* kOddVehicle = "a<b&\"c\"";  // must be escaped everywhere
+
+inline results::MethodOutageMetrics metrics(double rms, double max, double end, int samples, double slope = 0.1) {
+  results::MethodOutageMetrics m;
+  m.rms_2d_m = rms;
+  m.max_2d_m = max;
+  m.end_2d_m = end;
+  m.samples = samples;
+  for (int i = 0; i < samples; ++i) m.error_1hz_m.push_back(slope * i);
+  return m;
+}
+
+inline results::MethodOutageMetrics unscored() {
+  results::MethodOutageMetrics m;  // NaN statistics, no sample
+  return m;
+}
+
+inline results::OutageResult outage(const std::string& scheme, const std::string& vehicle, int id, double start,
+                                    double duration, int visible, const std::string& placed_by, double kf_rms,
+                                    double kf_pci_rms) {
+  results::OutageResult o;
+  o.id = id;
+  o.vehicle = vehicle;
+  o.scheme = scheme;
+  o.start_s = start;
+  o.duration_s = duration;
+  o.visible_sats = visible;
+  o.placed_by = placed_by;
+  o.mean_speed_mps = 10.0 + id;
+  const int n = static_cast<int>(duration);
+  o.kf = std::isnan(kf_rms) ? unscored() : metrics(kf_rms, kf_rms * 1.5, kf_rms * 1.25, n, kf_rms / 40.0);
+  o.kf_pci = std::isnan(kf_pci_rms) ? unscored() : metrics(kf_pci_rms, kf_pci_rms * 1.5, kf_pci_rms * 1.25, n,
+                                                           kf_pci_rms / 40.0);
+  return o;
+}
+
+/// A track around a circle near Kingston: `n` points at 1 s, outage ids from `windows`
+/// ({first_index, last_index, id}).
+struct Window {
+  std::size_t first, last;
+  int id;
+};
+inline results::Track track(const std::string& vehicle, const std::string& scheme, const std::string& method,
+                            int visible, std::size_t n, const std::vector<Window>& windows, double offset_deg = 0.0) {
+  results::Track t;
+  t.vehicle = vehicle;
+  t.scheme = scheme;
+  t.method = method;
+  t.visible_sats = visible;
+  for (std::size_t i = 0; i < n; ++i) {
+    results::TrackPoint p;
+    p.t_s = static_cast<double>(i);
+    const double a = 2.0 * 3.141592653589793 * static_cast<double>(i) / static_cast<double>(n);
+    p.lat_deg = 44.23 + 0.01 * std::sin(a) + offset_deg;
+    p.lon_deg = -76.49 + 0.014 * std::cos(a) + offset_deg;
+    for (const Window& w : windows) {
+      if (i >= w.first && i <= w.last) p.outage = w.id;
+    }
+    t.points.push_back(p);
+  }
+  return t;
+}
+
+/// lc2d (all outages with 0 satellites):
+///   veh1 #1 120 s: KF 20, KF-PCI 10      veh1 #2 120 s: KF 30, KF-PCI 15
+///   odd  #1  60 s: KF not scored, KF-PCI 8 (so the outage is left out of the averages)
+///   odd  #2  60 s: KF 12, KF-PCI 9
+///   average over 3 scored: KF 62/3, KF-PCI 34/3, improvement 100 * 28 / 62 %
+/// tc3d (veh1, 60 s): #1 with 3/2/1/0 satellites: 7/4, 10/9, 16/16, 15/15;
+///                    #2 with 3/2 satellites: 9/5, 11/8
+///   by satellites: 3 -> 8 / 4.5 (43.75 %), 2 -> 10.5 / 8.5, 1 -> 16 / 16 (0 %), 0 -> 15 / 15
+///   average: KF 68/6, KF-PCI 57/6
+inline results::RunResults synthetic_results() {
+  results::RunResults r;
+  r.scenario = "synthetic <test> & co";
+  r.scenario_file = "scenarios/synthetic.yaml";
+  r.seed = 42;
+  r.start_utc = "2021-06-16T14:00:00Z";
+  r.gps_week = 2162;
+  r.gps_tow_s = 309618.0;
+  r.duration_s = 600.0;
+  r.imu_preset = "adi-mems";
+  r.schemes = {"lc2d", "tc3d"};
+  r.methods = {"kf", "kf_pci"};
+
+  results::VehicleResult v1;
+  v1.vehicle = "veh1";
+  v1.start_s = 0.0;
+  v1.end_s = 599.0;
+  v1.nav_start_s = 5.0;
+  v1.gnss_epochs = 600;
+  v1.fixes = 590;
+  v1.distance_m = 5432.1;
+  results::VehicleResult v2 = v1;
+  v2.vehicle = kOddVehicle;
+  v2.nav_start_s = std::nan("");
+  v2.skipped_reason = "";
+  r.vehicles = {v1, v2};
+
+  const double nan = std::nan("");
+  r.outages = {
+      outage("lc2d", "veh1", 1, 100, 120, 0, "explicit", 20, 10),
+      outage("lc2d", "veh1", 2, 400, 120, 0, "high_speed", 30, 15),
+      outage("lc2d", kOddVehicle, 1, 200, 60, 0, "turns", nan, 8),
+      outage("lc2d", kOddVehicle, 2, 500, 60, 0, "stops", 12, 9),
+      outage("tc3d", "veh1", 1, 100, 60, 3, "explicit", 7, 4),
+      outage("tc3d", "veh1", 1, 100, 60, 2, "explicit", 10, 9),
+      outage("tc3d", "veh1", 1, 100, 60, 1, "explicit", 16, 16),
+      outage("tc3d", "veh1", 1, 100, 60, 0, "explicit", 15, 15),
+      outage("tc3d", "veh1", 2, 400, 60, 3, "high_speed", 9, 5),
+      outage("tc3d", "veh1", 2, 400, 60, 2, "high_speed", 11, 8),
+  };
+  r.outages[2].mean_speed_mps = nan;
+
+  const std::vector<Window> w1 = {{100, 219, 1}, {400, 519, 2}};
+  const std::vector<Window> w2 = {{200, 259, 1}, {500, 559, 2}};
+  r.tracks = {track("veh1", "", "truth", -1, 600, w1),
+              track("veh1", "lc2d", "kf", 0, 600, w1, 0.0004),
+              track("veh1", "lc2d", "kf_pci", 0, 600, w1, 0.0002),
+              track(kOddVehicle, "", "truth", -1, 600, w2, 0.003),
+              track(kOddVehicle, "lc2d", "kf", 0, 600, w2, 0.0034),
+              track(kOddVehicle, "lc2d", "kf_pci", 0, 600, w2, 0.0032),
+              track("veh1", "tc3d", "kf", 3, 600, {{100, 159, 1}, {400, 459, 2}}, 0.0003),
+              track("veh1", "tc3d", "kf_pci", 3, 600, {{100, 159, 1}, {400, 459, 2}}, 0.0001)};
+
+  r.sky_vehicle = "veh1";
+  for (int prn : {3, 17}) {
+    results::SkyTrack s;
+    s.prn = prn;
+    for (int i = 0; i < 50; ++i) {
+      results::SkyPoint p;
+      p.t_s = 10.0 * i;
+      p.azimuth_deg = 40.0 * prn / 3.0 + 2.0 * i;
+      p.elevation_deg = 15.0 + i;
+      p.label = i < 20 ? "los" : i < 35 ? "nlos" : "outage";
+      s.points.push_back(p);
+    }
+    r.sky.push_back(s);
+  }
+  for (int k = 0; k < 3; ++k) {
+    results::RoadLine road;
+    for (int i = 0; i <= 10; ++i) road.lat_lon_deg.emplace_back(44.21 + 0.004 * i, -76.51 + 0.01 * k);
+    r.roads.push_back(road);
+  }
+  return r;
+}
+
+}  // namespace sumonav::test
