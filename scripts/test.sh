@@ -3,4 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
+# The bootstrap installs chromium, so the report tests must render in it rather than skip.
+export SUMONAV_REQUIRE_BROWSER="${SUMONAV_REQUIRE_BROWSER:-1}"
 ctest --test-dir build --output-on-failure --parallel 2

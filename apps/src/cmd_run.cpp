@@ -196,10 +196,11 @@ int run_run(const std::vector<std::string>& args) {
   write_file_atomically(dir.file("scenario.yaml"), read_file(input));
   std::mutex names_mutex;
   std::set<std::string> used;
-  sim::DrivePool pool(threads, [&](const sim::VehicleTrack& track, std::size_t index) {
+  sim::DrivePool pool(threads, [&](const sim::VehicleTrack& track, std::size_t) {
     const sim::TruthTrajectory truth(track, in.truth);
     sim::PipelineConfig c = config;
-    c.keep_sky = index == 0;
+    // Every drive keeps its sky (a few kB); the report draws the first scored one's.
+    c.keep_sky = true;
     std::unique_ptr<NavFiles> files;
     if (s.outputs.nav_csv) {
       std::string stem;

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -114,6 +115,30 @@ TEST_F(RunCli, SummaryScoresEveryOutageOfEverySchemeWithSaneValues) {
   // Three satellites aid the tightly coupled filter: on average it beats dead reckoning.
   const nlohmann::json& g = summary_["schemes"]["tc3d"]["by_visible_sats"];
   EXPECT_LT(g[0]["average"]["kf"].get<double>(), g[1]["average"]["kf"].get<double>());
+}
+
+TEST_F(RunCli, ReportHoldsEveryFigureAndRendersInChromium) {
+  const std::string html = read_file(path("run/report.html"));
+  for (const char* id : {"fig-map-lc2d", "fig-error-lc2d", "fig-bars-lc2d", "fig-sats-lc2d", "fig-map-tc3d",
+                         "fig-error-tc3d", "fig-bars-tc3d", "fig-sats-tc3d", "fig-sky"}) {
+    EXPECT_NE(html.find(std::string("figure id=\"") + id + "\""), std::string::npos) << id;
+  }
+  // Self-contained: nothing is fetched (the SVG namespace URI is a name, not a fetch).
+  for (const char* fetch : {"src=\"http", "href=\"http", "url(http", "@import"}) {
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  }
+  if (test::shell("command -v chromium").code != 0) {
+    const char* need = std::getenv("SUMONAV_REQUIRE_BROWSER");
+    if (need != nullptr && std::string(need) == "1") FAIL() << "SUMONAV_REQUIRE_BROWSER=1 but chromium is missing";
+    GTEST_SKIP() << "chromium is not installed (scripts/bootstrap.sh installs it)";
+  }
+  // The page's own script sets the title to report-ok once every figure has content and a
+  // size, and to report-error on an empty figure or any script error.
+  const test::CommandResult r = test::shell(
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking --no-first-run "
+      "--user-data-dir=" + path("chromium-profile") + " --window-size=1200,3000 --virtual-time-budget=10000 "
+      "--dump-dom file://" + path("run/report.html"));
+  EXPECT_NE(r.output.find("<title>report-ok</title>"), std::string::npos) << r.output.substr(0, 2000);
 }
 
 TEST_F(RunCli, OutagesCsvHasOneRowPerOutageAndMethod) {
