@@ -270,6 +270,19 @@ TEST_P(StudySectionsBad, ValidateExitsTwoWithLocationAndKey) {
   EXPECT_NE(r.output.find(b.message), std::string::npos) << "expected '" << b.message << "' in\n" << r.output;
 }
 
+// The same files through `sumonav run`: exit 2 with the same message, and no run folder (not
+// even an empty or staging one) beside the scenario.
+TEST_P(StudySectionsBad, RunExitsTwoAndLeavesNoFolder) {
+  const BadScenario& b = GetParam();
+  const std::string out = (dir_ / "run").string();
+  const test::CommandResult r = test::sumonav("run " + write(b.yaml) + " --quiet --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(b.message), std::string::npos) << "expected '" << b.message << "' in\n" << r.output;
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir_)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"s.yaml"}) << "the run left files behind";
+}
+
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   text.replace(text.find(from), from.size(), to);
   return text;
