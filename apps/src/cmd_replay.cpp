@@ -139,7 +139,7 @@ int run_replay(const std::vector<std::string>& args) {
       }
     }
   }
-  check_writable_target(out, "--out");
+  check_writable_folder(out, "--out");
 
   const sensors::ImuLog imu = sensors::read_imu_log(imu_path);
   const sensors::OdoLog odo = sensors::read_odo_log(odo_path);

@@ -3,6 +3,7 @@
 // each study outage is scored against the truth, and the run folder receives summary.json,
 // outages.csv, results.sqlite, tracks.geojson and report.html (docs/results.md).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -61,11 +62,10 @@ sim::PipelineConfig pipeline_config(const scenarios::Scenario& s) {
 // nav_<vehicle>_<scheme>_<method>[_variant<k>].csv of one drive, opened as rows arrive.
 class NavFiles {
  public:
-  NavFiles(const StagedDirectory& dir, std::string stem, int variants)
-      : dir_(dir), stem_(std::move(stem)), variants_(variants) {}
+  NavFiles(const StagedDirectory& dir, std::string stem) : dir_(dir), stem_(std::move(stem)) {}
   void write(const sim::NavRow& r) {
     const std::string name = "nav_" + stem_ + "_" + std::string(r.scheme) + "_" + std::string(r.method) +
-                             (variants_ > 1 ? "_variant" + std::to_string(r.visible_variant) : "") + ".csv";
+                             (r.variants > 1 ? "_variant" + std::to_string(r.visible_variant) : "") + ".csv";
     auto it = files_.find(name);
     if (it == files_.end()) {
       it = files_.emplace(name, std::ofstream(dir_.file(name), std::ios::binary)).first;
@@ -95,7 +95,6 @@ class NavFiles {
  private:
   const StagedDirectory& dir_;
   std::string stem_;
-  int variants_;
   std::map<std::string, std::ofstream> files_;
   std::string line_;
 };
@@ -128,9 +127,9 @@ void print_tables(const nlohmann::json& summary) {
     return std::string(t);
   };
   for (const auto& [scheme, sc] : summary["schemes"].items()) {
-    std::printf("%s: %zu outages scored; average 2D RMS  KF %s m  KF-PCI %s m  improvement %s %%\n", scheme.c_str(),
-                sc["outages"].size(), num(sc["average"]["kf"]).c_str(), num(sc["average"]["kf_pci"]).c_str(),
-                num(sc["improvement_pct"]).c_str());
+    std::printf("%s: %d of %zu outages scored; average 2D RMS  KF %s m  KF-PCI %s m  improvement %s %%\n",
+                scheme.c_str(), sc["average"]["outages_scored"].get<int>(), sc["outages"].size(),
+                num(sc["average"]["kf"]).c_str(), num(sc["average"]["kf_pci"]).c_str(), num(sc["improvement_pct"]).c_str());
     if (sc["by_visible_sats"].size() > 1) {
       for (const auto& g : sc["by_visible_sats"]) {
         std::printf("  %d satellites: KF %s m  KF-PCI %s m  improvement %s %%\n", g["visible_sats"].get<int>(),
@@ -174,7 +173,7 @@ int run_run(const std::vector<std::string>& args) {
   const bool quiet = a.count("quiet") > 0;
   std::optional<std::uint64_t> seed;
   if (a.count("seed")) seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
-  if (a.count("out")) check_writable_target(a["out"].as<std::string>(), "--out");
+  if (a.count("out")) check_writable_folder(a["out"].as<std::string>(), "--out");
 
   scenarios::Scenario s = scenarios::load_scenario(input);
   if (seed) s.seed = *seed;
@@ -183,8 +182,15 @@ int run_run(const std::vector<std::string>& args) {
     out = a["out"].as<std::string>();
   } else {
     const std::filesystem::path parent = s.outputs.dir.empty() ? std::filesystem::path("results/runs") : std::filesystem::path(s.outputs.dir);
-    std::filesystem::create_directories(parent);
-    out = (parent / (s.name + "-" + utc_timestamp())).string();
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) {
+      throw ConfigError(s.outputs.dir.empty() ? std::string("results/runs") : s.source + ": outputs.dir",
+                        "cannot create the run folder's parent '" + parent.string() + "': " + ec.message());
+    }
+    std::set<std::string> none;
+    out = (parent / unique_file_name(none, "", s.name + "-" + utc_timestamp(), "")).string();
+    check_writable_folder(out, "outputs.dir");
   }
   const TrafficInput in = traffic_input(s, vehicles);
   const ScenarioEnvironment env(s, {});
@@ -194,9 +200,13 @@ int run_run(const std::vector<std::string>& args) {
 
   StagedDirectory dir(out, "--out");
   write_file_atomically(dir.file("scenario.yaml"), read_file(input));
+  // File stems are chosen on the traffic's thread in submission order, so that which vehicle
+  // gets "~2" never depends on which worker runs first.
   std::mutex names_mutex;
   std::set<std::string> used;
-  sim::DrivePool pool(threads, [&](const sim::VehicleTrack& track, std::size_t) {
+  std::map<std::size_t, std::string> stems;
+  std::size_t submitted = 0;
+  sim::DrivePool pool(threads, [&](const sim::VehicleTrack& track, std::size_t index) {
     const sim::TruthTrajectory truth(track, in.truth);
     sim::PipelineConfig c = config;
     // Every drive keeps its sky (a few kB); the report draws the first scored one's.
@@ -206,13 +216,9 @@ int run_run(const std::vector<std::string>& args) {
       std::string stem;
       {
         const std::lock_guard<std::mutex> lock(names_mutex);
-        stem = unique_file_name(used, "", track.vehicle_id, "");
+        stem = stems.at(index);
       }
-      int variants = 1;
-      for (const sim::NavOutage& n : sim::vehicle_outages(truth, c, track.vehicle_id)) {
-        variants = std::max(variants, static_cast<int>(n.visible.size()));
-      }
-      files = std::make_unique<NavFiles>(dir, stem, variants);
+      files = std::make_unique<NavFiles>(dir, stem);
       c.rows = [&files](const sim::NavRow& r) { files->write(r); };
     }
     sim::VehicleRun run = sim::run_vehicle(truth, track, suite, c);
@@ -220,7 +226,14 @@ int run_run(const std::vector<std::string>& args) {
     return run;
   });
   RunProgress progress(s.duration_s, quiet);
-  run_traffic(in, choice, input, [&](sim::VehicleTrack&& t) { pool.submit(std::move(t)); },
+  run_traffic(in, choice, input,
+              [&](sim::VehicleTrack&& t) {
+                {
+                  const std::lock_guard<std::mutex> lock(names_mutex);
+                  stems[submitted++] = unique_file_name(used, "", t.vehicle_id, "");
+                }
+                pool.submit(std::move(t));
+              },
               [&](double t_s) { progress.update(t_s - s.traffic.begin_s, pool.done()); });
   std::vector<sim::VehicleRun> runs = pool.finish();
   progress.finish(runs.size());
@@ -247,12 +260,20 @@ int run_run(const std::vector<std::string>& args) {
   for (sim::VehicleRun& v : runs) {
     r.vehicles.push_back(v.vehicle);
     for (results::Track& t : v.tracks) r.tracks.push_back(std::move(t));
-    if (!v.sky.empty() && r.sky.empty()) {
-      r.sky_vehicle = v.vehicle.vehicle;
-      r.sky = std::move(v.sky);
-    }
     if (!v.vehicle.skipped_reason.empty()) {
-      std::cerr << "warning: vehicle '" << v.vehicle.vehicle << "' not scored: " << v.vehicle.skipped_reason << "\n";
+      std::cerr << "warning: not scored: " << v.vehicle.skipped_reason << "\n";
+    }
+  }
+  // The sky drawn is that of the first vehicle with a scored outage (else the first with one).
+  for (const bool need_scored : {true, false}) {
+    for (sim::VehicleRun& v : runs) {
+      const bool scored = std::any_of(v.outages.begin(), v.outages.end(), [](const results::OutageResult& x) {
+        return (x.kf && std::isfinite(x.kf->rms_2d_m)) || (x.kf_pci && std::isfinite(x.kf_pci->rms_2d_m));
+      });
+      if (r.sky.empty() && !v.sky.empty() && (scored || !need_scored)) {
+        r.sky_vehicle = v.vehicle.vehicle;
+        r.sky = std::move(v.sky);
+      }
     }
   }
   if (s.outputs.report) r.roads = road_lines(env.net_file(), env.projection());

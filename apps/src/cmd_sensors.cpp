@@ -195,7 +195,7 @@ int run_sensors(const std::vector<std::string>& args) {
   if (a.count("vehicles")) vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
   const SourceChoice choice = source_choice(a, cmd);
   const bool with_truth = a.count("with-truth") > 0;
-  check_writable_target(out, "--out");
+  check_writable_folder(out, "--out");
 
   const scenarios::Scenario s = scenarios::load_scenario(input);
   const std::vector<sensors::OutageWindow> windows = receiver_windows(s);

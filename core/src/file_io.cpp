@@ -32,6 +32,25 @@ void check_writable_target(const std::string& path, const std::string& option) {
   }
 }
 
+void check_writable_folder(const std::string& path, const std::string& option) {
+  if (path.empty()) throw ConfigError(option, "output path is empty");
+  const fs::path target(path);
+  std::error_code ec;
+  if (fs::exists(target, ec)) {
+    if (!fs::is_directory(target, ec)) throw ConfigError(option, "cannot write '" + path + "': it is a file");
+    if (!fs::is_empty(target, ec)) {
+      throw ConfigError(option, "'" + path + "' exists and is not empty: choose another folder");
+    }
+  }
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) {
+    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() + "' does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() + "' is not writable");
+  }
+}
+
 void write_file_atomically(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");

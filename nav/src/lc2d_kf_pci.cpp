@@ -185,7 +185,9 @@ void Lc2dKfPci::begin_outage(double t_s) {
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t k = (head_ + capacity_ - m + i) % capacity_;
       for (int c = 0; c < channels_; ++c) {
-        input_buffer_(c) = ring_x_[k * static_cast<std::size_t>(channels_) + static_cast<std::size_t>(c)];
+        // A periodic refit's model may predate these inputs: held inside its range too.
+        input_buffer_(c) = std::clamp(ring_x_[k * static_cast<std::size_t>(channels_) + static_cast<std::size_t>(c)],
+                                      input_lo_(c), input_hi_(c));
       }
       (void)predictor_->push(input_buffer_);
     }

@@ -75,6 +75,7 @@ json vehicle_json(const VehicleResult& v) {
           {"nav_start_s", number_or_null(v.nav_start_s)},
           {"gnss_epochs", v.gnss_epochs},
           {"fixes", v.fixes},
+          {"gnss_epochs_in_imu_gaps", v.gnss_epochs_in_imu_gaps},
           {"distance_m", number_or_null(v.distance_m)},
           {"skipped_reason", v.skipped_reason}};
 }

@@ -14,6 +14,7 @@ DrivePool::~DrivePool() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     closing_ = true;
+    if (!finished_) queue_.clear();
   }
   has_work_.notify_all();
   for (std::thread& t : workers_) {
@@ -78,6 +79,7 @@ std::vector<VehicleRun> DrivePool::finish() {
   {
     std::unique_lock<std::mutex> lock(mutex_);
     has_room_.wait(lock, [&] { return done_ == submitted_; });
+    finished_ = true;
   }
   for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);

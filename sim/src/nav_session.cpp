@@ -106,7 +106,11 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<NavOutage> ou
   for (std::size_t i = 0; i < outages_.size(); ++i) {
     const NavOutage& o = outages_[i];
     if (o.visible.empty() || !(o.duration_s > 0.0)) {
-      throw ConfigError(vehicle_, "an outage needs a positive duration and at least one satellite count");
+      throw ConfigError(vehicle_, "the outage at " + format_number(o.start_s) + " s needs a positive duration (got " +
+                                      format_number(o.duration_s) + " s) and at least one satellite count");
+    }
+    for (const int k : o.visible) {
+      if (k < 0) throw ConfigError(vehicle_, "the outage at " + format_number(o.start_s) + " s keeps " + std::to_string(k) + " satellites");
     }
     if (i > 0 && o.start_s < outages_[i - 1].start_s + outages_[i - 1].duration_s) {
       throw ConfigError(vehicle_, "the outage at " + format_number(o.start_s) + " s starts before the one at " +
@@ -115,7 +119,8 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<NavOutage> ou
     variants_ = std::max(variants_, static_cast<int>(o.visible.size()));
   }
   if (!(config_.output_rate_hz > 0.0) || !(config_.imu_step_s > 0.0)) {
-    throw ConfigError(vehicle_, "the output rate and the IMU interval must be positive");
+    throw ConfigError(vehicle_, "the output rate (" + format_number(config_.output_rate_hz) + " Hz) and the IMU interval (" +
+                                    format_number(config_.imu_step_s) + " s) must be positive");
   }
   if (!(config_.lc2d || config_.tc3d) || !(config_.kf || config_.kf_pci)) {
     throw ConfigError(vehicle_, "no scheme or no method to run");
@@ -188,14 +193,18 @@ void NavSession::on_imu(const ImuSample& m, const TruthSample* truth) {
       for (Filter& f : v->filters) f.m->imu(m);
     }
   }
+  const double previous_imu_t_s = last_imu_t_s_;
   last_imu_t_s_ = m.t_s;
+  // An IMU interval longer than 1.5 nominal steps is a gap in the stream.
+  const bool gap = m.t_s - previous_imu_t_s > 1.5 * config_.imu_step_s + 1e-9;
   while (!pending_.empty() && pending_.front().first.t_s <= m.t_s + 1e-6) {
     const auto [e, has_obs] = std::move(pending_.front());
     pending_.pop_front();
     ++gnss_epochs_;
-    // An epoch the IMU stream skipped over would be fused at the wrong time: dropped.
-    if (m.t_s - e.t_s > 0.5 * config_.imu_step_s + 1e-6) {
-      if (started_) ++epochs_in_gaps_;
+    // An epoch inside a gap of the IMU stream would be fused at the wrong time: dropped and
+    // counted. (An epoch between two regular IMU samples is fused at the later one.)
+    if (gap && e.t_s > previous_imu_t_s + 1e-6 && m.t_s - e.t_s > 0.5 * config_.imu_step_s + 1e-6) {
+      ++epochs_in_gaps_;
       continue;
     }
     fuse(e, has_obs);
@@ -322,10 +331,13 @@ void NavSession::output(double t_s, const TruthSample* truth) {
         sc.end_2d_m = err;
         ++sc.samples;
         sc.rms_2d_m = std::sqrt(f.sum2[i] / sc.samples);
-        const double into = t_s - outages_[i].start_s;
-        if (into + 1e-6 >= static_cast<double>(sc.error_1hz_m.size())) sc.error_1hz_m.push_back(err);
+        // Slot k holds the error at the first scored instant at or after k s into the outage;
+        // seconds without one (an output rate below 1 Hz, an IMU gap) hold NaN.
+        const auto k = static_cast<std::size_t>(std::floor(t_s - outages_[i].start_s + 1e-6));
+        while (sc.error_1hz_m.size() < k) sc.error_1hz_m.push_back(std::nan(""));
+        if (sc.error_1hz_m.size() == k) sc.error_1hz_m.push_back(err);
       }
-      if (row_sink_) row_sink_({f.scheme, f.method, v->index, &n, outage + 1, err});
+      if (row_sink_) row_sink_({f.scheme, f.method, v->index, variants_, &n, outage + 1, err});
     }
   }
 }
@@ -354,6 +366,12 @@ std::vector<results::OutageResult> NavSession::outage_results() const {
         r.duration_s = outages_[i].duration_s;
         r.visible_sats = vis;
         r.placed_by = outages_[i].placed_by;
+        const auto expected = static_cast<int>(std::floor(outages_[i].duration_s * config_.output_rate_hz + 1e-6));
+        for (std::optional<results::MethodOutageMetrics>* m : {&r.kf, &r.kf_pci}) {
+          if (*m && (*m)->samples > 0 && (*m)->samples + 1 < expected) {
+            (*m)->rms_2d_m = (*m)->max_2d_m = (*m)->end_2d_m = std::nan("");
+          }
+        }
         if (speed_n_[i] > 0) r.mean_speed_mps = speed_sum_[i] / speed_n_[i];
         out.push_back(std::move(r));
       }

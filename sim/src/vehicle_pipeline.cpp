@@ -6,6 +6,7 @@
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/rng.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/sensors/sensor_csv.hpp"
 
@@ -96,6 +97,7 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   }
   NavSessionConfig nav = config.nav;
   nav.imu_step_s = 1.0 / suite.imu.rate_hz;
+  nav.seed = RngStream::derive(suite.seed, suite.run, vehicle_stream_key(track.vehicle_id), "outage-selection").next_u64();
   NavSession session(nav, std::move(outages), track.vehicle_id);
   if (config.rows) session.set_row_sink(config.rows);
   SkyRecorder sky(config.sky_interval_s);
@@ -109,8 +111,9 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   synthesize_sensors(truth, track, suite, sinks);
   v.gnss_epochs = session.gnss_epochs();
   v.fixes = session.fixes();
+  v.gnss_epochs_in_imu_gaps = session.epochs_skipped_in_imu_gaps();
   if (!session.started()) {
-    v.skipped_reason = "no valid fix with the vehicle moving (>= " + format_number(nav.start_speed_mps) +
+    v.skipped_reason = "vehicle '" + track.vehicle_id + "': no valid fix with the vehicle moving (>= " + format_number(nav.start_speed_mps) +
                        " m/s) outside the outages: the filters never started";
     return run;
   }

@@ -71,7 +71,7 @@ TEST_F(RunCli, WritesEveryOutputFile) {
   }
   // No staging folder is left beside the run.
   for (const auto& e : fs::directory_iterator(root_)) {
-    EXPECT_EQ(e.path().filename().string().find(".staging"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
   }
 }
 
@@ -208,6 +208,60 @@ TEST_F(RunCli, RunEqualsSensorsThenReplayOfItsLogs) {
       EXPECT_EQ(a[m]["samples"], b[m]["samples"]);
     }
   }
+}
+
+// Navigation files requested while a vehicle's drive is too short for its auto outages: that
+// vehicle is skipped (reported), the run goes on, and it may write into an existing empty
+// folder. (The bugs: the nav-file set-up placed the outages outside the pipeline's skip and
+// failed the run; --out refused an empty folder.)
+TEST_F(RunCli, NavFilesWithAVehicleTooShortForItsOutagesAndAnEmptyOutFolder) {
+  write_file_atomically(path("navcsv.yaml"),
+                        "name: grid-navcsv\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
+                        "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe, probe2]}\n"
+                        "outages:\n  - auto: {count: 2, duration_s: 30, min_gap_s: 30, earliest_s: 100, visible: [3, 0]}\n"
+                        "nav:\n  schemes: [lc2d]\n  methods: [kf]\noutputs: {nav_csv: true}\n");
+  fs::create_directories(path("empty"));
+  const test::CommandResult r = test::sumonav("run " + path("navcsv.yaml") + " --quiet --out " + path("empty"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("not scored: vehicle 'probe2'"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(path("empty/nav_probe_lc2d_kf_variant0.csv")));
+  EXPECT_TRUE(fs::is_regular_file(path("empty/nav_probe_lc2d_kf_variant1.csv")));
+  EXPECT_FALSE(fs::exists(path("empty/nav_probe2_lc2d_kf_variant0.csv")));
+}
+
+// IMU samples that do not fall on the GNSS epochs' whole seconds (here 7 ms after them): every
+// epoch is fused at the next IMU sample. (The bug: an epoch more than half an IMU step before
+// the next sample was taken for one inside an IMU gap and dropped, so no filter ever started.)
+TEST_F(RunCli, ReplayFusesEveryEpochWhenTheImuClockIsOffset) {
+  write_file_atomically(path("offset.yaml"),
+                        "name: grid-offset\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 300\n"
+                        "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe]}\n");
+  ASSERT_EQ(test::sumonav("sensors " + path("offset.yaml") + " --with-truth --out " + path("offset")).code, 0);
+  const std::vector<std::string> lines = [&] {
+    std::vector<std::string> v;
+    std::string text = read_file(path("offset/imu_probe.csv"));
+    for (std::size_t at = 0; at < text.size();) {
+      const std::size_t end = text.find('\n', at);
+      v.push_back(text.substr(at, end - at));
+      at = end + 1;
+    }
+    return v;
+  }();
+  std::string shifted = lines.front() + "\n";
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::size_t comma = lines[i].find(',');
+    shifted += format_number(std::stod(lines[i].substr(0, comma)) + 0.007) + lines[i].substr(comma) + "\n";
+  }
+  write_file_atomically(path("offset/imu_shifted.csv"), shifted);
+  const std::string logs = path("offset/");
+  const test::CommandResult r =
+      test::sumonav("replay --imu " + logs + "imu_shifted.csv --odo " + logs + "odo_probe.csv --truth " + logs +
+                    "truth_probe.csv --gnss-fix " + logs + "gnss_fix_probe.csv --scheme lc2d --method kf --outage 150:30:0 --out " +
+                    path("offset-replay"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(read_file(path("offset-replay/summary.json")));
+  EXPECT_EQ(s["gnss_epochs_skipped_in_imu_gaps"], 0);
+  EXPECT_LT(s["outages"][0]["kf"]["rms_2d_m"].get<double>(), 60.0);
 }
 
 TEST_F(RunCli, BadScenarioExitsTwoAndLeavesNoFolder) {

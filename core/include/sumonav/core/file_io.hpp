@@ -11,6 +11,10 @@ namespace sumonav {
 /// ConfigError naming `option` (e.g. "--model") and the path otherwise.
 void check_writable_target(const std::string& path, const std::string& option);
 
+/// The same for an output folder (what StagedDirectory will create): its parent exists and is
+/// writable, and the folder itself does not exist or is an empty folder.
+void check_writable_folder(const std::string& path, const std::string& option);
+
 /// Writes `content` to `path` atomically (temporary file + rename). Throws Error with the path
 /// and the system's reason when the directory is unwritable or the disk is full; the target is
 /// then left as it was.

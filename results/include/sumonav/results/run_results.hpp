@@ -83,6 +83,7 @@ struct VehicleResult {
   double nav_start_s = std::nan("");  ///< the filters' start (first moving fix), NaN if none
   long long gnss_epochs = 0;
   long long fixes = 0;       ///< receiver fixes (before study outages)
+  long long gnss_epochs_in_imu_gaps = 0;  ///< epochs not fused: they fell into a gap of the IMU stream
   double distance_m = 0.0;   ///< truth path length
   /// "" when the vehicle ran; otherwise why it was not scored (e.g. "no valid fix while moving").
   std::string skipped_reason;

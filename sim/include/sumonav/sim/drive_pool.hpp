@@ -25,6 +25,7 @@ class DrivePool {
   /// `threads` workers (1: drives run inline in submit()). At most `2 * threads` tracks wait
   /// in the queue; submit() blocks beyond that, which bounds memory on a large fleet.
   DrivePool(int threads, Work work);
+  /// Without finish() (the traffic failed), drives still queued are dropped, not run.
   ~DrivePool();
   DrivePool(const DrivePool&) = delete;
   DrivePool& operator=(const DrivePool&) = delete;
@@ -50,6 +51,7 @@ class DrivePool {
   std::size_t submitted_ = 0;
   std::size_t done_ = 0;
   bool closing_ = false;
+  bool finished_ = false;
 };
 
 }  // namespace sumonav::sim

@@ -4,7 +4,7 @@
 // outages imposed on the GNSS the filters see, scored outage by outage against the truth.
 // Fed in time order by the sensor pipeline (sumonav run) or by recorded logs (sumonav
 // replay); both feeding paths go through the same calls, so a run and a replay of its logs
-// give the same numbers.
+// give the same numbers (for the navigation settings replay uses: the defaults).
 //
 // Order of calls at one instant: odometer samples up to the IMU time, then the IMU sample,
 // with GNSS epochs given whenever they arrive (they are queued and fused after the first IMU
@@ -50,7 +50,9 @@ struct NavSessionConfig {
   double imu_step_s = 0.01;         ///< nominal IMU interval; epochs inside larger gaps are skipped [s]
   double max_pdop = 25.0;           ///< the receiver's PDOP mask for the recomputed fixes
   double track_rate_hz = 0.0;       ///< 0: no tracks kept [Hz]
-  std::uint64_t seed = 0;           ///< ranks satellites for OutageSelection::random
+  /// Ranks satellites for OutageSelection::random; derive it per vehicle and run (the
+  /// pipeline does) so that vehicles and runs do not drop the same satellites.
+  std::uint64_t seed = 0;
 };
 
 /// One output instant of one filter, for callers that write navigation files.
@@ -58,6 +60,7 @@ struct NavRow {
   std::string_view scheme;   ///< "lc2d" / "tc3d"
   std::string_view method;   ///< "kf" / "kf_pci"
   int visible_variant = 0;   ///< index of the satellite-count variant
+  int variants = 1;          ///< how many variants the session runs
   const NavSolution* solution = nullptr;
   int outage = 0;            ///< 1-based outage id, 0 outside
   double err_2d_m = 0.0;     ///< NaN without truth
@@ -71,7 +74,8 @@ class NavSession {
   NavSession(const NavSession&) = delete;
   NavSession& operator=(const NavSession&) = delete;
 
-  /// A wheel-speed sample. Before the filters start only the last two are kept.
+  /// A wheel-speed sample. Before the filters start only the last 32 are kept (the TC
+  /// filter's speed-differentiator window), to be replayed into the filters at their start.
   void on_odometer(const OdoSample& m);
   /// An IMU sample; `truth` is the truth at m.t_s when known (scores and tracks need it).
   void on_imu(const ImuSample& m, const TruthSample* truth);
@@ -94,7 +98,9 @@ class NavSession {
   const std::vector<NavOutage>& outages() const noexcept { return outages_; }
 
   /// The scored outages, per scheme (lc2d first), outage and distinct satellite count (each
-  /// from the first variant with that count), in that order.
+  /// from the first variant with that count), in that order. An outage the drive does not
+  /// cover entirely (it starts before the filters or ends after the truth) keeps its sample
+  /// count but has no statistics (NaN): a partial outage is not comparable with full ones.
   std::vector<results::OutageResult> outage_results() const;
   /// Truth, then per scheme the variant-0 KF and KF-PCI tracks (empty when track_rate_hz is 0).
   std::vector<results::Track> tracks() const;
