@@ -6,6 +6,6 @@ sumonav_module(results
   SOURCES
     src/outage_statistics.cpp src/run_summary.cpp src/results_store.cpp src/tracks_geojson.cpp
     src/html_text.cpp src/svg_plot.cpp src/svg_map.cpp src/svg_charts.cpp src/svg_sky.cpp
-    src/report_tables.cpp src/report_html.cpp
+    src/report_tables.cpp src/report_html.cpp src/canyon_report.cpp
   DEPS sumonav::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS SQLite::SQLite3)

@@ -15,6 +15,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -77,13 +79,28 @@ Geodetic parse_origin(const std::string& text) {
 maps::CanyonConfig config_from(const cxxopts::ParseResult& a) {
   maps::CanyonConfig c;
   parse_blocks(required(a, "blocks", kGenerateCommand), c);
-  for (const char* name : {"block-size", "street-width", "height-mean", "height-sd", "seed"}) {
+  // Heights: either --height-mean and --height-sd, or --aspect-ratio (H/W) with an optional
+  // --height-sd (default 0.2 x the mean).
+  const bool by_ratio = a.count("aspect-ratio") > 0;
+  if (by_ratio && a.count("height-mean") > 0) {
+    throw UsageError(kGenerateCommand, "--aspect-ratio and --height-mean are mutually exclusive: "
+                                       "--aspect-ratio R sets the mean height to R x --street-width");
+  }
+  std::vector<const char*> needed = {"block-size", "street-width", "seed"};
+  if (!by_ratio) needed.insert(needed.end(), {"height-mean", "height-sd"});
+  for (const char* name : needed) {
     required(a, name, kGenerateCommand);  // a missing one is a usage error naming it
   }
   c.block_size_m = number_option(a, "block-size");
   c.street_width_m = number_option(a, "street-width");
-  c.height_mean_m = number_option(a, "height-mean");
-  c.height_sd_m = number_option(a, "height-sd");
+  if (by_ratio) {
+    std::optional<double> sd;
+    if (a.count("height-sd") > 0) sd = number_option(a, "height-sd");
+    maps::set_aspect_ratio(c, number_option(a, "aspect-ratio"), sd);
+  } else {
+    c.height_mean_m = number_option(a, "height-mean");
+    c.height_sd_m = number_option(a, "height-sd");
+  }
   c.seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
   c.origin = parse_origin(a["origin"].as<std::string>());
   c.lanes_per_direction = static_cast<int>(int_in_range(a, "lanes", 1, 6));
@@ -232,6 +249,10 @@ void print_summary(const maps::CanyonLayout& g, const maps::NetLocation& loc,
                 h.sd, h.min, h.max);
   std::cout << line;
   std::snprintf(line, sizeof line,
+                "  aspect ratio H/W: requested mean %.3f, realised %.3f (mean height / street width)\n",
+                c.height_mean_m / c.street_width_m, h.mean / c.street_width_m);
+  std::cout << line;
+  std::snprintf(line, sizeof line,
                 "  demand: %d equipped + %d background vehicles over %g s; seed %llu\n",
                 c.equipped_vehicles, c.background_vehicles, c.duration_s,
                 static_cast<unsigned long long>(c.seed));
@@ -250,7 +271,7 @@ int map_generate(const std::vector<std::string>& args) {
       "square blocks of BLOCK-SIZE metres with two-way streets and traffic lights, buildings "
       "filling every block up to the street corridors (so that building faces across a street "
       "are STREET-WIDTH apart) on lots with heights drawn from normal(HEIGHT-MEAN, HEIGHT-SD) "
-      "truncated at >= 3 m, and seeded demand. Writes canyon.nod.xml, canyon.edg.xml, "
+      "truncated at >= 3 m (or with HEIGHT-MEAN = ASPECT-RATIO x STREET-WIDTH), and seeded demand. Writes canyon.nod.xml, canyon.edg.xml, "
       "canyon.net.xml (netconvert, UTM), buildings.poly.xml, routes.rou.xml and canyon.sumocfg "
       "into a new folder. See docs/canyon_generator.md.");
   o.add_options()
@@ -260,7 +281,11 @@ int map_generate(const std::vector<std::string>& args) {
     ("street-width", "building face to building face across a street [m]; at least "
      "2 x lanes x 3.2 m + 2 x 1.5 m", cxxopts::value<std::string>())
     ("height-mean", "mean building height [m] (>= 3)", cxxopts::value<std::string>())
-    ("height-sd", "standard deviation of building heights [m] (>= 0)", cxxopts::value<std::string>())
+    ("aspect-ratio", "canyon aspect ratio R = H/W, building height over street width (e.g. 0.5 "
+     "open, 1 moderate, 2 deep, 3 very deep): mean height R x STREET-WIDTH; instead of "
+     "--height-mean", cxxopts::value<std::string>())
+    ("height-sd", "standard deviation of building heights [m] (>= 0); with --aspect-ratio "
+     "default 0.2 x the mean", cxxopts::value<std::string>())
     ("seed", "seed of the buildings and the demand", cxxopts::value<std::string>())
     ("origin", "LAT,LON of the grid centre [deg WGS84]",
      cxxopts::value<std::string>()->default_value(format_number(maps::kKingstonLat_deg) + "," +

@@ -67,9 +67,12 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
         << " (" << selection_name(a.selection) << ")\n";
   }
   for (const sensors::OutageZone& z : s.outage_zones) {
-    out << "    zone " << z.name << ": " << (z.edges.empty() ? std::to_string(z.polygon_m.size()) + "-point polygon"
-                                                           : std::to_string(z.edges.size()) + " edges")
-        << ", visible " << z.visible << "\n";
+    const std::string where = !z.edges.empty()     ? std::to_string(z.edges.size()) + " edges"
+                              : !z.polygon_m.empty() ? std::to_string(z.polygon_m.size()) + "-point polygon"
+                                                     : std::string("around its position");
+    out << "    zone " << z.name << ": " << where
+        << ", rule " << sensors::zone_rule_name(z.rule) << ", visible "
+        << (z.visible == sensors::kNoVisibleLimit ? std::string("no limit") : std::to_string(z.visible)) << "\n";
   }
   const scenarios::OutputSettings& o = s.outputs;
   out << "  outputs:   " << (o.dir.empty() ? std::string("results/runs (default)") : o.dir) << "; report "

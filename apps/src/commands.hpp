@@ -16,5 +16,6 @@ int run_sensors(const std::vector<std::string>& args);
 int run_replay(const std::vector<std::string>& args);
 int run_validate(const std::vector<std::string>& args);
 int run_run(const std::vector<std::string>& args);
+int run_canyon(const std::vector<std::string>& args);
 
 }  // namespace sumonav::cli

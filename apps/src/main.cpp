@@ -29,6 +29,7 @@ constexpr const char* kUsage =
     "  sensors       IMU, odometer and GNSS (CSV with true errors, RINEX, NMEA) of a scenario's vehicles\n"
     "  replay        KF and KF-PCI (lc2d, tc3d) on drive logs, outages introduced in post-processing\n"
     "  map generate  synthetic urban canyon (street grid, buildings, demand) as a SUMO scenario\n"
+    "  canyon        where a scenario's GNSS canyons are: LOS/NLOS/blocked, PDOP, fix availability along the roads\n"
     "\n"
     "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage\n";
 
@@ -57,6 +58,7 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "replay") return sumonav::cli::run_replay(rest);
   if (cmd == "validate") return sumonav::cli::run_validate(rest);
   if (cmd == "run") return sumonav::cli::run_run(rest);
+  if (cmd == "canyon") return sumonav::cli::run_canyon(rest);
   throw sumonav::cli::UsageError("sumonav", "unknown command '" + cmd + "'");
 }
 

@@ -2,7 +2,7 @@
 
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/rng.hpp"
-#include "sumonav/maps/building_polygons.hpp"
+#include "sumonav/maps/building_sources.hpp"
 #include "sumonav/maps/net_location.hpp"
 
 namespace sumonav::cli {
@@ -29,18 +29,24 @@ ScenarioEnvironment::ScenarioEnvironment(const scenarios::Scenario& s, std::vect
   if (!s.buildings.empty() && s.gnss.canyon) {
     maps::BuildingReadOptions options;
     options.projection = &projection_;
-    maps::BuildingFile file = maps::read_building_polygons(s.buildings, options);
+    maps::BuildingFile file = maps::read_buildings(s.buildings, options);
     const maps::BuildingLoadReport& r = file.report;
     building_report_ = {{"file", s.buildings},
                         {"buildings", r.buildings_kept},
                         {"missing_height", r.missing_height.size()},
                         {"zero_area_dropped", r.zero_area.size()},
-                        {"self_intersecting", r.self_intersecting.size()}};
+                        {"self_intersecting", r.self_intersecting.size()},
+                        {"unusable_height", r.unusable_height.size()},
+                        {"holes_ignored", r.holes_ignored.size()}};
     building_summary_ = "buildings: " + std::to_string(r.buildings_kept) + " from " + s.buildings;
     if (!r.missing_height.empty()) {
       building_summary_ += ", " + std::to_string(r.missing_height.size()) + " without a height (default used)";
     }
     if (!r.zero_area.empty()) building_summary_ += ", " + std::to_string(r.zero_area.size()) + " zero-area footprints dropped";
+    if (!r.unusable_height.empty()) {
+      building_summary_ += ", " + std::to_string(r.unusable_height.size()) + " unusable height values (next rule used)";
+    }
+    if (!r.holes_ignored.empty()) building_summary_ += ", " + std::to_string(r.holes_ignored.size()) + " with courtyards ignored";
     if (!r.self_intersecting.empty()) {
       building_summary_ += ", " + std::to_string(r.self_intersecting.size()) + " self-intersecting kept";
     }

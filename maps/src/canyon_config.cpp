@@ -27,6 +27,20 @@ double min_street_width_m(int lanes_per_direction) {
   return std::round(w * 1e6) / 1e6;
 }
 
+void set_aspect_ratio(CanyonConfig& c, double ratio, std::optional<double> sd_m) {
+  require(std::isfinite(ratio) && ratio > 0.0 && ratio <= kMaxAspectRatio, "--aspect-ratio",
+          "building height over street width must be in (0, " + num(kMaxAspectRatio) + "], got " +
+              num(ratio));
+  require(finite_positive(c.street_width_m), "--street-width",
+          "must be a positive length in metres, got " + num(c.street_width_m));
+  const double mean = ratio * c.street_width_m;
+  require(mean >= kMinBuildingHeight_m && mean <= 1000.0, "--aspect-ratio",
+          num(ratio) + " x street width " + num(c.street_width_m) + " m gives a mean height of " +
+              num(mean) + " m; it must be in [" + num(kMinBuildingHeight_m) + ", 1000] m");
+  c.height_mean_m = mean;
+  c.height_sd_m = sd_m ? *sd_m : kAspectSdFraction * mean;
+}
+
 int lots_per_side(const CanyonConfig& c) {
   // A side of B metres holds k lots of width w with k - 1 gaps g: B = k w + (k - 1) g, so the
   // k closest to lots of the target width L is round((B + g) / (L + g)).

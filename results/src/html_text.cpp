@@ -65,4 +65,33 @@ std::string shorten(std::string_view text, std::size_t max_bytes) {
   return std::string(text.substr(0, cut)) + "\u2026";
 }
 
+const char* const kFigureCheckScript = R"js(
+(function () {
+  var failed = false;
+  window.onerror = function (message) {
+    failed = true;
+    document.title = 'report-error: ' + message;
+  };
+  window.addEventListener('load', function () {
+    if (failed) return;
+    try {
+      var bad = [];
+      var svgs = document.querySelectorAll('figure svg');
+      for (var i = 0; i < svgs.length; i++) {
+        var svg = svgs[i];
+        var name = svg.parentNode.id || ('figure ' + i);
+        var box = svg.getBoundingClientRect();
+        if (svg.childElementCount === 0) { bad.push(name + ' is empty'); continue; }
+        if (!(box.width > 0 && box.height > 0)) { bad.push(name + ' has no size'); continue; }
+        var content = svg.getBBox();
+        if (!(content.width > 0 && content.height > 0)) bad.push(name + ' draws nothing');
+      }
+      document.title = bad.length === 0 ? 'report-ok' : 'report-error: ' + bad.join('; ');
+    } catch (e) {
+      document.title = 'report-error: ' + e.message;
+    }
+  });
+})();
+)js";
+
 }  // namespace sumonav::results::html

@@ -33,4 +33,10 @@ std::string id_token(std::string_view text);
 /// appended when something was cut.
 std::string shorten(std::string_view text, std::size_t max_bytes);
 
+/// A page script that reports in the page title whether every figure rendered ("report-ok",
+/// or "report-error: ..." for an empty or sizeless figure or any script error): a headless
+/// browser's --dump-dom then tells a test whether the page works. Used by report.html and
+/// canyon.html.
+extern const char* const kFigureCheckScript;
+
 }  // namespace sumonav::results::html

@@ -35,36 +35,6 @@ svg text.prn { font-size: 9px; fill: #444; }
 .note { font-size: 0.85em; color: #444; }
 )css";
 
-// Reports in the page title whether every figure rendered: a headless browser's --dump-dom
-// then tells a test whether the page works, script errors included.
-constexpr const char* kCheckScript = R"js(
-(function () {
-  var failed = false;
-  window.onerror = function (message) {
-    failed = true;
-    document.title = 'report-error: ' + message;
-  };
-  window.addEventListener('load', function () {
-    if (failed) return;
-    try {
-      var bad = [];
-      var svgs = document.querySelectorAll('figure svg');
-      for (var i = 0; i < svgs.length; i++) {
-        var svg = svgs[i];
-        var name = svg.parentNode.id || ('figure ' + i);
-        var box = svg.getBoundingClientRect();
-        if (svg.childElementCount === 0) { bad.push(name + ' is empty'); continue; }
-        if (!(box.width > 0 && box.height > 0)) { bad.push(name + ' has no size'); continue; }
-        var content = svg.getBBox();
-        if (!(content.width > 0 && content.height > 0)) bad.push(name + ' draws nothing');
-      }
-      document.title = bad.length === 0 ? 'report-ok' : 'report-error: ' + bad.join('; ');
-    } catch (e) {
-      document.title = 'report-error: ' + e.message;
-    }
-  });
-})();
-)js";
 
 std::string scheme_title(const std::string& scheme) {
   if (scheme == "lc2d") return "lc2d: loosely coupled 2D RISS/GNSS";
@@ -119,7 +89,7 @@ std::string report_html(const RunResults& run, const nlohmann::json& summary, co
   page += "<meta name=\"generator\" content=\"sumonav\"/>\n";
   page += "<title>sumonav report: " + html::escape(run.scenario) + "</title>\n";
   page += "<style>" + std::string(kStyle) + "</style>\n";
-  page += "<script>" + std::string(kCheckScript) + "</script>\n";
+  page += "<script>" + std::string(html::kFigureCheckScript) + "</script>\n";
   page += "</head>\n<body>\n" + body + "<footer class=\"note\">Written by sumonav. Errors are horizontal (2D) position errors "
           "against the truth in metres; the tables hold the numbers of summary.json (docs/results.md).</footer>\n";
   page += "</body>\n</html>\n";

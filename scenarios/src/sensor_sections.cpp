@@ -7,8 +7,10 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/units.hpp"
 #include "sumonav/maps/net_projection.hpp"
 #include "sumonav/sensors/nominal_constellation.hpp"
+#include "sumonav/sensors/outage_schedule.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
 #include "sumonav/sensors/yuma_almanac.hpp"
 
@@ -171,10 +173,54 @@ int visible_count(const YamlReader& rd, const YAML::Node& node, const Scenario& 
   return v;
 }
 
+namespace {
+
+// The keys only one rule takes.
+struct RuleKey {
+  const char* key;
+  sensors::ZoneRule rule;
+};
+constexpr RuleKey kRuleKeys[] = {
+    {"elevation_above_deg", sensors::ZoneRule::underpass}, {"multipath_factor", sensors::ZoneRule::deep_canyon},
+    {"nlos_delay_factor", sensors::ZoneRule::deep_canyon}, {"position", sensors::ZoneRule::jammer},
+    {"power_db", sensors::ZoneRule::jammer},               {"reference_m", sensors::ZoneRule::jammer},
+    {"radius_m", sensors::ZoneRule::jammer},
+};
+
+// The key node of `key` in the mapping (for the error's location), or the mapping itself.
+YAML::Node key_node(const YAML::Node& map, const std::string& key) {
+  for (const auto& kv : map) {
+    if (kv.first.as<std::string>() == key) return kv.first;
+  }
+  return map;
+}
+
+sensors::ZoneRule zone_rule_of(const YamlReader& rd, const YAML::Node& node, const std::string& zone) {
+  const std::string name = rd.text(node, "rule");
+  std::vector<std::string> names;
+  for (sensors::ZoneRule r : sensors::zone_rules()) {
+    if (name == sensors::zone_rule_name(r)) return r;
+    names.emplace_back(sensors::zone_rule_name(r));
+  }
+  rd.unknown_key(node, name, "the zone rules (zone '" + zone + "')", names);
+}
+
+}  // namespace
+
 void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s, std::vector<std::string>& net_edges) {
-  rd.expect_keys(item, "an outage zone", {"zone", "edges", "polygon", "visible"});
+  rd.expect_keys(item, "an outage zone",
+                 {"zone", "edges", "polygon", "visible", "rule", "elevation_above_deg", "multipath_factor",
+                  "nlos_delay_factor", "position", "power_db", "reference_m", "radius_m"});
   sensors::OutageZone z;
   z.name = rd.text(item["zone"], "zone");
+  if (item["rule"]) z.rule = zone_rule_of(rd, item["rule"], z.name);
+  const std::string rule_name = sensors::zone_rule_name(z.rule);
+  for (const RuleKey& k : kRuleKeys) {
+    if (item[k.key] && k.rule != z.rule) {
+      rd.fail(key_node(item, k.key), std::string("'") + k.key + "' belongs to rule: " + sensors::zone_rule_name(k.rule) +
+                                         ", but zone '" + z.name + "' has rule: " + rule_name);
+    }
+  }
   if (item["edges"]) {
     z.edges = rd.text_list(item["edges"], "edges");
     // A mistyped edge id would silently never match: every id must be one of the net's.
@@ -192,8 +238,39 @@ void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s,
       z.polygon_m.emplace_back(rd.number(pt[0], "x", -1e8, 1e8), rd.number(pt[1], "y", -1e8, 1e8));
     }
   }
-  if (z.edges.empty() && z.polygon_m.empty()) rd.fail(item, "outage zone '" + z.name + "' needs 'edges' or 'polygon'");
-  z.visible = item["visible"] ? visible_count(rd, item["visible"], s) : 0;
+  if (const YAML::Node pos = item["position"]) {
+    if (!pos.IsSequence() || pos.size() != 2) rd.fail(pos, "'position' must be [x, y] (network metres)");
+    z.position_m = Eigen::Vector2d(rd.number(pos[0], "x", -1e8, 1e8), rd.number(pos[1], "y", -1e8, 1e8));
+  }
+  if (z.rule == sensors::ZoneRule::jammer) {
+    if (!z.position_m && z.polygon_m.empty()) {
+      rd.fail(item, "jammer zone '" + z.name + "' needs 'position: [x, y]' (or a 'polygon', whose centroid it then uses)");
+    }
+  } else if (z.edges.empty() && z.polygon_m.empty()) {
+    rd.fail(item, "outage zone '" + z.name + "' needs 'edges' or 'polygon'");
+  }
+  if (const YAML::Node n = item["elevation_above_deg"]) {
+    z.elevation_above_rad = units::deg_to_rad(rd.number(n, "elevation_above_deg", 0.0, 90.0));
+  }
+  if (const YAML::Node n = item["multipath_factor"]) {
+    z.multipath_factor = rd.number(n, "multipath_factor", 1.0, 100.0);
+    if (!(z.multipath_factor > 1.0)) rd.fail(n, "'multipath_factor' must be > 1 (a deep canyon adds multipath), got " + n.Scalar());
+  }
+  if (const YAML::Node n = item["nlos_delay_factor"]) z.nlos_delay_factor = rd.number(n, "nlos_delay_factor", 1.0, 100.0);
+  if (z.rule == sensors::ZoneRule::jammer) {
+    if (!item["power_db"]) rd.fail(item, "jammer zone '" + z.name + "' needs 'power_db' (its J/S at reference_m [dB], 0..150)");
+    z.power_db = rd.number(item["power_db"], "power_db", 0.0, 150.0);
+  }
+  if (const YAML::Node n = item["reference_m"]) z.reference_m = rd.number(n, "reference_m", 1.0, 1e6);
+  if (const YAML::Node n = item["radius_m"]) {
+    z.radius_m = rd.number(n, "radius_m", 0.0, 1e8);
+    if (!(*z.radius_m > 0.0)) rd.fail(n, "'radius_m' must be > 0, got " + n.Scalar());
+  }
+  if (item["visible"]) {
+    z.visible = visible_count(rd, item["visible"], s);
+  } else {
+    z.visible = z.rule == sensors::ZoneRule::visible ? 0 : sensors::kNoVisibleLimit;
+  }
   s.outage_zones.push_back(z);
 }
 

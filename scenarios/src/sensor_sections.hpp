@@ -21,8 +21,10 @@ void load_sensors(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_gnss(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 /// A `visible` count: an integer from 0 to the constellation's satellite count (s.gnss loaded).
 int visible_count(const YamlReader& rd, const YAML::Node& node, const Scenario& s);
-/// One `{zone: NAME, edges: [...] | polygon: [...], visible: N}` entry, appended to
-/// s.outage_zones. `net_edges` caches the network's sorted edge ids (filled on first use).
+/// One `{zone: NAME, edges: [...] | polygon: [...], visible: N, rule: R, ...}` entry, appended
+/// to s.outage_zones (rules and their keys: docs/scenarios.md "Zone rules"; a key of another
+/// rule than the zone's is an error). `net_edges` caches the network's sorted edge ids
+/// (filled on first use).
 void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s, std::vector<std::string>& net_edges);
 
 }  // namespace sumonav::scenarios::detail

@@ -53,6 +53,10 @@ GnssReceiver::GnssReceiver(const GnssConfig& config, const SatelliteSky& sky, co
         throw ConfigError("outage zone '" + z.name + "'",
                           "a polygon zone needs the network's projection (a CanyonVisibility) to place the antenna");
       }
+      if (z.rule == ZoneRule::jammer) {
+        throw ConfigError("outage zone '" + z.name + "'",
+                          "a jammer zone needs the network's projection (a CanyonVisibility) to place the antenna");
+      }
     }
   }
 }
@@ -96,6 +100,12 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
   if (canyon_ != nullptr) antenna = canyon_->locate(p, config_.antenna_height_m);
   const bool errors = config_.errors_enabled;
   const double tow = sky.t_gps.tow_s;
+  // What the schedule imposes here and now: a pure look-up (no draws). Its neutral values
+  // (factor 1, drop 0, deck at +infinity) leave every number below exactly as without it.
+  OutageEffects zone;
+  if (outages_ != nullptr && !outages_->empty()) {
+    zone = outages_->effects(sky.t_s, edge_id, antenna ? antenna->xy_m : Eigen::Vector2d::Zero());
+  }
 
   std::vector<Candidate> received;
   for (std::size_t i = 0; i < sky.satellites.size(); ++i) {
@@ -140,7 +150,17 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     multipath_epoch_[slot] = static_cast<long long>(k);
 
     GnssSatMissing missing{s.system, s.prn, el, az, NotReceivedReason::below_mask};
+    if (zone.tunnel) {
+      missing.reason = NotReceivedReason::no_signal;
+      out.missing.push_back(missing);
+      continue;
+    }
     if (el < config_.mask_rad) {
+      out.missing.push_back(missing);
+      continue;
+    }
+    if (el > zone.blocked_above_rad) {  // an underpass's deck
+      missing.reason = NotReceivedReason::blocked;
       out.missing.push_back(missing);
       continue;
     }
@@ -159,6 +179,7 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     double cn0 = config_.cn0_zenith_dbhz - (config_.cn0_zenith_dbhz - config_.cn0_horizon_dbhz) * one_minus_sin * one_minus_sin;
     if (nlos) cn0 -= config_.reflection_loss_db;
     if (errors) cn0 += config_.cn0_noise_db * n_cn0;
+    cn0 -= zone.cn0_drop_db;  // a jammer; the tracking noise below follows this C/N0
     if (cn0 < config_.tracking_threshold_dbhz) {
       missing.reason = NotReceivedReason::weak;
       out.missing.push_back(missing);
@@ -178,13 +199,17 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     o.iono_model_m = klobuchar_delay_l1_m(sky_->ion_alpha(), sky_->ion_beta(), p.lat_rad, p.lon_rad, az, el, tow);
     o.tropo_model_m = saastamoinen_delay_m(p.lat_rad, p.h_m, el, kModelHumidity);
     o.path = nlos ? SignalPath::nlos : SignalPath::los;
-    o.nlos_delay_m = nlos ? geometry.extra_delay_m : 0.0;
+    // A deep canyon lengthens the reflection's excess path (and its rate) by its factor.
+    o.nlos_delay_m = nlos ? geometry.extra_delay_m * zone.nlos_delay_factor : 0.0;
 
     const double sigma_code = dll_sigma_m(cn0, config_.dll_bandwidth_hz, config_.correlator_spacing_chips,
                                           config_.coherent_integration_s);
     const double sigma_fll = fll_sigma_mps(cn0, config_.fll_bandwidth_hz, config_.coherent_integration_s);
-    const double sigma_mp = multipath_sigma_m(config_, el);
+    // A deep canyon scales the multipath envelope, so the same unit Gauss-Markov value (and
+    // the same rate draw) give factor-times-larger errors and the budget below grows alike.
+    const double sigma_mp = multipath_sigma_m(config_, el) * zone.multipath_factor;
     const double mp_envelope_max = config_.mp_sigma_zenith_m + config_.mp_sigma_horizon_m;
+    const double mp_rate_sigma = config_.mp_rate_sigma_mps * zone.multipath_factor;
     const double mp_rate_scale = mp_envelope_max > 0.0 ? sigma_mp / mp_envelope_max : 0.0;
     double error = 0.0;
     double rate_error = 0.0;
@@ -198,7 +223,8 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
       rate_error = sigma_fll * n_rate + config_.mp_rate_sigma_mps * mp_rate_scale * n_mp_rate;
       if (nlos) {
         // The excess path 2 d_perp (d.n) grows as the antenna moves away from the wall.
-        rate_error += 2.0 * geometry.facade_normal_enu.dot(truth.v_enu) * geometry.facade_normal_enu.dot(e_enu);
+        rate_error += 2.0 * geometry.facade_normal_enu.dot(truth.v_enu) * geometry.facade_normal_enu.dot(e_enu) *
+                      zone.nlos_delay_factor;
       }
     } else {
       o.nlos_delay_m = 0.0;
@@ -213,17 +239,14 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     const double iono_budget = config_.iono_scale_sigma * o.iono_model_m;
     o.sigma_m = std::sqrt(sigma_code * sigma_code + sigma_mp * sigma_mp +
                           config_.orbit_clock_sigma_m * config_.orbit_clock_sigma_m + iono_budget * iono_budget);
-    o.sigma_rate_mps = std::sqrt(sigma_fll * sigma_fll + config_.mp_rate_sigma_mps * config_.mp_rate_sigma_mps);
+    o.sigma_rate_mps = std::sqrt(sigma_fll * sigma_fll + mp_rate_sigma * mp_rate_sigma);
     received.push_back({o, i});
   }
 
   // Everything below removes satellites after the draws above, so a satellite that stays
   // sees exactly the errors it would see without outages.
   const bool no_signal = antenna && antenna->inside_building;
-  std::optional<OutageLimit> limit;
-  if (outages_ != nullptr && !outages_->empty()) {
-    limit = outages_->limit(sky.t_s, edge_id, antenna ? antenna->xy_m : Eigen::Vector2d::Zero());
-  }
+  const std::optional<OutageLimit>& limit = zone.limit;
   if (limit && static_cast<std::size_t>(limit->visible) < received.size()) {
     if (limit->selection == OutageSelection::highest_elevation) {
       std::stable_sort(received.begin(), received.end(), [](const Candidate& a, const Candidate& b) {

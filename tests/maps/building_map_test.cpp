@@ -549,9 +549,11 @@ TEST(BuildingPolygons, SmallFileRulesAndReport) {
 }
 
 // The line in "source:line" where a DataError says it happened.
-std::string where_of(const std::string& text) {
+std::string where_of(const std::string& text, bool strict_heights = false) {
+  BuildingReadOptions o;
+  o.unusable_height_is_error = strict_heights;
   try {
-    parse_building_polygons(text, "t.xml");
+    parse_building_polygons(text, "t.xml", o);
   } catch (const DataError& e) {
     return e.where() + " | " + e.what();
   }
@@ -566,10 +568,13 @@ TEST(BuildingPolygons, ErrorsNameTheLine) {
   EXPECT_NE(w.find("'1,x'"), std::string::npos) << w;
   w = where_of(head + "    shape=\"0,0 1,0 1,1 nan,2\"/>\n</additional>\n");
   EXPECT_EQ(w.substr(0, w.find(" | ")), "t.xml:3") << w;
-  w = where_of(head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"tall\"/>\n  </poly>\n</additional>\n");
+  // Unusable heights are reported (building_sources_test.cpp); strict, they are errors.
+  const std::string tall = head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"tall\"/>\n  </poly>\n</additional>\n";
+  EXPECT_EQ(where_of(tall), "no error");
+  w = where_of(tall, true);
   EXPECT_EQ(w.substr(0, w.find(" | ")), "t.xml:4") << w;
   EXPECT_NE(w.find("tall"), std::string::npos) << w;
-  w = where_of(head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"-3\"/>\n  </poly>\n</additional>\n");
+  w = where_of(head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"-3\"/>\n  </poly>\n</additional>\n", true);
   EXPECT_EQ(w.substr(0, w.find(" | ")), "t.xml:4") << w;
   // Malformed XML.
   w = where_of(head + "    shape=\"0,0 1,0 1,1\">\n</additional>\n");  // </poly> missing

@@ -16,6 +16,7 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/geodesy.hpp"
 #include "sumonav/core/units.hpp"
+#include "sumonav/maps/building_map.hpp"
 
 namespace sumonav::maps {
 namespace {
@@ -297,6 +298,157 @@ TEST(CanyonBuildings, ZeroSdGivesEqualHeights) {
   c.height_mean_m = 12.345;
   c.height_sd_m = 0.0;
   for (const Building& b : generate_canyon(c).buildings) EXPECT_DOUBLE_EQ(b.height_m, 12.35);
+}
+
+// ---- canyon aspect ratio R = H / W (sumonav map generate --aspect-ratio) ----
+
+// Mean of normal(mu, s) truncated below at a (the generator's rejection sampling).
+double truncated_mean(double mu, double s, double a) {
+  if (s == 0.0) return mu;
+  const double alpha = (a - mu) / s;
+  const double phi = std::exp(-0.5 * alpha * alpha) / std::sqrt(2.0 * units::kPi);
+  return mu + s * phi / (0.5 * std::erfc(alpha / std::sqrt(2.0)));
+}
+
+double mean_height(const CanyonLayout& g) {
+  double sum = 0.0;
+  for (const Building& b : g.buildings) sum += b.height_m;
+  return sum / static_cast<double>(g.buildings.size());
+}
+
+TEST(CanyonAspectRatio, SetsMeanFromStreetWidthAndDefaultSd) {
+  CanyonConfig c = small_config();
+  c.street_width_m = 25.0;
+  set_aspect_ratio(c, 1.5);
+  EXPECT_DOUBLE_EQ(c.height_mean_m, 37.5);
+  EXPECT_DOUBLE_EQ(c.height_sd_m, 0.2 * 37.5);
+  set_aspect_ratio(c, 0.5, 1.25);  // an explicit --height-sd stays as given
+  EXPECT_DOUBLE_EQ(c.height_mean_m, 12.5);
+  EXPECT_DOUBLE_EQ(c.height_sd_m, 1.25);
+  set_aspect_ratio(c, 2.0, 0.0);
+  EXPECT_DOUBLE_EQ(c.height_sd_m, 0.0);
+  const auto message = [](double ratio, double width) {
+    CanyonConfig k = small_config();
+    k.street_width_m = width;
+    try {
+      set_aspect_ratio(k, ratio);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(0.0, 20.0).find("--aspect-ratio: building height over street width must be in (0, 20], got 0"),
+            std::string::npos) << message(0.0, 20.0);
+  EXPECT_NE(message(-1.0, 20.0).find("--aspect-ratio"), std::string::npos);
+  EXPECT_NE(message(21.0, 20.0).find("got 21"), std::string::npos);
+  EXPECT_NE(message(std::nan(""), 20.0).find("--aspect-ratio"), std::string::npos);
+  EXPECT_NE(message(0.1, 20.0).find("--aspect-ratio: 0.1 x street width 20 m gives a mean height of 2 m"),
+            std::string::npos) << message(0.1, 20.0);
+  EXPECT_NE(message(20.0, 60.0).find("1200 m"), std::string::npos);
+  EXPECT_NE(message(1.0, -3.0).find("--street-width"), std::string::npos);
+  EXPECT_EQ(message(0.15, 20.0), "no error");  // 3 m: the least mean
+}
+
+TEST(CanyonAspectRatio, RealisedMeanHeightOverWidthMatchesTarget) {
+  // 20 x 20 blocks of 2 x 2 lots: 1600 buildings per ratio; W = 12 m (one lane each way).
+  for (const double ratio : {0.25, 0.5, 1.0, 2.0, 3.0}) {
+    CanyonConfig c;
+    c.blocks_east = 20;
+    c.blocks_north = 20;
+    c.block_size_m = 60.0;
+    c.street_width_m = 12.0;
+    c.seed = 5;
+    c.equipped_vehicles = 0;
+    c.background_vehicles = 0;
+    set_aspect_ratio(c, ratio);
+    const CanyonLayout g = generate_canyon(c);
+    ASSERT_EQ(g.buildings.size(), 1600u);
+    const double mu = ratio * 12.0;
+    const double sd = 0.2 * mu;
+    // The truncation at 3 m lifts the mean of R = 0.25 (mu 3 m, alpha 0) by 0.8 sd = 0.48 m;
+    // for R >= 0.5 (alpha <= -2.5) by less than 0.03 m. Rounding to 0.01 m adds < 0.005 m.
+    const double expected = truncated_mean(mu, sd, kMinBuildingHeight_m) / 12.0;
+    const double tolerance = (5.0 * sd / 40.0 + 0.005) / 12.0;  // 5 standard errors of the mean
+    EXPECT_NEAR(mean_height(g) / c.street_width_m, expected, tolerance) << "R = " << ratio;
+    if (ratio >= 0.5) {
+      EXPECT_NEAR(expected, ratio, 0.03 / 12.0) << "R = " << ratio;
+    }
+    double low = 1e300;
+    for (const Building& b : g.buildings) low = std::min(low, b.height_m);
+    EXPECT_GE(low, kMinBuildingHeight_m);
+  }
+}
+
+// Fraction of the sky above 15 deg elevation seen from an antenna at 1.5 m on the centre line
+// of the interior streets, mid-block: equal-solid-angle directions (sin(el) uniform in
+// [sin 15 deg, 1], azimuth every 5 deg) tested with BuildingMap::line_of_sight.
+double open_sky_fraction(const CanyonLayout& g) {
+  std::vector<ExtrudedBuilding> buildings;
+  for (const Building& b : g.buildings) {
+    ExtrudedBuilding e{b.id, {}, b.height_m};
+    for (const Point2& p : b.footprint) e.footprint_xy_m.emplace_back(p.east_m, p.north_m);
+    buildings.push_back(std::move(e));
+  }
+  const BuildingMap map(std::move(buildings));
+  const double p = g.street_pitch_m;  // 3 x 3 blocks: interior streets at +-p/2, blocks mid at 0, +-p
+  const std::vector<Eigen::Vector3d> antennas = {{-0.5 * p, 0.0, 1.5}, {0.5 * p, 0.0, 1.5}, {0.0, -0.5 * p, 1.5},
+                                                 {0.0, 0.5 * p, 1.5},  {-0.5 * p, p, 1.5}, {p, 0.5 * p, 1.5}};
+  const double u0 = std::sin(units::deg_to_rad(15.0));
+  int visible = 0;
+  int total = 0;
+  for (const Eigen::Vector3d& a : antennas) {
+    for (int k = 0; k < 30; ++k) {
+      const double el = std::asin(u0 + (k + 0.5) / 30.0 * (1.0 - u0));
+      for (int m = 0; m < 72; ++m) {
+        const double az = units::deg_to_rad(5.0 * m + 2.5);
+        const Eigen::Vector3d d(std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), std::sin(el));
+        visible += map.line_of_sight(a, d) ? 1 : 0;
+        ++total;
+      }
+    }
+  }
+  return static_cast<double>(visible) / total;
+}
+
+// The same directions seen from the centre line of an infinitely long canyon with walls of
+// height h at +-w/2: a direction at azimuth az from the street axis is blocked when
+// tan(el) < (h - 1.5 m) |sin az| / (w / 2).
+double infinite_canyon_open_fraction(double h_m, double w_m) {
+  const double u0 = std::sin(units::deg_to_rad(15.0));
+  int visible = 0;
+  int total = 0;
+  for (int k = 0; k < 30; ++k) {
+    const double el = std::asin(u0 + (k + 0.5) / 30.0 * (1.0 - u0));
+    for (int m = 0; m < 72; ++m) {
+      const double az = units::deg_to_rad(5.0 * m + 2.5);
+      visible += std::tan(el) >= (h_m - 1.5) * std::abs(std::sin(az)) / (0.5 * w_m) ? 1 : 0;
+      ++total;
+    }
+  }
+  return static_cast<double>(visible) / total;
+}
+
+TEST(CanyonAspectRatio, SweepRaisesHeightsAndClosesTheSky) {
+  std::vector<double> means;
+  std::vector<double> open;
+  for (const double ratio : {0.5, 1.0, 2.0}) {
+    CanyonConfig c = small_config();
+    c.blocks_east = 3;
+    c.blocks_north = 3;
+    set_aspect_ratio(c, ratio);
+    const CanyonLayout g = generate_canyon(c);
+    means.push_back(mean_height(g));
+    open.push_back(open_sky_fraction(g));
+    RecordProperty("open_sky_R" + format_number(ratio), format_number(open.back()));
+    // Mid-block, the finite blocks add sky down the cross streets (and heights vary by
+    // 20 %): measured 0.740, 0.442, 0.236 against 0.709, 0.409, 0.209 for the infinite canyon.
+    const double analytic = infinite_canyon_open_fraction(ratio * c.street_width_m, c.street_width_m);
+    EXPECT_NEAR(open.back(), analytic + 0.03, 0.03) << "R = " << ratio << ": infinite canyon " << analytic;
+  }
+  EXPECT_LT(means[0], means[1]);
+  EXPECT_LT(means[1], means[2]);
+  EXPECT_GT(open[0], open[1]) << open[0] << " " << open[1];
+  EXPECT_GT(open[1], open[2]) << open[1] << " " << open[2];
 }
 
 TEST(CanyonFilesTest, SameSeedSameBytesOtherSeedDifferent) {

@@ -128,6 +128,36 @@ TEST_F(MapGenerate, SameSeedGivesIdenticalFiles) {
   EXPECT_EQ(undated(read_file(path("a/canyon.net.xml"))), undated(read_file(path("b/canyon.net.xml"))));
 }
 
+TEST_F(MapGenerate, AspectRatioSetsTheMeanHeightFromTheStreetWidth) {
+  const std::string out = path("deep");
+  const CommandResult r = sumonav("map generate --out " + out +
+                                  " --blocks 2x2 --block-size 60 --street-width 15 --aspect-ratio 2 --seed 3 "
+                                  "--vehicles 1 --background 0 --duration 60");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("aspect ratio H/W: requested mean 2.000"), std::string::npos) << r.output;
+  // The file comment names the derived parameters: mean 30 m, sd 0.2 x 30 = 6 m.
+  const std::string poly = read_file(out + "/buildings.poly.xml");
+  EXPECT_NE(poly.find("heights normal(30, 6) m"), std::string::npos) << poly.substr(0, 400);
+  const std::string bad_base = " --blocks 2x2 --block-size 60 --street-width 15 --seed 3 --out " + path("x");
+  struct Case {
+    std::string args;
+    std::string expect;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"--aspect-ratio 2 --height-mean 20" + bad_base, "mutually exclusive"},
+           {"--aspect-ratio 0.1" + bad_base, "--aspect-ratio: 0.1 x street width 15 m gives a mean height of 1.5 m"},
+           {"--aspect-ratio 0" + bad_base, "--aspect-ratio: building height over street width must be in (0, 20]"},
+           {"--aspect-ratio deep" + bad_base, "--aspect-ratio: expected a number, got 'deep'"},
+           {"--aspect-ratio 1 --height-sd -2" + bad_base, "--height-sd: must be in [0, 1000] m, got -2"},
+           {"--height-sd 2" + bad_base, "missing required option --height-mean"},
+       }) {
+    const CommandResult b = sumonav("map generate " + c.args);
+    EXPECT_EQ(b.code, 2) << c.args << "\n" << b.output;
+    EXPECT_NE(b.output.find(c.expect), std::string::npos) << c.args << "\n" << b.output;
+  }
+  expect_only({"deep"});
+}
+
 TEST_F(MapGenerate, BadArgumentsExitTwoWithPreciseMessageAndWriteNothing) {
   const std::string base = "--height-mean 20 --height-sd 5 --seed 1 --out " + path("out");
   struct Case {

@@ -11,12 +11,14 @@
 //    sidewalk/setback on each side.
 //  - block size B: side of the built square of a block, from its west face to its east face
 //    (and south to north). Street centrelines are therefore B + W apart.
-//  - canyon aspect: W / H with H the building height; heights are drawn per lot.
+//  - canyon aspect ratio R = H / W, H the building height (heights are drawn per lot);
+//    set_aspect_ratio() derives the mean height from it (sumonav map generate --aspect-ratio).
 //
 // This module writes XML text only; running netconvert is the caller's job (apps/).
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +65,18 @@ struct CanyonConfig {
 /// Throws ConfigError naming the `sumonav map generate` option of the offending field (the
 /// command is how canyons are configured) with the value and the rule it breaks.
 void validate(const CanyonConfig& config);
+
+inline constexpr double kAspectSdFraction = 0.2;  ///< default height sd per mean with R given
+inline constexpr double kMaxAspectRatio = 20.0;    ///< largest accepted H / W
+
+/// Sets the heights from a canyon aspect ratio R = H / W (building height over the street
+/// width already in `config`, face to face): height_mean_m = R x street_width_m, and
+/// height_sd_m = `sd_m` if given, else kAspectSdFraction x the mean. The mean is that of the
+/// normal before its truncation at kMinBuildingHeight_m, so the realised mean exceeds it by
+/// sd phi(alpha) / (1 - Phi(alpha)), alpha = (3 m - mean) / sd: below 0.01 m whenever the
+/// mean is at least 3 m + 2.6 sd. Throws ConfigError("--aspect-ratio") for R not finite in
+/// (0, kMaxAspectRatio] or a mean outside [3, 1000] m. Does not validate the rest.
+void set_aspect_ratio(CanyonConfig& config, double ratio, std::optional<double> sd_m = std::nullopt);
 
 /// Least street width [m] that holds the carriageway of `lanes_per_direction` lanes each way
 /// plus a sidewalk on both sides.

@@ -10,6 +10,8 @@
 // E_sis: space-segment residuals (SatelliteSky), M: multipath (Gauss-Markov, elevation
 // dependent), D_nlos: reflection excess path, n: tracking noise at the epoch's C/N0
 // (tracking_noise.hpp), dt_r: the receiver oscillator. docs/gnss.md details every term.
+// Zone rules of the outage schedule (tunnel, underpass, deep canyon, jammer) act on these
+// terms without changing the draws (docs/gnss.md "Zones in the receiver").
 
 #include <array>
 #include <optional>
