@@ -219,7 +219,7 @@ int run_canyon(const std::vector<std::string>& args) {
   if (a.count("time") && a.count("span")) throw UsageError(cmd, "--time and --span exclude each other");
   if (a.count("route") && a.count("edges")) throw UsageError(cmd, "--route and --edges exclude each other");
   const double step_m = double_in_range(a, "step", 1.0, 1000.0);
-  check_writable_target(out, "--out");
+  check_writable_folder(out, "--out");
 
   const scenarios::Scenario s = scenarios::load_scenario(input);
   const ScenarioEnvironment env(s, {});
