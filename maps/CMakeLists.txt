@@ -8,6 +8,6 @@ sumonav_module(maps
     src/footprint_ring.cpp src/xml_scanner.cpp src/building_polygons.cpp src/building_map.cpp
     src/building_geojson.cpp src/building_sources.cpp
     src/building_reflection.cpp
-    src/road_shapes.cpp src/route_edges.cpp
+    src/road_shapes.cpp src/sumo_shape.cpp src/route_edges.cpp
   DEPS sumonav::core
   PRIVATE_DEPS GeographicLib::GeographicLib nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@
 #include "sumonav/core/units.hpp"
 #include "sumonav/maps/footprint_ring.hpp"
 #include "sumonav/maps/net_projection.hpp"
+#include "sumo_shape.hpp"
 #include "xml_scanner.hpp"
 
 namespace sumonav::maps {
@@ -26,14 +27,6 @@ using detail::XmlTag;
 
 // Below this a footprint encloses nothing a ray could hit sensibly (1 cm x 0.1 mm).
 constexpr double kMinFootprintArea_m2 = 1e-6;
-
-bool parse_number(std::string_view text, double& out) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size() && !text.empty() && std::isfinite(out);
-}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
@@ -57,40 +50,18 @@ std::vector<Eigen::Vector2d> parse_shape(const XmlScanner& xml, const XmlAttribu
                                            "it needs the network's projection");
   }
   std::vector<Eigen::Vector2d> ring;
-  const std::string& s = shape.value;
-  std::size_t k = 0;
-  while (k < s.size()) {
-    while (k < s.size() && (s[k] == ' ' || s[k] == '\t' || s[k] == '\n' || s[k] == '\r')) ++k;
-    if (k >= s.size()) break;
-    std::size_t e = k;
-    while (e < s.size() && s[e] != ' ' && s[e] != '\t' && s[e] != '\n' && s[e] != '\r') ++e;
-    const std::string_view token(s.data() + k, e - k);
-    const std::size_t c1 = token.find(',');
-    const std::size_t c2 = c1 == std::string_view::npos ? c1 : token.find(',', c1 + 1);
-    const std::size_t c3 = c2 == std::string_view::npos ? c2 : token.find(',', c2 + 1);
-    double a = 0.0;
-    double b = 0.0;
-    double z = 0.0;
-    const bool ok = c1 != std::string_view::npos && c3 == std::string_view::npos &&
-                    parse_number(token.substr(0, c1), a) &&
-                    parse_number(token.substr(c1 + 1, c2 == std::string_view::npos ? c2 : c2 - c1 - 1), b) &&
-                    (c2 == std::string_view::npos || parse_number(token.substr(c2 + 1), z));
-    if (!ok) {
-      throw DataError(xml.where(shape.line), "poly '" + id + "' shape point '" + std::string(token) +
-                                                 "' is not \"x,y\" or \"x,y,z\" with finite numbers");
-    }
-    if (geo) {
+  for (const detail::ShapePoint& p : detail::parse_shape_points(xml, shape, "poly '" + id + "'")) {
+    if (geo) {  // lon,lat
       try {
-        ring.push_back(projection->to_net(Geodetic{units::deg_to_rad(b), units::deg_to_rad(a), 0.0}));
+        ring.push_back(projection->to_net(Geodetic{units::deg_to_rad(p.b), units::deg_to_rad(p.a), 0.0}));
       } catch (const std::exception& failure) {  // e.g. GeographicLib: too far from the UTM zone
-        throw DataError(xml.where(shape.line), "poly '" + id + "' shape point '" + std::string(token) +
+        throw DataError(xml.where(shape.line), "poly '" + id + "' shape point '" + std::string(p.token) +
                                                    "' (lon,lat) cannot be projected into the net: " +
                                                    failure.what());
       }
     } else {
-      ring.emplace_back(a, b);
+      ring.emplace_back(p.a, p.b);
     }
-    k = e;
   }
   return ring;
 }

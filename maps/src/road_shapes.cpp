@@ -9,6 +9,7 @@
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumo_shape.hpp"
 #include "xml_scanner.hpp"
 
 namespace sumonav::maps {
@@ -18,42 +19,10 @@ using detail::XmlAttribute;
 using detail::XmlScanner;
 using detail::XmlTag;
 
-bool parse_number(std::string_view text, double& out) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size() && !text.empty() && std::isfinite(out);
-}
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
 // "x,y x,y,z ..." -> points; `what` names the element in errors.
 std::vector<Eigen::Vector2d> parse_shape(const XmlScanner& xml, const XmlAttribute& shape, const std::string& what) {
   std::vector<Eigen::Vector2d> out;
-  const std::string& s = shape.value;
-  std::size_t k = 0;
-  while (k < s.size()) {
-    while (k < s.size() && is_space(s[k])) ++k;
-    if (k >= s.size()) break;
-    std::size_t e = k;
-    while (e < s.size() && !is_space(s[e])) ++e;
-    const std::string_view token(s.data() + k, e - k);
-    const std::size_t c1 = token.find(',');
-    const std::size_t c2 = c1 == std::string_view::npos ? c1 : token.find(',', c1 + 1);
-    const std::size_t c3 = c2 == std::string_view::npos ? c2 : token.find(',', c2 + 1);
-    double x = 0.0;
-    double y = 0.0;
-    double z = 0.0;
-    const bool ok = c1 != std::string_view::npos && c3 == std::string_view::npos &&
-                    parse_number(token.substr(0, c1), x) &&
-                    parse_number(token.substr(c1 + 1, c2 == std::string_view::npos ? c2 : c2 - c1 - 1), y) &&
-                    (c2 == std::string_view::npos || parse_number(token.substr(c2 + 1), z));
-    if (!ok) {
-      throw DataError(xml.where(shape.line), what + " shape point '" + std::string(token) +
-                                                 "' is not \"x,y\" or \"x,y,z\" with finite numbers");
-    }
-    out.emplace_back(x, y);
-    k = e;
-  }
+  for (const detail::ShapePoint& p : detail::parse_shape_points(xml, shape, what)) out.emplace_back(p.a, p.b);
   if (out.size() < 2) throw DataError(xml.where(shape.line), what + " shape has fewer than two points");
   return out;
 }

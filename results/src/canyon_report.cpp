@@ -11,6 +11,7 @@
 #include "html_text.hpp"
 #include "sumonav/core/earth.hpp"
 #include "sumonav/core/units.hpp"
+#include "svg_geo.hpp"
 #include "svg_plot.hpp"
 
 namespace sumonav::results {
@@ -53,41 +54,14 @@ const char* signal_color(const std::string& label) {
   return "#17becf";
 }
 
-// Equirectangular projection around the points' centre, metres from the WGS84 radii there.
-struct MapProjection {
-  double lat0_deg = 0.0, lon0_deg = 0.0;
-  double m_per_deg_lat = 1.0, m_per_deg_lon = 1.0;
-  double px_per_m = 1.0;
-  double cx = 0.0, cy = 0.0;
-  std::pair<double, double> operator()(double lat_deg, double lon_deg) const {
-    return {cx + (lon_deg - lon0_deg) * m_per_deg_lon * px_per_m, cy - (lat_deg - lat0_deg) * m_per_deg_lat * px_per_m};
-  }
-};
 
-struct Bounds {
-  double lat_min = std::numeric_limits<double>::infinity(), lat_max = -std::numeric_limits<double>::infinity();
-  double lon_min = std::numeric_limits<double>::infinity(), lon_max = -std::numeric_limits<double>::infinity();
-  void add(double lat, double lon) {
-    if (!std::isfinite(lat) || !std::isfinite(lon)) return;
-    lat_min = std::min(lat_min, lat);
-    lat_max = std::max(lat_max, lat);
-    lon_min = std::min(lon_min, lon);
-    lon_max = std::max(lon_max, lon);
-  }
-  bool empty() const { return !(lat_max >= lat_min); }
-  bool overlaps(const Bounds& o) const {
-    return !empty() && !o.empty() && o.lat_min <= lat_max && o.lat_max >= lat_min && o.lon_min <= lon_max &&
-           o.lon_max >= lon_min;
-  }
-};
-
-Bounds bounds_of(const LatLonLine& line) {
-  Bounds b;
+svg::GeoBounds bounds_of(const LatLonLine& line) {
+  svg::GeoBounds b;
   for (const auto& [lat, lon] : line) b.add(lat, lon);
   return b;
 }
 
-std::string points_attr(const LatLonLine& line, const MapProjection& proj) {
+std::string points_attr(const LatLonLine& line, const svg::MapProjection& proj) {
   std::string s;
   for (const auto& [lat, lon] : line) {
     if (!std::isfinite(lat) || !std::isfinite(lon)) continue;
@@ -104,16 +78,11 @@ std::string figure(const std::string& id, const std::string& cls, const std::str
 }
 
 std::string map_figure(const CanyonReport& r) {
-  Bounds b;
+  svg::GeoBounds b;
   for (const CanyonMapPoint& p : r.points) b.add(p.lat_deg, p.lon_deg);
   if (b.empty()) return "";
   // A margin of 60 m around the samples.
-  const double lat0 = 0.5 * (b.lat_min + b.lat_max);
-  MapProjection proj;
-  proj.lat0_deg = lat0;
-  proj.lon0_deg = 0.5 * (b.lon_min + b.lon_max);
-  proj.m_per_deg_lat = earth::r_meridian(units::deg_to_rad(lat0)) * units::deg_to_rad(1.0);
-  proj.m_per_deg_lon = earth::r_normal(units::deg_to_rad(lat0)) * std::cos(units::deg_to_rad(lat0)) * units::deg_to_rad(1.0);
+  svg::MapProjection proj = svg::MapProjection::centred_on(b);
   const double ext_x = std::max(200.0, (b.lon_max - b.lon_min) * proj.m_per_deg_lon) + 120.0;
   const double ext_y = std::max(200.0, (b.lat_max - b.lat_min) * proj.m_per_deg_lat) + 120.0;
   const double plot_w = 900.0, plot_h = 680.0;
@@ -122,9 +91,9 @@ std::string map_figure(const CanyonReport& r) {
   const double height = ext_y * proj.px_per_m + 20.0;
   proj.cx = width / 2.0;
   proj.cy = height / 2.0;
-  Bounds view;  // what the figure shows, in degrees
-  view.add(lat0 - 0.5 * ext_y / proj.m_per_deg_lat, proj.lon0_deg - 0.5 * ext_x / proj.m_per_deg_lon);
-  view.add(lat0 + 0.5 * ext_y / proj.m_per_deg_lat, proj.lon0_deg + 0.5 * ext_x / proj.m_per_deg_lon);
+  svg::GeoBounds view;  // what the figure shows, in degrees
+  view.add(proj.lat0_deg - 0.5 * ext_y / proj.m_per_deg_lat, proj.lon0_deg - 0.5 * ext_x / proj.m_per_deg_lon);
+  view.add(proj.lat0_deg + 0.5 * ext_y / proj.m_per_deg_lat, proj.lon0_deg + 0.5 * ext_x / proj.m_per_deg_lon);
   const double legend_h = 46.0;
 
   std::string s = svg::open(width, height + legend_h, "Received satellites along the sampled roads");

@@ -9,6 +9,7 @@
 #include "sumonav/core/earth.hpp"
 #include "sumonav/core/units.hpp"
 #include "svg_figures.hpp"
+#include "svg_geo.hpp"
 #include "svg_plot.hpp"
 
 namespace sumonav::results::svg {
@@ -17,31 +18,6 @@ namespace {
 
 std::string num(double v) { return html::trimmed(v, 1); }
 
-// Equirectangular projection around a centre, scaled by the WGS84 radii of curvature there,
-// so that distances near the centre (and the scale bar) are right to well under a percent
-// over a city.
-struct MapProjection {
-  double lat0_deg = 0.0, lon0_deg = 0.0;
-  double m_per_deg_lat = 1.0, m_per_deg_lon = 1.0;
-  double px_per_m = 1.0;
-  double cx = 0.0, cy = 0.0;  // pixel position of the centre
-  std::pair<double, double> operator()(double lat_deg, double lon_deg) const {
-    return {cx + (lon_deg - lon0_deg) * m_per_deg_lon * px_per_m, cy - (lat_deg - lat0_deg) * m_per_deg_lat * px_per_m};
-  }
-};
-
-struct Bounds {
-  double lat_min = std::numeric_limits<double>::infinity(), lat_max = -std::numeric_limits<double>::infinity();
-  double lon_min = std::numeric_limits<double>::infinity(), lon_max = -std::numeric_limits<double>::infinity();
-  void add(double lat, double lon) {
-    if (!std::isfinite(lat) || !std::isfinite(lon)) return;
-    lat_min = std::min(lat_min, lat);
-    lat_max = std::max(lat_max, lat);
-    lon_min = std::min(lon_min, lon);
-    lon_max = std::max(lon_max, lon);
-  }
-  bool empty() const { return !(lat_max >= lat_min); }
-};
 
 const char* track_color(const Track& t) {
   if (t.method == "kf") return kColorKf;
@@ -126,7 +102,7 @@ Figure map_figure(const RunResults& run, const std::string& scheme) {
   for (const Track& t : run.tracks) {
     if (t.method == "truth" && vehicles.count(t.vehicle) > 0 && !t.points.empty()) truth.push_back(&t);
   }
-  Bounds b;
+  GeoBounds b;
   for (const std::vector<const Track*>* list : {&nav, &truth}) {
     for (const Track* t : *list) {
       for (const TrackPoint& p : t->points) b.add(p.lat_deg, p.lon_deg);
@@ -137,12 +113,7 @@ Figure map_figure(const RunResults& run, const std::string& scheme) {
   const std::size_t per_track =
       std::clamp(kMaxMapPoints / (nav.size() + truth.size()), kMinTrackPoints, kMaxTrackPoints);
 
-  MapProjection proj;
-  proj.lat0_deg = 0.5 * (b.lat_min + b.lat_max);
-  proj.lon0_deg = 0.5 * (b.lon_min + b.lon_max);
-  const double lat0 = units::deg_to_rad(proj.lat0_deg);
-  proj.m_per_deg_lat = earth::r_meridian(lat0) * units::kDegToRad;
-  proj.m_per_deg_lon = earth::r_normal(lat0) * std::cos(lat0) * units::kDegToRad;
+  MapProjection proj = MapProjection::centred_on(b);
   // At least 200 m across, plus a margin, so a short or straight drive is not magnified absurdly.
   const double ext_x = std::max(200.0, (b.lon_max - b.lon_min) * proj.m_per_deg_lon) * 1.08;
   const double ext_y = std::max(200.0, (b.lat_max - b.lat_min) * proj.m_per_deg_lat) * 1.08;

@@ -52,8 +52,8 @@ class SkyRecorder {
 
 }  // namespace
 
-std::vector<NavOutage> vehicle_outages(const TruthTrajectory& truth, const PipelineConfig& config,
-                                       const std::string& vehicle) {
+std::vector<NavOutage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
+                                       const PipelineConfig& config, const std::string& vehicle) {
   std::vector<NavOutage> out;
   std::vector<std::pair<double, double>> taken;
   for (const NavOutage& o : config.explicit_outages) {
@@ -61,8 +61,7 @@ std::vector<NavOutage> vehicle_outages(const TruthTrajectory& truth, const Pipel
     taken.emplace_back(o.start_s, o.start_s + o.duration_s);
   }
   if (!config.auto_outages.empty()) {
-    const std::vector<DriveProfileSample> profile = drive_profile(truth);
-    double nav_start_s = truth.start_s();
+    double nav_start_s = truth_start_s;
     for (const DriveProfileSample& p : profile) {
       if (p.speed_mps >= config.nav.start_speed_mps) {
         nav_start_s = p.t_s;
@@ -87,10 +86,11 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   v.vehicle = track.vehicle_id;
   v.start_s = truth.start_s();
   v.end_s = truth.end_s();
-  v.distance_m = path_length_m(drive_profile(truth));
+  const std::vector<DriveProfileSample> profile = drive_profile(truth);
+  v.distance_m = path_length_m(profile);
   std::vector<NavOutage> outages;
   try {
-    outages = vehicle_outages(truth, config, track.vehicle_id);
+    outages = vehicle_outages(profile, truth.start_s(), config, track.vehicle_id);
   } catch (const DataError& e) {
     v.skipped_reason = e.what();
     return run;

@@ -42,9 +42,10 @@ struct VehicleRun {
 VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, const SensorSuite& suite,
                        const PipelineConfig& config);
 
-/// The outages of one vehicle: the explicit ones, then the auto ones placed around them,
-/// sorted by start. Throws DataError (from place_outages) when they do not fit.
-std::vector<NavOutage> vehicle_outages(const TruthTrajectory& truth, const PipelineConfig& config,
-                                       const std::string& vehicle);
+/// The outages of one vehicle: the explicit ones, then the auto ones placed around them on
+/// its drive profile (drive_profile of its truth), sorted by start. Throws DataError (from
+/// place_outages) when they do not fit.
+std::vector<NavOutage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
+                                       const PipelineConfig& config, const std::string& vehicle);
 
 }  // namespace sumonav::sim
