@@ -4,8 +4,11 @@ find_package(SQLite3 REQUIRED)
 
 sumonav_module(results
   SOURCES
-    src/outage_statistics.cpp src/run_summary.cpp src/results_store.cpp src/tracks_geojson.cpp
-    src/html_text.cpp src/svg_plot.cpp src/svg_map.cpp src/svg_charts.cpp src/svg_sky.cpp
+    src/outage_statistics.cpp src/monte_carlo_statistics.cpp src/run_summary.cpp src/tracks_geojson.cpp
+    src/results_store.cpp src/results_store_db.cpp src/results_store_work.cpp src/results_store_merge.cpp
+    src/html_text.cpp src/svg_plot.cpp src/svg_map.cpp src/svg_charts.cpp src/svg_distribution_charts.cpp
+    src/svg_sky.cpp
     src/report_tables.cpp src/report_html.cpp src/canyon_report.cpp
+    src/regression.cpp
   DEPS sumonav::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS SQLite::SQLite3)

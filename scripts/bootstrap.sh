@@ -17,6 +17,8 @@ packages=(
   rtklib
   # the report test renders report.html in a real browser (tests/results/report_browser_test)
   chromium
+  # distributed studies: sumonav run --mpi under mpirun (docs/cluster.md; a 2-rank loopback test)
+  openmpi-bin libopenmpi-dev
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #pragma once
 // Subcommands of the sumonav binary. Each takes its arguments with args[0] = its own name,
-// prints to stdout, throws on failure (main maps exceptions to exit codes) and returns 0.
+// prints to stdout, throws on failure (main maps exceptions to exit codes) and returns its exit
+// code: 0, or 1 for a failed regression (regress) and 130 for an interrupted study (run).
 
 #include <string>
 #include <vector>
@@ -17,5 +18,7 @@ int run_replay(const std::vector<std::string>& args);
 int run_validate(const std::vector<std::string>& args);
 int run_run(const std::vector<std::string>& args);
 int run_canyon(const std::vector<std::string>& args);
+int run_regress(const std::vector<std::string>& args);
+int run_merge(const std::vector<std::string>& args);
 
 }  // namespace sumonav::cli

@@ -8,6 +8,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "traffic_worker.hpp"
 #include "sumonav/core/errors.hpp"
 
 namespace {
@@ -21,6 +22,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  run           a scenario end to end: SUMO, sensors, KF vs KF-PCI per outage, report.html\n"
     "  validate      check a scenario file and print what it resolves to\n"
+    "  regress       run a scenario and compare its metrics with a baseline file (exit 1 outside tolerance)\n"
     "  demo          PCI on a record generated from a known nonlinear system\n"
     "  pci fit       identify a parallel-cascade model from a CSV record\n"
     "  pci predict   evaluate a saved parallel-cascade model on a CSV record\n"
@@ -29,9 +31,10 @@ constexpr const char* kUsage =
     "  sensors       IMU, odometer and GNSS (CSV with true errors, RINEX, NMEA) of a scenario's vehicles\n"
     "  replay        KF and KF-PCI (lc2d, tc3d) on drive logs, outages introduced in post-processing\n"
     "  map generate  synthetic urban canyon (street grid, buildings, demand) as a SUMO scenario\n"
+    "  merge         combine the results of shard runs (--shard I/N) into one run folder\n"
     "  canyon        where a scenario's GNSS canyons are: LOS/NLOS/blocked, PDOP, fix availability along the roads\n"
     "\n"
-    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage\n";
+    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage, 130 interrupted (run resumes)\n";
 
 int dispatch(const std::vector<std::string>& args) {
   if (args.size() < 2) {
@@ -59,6 +62,9 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "validate") return sumonav::cli::run_validate(rest);
   if (cmd == "run") return sumonav::cli::run_run(rest);
   if (cmd == "canyon") return sumonav::cli::run_canyon(rest);
+  if (cmd == "regress") return sumonav::cli::run_regress(rest);
+  if (cmd == "merge") return sumonav::cli::run_merge(rest);
+  if (cmd == "_traffic-worker") return sumonav::cli::run_traffic_worker(rest);
   throw sumonav::cli::UsageError("sumonav", "unknown command '" + cmd + "'");
 }
 

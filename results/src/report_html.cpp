@@ -16,6 +16,7 @@ body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, Helvetica, Ari
 h1 { font-size: 1.6em; margin-bottom: 0.3em; }
 h2 { font-size: 1.3em; margin-top: 2em; border-bottom: 1px solid #ccc; }
 h3 { font-size: 1.05em; margin-top: 1.4em; }
+h4 { font-size: 0.95em; margin: 1em 0 0.3em; }
 table { border-collapse: collapse; margin: 0.6em 0; font-size: 0.85em; }
 th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; }
 th { background: #f0f0f0; font-weight: 600; }
@@ -54,7 +55,7 @@ std::string scheme_section(const RunResults& run, const SchemeStatistics& stats,
     s += report::visible_sats_table(js, methods);
   }
   s += "<h3>Per-outage 2D position errors (layout of the paper's Table 2)</h3>\n";
-  s += report::outage_table(js, methods);
+  s += report::outage_table(js, methods, run.runs > 1);
   if (stats.by_duration_s.size() > 1) {
     s += "<h3>Averages by outage duration</h3>\n" + report::duration_table(js, methods);
   }
@@ -69,6 +70,35 @@ std::string scheme_section(const RunResults& run, const SchemeStatistics& stats,
   return s;
 }
 
+// The distribution over all runs and vehicles, per scheme with scored outages; "" when no
+// scheme has any. For a single run it is the distribution over the fleet.
+std::string monte_carlo_section(const RunResults& run, const std::vector<SchemeStatistics>& stats,
+                                const nlohmann::json& summary, const MethodsRun& methods) {
+  std::string body;
+  for (const SchemeStatistics& st : stats) {
+    const nlohmann::json& mc = summary.at("schemes").at(st.scheme).at("monte_carlo");
+    if (mc.at("outages_scored").get<int>() == 0) continue;
+    body += "<section class=\"monte-carlo-scheme\" id=\"monte-carlo-" + html::id_token(st.scheme) + "\"><h3>" +
+            html::escape(scheme_title(st.scheme)) + "</h3>\n";
+    body += report::monte_carlo_table(mc, methods);
+    if (run.runs > 1) body += "<h4>Averages per run</h4>\n" + report::monte_carlo_runs_table(mc, methods);
+    body += svg::figure_html(svg::error_cdf_figure(st, methods));
+    body += svg::figure_html(svg::drift_figure(st, methods));
+    body += "</section>\n";
+  }
+  if (body.empty()) return "";
+  const std::string over = run.runs > 1 ? "all " + std::to_string(run.runs) + " runs and every vehicle"
+                                        : "every vehicle of the run";
+  return "<section id=\"monte-carlo\"><h2>Monte Carlo statistics</h2>\n<p class=\"note\">Per-outage RMS 2D errors "
+         "over " + html::escape(over) +
+         ", counting the outages scored by every method. Mean with its 95 % Student-t interval; median and 95th "
+         "percentile by linear interpolation between order statistics (type 7); SD with divisor n \u2212 1. The "
+         "improvement is 100 (KF \u2212 KF-PCI) / KF of the two means, paired over the same outages, with "
+         "Fieller's 95 % interval (a dash: fewer than two outages, or an unbounded interval). Outages are treated "
+         "as independent; those of one vehicle in one run share its sensor errors (docs/monte-carlo.md).</p>\n" +
+         body + "</section>\n";
+}
+
 }  // namespace
 
 std::string report_html(const RunResults& run, const nlohmann::json& summary, const ReportOptions& options) {
@@ -77,6 +107,7 @@ std::string report_html(const RunResults& run, const nlohmann::json& summary, co
   std::string body;
   try {
     body += report::header_section(summary);
+    body += monte_carlo_section(run, stats, summary, methods);
     for (const SchemeStatistics& s : stats) body += scheme_section(run, s, summary, methods, options);
   } catch (const nlohmann::json::exception& e) {
     throw DataError("report summary", std::string("not the summary of this run: ") + e.what());

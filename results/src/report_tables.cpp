@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "html_text.hpp"
@@ -11,6 +12,9 @@ namespace sumonav::results::report {
 namespace {
 
 using nlohmann::json;
+
+// Traffic seeds listed in the header; a longer list ends with its count.
+constexpr std::size_t kMaxSeedsListed = 12;
 
 double number(const json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
 double number(const json& j, const char* key) { return number(j.at(key)); }
@@ -93,6 +97,16 @@ std::string header_section(const json& summary) {
     methods += (methods.empty() ? "" : ", ") + std::string(k == "kf" ? "KF" : k == "kf_pci" ? "KF-PCI" : k);
   }
   const json& vehicles = summary.at("vehicles");
+  const int runs = summary.at("runs").get<int>();
+  std::set<std::string> vehicle_ids;
+  for (const json& v : vehicles) vehicle_ids.insert(v.at("vehicle").get<std::string>());
+  const json& seeds = summary.at("traffic_seeds");
+  std::string seeds_text;
+  for (std::size_t i = 0; i < seeds.size() && i < kMaxSeedsListed; ++i) {
+    seeds_text += (seeds_text.empty() ? "" : ", ") + std::to_string(seeds[i].get<std::uint64_t>());
+  }
+  if (seeds.size() > kMaxSeedsListed) seeds_text += ", \u2026 (" + std::to_string(seeds.size()) + " in all)";
+  const json& failed = summary.at("failed_units");
   const auto fact = [](const std::string& name, const std::string& value) {
     return "<tr><th scope=\"row\">" + name + "</th><td>" + html::escape(value) + "</td></tr>";
   };
@@ -107,16 +121,36 @@ std::string header_section(const json& summary) {
   s += fact("IMU preset", summary.at("imu_preset").get<std::string>());
   s += fact("Schemes", schemes.empty() ? "\u2014" : schemes);
   s += fact("Methods", methods.empty() ? "\u2014" : methods);
-  s += fact("Vehicles", std::to_string(vehicles.size()));
+  s += fact("Monte Carlo runs", std::to_string(runs));
+  if (!seeds_text.empty()) s += fact("Traffic seeds", seeds_text);
+  s += fact("Vehicles", std::to_string(vehicle_ids.size()));
+  if (runs > 1) s += fact("Vehicle drives (all runs)", std::to_string(vehicles.size()));
+  s += fact("Failed units", std::to_string(failed.size()));
   s += "</tbody></table></header>\n";
 
+  if (!failed.empty()) {
+    s += "<section id=\"failed-units\"><h2>Failed units</h2><p class=\"note\">Work units (one vehicle's drive in "
+         "one run) that produced no result; their outages are missing from every statistic.</p><table "
+         "class=\"data failed-units\"><thead><tr>" +
+         th("Run") + th("Vehicle") + th("Traffic seed") + th("Reason") + "</tr></thead><tbody>";
+    for (const json& f : failed) {
+      const std::string vehicle = f.at("vehicle").get<std::string>();
+      s += "<tr>" + td(std::to_string(f.at("run").get<int>())) +
+           td_text(vehicle.empty() ? "(the run's whole traffic)" : vehicle) +
+           td(std::to_string(f.at("traffic_seed").get<std::uint64_t>())) + td_text(f.at("reason").get<std::string>()) +
+           "</tr>";
+    }
+    s += "</tbody></table></section>\n";
+  }
+
   if (vehicles.empty()) return s;
-  s += "<section id=\"vehicles\"><h2>Vehicles</h2><table class=\"data\"><thead><tr>" + th("Vehicle") +
-       th("Start (s)") + th("End (s)") + th("Navigation start (s)") + th("Distance (km)") + th("GNSS epochs") +
-       th("Fixes") + th("Status") + "</tr></thead><tbody>";
+  s += "<section id=\"vehicles\"><h2>Vehicles</h2><table class=\"data\"><thead><tr>" + (runs > 1 ? th("Run") : "") +
+       th("Vehicle") + th("Start (s)") + th("End (s)") + th("Navigation start (s)") + th("Distance (km)") +
+       th("GNSS epochs") + th("Fixes") + th("Status") + "</tr></thead><tbody>";
   for (const json& v : vehicles) {
     const std::string reason = v.at("skipped_reason").get<std::string>();
-    s += "<tr>" + td_text(v.at("vehicle").get<std::string>()) + td(html::cell(number(v, "start_s"), 1)) +
+    s += "<tr>" + (runs > 1 ? td(std::to_string(v.at("run").get<int>())) : std::string()) +
+         td_text(v.at("vehicle").get<std::string>()) + td(html::cell(number(v, "start_s"), 1)) +
          td(html::cell(number(v, "end_s"), 1)) + td(html::cell(number(v, "nav_start_s"), 1)) +
          td(html::cell(number(v, "distance_m") / 1000.0, 3)) + td(std::to_string(v.at("gnss_epochs").get<long long>())) +
          td(std::to_string(v.at("fixes").get<long long>())) + td_text(reason.empty() ? "scored" : "skipped: " + reason) +
@@ -126,18 +160,21 @@ std::string header_section(const json& summary) {
   return s;
 }
 
-std::string outage_table(const json& scheme_summary, const MethodsRun& methods) {
+std::string outage_table(const json& scheme_summary, const MethodsRun& methods, bool with_run) {
   const json& outages = scheme_summary.at("outages");
   std::string s = "<table class=\"data outages\">";
-  s += method_header({"No.", "Vehicle", "Outage", "Start (s)", "Outage Dur. (s)", "Visible sats", "Placed by",
-                      "Mean speed (m/s)"},
-                     {"RMS error in position (m)", "Max error (m)", "End error (m)"}, improvement_title(methods),
+  std::vector<std::string> lead = {"No.", "Vehicle", "Outage", "Start (s)", "Outage Dur. (s)", "Visible sats",
+                                   "Placed by", "Mean speed (m/s)"};
+  if (with_run) lead.insert(lead.begin() + 1, "Run");
+  s += method_header(lead, {"RMS error in position (m)", "Max error (m)", "End error (m)"}, improvement_title(methods),
                      methods);
   s += "<tbody>";
   std::size_t number_in_table = 0;
   for (const json& o : outages) {
     ++number_in_table;
-    s += "<tr>" + td(std::to_string(number_in_table)) + td_text(o.at("vehicle").get<std::string>()) +
+    s += "<tr>" + td(std::to_string(number_in_table)) +
+         (with_run ? td(std::to_string(o.at("run").get<int>())) : std::string()) +
+         td_text(o.at("vehicle").get<std::string>()) +
          td(std::to_string(o.at("id").get<int>())) + td(html::cell(number(o, "start_s"), 1)) +
          td(html::trimmed(number(o, "duration_s"), 2)) + td(sats(o.at("visible_sats").get<int>())) +
          td_text(o.at("placed_by").get<std::string>()) + td(html::cell(number(o, "mean_speed_mps"), 1));
@@ -152,7 +189,7 @@ std::string outage_table(const json& scheme_summary, const MethodsRun& methods) 
   }
   s += "</tbody>";
   const json& avg = scheme_summary.at("average");
-  s += "<tfoot><tr><th scope=\"row\" colspan=\"8\">Average over " +
+  s += "<tfoot><tr><th scope=\"row\" colspan=\"" + std::to_string(lead.size()) + "\">Average over " +
        std::to_string(avg.at("outages_scored").get<int>()) + " scored outages</th>";
   for (const Method m : shown(methods)) s += td(html::cell(number(avg, method_key(m)), 2));
   for (std::size_t k = 0; k < 2 * shown(methods).size(); ++k) s += "<td></td>";
@@ -175,6 +212,78 @@ std::string duration_table(const json& scheme_summary, const MethodsRun& methods
   s += method_header({"Outage Dur. (s)", "Outages", "Scored"}, {"Average RMS error in position (m)"},
                      improvement_title(methods), methods);
   s += "<tbody>" + averages_rows(scheme_summary.at("by_duration_s"), "duration_s", false, methods);
+  s += "</tbody></table>\n";
+  return s;
+}
+
+namespace {
+
+// "[lo, hi]" of a two-element ci95 array, or an em dash when either end is null.
+std::string interval_text(const json& ci, int decimals) {
+  const double lo = number(ci.at(0));
+  const double hi = number(ci.at(1));
+  if (std::isnan(lo) || std::isnan(hi)) return "\u2014";
+  return "[" + html::fixed(lo, decimals) + ", " + html::fixed(hi, decimals) + "]";
+}
+
+std::string mc_row(const std::string& label, const json& g, const MethodsRun& methods) {
+  std::string s = "<tr>" + th(html::escape(label), "scope=\"row\"") + td(std::to_string(g.at("outages").get<int>())) +
+                  td(std::to_string(g.at("outages_scored").get<int>()));
+  for (const Method m : shown(methods)) {
+    const json& x = g.at(method_key(m));
+    s += td(html::cell(number(x, "mean"), 2)) + td(interval_text(x.at("ci95"), 2)) +
+         td(html::cell(number(x, "median"), 2)) + td(html::cell(number(x, "p95"), 2)) +
+         td(html::cell(number(x, "sd"), 2));
+  }
+  if (methods.both()) {
+    const json& imp = g.at("improvement_pct");
+    s += td(html::cell(number(imp, "value"), 2)) + td(interval_text(imp.at("ci95"), 2));
+  }
+  return s + "</tr>";
+}
+
+}  // namespace
+
+std::string monte_carlo_table(const json& monte_carlo, const MethodsRun& methods) {
+  std::string s = "<table class=\"data monte-carlo\"><thead><tr>" + th("Group", "rowspan=\"2\"") +
+                  th("Outages", "rowspan=\"2\"") + th("Scored", "rowspan=\"2\"");
+  std::string row2;
+  for (const Method m : shown(methods)) {
+    s += th(std::string(method_label(m)) + ": RMS 2D error per outage (m)", "colspan=\"5\"");
+    row2 += th("Mean") + th("95 % CI of the mean") + th("Median") + th("95th pct") + th("SD");
+  }
+  if (methods.both()) {
+    s += th("Improvement of the mean (%)", "colspan=\"2\"");
+    row2 += th("Value") + th("95 % CI (Fieller)");
+  }
+  s += "</tr><tr>" + row2 + "</tr></thead><tbody>";
+  s += mc_row("All", monte_carlo, methods);
+  const json& durations = monte_carlo.at("by_duration_s");
+  if (durations.size() > 1) {
+    for (const json& g : durations) s += mc_row(html::trimmed(number(g, "duration_s"), 2) + " s", g, methods);
+  }
+  const json& sats = monte_carlo.at("by_visible_sats");
+  if (sats.size() > 1) {
+    for (const json& g : sats) {
+      const int n = g.at("visible_sats").get<int>();
+      s += mc_row(std::to_string(n) + (n == 1 ? " visible sat" : " visible sats"), g, methods);
+    }
+  }
+  s += "</tbody></table>\n";
+  return s;
+}
+
+std::string monte_carlo_runs_table(const json& monte_carlo, const MethodsRun& methods) {
+  std::string s = "<table class=\"data monte-carlo-runs\">";
+  s += method_header({"Run", "Outages", "Scored"}, {"Average RMS error in position (m)"}, improvement_title(methods),
+                     methods);
+  s += "<tbody>";
+  for (const json& r : monte_carlo.at("by_run")) {
+    s += "<tr>" + td(std::to_string(r.at("run").get<int>())) + td(std::to_string(r.at("outages").get<int>())) +
+         td(std::to_string(r.at("average").at("outages_scored").get<int>()));
+    for (const Method m : shown(methods)) s += td(html::cell(number(r.at("average"), method_key(m)), 2));
+    s += improvement_cells(number(r, "improvement_pct"), methods) + "</tr>";
+  }
   s += "</tbody></table>\n";
   return s;
 }

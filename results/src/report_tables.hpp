@@ -10,14 +10,25 @@
 
 namespace sumonav::results::report {
 
-/// The run's description (scenario, seed, start, duration, IMU, schemes, methods) and the
-/// vehicle table.
+/// The run's description (scenario, seed, start, duration, IMU, schemes, methods, Monte Carlo
+/// runs, traffic seeds, vehicles, failed units), the failed-unit table when any, and the
+/// vehicle table (with a Run column when there are several runs).
 std::string header_section(const nlohmann::json& summary);
 
 /// The per-outage table of one scheme in the layout of the paper's Table 2 (with vehicle,
 /// start, satellites, placement, speed, maximum and end errors and the improvement), ending
-/// with the Average row. Outages are numbered 1.. in the summary's order ("No.").
-std::string outage_table(const nlohmann::json& scheme_summary, const MethodsRun& methods);
+/// with the Average row. Outages are numbered 1.. in the summary's order ("No."); `with_run`
+/// adds a Run column after it.
+std::string outage_table(const nlohmann::json& scheme_summary, const MethodsRun& methods, bool with_run);
+
+/// A scheme's `monte_carlo` object as a table: per method the mean with its 95 % interval,
+/// median, 95th percentile and standard deviation of the per-outage RMS errors, and the
+/// improvement with its interval; a row for all outages, then one per duration and one per
+/// satellite count when there are several.
+std::string monte_carlo_table(const nlohmann::json& monte_carlo, const MethodsRun& methods);
+
+/// The averages of each run (`monte_carlo.by_run`).
+std::string monte_carlo_runs_table(const nlohmann::json& monte_carlo, const MethodsRun& methods);
 
 /// The averages per number of visible satellites in the layout of the paper's Table 3.
 std::string visible_sats_table(const nlohmann::json& scheme_summary, const MethodsRun& methods);

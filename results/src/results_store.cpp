@@ -1,18 +1,21 @@
+// write_results_sqlite (a whole RunResults into a fresh file) and read_results_sqlite.
+
 #include "sumonav/results/results_store.hpp"
 
 #include <fcntl.h>
-#include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <vector>
+#include <map>
+#include <optional>
+#include <tuple>
 
+#include "results_store_db.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/results/outage_statistics.hpp"
 
@@ -20,193 +23,97 @@ namespace sumonav::results {
 
 namespace {
 
-constexpr const char* kSchema = R"sql(
-CREATE TABLE runs (
-  scenario TEXT NOT NULL,
-  scenario_file TEXT NOT NULL,
-  seed INTEGER NOT NULL,
-  start_utc TEXT NOT NULL,
-  gps_week INTEGER NOT NULL,
-  gps_tow_s REAL,
-  duration_s REAL,
-  imu_preset TEXT NOT NULL,
-  schemes TEXT NOT NULL,
-  methods TEXT NOT NULL,
-  created_by TEXT NOT NULL
-);
-CREATE TABLE vehicles (
-  id INTEGER PRIMARY KEY,
-  run INTEGER NOT NULL DEFAULT 0,
-  vehicle TEXT NOT NULL,
-  start_s REAL,
-  end_s REAL,
-  nav_start_s REAL,
-  gnss_epochs INTEGER NOT NULL,
-  fixes INTEGER NOT NULL,
-  distance_m REAL,
-  skipped_reason TEXT NOT NULL,
-  UNIQUE (run, vehicle)
-);
-CREATE TABLE outages (
-  id INTEGER PRIMARY KEY,
-  run INTEGER NOT NULL DEFAULT 0,
-  scheme TEXT NOT NULL,
-  vehicle TEXT NOT NULL,
-  outage INTEGER NOT NULL,
-  start_s REAL,
-  duration_s REAL,
-  visible_sats INTEGER NOT NULL,
-  placed_by TEXT NOT NULL,
-  mean_speed_mps REAL,
-  UNIQUE (run, scheme, vehicle, outage, visible_sats)
-);
-CREATE TABLE metrics (
-  outage_row INTEGER NOT NULL REFERENCES outages(id),
-  run INTEGER NOT NULL DEFAULT 0,
-  method TEXT NOT NULL,
-  rms_2d_m REAL,
-  max_2d_m REAL,
-  end_2d_m REAL,
-  samples INTEGER NOT NULL,
-  PRIMARY KEY (outage_row, method)
-);
-CREATE VIEW outage_metrics AS
-  SELECT o.run, o.scheme, o.vehicle, o.outage, o.start_s, o.duration_s, o.visible_sats, o.placed_by,
-         o.mean_speed_mps, m.method, m.rms_2d_m, m.max_2d_m, m.end_2d_m, m.samples
-  FROM outages o JOIN metrics m ON m.outage_row = o.id;
-)sql";
+using UnitKey = std::pair<int, std::string>;
 
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i == 0 ? "" : ",") + items[i];
-  return out;
+std::string unit_name(int run, const std::string& vehicle) {
+  return "vehicle '" + vehicle + "' of run " + std::to_string(run);
 }
 
-// One open database; every failure becomes an Error naming the file the caller asked for.
-class Database {
- public:
-  Database(const std::string& file, std::string shown_path) : shown_(std::move(shown_path)) {
-    const int rc = sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
-    if (rc != SQLITE_OK) {
-      const std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-      sqlite3_close(db_);
-      db_ = nullptr;
-      throw Error("cannot create SQLite database '" + shown_ + "': " + msg);
-    }
-  }
-  ~Database() { sqlite3_close(db_); }
-  Database(const Database&) = delete;
-  Database& operator=(const Database&) = delete;
-
-  void exec(const char* sql) {
-    char* err = nullptr;
-    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-      const std::string msg = err != nullptr ? err : sqlite3_errmsg(db_);
-      sqlite3_free(err);
-      throw Error("cannot write SQLite database '" + shown_ + "': " + msg);
-    }
-  }
-  [[noreturn]] void fail() const {
-    throw Error("cannot write SQLite database '" + shown_ + "': " + sqlite3_errmsg(db_));
-  }
-  void check(int rc) const {
-    if (rc != SQLITE_OK) fail();
-  }
-  sqlite3* handle() const noexcept { return db_; }
-  sqlite3_int64 last_row() const noexcept { return sqlite3_last_insert_rowid(db_); }
-  /// Closes explicitly so that a failure to close (the final write) is reported.
-  void close() {
-    if (sqlite3_close(db_) != SQLITE_OK) fail();
-    db_ = nullptr;
-  }
-
- private:
-  sqlite3* db_ = nullptr;
-  std::string shown_;
+/// How a whole RunResults becomes units, after checking that it is in the canonical order
+/// read_results_sqlite() gives back (see the header).
+struct UnitPlan {
+  std::vector<std::int64_t> vehicle_order;  ///< per run.vehicles entry
+  std::vector<std::int64_t> failed_order;   ///< per run.failed_units entry
+  std::optional<std::uint64_t> done_seed;   ///< every done unit's traffic seed, when known
 };
 
-// A prepared INSERT: bind the parameters in order with add(), then insert().
-class Insert {
- public:
-  Insert(Database& db, const char* sql) : db_(db) {
-    db_.check(sqlite3_prepare_v2(db_.handle(), sql, -1, &stmt_, nullptr));
-  }
-  ~Insert() { sqlite3_finalize(stmt_); }
-  Insert(const Insert&) = delete;
-  Insert& operator=(const Insert&) = delete;
+constexpr std::int64_t kUnknownOrder = -1;  // VehicleResult / FailedUnit: "by position"
 
-  Insert& add(const std::string& s) {
-    db_.check(sqlite3_bind_text(stmt_, next(), s.c_str(), static_cast<int>(s.size()), SQLITE_TRANSIENT));
-    return *this;
-  }
-  Insert& add(long long v) {
-    db_.check(sqlite3_bind_int64(stmt_, next(), static_cast<sqlite3_int64>(v)));
-    return *this;
-  }
-  Insert& add(int v) { return add(static_cast<long long>(v)); }
-  /// NULL for NaN and infinities, which have no SQL value.
-  Insert& add(double v) {
-    const int i = next();
-    db_.check(std::isfinite(v) ? sqlite3_bind_double(stmt_, i, v) : sqlite3_bind_null(stmt_, i));
-    return *this;
-  }
-  void insert() {
-    if (sqlite3_step(stmt_) != SQLITE_DONE) db_.fail();
-    db_.check(sqlite3_reset(stmt_));
-    db_.check(sqlite3_clear_bindings(stmt_));
-    index_ = 0;
-  }
-
- private:
-  int next() { return ++index_; }
-  Database& db_;
-  sqlite3_stmt* stmt_ = nullptr;
-  int index_ = 0;
-};
-
-void write_tables(Database& db, const RunResults& run, const std::string& created_by, const MethodsRun& methods) {
-  db.exec("BEGIN");
-  db.exec(kSchema);
-  db.exec(("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion)).c_str());
-  {
-    Insert ins(db,
-               "INSERT INTO runs (scenario, scenario_file, seed, start_utc, gps_week, gps_tow_s, duration_s, "
-               "imu_preset, schemes, methods, created_by) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
-    // Two's complement keeps every 64-bit seed exactly (documented in the header).
-    const auto seed = static_cast<long long>(static_cast<std::int64_t>(run.seed));
-    ins.add(run.scenario).add(run.scenario_file).add(seed).add(run.start_utc).add(run.gps_week);
-    ins.add(run.gps_tow_s).add(run.duration_s).add(run.imu_preset).add(join(run.schemes)).add(join(run.methods));
-    ins.add(created_by).insert();
-  }
-  {
-    Insert ins(db,
-               "INSERT INTO vehicles (run, vehicle, start_s, end_s, nav_start_s, gnss_epochs, fixes, distance_m, "
-               "skipped_reason) VALUES (0,?,?,?,?,?,?,?,?)");
-    for (const VehicleResult& v : run.vehicles) {
-      ins.add(v.vehicle).add(v.start_s).add(v.end_s).add(v.nav_start_s).add(v.gnss_epochs).add(v.fixes);
-      ins.add(v.distance_m).add(v.skipped_reason).insert();
+UnitPlan plan_units(const RunResults& run) {
+  UnitPlan plan;
+  std::map<UnitKey, std::size_t> vehicle_position;
+  using OrderKey = std::tuple<std::int64_t, int, std::string>;
+  for (std::size_t i = 0; i < run.vehicles.size(); ++i) {
+    const VehicleResult& v = run.vehicles[i];
+    const std::string where = "RunResults::vehicles[" + std::to_string(i) + "]";
+    if (!vehicle_position.emplace(UnitKey{v.run, v.vehicle}, i).second) {
+      throw DataError(where, unit_name(v.run, v.vehicle) + " is listed twice");
+    }
+    plan.vehicle_order.push_back(v.unit_order == kUnknownOrder ? static_cast<std::int64_t>(i) : v.unit_order);
+    if (i > 0 && OrderKey{plan.vehicle_order[i], v.run, v.vehicle} <
+                     OrderKey{plan.vehicle_order[i - 1], run.vehicles[i - 1].run, run.vehicles[i - 1].vehicle}) {
+      throw DataError(where, unit_name(v.run, v.vehicle) + " with unit_order " + std::to_string(plan.vehicle_order[i]) +
+                                 " is out of order: vehicles go by (unit_order, run, vehicle)");
     }
   }
-  Insert outage(db,
-                "INSERT INTO outages (run, scheme, vehicle, outage, start_s, duration_s, visible_sats, placed_by, "
-                "mean_speed_mps) VALUES (0,?,?,?,?,?,?,?,?)");
-  Insert metric(db,
-                "INSERT INTO metrics (outage_row, run, method, rms_2d_m, max_2d_m, end_2d_m, samples) "
-                "VALUES (?,0,?,?,?,?,?)");
-  for (const OutageResult& o : run.outages) {
-    outage.add(o.scheme).add(o.vehicle).add(o.id).add(o.start_s).add(o.duration_s).add(o.visible_sats);
-    outage.add(o.placed_by).add(o.mean_speed_mps).insert();
-    const long long row = db.last_row();
-    for (const Method m : kMethods) {
-      if (!methods.has(m)) continue;
-      const MethodOutageMetrics* mm = metrics_of(o, m);
-      const MethodOutageMetrics none;
-      const MethodOutageMetrics& v = mm != nullptr ? *mm : none;
-      metric.add(row).add(std::string(method_key(m))).add(v.rms_2d_m).add(v.max_2d_m).add(v.end_2d_m);
-      metric.add(v.samples).insert();
+  std::map<UnitKey, std::size_t> failed;
+  for (std::size_t j = 0; j < run.failed_units.size(); ++j) {
+    const FailedUnit& f = run.failed_units[j];
+    const std::string where = "RunResults::failed_units[" + std::to_string(j) + "]";
+    if (vehicle_position.count({f.run, f.vehicle}) != 0) {
+      throw DataError(where, "failed unit " + unit_name(f.run, f.vehicle) + " is also among the vehicles");
+    }
+    if (!failed.emplace(UnitKey{f.run, f.vehicle}, j).second) {
+      throw DataError(where, "failed unit " + unit_name(f.run, f.vehicle) + " is listed twice");
+    }
+    plan.failed_order.push_back(f.unit_order == kUnknownOrder ? static_cast<std::int64_t>(run.vehicles.size() + j)
+                                                              : f.unit_order);
+    if (j > 0 && OrderKey{plan.failed_order[j], f.run, f.vehicle} <
+                     OrderKey{plan.failed_order[j - 1], run.failed_units[j - 1].run, run.failed_units[j - 1].vehicle}) {
+      throw DataError(where, "failed unit " + unit_name(f.run, f.vehicle) + " with unit_order " +
+                                 std::to_string(plan.failed_order[j]) +
+                                 " is out of order: failed units go by (unit_order, run, vehicle)");
     }
   }
-  db.exec("COMMIT");
+
+  std::tuple<std::size_t, std::size_t, int, int> previous{0, 0, 0, 0};
+  for (std::size_t k = 0; k < run.outages.size(); ++k) {
+    const OutageResult& o = run.outages[k];
+    const std::string where = "RunResults::outages[" + std::to_string(k) + "]";
+    const auto pos = vehicle_position.find({o.run, o.vehicle});
+    if (pos == vehicle_position.end()) {
+      throw DataError(where, "outage " + std::to_string(o.id) + " of " + unit_name(o.run, o.vehicle) +
+                                 ", which is not in RunResults::vehicles");
+    }
+    const auto scheme = static_cast<std::size_t>(
+        std::find(run.schemes.begin(), run.schemes.end(), o.scheme) - run.schemes.begin());
+    const std::tuple<std::size_t, std::size_t, int, int> key{scheme, pos->second, o.id, -o.visible_sats};
+    if (k > 0 && key < previous) {
+      throw DataError(where, "outage " + std::to_string(o.id) + " of " + unit_name(o.run, o.vehicle) + " (" + o.scheme +
+                                 ", " + std::to_string(o.visible_sats) +
+                                 " satellites) is out of order: outages go by scheme order, vehicle order, id and "
+                                 "visible_sats descending");
+    }
+    previous = key;
+  }
+
+  for (std::size_t k = 0; k < run.tracks.size(); ++k) {
+    const Track& t = run.tracks[k];
+    if (vehicle_position.count({0, t.vehicle}) == 0) {
+      throw DataError("RunResults::tracks[" + std::to_string(k) + "]",
+                      "track of vehicle '" + t.vehicle + "', which is not a vehicle of run 0");
+    }
+  }
+  if (!run.sky.empty() && vehicle_position.count({0, run.sky_vehicle}) == 0) {
+    throw DataError("RunResults::sky_vehicle", "'" + run.sky_vehicle + "' is not a vehicle of run 0");
+  }
+  if (run.sky.empty() && !run.sky_vehicle.empty()) {
+    throw DataError("RunResults::sky_vehicle", "'" + run.sky_vehicle + "' is named but RunResults::sky is empty");
+  }
+
+  // RunResults has no per-vehicle seed: it is known only when the study used a single one.
+  if (run.traffic_seeds.size() == 1) plan.done_seed = run.traffic_seeds[0];
+  return plan;
 }
 
 void remove_quietly(const std::string& file) {
@@ -217,22 +124,46 @@ void remove_quietly(const std::string& file) {
 
 }  // namespace
 
-void write_results_sqlite(const std::string& path, const RunResults& run, const std::string& created_by) {
+void write_results_sqlite(const std::string& path, const RunResults& run, const std::string& created_by,
+                          const StudyKeys& study) {
   // Checked before anything touches the disk, so bad results leave no file behind.
+  store::check_header(run);
   const MethodsRun methods = methods_run(run);
   scheme_statistics(run);
+  const UnitPlan plan = plan_units(run);
 
   // A name no other writer uses, created with the usual permissions (mkstemp's are 0600).
   static std::atomic<unsigned> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) {
-    throw Error("cannot create '" + path + "': cannot create a temporary file beside it: " + std::strerror(errno));
+    const int err = errno;
+    throw Error("cannot create '" + path + "': cannot create a temporary file beside it: " + std::strerror(err) +
+                (err == ENOSPC || err == EDQUOT ? " (disk full)" : ""));
   }
   ::close(fd);  // SQLite takes an empty file for a new database.
   try {
-    Database db(tmp, path);
-    write_tables(db, run, created_by, methods);
+    store::Database db(tmp, path, store::Database::Mode::create);
+    db.exec("BEGIN", "start the transaction");
+    store::create_schema(db);
+    {
+      store::RowWriter w(db, methods);
+      w.header(run, created_by, false);
+      w.study(study);
+      for (std::size_t i = 0; i < run.vehicles.size(); ++i) {
+        const VehicleResult& v = run.vehicles[i];
+        w.unit(v.run, v.vehicle, plan.vehicle_order[i], true, plan.done_seed, "");
+      }
+      for (std::size_t j = 0; j < run.failed_units.size(); ++j) {
+        const FailedUnit& f = run.failed_units[j];
+        w.unit(f.run, f.vehicle, plan.failed_order[j], false, f.traffic_seed, f.reason);
+      }
+      for (const VehicleResult& v : run.vehicles) w.vehicle(v);
+      for (const OutageResult& o : run.outages) w.outage(o);
+      for (const Track& t : run.tracks) w.track(0, t);
+      for (const SkyTrack& s : run.sky) w.sky(0, run.sky_vehicle, s);
+    }  // the statements are finalised before the close
+    db.exec("COMMIT", "commit");
     db.close();
   } catch (...) {
     remove_quietly(tmp);
@@ -243,6 +174,25 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
     remove_quietly(tmp);
     throw Error("cannot move '" + tmp + "' to '" + path + "': " + std::strerror(err));
   }
+}
+
+void write_results_sqlite(const std::string& path, const RunResults& run, const std::string& created_by) {
+  write_results_sqlite(path, run, created_by, StudyKeys{});
+}
+
+StoredResults read_results_sqlite(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw Error("results database '" + path + "': cannot read: " +
+                (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  }
+  // Read-write although only read: a store left by a killed process may hold a hot journal,
+  // which only a writable connection can roll back.
+  store::Database db(path, path, store::Database::Mode::existing);
+  const store::Contents c = store::load(db);
+  StoredResults out{store::assemble(c), c.study};
+  db.close();
+  return out;
 }
 
 }  // namespace sumonav::results

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sumonav/core/csv.hpp"
+#include "sumonav/results/monte_carlo_statistics.hpp"
 #include "sumonav/results/outage_statistics.hpp"
 
 namespace sumonav::results {
@@ -29,8 +30,60 @@ json average_json(const GroupAverage& a) {
           {"outages_scored", a.outages_scored}};
 }
 
+json interval_json(double lo, double hi) { return json::array({number_or_null(lo), number_or_null(hi)}); }
+
+json sample_json(const SampleStatistics& s) {
+  return {{"n", s.n},
+          {"mean", number_or_null(s.mean)},
+          {"median", number_or_null(s.median)},
+          {"p95", number_or_null(s.p95)},
+          {"sd", number_or_null(s.sd)},
+          {"ci95", interval_json(s.ci95_lo, s.ci95_hi)}};
+}
+
+// The members shared by the whole-scheme object and every group of `monte_carlo`.
+json mc_group_json(const MonteCarloGroup& g) {
+  return {{"outages", g.outages},
+          {"outages_scored", g.outages_scored},
+          {"kf", sample_json(g.kf)},
+          {"kf_pci", sample_json(g.kf_pci)},
+          {"improvement_pct",
+           {{"value", number_or_null(g.improvement.value_pct)},
+            {"se", number_or_null(g.improvement.se_pct)},
+            {"ci95", interval_json(g.improvement.ci95_lo, g.improvement.ci95_hi)}}}};
+}
+
+json monte_carlo_json(const MonteCarloStatistics& mc) {
+  json j = mc_group_json(mc.all);
+  j["runs"] = mc.runs;
+  json by_duration = json::array();
+  for (const MonteCarloDurationGroup& g : mc.by_duration_s) {
+    json e = mc_group_json(g.stats);
+    e["duration_s"] = g.duration_s;
+    by_duration.push_back(std::move(e));
+  }
+  json by_sats = json::array();
+  for (const MonteCarloSatsGroup& g : mc.by_visible_sats) {
+    json e = mc_group_json(g.stats);
+    e["visible_sats"] = g.visible_sats;
+    by_sats.push_back(std::move(e));
+  }
+  json by_run = json::array();
+  for (const MonteCarloRun& r : mc.by_run) {
+    by_run.push_back({{"run", r.run},
+                      {"outages", r.average.outages},
+                      {"average", average_json(r.average)},
+                      {"improvement_pct", number_or_null(r.average.improvement_pct)}});
+  }
+  j["by_duration_s"] = std::move(by_duration);
+  j["by_visible_sats"] = std::move(by_sats);
+  j["by_run"] = std::move(by_run);
+  return j;
+}
+
 json outage_json(const OutageResult& o, const MethodsRun& methods) {
-  json j = {{"id", o.id},
+  json j = {{"run", o.run},
+            {"id", o.id},
             {"vehicle", o.vehicle},
             {"start_s", number_or_null(o.start_s)},
             {"duration_s", number_or_null(o.duration_s)},
@@ -43,7 +96,7 @@ json outage_json(const OutageResult& o, const MethodsRun& methods) {
   return j;
 }
 
-json scheme_json(const SchemeStatistics& s, const MethodsRun& methods) {
+json scheme_json(const SchemeStatistics& s, const MonteCarloStatistics& mc, const MethodsRun& methods) {
   json outages = json::array();
   for (const OutageResult* o : s.outages) outages.push_back(outage_json(*o, methods));
   json by_sats = json::array();
@@ -65,11 +118,13 @@ json scheme_json(const SchemeStatistics& s, const MethodsRun& methods) {
           {"average", average_json(s.average)},
           {"improvement_pct", number_or_null(s.average.improvement_pct)},
           {"by_visible_sats", std::move(by_sats)},
-          {"by_duration_s", std::move(by_duration)}};
+          {"by_duration_s", std::move(by_duration)},
+          {"monte_carlo", monte_carlo_json(mc)}};
 }
 
 json vehicle_json(const VehicleResult& v) {
-  return {{"vehicle", v.vehicle},
+  return {{"run", v.run},
+          {"vehicle", v.vehicle},
           {"start_s", number_or_null(v.start_s)},
           {"end_s", number_or_null(v.end_s)},
           {"nav_start_s", number_or_null(v.nav_start_s)},
@@ -98,11 +153,16 @@ std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : 
 
 nlohmann::json summarize(const RunResults& run) {
   const MethodsRun methods = methods_run(run);
+  const std::vector<MonteCarloStatistics> mc = monte_carlo_statistics(run);  // checks the run numbers too
   const std::vector<SchemeStatistics> stats = scheme_statistics(run);
   json vehicles = json::array();
   for (const VehicleResult& v : run.vehicles) vehicles.push_back(vehicle_json(v));
   json schemes = json::object();
-  for (const SchemeStatistics& s : stats) schemes[s.scheme] = scheme_json(s, methods);
+  for (std::size_t i = 0; i < stats.size(); ++i) schemes[stats[i].scheme] = scheme_json(stats[i], mc[i], methods);
+  json failed = json::array();
+  for (const FailedUnit& f : run.failed_units) {
+    failed.push_back({{"run", f.run}, {"vehicle", f.vehicle}, {"traffic_seed", f.traffic_seed}, {"reason", f.reason}});
+  }
   return {{"scenario", run.scenario},
           {"scenario_file", run.scenario_file},
           {"seed", run.seed},
@@ -113,6 +173,9 @@ nlohmann::json summarize(const RunResults& run) {
           {"imu_preset", run.imu_preset},
           {"methods", run.methods},
           {"scheme_order", run.schemes},
+          {"runs", run.runs},
+          {"traffic_seeds", run.traffic_seeds},
+          {"failed_units", std::move(failed)},
           {"vehicles", std::move(vehicles)},
           {"schemes", std::move(schemes)}};
 }
@@ -120,12 +183,14 @@ nlohmann::json summarize(const RunResults& run) {
 std::string outages_csv(const RunResults& run) {
   const MethodsRun methods = methods_run(run);
   scheme_statistics(run);  // the same consistency checks as summarize()
+  check_run_numbers(run);
   std::string csv =
-      "scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples\n";
+      "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
+      "samples\n";
   for (const OutageResult& o : run.outages) {
-    const std::string head = csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' + std::to_string(o.id) + ',' +
-                             csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +
-                             std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
+    const std::string head = std::to_string(o.run) + ',' + csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' +
+                             std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) +
+                             ',' + std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
     for (const Method m : kMethods) {
       if (!methods.has(m)) continue;
       const MethodOutageMetrics* mm = metrics_of(o, m);

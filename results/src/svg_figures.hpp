@@ -32,6 +32,11 @@ inline constexpr std::size_t kMaxMapPoints = 60000;
 inline constexpr std::size_t kMinTrackPoints = 200;
 /// Most points drawn per satellite on the sky plot.
 inline constexpr std::size_t kMaxSkyPoints = 360;
+/// Most outages drawn as exact steps on an error CDF; more are drawn through this many
+/// evenly spaced ranks.
+inline constexpr std::size_t kMaxCdfPoints = 1000;
+/// Most duration panels in a drift figure; the caption counts the ones left out.
+inline constexpr std::size_t kMaxDriftPanels = 12;
 
 /// (a) Roads, truth and the scheme's KF / KF-PCI tracks, outages highlighted and numbered,
 /// on an equirectangular projection around the tracks' centre with a scale bar.
@@ -48,6 +53,15 @@ Figure visible_sats_figure(const SchemeStatistics& stats, const MethodsRun& meth
 
 /// (e) Polar sky plot of RunResults::sky: azimuth clockwise from north, elevation rings.
 Figure sky_figure(const RunResults& run);
+
+/// (f) Empirical CDF of the RMS 2D error per scored outage (all runs and vehicles), one step
+/// curve per method, with guides at 0.5 and 0.95. Empty when nothing was scored.
+Figure error_cdf_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+
+/// (g) Drift: mean and 95th percentile of the 1 Hz 2D error against time into the outage over
+/// the scored outages (drift_profile() of monte_carlo_statistics.hpp), per method; one panel
+/// per outage duration when the scheme has several. Empty without any error series.
+Figure drift_figure(const SchemeStatistics& stats, const MethodsRun& methods);
 
 /// Indices of the points of a track to draw: about every n / max_points-th point plus the
 /// first, the last and both sides of every change of outage, so outages keep their ends.

@@ -106,7 +106,8 @@ std::string legend(double x, double y, const std::vector<LegendEntry>& entries) 
       s += "<circle cx=\"" + num(cx + 6) + "\" cy=\"" + num(y - 4) + "\" r=\"4\" fill=\"" + e.color + "\"/>";
     } else {
       s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(y - 4) + "\" x2=\"" + num(cx + 16) + "\" y2=\"" + num(y - 4) +
-           "\" stroke=\"" + e.color + "\" stroke-width=\"3\"/>";
+           "\" stroke=\"" + e.color + "\" stroke-width=\"" + (e.dashed ? "2" : "3") + "\"" +
+           (e.dashed ? std::string(" stroke-dasharray=\"") + kDash + "\"" : std::string()) + "/>";
     }
     s += text(cx + 20, y, e.label);
     cx += 32 + 7.0 * static_cast<double>(e.label.size());

@@ -53,12 +53,16 @@ std::string text(double x, double y, const std::string& content, const std::stri
 /// The opening tag of a figure's <svg> of the given size, with an accessible label.
 std::string open(double width, double height, const std::string& label);
 
-/// One legend entry: a colour swatch (line or dot) and its label.
+/// One legend entry: a colour swatch (line, dashed line or dot) and its label.
 struct LegendEntry {
   std::string label;
   std::string color;
   bool dot = false;
+  bool dashed = false;  ///< a dashed line (kDash), for a second statistic in the same colour
 };
+
+/// The stroke-dasharray of dashed lines (the 95th-percentile curves, guide lines).
+inline constexpr const char* kDash = "5 3";
 
 /// A horizontal legend starting at (x, y); returns the markup.
 std::string legend(double x, double y, const std::vector<LegendEntry>& entries);

@@ -110,7 +110,7 @@ Scenario load_scenario(const std::string& path) {
   if (!doc.IsMap()) throw ConfigError(path, "a scenario must be a YAML mapping (key: value lines)");
   rd.expect_keys(doc, "the scenario",
                  {"name", "seed", "start_time", "duration_s", "traffic", "buildings", "truth", "sensors",
-                  "gnss", "outages", "nav", "outputs"});
+                  "gnss", "outages", "nav", "outputs", "monte_carlo"});
   Scenario s;
   s.source = path;
   const auto required = [&](const char* key) {
@@ -150,6 +150,7 @@ Scenario load_scenario(const std::string& path) {
                                    format_number(s.nav.output_rate_hz) + " Hz; give nav: {output_rate_hz: ...}");
   }
   if (doc["outputs"]) detail::load_outputs(rd, doc["outputs"], s);
+  if (doc["monte_carlo"]) detail::load_monte_carlo(rd, doc["monte_carlo"], s);
   return s;
 }
 

@@ -154,4 +154,17 @@ void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
   if (node["nav_csv"]) o.nav_csv = rd.boolean(node["nav_csv"], "nav_csv");
 }
 
+void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
+  rd.expect_keys(node, "monte_carlo", {"runs", "traffic_seeds"});
+  MonteCarloSettings& m = s.monte_carlo;
+  if (node["runs"]) m.runs = static_cast<int>(rd.integer(node["runs"], "runs", 1, 1'000'000));
+  if (node["traffic_seeds"]) {
+    m.traffic_seeds = static_cast<int>(rd.integer(node["traffic_seeds"], "traffic_seeds", 1, 1'000'000));
+    if (m.traffic_seeds > m.runs) {
+      rd.fail(node["traffic_seeds"], "traffic_seeds (" + std::to_string(m.traffic_seeds) +
+                                         ") cannot exceed runs (" + std::to_string(m.runs) + ")");
+    }
+  }
+}
+
 }  // namespace sumonav::scenarios::detail

@@ -1,7 +1,7 @@
 #pragma once
 // The scenario's study sections (internal to the loader): the `outages` list (explicit study
-// windows, auto-placed outages, and the receiver's zones through sensor_sections.hpp), `nav`
-// and `outputs`.
+// windows, auto-placed outages, and the receiver's zones through sensor_sections.hpp), `nav`,
+// `outputs` and `monte_carlo`.
 
 #include <yaml-cpp/yaml.h>
 
@@ -17,5 +17,6 @@ void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 /// s.nav.lc2d_pci.sample_interval_s set from the GNSS rate (the PCI validation sees it).
 void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 
 }  // namespace sumonav::scenarios::detail

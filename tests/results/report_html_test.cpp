@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <sstream>
 
 #include "html_check.hpp"
 #include "html_text.hpp"
@@ -89,8 +90,9 @@ TEST(ReportHtml, TablesCarryTheNumbers) {
 
 TEST(ReportHtml, EveryFigureWithContent) {
   const std::string page = report(test::synthetic_results());
-  for (const char* id : {"fig-map-lc2d", "fig-error-lc2d", "fig-bars-lc2d", "fig-sats-lc2d", "fig-map-tc3d",
-                         "fig-error-tc3d", "fig-bars-tc3d", "fig-sats-tc3d", "fig-sky"}) {
+  for (const char* id : {"fig-map-lc2d", "fig-error-lc2d", "fig-bars-lc2d", "fig-sats-lc2d", "fig-cdf-lc2d",
+                         "fig-drift-lc2d", "fig-map-tc3d", "fig-error-tc3d", "fig-bars-tc3d", "fig-sats-tc3d",
+                         "fig-cdf-tc3d", "fig-drift-tc3d", "fig-sky"}) {
     const std::string f = figure(page, id);
     ASSERT_FALSE(f.empty()) << id;
     EXPECT_NE(f.find("data-figure=\""), std::string::npos) << id;
@@ -113,6 +115,211 @@ TEST(ReportHtml, EveryFigureWithContent) {
   for (const char* label : {">los<", ">nlos<", ">outage<", ">N<", ">E<", ">S<", ">W<", ">30\u00b0<"}) {
     EXPECT_NE(sky.find(label), std::string::npos) << label;
   }
+}
+
+/// The points of every <polyline> inside the first element opening with `marker` (up to its
+/// closing "</g>"), one vector of (x, y) per polyline.
+std::vector<std::vector<std::pair<double, double>>> polylines_in(const std::string& svg, const std::string& marker) {
+  std::vector<std::vector<std::pair<double, double>>> out;
+  const std::size_t start = svg.find(marker);
+  if (start == std::string::npos) return out;
+  const std::string part = svg.substr(start, svg.find("</g>", start) - start);
+  for (std::size_t p = part.find("points=\""); p != std::string::npos; p = part.find("points=\"", p + 1)) {
+    const std::size_t end = part.find('"', p + 8);
+    std::istringstream in(part.substr(p + 8, end - p - 8));
+    std::vector<std::pair<double, double>> pts;
+    for (std::string xy; in >> xy;) {
+      const std::size_t comma = xy.find(',');
+      pts.emplace_back(std::stod(xy.substr(0, comma)), std::stod(xy.substr(comma + 1)));
+    }
+    out.push_back(std::move(pts));
+  }
+  return out;
+}
+
+TEST(ReportHtml, MonteCarloHeaderFailedUnitsAndRunColumns) {
+  const std::string page = report(test::synthetic_monte_carlo_results());
+  EXPECT_EQ(test::check_html(page), "");
+  EXPECT_NE(page.find("<th scope=\"row\">Monte Carlo runs</th><td>3</td>"), std::string::npos);
+  EXPECT_NE(page.find("<th scope=\"row\">Traffic seeds</th><td>1001, 1002, 1003</td>"), std::string::npos);
+  EXPECT_NE(page.find("<th scope=\"row\">Vehicles</th><td>2</td>"), std::string::npos);
+  EXPECT_NE(page.find("<th scope=\"row\">Vehicle drives (all runs)</th><td>5</td>"), std::string::npos);
+  EXPECT_NE(page.find("<th scope=\"row\">Failed units</th><td>1</td>"), std::string::npos);
+  const std::size_t failed = page.find("<section id=\"failed-units\">");
+  ASSERT_NE(failed, std::string::npos);
+  const std::string table = page.substr(failed, page.find("</section>", failed) - failed);
+  EXPECT_NE(table.find("<td class=\"num\">2</td><td>a&lt;b&amp;&quot;c&quot;</td><td class=\"num\">1003</td>"
+                       "<td>sensors threw: &lt;bad &quot;fix&quot;&gt;, &amp; more</td>"),
+            std::string::npos)
+      << table;
+  // The vehicle and per-outage tables get a Run column.
+  EXPECT_NE(page.find("<th>Run</th><th>Vehicle</th><th>Start (s)</th>"), std::string::npos);
+  EXPECT_NE(page.find("<th rowspan=\"2\">No.</th><th rowspan=\"2\">Run</th>"), std::string::npos);
+  EXPECT_NE(page.find("colspan=\"9\">Average over 9 scored outages"), std::string::npos);
+
+  // A single run has no failed-unit table, no Run column, and says so in the header.
+  const std::string single = report(test::synthetic_results());
+  EXPECT_EQ(single.find("id=\"failed-units\""), std::string::npos);
+  EXPECT_NE(single.find("<th scope=\"row\">Monte Carlo runs</th><td>1</td>"), std::string::npos);
+  EXPECT_NE(single.find("<th scope=\"row\">Failed units</th><td>0</td>"), std::string::npos);
+  EXPECT_EQ(single.find("<th>Run</th>"), std::string::npos);
+  EXPECT_EQ(single.find("Traffic seeds"), std::string::npos);
+}
+
+TEST(ReportHtml, ManyTrafficSeedsAreCounted) {
+  RunResults r = test::synthetic_monte_carlo_results();
+  r.traffic_seeds.clear();
+  for (std::uint64_t k = 0; k < 30; ++k) r.traffic_seeds.push_back(500 + k);
+  const std::string page = report(r);
+  EXPECT_NE(page.find("500, 501, 502, 503, 504, 505, 506, 507, 508, 509, 510, 511, \u2026 (30 in all)"),
+            std::string::npos);
+}
+
+TEST(ReportHtml, MonteCarloTablesCarryTheStatistics) {
+  const std::string page = report(test::synthetic_monte_carlo_results());
+  const std::size_t start = page.find("<section id=\"monte-carlo\">");
+  ASSERT_NE(start, std::string::npos);
+  const std::string mc = page.substr(start, page.find("<section class=\"scheme\"", start) - start);
+  EXPECT_NE(mc.find("all 3 runs and every vehicle"), std::string::npos);
+  const std::size_t lc = mc.find("id=\"monte-carlo-lc2d\"");
+  ASSERT_NE(lc, std::string::npos);
+  const std::string lc_mc = mc.substr(lc, mc.find("</table>", lc) - lc);
+  // All 9 lc2d outages: KF mean 184/9, CI +- t_{0.975,8} sqrt(1006/9) / 3, median 20, p95 36,
+  // SD sqrt(1006/9); improvement 50 % with Fieller's [43.09, 56.07].
+  EXPECT_NE(lc_mc.find("<tr><th scope=\"row\">All</th><td class=\"num\">10</td><td class=\"num\">9</td>"
+                       "<td class=\"num\">20.44</td><td class=\"num\">[12.32, 28.57]</td><td class=\"num\">20.00</td>"
+                       "<td class=\"num\">36.00</td><td class=\"num\">10.57</td>"),
+            std::string::npos)
+      << lc_mc;
+  EXPECT_NE(lc_mc.find("<td class=\"num\">50.00</td><td class=\"num\">[43.09, 56.07]</td></tr>"), std::string::npos);
+  // The 60 s and 120 s rows: KF p95 13.70, median 26.00.
+  EXPECT_NE(lc_mc.find("<th scope=\"row\">60 s</th>"), std::string::npos);
+  EXPECT_NE(lc_mc.find(">13.70<"), std::string::npos);
+  EXPECT_NE(lc_mc.find("<th scope=\"row\">120 s</th>"), std::string::npos);
+  EXPECT_NE(lc_mc.find(">26.00<"), std::string::npos);
+  EXPECT_EQ(lc_mc.find("visible sats</th>"), std::string::npos);  // one satellite count only
+  // Per-run averages: KF 18 / 21.33 / 24.
+  const std::size_t runs = mc.find("class=\"data monte-carlo-runs\"", lc);
+  ASSERT_NE(runs, std::string::npos);
+  const std::string runs_table = mc.substr(runs, mc.find("</table>", runs) - runs);
+  EXPECT_NE(runs_table.find("<tr><td class=\"num\">1</td><td class=\"num\">4</td><td class=\"num\">3</td>"
+                            "<td class=\"num\">21.33</td><td class=\"num\">11.33</td>"),
+            std::string::npos)
+      << runs_table;
+  // tc3d: rows per satellite count; two outages with 3 satellites have an unbounded interval.
+  const std::size_t tc = mc.find("id=\"monte-carlo-tc3d\"");
+  ASSERT_NE(tc, std::string::npos);
+  const std::string tc_mc = mc.substr(tc, mc.find("</table>", tc) - tc);
+  EXPECT_NE(tc_mc.find("<th scope=\"row\">3 visible sats</th>"), std::string::npos);
+  EXPECT_NE(tc_mc.find("<td class=\"num\">50.00</td><td class=\"num\">\u2014</td></tr>"), std::string::npos);
+  // 3.125 % lies exactly halfway at two decimals and rounds to even: 3.12.
+  EXPECT_NE(tc_mc.find("<td class=\"num\">3.12</td><td class=\"num\">[-177.70, 23.87]</td></tr>"),
+            std::string::npos);
+  EXPECT_EQ(mc.find(">nan<"), std::string::npos);
+}
+
+TEST(ReportHtml, ErrorCdfFigureHasOneStepCurvePerMethod) {
+  const std::string page = report(test::synthetic_monte_carlo_results());
+  const std::string cdf = figure(page, "fig-cdf-lc2d");
+  ASSERT_FALSE(cdf.empty());
+  EXPECT_NE(cdf.find("data-figure=\"error-cdf\""), std::string::npos);
+  EXPECT_EQ(test::check_html(cdf), "");
+  EXPECT_EQ(count(cdf, "class=\"guide\""), 2u);
+  for (const char* m : {"kf", "kf_pci"}) {
+    const auto lines = polylines_in(cdf, std::string("<g data-method=\"") + m + "\">");
+    ASSERT_EQ(lines.size(), 1u) << m;
+    const auto& pts = lines[0];
+    // Axis start, two points per step of the 9 scored outages, the right edge.
+    ASSERT_EQ(pts.size(), 1u + 2u * 9u + 1u) << m;
+    // A CDF never decreases: y (downwards in SVG) never grows, x never shrinks.
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      EXPECT_GE(pts[i].first, pts[i - 1].first) << m << " " << i;
+      EXPECT_LE(pts[i].second, pts[i - 1].second) << m << " " << i;
+    }
+    // It rises by 1/9 of the plot height at each outage: 250 px / 9 = 27.8 px.
+    EXPECT_NEAR(pts[1].second - pts[2].second, 250.0 / 9.0, 0.11) << m;
+    EXPECT_NEAR(pts.front().second - pts.back().second, 250.0, 0.11) << m;
+  }
+  // The KF curve lies right of the KF-PCI one: its median step is at 20 m, KF-PCI's at 10 m.
+  const auto kf = polylines_in(cdf, "<g data-method=\"kf\">")[0];
+  const auto pci = polylines_in(cdf, "<g data-method=\"kf_pci\">")[0];
+  EXPECT_GT(kf[9].first, pci[9].first);
+  EXPECT_NE(cdf.find("over the 9 outages scored"), std::string::npos);
+}
+
+TEST(ReportHtml, ErrorCdfOfManyOutagesIsThinned) {
+  RunResults r = test::synthetic_monte_carlo_results();
+  r.outages.resize(10);  // lc2d only
+  r.schemes = {"lc2d"};
+  for (int k = 0; k < 2500; ++k) {
+    OutageResult o = test::outage("lc2d", "veh1", 3 + k, 10.0 * k, 20, 0, "auto", 5.0 + 0.01 * k, 4.0 + 0.005 * k);
+    o.run = k % 3;
+    r.outages.push_back(std::move(o));
+  }
+  const std::string cdf = figure(report(r), "fig-cdf-lc2d");
+  const auto kf = polylines_in(cdf, "<g data-method=\"kf\">");
+  ASSERT_EQ(kf.size(), 1u);
+  EXPECT_LE(kf[0].size(), svg::kMaxCdfPoints + 3);
+  EXPECT_GE(kf[0].size(), svg::kMaxCdfPoints);
+  EXPECT_NE(cdf.find("Drawn through 1000 evenly spaced ranks."), std::string::npos);
+}
+
+TEST(ReportHtml, DriftFigureShowsMeanAndP95PerDuration) {
+  const std::string page = report(test::synthetic_monte_carlo_results());
+  const std::string drift = figure(page, "fig-drift-lc2d");
+  ASSERT_FALSE(drift.empty());
+  EXPECT_NE(drift.find("data-figure=\"drift\""), std::string::npos);
+  EXPECT_EQ(test::check_html(drift), "");
+  EXPECT_EQ(count(drift, "class=\"panel\""), 2u);  // 60 s and 120 s
+  EXPECT_NE(drift.find("60 s outages \u00b7 4 scored"), std::string::npos);
+  EXPECT_NE(drift.find("120 s outages \u00b7 5 scored"), std::string::npos);
+  EXPECT_NE(drift.find("stroke-dasharray=\"5 3\""), std::string::npos);
+  // The 60 s panel comes first: its KF mean and p95 curves have a point per second.
+  const auto mean = polylines_in(drift, "<g data-method=\"kf\" data-stat=\"mean\">");
+  const auto p95 = polylines_in(drift, "<g data-method=\"kf\" data-stat=\"p95\">");
+  ASSERT_EQ(mean.size(), 1u);
+  ASSERT_EQ(p95.size(), 1u);
+  ASSERT_EQ(mean[0].size(), 60u);
+  ASSERT_EQ(p95[0].size(), 60u);
+  // Second 59: mean 11 * 59 / 40 = 16.2 m, p95 13.7 * 59 / 40 = 20.2 m on an axis to 25 m
+  // (the plot area is 198 px high, from y = 52 down to 250; coordinates have one decimal).
+  EXPECT_NEAR(mean[0].back().second, 250.0 - 198.0 * (11.0 * 59.0 / 40.0) / 25.0, 0.051);
+  EXPECT_NEAR(p95[0].back().second, 250.0 - 198.0 * (13.7 * 59.0 / 40.0) / 25.0, 0.051);
+  EXPECT_NEAR(mean[0].front().second, 250.0, 0.051);  // no error at the outage's start
+  EXPECT_EQ(count(drift, "data-stat=\"mean\""), 4u);  // 2 methods x 2 panels
+  EXPECT_EQ(count(drift, "data-stat=\"p95\""), 4u);
+
+  // One duration: a single panel over all outages.
+  const std::string tc = figure(page, "fig-drift-tc3d");
+  EXPECT_EQ(count(tc, "class=\"panel\""), 1u);
+  EXPECT_NE(tc.find("all outages \u00b7 4 scored"), std::string::npos);
+}
+
+TEST(ReportHtml, NoScoredOutageNoMonteCarloSection) {
+  RunResults r = test::synthetic_monte_carlo_results();
+  for (OutageResult& o : r.outages) o.kf = test::unscored();
+  const std::string page = report(r);
+  EXPECT_EQ(test::check_html(page), "");
+  EXPECT_EQ(page.find("id=\"monte-carlo\""), std::string::npos);
+  EXPECT_TRUE(figure(page, "fig-cdf-lc2d").empty());
+  EXPECT_TRUE(figure(page, "fig-drift-lc2d").empty());
+  // Scored outages without error series: the CDF stays, the drift figure goes.
+  RunResults bare = test::synthetic_monte_carlo_results();
+  for (OutageResult& o : bare.outages) {
+    o.kf->error_1hz_m.clear();
+    o.kf_pci->error_1hz_m.clear();
+  }
+  const std::string bare_page = report(bare);
+  EXPECT_FALSE(figure(bare_page, "fig-cdf-lc2d").empty());
+  EXPECT_TRUE(figure(bare_page, "fig-drift-lc2d").empty());
+}
+
+TEST(ReportHtml, MonteCarloReportIsWellFormedAndDeterministic) {
+  const RunResults r = test::synthetic_monte_carlo_results();
+  const std::string page = report(r, {true});
+  EXPECT_EQ(test::check_html(page), "");
+  EXPECT_EQ(page, report(r, {true}));
+  EXPECT_EQ(page.find(test::kOddVehicle), std::string::npos);
 }
 
 TEST(ReportHtml, EscapesEverything) {

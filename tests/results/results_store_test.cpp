@@ -1,4 +1,5 @@
-// results.sqlite read back through the SQLite C API.
+// results.sqlite written whole: its tables read back through the SQLite C API, the round trip
+// through read_results_sqlite, determinism, and the failures that leave the target alone.
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -10,6 +11,7 @@
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/results/results_store.hpp"
+#include "results_store_study.hpp"
 #include "synthetic_results.hpp"
 #include "temp_dir.hpp"
 
@@ -122,6 +124,29 @@ TEST(ResultsStore, WritesEveryTable) {
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM vehicles WHERE run <> 0"), 0);
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM outages WHERE run <> 0"), 0);
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM metrics WHERE run <> 0"), 0);
+
+  // Schema 2: units numbered by position (unit_order -1), no seed known, series, tracks, sky.
+  EXPECT_EQ(db.integer("PRAGMA application_id"), kResultsApplicationId);
+  EXPECT_EQ(db.integer("SELECT runs FROM runs"), 1);
+  EXPECT_EQ(db.text("SELECT traffic_seeds FROM runs"), "");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM study"), 0);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM units WHERE status = 'done' AND traffic_seed IS NULL AND reason = ''"), 2);
+  EXPECT_EQ(db.integer("SELECT unit_order FROM units WHERE vehicle = 'veh1'"), 0);
+  EXPECT_EQ(db.integer("SELECT unit_order FROM units WHERE vehicle = 'a<b&\"c\"'"), 1);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM error_series"), 20);
+  // 120 seconds of lc2d veh1 #1 KF errors at 8 bytes each; none for the unscored outage.
+  EXPECT_EQ(db.integer("SELECT length(error_1hz_m) FROM error_series e JOIN outages o ON o.id = e.outage_row "
+                       "WHERE o.scheme = 'lc2d' AND o.vehicle = 'veh1' AND o.outage = 1 AND e.method = 'kf'"),
+            120 * 8);
+  EXPECT_EQ(db.integer("SELECT length(error_1hz_m) FROM error_series e JOIN outages o ON o.id = e.outage_row "
+                       "WHERE o.scheme = 'lc2d' AND o.vehicle = 'a<b&\"c\"' AND o.outage = 1 AND e.method = 'kf'"),
+            0);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM tracks"), 8);
+  EXPECT_EQ(db.integer("SELECT length(points) FROM tracks WHERE id = 1"), 600 * 28);
+  EXPECT_EQ(db.text("SELECT method FROM tracks WHERE id = 7"), "kf");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM sky WHERE run = 0 AND vehicle = 'veh1'"), 2);
+  EXPECT_EQ(db.number("SELECT json_extract(points, '$[1][1]') FROM sky WHERE prn = 17"), 40.0 * 17 / 3.0 + 2.0);
+  EXPECT_EQ(db.text("SELECT json_extract(points, '$[25][3]') FROM sky WHERE prn = 3"), "nlos");
   EXPECT_NEAR(db.number("SELECT AVG(rms_2d_m) FROM outage_metrics WHERE scheme = 'tc3d' AND visible_sats = 3 AND "
                         "method = 'kf_pci'"),
               4.5, 1e-12);
@@ -177,9 +202,10 @@ TEST(ResultsStore, FailuresLeaveTheTargetAlone) {
   RunResults bad = test::synthetic_results();
   bad.outages[0].scheme = "nope";
   EXPECT_THROW(write_results_sqlite(path, bad, "sumonav"), DataError);
-  // A duplicate outage breaks a UNIQUE constraint inside the transaction.
+  // A duplicate outage (in its place in the order) breaks a UNIQUE constraint inside the
+  // transaction.
   RunResults dup = test::synthetic_results();
-  dup.outages.push_back(dup.outages[0]);
+  dup.outages.insert(dup.outages.begin() + 1, dup.outages[0]);
   try {
     write_results_sqlite(path, dup, "sumonav");
     FAIL() << "no error";
@@ -192,6 +218,151 @@ TEST(ResultsStore, FailuresLeaveTheTargetAlone) {
   std::getline(in, content);
   EXPECT_EQ(content, "previous");
   EXPECT_EQ(entries(dir.path()), 2u);  // the folder and the untouched file
+}
+
+TEST(ResultsStore, RoundTripsEveryField) {
+  const test::TempDir dir("store-round");
+  const std::string path = dir.file("results.sqlite");
+  const RunResults study = test::study_results();
+  write_results_sqlite(path, study, "sumonav 0.2.0", test::study_keys());
+
+  const StoredResults back = read_results_sqlite(path);
+  test::expect_same_results(back.results, study);
+  EXPECT_EQ(back.study, test::study_keys());
+  EXPECT_TRUE(back.results.roads.empty());
+
+  const Db db(path);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM units"), 10);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM vehicles"), 8);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM outages"), 35);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM metrics"), 70);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM error_series"), 70);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM tracks"), 6);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM sky"), 2);  // the sky drawn only
+  EXPECT_EQ(db.integer("SELECT runs FROM runs"), 4);
+  EXPECT_EQ(db.text("SELECT traffic_seeds FROM runs"), "18364758544493064720,7");
+  EXPECT_EQ(static_cast<std::uint64_t>(db.integer("SELECT seed FROM runs")), 0xFFFFFFFFFFFFFFF0ULL);
+  EXPECT_EQ(db.text("SELECT value FROM study WHERE key = 'fingerprint'"), "a1b2c3d4e5f60718293a4b5c6d7e8f90");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM vehicles WHERE run = 2"), 2);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM outages WHERE run = 1"), 15);
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM metrics WHERE run = 2"), 20);
+  EXPECT_EQ(db.integer("SELECT unit_order FROM units WHERE run = 2 AND vehicle = 'v,3'"), (2 << 20) + 7);
+  // Two traffic seeds and no per-vehicle seed in RunResults: done units' seeds are unknown;
+  // a failed unit keeps its own.
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM units WHERE status = 'done' AND traffic_seed IS NULL"), 8);
+  EXPECT_EQ(db.integer("SELECT traffic_seed FROM units WHERE run = 3"), 7);
+  EXPECT_EQ(db.text("SELECT reason FROM units WHERE run = 3 AND vehicle = ''"), "libsumo aborted (signal 6)");
+  EXPECT_EQ(db.text("SELECT status FROM units WHERE run = 2 AND vehicle = 'a<b&\"c\"'"), "failed");
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM pragma_foreign_key_check"), 0);
+  EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
+}
+
+TEST(ResultsStore, SameResultsGiveTheSameBytes) {
+  const test::TempDir dir("store-bytes");
+  const RunResults study = test::study_results();
+  write_results_sqlite(dir.file("a.sqlite"), study, "sumonav 0.2.0", test::study_keys());
+  write_results_sqlite(dir.file("b.sqlite"), study, "sumonav 0.2.0", test::study_keys());
+  const std::string a = test::file_bytes(dir.file("a.sqlite"));
+  EXPECT_GT(a.size(), 4096u * 10);
+  EXPECT_EQ(a, test::file_bytes(dir.file("b.sqlite")));
+  // Reading a file back and writing it again reproduces it.
+  const StoredResults back = read_results_sqlite(dir.file("a.sqlite"));
+  write_results_sqlite(dir.file("c.sqlite"), back.results, "sumonav 0.2.0", back.study);
+  EXPECT_EQ(a, test::file_bytes(dir.file("c.sqlite")));
+  // Another study key makes another file.
+  write_results_sqlite(dir.file("d.sqlite"), study, "sumonav 0.2.0", test::study_keys(0, 1, "other"));
+  EXPECT_NE(a, test::file_bytes(dir.file("d.sqlite")));
+}
+
+TEST(ResultsStore, ReadsTheSyntheticRunBackWithTracksByVehicle) {
+  const test::TempDir dir("store-synthetic");
+  RunResults r = test::synthetic_results();
+  r.traffic_seeds = {test::kSeedA};  // a single seed: every unit used it
+  write_results_sqlite(dir.file("r.sqlite"), r, "sumonav");
+  {
+    const Db db(dir.file("r.sqlite"));
+    EXPECT_EQ(static_cast<std::uint64_t>(db.integer("SELECT traffic_seed FROM units WHERE vehicle = 'veh1'")),
+              test::kSeedA);
+  }
+  const RunResults back = read_results_sqlite(dir.file("r.sqlite")).results;
+  // unit_order -1 (not known) reads back as the position; tracks come grouped by vehicle.
+  RunResults expected = r;
+  expected.vehicles[0].unit_order = 0;
+  expected.vehicles[1].unit_order = 1;
+  expected.tracks = {r.tracks[0], r.tracks[1], r.tracks[2], r.tracks[6], r.tracks[7],
+                     r.tracks[3], r.tracks[4], r.tracks[5]};
+  test::expect_same_results(back, expected);
+}
+
+TEST(ResultsStore, RejectsResultsOutOfOrder) {
+  const test::TempDir dir("store-order");
+  const std::string path = dir.file("r.sqlite");
+  const auto message = [&](const RunResults& r) {
+    try {
+      write_results_sqlite(path, r, "sumonav");
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no DataError");
+  };
+  RunResults vehicles = test::study_results();
+  std::swap(vehicles.vehicles[0], vehicles.vehicles[1]);
+  EXPECT_EQ(message(vehicles), "RunResults::vehicles[1]: vehicle 'veh1' of run 0 with unit_order 0 is out of order: "
+                               "vehicles go by (unit_order, run, vehicle)");
+  RunResults outages = test::study_results();
+  std::swap(outages.outages[0], outages.outages[1]);
+  EXPECT_EQ(message(outages), "RunResults::outages[1]: outage 1 of vehicle 'veh1' of run 0 (lc2d, 0 satellites) is out "
+                              "of order: outages go by scheme order, vehicle order, id and visible_sats descending");
+  RunResults stranger = test::study_results();
+  stranger.outages[0].vehicle = "nobody";
+  EXPECT_EQ(message(stranger), "RunResults::outages[0]: outage 1 of vehicle 'nobody' of run 0, which is not in "
+                               "RunResults::vehicles");
+  RunResults failed = test::study_results();
+  failed.failed_units[0].vehicle = "veh1";
+  failed.failed_units[0].run = 0;
+  EXPECT_EQ(message(failed), "RunResults::failed_units[0]: failed unit vehicle 'veh1' of run 0 is also among the "
+                             "vehicles");
+  RunResults sky = test::study_results();
+  sky.sky_vehicle = "v,3";
+  sky.vehicles.erase(sky.vehicles.begin() + 2);
+  EXPECT_EQ(message(sky), "RunResults::sky_vehicle: 'v,3' is not a vehicle of run 0");
+  RunResults comma = test::study_results();
+  comma.schemes = {"lc2d,x", "tc3d"};
+  EXPECT_EQ(message(comma), "RunResults::schemes: scheme 'lc2d,x' contains a comma");
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(ResultsStore, RefusesFilesOfOtherSchemas) {
+  const test::TempDir dir("store-v1");
+  const std::string v1 = dir.file("v1.sqlite");
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(v1.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE runs (scenario TEXT); PRAGMA user_version = 1", nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(db);
+  }
+  try {
+    read_results_sqlite(v1);
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()), v1 + ": written by an older sumonav (schema 1); re-run the study");
+  }
+  const std::string text = dir.file("text.sqlite");
+  { std::ofstream(text) << "not a database, just text that is long enough to fill a header of sqlite........\n"; }
+  try {
+    read_results_sqlite(text);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'" + text + "'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a database"), std::string::npos) << e.what();
+  }
+  try {
+    read_results_sqlite(dir.file("none.sqlite"));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "results database '" + dir.file("none.sqlite") + "': cannot read: no such file");
+  }
 }
 
 }  // namespace

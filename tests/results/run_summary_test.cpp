@@ -34,6 +34,11 @@ TEST(RunSummary, DescribesTheRun) {
   EXPECT_EQ(v.at("distance_m"), 5432.1);
   EXPECT_EQ(v.at("skipped_reason"), "");
   EXPECT_EQ(s.at("vehicles")[0].at("nav_start_s"), 5.0);
+  EXPECT_EQ(v.at("run"), 0);
+  // A single run: one run, no traffic seed recorded, no failed unit.
+  EXPECT_EQ(s.at("runs"), 1);
+  EXPECT_EQ(s.at("traffic_seeds"), json::array());
+  EXPECT_EQ(s.at("failed_units"), json::array());
 }
 
 TEST(RunSummary, SchemeAveragesOverOutagesScoredByBothMethods) {
@@ -55,6 +60,7 @@ TEST(RunSummary, SchemeAveragesOverOutagesScoredByBothMethods) {
 TEST(RunSummary, OutageEntries) {
   const json lc = summarize(test::synthetic_results()).at("schemes").at("lc2d");
   const json& first = lc.at("outages")[0];
+  EXPECT_EQ(first.at("run"), 0);
   EXPECT_EQ(first.at("id"), 1);
   EXPECT_EQ(first.at("vehicle"), "veh1");
   EXPECT_EQ(first.at("start_s"), 100.0);
@@ -177,6 +183,130 @@ TEST(RunSummary, RejectsInconsistentResults) {
 
 TEST(RunSummary, Deterministic) {
   EXPECT_EQ(summarize(test::synthetic_results()).dump(2), summarize(test::synthetic_results()).dump(2));
+  EXPECT_EQ(summarize(test::synthetic_monte_carlo_results()).dump(2),
+            summarize(test::synthetic_monte_carlo_results()).dump(2));
+}
+
+// The keys of one `monte_carlo` group (the scheme's own object and each by_* entry).
+void expect_group_keys(const json& g) {
+  for (const char* key : {"outages", "outages_scored", "kf", "kf_pci", "improvement_pct"}) {
+    EXPECT_TRUE(g.contains(key)) << key << " in " << g.dump();
+  }
+  for (const char* m : {"kf", "kf_pci"}) {
+    for (const char* key : {"n", "mean", "median", "p95", "sd", "ci95"}) {
+      EXPECT_TRUE(g.at(m).contains(key)) << m << "." << key;
+    }
+    EXPECT_EQ(g.at(m).at("ci95").size(), 2u);
+  }
+  for (const char* key : {"value", "se", "ci95"}) EXPECT_TRUE(g.at("improvement_pct").contains(key)) << key;
+  EXPECT_EQ(g.at("improvement_pct").at("ci95").size(), 2u);
+}
+
+TEST(RunSummary, SingleRunHasMonteCarloStatisticsOfItsFleet) {
+  const json lc = summarize(test::synthetic_results()).at("schemes").at("lc2d");
+  const json& mc = lc.at("monte_carlo");
+  expect_group_keys(mc);
+  EXPECT_EQ(mc.at("runs"), 1);
+  EXPECT_EQ(mc.at("outages"), 4);
+  EXPECT_EQ(mc.at("outages_scored"), 3);
+  // The same numbers as `average`, bit for bit: KF {20, 30, 12}, KF-PCI {10, 15, 9}.
+  EXPECT_EQ(mc.at("kf").at("mean"), lc.at("average").at("kf"));
+  EXPECT_EQ(mc.at("kf_pci").at("mean"), lc.at("average").at("kf_pci"));
+  EXPECT_EQ(mc.at("improvement_pct").at("value"), lc.at("improvement_pct"));
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("median").get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("p95").get<double>(), 29.0);  // h = 1.9: 20 + 0.9 (30 - 20)
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("sd").get<double>(), std::sqrt((4.0 + 784.0 + 676.0) / 9.0 / 2.0));
+  ASSERT_EQ(mc.at("by_run").size(), 1u);
+  EXPECT_EQ(mc.at("by_run")[0].at("run"), 0);
+}
+
+TEST(RunSummary, MonteCarloStudyKeysAndNumbers) {
+  const json s = summarize(test::synthetic_monte_carlo_results());
+  EXPECT_EQ(s.at("runs"), 3);
+  EXPECT_EQ(s.at("traffic_seeds"), json({1001, 1002, 1003}));
+  ASSERT_EQ(s.at("failed_units").size(), 1u);
+  EXPECT_EQ(s.at("failed_units")[0],
+            json({{"run", 2}, {"vehicle", test::kOddVehicle}, {"traffic_seed", 1003},
+                  {"reason", "sensors threw: <bad \"fix\">, & more"}}));
+  ASSERT_EQ(s.at("vehicles").size(), 5u);
+  EXPECT_EQ(s.at("vehicles")[4].at("run"), 2);
+  EXPECT_EQ(s.at("vehicles")[4].at("vehicle"), "veh1");
+
+  const json& lc = s.at("schemes").at("lc2d");
+  ASSERT_EQ(lc.at("outages").size(), 10u);
+  EXPECT_EQ(lc.at("outages")[9].at("run"), 2);
+  const json& mc = lc.at("monte_carlo");
+  expect_group_keys(mc);
+  EXPECT_EQ(mc.at("runs"), 3);
+  EXPECT_EQ(mc.at("outages_scored"), 9);
+  EXPECT_EQ(mc.at("kf").at("n"), 9);
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("mean").get<double>(), 184.0 / 9.0);
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("median").get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("p95").get<double>(), 36.0);
+  EXPECT_DOUBLE_EQ(mc.at("kf").at("sd").get<double>(), std::sqrt(1006.0 / 9.0));
+  const double half = 2.306004135 * std::sqrt(1006.0 / 9.0) / 3.0;  // t_{0.975,8} s / sqrt(9)
+  EXPECT_NEAR(mc.at("kf").at("ci95")[0].get<double>(), 184.0 / 9.0 - half, 1e-8);
+  EXPECT_NEAR(mc.at("kf").at("ci95")[1].get<double>(), 184.0 / 9.0 + half, 1e-8);
+  EXPECT_DOUBLE_EQ(mc.at("kf_pci").at("p95").get<double>(), 18.0);
+  EXPECT_DOUBLE_EQ(mc.at("improvement_pct").at("value").get<double>(), 50.0);
+  EXPECT_NEAR(mc.at("improvement_pct").at("ci95")[0].get<double>(), 43.088117786361027, 1e-9);
+  EXPECT_NEAR(mc.at("improvement_pct").at("ci95")[1].get<double>(), 56.072442119988904, 1e-9);
+  // The existing average is the Monte Carlo mean.
+  EXPECT_EQ(lc.at("average").at("kf"), mc.at("kf").at("mean"));
+
+  const json& durations = mc.at("by_duration_s");
+  ASSERT_EQ(durations.size(), 2u);
+  expect_group_keys(durations[0]);
+  EXPECT_EQ(durations[0].at("duration_s"), 60.0);
+  EXPECT_EQ(durations[0].at("outages"), 5);
+  EXPECT_EQ(durations[0].at("outages_scored"), 4);
+  EXPECT_DOUBLE_EQ(durations[0].at("kf").at("p95").get<double>(), 13.7);
+  EXPECT_EQ(durations[1].at("duration_s"), 120.0);
+  EXPECT_DOUBLE_EQ(durations[1].at("kf").at("median").get<double>(), 26.0);
+  const json& sats = mc.at("by_visible_sats");
+  ASSERT_EQ(sats.size(), 1u);
+  EXPECT_EQ(sats[0].at("visible_sats"), 0);
+  const json& runs = mc.at("by_run");
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[1].at("run"), 1);
+  EXPECT_EQ(runs[1].at("outages"), 4);
+  EXPECT_EQ(runs[1].at("average").at("outages_scored"), 3);
+  EXPECT_DOUBLE_EQ(runs[1].at("average").at("kf").get<double>(), 64.0 / 3.0);
+  EXPECT_DOUBLE_EQ(runs[2].at("improvement_pct").get<double>(), 50.0);
+
+  // tc3d with 3 satellites: two outages, an unbounded interval is null; 1 value has no sd.
+  const json& tc = s.at("schemes").at("tc3d").at("monte_carlo");
+  ASSERT_EQ(tc.at("by_visible_sats").size(), 2u);
+  const json& three = tc.at("by_visible_sats")[0];
+  EXPECT_EQ(three.at("visible_sats"), 3);
+  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("value").get<double>(), 50.0);
+  EXPECT_EQ(three.at("improvement_pct").at("ci95"), json({nullptr, nullptr}));
+  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("se").get<double>(), 12.5);
+  EXPECT_EQ(s.dump().find("NaN"), std::string::npos);
+}
+
+TEST(RunSummary, MonteCarloWithOneMethodHasNullImprovement) {
+  RunResults r = test::synthetic_monte_carlo_results();
+  r.methods = {"kf"};
+  for (OutageResult& o : r.outages) o.kf_pci.reset();
+  const json mc = summarize(r).at("schemes").at("lc2d").at("monte_carlo");
+  expect_group_keys(mc);
+  EXPECT_EQ(mc.at("kf_pci").at("n"), 0);
+  EXPECT_TRUE(mc.at("kf_pci").at("mean").is_null());
+  EXPECT_EQ(mc.at("kf_pci").at("ci95"), json({nullptr, nullptr}));
+  EXPECT_TRUE(mc.at("improvement_pct").at("value").is_null());
+  EXPECT_EQ(mc.at("kf").at("n"), 9);
+}
+
+TEST(RunSummary, RejectsRunNumbersOutsideTheStudy) {
+  RunResults none = test::synthetic_monte_carlo_results();
+  none.runs = 0;
+  EXPECT_THROW(summarize(none), DataError);
+  EXPECT_THROW(outages_csv(none), DataError);
+  RunResults late = test::synthetic_monte_carlo_results();
+  late.outages.back().run = 3;
+  EXPECT_THROW(summarize(late), DataError);
+  EXPECT_THROW(outages_csv(late), DataError);
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -192,15 +322,16 @@ TEST(OutagesCsv, OneRowPerOutageAndMethod) {
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 1u + 10u * 2u);
   EXPECT_EQ(rows[0],
-            "scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples");
-  EXPECT_EQ(rows[1], "lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
-  EXPECT_EQ(rows[2], "lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
-  EXPECT_EQ(rows[3], "lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120");
+            "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
+            "samples");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+  EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120");
   // A quote in the vehicle id is doubled inside a quoted cell; NaN statistics are empty cells.
-  EXPECT_EQ(rows[5], "lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0");
-  EXPECT_EQ(rows[6], "lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf_pci,8,12,10,60");
-  EXPECT_EQ(rows[9], "tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60");
-  EXPECT_EQ(rows[20], "tc3d,veh1,2,400,60,2,high_speed,kf_pci,8,12,10,60");
+  EXPECT_EQ(rows[5], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0");
+  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf_pci,8,12,10,60");
+  EXPECT_EQ(rows[9], "0,tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60");
+  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf_pci,8,12,10,60");
 }
 
 TEST(OutagesCsv, OnlyTheMethodsRun) {
@@ -209,7 +340,23 @@ TEST(OutagesCsv, OnlyTheMethodsRun) {
   for (OutageResult& o : r.outages) o.kf.reset();
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 11u);
-  EXPECT_EQ(rows[1], "lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+}
+
+TEST(OutagesCsv, EveryRowCarriesItsRun) {
+  const std::vector<std::string> rows = lines(outages_csv(test::synthetic_monte_carlo_results()));
+  ASSERT_EQ(rows.size(), 1u + 14u * 2u);
+  EXPECT_EQ(rows[0].substr(0, 4), "run,");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,60,0,explicit,kf,10,15,12.5,60");
+  EXPECT_EQ(rows[9], "1,lc2d,veh1,1,100,60,0,explicit,kf,14,21,17.5,60");
+  EXPECT_EQ(rows[13], "1,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,explicit,kf,,,,0");
+  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf_pci,20,30,25,120");
+  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf_pci,16,24,20,60");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const char run = rows[i][0];
+    EXPECT_TRUE(run == '0' || run == '1' || run == '2') << rows[i];
+    EXPECT_EQ(rows[i][1], ',') << rows[i];
+  }
 }
 
 }  // namespace

@@ -157,4 +157,73 @@ inline results::RunResults synthetic_results() {
   return r;
 }
 
+/// A Monte Carlo study of 3 runs (traffic seeds 1001..1003) on synthetic_results()'s scene:
+/// veh1 and the odd vehicle drive in runs 0 and 1, veh1 alone in run 2 (the odd vehicle's
+/// unit failed). Outages (run: vehicle #id duration KF / KF-PCI RMS [m]):
+///   lc2d, 0 satellites:
+///     run 0: veh1 #1 60 s 10/5, veh1 #2 120 s 20/10, odd #1 60 s 12/7, odd #2 120 s 30/12
+///     run 1: veh1 #1 60 s 14/6, veh1 #2 120 s 24/15, odd #1 60 s KF not scored / 8,
+///            odd #2 120 s 26/13
+///     run 2: veh1 #1 60 s 8/4, veh1 #2 120 s 40/20
+///   60 s (4 scored): KF {10, 12, 14, 8}: mean 11, median 11, p95 13.7, s^2 20/3;
+///                    KF-PCI {5, 7, 6, 4}: mean 5.5; ratio 0.5, d = {0, 1, -1, 0}
+///   120 s (5): KF {20, 30, 24, 26, 40}: mean 28, median 26, p95 38, s^2 58;
+///              KF-PCI {10, 12, 15, 13, 20}: mean 14; ratio 0.5, d = {0, -3, 3, 0, 0}
+///   all (9): KF mean 184/9, median 20, p95 36, s^2 1006/9; KF-PCI mean 92/9, median 10,
+///            p95 18, s^2 503/18; improvement 50 %, sum d^2 = 20
+///   per run: KF 18 / 64/3 / 24, KF-PCI 8.5 / 34/3 / 12
+///   tc3d, veh1 #1 60 s: run 0 with 3 / 0 satellites 6/4, 15/15; run 1 10/4, 17/16
+///     3 sats: KF mean 8, KF-PCI 4, 50 %, d = {1, -1}; 0 sats: 16 / 15.5, 3.125 %;
+///     all: KF 12, KF-PCI 9.75, 18.75 %
+inline results::RunResults synthetic_monte_carlo_results() {
+  results::RunResults r = synthetic_results();
+  r.runs = 3;
+  r.traffic_seeds = {1001, 1002, 1003};
+  const results::VehicleResult v1 = r.vehicles[0];
+  const results::VehicleResult v2 = r.vehicles[1];
+  r.vehicles.clear();
+  for (int run = 0; run < 3; ++run) {
+    for (const results::VehicleResult& v : {v1, v2}) {
+      if (run == 2 && v.vehicle == kOddVehicle) continue;
+      results::VehicleResult x = v;
+      x.run = run;
+      x.distance_m = v.distance_m + 100.0 * run;
+      r.vehicles.push_back(x);
+    }
+  }
+  const double nan = std::nan("");
+  struct Row {
+    int run;
+    const char* scheme;
+    const char* vehicle;
+    int id;
+    double start, duration;
+    int visible;
+    double kf, kf_pci;
+  };
+  const std::vector<Row> rows = {
+      {0, "lc2d", "veh1", 1, 100, 60, 0, 10, 5},       {0, "lc2d", "veh1", 2, 400, 120, 0, 20, 10},
+      {0, "lc2d", kOddVehicle, 1, 200, 60, 0, 12, 7},  {0, "lc2d", kOddVehicle, 2, 500, 120, 0, 30, 12},
+      {1, "lc2d", "veh1", 1, 100, 60, 0, 14, 6},       {1, "lc2d", "veh1", 2, 400, 120, 0, 24, 15},
+      {1, "lc2d", kOddVehicle, 1, 200, 60, 0, nan, 8}, {1, "lc2d", kOddVehicle, 2, 500, 120, 0, 26, 13},
+      {2, "lc2d", "veh1", 1, 100, 60, 0, 8, 4},        {2, "lc2d", "veh1", 2, 400, 120, 0, 40, 20},
+      {0, "tc3d", "veh1", 1, 100, 60, 3, 6, 4},        {0, "tc3d", "veh1", 1, 100, 60, 0, 15, 15},
+      {1, "tc3d", "veh1", 1, 100, 60, 3, 10, 4},       {1, "tc3d", "veh1", 1, 100, 60, 0, 17, 16},
+  };
+  r.outages.clear();
+  for (const Row& row : rows) {
+    results::OutageResult o = outage(row.scheme, row.vehicle, row.id, row.start, row.duration, row.visible,
+                                     row.id == 1 ? "explicit" : "high_speed", row.kf, row.kf_pci);
+    o.run = row.run;
+    r.outages.push_back(std::move(o));
+  }
+  results::FailedUnit failed;
+  failed.run = 2;
+  failed.vehicle = kOddVehicle;
+  failed.traffic_seed = 1003;
+  failed.reason = "sensors threw: <bad \"fix\">, & more";
+  r.failed_units = {failed};
+  return r;
+}
+
 }  // namespace sumonav::test

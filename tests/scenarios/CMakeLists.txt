@@ -15,3 +15,16 @@ add_dependencies(canyon_cli_tests sumonav)
 target_compile_definitions(canyon_cli_tests PRIVATE
   SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data"
   SUMONAV_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# Monte Carlo studies end to end: runs, threads, resume after SIGKILL and SIGINT, an aborting
+# SUMO worker, shards and merge, two MPI ranks on loopback.
+find_package(SQLite3 REQUIRED)
+sumonav_test(monte_carlo_tests SOURCES monte_carlo_cli_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json SQLite::SQLite3)
+add_dependencies(monte_carlo_tests sumonav)
+target_compile_definitions(monte_carlo_tests PRIVATE SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data")
+
+# sumonav regress end to end: the shipped CI scenario against baselines/ci-regress.json (the CI
+# gate), a perturbed baseline, --update, and bad input.
+sumonav_test(regress_cli_tests SOURCES regress_cli_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json)
+add_dependencies(regress_cli_tests sumonav)
+target_compile_definitions(regress_cli_tests PRIVATE SUMONAV_REPO_DIR="${PROJECT_SOURCE_DIR}")

@@ -181,6 +181,17 @@ TEST_F(StudySections, DefaultsWithoutTheSections) {
   EXPECT_EQ(one.nav.scheme_order, (std::vector<std::string>{"tc3d"}));
   EXPECT_TRUE(one.nav.kf);
   EXPECT_FALSE(one.nav.kf_pci);
+  EXPECT_EQ(s.monte_carlo.runs, 1);
+  EXPECT_EQ(s.monte_carlo.traffic_seeds, 1);
+}
+
+TEST_F(StudySections, ReadsMonteCarlo) {
+  const Scenario s = load_scenario(write(base() + "monte_carlo: {runs: 200, traffic_seeds: 5}\n"));
+  EXPECT_EQ(s.monte_carlo.runs, 200);
+  EXPECT_EQ(s.monte_carlo.traffic_seeds, 5);
+  const Scenario runs_only = load_scenario(write(base() + "monte_carlo:\n  runs: 3\n"));
+  EXPECT_EQ(runs_only.monte_carlo.runs, 3);
+  EXPECT_EQ(runs_only.monte_carlo.traffic_seeds, 1);
 }
 
 TEST_F(StudySections, AdjacentWindowsAndAnAutoSpecThatJustFitsAreAccepted) {
@@ -334,7 +345,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"TrackRateOutOfRange", base() + "outputs: {track_rate_hz: 500}\n", "s.yaml:7:26",
                     "'track_rate_hz' must be in [0.01, 100]"},
         BadScenario{"TextForABoolean", base() + "outputs:\n  report: maybe\n", "s.yaml:8:11",
-                    "'report' must be true or false, got 'maybe'"}),
+                    "'report' must be true or false, got 'maybe'"},
+        BadScenario{"NoRuns", base() + "monte_carlo: {runs: 0}\n", "s.yaml:7:21", "'runs' must be in 1..1000000"},
+        BadScenario{"MoreTrafficSeedsThanRuns", base() + "monte_carlo: {runs: 2, traffic_seeds: 3}\n", "s.yaml:7:39",
+                    "traffic_seeds (3) cannot exceed runs (2)"},
+        BadScenario{"UnknownMonteCarloKey", base() + "monte_carlo: {rnus: 2}\n", "s.yaml:7:15", "did you mean 'runs'"}),
     [](const ::testing::TestParamInfo<BadScenario>& i) { return std::string(i.param.name); });
 
 }  // namespace

@@ -28,6 +28,7 @@ struct MethodOutageMetrics {
 
 /// One scored outage of one vehicle under one scheme and satellite count.
 struct OutageResult {
+  int run = 0;               ///< Monte Carlo run (0 for a single run)
   int id = 0;                ///< 1-based position of the outage in the vehicle's list
   std::string vehicle;
   std::string scheme;        ///< "lc2d" or "tc3d"
@@ -77,6 +78,10 @@ struct RoadLine {
 
 /// Per vehicle: how its drive and its navigation went outside the outages.
 struct VehicleResult {
+  int run = 0;               ///< Monte Carlo run (0 for a single run)
+  /// The study's sort key of this work unit (run * 2^20 + position in its traffic), kept by
+  /// results.sqlite so that shard files merge in study order; -1: not known (by position).
+  std::int64_t unit_order = -1;
   std::string vehicle;
   double start_s = 0.0;      ///< first truth instant [s]
   double end_s = 0.0;        ///< last truth instant [s]
@@ -89,7 +94,17 @@ struct VehicleResult {
   std::string skipped_reason;
 };
 
-/// Everything the writers need from one run.
+/// A work unit (one vehicle's drive in one run) that produced no result, and why: its traffic
+/// worker died (libsumo aborted, a signal), or its sensors or filters threw.
+struct FailedUnit {
+  int run = 0;
+  std::int64_t unit_order = -1;  ///< as VehicleResult::unit_order
+  std::string vehicle;          ///< "" when the whole traffic of the run failed
+  std::uint64_t traffic_seed = 0;
+  std::string reason;
+};
+
+/// Everything the writers need from one run (or one Monte Carlo study of `runs` runs).
 struct RunResults {
   std::string scenario;      ///< its name
   std::string scenario_file;
@@ -101,10 +116,14 @@ struct RunResults {
   std::string imu_preset;
   std::vector<std::string> schemes;  ///< in the order the scenario lists them
   std::vector<std::string> methods;  ///< "kf", "kf_pci" (the ones run)
+  int runs = 1;                       ///< Monte Carlo runs (1: a single run)
+  std::vector<std::uint64_t> traffic_seeds;  ///< SUMO seeds used, in run order of first use
+  /// Ordered by (run, vehicle order).
   std::vector<VehicleResult> vehicles;
-  /// Every outage result, ordered by (scheme, vehicle order, id, visible_sats descending).
+  /// Every outage result, ordered by (scheme, run, vehicle order, id, visible_sats descending).
   std::vector<OutageResult> outages;
-  std::vector<Track> tracks;
+  std::vector<FailedUnit> failed_units;
+  std::vector<Track> tracks;   ///< run 0's only
   std::string sky_vehicle;   ///< whose sky is drawn
   std::vector<SkyTrack> sky;
   std::vector<RoadLine> roads;

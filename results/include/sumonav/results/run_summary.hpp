@@ -1,7 +1,8 @@
 #pragma once
-// summary.json and outages.csv of a run: the per-outage errors of every method with their
-// averages per scheme, per satellite count and per outage duration (docs/results.md lists
-// every key and column). Metres, seconds, metres per second, percent.
+// summary.json and outages.csv of a run or a Monte Carlo study: the per-outage errors of every
+// method with their averages per scheme, per satellite count and per outage duration, and the
+// study's distribution statistics (docs/results.md and docs/monte-carlo.md list every key and
+// column). Metres, seconds, metres per second, percent.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,20 +11,24 @@
 
 namespace sumonav::results {
 
-/// The content of summary.json: run description, vehicles, and per scheme the outages with
-/// each method's {rms_2d_m, max_2d_m, end_2d_m, samples}, the scheme's `average`,
-/// `improvement_pct`, `by_visible_sats` and `by_duration_s` (averages over the outages scored
-/// by every method run; see outage_statistics.hpp). NaN and infinite values become null; the
-/// 1 Hz error series are left out. Throws DataError for inconsistent results (an unknown
-/// method, an outage of a scheme not listed, ...).
+/// The content of summary.json: run description (with `runs`, `traffic_seeds` and
+/// `failed_units`), vehicles, and per scheme the outages with each method's
+/// {rms_2d_m, max_2d_m, end_2d_m, samples}, the scheme's `average`, `improvement_pct`,
+/// `by_visible_sats` and `by_duration_s` (averages over the outages scored by every method run;
+/// see outage_statistics.hpp), and its `monte_carlo` statistics over all runs and vehicles
+/// (monte_carlo_statistics.hpp; docs/monte-carlo.md lists the keys). Vehicles and outages carry
+/// their `run`. NaN and infinite values become null; the 1 Hz error series are left out.
+/// Throws DataError for inconsistent results (an unknown method, an outage of a scheme not
+/// listed, a run number outside [0, runs), ...).
 nlohmann::json summarize(const RunResults& run);
 
 /// The content of outages.csv: the header
-/// `scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples`
-/// and one row per outage and method run (kf before kf_pci), in RunResults::outages order.
-/// Numbers are the shortest text that reads back exactly (at most 17 significant digits);
-/// NaN (or an infinite value) gives an empty cell. A text cell containing a comma, a quote or a line break is
-/// quoted as in RFC 4180. Throws DataError like summarize().
+/// `run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples`
+/// and one row per outage and method run (kf before kf_pci), in RunResults::outages order;
+/// `run` is the Monte Carlo run (0 for a single run). Numbers are the shortest text that reads
+/// back exactly (at most 17 significant digits); NaN (or an infinite value) gives an empty
+/// cell. A text cell containing a comma, a quote or a line break is quoted as in RFC 4180.
+/// Throws DataError like summarize().
 std::string outages_csv(const RunResults& run);
 
 }  // namespace sumonav::results

@@ -83,6 +83,15 @@ struct OutputSettings {
   bool nav_csv = false;       ///< nav_<vehicle>_<scheme>_<method>[_<visible>].csv at the output rate
 };
 
+/// A Monte Carlo study: `runs` runs over the equipped vehicles, run r with its own sensor and
+/// selection streams (seed, r, vehicle, component); the traffic of run r is SUMO seeded
+/// traffic.seed + (r mod traffic_seeds), recorded once per traffic seed and replayed for the
+/// other runs that share it.
+struct MonteCarloSettings {
+  int runs = 1;
+  int traffic_seeds = 1;  ///< 1 <= traffic_seeds <= runs
+};
+
 struct Scenario {
   std::string source;            ///< the YAML file it came from
   std::string name;
@@ -101,6 +110,7 @@ struct Scenario {
   std::vector<sensors::OutageZone> outage_zones;  ///< where the receiver loses satellites
   NavSettings nav;
   OutputSettings outputs;
+  MonteCarloSettings monte_carlo;
 };
 
 /// Reads and validates a scenario file. Every problem is a ConfigError whose location is

@@ -1,0 +1,179 @@
+#include "mpi_study.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "run_outputs.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/results/results_store.hpp"
+
+#ifdef SUMONAV_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace sumonav::cli {
+
+namespace fs = std::filesystem;
+
+#ifndef SUMONAV_HAVE_MPI
+
+bool mpi_available() noexcept { return false; }
+
+int run_study_mpi(const scenarios::Scenario&, StudyOptions, const std::atomic<bool>&) {
+  throw UsageError("sumonav run",
+                   "--mpi: this sumonav was built without MPI (install libopenmpi-dev and "
+                   "configure with -DSUMONAV_WITH_MPI=ON)");
+}
+
+#else
+
+bool mpi_available() noexcept { return true; }
+
+namespace {
+
+// MPI_Init / MPI_Finalize around one study.
+class MpiSession {
+ public:
+  MpiSession() {
+    int ready = 0;
+    MPI_Initialized(&ready);
+    if (!ready) MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  }
+  ~MpiSession() {
+    int done = 0;
+    MPI_Finalized(&done);
+    if (!done) MPI_Finalize();
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const noexcept { return rank_; }
+  int size() const noexcept { return size_; }
+
+ private:
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+// Status of a rank: 0 finished, 1 failed, 130 interrupted; the worst one wins.
+int worst_status(int mine) {
+  int worst = 0;
+  MPI_Allreduce(&mine, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return worst;
+}
+
+std::string rank_folder(const std::string& out, int rank, int size) {
+  std::string base = out;
+  while (base.size() > 1 && base.back() == '/') base.pop_back();
+  return (fs::path(base + ".ranks") / ("rank-" + std::to_string(rank) + "-of-" + std::to_string(size))).string();
+}
+
+}  // namespace
+
+int run_study_mpi(const scenarios::Scenario& s, StudyOptions o, const std::atomic<bool>& stop) {
+  const MpiSession mpi;
+  const std::string final_out = o.out;
+  const std::string ranks_dir = fs::path(rank_folder(final_out, 0, 1)).parent_path().string();
+  o.shard_index = mpi.rank();
+  o.shard_count = mpi.size();
+  o.out = rank_folder(final_out, mpi.rank(), mpi.size());
+  if (mpi.rank() != 0) o.quiet = true;
+
+  int status = 0;
+  std::string message;
+  try {
+    std::error_code ec;
+    fs::create_directories(ranks_dir, ec);
+    if (ec) throw ConfigError(ranks_dir, "cannot create the ranks' folder: " + ec.message());
+    // A rank whose folder is complete finished in an earlier session: only its
+    // results travel.
+    if (!fs::is_regular_file(fs::path(o.out) / "results.sqlite")) {
+      const StudyOutcome r = run_study(s, o, stop);
+      if (r.interrupted) status = 130;
+    }
+  } catch (const ConfigError& e) {
+    status = 2;
+    message = e.what();
+  } catch (const DataError& e) {
+    status = 2;
+    message = e.what();
+  } catch (const std::exception& e) {
+    status = 1;
+    message = e.what();
+  }
+  if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << mpi.rank() << ": " << message << "\n";
+  status = worst_status(status);
+  if (status != 0) {
+    if (mpi.rank() == 0 && status == 130) {
+      std::cerr << "\ninterrupted: every rank keeps its finished work units under " << ranks_dir
+                << "\nto resume, run the same mpirun command again with the same "
+                   "--out\n";
+    }
+    return status;
+  }
+
+  std::string bytes;
+  try {
+    bytes = read_file((fs::path(o.out) / "results.sqlite").string());
+  } catch (const std::exception& e) {
+    message = e.what();
+    status = 1;
+  }
+  if (worst_status(status) != 0) {
+    if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << mpi.rank() << ": " << message << "\n";
+    return 1;
+  }
+  const int size = static_cast<int>(bytes.size());
+  std::vector<int> sizes(static_cast<std::size_t>(mpi.size()));
+  MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<int> offsets(sizes.size(), 0);
+  std::string all;
+  if (mpi.rank() == 0) {
+    long long total = 0;
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      offsets[i] = static_cast<int>(total);
+      total += sizes[i];
+    }
+    all.resize(static_cast<std::size_t>(total));
+  }
+  MPI_Gatherv(bytes.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+
+  status = 0;
+  if (mpi.rank() == 0) {
+    try {
+      std::vector<std::string> stores;
+      for (std::size_t i = 0; i < sizes.size(); ++i) {
+        const std::string path = (fs::path(ranks_dir) / ("gathered-" + std::to_string(i) + ".sqlite")).string();
+        write_file_atomically(path, std::string_view(all).substr(static_cast<std::size_t>(offsets[i]),
+                                                                 static_cast<std::size_t>(sizes[i])));
+        stores.push_back(path);
+      }
+      std::vector<std::string> merge_args = {"sumonav merge", "--out", final_out};
+      if (o.quiet) merge_args.emplace_back("--quiet");
+      for (const std::string& p : stores) merge_args.push_back(p);
+      status = run_merge(merge_args);
+      if (status == 0) fs::remove_all(ranks_dir);
+    } catch (const std::exception& e) {
+      std::cerr << "sumonav run --mpi: merging on rank 0: " << e.what() << "\n";
+      status = 1;
+    }
+  }
+  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (status == 0 && mpi.rank() != 0) {
+    // Without a shared file system, rank 0 could not remove this node's folder.
+    std::error_code ec;
+    fs::remove_all(o.out, ec);
+  }
+  return status;
+}
+
+#endif
+
+}  // namespace sumonav::cli

@@ -1,0 +1,213 @@
+#include "traffic_worker.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli_support.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sim/track_collector.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
+#include "traffic_input.hpp"
+
+extern char** environ;
+
+namespace sumonav::cli {
+
+int run_traffic_worker(const std::vector<std::string>& args) {
+  // A worker whose study died (kill -9) must not go on writing into the study's
+  // folder.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() == 1) return 1;
+  cxxopts::Options o("sumonav _traffic-worker", "internal: one traffic seed's SUMO run, recorded");
+  o.add_options()
+    ("input", "scenario", cxxopts::value<std::string>())
+    ("seed", "study seed", cxxopts::value<std::string>())
+    ("traffic-seed", "SUMO seed", cxxopts::value<std::string>())
+    ("vehicles", "equipped vehicles", cxxopts::value<std::string>())
+    ("out", "recording", cxxopts::value<std::string>());
+  o.parse_positional({"input"});
+  const cxxopts::ParseResult a = parse(o, args);
+  const std::string cmd = "sumonav _traffic-worker";
+  const std::string input = required(a, "input", cmd);
+  const std::string out = required(a, "out", cmd);
+  const auto seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
+  const auto traffic_seed = static_cast<std::uint64_t>(int_in_range(a, "traffic-seed", 0, INT64_MAX));
+  std::vector<std::string> vehicles;
+  if (a.count("vehicles")) vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
+
+  TrafficInput in = traffic_input(scenarios::load_scenario(input), vehicles);
+  in.seed = seed;
+  in.sumo.seed = traffic_seed;
+  const char* fault = std::getenv("SUMONAV_FAULT_ABORT_TRAFFIC_SEED");
+  const bool abort_after_first_step = fault != nullptr && std::to_string(traffic_seed) == fault;
+  sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, [](sim::VehicleTrack&&) {});
+  sim::SumoSimulation sumo(in.sumo);
+  sumo.select([&collector](const std::string& id) { return collector.equips(id); });
+  sim::TrafficRecorder rec(out, sumo.step_length_s(), sumo.projection());
+  sim::TrafficStep step;
+  double reported_s = -1e300;
+  while (sumo.step(step)) {
+    if (in.sumo.end_s >= 0.0 && step.t_s > in.sumo.end_s + 1e-9) break;
+    rec.record(step);
+    if (abort_after_first_step) std::abort();
+    if (step.t_s - reported_s >= 5.0) {
+      std::cout << "t " << step.t_s << std::endl;
+      reported_s = step.t_s;
+    }
+  }
+  const std::vector<std::string> missing = collector.missing_named();
+  if (!missing.empty()) {
+    std::string list;
+    for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+    throw DataError(input, "these equipped vehicles never appeared in the traffic: " + list);
+  }
+  rec.finish();
+  return 0;
+}
+
+namespace {
+
+std::string last_lines(const std::string& path, std::size_t n) {
+  std::ifstream f(path);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty()) continue;
+    lines.push_back(line);
+    if (lines.size() > n) lines.erase(lines.begin());
+  }
+  std::string out;
+  for (const std::string& l : lines) out += (out.empty() ? "" : " | ") + l;
+  return out;
+}
+
+std::string describe_status(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "the SUMO worker was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
+  }
+  return "the SUMO worker exited with status " + std::to_string(WEXITSTATUS(status));
+}
+
+// Closes the spawn attributes however the spawn ends.
+struct SpawnSetup {
+  posix_spawn_file_actions_t actions;
+  posix_spawnattr_t attr;
+  SpawnSetup() {
+    posix_spawn_file_actions_init(&actions);
+    posix_spawnattr_init(&attr);
+  }
+  ~SpawnSetup() {
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+  }
+};
+
+}  // namespace
+
+WorkerOutcome record_traffic_supervised(const std::string& scenario_path, std::uint64_t study_seed,
+                                        std::uint64_t traffic_seed, const std::vector<std::string>& vehicles,
+                                        const std::string& recording, const std::atomic<bool>& stop,
+                                        const std::function<void(double t_s)>& on_time) {
+  std::vector<std::string> words = {"sumonav",
+                                    "_traffic-worker",
+                                    scenario_path,
+                                    "--seed",
+                                    std::to_string(study_seed),
+                                    "--traffic-seed",
+                                    std::to_string(traffic_seed),
+                                    "--out",
+                                    recording};
+  if (!vehicles.empty()) {
+    std::string list;
+    for (const std::string& v : vehicles) list += (list.empty() ? "" : ",") + v;
+    words.push_back("--vehicles");
+    words.push_back(list);
+  }
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
+    throw Error(std::string("cannot create a pipe for the SUMO worker: ") + std::strerror(errno));
+  const std::string log = recording + ".log";
+  SpawnSetup setup;
+  posix_spawn_file_actions_adddup2(&setup.actions, pipe_fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&setup.actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // Its own process group: a Ctrl-C on the terminal reaches the study, which
+  // stops the worker itself, instead of killing the worker before the study
+  // knows it is interrupted.
+  posix_spawnattr_setflags(&setup.attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&setup.attr, 0);
+  pid_t pid = 0;
+  const int rc = ::posix_spawn(&pid, "/proc/self/exe", &setup.actions, &setup.attr, argv.data(), environ);
+  ::close(pipe_fds[1]);
+  if (rc != 0) {
+    ::close(pipe_fds[0]);
+    throw Error(std::string("cannot start the SUMO worker (/proc/self/exe): ") + std::strerror(rc));
+  }
+
+  WorkerOutcome outcome;
+  std::string pending;
+  bool killed = false;
+  for (;;) {
+    if (stop.load() && !killed) {
+      ::kill(pid, SIGKILL);
+      killed = true;
+    }
+    pollfd p{pipe_fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, 100);
+    if (ready > 0) {
+      char buffer[512];
+      const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+      if (n <= 0) break;
+      pending.append(buffer, static_cast<std::size_t>(n));
+      std::size_t eol;
+      while ((eol = pending.find('\n')) != std::string::npos) {
+        const std::string line = pending.substr(0, eol);
+        pending.erase(0, eol + 1);
+        if (line.rfind("t ", 0) == 0 && on_time) on_time(std::strtod(line.c_str() + 2, nullptr));
+      }
+    } else if (ready < 0 && errno != EINTR) {
+      break;
+    }
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw Error(std::string("cannot wait for the SUMO worker: ") + std::strerror(errno));
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::is_regular_file(recording)) {
+    // Finished before the stop reached it: the recording is complete and worth
+    // keeping.
+    outcome.ok = true;
+    return outcome;
+  }
+  if (killed) {
+    outcome.interrupted = true;
+    std::error_code ec;
+    std::filesystem::remove(recording, ec);
+    return outcome;
+  }
+  outcome.reason = describe_status(status);
+  const std::string tail = last_lines(log, 3);
+  if (!tail.empty()) outcome.reason += ": " + tail;
+  return outcome;
+}
+
+}  // namespace sumonav::cli

@@ -1,0 +1,145 @@
+// merge_results_stores: the shards of a study, with their units interleaved within runs,
+// merge into the bytes of a single-process run; inputs that are not the shards of one study
+// are refused with the odd file or the missing and duplicate shards named.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "results_store_study.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/results/results_store.hpp"
+#include "temp_dir.hpp"
+
+namespace sumonav::results {
+namespace {
+
+using Unit = std::variant<UnitRecord, FailedUnit>;
+
+/// Every unit of the study, done and failed, in unit order.
+std::vector<Unit> every_unit() {
+  std::vector<Unit> out;
+  for (const UnitRecord& u : test::study_units()) out.emplace_back(u);
+  out.emplace(out.begin() + 7, test::study_failed_vehicle());  // run 2, position 3
+  out.emplace_back(test::study_failed_traffic());
+  return out;
+}
+
+/// A shard as `sumonav run --shard` leaves it: its work store (units added last first) and
+/// its finished results.sqlite. Returns the finished file.
+std::string make_shard(const test::TempDir& dir, const std::string& name, const std::vector<Unit>& units,
+                       const StudyKeys& study) {
+  std::filesystem::create_directory(dir.file(name));
+  ResultsStore store = ResultsStore::open(dir.file(name + "/work.sqlite"), test::study_header(), study);
+  for (auto it = units.rbegin(); it != units.rend(); ++it) {
+    if (const auto* done = std::get_if<UnitRecord>(&*it)) {
+      store.add_unit(*done);
+    } else {
+      const FailedUnit& f = std::get<FailedUnit>(*it);
+      store.add_failed(f, f.unit_order);
+    }
+  }
+  const std::string finished = dir.file(name + "/results.sqlite");
+  write_results_sqlite(finished, store.read(), "sumonav 0.2.0", store.study());
+  return finished;
+}
+
+/// The study split over `count` shards, unit i going to shard i % count.
+std::vector<std::string> make_shards(const test::TempDir& dir, int count) {
+  const std::vector<Unit> units = every_unit();
+  std::vector<std::string> files;
+  for (int s = 0; s < count; ++s) {
+    std::vector<Unit> mine;
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      if (static_cast<int>(i % static_cast<std::size_t>(count)) == s) mine.push_back(units[i]);
+    }
+    files.push_back(make_shard(dir, "shard" + std::to_string(s), mine, test::study_keys(s, count)));
+  }
+  return files;
+}
+
+template <class F>
+std::string data_error_of(F&& f) {
+  try {
+    f();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "no DataError";
+}
+
+class ResultsStoreMerge : public ::testing::TestWithParam<int> {};
+
+TEST_P(ResultsStoreMerge, GivesTheBytesOfASingleProcessRun) {
+  const int count = GetParam();
+  const test::TempDir dir("merge-" + std::to_string(count));
+  write_results_sqlite(dir.file("single.sqlite"), test::study_results(), "sumonav 0.2.0", test::study_keys(0, 1));
+  const std::string single = test::file_bytes(dir.file("single.sqlite"));
+
+  std::vector<std::string> shards = make_shards(dir, count);
+  std::reverse(shards.begin(), shards.end());  // the inputs' order does not matter
+  const MergedStores merged = merge_results_stores(dir.file("merged.sqlite"), shards, "sumonav 0.2.0");
+  EXPECT_EQ(test::file_bytes(dir.file("merged.sqlite")), single);
+  test::expect_same_results(merged.results, test::study_results());
+  EXPECT_EQ(merged.study, test::study_keys(0, 1));
+  EXPECT_EQ(merged.study.at("shard_index"), "0");
+  EXPECT_EQ(merged.study.at("shard_count"), "1");
+
+  // The shards' work stores merge into the same bytes.
+  std::vector<std::string> stores;
+  for (int s = 0; s < count; ++s) stores.push_back(dir.file("shard" + std::to_string(s) + "/work.sqlite"));
+  merge_results_stores(dir.file("merged-stores.sqlite"), stores, "sumonav 0.2.0");
+  EXPECT_EQ(test::file_bytes(dir.file("merged-stores.sqlite")), single);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shards, ResultsStoreMerge, ::testing::Values(2, 3));
+
+TEST(ResultsStoreMergeErrors, NamesMissingAndDuplicateShards) {
+  const test::TempDir dir("merge-missing");
+  const std::vector<std::string> shards = make_shards(dir, 3);
+  const std::string out = dir.file("merged.sqlite");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {shards[0], shards[2]}, "sumonav"); }),
+            out + ": the inputs are not the 3 shards of one study: missing shard(s) 1");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {shards[1], shards[0], shards[1]}, "sumonav"); }),
+            out + ": the inputs are not the 3 shards of one study: missing shard(s) 2; duplicate shard 1 in " +
+                shards[1] + " " + shards[1]);
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {}, "sumonav"); }), out + ": no shard store to merge");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(ResultsStoreMergeErrors, NamesTheFileOfAnotherStudy) {
+  const test::TempDir dir("merge-other");
+  const std::vector<Unit> units = every_unit();
+  const std::string a = make_shard(dir, "a", {units[0]}, test::study_keys(0, 2));
+  const std::string b = make_shard(dir, "b", {units[1]}, test::study_keys(1, 2, "0123456789abcdef"));
+  const std::string c = make_shard(dir, "c", {units[1]}, test::study_keys(1, 3));
+  StudyKeys odd_key = test::study_keys(1, 2);
+  odd_key["scenario_yaml"] = "name: another\n";
+  const std::string d = make_shard(dir, "d", {units[1]}, odd_key);
+  const std::string out = dir.file("merged.sqlite");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, b}, "sumonav"); }),
+            b + ": belongs to a different study (fingerprint '0123456789abcdef', not "
+                "'a1b2c3d4e5f60718293a4b5c6d7e8f90' as " + a + ")");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, c}, "sumonav"); }),
+            c + ": has shard_count 3, " + a + " has 2");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, d}, "sumonav"); }),
+            d + ": study key 'scenario_yaml' differs from " + a + "'s");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(ResultsStoreMergeErrors, NamesAUnitInTwoShards) {
+  const test::TempDir dir("merge-dup");
+  const std::vector<Unit> units = every_unit();
+  const std::string a = make_shard(dir, "a", {units[0], units[2]}, test::study_keys(0, 2));
+  const std::string b = make_shard(dir, "b", {units[1], units[2]}, test::study_keys(1, 2));
+  const std::string out = dir.file("merged.sqlite");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, b}, "sumonav"); }),
+            b + ": unit (run 0, vehicle 'v,3') is also in " + a);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace sumonav::results
