@@ -77,6 +77,19 @@ int run_merge(const std::vector<std::string>& args) {
     }
     merged.results.roads = scenario_road_lines(scenarios::load_scenario(path));
   }
+  // The shards' navigation files (outputs.nav_csv): their names are unique across shards.
+  for (const std::string& in : a["inputs"].as<std::vector<std::string>>()) {
+    if (!fs::is_directory(in)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(in)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("nav_", 0) != 0 || e.path().extension() != ".csv") continue;
+      const fs::path target = dir.file(name);
+      if (fs::exists(target)) throw DataError(e.path().string(), "another shard has a file of this name too");
+      std::error_code ec;
+      fs::copy_file(e.path(), target, ec);
+      if (ec) throw Error("cannot copy '" + e.path().string() + "': " + ec.message());
+    }
+  }
   if (merged.study.count("scenario_yaml")) {
     write_file_atomically(dir.file("scenario.yaml"), merged.study.at("scenario_yaml"));
   }

@@ -43,6 +43,8 @@ class StopSignals {
   StopSignals() {
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
+    // Restarted system calls: a Ctrl-C must not break the TraCI socket or a file write.
+    sa.sa_flags = SA_RESTART;
     sigemptyset(&sa.sa_mask);
     ::sigaction(SIGINT, &sa, &old_int_);
     ::sigaction(SIGTERM, &sa, &old_term_);
@@ -134,8 +136,7 @@ int run_run(const std::vector<std::string>& args) {
   if (a.count("runs")) runs = static_cast<int>(int_in_range(a, "runs", 1, 1'000'000));
   std::optional<int> traffic_seeds;
   if (a.count("traffic-seeds")) traffic_seeds = static_cast<int>(int_in_range(a, "traffic-seeds", 1, 1'000'000));
-  const bool resuming = a.count("out") && std::filesystem::is_directory(partial_folder(a["out"].as<std::string>()));
-  if (a.count("out") && !resuming) check_writable_folder(a["out"].as<std::string>(), "--out");
+  if (a.count("out")) check_writable_folder(a["out"].as<std::string>(), "--out");
 
   scenarios::Scenario s = scenarios::load_scenario(opt.input);
   if (seed) s.seed = *seed;
@@ -167,6 +168,11 @@ int run_run(const std::vector<std::string>& args) {
   g_stop.store(false);
   g_signals.store(0);
   const StopSignals signals;
+  if (mpi && s.outputs.nav_csv) {
+    throw UsageError(cmd, "--mpi gathers results.sqlite only, not nav_*.csv: turn outputs.nav_csv off, or use "
+                          "--shard I/N and sumonav merge, which copies them");
+  }
+  if (mpi && !s.outputs.sqlite) throw UsageError(cmd, "--mpi gathers the ranks' results.sqlite: outputs.sqlite must be on");
   if (mpi) return run_study_mpi(s, opt, g_stop);
   const StudyOutcome r = run_study(s, opt, g_stop);
   if (r.interrupted) {

@@ -1,5 +1,6 @@
 #include "mpi_study.hpp"
 
+#include <climits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -124,6 +125,16 @@ int run_study_mpi(const scenarios::Scenario& s, StudyOptions o, const std::atomi
     bytes = read_file((fs::path(o.out) / "results.sqlite").string());
   } catch (const std::exception& e) {
     message = e.what();
+    status = 1;
+  }
+  if (worst_status(status) != 0) {
+    if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << mpi.rank() << ": " << message << "\n";
+    return 1;
+  }
+  // MPI counts are ints: a rank's store beyond 2 GiB goes through --shard and merge instead.
+  if (bytes.size() > static_cast<std::size_t>(INT_MAX) / static_cast<std::size_t>(mpi.size())) {
+    message = "the rank's results.sqlite (" + std::to_string(bytes.size()) +
+              " bytes) is too large to gather over MPI; run the ranks with --shard I/N and sumonav merge";
     status = 1;
   }
   if (worst_status(status) != 0) {

@@ -47,6 +47,22 @@ std::int64_t unit_order(int run, std::int64_t position) { return (std::int64_t{r
 
 struct Interrupted {};
 
+// Raises `flag` when the scope is left by an exception (a unit that could not be stored):
+// the traffic loop then stops feeding the pool, whose finish() rethrows the error.
+class FlagOnThrow {
+ public:
+  explicit FlagOnThrow(std::atomic<bool>& flag) : flag_(flag), exceptions_(std::uncaught_exceptions()) {}
+  ~FlagOnThrow() {
+    if (std::uncaught_exceptions() > exceptions_) flag_.store(true);
+  }
+  FlagOnThrow(const FlagOnThrow&) = delete;
+  FlagOnThrow& operator=(const FlagOnThrow&) = delete;
+
+ private:
+  std::atomic<bool>& flag_;
+  int exceptions_;
+};
+
 // FNV-1a over the study's identity: a stable text fingerprint, the same in
 // every process.
 std::string fingerprint_of(const std::string& identity) {
@@ -213,6 +229,10 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
                           " traffic seeds need SUMO to run here; --replay and "
                           "--traci-port give one traffic");
   }
+  if (o.shard_count > 1 && !s.outputs.sqlite) {
+    throw ConfigError(s.source + ": outputs.sqlite",
+                      "is false, but a shard's results reach the merge through its results.sqlite");
+  }
   const TrafficInput in = traffic_input(s, o.vehicles);
   const std::string scenario_text = read_file(o.input);
   const std::string identity = std::string(kProgramVersion) + "\n" + scenario_text +
@@ -226,6 +246,8 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
   outcome.partial = partial_folder(o.out);
   const fs::path partial(outcome.partial);
   const fs::path traffic_dir = partial / "traffic";
+  // Another study's folder is refused before anything in it is touched.
+  if (fs::exists(partial)) claim_partial(outcome.partial, me);
   {
     std::error_code ec;
     fs::create_directories(traffic_dir, ec);
@@ -282,6 +304,7 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
   std::mutex keys_mutex;
   std::vector<UnitKey> keys;
   std::mutex store_mutex;
+  std::atomic<bool> failed{false};
   stored = done.size();
   std::map<int, std::set<std::string>> used_stems;
 
@@ -316,12 +339,16 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
       unit.outages = std::move(v.outages);
       unit.tracks = std::move(v.tracks);
       unit.sky = std::move(v.sky);
-    } catch (const ConfigError&) {
-      throw;
-    } catch (const std::exception& e) {
+    } catch (const DataError& e) {
+      // What the models and filters throw for a drive they cannot handle. Anything else (an
+      // unwritable file, memory) stops the study and leaves the unit to the resume.
       failure = e.what();
+    } catch (...) {
+      failed.store(true);
+      throw;
     }
     const std::lock_guard<std::mutex> lock(store_mutex);
+    const FlagOnThrow flag(failed);
     if (failure.empty()) {
       unit.vehicle.run = key.run;
       unit.vehicle.unit_order = key.order;
@@ -342,7 +369,7 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
   const auto submit = [&pool](sim::VehicleTrack&& t) { pool->submit(std::move(t)); };
 
   RunProgress progress(s.duration_s * groups * 2.0, o.quiet);
-  for (int g = 0; g < groups && !stop.load(); ++g) {
+  for (int g = 0; g < groups && !stop.load() && !failed.load(); ++g) {
     const std::uint64_t traffic_seed = s.traffic.seed + static_cast<std::uint64_t>(g);
     std::vector<int> group_runs;
     for (int r = g; r < runs; r += groups) group_runs.push_back(r);
@@ -352,9 +379,8 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
       progress.update(phase0_s + (t_s - s.traffic.begin_s), stored);
     };
 
-    bool traffic_failed = true;
-    for (const int r : group_runs) traffic_failed = traffic_failed && done.count({r, std::string()}) > 0;
-    if (traffic_failed) continue;
+    const std::string failed_marker = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".failed")).string();
+    if (fs::exists(failed_marker)) continue;
 
     TrafficInput in_g = in;
     in_g.sumo.seed = traffic_seed;
@@ -368,14 +394,21 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
             record_over_traci(in_g, o.source, recording, stop, traffic_progress);
           } catch (const Interrupted&) {
             break;
+          } catch (const std::exception&) {
+            // A Ctrl-C reaches a launched SUMO too; its broken connection is the interruption.
+            if (stop.load()) break;
+            throw;
           }
         } else {
           const WorkerOutcome w =
               record_traffic_supervised(o.input, s.seed, traffic_seed, o.vehicles, recording, stop, traffic_progress);
           if (w.interrupted || stop.load()) break;
+          if (w.bad_input) throw DataError(o.input, "traffic seed " + std::to_string(traffic_seed) + ": " + w.reason);
           reason = w.reason;
         }
         if (!reason.empty()) {
+          // Kept for the resume: a failed traffic is not run again (it would fail again).
+          write_file_atomically(failed_marker, reason + "\n");
           const std::lock_guard<std::mutex> lock(store_mutex);
           for (const int r : group_runs) {
             // Every shard runs this traffic; the failure of run r is recorded
@@ -401,25 +434,28 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
       run_traffic(
           in_g, SourceChoice{recording, 0, "localhost", ""}, o.input,
           [&](sim::VehicleTrack&& track) {
-            if (stop.load()) throw Interrupted{};
+            if (stop.load() || failed.load()) throw Interrupted{};
             if (position >= kMaxPosition) {
               throw DataError(recording,
                               "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
             }
-            std::vector<int> mine;
+            std::vector<std::pair<int, std::string>> mine;
             for (const int r : group_runs) {
+              // Every track takes its file stem, run here or not, so that the names never
+              // depend on the shard or on what an earlier session stored.
+              std::string stem;
+              if (s.outputs.nav_csv) {
+                stem = (runs > 1 ? "r" + std::to_string(r) + "_" : "") +
+                       unique_file_name(used_stems[r], "", track.vehicle_id, "");
+              }
               const std::int64_t number = position * runs + r;
               if (number % o.shard_count != o.shard_index) continue;
               if (done.count({r, track.vehicle_id})) continue;
-              mine.push_back(r);
+              mine.emplace_back(r, std::move(stem));
             }
             for (std::size_t k = 0; k < mine.size(); ++k) {
-              const int r = mine[k];
-              UnitKey key{r, unit_order(r, position), traffic_seed, ""};
-              if (s.outputs.nav_csv) {
-                const std::string prefix = runs > 1 ? "r" + std::to_string(r) + "_" : "";
-                key.stem = prefix + unique_file_name(used_stems[r], "", track.vehicle_id, "");
-              }
+              const int r = mine[k].first;
+              UnitKey key{r, unit_order(r, position), traffic_seed, std::move(mine[k].second)};
               {
                 const std::lock_guard<std::mutex> lock(keys_mutex);
                 keys.push_back(std::move(key));
@@ -434,7 +470,7 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
             ++position;
           },
           [&](double t_s) {
-            if (stop.load()) throw Interrupted{};
+            if (stop.load() || failed.load()) throw Interrupted{};
             const std::lock_guard<std::mutex> lock(store_mutex);
             progress.update(replay0_s + (t_s - s.traffic.begin_s), stored);
           });
@@ -475,17 +511,18 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
   flags.paper_tables = s.name.rfind("paper-", 0) == 0;
   write_run_outputs(outcome.partial, r, study, flags);
 
-  // The work store and the recordings go; the run folder keeps what
-  // docs/results.md lists.
-  for (const char* name : {"work.sqlite", "work.sqlite-journal", "work.sqlite-wal", "work.sqlite-shm", "study.json"}) {
-    std::error_code ec;
-    fs::remove(partial / name, ec);
-  }
-  remove_quietly(traffic_dir);
+  // The folder moves into place first (a kill before that resumes from the store), then the
+  // work store and the recordings go: the run folder keeps what docs/results.md lists.
   std::error_code ec;
   if (fs::is_directory(o.out)) fs::remove(o.out, ec);  // an existing empty folder (checked before)
   fs::rename(partial, o.out, ec);
   if (ec) throw Error("cannot move '" + outcome.partial + "' to '" + o.out + "': " + ec.message());
+  const fs::path final_dir(o.out);
+  for (const char* name : {"work.sqlite", "work.sqlite-journal", "study.json"}) {
+    std::error_code ignored;
+    fs::remove(final_dir / name, ignored);
+  }
+  remove_quietly(final_dir / "traffic");
   outcome.final_path = o.out;
   return outcome;
 }
@@ -498,9 +535,15 @@ StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, cons
   std::size_t stored = 0;
   try {
     return run_study_in(s, o, stop, stored);
+  } catch (const ConfigError&) {
+    // Bad input: a new study could never finish, so it leaves nothing behind.
+    if (fresh) remove_quietly(partial);
+    throw;
+  } catch (const DataError&) {
+    if (fresh) remove_quietly(partial);
+    throw;
   } catch (const std::exception&) {
-    // Bad input found before any unit was stored leaves nothing behind; stored
-    // units stay for the resume.
+    // A runtime failure (disk full, ...) keeps the stored units for the resume.
     if (fresh && stored == 0) remove_quietly(partial);
     throw;
   }

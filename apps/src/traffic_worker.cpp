@@ -204,6 +204,14 @@ WorkerOutcome record_traffic_supervised(const std::string& scenario_path, std::u
     std::filesystem::remove(recording, ec);
     return outcome;
   }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+    // The worker's main printed "sumonav: error: <message>": that is the message to show.
+    outcome.bad_input = true;
+    outcome.reason = last_lines(log, 3);
+    const std::string prefix = "sumonav: error: ";
+    if (outcome.reason.rfind(prefix, 0) == 0) outcome.reason.erase(0, prefix.size());
+    return outcome;
+  }
   outcome.reason = describe_status(status);
   const std::string tail = last_lines(log, 3);
   if (!tail.empty()) outcome.reason += ": " + tail;

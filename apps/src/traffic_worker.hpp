@@ -25,6 +25,7 @@ int run_traffic_worker(const std::vector<std::string>& args);
 struct WorkerOutcome {
   bool ok = false;
   bool interrupted = false;  ///< `stop` was raised; the child was killed, nothing recorded
+  bool bad_input = false;    ///< the child exited 2: the scenario's traffic is bad input, not a crash
   std::string reason;        ///< why it failed: exit status or signal, and the child's last stderr lines
 };
 

@@ -289,6 +289,36 @@ TEST_F(MonteCarloCli, ShardsMergeIntoTheSingleProcessFiles) {
   EXPECT_FALSE(fs::exists(path("merged-bad")));
 }
 
+// With nav_csv on, the shards' navigation files are named as in one process and merge copies
+// them; --mpi, which would leave them on the ranks, refuses them.
+TEST_F(MonteCarloCli, ShardsKeepTheNavigationFilesOfOneProcess) {
+  write_file_atomically(path("nav.yaml"), scenario("grid-mc", "monte_carlo: {runs: 2}\noutputs: {nav_csv: true}\n"));
+  ASSERT_EQ(test::sumonav("run " + path("nav.yaml") + " --quiet --out " + path("nav-one")).code, 0);
+  for (const char* shard : {"0/2", "1/2"}) {
+    const test::CommandResult r = test::sumonav("run " + path("nav.yaml") + " --quiet --shard " + shard + " --out " +
+                                                path(std::string("nav-shard") + shard[0]));
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const test::CommandResult m = test::sumonav("merge --quiet --out " + path("nav-merged") + " " + path("nav-shard0") +
+                                              " " + path("nav-shard1"));
+  ASSERT_EQ(m.code, 0) << m.output;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(path("nav-one"))) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("nav_", 0) != 0) continue;
+    names.push_back(name);
+    EXPECT_EQ(read_file(e.path().string()), read_file(path("nav-merged/" + name))) << name;
+  }
+  // 2 runs x 2 vehicles x 2 schemes x 2 methods x 2 satellite variants.
+  EXPECT_EQ(names.size(), 32u);
+  EXPECT_TRUE(fs::exists(path("nav-one/nav_r1_probe_lc2d_kf_variant0.csv")));
+  std::size_t merged = 0;
+  for (const auto& e : fs::directory_iterator(path("nav-merged"))) merged += e.path().filename().string().rfind("nav_", 0) == 0;
+  EXPECT_EQ(merged, names.size());
+  const test::CommandResult mpi = test::sumonav("run " + path("nav.yaml") + " --quiet --mpi --out " + path("nav-mpi"));
+  EXPECT_EQ(mpi.code, 2) << mpi.output;
+}
+
 TEST_F(MonteCarloCli, TwoMpiRanksOnLoopbackGiveTheSingleProcessFiles) {
   const bool require = std::getenv("SUMONAV_REQUIRE_MPI") != nullptr;
   const test::CommandResult has = test::shell("command -v mpirun");
@@ -307,6 +337,30 @@ TEST_F(MonteCarloCli, TwoMpiRanksOnLoopbackGiveTheSingleProcessFiles) {
   EXPECT_FALSE(fs::exists(path("mpi.ranks")));
 }
 
+// A recording (--replay) or SUMO over TraCI (--launch) gives one traffic, recorded in-process
+// for TraCI: the same numbers as the supervised embedded SUMO.
+TEST_F(MonteCarloCli, RecordedAndTraciTrafficGiveTheEmbeddedNumbers) {
+  const std::string one_traffic = " --quiet --runs 2 --traffic-seeds 1 --out ";
+  const test::CommandResult embedded = test::sumonav("run " + path("mc.yaml") + one_traffic + path("embedded"));
+  ASSERT_EQ(embedded.code, 0) << embedded.output;
+  const test::CommandResult rec = test::sumonav("record " + path("mc.yaml") + " --out " + path("mc.trec"));
+  ASSERT_EQ(rec.code, 0) << rec.output;
+  const test::CommandResult replayed =
+      test::sumonav("run " + path("mc.yaml") + " --replay " + path("mc.trec") + one_traffic + path("replayed"));
+  ASSERT_EQ(replayed.code, 0) << replayed.output;
+  const test::CommandResult traci =
+      test::sumonav("run " + path("mc.yaml") + " --launch sumo" + one_traffic + path("traci"));
+  ASSERT_EQ(traci.code, 0) << traci.output;
+  for (const char* f : {"summary.json", "outages.csv"}) {
+    EXPECT_EQ(read_file(path("embedded/") + f), read_file(path("replayed/") + f)) << f;
+    EXPECT_EQ(read_file(path("embedded/") + f), read_file(path("traci/") + f)) << f;
+  }
+  const test::CommandResult two_seeds =
+      test::sumonav("run " + path("mc.yaml") + " --replay " + path("mc.trec") + " --quiet --out " + path("two-seeds"));
+  EXPECT_EQ(two_seeds.code, 2) << two_seeds.output;
+  EXPECT_NE(two_seeds.output.find("give one traffic"), std::string::npos) << two_seeds.output;
+}
+
 TEST_F(MonteCarloCli, AnotherStudysWorkFolderIsRefused) {
   const std::string out = path("other");
   fs::create_directories(out + ".partial");
@@ -318,7 +372,9 @@ TEST_F(MonteCarloCli, AnotherStudysWorkFolderIsRefused) {
 }
 
 TEST_F(MonteCarloCli, BadOptionsExitTwo) {
-  for (const char* bad : {"--shard 2/2", "--shard x", "--runs 0", "--runs 2 --traffic-seeds 3", "--mpi --shard 0/2"}) {
+  // The last is found by the SUMO worker (a named vehicle never departs): bad input, not a crash.
+  for (const char* bad :
+       {"--shard 2/2", "--shard x", "--runs 0", "--runs 2 --traffic-seeds 3", "--mpi --shard 0/2", "--vehicles nobody"}) {
     const test::CommandResult r =
         test::sumonav("run " + path("mc.yaml") + " --quiet " + bad + " --out " + path("bad-options"));
     EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
