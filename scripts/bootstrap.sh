@@ -19,6 +19,8 @@ packages=(
   chromium
   # distributed studies: sumonav run --mpi under mpirun (docs/cluster.md; a 2-rank loopback test)
   openmpi-bin libopenmpi-dev
+  # bench/end_to_end.sh measures CPU time and peak memory with GNU time (/usr/bin/time -v)
+  time
 )
 
 missing=()

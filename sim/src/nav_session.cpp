@@ -57,6 +57,7 @@ class FilterMethod final : public Method {
     records_of(f_).clear();
   }
   NavSolution solution() const override { return f_.solution(); }
+  const Filter& filter() const noexcept { return f_; }
 
  private:
   Filter f_;
@@ -64,6 +65,22 @@ class FilterMethod final : public Method {
 
 using LcKf = FilterMethod<nav::Lc2dFilter, false>;
 using LcKfPci = FilterMethod<nav::Lc2dKfPci, false>;
+
+// The LC KF when KF-PCI runs too: Lc2dKfPci already runs that very filter (its KF solution is
+// the KF's, bit for bit), so the KF output reads it instead of running a second copy. The
+// KF-PCI method, fed by the session, drives both.
+class LcKfView final : public Method {
+ public:
+  explicit LcKfView(const LcKfPci& source) : source_(source) {}
+  void start(const NavSolution&, double, const GnssFix&) override {}
+  void imu(const ImuSample&) override {}
+  void odometer(const OdoSample&) override {}
+  void gnss(const GnssEpoch&) override {}
+  NavSolution solution() const override { return source_.filter().kf_solution(); }
+
+ private:
+  const LcKfPci& source_;
+};
 using TcKf = FilterMethod<nav::Tc3dFilter, true>;
 using TcKfPci = FilterMethod<nav::Tc3dKfPci, true>;
 
@@ -132,6 +149,8 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<NavOutage> ou
     for (const char* scheme : {"lc2d", "tc3d"}) {
       const bool lc = std::string(scheme) == "lc2d";
       if (lc ? !config_.lc2d : !config_.tc3d) continue;
+      std::unique_ptr<LcKfPci> lc_pci;
+      if (lc && config_.kf_pci) lc_pci = std::make_unique<LcKfPci>(config_.lc2d_filter, config_.lc2d_pci);
       for (const char* method : {"kf", "kf_pci"}) {
         const bool pci = std::string(method) == "kf_pci";
         if (pci ? !config_.kf_pci : !config_.kf) continue;
@@ -139,9 +158,11 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<NavOutage> ou
         f.scheme = scheme;
         f.method = method;
         f.tight = !lc;
-        if (lc) {
-          f.m = pci ? std::unique_ptr<Method>(std::make_unique<LcKfPci>(config_.lc2d_filter, config_.lc2d_pci))
-                    : std::unique_ptr<Method>(std::make_unique<LcKf>(config_.lc2d_filter));
+        if (lc && pci) {
+          f.m = std::move(lc_pci);
+        } else if (lc) {
+          f.m = lc_pci ? std::unique_ptr<Method>(std::make_unique<LcKfView>(*lc_pci))
+                       : std::unique_ptr<Method>(std::make_unique<LcKf>(config_.lc2d_filter));
         } else {
           f.m = pci ? std::unique_ptr<Method>(std::make_unique<TcKfPci>(config_.tc3d_pci))
                     : std::unique_ptr<Method>(std::make_unique<TcKf>(config_.tc3d_pci.filter));

@@ -1,0 +1,173 @@
+#!/usr/bin/env bash
+# The end-to-end fleet benchmark (docs/performance.md "End to end"): `sumonav run` of a fleet
+# scenario (a) with SUMO stepping in its worker process and (b) from a recording made first
+# with `sumonav record`, each with --threads 1 and --threads 2, under GNU time. Builds nothing.
+#
+# Usage: bench/end_to_end.sh SUMONAV [SCENARIO]
+#   SUMONAV   the sumonav binary (e.g. build/apps/sumonav)
+#   SCENARIO  default scenarios/bench-kingston-fleet.yaml (next to this script's folder)
+# Environment:
+#   REPEAT=3        runs of each configuration; the table gives the medians
+#   THREADS="1 2"   thread counts to run
+#   MODES="sumo replay"
+#   WORK=DIR        work folder (default: a fresh mktemp -d, removed at the end unless KEEP=1)
+#   MAX_LOAD=1.2    if set, wait before each measured run until the 1-minute load is below it
+#
+# Prints, per run and as medians per configuration: equipped vehicle-seconds (sum over the
+# drives of summary.json of end_s - start_s, and of the scored ones), wall s, user+sys CPU s
+# (the SUMO worker included: GNU time counts the waited-for children), vehicle-seconds per
+# core-second (vehicle-seconds / (user+sys)) and per wall second, the speed-up of 2 threads
+# over 1 (wall), peak RSS of the process tree (GNU time: the larger of parent and worker) and
+# of the parent and of the SUMO worker separately (VmHWM, sampled every 0.2 s).
+set -euo pipefail
+
+bin="${1:?usage: bench/end_to_end.sh SUMONAV [SCENARIO]}"
+here="$(cd "$(dirname "$0")" && pwd)"
+scenario="${2:-$here/../scenarios/bench-kingston-fleet.yaml}"
+repeat="${REPEAT:-3}"
+threads_list="${THREADS:-1 2}"
+modes="${MODES:-sumo replay}"
+[[ -x "$bin" ]] || { echo "end_to_end.sh: '$bin' is not an executable" >&2; exit 2; }
+[[ -f "$scenario" ]] || { echo "end_to_end.sh: no scenario '$scenario'" >&2; exit 2; }
+if [[ ! -x /usr/bin/time ]]; then
+  echo "end_to_end.sh: /usr/bin/time is missing (GNU time: apt-get install time)" >&2
+  exit 2
+fi
+bin="$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")"
+if [[ -n "${WORK:-}" ]]; then
+  work="$WORK"
+  mkdir -p "$work"
+else
+  work="$(mktemp -d /tmp/sumonav-e2e-XXXXXX)"
+  [[ "${KEEP:-0}" == 1 ]] || trap 'rm -rf "$work"' EXIT
+fi
+
+load1() { cut -d' ' -f1 /proc/loadavg; }
+wait_for_load() {
+  [[ -n "${MAX_LOAD:-}" ]] || return 0
+  while awk -v l="$(load1)" -v m="$MAX_LOAD" 'BEGIN { exit !(l >= m) }'; do sleep 10; done
+}
+
+# GNU time -v report -> "wall_s cpu_s maxrss_kb"
+parse_time() {
+  awk -F': ' '
+    /User time \(seconds\)/ { u = $2 }
+    /System time \(seconds\)/ { s = $2 }
+    /Maximum resident set size/ { m = $2 }
+    /Elapsed \(wall clock\)/ {
+      n = split($2, p, ":"); w = 0
+      for (i = 1; i <= n; i++) w = w * 60 + p[i]
+    }
+    END { printf "%.2f %.2f %d\n", w, u + s, m }' "$1"
+}
+
+# Largest VmHWM [kB] of the process under GNU time ($1 = time's pid) and of its first child
+# (the SUMO worker), sampled until time exits; written to $2 as "parent_kb worker_kb".
+sample_hwm() {
+  local tpid="$1" out="$2" main="" worker="" pm=0 wm=0 k v rest
+  while kill -0 "$tpid" 2>/dev/null; do
+    [[ -n "$main" ]] || main="$(pgrep -P "$tpid" | head -n1 || true)"
+    if [[ -n "$main" ]]; then
+      if [[ -r /proc/$main/status ]]; then
+        while read -r k v rest; do [[ "$k" == VmHWM: ]] && (( v > pm )) && pm=$v; done < "/proc/$main/status" || true
+      fi
+      [[ -n "$worker" ]] || worker="$(pgrep -P "$main" | head -n1 || true)"
+      if [[ -n "$worker" && -r /proc/$worker/status ]]; then
+        while read -r k v rest; do [[ "$k" == VmHWM: ]] && (( v > wm )) && wm=$v; done < "/proc/$worker/status" || true
+      fi
+    fi
+    sleep 0.2
+  done
+  echo "$pm $wm" > "$out"
+}
+
+# summary.json -> "vehicles all_vehicle_s scored_vehicles scored_vehicle_s"
+vehicle_seconds() {
+  python3 -c '
+import json, sys
+v = json.load(open(sys.argv[1]))["vehicles"]
+ok = [x for x in v if x["skipped_reason"] == ""]
+span = lambda xs: sum(x["end_s"] - x["start_s"] for x in xs)
+print(len(v), span(v), len(ok), span(ok))' "$1"
+}
+
+median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+echo "binary: $bin"
+echo "scenario: $scenario"
+echo "work: $work"
+echo
+
+# The recording (every vehicle of the network, as `sumonav record` writes it).
+recording="$work/traffic.trec"
+if [[ " $modes " == *" replay "* ]]; then
+  wait_for_load
+  l="$(load1)"
+  /usr/bin/time -v -o "$work/record.time" "$bin" record "$scenario" --out "$recording" > "$work/record.log" 2>&1 || {
+    echo "end_to_end.sh: sumonav record failed; see $work/record.log" >&2
+    tail -n 5 "$work/record.log" >&2
+    exit 1
+  }
+  read -r w c m < <(parse_time "$work/record.time")
+  echo "sumonav record: wall $w s, CPU $c s, peak RSS $((m / 1024)) MiB, $(du -m "$recording" | cut -f1) MB written (load $l)"
+  echo "  $(grep -m1 '^recorded' "$work/record.log" || true)"
+  echo
+fi
+
+rows="$work/rows.txt"
+: > "$rows"
+printf '%-7s %3s %3s %6s %9s %9s %8s %8s %8s %8s %8s %8s %8s %5s\n' mode thr rep drives veh_s scored_s wall_s cpu_s vs/core vs/wall rss_MiB par_MiB wrk_MiB load
+for mode in $modes; do
+  for t in $threads_list; do
+    for ((r = 1; r <= repeat; r++)); do
+      out="$work/run-$mode-t$t-r$r"
+      rm -rf "$out" "$out.partial"
+      extra=()
+      [[ "$mode" == replay ]] && extra=(--replay "$recording")
+      wait_for_load
+      l="$(load1)"
+      /usr/bin/time -v -o "$out.time" "$bin" run "$scenario" --threads "$t" --quiet --out "$out" "${extra[@]}" \
+        > "$out.log" 2>&1 &
+      tpid=$!
+      sample_hwm "$tpid" "$out.hwm" &
+      spid=$!
+      status=0
+      wait "$tpid" || status=$?
+      wait "$spid" || true
+      if (( status != 0 )); then
+        echo "end_to_end.sh: sumonav run ($mode, $t threads) failed with status $status; see $out.log" >&2
+        tail -n 5 "$out.log" >&2
+        exit 1
+      fi
+      read -r w c m < <(parse_time "$out.time")
+      read -r pm wm < "$out.hwm"
+      read -r n vs ns vss < <(vehicle_seconds "$out/summary.json")
+      vpc="$(awk -v a="$vs" -v b="$c" 'BEGIN { printf "%.0f", a / b }')"
+      vpw="$(awk -v a="$vs" -v b="$w" 'BEGIN { printf "%.0f", a / b }')"
+      printf '%-7s %3s %3s %6s %9.0f %9.0f %8.2f %8.2f %8s %8s %8.1f %8.1f %8.1f %5s\n' "$mode" "$t" "$r" "$n/$ns" "$vs" "$vss" \
+        "$w" "$c" "$vpc" "$vpw" "$(awk -v k="$m" 'BEGIN { print k / 1024 }')" "$(awk -v k="$pm" 'BEGIN { print k / 1024 }')" \
+        "$(awk -v k="$wm" 'BEGIN { print k / 1024 }')" "$l"
+      echo "$mode $t $vs $w $c $vpc $vpw $m $pm $wm" >> "$rows"
+      [[ "${KEEP:-0}" == 1 ]] || rm -rf "$out"
+    done
+  done
+done
+
+echo
+echo "medians of $repeat run(s):"
+printf '%-7s %3s %9s %8s %8s %8s %8s %8s %8s %8s %8s\n' mode thr veh_s wall_s cpu_s vs/core vs/wall speedup rss_MiB par_MiB wrk_MiB
+for mode in $modes; do
+  wall1=""
+  for t in $threads_list; do
+    col() { awk -v m="$mode" -v t="$t" -v c="$1" '$1 == m && $2 == t { print $c }' "$rows" | median; }
+    vs="$(col 3)"; w="$(col 4)"; c="$(col 5)"; vpc="$(col 6)"; vpw="$(col 7)"; m="$(col 8)"; pm="$(col 9)"; wm="$(col 10)"
+    [[ -n "$wall1" ]] || wall1="$w"
+    printf '%-7s %3s %9.0f %8.2f %8.2f %8.0f %8.0f %7.2fx %8.1f %8.1f %8.1f\n' "$mode" "$t" "$vs" "$w" "$c" "$vpc" "$vpw" \
+      "$(awk -v a="$wall1" -v b="$w" 'BEGIN { print a / b }')" "$(awk -v k="$m" 'BEGIN { print k / 1024 }')" \
+      "$(awk -v k="$pm" 'BEGIN { print k / 1024 }')" "$(awk -v k="$wm" 'BEGIN { print k / 1024 }')"
+  done
+done
+echo "(speedup: wall time of the first thread count over this one; rss: GNU time's peak of the process"
+echo " tree, i.e. the larger of parent and worker; par/wrk: VmHWM of the parent and of the SUMO worker,"
+echo " sampled every 0.2 s; wrk is 0 for replays, which have no worker)"
