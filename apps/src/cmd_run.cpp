@@ -188,8 +188,7 @@ int run_run(const std::vector<std::string>& args) {
               << "\nto resume, run the same command again with the same --out:\n  " << again << "\n";
     return 130;
   }
-  const nlohmann::json summary =
-      nlohmann::json::parse(read_file((std::filesystem::path(r.final_path) / "summary.json").string()));
+  const nlohmann::json& summary = r.summary;
   print_summary_tables(summary);
   if (r.units_resumed > 0) std::cout << "resumed: " << r.units_resumed << " work units came from the earlier session\n";
   std::cout << summary["vehicles"].size() << " drives in " << r.final_path << "\n";

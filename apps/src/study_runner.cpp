@@ -16,6 +16,7 @@
 #include "scenario_environment.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/gps_time.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/results/results_store.hpp"
 #include "sumonav/sim/drive_pool.hpp"
@@ -80,13 +81,6 @@ std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const std::string& i : items) out += (out.empty() ? "" : ",") + i;
   return out;
-}
-
-std::string iso_utc(const UtcTime& t) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%06.3fZ", t.year, t.month, t.day, t.hour, t.minute,
-                t.second);
-  return text;
 }
 
 sim::PipelineConfig pipeline_config(const scenarios::Scenario& s) {
@@ -265,7 +259,7 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
   header.scenario = s.name;
   header.scenario_file = s.source;
   header.seed = s.seed;
-  header.start_utc = iso_utc(s.start_utc);
+  header.start_utc = format_utc_iso8601(s.start_utc);
   header.gps_week = s.start_gps.week;
   header.gps_tow_s = s.start_gps.tow_s;
   header.duration_s = s.duration_s;
@@ -509,7 +503,7 @@ StudyOutcome run_study_in(const scenarios::Scenario& s, const StudyOptions& o, c
   flags.tracks = s.outputs.tracks;
   flags.report = s.outputs.report;
   flags.paper_tables = s.name.rfind("paper-", 0) == 0;
-  write_run_outputs(outcome.partial, r, study, flags);
+  outcome.summary = write_run_outputs(outcome.partial, r, study, flags);
 
   // The folder moves into place first (a kill before that resumes from the store), then the
   // work store and the recordings go: the run folder keeps what docs/results.md lists.

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct StudyOutcome {
   std::size_t units_resumed = 0;  ///< of which were already there when the study started
   std::string partial;            ///< the work folder (kept when interrupted)
   std::string final_path;         ///< the run folder (when finished)
+  nlohmann::json summary;         ///< its summary.json (when finished)
 };
 
 /// The folder holding a study's work in progress.
