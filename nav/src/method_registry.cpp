@@ -1,0 +1,134 @@
+#include "sumonav/nav/method_registry.hpp"
+
+#include "sumonav/core/errors.hpp"
+
+namespace sumonav::nav {
+
+std::string_view scheme_id(Scheme s) noexcept { return s == Scheme::lc2d ? "lc2d" : "tc3d"; }
+
+bool is_method_id(std::string_view id) noexcept {
+  if (id.empty() || id.front() == '-' || id.back() == '-') return false;
+  char previous = '\0';
+  for (const char c : id) {
+    const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+    if (!word && !(c == '-' && previous != '-')) return false;
+    previous = c;
+  }
+  return true;
+}
+
+namespace {
+
+// The sessions keep no update records (the per-outage scores are what a study keeps); the
+// filters' rings are drained at every epoch.
+Lc2dFilter::RecordRing& records_of(Lc2dFilter& f) { return f.records(); }
+Lc2dFilter::RecordRing& records_of(Lc2dKfPci& f) { return f.kf().records(); }
+Tc3dFilter::RecordRing& records_of(Tc3dFilter& f) { return f.records(); }
+Tc3dFilter::RecordRing& records_of(Tc3dKfPci& f) { return f.filter().records(); }
+
+// One filter behind the NavMethod interface; kTight: it takes observations (TC), else fixes.
+template <class Filter, bool kTight>
+class FilterMethod final : public NavMethod {
+ public:
+  template <class... Configs>
+  explicit FilterMethod(const Configs&... configs) : f_(configs...) {}
+  void start(const NavSolution& s, double speed_mps, const GnssFix& fix) override {
+    if constexpr (kTight) {
+      f_.initialize(s, speed_mps, fix.clock_bias_m, fix.clock_drift_mps);
+    } else {
+      f_.initialize(s, speed_mps);
+    }
+  }
+  void imu(const ImuSample& m) override { f_.on_imu(m); }
+  void odometer(const OdoSample& m) override { f_.on_odometer(m); }
+  void gnss(const GnssEpoch& e) override {
+    if constexpr (kTight) {
+      f_.on_gnss(e);
+    } else {
+      f_.on_gnss_fix(e.t_s, e.fix);
+    }
+    records_of(f_).clear();
+  }
+  NavSolution solution() const override { return f_.solution(); }
+  const Filter& filter() const noexcept { return f_; }
+
+ private:
+  Filter f_;
+};
+
+using LcKf = FilterMethod<Lc2dFilter, false>;
+using LcKfPci = FilterMethod<Lc2dKfPci, false>;
+using TcKf = FilterMethod<Tc3dFilter, true>;
+using TcKfPci = FilterMethod<Tc3dKfPci, true>;
+
+// The LC KF when LC KF-PCI runs too: Lc2dKfPci runs that very filter (its KF solution is the
+// KF's, bit for bit), so the KF reads it; the KF-PCI method, fed by the session, drives both.
+class LcKfView final : public NavMethod {
+ public:
+  explicit LcKfView(const LcKfPci& host) : host_(host) {}
+  void start(const NavSolution&, double, const GnssFix&) override {}
+  void imu(const ImuSample&) override {}
+  void odometer(const OdoSample&) override {}
+  void gnss(const GnssEpoch&) override {}
+  NavSolution solution() const override { return host_.filter().kf_solution(); }
+
+ private:
+  const LcKfPci& host_;
+};
+
+std::vector<MethodRow> built_in_rows() {
+  std::vector<MethodRow> rows;
+  rows.push_back({Scheme::lc2d, "kf", "the loosely coupled 2D RISS/GNSS Kalman filter (seed section 7)",
+                  [](const MethodSettings& s) { return std::make_unique<LcKf>(s.lc2d_filter); }, "kf-pci",
+                  [](const NavMethod& host) {
+                    return std::make_unique<LcKfView>(dynamic_cast<const LcKfPci&>(host));
+                  }});
+  rows.push_back({Scheme::lc2d, "kf-pci", "the LC KF with PCI azimuth corrections through outages (seed section 8)",
+                  [](const MethodSettings& s) { return std::make_unique<LcKfPci>(s.lc2d_filter, s.lc2d_pci); },
+                  "",
+                  {}});
+  rows.push_back({Scheme::tc3d, "kf", "the tightly coupled 3D RISS/GNSS Kalman filter (seed sections 6-7)",
+                  [](const MethodSettings& s) { return std::make_unique<TcKf>(s.tc3d.filter); }, "", {}});
+  rows.push_back({Scheme::tc3d, "kf-pci", "the TC KF with PCI pseudorange corrections in partial outages (seed section 9)",
+                  [](const MethodSettings& s) { return std::make_unique<TcKfPci>(s.tc3d); }, "", {}});
+  return rows;
+}
+
+std::vector<MethodRow>& registry() {
+  static std::vector<MethodRow> rows = built_in_rows();
+  return rows;
+}
+
+}  // namespace
+
+const std::vector<MethodRow>& MethodRegistry::rows() { return registry(); }
+
+const MethodRow* MethodRegistry::find(Scheme scheme, std::string_view id) {
+  for (const MethodRow& r : registry()) {
+    if (r.scheme == scheme && r.id == id) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> MethodRegistry::ids() {
+  std::vector<std::string> out;
+  for (const MethodRow& r : registry()) {
+    bool seen = false;
+    for (const std::string& id : out) seen = seen || id == r.id;
+    if (!seen) out.push_back(r.id);
+  }
+  return out;
+}
+
+void MethodRegistry::add(MethodRow row) {
+  const std::string where = "method '" + row.id + "' (" + std::string(scheme_id(row.scheme)) + ")";
+  if (!is_method_id(row.id)) throw ConfigError(where, "a method id is lower-case words joined by '-'");
+  if (!row.make) throw ConfigError(where, "has no factory");
+  if (find(row.scheme, row.id) != nullptr) throw ConfigError(where, "is registered already");
+  if (!row.reads_from.empty() && (find(row.scheme, row.reads_from) == nullptr || !row.view)) {
+    throw ConfigError(where, "reads from '" + row.reads_from + "', which is not registered, or has no view");
+  }
+  registry().push_back(std::move(row));
+}
+
+}  // namespace sumonav::nav
