@@ -9,6 +9,6 @@ sumonav_module(results
     src/html_text.cpp src/svg_plot.cpp src/svg_map.cpp src/svg_charts.cpp src/svg_distribution_charts.cpp
     src/svg_sky.cpp
     src/report_tables.cpp src/report_html.cpp src/canyon_report.cpp
-    src/regression.cpp
+    src/regression.cpp src/nav_csv.cpp src/run_folder_files.cpp
   DEPS sumonav::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS SQLite::SQLite3)

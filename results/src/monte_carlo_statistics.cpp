@@ -238,13 +238,13 @@ SampleStatistics sample_statistics(const std::vector<double>& values) {
   return s;
 }
 
-PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std::vector<double>& kf_pci_m) {
-  if (kf_m.size() != kf_pci_m.size()) {
-    throw DataError("paired_improvement", std::to_string(kf_m.size()) + " KF values but " +
-                                              std::to_string(kf_pci_m.size()) + " KF-PCI values");
+PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std::vector<double>& other_m) {
+  if (kf_m.size() != other_m.size()) {
+    throw DataError("paired_improvement", std::to_string(kf_m.size()) + " baseline values but " +
+                                              std::to_string(other_m.size()) + " values of the compared method");
   }
-  check_finite(kf_m, "KF");
-  check_finite(kf_pci_m, "KF-PCI");
+  check_finite(kf_m, "baseline");
+  check_finite(other_m, "compared method");
   PairedImprovement out;
   out.n = static_cast<int>(kf_m.size());
   if (out.n == 0) return out;
@@ -253,7 +253,7 @@ PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std:
   double sum_pci = 0.0;
   for (std::size_t i = 0; i < kf_m.size(); ++i) {
     sum_kf += kf_m[i];
-    sum_pci += kf_pci_m[i];
+    sum_pci += other_m[i];
   }
   const double mean_kf = sum_kf / n;
   const double mean_pci = sum_pci / n;
@@ -264,7 +264,7 @@ PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std:
   double sxy = 0.0;
   for (std::size_t i = 0; i < kf_m.size(); ++i) {
     const double dx = kf_m[i] - mean_kf;
-    const double dy = kf_pci_m[i] - mean_pci;
+    const double dy = other_m[i] - mean_pci;
     sxx += dx * dx;
     syy += dy * dy;
     sxy += dx * dy;
@@ -293,24 +293,39 @@ PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std:
   return out;
 }
 
-MonteCarloGroup monte_carlo_group(const std::vector<const OutageResult*>& outages, const MethodsRun& methods) {
+const MethodStatistics* MonteCarloGroup::method(std::string_view id) const noexcept {
+  for (const MethodStatistics& m : methods) {
+    if (m.method == id) return &m;
+  }
+  return nullptr;
+}
+
+MonteCarloGroup monte_carlo_group(const std::vector<const OutageResult*>& outages,
+                                  const std::vector<std::string>& methods) {
   MonteCarloGroup g;
   g.outages = static_cast<int>(outages.size());
-  std::vector<double> kf;
-  std::vector<double> kf_pci;
+  std::vector<std::vector<double>> rms(methods.size());
   for (const OutageResult* o : outages) {
-    if (!is_scored(*o, methods)) continue;
+    const std::vector<const MethodOutageMetrics*> scored = scored_metrics(*o, methods);
+    if (scored.empty()) continue;
     ++g.outages_scored;
-    if (methods.kf) kf.push_back(o->kf->rms_2d_m);
-    if (methods.kf_pci) kf_pci.push_back(o->kf_pci->rms_2d_m);
+    for (std::size_t k = 0; k < methods.size(); ++k) rms[k].push_back(scored[k]->rms_2d_m);
   }
-  g.kf = sample_statistics(kf);
-  g.kf_pci = sample_statistics(kf_pci);
-  if (methods.both()) g.improvement = paired_improvement(kf, kf_pci);
+  const auto baseline = std::find(methods.begin(), methods.end(), kBaselineMethod);
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    MethodStatistics m;
+    m.method = methods[k];
+    m.rms_2d_m = sample_statistics(rms[k]);
+    if (baseline != methods.end() && methods[k] != kBaselineMethod) {
+      m.improvement = paired_improvement(rms[static_cast<std::size_t>(baseline - methods.begin())], rms[k]);
+    }
+    g.methods.push_back(std::move(m));
+  }
   return g;
 }
 
-MonteCarloStatistics monte_carlo_statistics(const SchemeStatistics& stats, const MethodsRun& methods, int runs) {
+MonteCarloStatistics monte_carlo_statistics(const SchemeStatistics& stats, const std::vector<std::string>& methods,
+                                            int runs) {
   MonteCarloStatistics s;
   s.scheme = stats.scheme;
   s.runs = runs;
@@ -348,7 +363,7 @@ void check_run_numbers(const RunResults& run) {
 }
 
 std::vector<MonteCarloStatistics> monte_carlo_statistics(const RunResults& run) {
-  const MethodsRun methods = methods_run(run);
+  const std::vector<std::string> methods = methods_run(run);
   const std::vector<SchemeStatistics> schemes = scheme_statistics(run);
   check_run_numbers(run);
   std::vector<MonteCarloStatistics> out;
@@ -357,14 +372,17 @@ std::vector<MonteCarloStatistics> monte_carlo_statistics(const RunResults& run) 
   return out;
 }
 
-DriftProfile drift_profile(const std::vector<const OutageResult*>& outages, Method m, const MethodsRun& methods) {
+DriftProfile drift_profile(const std::vector<const OutageResult*>& outages, const std::string& id,
+                           const std::vector<std::string>& methods) {
   DriftProfile d;
-  if (!methods.has(m)) return d;
+  const auto which = static_cast<std::size_t>(std::find(methods.begin(), methods.end(), id) - methods.begin());
+  if (which == methods.size()) return d;
   std::vector<const std::vector<double>*> series;
   std::size_t slots = 0;
   for (const OutageResult* o : outages) {
-    if (!is_scored(*o, methods)) continue;
-    const MethodOutageMetrics* mm = metrics_of(*o, m);
+    const std::vector<const MethodOutageMetrics*> scored = scored_metrics(*o, methods);
+    if (scored.empty()) continue;
+    const MethodOutageMetrics* mm = scored[which];
     series.push_back(&mm->error_1hz_m);
     slots = std::max(slots, mm->error_1hz_m.size());
   }

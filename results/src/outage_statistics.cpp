@@ -1,81 +1,150 @@
 #include "sumonav/results/outage_statistics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 
 #include "sumonav/core/errors.hpp"
 
 namespace sumonav::results {
 
-const char* method_key(Method m) noexcept { return m == Method::kf ? "kf" : "kf_pci"; }
+namespace {
 
-const char* method_label(Method m) noexcept { return m == Method::kf ? "KF" : "KF-PCI"; }
+// Words a method id cannot be: "truth" names the truth tracks, and the others are keys that
+// summary.json puts beside the per-method keys in one object.
+constexpr std::array<std::string_view, 6> kReservedIds = {"truth", "id", "run", "runs", "vehicle", "outages"};
 
-MethodsRun methods_run(const RunResults& run) {
-  MethodsRun out;
-  for (const std::string& name : run.methods) {
-    bool* flag = nullptr;
-    if (name == "kf") flag = &out.kf;
-    if (name == "kf_pci") flag = &out.kf_pci;
-    if (flag == nullptr) {
-      throw DataError("RunResults.methods", "unknown method '" + name + "' (expected kf or kf_pci)");
-    }
-    if (*flag) throw DataError("RunResults.methods", "method '" + name + "' is listed twice");
-    *flag = true;
-  }
-  return out;
+bool is_word_char(char c) noexcept { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'); }
+
+std::string outage_place(const OutageResult& o) {
+  return "outage " + std::to_string(o.id) + " of vehicle '" + o.vehicle + "' (scheme '" + o.scheme + "')";
 }
 
-const MethodOutageMetrics* metrics_of(const OutageResult& outage, Method m) noexcept {
-  const std::optional<MethodOutageMetrics>& slot = m == Method::kf ? outage.kf : outage.kf_pci;
-  return slot ? &*slot : nullptr;
+std::ptrdiff_t position_of(const std::vector<std::string>& methods, const std::string& id) {
+  return std::find(methods.begin(), methods.end(), id) - methods.begin();
+}
+
+// An outage's metrics must name methods the run lists, each once, in the run's order, so that
+// every writer can take them as they come.
+void check_outage_methods(const OutageResult& o, const std::vector<std::string>& methods) {
+  std::ptrdiff_t previous = -1;
+  for (const MethodOutageMetrics& m : o.methods) {
+    const std::ptrdiff_t at = position_of(methods, m.method);
+    if (at == static_cast<std::ptrdiff_t>(methods.size())) {
+      throw DataError(outage_place(o), "carries metrics of method '" + m.method +
+                                           "', which RunResults.methods does not list");
+    }
+    if (at == previous) throw DataError(outage_place(o), "carries metrics of method '" + m.method + "' twice");
+    if (at < previous) {
+      throw DataError(outage_place(o), "carries metrics of method '" + m.method +
+                                           "' out of RunResults.methods order");
+    }
+    previous = at;
+  }
+}
+
+}  // namespace
+
+bool is_method_id(std::string_view id) noexcept {
+  if (id.empty() || id.front() == '-' || id.back() == '-') return false;
+  if (std::find(kReservedIds.begin(), kReservedIds.end(), id) != kReservedIds.end()) return false;
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    if (id[i] == '-' ? id[i - 1] == '-' : !is_word_char(id[i])) return false;
+  }
+  return true;
+}
+
+std::string method_label(std::string_view id) {
+  std::string label(id);
+  for (char& c : label) {
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  }
+  return label;
+}
+
+std::vector<std::string> methods_run(const RunResults& run) {
+  if (run.methods.empty()) throw DataError("RunResults.methods", "no method is listed");
+  for (std::size_t i = 0; i < run.methods.size(); ++i) {
+    const std::string& id = run.methods[i];
+    if (!is_method_id(id)) {
+      throw DataError("RunResults.methods", "'" + id +
+                                                "' is not a method id (lower-case words of letters and digits joined "
+                                                "by '-', e.g. kf-pci; not truth, id, run, runs, vehicle or outages)");
+    }
+    if (position_of(run.methods, id) != static_cast<std::ptrdiff_t>(i)) {
+      throw DataError("RunResults.methods", "method '" + id + "' is listed twice");
+    }
+  }
+  return run.methods;
+}
+
+std::vector<std::string> compared_methods(const std::vector<std::string>& methods) {
+  std::vector<std::string> out;
+  for (const std::string& id : methods) {
+    if (id != kBaselineMethod) out.push_back(id);
+  }
+  return out;
 }
 
 bool has_statistics(const MethodOutageMetrics* metrics) noexcept {
   return metrics != nullptr && metrics->samples > 0 && std::isfinite(metrics->rms_2d_m);
 }
 
-bool is_scored(const OutageResult& outage, const MethodsRun& methods) noexcept {
-  if (!methods.kf && !methods.kf_pci) return false;
-  for (const Method m : kMethods) {
-    if (methods.has(m) && !has_statistics(metrics_of(outage, m))) return false;
+bool is_scored(const OutageResult& outage, const std::vector<std::string>& methods) noexcept {
+  if (methods.empty()) return false;
+  return std::all_of(methods.begin(), methods.end(),
+                     [&](const std::string& id) { return has_statistics(outage.metrics(id)); });
+}
+
+std::vector<const MethodOutageMetrics*> scored_metrics(const OutageResult& outage,
+                                                       const std::vector<std::string>& methods) {
+  std::vector<const MethodOutageMetrics*> out;
+  if (!is_scored(outage, methods)) return out;
+  for (const std::string& id : methods) out.push_back(outage.metrics(id));
+  return out;
+}
+
+double improvement_pct(double baseline_m, double other_m) noexcept {
+  if (!std::isfinite(baseline_m) || !std::isfinite(other_m) || !(baseline_m > 0.0)) return std::nan("");
+  return 100.0 * (baseline_m - other_m) / baseline_m;
+}
+
+const MethodAverage* GroupAverage::method(std::string_view id) const noexcept {
+  for (const MethodAverage& m : methods) {
+    if (m.method == id) return &m;
   }
-  return true;
+  return nullptr;
 }
 
-double improvement_pct(double kf_m, double kf_pci_m) noexcept {
-  if (!std::isfinite(kf_m) || !std::isfinite(kf_pci_m) || !(kf_m > 0.0)) return std::nan("");
-  return 100.0 * (kf_m - kf_pci_m) / kf_m;
-}
-
-GroupAverage average_outages(const std::vector<const OutageResult*>& outages, const MethodsRun& methods) {
+GroupAverage average_outages(const std::vector<const OutageResult*>& outages, const std::vector<std::string>& methods) {
   GroupAverage avg;
   avg.outages = static_cast<int>(outages.size());
-  double sum_kf = 0.0;
-  double sum_kf_pci = 0.0;
+  std::vector<double> sums(methods.size(), 0.0);
   for (const OutageResult* o : outages) {
-    if (!is_scored(*o, methods)) continue;
+    const std::vector<const MethodOutageMetrics*> scored = scored_metrics(*o, methods);
+    if (scored.empty()) continue;
     ++avg.outages_scored;
-    if (methods.kf) sum_kf += o->kf->rms_2d_m;
-    if (methods.kf_pci) sum_kf_pci += o->kf_pci->rms_2d_m;
+    for (std::size_t k = 0; k < methods.size(); ++k) sums[k] += scored[k]->rms_2d_m;
   }
-  if (avg.outages_scored > 0) {
-    const double n = static_cast<double>(avg.outages_scored);
-    if (methods.kf) avg.kf_rms_2d_m = sum_kf / n;
-    if (methods.kf_pci) avg.kf_pci_rms_2d_m = sum_kf_pci / n;
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    MethodAverage m;
+    m.method = methods[k];
+    if (avg.outages_scored > 0) m.rms_2d_m = sums[k] / static_cast<double>(avg.outages_scored);
+    avg.methods.push_back(std::move(m));
   }
-  avg.improvement_pct = improvement_pct(avg.kf_rms_2d_m, avg.kf_pci_rms_2d_m);
+  const MethodAverage* baseline = avg.method(kBaselineMethod);
+  for (MethodAverage& m : avg.methods) {
+    if (baseline != nullptr && m.method != kBaselineMethod) {
+      m.improvement_pct = improvement_pct(baseline->rms_2d_m, m.rms_2d_m);
+    }
+  }
   return avg;
 }
 
 namespace {
 
-std::string outage_place(const OutageResult& o) {
-  return "outage " + std::to_string(o.id) + " of vehicle '" + o.vehicle + "' (scheme '" + o.scheme + "')";
-}
-
 SchemeStatistics statistics_of(const std::string& scheme, std::vector<const OutageResult*> outages,
-                               const MethodsRun& methods) {
+                               const std::vector<std::string>& methods) {
   SchemeStatistics s;
   s.scheme = scheme;
   s.outages = std::move(outages);
@@ -103,33 +172,29 @@ SchemeStatistics statistics_of(const std::string& scheme, std::vector<const Outa
   return s;
 }
 
+void check_schemes(const std::vector<std::string>& schemes) {
+  for (std::size_t i = 0; i < schemes.size(); ++i) {
+    if (schemes[i].empty()) throw DataError("RunResults.schemes", "empty scheme name");
+    if (position_of(schemes, schemes[i]) != static_cast<std::ptrdiff_t>(i)) {
+      throw DataError("RunResults.schemes", "scheme '" + schemes[i] + "' is listed twice");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<SchemeStatistics> scheme_statistics(const RunResults& run) {
-  const MethodsRun methods = methods_run(run);
+  const std::vector<std::string> methods = methods_run(run);
+  check_schemes(run.schemes);
   std::vector<std::vector<const OutageResult*>> members(run.schemes.size());
-  for (std::size_t i = 0; i < run.schemes.size(); ++i) {
-    if (run.schemes[i].empty()) throw DataError("RunResults.schemes", "empty scheme name");
-    if (std::find(run.schemes.begin(), run.schemes.begin() + static_cast<std::ptrdiff_t>(i), run.schemes[i]) !=
-        run.schemes.begin() + static_cast<std::ptrdiff_t>(i)) {
-      throw DataError("RunResults.schemes", "scheme '" + run.schemes[i] + "' is listed twice");
-    }
-  }
   for (const OutageResult& o : run.outages) {
-    const auto it = std::find(run.schemes.begin(), run.schemes.end(), o.scheme);
-    if (it == run.schemes.end()) {
+    const std::size_t scheme = static_cast<std::size_t>(position_of(run.schemes, o.scheme));
+    if (scheme == run.schemes.size()) {
       throw DataError(outage_place(o), "scheme '" + o.scheme + "' is not in RunResults.schemes");
     }
-    if (!std::isfinite(o.duration_s)) {
-      throw DataError(outage_place(o), "duration_s is not finite");
-    }
-    for (const Method m : kMethods) {
-      if (!methods.has(m) && metrics_of(o, m) != nullptr) {
-        throw DataError(outage_place(o), std::string("carries ") + method_key(m) +
-                                             " metrics but RunResults.methods does not list " + method_key(m));
-      }
-    }
-    members[static_cast<std::size_t>(it - run.schemes.begin())].push_back(&o);
+    if (!std::isfinite(o.duration_s)) throw DataError(outage_place(o), "duration_s is not finite");
+    check_outage_methods(o, methods);
+    members[scheme].push_back(&o);
   }
   std::vector<SchemeStatistics> out;
   out.reserve(run.schemes.size());

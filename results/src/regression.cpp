@@ -19,7 +19,7 @@ namespace sumonav::results {
 namespace {
 
 constexpr const char* kFormat = "sumonav-baseline";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 using KeyTuple = std::tuple<int, std::string, std::string, int, int, std::string>;
 
@@ -225,6 +225,62 @@ class Rows {
   const Tolerance& t_;
 };
 
+// A {method id: number or null} object; nlohmann::json iterates it by key, so by id.
+std::vector<std::pair<std::string, double>> method_numbers(const Fields& f, const char* field,
+                                                           const std::string& place) {
+  const nlohmann::json& j = f.get(field);
+  const std::string name = place + "." + field;
+  if (!j.is_object()) throw DataError(f.where(), name + ": must be an object keyed by method id, got " + j.dump());
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& [id, v] : j.items()) {
+    if (!is_method_id(id)) throw DataError(f.where(), name + ": '" + id + "' is not a method id");
+    if (!v.is_null() && !v.is_number()) {
+      throw DataError(f.where(), name + "." + id + ": must be a number or null, got " + v.dump());
+    }
+    out.emplace_back(id, v.is_null() ? std::nan("") : v.get<double>());
+  }
+  return out;
+}
+
+// An average's rms_2d_m per method and improvement_pct per method but the baseline.
+std::vector<MethodAverage> method_averages(const Fields& f, const std::string& place) {
+  std::vector<MethodAverage> out;
+  for (const auto& [id, rms] : method_numbers(f, "rms_2d_m", place)) out.push_back({id, rms, std::nan("")});
+  const std::vector<std::pair<std::string, double>> improvements = method_numbers(f, "improvement_pct", place);
+  std::size_t matched = 0;
+  for (MethodAverage& m : out) {
+    if (m.method == kBaselineMethod) continue;
+    const auto it = std::find_if(improvements.begin(), improvements.end(),
+                                 [&](const auto& p) { return p.first == m.method; });
+    if (it == improvements.end()) throw DataError(f.where(), place + ".improvement_pct." + m.method + ": missing");
+    m.improvement_pct = it->second;
+    ++matched;
+  }
+  if (matched != improvements.size()) {
+    throw DataError(f.where(), place + ".improvement_pct: holds a method that is the baseline (" +
+                                   std::string(kBaselineMethod) + ") or not in rms_2d_m");
+  }
+  return out;
+}
+
+// Each method's averages under "<scheme>/average/<method>", methods by id.
+void compare_method_averages(Rows& rows, const std::string& key, const SchemeAverages& baseline,
+                             const SchemeAverages& current) {
+  std::map<std::string, std::pair<const MethodAverage*, const MethodAverage*>> methods;
+  for (const MethodAverage& m : baseline.methods) methods[m.method].first = &m;
+  for (const MethodAverage& m : current.methods) methods[m.method].second = &m;
+  for (const auto& [id, pair] : methods) {
+    const auto& [b, cur] = pair;
+    const std::string method_key = key + "/" + id;
+    if (b == nullptr || cur == nullptr) {
+      rows.absent(method_key, cur == nullptr);
+      continue;
+    }
+    rows.value(method_key, "rms_2d_m", b->rms_2d_m, cur->rms_2d_m);
+    if (id != kBaselineMethod) rows.value(method_key, "improvement_pct", b->improvement_pct, cur->improvement_pct);
+  }
+}
+
 void check_tolerance(double v, const char* name) {
   if (!std::isfinite(v) || v < 0.0) {
     throw ConfigError(name, "must be a finite number >= 0, got " + std::to_string(v));
@@ -267,40 +323,30 @@ std::vector<SchemeAverages> scheme_averages(const std::vector<OutageMetric>& met
   using OutageKey = std::tuple<int, std::string, int, int>;
   struct SchemeOutages {
     std::map<OutageKey, OutageResult> outages;
-    MethodsRun methods;
+    std::set<std::string> methods;
   };
   std::map<std::string, SchemeOutages> schemes;
   for (const OutageMetric& m : metrics) {
+    if (!is_method_id(m.key.method)) {
+      throw DataError(key_text(m.key), "'" + m.key.method + "' is not a method id");
+    }
     SchemeOutages& s = schemes[m.key.scheme];
     OutageResult& o = s.outages[OutageKey{m.key.run, m.key.vehicle, m.key.outage, m.key.visible_sats}];
     MethodOutageMetrics stats;
+    stats.method = m.key.method;
     stats.rms_2d_m = m.rms_2d_m;
     stats.max_2d_m = m.max_2d_m;
     stats.end_2d_m = m.end_2d_m;
     stats.samples = m.samples > INT32_MAX ? INT32_MAX : static_cast<int>(m.samples);
-    if (m.key.method == method_key(Method::kf)) {
-      o.kf = stats;
-      s.methods.kf = true;
-    } else if (m.key.method == method_key(Method::kf_pci)) {
-      o.kf_pci = stats;
-      s.methods.kf_pci = true;
-    } else {
-      throw DataError(key_text(m.key), "unknown method '" + m.key.method + "' (expected kf or kf_pci)");
-    }
+    o.methods.push_back(std::move(stats));
+    s.methods.insert(m.key.method);
   }
   std::vector<SchemeAverages> out;
   for (const auto& [scheme, s] : schemes) {
     std::vector<const OutageResult*> group;
     for (const auto& [key, o] : s.outages) group.push_back(&o);
-    const GroupAverage g = average_outages(group, s.methods);
-    SchemeAverages a;
-    a.scheme = scheme;
-    a.outages = g.outages;
-    a.outages_scored = g.outages_scored;
-    a.kf_rms_2d_m = g.kf_rms_2d_m;
-    a.kf_pci_rms_2d_m = g.kf_pci_rms_2d_m;
-    a.improvement_pct = g.improvement_pct;
-    out.push_back(a);
+    const GroupAverage g = average_outages(group, std::vector<std::string>(s.methods.begin(), s.methods.end()));
+    out.push_back({scheme, g.outages, g.outages_scored, g.methods});
   }
   return out;
 }
@@ -350,9 +396,12 @@ std::string baseline_json(const Baseline& b) {
     r["scheme"] = a.scheme;
     r["outages"] = a.outages;
     r["outages_scored"] = a.outages_scored;
-    r["kf_rms_2d_m"] = number_or_null(a.kf_rms_2d_m);
-    r["kf_pci_rms_2d_m"] = number_or_null(a.kf_pci_rms_2d_m);
-    r["improvement_pct"] = number_or_null(a.improvement_pct);
+    r["rms_2d_m"] = nlohmann::ordered_json::object();
+    r["improvement_pct"] = nlohmann::ordered_json::object();
+    for (const MethodAverage& m : a.methods) {
+      r["rms_2d_m"][m.method] = number_or_null(m.rms_2d_m);
+      if (m.method != kBaselineMethod) r["improvement_pct"][m.method] = number_or_null(m.improvement_pct);
+    }
     j["averages"].push_back(std::move(r));
   }
   return j.dump(2) + "\n";
@@ -371,6 +420,10 @@ Baseline parse_baseline(const std::string& text, const std::string& where) {
     throw DataError(where, "format: expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
   }
   const long long version = top.integer("version", 0, INT32_MAX);
+  if (version == 1) {
+    throw DataError(where, "version 1 was written before method ids (\"kf_pci\" is now \"kf-pci\" and the averages "
+                           "are keyed by method): regenerate it with sumonav regress --update");
+  }
   if (version != kVersion) {
     throw DataError(where, "version " + std::to_string(version) + " is not supported (this program reads version " +
                                std::to_string(kVersion) + ")");
@@ -407,15 +460,14 @@ Baseline parse_baseline(const std::string& text, const std::string& where) {
   if (!averages.is_array()) throw DataError(where, "averages: must be an array");
   std::set<std::string> schemes;
   for (std::size_t i = 0; i < averages.size(); ++i) {
-    const Fields f(averages[i], where, "averages[" + std::to_string(i) + "]",
-                   {"scheme", "outages", "outages_scored", "kf_rms_2d_m", "kf_pci_rms_2d_m", "improvement_pct"});
+    const std::string place = "averages[" + std::to_string(i) + "]";
+    const Fields f(averages[i], where, place,
+                   {"scheme", "outages", "outages_scored", "rms_2d_m", "improvement_pct"});
     SchemeAverages a;
     a.scheme = f.text("scheme");
     a.outages = f.integer("outages", 0, INT64_MAX);
     a.outages_scored = f.integer("outages_scored", 0, INT64_MAX);
-    a.kf_rms_2d_m = f.real("kf_rms_2d_m");
-    a.kf_pci_rms_2d_m = f.real("kf_pci_rms_2d_m");
-    a.improvement_pct = f.real("improvement_pct");
+    a.methods = method_averages(f, place);
     if (!schemes.insert(a.scheme).second) {
       throw DataError(where, "averages[" + std::to_string(i) + "]: scheme '" + a.scheme + "' listed twice");
     }
@@ -473,9 +525,7 @@ Comparison compare_baselines(const Baseline& baseline, const Baseline& current, 
     }
     rows.exact(key, "outages", b->outages, cur->outages);
     rows.exact(key, "outages_scored", b->outages_scored, cur->outages_scored);
-    rows.value(key, "kf_rms_2d_m", b->kf_rms_2d_m, cur->kf_rms_2d_m);
-    rows.value(key, "kf_pci_rms_2d_m", b->kf_pci_rms_2d_m, cur->kf_pci_rms_2d_m);
-    rows.value(key, "improvement_pct", b->improvement_pct, cur->improvement_pct);
+    compare_method_averages(rows, key, *b, *cur);
   }
   return c;
 }

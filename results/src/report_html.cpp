@@ -1,5 +1,7 @@
 #include "sumonav/results/report_html.hpp"
 
+#include <algorithm>
+
 #include "html_text.hpp"
 #include "report_tables.hpp"
 #include "sumonav/core/errors.hpp"
@@ -44,7 +46,7 @@ std::string scheme_title(const std::string& scheme) {
 }
 
 std::string scheme_section(const RunResults& run, const SchemeStatistics& stats, const nlohmann::json& summary,
-                           const MethodsRun& methods, const ReportOptions& options) {
+                           const std::vector<std::string>& methods, const ReportOptions& options) {
   const nlohmann::json& js = summary.at("schemes").at(stats.scheme);
   std::string s = "<section class=\"scheme\" id=\"scheme-" + html::id_token(stats.scheme) + "\"><h2>" +
                   html::escape(scheme_title(stats.scheme)) + "</h2>\n";
@@ -70,10 +72,24 @@ std::string scheme_section(const RunResults& run, const SchemeStatistics& stats,
   return s;
 }
 
+// " The improvement is 100 (KF - KF-PCI) / KF ...", naming the method compared with the
+// baseline, or standing for each of several; "" when none is.
+std::string improvement_note(const std::vector<std::string>& methods) {
+  const std::vector<std::string> compared = compared_methods(methods);
+  if (compared.empty() || std::find(methods.begin(), methods.end(), kBaselineMethod) == methods.end()) return "";
+  const std::string kf = method_label(kBaselineMethod);
+  const bool one = compared.size() == 1;
+  const std::string other = one ? method_label(compared.front()) : "M";
+  return std::string(one ? " The improvement is " : " The improvement of each method M other than " + kf + " is ") +
+         "100 (" + kf + " \u2212 " + other + ") / " + kf +
+         " of the two means, paired over the same outages, with Fieller's 95 % interval (a dash: fewer than two "
+         "outages, or an unbounded interval).";
+}
+
 // The distribution over all runs and vehicles, per scheme with scored outages; "" when no
 // scheme has any. For a single run it is the distribution over the fleet.
 std::string monte_carlo_section(const RunResults& run, const std::vector<SchemeStatistics>& stats,
-                                const nlohmann::json& summary, const MethodsRun& methods) {
+                                const nlohmann::json& summary, const std::vector<std::string>& methods) {
   std::string body;
   for (const SchemeStatistics& st : stats) {
     const nlohmann::json& mc = summary.at("schemes").at(st.scheme).at("monte_carlo");
@@ -92,17 +108,17 @@ std::string monte_carlo_section(const RunResults& run, const std::vector<SchemeS
   return "<section id=\"monte-carlo\"><h2>Monte Carlo statistics</h2>\n<p class=\"note\">Per-outage RMS 2D errors "
          "over " + html::escape(over) +
          ", counting the outages scored by every method. Mean with its 95 % Student-t interval; median and 95th "
-         "percentile by linear interpolation between order statistics (type 7); SD with divisor n \u2212 1. The "
-         "improvement is 100 (KF \u2212 KF-PCI) / KF of the two means, paired over the same outages, with "
-         "Fieller's 95 % interval (a dash: fewer than two outages, or an unbounded interval). Outages are treated "
-         "as independent; those of one vehicle in one run share its sensor errors (docs/monte-carlo.md).</p>\n" +
+         "percentile by linear interpolation between order statistics (type 7); SD with divisor n \u2212 1." +
+         improvement_note(methods) +
+         " Outages are treated as independent; those of one vehicle in one run share its sensor errors "
+         "(docs/monte-carlo.md).</p>\n" +
          body + "</section>\n";
 }
 
 }  // namespace
 
 std::string report_html(const RunResults& run, const nlohmann::json& summary, const ReportOptions& options) {
-  const MethodsRun methods = methods_run(run);
+  const std::vector<std::string> methods = methods_run(run);
   const std::vector<SchemeStatistics> stats = scheme_statistics(run);
   std::string body;
   try {

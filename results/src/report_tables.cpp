@@ -1,5 +1,6 @@
 #include "report_tables.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
@@ -16,14 +17,24 @@ using nlohmann::json;
 // Traffic seeds listed in the header; a longer list ends with its count.
 constexpr std::size_t kMaxSeedsListed = 12;
 
-double number(const json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
-double number(const json& j, const char* key) { return number(j.at(key)); }
+// The paper's KF-PCI, whose numbers its Tables 2 and 3 give beside the KF's.
+constexpr const char* kPaperMethod = "kf-pci";
 
-std::vector<Method> shown(const MethodsRun& methods) {
-  std::vector<Method> out;
-  for (const Method m : kMethods) {
-    if (methods.has(m)) out.push_back(m);
-  }
+double number(const json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
+double number(const json& j, const std::string& key) { return number(j.at(key)); }
+// A per-method value of `j`, NaN when the method has none (it did not run).
+double method_number(const json& j, const std::string& id) { return j.contains(id) ? number(j.at(id)) : std::nan(""); }
+
+// The methods with improvement columns: all but the baseline, when the baseline ran (the
+// improvements are null otherwise).
+std::vector<std::string> improved(const std::vector<std::string>& methods) {
+  const bool baseline = std::find(methods.begin(), methods.end(), kBaselineMethod) != methods.end();
+  return baseline ? compared_methods(methods) : std::vector<std::string>{};
+}
+
+std::vector<std::string> labels(const std::vector<std::string>& methods) {
+  std::vector<std::string> out;
+  for (const std::string& id : methods) out.push_back(method_label(id));
   return out;
 }
 
@@ -35,10 +46,9 @@ std::string th(const std::string& content, const std::string& attrs = "") {
   return "<th" + (attrs.empty() ? "" : " " + attrs) + ">" + content + "</th>";
 }
 
-// The RMS of `method` in an outage object, NaN when absent or null.
-double outage_rms(const json& o, Method m) {
-  const char* key = method_key(m);
-  return o.contains(key) ? number(o.at(key), "rms_2d_m") : std::nan("");
+// The RMS of method `id` in an outage object, NaN when absent or null.
+double outage_rms(const json& o, const std::string& id) {
+  return o.contains(id) ? number(o.at(id), "rms_2d_m") : std::nan("");
 }
 
 std::string sats(int n) { return std::to_string(n); }
@@ -49,39 +59,50 @@ std::string durations_text(const json& list) {
   return s.empty() ? std::string("\u2014") : s;
 }
 
-// The two header rows of a table whose method columns come in groups: `lead` single columns,
-// then each titled group with one column per method, then `tail` single columns.
-std::string method_header(const std::vector<std::string>& lead, const std::vector<std::string>& groups,
-                          const std::vector<std::string>& tail, const MethodsRun& methods) {
-  const std::vector<Method> ms = shown(methods);
+// A titled group of header columns, one per label.
+struct ColumnGroup {
+  std::string title;
+  std::vector<std::string> columns;
+};
+
+// The two header rows of a table whose columns come in groups: `lead` single columns, then
+// each group (left out when it has no column).
+std::string grouped_header(const std::vector<std::string>& lead, const std::vector<ColumnGroup>& groups) {
   std::string row1 = "<tr>", row2 = "<tr>";
   for (const std::string& l : lead) row1 += th(l, "rowspan=\"2\"");
-  for (const std::string& g : groups) {
-    if (ms.empty()) continue;
-    row1 += th(g, "colspan=\"" + std::to_string(ms.size()) + "\"");
-    for (const Method m : ms) row2 += th(method_label(m));
+  for (const ColumnGroup& g : groups) {
+    if (g.columns.empty()) continue;
+    row1 += th(g.title, "colspan=\"" + std::to_string(g.columns.size()) + "\"");
+    for (const std::string& c : g.columns) row2 += th(c);
   }
-  for (const std::string& t : tail) row1 += th(t, "rowspan=\"2\"");
   return "<thead>" + row1 + "</tr>" + row2 + "</tr></thead>";
 }
 
-std::string improvement_cells(double pct, const MethodsRun& methods) {
-  return methods.both() ? td(html::cell(pct, 2)) : std::string();
+// Each titled group with a column per method, then the improvement of each compared method.
+std::string method_header(const std::vector<std::string>& lead, const std::vector<std::string>& titles,
+                          const std::vector<std::string>& methods) {
+  std::vector<ColumnGroup> groups;
+  for (const std::string& t : titles) groups.push_back({t, labels(methods)});
+  groups.push_back({"Improvement (%)", labels(improved(methods))});
+  return grouped_header(lead, groups);
 }
 
-std::vector<std::string> improvement_title(const MethodsRun& methods) {
-  return methods.both() ? std::vector<std::string>{"Improvement (%)"} : std::vector<std::string>{};
+// A cell per compared method from `pct`, summary.json's improvement_pct object.
+std::string improvement_cells(const json& pct, const std::vector<std::string>& methods) {
+  std::string s;
+  for (const std::string& id : improved(methods)) s += td(html::cell(method_number(pct, id), 2));
+  return s;
 }
 
-std::string averages_rows(const json& groups, const char* key, bool sats_key, const MethodsRun& methods) {
+std::string averages_rows(const json& groups, const char* key, bool sats_key, const std::vector<std::string>& methods) {
   std::string s;
   for (const json& g : groups) {
     s += "<tr>";
     s += sats_key ? td(sats(g.at(key).get<int>())) + td(durations_text(g.at("durations_s")))
                   : td(html::trimmed(g.at(key).get<double>(), 2));
     s += td(std::to_string(g.at("outages").get<int>())) + td(std::to_string(g.at("average").at("outages_scored").get<int>()));
-    for (const Method m : shown(methods)) s += td(html::cell(number(g.at("average"), method_key(m)), 2));
-    s += improvement_cells(number(g, "improvement_pct"), methods);
+    for (const std::string& id : methods) s += td(html::cell(number(g.at("average"), id), 2));
+    s += improvement_cells(g.at("improvement_pct"), methods);
     s += "</tr>";
   }
   return s;
@@ -92,10 +113,7 @@ std::string averages_rows(const json& groups, const char* key, bool sats_key, co
 std::string header_section(const json& summary) {
   std::string schemes, methods;
   for (const json& s : summary.at("scheme_order")) schemes += (schemes.empty() ? "" : ", ") + s.get<std::string>();
-  for (const json& m : summary.at("methods")) {
-    const std::string k = m.get<std::string>();
-    methods += (methods.empty() ? "" : ", ") + std::string(k == "kf" ? "KF" : k == "kf_pci" ? "KF-PCI" : k);
-  }
+  for (const json& m : summary.at("methods")) methods += (methods.empty() ? "" : ", ") + method_label(m.get<std::string>());
   const json& vehicles = summary.at("vehicles");
   const int runs = summary.at("runs").get<int>();
   std::set<std::string> vehicle_ids;
@@ -160,14 +178,13 @@ std::string header_section(const json& summary) {
   return s;
 }
 
-std::string outage_table(const json& scheme_summary, const MethodsRun& methods, bool with_run) {
+std::string outage_table(const json& scheme_summary, const std::vector<std::string>& methods, bool with_run) {
   const json& outages = scheme_summary.at("outages");
   std::string s = "<table class=\"data outages\">";
   std::vector<std::string> lead = {"No.", "Vehicle", "Outage", "Start (s)", "Outage Dur. (s)", "Visible sats",
                                    "Placed by", "Mean speed (m/s)"};
   if (with_run) lead.insert(lead.begin() + 1, "Run");
-  s += method_header(lead, {"RMS error in position (m)", "Max error (m)", "End error (m)"}, improvement_title(methods),
-                     methods);
+  s += method_header(lead, {"RMS error in position (m)", "Max error (m)", "End error (m)"}, methods);
   s += "<tbody>";
   std::size_t number_in_table = 0;
   for (const json& o : outages) {
@@ -179,38 +196,36 @@ std::string outage_table(const json& scheme_summary, const MethodsRun& methods, 
          td(html::trimmed(number(o, "duration_s"), 2)) + td(sats(o.at("visible_sats").get<int>())) +
          td_text(o.at("placed_by").get<std::string>()) + td(html::cell(number(o, "mean_speed_mps"), 1));
     for (const char* stat : {"rms_2d_m", "max_2d_m", "end_2d_m"}) {
-      for (const Method m : shown(methods)) {
-        const char* key = method_key(m);
-        s += td(html::cell(o.contains(key) ? number(o.at(key), stat) : std::nan(""), 2));
-      }
+      for (const std::string& id : methods) s += td(html::cell(o.contains(id) ? number(o.at(id), stat) : std::nan(""), 2));
     }
-    s += improvement_cells(improvement_pct(outage_rms(o, Method::kf), outage_rms(o, Method::kf_pci)), methods);
+    for (const std::string& id : improved(methods)) {
+      s += td(html::cell(improvement_pct(outage_rms(o, std::string(kBaselineMethod)), outage_rms(o, id)), 2));
+    }
     s += "</tr>";
   }
   s += "</tbody>";
   const json& avg = scheme_summary.at("average");
   s += "<tfoot><tr><th scope=\"row\" colspan=\"" + std::to_string(lead.size()) + "\">Average over " +
        std::to_string(avg.at("outages_scored").get<int>()) + " scored outages</th>";
-  for (const Method m : shown(methods)) s += td(html::cell(number(avg, method_key(m)), 2));
-  for (std::size_t k = 0; k < 2 * shown(methods).size(); ++k) s += "<td></td>";
-  s += improvement_cells(number(scheme_summary, "improvement_pct"), methods);
+  for (const std::string& id : methods) s += td(html::cell(number(avg, id), 2));
+  for (std::size_t k = 0; k < 2 * methods.size(); ++k) s += "<td></td>";
+  s += improvement_cells(scheme_summary.at("improvement_pct"), methods);
   s += "</tr></tfoot></table>\n";
   return s;
 }
 
-std::string visible_sats_table(const json& scheme_summary, const MethodsRun& methods) {
+std::string visible_sats_table(const json& scheme_summary, const std::vector<std::string>& methods) {
   std::string s = "<table class=\"data by-sats\">";
   s += method_header({"The Number of Visible Satellites", "Outage Dur. (s)", "Outages", "Scored"},
-                     {"Average RMS error in position (m)"}, improvement_title(methods), methods);
+                     {"Average RMS error in position (m)"}, methods);
   s += "<tbody>" + averages_rows(scheme_summary.at("by_visible_sats"), "visible_sats", true, methods);
   s += "</tbody></table>\n";
   return s;
 }
 
-std::string duration_table(const json& scheme_summary, const MethodsRun& methods) {
+std::string duration_table(const json& scheme_summary, const std::vector<std::string>& methods) {
   std::string s = "<table class=\"data by-duration\">";
-  s += method_header({"Outage Dur. (s)", "Outages", "Scored"}, {"Average RMS error in position (m)"},
-                     improvement_title(methods), methods);
+  s += method_header({"Outage Dur. (s)", "Outages", "Scored"}, {"Average RMS error in position (m)"}, methods);
   s += "<tbody>" + averages_rows(scheme_summary.at("by_duration_s"), "duration_s", false, methods);
   s += "</tbody></table>\n";
   return s;
@@ -226,17 +241,17 @@ std::string interval_text(const json& ci, int decimals) {
   return "[" + html::fixed(lo, decimals) + ", " + html::fixed(hi, decimals) + "]";
 }
 
-std::string mc_row(const std::string& label, const json& g, const MethodsRun& methods) {
+std::string mc_row(const std::string& label, const json& g, const std::vector<std::string>& methods) {
   std::string s = "<tr>" + th(html::escape(label), "scope=\"row\"") + td(std::to_string(g.at("outages").get<int>())) +
                   td(std::to_string(g.at("outages_scored").get<int>()));
-  for (const Method m : shown(methods)) {
-    const json& x = g.at(method_key(m));
+  for (const std::string& id : methods) {
+    const json& x = g.at(id);
     s += td(html::cell(number(x, "mean"), 2)) + td(interval_text(x.at("ci95"), 2)) +
          td(html::cell(number(x, "median"), 2)) + td(html::cell(number(x, "p95"), 2)) +
          td(html::cell(number(x, "sd"), 2));
   }
-  if (methods.both()) {
-    const json& imp = g.at("improvement_pct");
+  for (const std::string& id : improved(methods)) {
+    const json& imp = g.at("improvement_pct").at(id);
     s += td(html::cell(number(imp, "value"), 2)) + td(interval_text(imp.at("ci95"), 2));
   }
   return s + "</tr>";
@@ -244,19 +259,17 @@ std::string mc_row(const std::string& label, const json& g, const MethodsRun& me
 
 }  // namespace
 
-std::string monte_carlo_table(const json& monte_carlo, const MethodsRun& methods) {
-  std::string s = "<table class=\"data monte-carlo\"><thead><tr>" + th("Group", "rowspan=\"2\"") +
-                  th("Outages", "rowspan=\"2\"") + th("Scored", "rowspan=\"2\"");
-  std::string row2;
-  for (const Method m : shown(methods)) {
-    s += th(std::string(method_label(m)) + ": RMS 2D error per outage (m)", "colspan=\"5\"");
-    row2 += th("Mean") + th("95 % CI of the mean") + th("Median") + th("95th pct") + th("SD");
+std::string monte_carlo_table(const json& monte_carlo, const std::vector<std::string>& methods) {
+  std::vector<ColumnGroup> groups;
+  for (const std::string& id : methods) {
+    groups.push_back({method_label(id) + ": RMS 2D error per outage (m)",
+                      {"Mean", "95 % CI of the mean", "Median", "95th pct", "SD"}});
   }
-  if (methods.both()) {
-    s += th("Improvement of the mean (%)", "colspan=\"2\"");
-    row2 += th("Value") + th("95 % CI (Fieller)");
+  for (const std::string& id : improved(methods)) {
+    groups.push_back({method_label(id) + ": improvement of the mean (%)", {"Value", "95 % CI (Fieller)"}});
   }
-  s += "</tr><tr>" + row2 + "</tr></thead><tbody>";
+  std::string s = "<table class=\"data monte-carlo\">" + grouped_header({"Group", "Outages", "Scored"}, groups) +
+                  "<tbody>";
   s += mc_row("All", monte_carlo, methods);
   const json& durations = monte_carlo.at("by_duration_s");
   if (durations.size() > 1) {
@@ -273,16 +286,15 @@ std::string monte_carlo_table(const json& monte_carlo, const MethodsRun& methods
   return s;
 }
 
-std::string monte_carlo_runs_table(const json& monte_carlo, const MethodsRun& methods) {
+std::string monte_carlo_runs_table(const json& monte_carlo, const std::vector<std::string>& methods) {
   std::string s = "<table class=\"data monte-carlo-runs\">";
-  s += method_header({"Run", "Outages", "Scored"}, {"Average RMS error in position (m)"}, improvement_title(methods),
-                     methods);
+  s += method_header({"Run", "Outages", "Scored"}, {"Average RMS error in position (m)"}, methods);
   s += "<tbody>";
   for (const json& r : monte_carlo.at("by_run")) {
     s += "<tr>" + td(std::to_string(r.at("run").get<int>())) + td(std::to_string(r.at("outages").get<int>())) +
          td(std::to_string(r.at("average").at("outages_scored").get<int>()));
-    for (const Method m : shown(methods)) s += td(html::cell(number(r.at("average"), method_key(m)), 2));
-    s += improvement_cells(number(r, "improvement_pct"), methods) + "</tr>";
+    for (const std::string& id : methods) s += td(html::cell(number(r.at("average"), id), 2));
+    s += improvement_cells(r.at("improvement_pct"), methods) + "</tr>";
   }
   s += "</tbody></table>\n";
   return s;
@@ -317,15 +329,16 @@ std::string paper_table2(const json& lc2d_summary) {
     const bool ours = i < outages.size();
     s += "<tr>" + td(std::to_string(i + 1)) + td(ours ? html::trimmed(number(outages[i], "duration_s"), 2) : "120") +
          paper_cell(kPaperT2Kf[i]) + paper_cell(kPaperT2KfPci[i]) +
-         td(html::cell(ours ? outage_rms(outages[i], Method::kf) : std::nan(""), 2)) +
-         td(html::cell(ours ? outage_rms(outages[i], Method::kf_pci) : std::nan(""), 2)) + "</tr>";
+         td(html::cell(ours ? outage_rms(outages[i], std::string(kBaselineMethod)) : std::nan(""), 2)) +
+         td(html::cell(ours ? outage_rms(outages[i], kPaperMethod) : std::nan(""), 2)) + "</tr>";
   }
   const json& avg = lc2d_summary.at("average");
   s += "</tbody><tfoot><tr><th scope=\"row\" colspan=\"2\">Average</th>" + paper_cell(kPaperT2AvgKf) +
-       paper_cell(kPaperT2AvgKfPci) + td(html::cell(number(avg, "kf"), 2)) + td(html::cell(number(avg, "kf_pci"), 2)) +
+       paper_cell(kPaperT2AvgKfPci) + td(html::cell(method_number(avg, std::string(kBaselineMethod)), 2)) +
+       td(html::cell(method_number(avg, kPaperMethod), 2)) +
        "</tr><tr><th scope=\"row\" colspan=\"2\">Improvement (%)</th><td class=\"num paper\" colspan=\"2\">" +
        html::fixed(kPaperT2Improvement, 2) + "</td><td class=\"num\" colspan=\"2\">" +
-       html::cell(number(lc2d_summary, "improvement_pct"), 2) + "</td></tr></tfoot></table>\n";
+       html::cell(method_number(lc2d_summary.at("improvement_pct"), kPaperMethod), 2) + "</td></tr></tfoot></table>\n";
   return s;
 }
 
@@ -343,9 +356,9 @@ std::string paper_table3(const json& tc3d_summary) {
     for (const json& g : groups) {
       if (g.at("visible_sats").get<int>() == row.visible) ours = &g;
     }
-    const double kf = ours != nullptr ? number(ours->at("average"), "kf") : std::nan("");
-    const double kf_pci = ours != nullptr ? number(ours->at("average"), "kf_pci") : std::nan("");
-    const double pct = ours != nullptr ? number(*ours, "improvement_pct") : std::nan("");
+    const double kf = ours != nullptr ? method_number(ours->at("average"), std::string(kBaselineMethod)) : std::nan("");
+    const double kf_pci = ours != nullptr ? method_number(ours->at("average"), kPaperMethod) : std::nan("");
+    const double pct = ours != nullptr ? method_number(ours->at("improvement_pct"), kPaperMethod) : std::nan("");
     s += "<tr>" + td(std::to_string(row.visible)) + "<td class=\"num paper\">60</td>" + paper_cell(row.kf) +
          paper_cell(row.kf_pci) + td(html::cell(kf, 2)) + td(html::cell(kf_pci, 2)) + td(html::cell(pct, 2)) + "</tr>";
   }

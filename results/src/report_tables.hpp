@@ -1,10 +1,13 @@
 #pragma once
 // The tables of report.html, read from summary.json's content (run_summary.hpp) so that the
 // report shows exactly the numbers the summary holds. Missing keys surface as nlohmann::json
-// exceptions; report_html() turns them into DataError.
+// exceptions; report_html() turns them into DataError. `methods` are the ids of the methods run
+// (methods_run()): a column per method, labelled method_label(), and, when the baseline ran,
+// an improvement column per other method.
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sumonav/results/outage_statistics.hpp"
 
@@ -19,22 +22,22 @@ std::string header_section(const nlohmann::json& summary);
 /// start, satellites, placement, speed, maximum and end errors and the improvement), ending
 /// with the Average row. Outages are numbered 1.. in the summary's order ("No."); `with_run`
 /// adds a Run column after it.
-std::string outage_table(const nlohmann::json& scheme_summary, const MethodsRun& methods, bool with_run);
+std::string outage_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods, bool with_run);
 
 /// A scheme's `monte_carlo` object as a table: per method the mean with its 95 % interval,
 /// median, 95th percentile and standard deviation of the per-outage RMS errors, and the
-/// improvement with its interval; a row for all outages, then one per duration and one per
+/// improvement of each method over the baseline with its interval; a row for all outages, then one per duration and one per
 /// satellite count when there are several.
-std::string monte_carlo_table(const nlohmann::json& monte_carlo, const MethodsRun& methods);
+std::string monte_carlo_table(const nlohmann::json& monte_carlo, const std::vector<std::string>& methods);
 
 /// The averages of each run (`monte_carlo.by_run`).
-std::string monte_carlo_runs_table(const nlohmann::json& monte_carlo, const MethodsRun& methods);
+std::string monte_carlo_runs_table(const nlohmann::json& monte_carlo, const std::vector<std::string>& methods);
 
 /// The averages per number of visible satellites in the layout of the paper's Table 3.
-std::string visible_sats_table(const nlohmann::json& scheme_summary, const MethodsRun& methods);
+std::string visible_sats_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
 
 /// The averages per outage duration.
-std::string duration_table(const nlohmann::json& scheme_summary, const MethodsRun& methods);
+std::string duration_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
 
 /// The paper's Table 2 (lc2d, eight 120 s outages) beside this run's first eight lc2d outages.
 std::string paper_table2(const nlohmann::json& lc2d_summary);

@@ -128,7 +128,7 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
                           const StudyKeys& study) {
   // Checked before anything touches the disk, so bad results leave no file behind.
   store::check_header(run);
-  const MethodsRun methods = methods_run(run);
+  const std::vector<std::string> methods = methods_run(run);
   scheme_statistics(run);
   const UnitPlan plan = plan_units(run);
 

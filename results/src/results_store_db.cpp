@@ -416,7 +416,6 @@ void check_header(const RunResults& header) {
   RunResults description;
   description.schemes = header.schemes;
   description.methods = header.methods;
-  methods_run(description);
   scheme_statistics(description);
   for (const std::string& s : header.schemes) {
     if (s.find(',') != std::string::npos) throw DataError("RunResults::schemes", "scheme '" + s + "' contains a comma");
@@ -441,9 +440,9 @@ std::vector<std::uint64_t> seeds_in_order_of_use(const std::vector<StoredUnit>& 
 
 // ---------------------------------------------------------------------------------------------
 
-RowWriter::RowWriter(Database& db, const MethodsRun& methods)
+RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
     : db_(db),
-      methods_(methods),
+      methods_(std::move(methods)),
       unit_(db, "INSERT INTO units (run, vehicle, unit_order, status, traffic_seed, reason) VALUES (?,?,?,?,?,?)"),
       vehicle_(db,
                "INSERT INTO vehicles (run, vehicle, start_s, end_s, nav_start_s, gnss_epochs, fixes, "
@@ -502,15 +501,13 @@ void RowWriter::outage(const OutageResult& o) {
   outage_.integer(o.run).text(o.scheme).text(o.vehicle).integer(o.id).real(o.start_s).real(o.duration_s);
   outage_.integer(o.visible_sats).text(o.placed_by).real(o.mean_speed_mps).run();
   const long long row = db_.last_row();
-  for (const Method m : kMethods) {
-    if (!methods_.has(m)) continue;
-    const MethodOutageMetrics* mm = metrics_of(o, m);
-    const MethodOutageMetrics none;
+  const MethodOutageMetrics none;
+  for (const std::string& id : methods_) {
+    const MethodOutageMetrics* mm = o.metrics(id);
     const MethodOutageMetrics& v = mm != nullptr ? *mm : none;
-    const std::string key = method_key(m);
-    metric_.integer(row).integer(o.run).text(key).real(v.rms_2d_m).real(v.max_2d_m).real(v.end_2d_m);
+    metric_.integer(row).integer(o.run).text(id).real(v.rms_2d_m).real(v.max_2d_m).real(v.end_2d_m);
     metric_.integer(v.samples).run();
-    series_.integer(row).text(key).blob(encode_series(v.error_1hz_m)).run();
+    series_.integer(row).text(id).blob(encode_series(v.error_1hz_m)).run();
   }
 }
 
@@ -579,10 +576,27 @@ void load_description(Database& db, Contents& c) {
     }
     if (rows != 1) throw DataError(shown, "table runs has " + std::to_string(rows) + " rows, not 1");
   }
+  try {
+    check_header(c.header);
+  } catch (const DataError& e) {
+    throw DataError(shown + " runs", e.what());
+  }
   {
     Statement st(db, "SELECT key, value FROM study ORDER BY key");
     while (st.next()) c.study[st.text_at(0)] = st.text_at(1);
   }
+}
+
+// SQL returns the metrics by method text; OutageResult::methods goes in the study's order.
+void insert_in_study_order(OutageResult& o, MethodOutageMetrics m, const std::vector<std::string>& methods,
+                           const std::string& where) {
+  const auto rank = [&](const std::string& id) { return std::find(methods.begin(), methods.end(), id) - methods.begin(); };
+  if (rank(m.method) == static_cast<std::ptrdiff_t>(methods.size())) {
+    throw DataError(where, "method '" + m.method + "' is not among the study's methods '" + join(methods) + "'");
+  }
+  const auto after = std::find_if(o.methods.begin(), o.methods.end(),
+                                  [&](const MethodOutageMetrics& x) { return rank(x.method) > rank(m.method); });
+  o.methods.insert(after, std::move(m));
 }
 
 Contents load_in_transaction(Database& db, bool with_units) {
@@ -672,14 +686,10 @@ Contents load_in_transaction(Database& db, bool with_units) {
       u.outages.push_back(std::move(o));
     }
   }
-  const auto metrics_slot = [&](long long row, const std::string& method,
-                                const std::string& where) -> std::optional<MethodOutageMetrics>& {
+  const auto outage_at = [&](long long row, const std::string& where) -> OutageResult& {
     const auto it = outage_of.find(row);
     if (it == outage_of.end()) throw DataError(where, "outage_row " + std::to_string(row) + " has no outages row");
-    OutageResult& o = c.units[it->second.first].outages[it->second.second];
-    if (method == "kf") return o.kf;
-    if (method == "kf_pci") return o.kf_pci;
-    throw DataError(where, "method '" + method + "' is neither 'kf' nor 'kf_pci'");
+    return c.units[it->second.first].outages[it->second.second];
   };
   {
     Statement st(db,
@@ -688,19 +698,23 @@ Contents load_in_transaction(Database& db, bool with_units) {
     while (st.next()) {
       const std::string where = where_row(db, "metrics", st.integer_at(0));
       MethodOutageMetrics m;
+      m.method = st.text_at(1);
       m.rms_2d_m = st.real_at(2);
       m.max_2d_m = st.real_at(3);
       m.end_2d_m = st.real_at(4);
       m.samples = to_int(st.integer_at(5), where, "samples");
-      metrics_slot(st.integer_at(0), st.text_at(1), where) = std::move(m);
+      insert_in_study_order(outage_at(st.integer_at(0), where), std::move(m), c.header.methods, where);
     }
   }
   {
     Statement st(db, "SELECT outage_row, method, error_1hz_m FROM error_series ORDER BY outage_row, method");
     while (st.next()) {
       const std::string where = where_row(db, "error_series", st.integer_at(0));
-      std::optional<MethodOutageMetrics>& m = metrics_slot(st.integer_at(0), st.text_at(1), where);
-      if (!m) throw DataError(where, "error series without a metrics row");
+      const std::string method = st.text_at(1);
+      OutageResult& o = outage_at(st.integer_at(0), where);
+      const auto m = std::find_if(o.methods.begin(), o.methods.end(),
+                                  [&](const MethodOutageMetrics& x) { return x.method == method; });
+      if (m == o.methods.end()) throw DataError(where, "error series of method '" + method + "' without a metrics row");
       m->error_1hz_m = decode_series(st.blob_at(2), where);
     }
   }
@@ -794,7 +808,8 @@ RunResults assemble(const Contents& c) {
 
   const auto scored = [](const StoredUnit& u) {
     return std::any_of(u.outages.begin(), u.outages.end(), [](const OutageResult& o) {
-      return (o.kf && std::isfinite(o.kf->rms_2d_m)) || (o.kf_pci && std::isfinite(o.kf_pci->rms_2d_m));
+      return std::any_of(o.methods.begin(), o.methods.end(),
+                         [](const MethodOutageMetrics& m) { return std::isfinite(m.rms_2d_m); });
     });
   };
   for (const bool need_scored : {true, false}) {

@@ -128,7 +128,8 @@ std::vector<std::uint64_t> seeds_in_order_of_use(const std::vector<StoredUnit>& 
 /// transaction. Statements are prepared once and reused.
 class RowWriter {
  public:
-  RowWriter(Database& db, const MethodsRun& methods);
+  /// `methods`: the ids of the methods run (methods_run()), the metrics rows of each outage.
+  RowWriter(Database& db, std::vector<std::string> methods);
 
   /// The runs row; traffic_seeds NULL when `null_without_seeds` and the header lists none.
   void header(const RunResults& header, const std::string& created_by, bool null_without_seeds);
@@ -143,7 +144,7 @@ class RowWriter {
 
  private:
   Database& db_;
-  MethodsRun methods_;
+  std::vector<std::string> methods_;
   Statement unit_;
   Statement vehicle_;
   Statement outage_;

@@ -52,7 +52,6 @@ struct ResultsStore::Impl {
   std::string path;
   store::Database db;
   RunResults header;
-  MethodsRun methods;
   StudyKeys study;
   std::optional<store::RowWriter> writer;
 
@@ -148,8 +147,7 @@ ResultsStore ResultsStore::open(const std::string& path, const RunResults& heade
     impl->header = c.header;
     impl->study = c.study;
   });
-  impl->methods = methods_run(impl->header);
-  impl->writer.emplace(db, impl->methods);
+  impl->writer.emplace(db, methods_run(impl->header));
   return ResultsStore(std::move(impl));
 }
 

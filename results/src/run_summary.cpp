@@ -25,9 +25,18 @@ json metrics_json(const MethodOutageMetrics* m) {
 }
 
 json average_json(const GroupAverage& a) {
-  return {{"kf", number_or_null(a.kf_rms_2d_m)},
-          {"kf_pci", number_or_null(a.kf_pci_rms_2d_m)},
-          {"outages_scored", a.outages_scored}};
+  json j = {{"outages_scored", a.outages_scored}};
+  for (const MethodAverage& m : a.methods) j[m.method] = number_or_null(m.rms_2d_m);
+  return j;
+}
+
+// Keyed by each method compared with the baseline.
+json improvement_json(const GroupAverage& a) {
+  json j = json::object();
+  for (const MethodAverage& m : a.methods) {
+    if (m.method != kBaselineMethod) j[m.method] = number_or_null(m.improvement_pct);
+  }
+  return j;
 }
 
 json interval_json(double lo, double hi) { return json::array({number_or_null(lo), number_or_null(hi)}); }
@@ -41,16 +50,22 @@ json sample_json(const SampleStatistics& s) {
           {"ci95", interval_json(s.ci95_lo, s.ci95_hi)}};
 }
 
+json paired_json(const PairedImprovement& p) {
+  return {{"value", number_or_null(p.value_pct)},
+          {"se", number_or_null(p.se_pct)},
+          {"ci95", interval_json(p.ci95_lo, p.ci95_hi)}};
+}
+
 // The members shared by the whole-scheme object and every group of `monte_carlo`.
 json mc_group_json(const MonteCarloGroup& g) {
-  return {{"outages", g.outages},
-          {"outages_scored", g.outages_scored},
-          {"kf", sample_json(g.kf)},
-          {"kf_pci", sample_json(g.kf_pci)},
-          {"improvement_pct",
-           {{"value", number_or_null(g.improvement.value_pct)},
-            {"se", number_or_null(g.improvement.se_pct)},
-            {"ci95", interval_json(g.improvement.ci95_lo, g.improvement.ci95_hi)}}}};
+  json j = {{"outages", g.outages}, {"outages_scored", g.outages_scored}};
+  json improvement = json::object();
+  for (const MethodStatistics& m : g.methods) {
+    j[m.method] = sample_json(m.rms_2d_m);
+    if (m.method != kBaselineMethod) improvement[m.method] = paired_json(m.improvement);
+  }
+  j["improvement_pct"] = std::move(improvement);
+  return j;
 }
 
 json monte_carlo_json(const MonteCarloStatistics& mc) {
@@ -73,7 +88,7 @@ json monte_carlo_json(const MonteCarloStatistics& mc) {
     by_run.push_back({{"run", r.run},
                       {"outages", r.average.outages},
                       {"average", average_json(r.average)},
-                      {"improvement_pct", number_or_null(r.average.improvement_pct)}});
+                      {"improvement_pct", improvement_json(r.average)}});
   }
   j["by_duration_s"] = std::move(by_duration);
   j["by_visible_sats"] = std::move(by_sats);
@@ -81,7 +96,7 @@ json monte_carlo_json(const MonteCarloStatistics& mc) {
   return j;
 }
 
-json outage_json(const OutageResult& o, const MethodsRun& methods) {
+json outage_json(const OutageResult& o, const std::vector<std::string>& methods) {
   json j = {{"run", o.run},
             {"id", o.id},
             {"vehicle", o.vehicle},
@@ -90,13 +105,11 @@ json outage_json(const OutageResult& o, const MethodsRun& methods) {
             {"visible_sats", o.visible_sats},
             {"placed_by", o.placed_by},
             {"mean_speed_mps", number_or_null(o.mean_speed_mps)}};
-  for (const Method m : kMethods) {
-    if (methods.has(m)) j[method_key(m)] = metrics_json(metrics_of(o, m));
-  }
+  for (const std::string& id : methods) j[id] = metrics_json(o.metrics(id));
   return j;
 }
 
-json scheme_json(const SchemeStatistics& s, const MonteCarloStatistics& mc, const MethodsRun& methods) {
+json scheme_json(const SchemeStatistics& s, const MonteCarloStatistics& mc, const std::vector<std::string>& methods) {
   json outages = json::array();
   for (const OutageResult* o : s.outages) outages.push_back(outage_json(*o, methods));
   json by_sats = json::array();
@@ -105,18 +118,18 @@ json scheme_json(const SchemeStatistics& s, const MonteCarloStatistics& mc, cons
                        {"outages", g.average.outages},
                        {"durations_s", g.durations_s},
                        {"average", average_json(g.average)},
-                       {"improvement_pct", number_or_null(g.average.improvement_pct)}});
+                       {"improvement_pct", improvement_json(g.average)}});
   }
   json by_duration = json::array();
   for (const DurationGroup& g : s.by_duration_s) {
     by_duration.push_back({{"duration_s", g.duration_s},
                            {"outages", g.average.outages},
                            {"average", average_json(g.average)},
-                           {"improvement_pct", number_or_null(g.average.improvement_pct)}});
+                           {"improvement_pct", improvement_json(g.average)}});
   }
   return {{"outages", std::move(outages)},
           {"average", average_json(s.average)},
-          {"improvement_pct", number_or_null(s.average.improvement_pct)},
+          {"improvement_pct", improvement_json(s.average)},
           {"by_visible_sats", std::move(by_sats)},
           {"by_duration_s", std::move(by_duration)},
           {"monte_carlo", monte_carlo_json(mc)}};
@@ -149,10 +162,16 @@ std::string csv_text(const std::string& s) {
 
 std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
 
+std::string csv_metrics(const MethodOutageMetrics* m) {
+  if (m == nullptr) return ",,,0";
+  return csv_number(m->rms_2d_m) + ',' + csv_number(m->max_2d_m) + ',' + csv_number(m->end_2d_m) + ',' +
+         std::to_string(m->samples);
+}
+
 }  // namespace
 
 nlohmann::json summarize(const RunResults& run) {
-  const MethodsRun methods = methods_run(run);
+  const std::vector<std::string> methods = methods_run(run);
   const std::vector<MonteCarloStatistics> mc = monte_carlo_statistics(run);  // checks the run numbers too
   const std::vector<SchemeStatistics> stats = scheme_statistics(run);
   json vehicles = json::array();
@@ -181,7 +200,7 @@ nlohmann::json summarize(const RunResults& run) {
 }
 
 std::string outages_csv(const RunResults& run) {
-  const MethodsRun methods = methods_run(run);
+  const std::vector<std::string> methods = methods_run(run);
   scheme_statistics(run);  // the same consistency checks as summarize()
   check_run_numbers(run);
   std::string csv =
@@ -191,20 +210,7 @@ std::string outages_csv(const RunResults& run) {
     const std::string head = std::to_string(o.run) + ',' + csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' +
                              std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) +
                              ',' + std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
-    for (const Method m : kMethods) {
-      if (!methods.has(m)) continue;
-      const MethodOutageMetrics* mm = metrics_of(o, m);
-      csv += head;
-      csv += method_key(m);
-      csv += ',';
-      if (mm != nullptr) {
-        csv += csv_number(mm->rms_2d_m) + ',' + csv_number(mm->max_2d_m) + ',' + csv_number(mm->end_2d_m) + ',' +
-               std::to_string(mm->samples);
-      } else {
-        csv += ",,,0";
-      }
-      csv += '\n';
-    }
+    for (const std::string& id : methods) csv += head + id + ',' + csv_metrics(o.metrics(id)) + '\n';
   }
   return csv;
 }

@@ -1,7 +1,6 @@
 // Figures (b)-(d): error against time into each outage, and the bar charts.
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "html_text.hpp"
@@ -14,37 +13,49 @@ namespace {
 
 std::string num(double v) { return html::trimmed(v, 1); }
 
-const char* method_color(Method m) { return m == Method::kf ? kColorKf : kColorKfPci; }
-
-std::vector<LegendEntry> method_legend(const MethodsRun& methods) {
-  std::vector<LegendEntry> entries;
-  for (const Method m : kMethods) {
-    if (methods.has(m)) entries.push_back({method_label(m), method_color(m), false});
-  }
-  return entries;
-}
-
 std::string sats_text(int n) { return std::to_string(n) + (n == 1 ? " sat" : " sats"); }
 
-bool has_series(const OutageResult& o, const MethodsRun& methods) {
-  for (const Method m : kMethods) {
-    const MethodOutageMetrics* mm = metrics_of(o, m);
-    if (methods.has(m) && mm != nullptr && std::any_of(mm->error_1hz_m.begin(), mm->error_1hz_m.end(),
-                                                       [](double e) { return std::isfinite(e); })) {
-      return true;
-    }
-  }
-  return false;
+bool has_series(const OutageResult& o, const std::vector<std::string>& methods) {
+  return std::any_of(methods.begin(), methods.end(), [&](const std::string& id) {
+    const MethodOutageMetrics* mm = o.metrics(id);
+    return mm != nullptr &&
+           std::any_of(mm->error_1hz_m.begin(), mm->error_1hz_m.end(), [](double e) { return std::isfinite(e); });
+  });
 }
 
-std::string error_panel(const OutageResult& o, std::size_t number, const MethodsRun& methods, double x0, double y0,
-                        double w, double h) {
+// One method's 1 Hz errors as a line, broken at a missing second (NaN) rather than bridged.
+std::string error_line(const std::vector<double>& errors, const LinearScale& xs, const LinearScale& ys,
+                       const MethodStyle& style) {
+  std::string s;
+  std::vector<std::pair<double, double>> run;
+  const auto flush = [&] {
+    if (run.size() >= 2) {
+      s += polyline(run, style.stroke("1.6"));
+    } else if (run.size() == 1) {
+      s += "<circle cx=\"" + num(run[0].first) + "\" cy=\"" + num(run[0].second) + "\" r=\"2\" fill=\"" + style.color +
+           "\"/>";
+    }
+    run.clear();
+  };
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (std::isfinite(errors[i])) {
+      run.emplace_back(xs(static_cast<double>(i)), ys(errors[i]));
+    } else {
+      flush();
+    }
+  }
+  flush();
+  return s;
+}
+
+std::string error_panel(const OutageResult& o, std::size_t number, const std::vector<std::string>& methods, double x0,
+                        double y0, double w, double h) {
   const PlotArea area{x0 + 52, y0 + 22, w - 62, h - 62};
   double t_max = std::isfinite(o.duration_s) ? o.duration_s : 0.0;
   double e_max = 0.0;
-  for (const Method m : kMethods) {
-    const MethodOutageMetrics* mm = metrics_of(o, m);
-    if (!methods.has(m) || mm == nullptr) continue;
+  for (const std::string& id : methods) {
+    const MethodOutageMetrics* mm = o.metrics(id);
+    if (mm == nullptr) continue;
     t_max = std::max(t_max, static_cast<double>(mm->error_1hz_m.size()) - 1.0);
     for (const double e : mm->error_1hz_m) {
       if (std::isfinite(e)) e_max = std::max(e_max, e);
@@ -61,29 +72,9 @@ std::string error_panel(const OutageResult& o, std::size_t number, const Methods
             "class=\"panel-title\"");
   s += axes(area, xs, nice_ticks(0.0, t_max, 5), ys, nice_ticks(0.0, y_top, 4), "time into outage (s)",
             "2D error (m)");
-  for (const Method m : kMethods) {
-    const MethodOutageMetrics* mm = metrics_of(o, m);
-    if (!methods.has(m) || mm == nullptr) continue;
-    // A missing second (NaN) breaks the line rather than bridging it.
-    std::vector<std::pair<double, double>> run;
-    const auto flush = [&] {
-      if (run.size() >= 2) {
-        s += polyline(run, std::string("stroke=\"") + method_color(m) + "\" stroke-width=\"1.6\"");
-      } else if (run.size() == 1) {
-        s += "<circle cx=\"" + num(run[0].first) + "\" cy=\"" + num(run[0].second) + "\" r=\"2\" fill=\"" +
-             method_color(m) + "\"/>";
-      }
-      run.clear();
-    };
-    for (std::size_t i = 0; i < mm->error_1hz_m.size(); ++i) {
-      const double e = mm->error_1hz_m[i];
-      if (std::isfinite(e)) {
-        run.emplace_back(xs(static_cast<double>(i)), ys(e));
-      } else {
-        flush();
-      }
-    }
-    flush();
+  for (const std::string& id : methods) {
+    const MethodOutageMetrics* mm = o.metrics(id);
+    if (mm != nullptr) s += error_line(mm->error_1hz_m, xs, ys, method_style(methods, id));
   }
   s += "</g>";
   return s;
@@ -93,15 +84,18 @@ std::string error_panel(const OutageResult& o, std::size_t number, const Methods
 struct BarGroup {
   std::string label;
   std::string tooltip;
-  std::array<double, 2> values{std::nan(""), std::nan("")};  // indexed like kMethods
+  std::vector<double> values;  // aligned with the methods; NaN draws no bar
 };
 
-std::string grouped_bars(const std::vector<BarGroup>& groups, const MethodsRun& methods, const std::string& x_title,
-                         const std::string& y_title, bool value_labels, const std::string& aria) {
-  std::vector<Method> shown;
-  for (const Method m : kMethods) {
-    if (methods.has(m)) shown.push_back(m);
-  }
+std::string bar(double x, double top, double bar_w, double bottom, const MethodStyle& style) {
+  return "<rect x=\"" + num(x) + "\" y=\"" + num(top) + "\" width=\"" + num(std::max(bar_w - 1.0, 1.0)) +
+         "\" height=\"" + num(std::max(bottom - top, 0.5)) + "\" fill=\"" + style.color + "\"" +
+         (style.alternate ? " fill-opacity=\"0.5\"" : "") + "/>";
+}
+
+std::string grouped_bars(const std::vector<BarGroup>& groups, const std::vector<std::string>& methods,
+                         const std::string& x_title, const std::string& y_title, bool value_labels,
+                         const std::string& aria) {
   double v_max = 0.0;
   for (const BarGroup& g : groups) {
     for (const double v : g.values) {
@@ -111,27 +105,27 @@ std::string grouped_bars(const std::vector<BarGroup>& groups, const MethodsRun& 
   const double n = static_cast<double>(groups.size());
   const double group_w = std::clamp(880.0 / n, 16.0, 90.0);
   const PlotArea area{60, 30, group_w * n, 260};
-  const double width = std::max(420.0, area.x + area.w + 20);
+  const std::vector<LegendEntry> entries = method_legend(methods);
+  const double width = std::max({420.0, area.x + area.w + 20, area.x + legend_width(entries)});
   const double height = area.y + area.h + 56;
   const double y_top = nice_ceiling(v_max * (value_labels ? 1.12 : 1.0), 5);
   const LinearScale ys{0.0, y_top, area.y + area.h, area.y};
   const LinearScale none{0.0, 1.0, area.x, area.x + area.w};
   std::string s = open(width, height, aria);
-  s += legend(area.x, 18, method_legend(methods));
+  s += legend(area.x, 18, entries);
   s += axes(area, none, {}, ys, nice_ticks(0.0, y_top, 5), x_title, y_title);
   // Labels thin out so that they never overlap (about 30 px each).
   const std::size_t label_every = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(30.0 / group_w)));
-  const double bar_w = group_w * 0.8 / static_cast<double>(std::max<std::size_t>(1, shown.size()));
+  const double bar_w = group_w * 0.8 / static_cast<double>(std::max<std::size_t>(1, methods.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const double gx = area.x + group_w * static_cast<double>(g) + group_w * 0.1;
     s += "<g class=\"bar-group\"><title>" + html::escape(groups[g].tooltip) + "</title>";
-    for (std::size_t k = 0; k < shown.size(); ++k) {
-      const double v = groups[g].values[shown[k] == Method::kf ? 0 : 1];
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      const double v = groups[g].values[k];
       if (!std::isfinite(v)) continue;
       const double x = gx + bar_w * static_cast<double>(k);
       const double top = ys(v);
-      s += "<rect x=\"" + num(x) + "\" y=\"" + num(top) + "\" width=\"" + num(std::max(bar_w - 1.0, 1.0)) +
-           "\" height=\"" + num(std::max(area.y + area.h - top, 0.5)) + "\" fill=\"" + method_color(shown[k]) + "\"/>";
+      s += bar(x, top, bar_w, area.y + area.h, method_style(methods, methods[k]));
       if (value_labels) s += text(x + bar_w / 2, top - 4, html::fixed(v, 1), "text-anchor=\"middle\" class=\"tick\"");
     }
     if (g % label_every == 0) {
@@ -143,12 +137,18 @@ std::string grouped_bars(const std::vector<BarGroup>& groups, const MethodsRun& 
   return s;
 }
 
-std::string method_values_text(const std::array<double, 2>& v, const MethodsRun& methods) {
+std::string method_values_text(const std::vector<double>& v, const std::vector<std::string>& methods) {
   std::string s;
-  for (const Method m : kMethods) {
-    if (!methods.has(m)) continue;
-    s += std::string(s.empty() ? "" : ", ") + method_label(m) + " " + html::cell(v[m == Method::kf ? 0 : 1], 2) + " m";
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    s += (s.empty() ? "" : ", ") + method_label(methods[k]) + " " + html::cell(v[k], 2) + " m";
   }
+  return s;
+}
+
+// "KF beside KF-PCI".
+std::string labels_beside(const std::vector<std::string>& methods) {
+  std::string s;
+  for (const std::string& id : methods) s += (s.empty() ? "" : " beside ") + method_label(id);
   return s;
 }
 
@@ -160,7 +160,7 @@ std::string figure_html(const Figure& f) {
          "<figcaption>" + html::escape(f.caption) + "</figcaption></figure>\n";
 }
 
-Figure error_vs_time_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
+Figure error_vs_time_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods) {
   Figure f;
   f.id = "fig-error-" + html::id_token(stats.scheme);
   f.kind = "error-vs-time";
@@ -175,9 +175,10 @@ Figure error_vs_time_figure(const SchemeStatistics& stats, const MethodsRun& met
   const std::size_t cols = std::min<std::size_t>(3, drawn.size());
   const std::size_t rows = (drawn.size() + cols - 1) / cols;
   const double pw = 310.0, ph = 210.0;
-  std::string s = open(pw * static_cast<double>(cols) + 10.0, 30.0 + ph * static_cast<double>(rows),
-                       "2D error against time into each " + stats.scheme + " outage");
-  s += legend(62, 18, method_legend(methods));
+  const std::vector<LegendEntry> entries = method_legend(methods);
+  std::string s = open(std::max(pw * static_cast<double>(cols) + 10.0, 62.0 + legend_width(entries)),
+                       30.0 + ph * static_cast<double>(rows), "2D error against time into each " + stats.scheme + " outage");
+  s += legend(62, 18, entries);
   for (std::size_t k = 0; k < drawn.size(); ++k) {
     const double x0 = 5.0 + pw * static_cast<double>(k % cols);
     const double y0 = 30.0 + ph * static_cast<double>(k / cols);
@@ -185,8 +186,8 @@ Figure error_vs_time_figure(const SchemeStatistics& stats, const MethodsRun& met
   }
   s += "</svg>";
   f.svg = std::move(s);
-  f.caption = "2D position error against time into each outage (" + stats.scheme +
-              "), KF in red and KF-PCI in blue; panels are numbered like the per-outage table.";
+  f.caption = "2D position error against time into each outage (" + stats.scheme + "), " +
+              colour_phrase(methods, " and ") + "; panels are numbered like the per-outage table.";
   if (with_series > drawn.size()) {
     f.caption += " The first " + std::to_string(drawn.size()) + " of " + std::to_string(with_series) +
                  " outages are shown; " + std::to_string(with_series - drawn.size()) + " are omitted.";
@@ -197,7 +198,7 @@ Figure error_vs_time_figure(const SchemeStatistics& stats, const MethodsRun& met
   return f;
 }
 
-Figure outage_bars_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
+Figure outage_bars_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods) {
   Figure f;
   f.id = "fig-bars-" + html::id_token(stats.scheme);
   f.kind = "outage-bars";
@@ -206,11 +207,12 @@ Figure outage_bars_figure(const SchemeStatistics& stats, const MethodsRun& metho
   for (std::size_t i = 0; i < stats.outages.size(); ++i) {
     const OutageResult& o = *stats.outages[i];
     BarGroup g;
+    g.values.assign(methods.size(), std::nan(""));
     bool any = false;
-    for (const Method m : kMethods) {
-      const MethodOutageMetrics* mm = metrics_of(o, m);
-      if (methods.has(m) && has_statistics(mm)) {
-        g.values[m == Method::kf ? 0 : 1] = mm->rms_2d_m;
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      const MethodOutageMetrics* mm = o.metrics(methods[k]);
+      if (has_statistics(mm)) {
+        g.values[k] = mm->rms_2d_m;
         any = true;
       }
     }
@@ -226,7 +228,7 @@ Figure outage_bars_figure(const SchemeStatistics& stats, const MethodsRun& metho
   if (groups.empty()) return f;
   f.svg = grouped_bars(groups, methods, "outage (No. in the per-outage table)", "RMS 2D error (m)", false,
                        "RMS error per " + stats.scheme + " outage");
-  f.caption = "RMS 2D position error per outage (" + stats.scheme + "), KF beside KF-PCI.";
+  f.caption = "RMS 2D position error per outage (" + stats.scheme + "), " + labels_beside(methods) + ".";
   if (with_stats > groups.size()) {
     f.caption += " The first " + std::to_string(groups.size()) + " of " + std::to_string(with_stats) +
                  " outages are shown; " + std::to_string(with_stats - groups.size()) + " are omitted.";
@@ -234,15 +236,15 @@ Figure outage_bars_figure(const SchemeStatistics& stats, const MethodsRun& metho
   return f;
 }
 
-Figure visible_sats_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
+Figure visible_sats_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods) {
   Figure f;
   f.id = "fig-sats-" + html::id_token(stats.scheme);
   f.kind = "visible-sats-bars";
   std::vector<BarGroup> groups;
   for (const VisibleSatsGroup& vg : stats.by_visible_sats) {
     BarGroup g;
-    g.values = {vg.average.kf_rms_2d_m, vg.average.kf_pci_rms_2d_m};
-    if (!std::isfinite(g.values[0]) && !std::isfinite(g.values[1])) continue;
+    for (const MethodAverage& m : vg.average.methods) g.values.push_back(m.rms_2d_m);
+    if (std::none_of(g.values.begin(), g.values.end(), [](double v) { return std::isfinite(v); })) continue;
     g.label = sats_text(vg.visible_sats);
     g.tooltip = sats_text(vg.visible_sats) + ", " + std::to_string(vg.average.outages_scored) +
                 " outages scored: average RMS " + method_values_text(g.values, methods);

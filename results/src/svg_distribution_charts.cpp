@@ -16,21 +16,14 @@ namespace {
 
 std::string num(double v) { return html::trimmed(v, 1); }
 
-const char* method_color(Method m) { return m == Method::kf ? kColorKf : kColorKfPci; }
-
-std::vector<Method> shown(const MethodsRun& methods) {
-  std::vector<Method> out;
-  for (const Method m : kMethods) {
-    if (methods.has(m)) out.push_back(m);
-  }
-  return out;
-}
-
-// The sorted RMS errors of method `m` over the scored outages.
-std::vector<double> scored_rms(const std::vector<const OutageResult*>& outages, Method m, const MethodsRun& methods) {
+// The sorted RMS errors of method `id` over the scored outages.
+std::vector<double> scored_rms(const std::vector<const OutageResult*>& outages, const std::string& id,
+                               const std::vector<std::string>& methods) {
+  const auto k = static_cast<std::size_t>(std::find(methods.begin(), methods.end(), id) - methods.begin());
   std::vector<double> v;
   for (const OutageResult* o : outages) {
-    if (is_scored(*o, methods)) v.push_back(metrics_of(*o, m)->rms_2d_m);
+    const std::vector<const MethodOutageMetrics*> scored = scored_metrics(*o, methods);
+    if (!scored.empty()) v.push_back(scored[k]->rms_2d_m);
   }
   std::sort(v.begin(), v.end());
   return v;
@@ -67,15 +60,15 @@ std::vector<std::pair<double, double>> ecdf_points(const std::vector<double>& so
 
 // A polyline of data points broken at NaN values; a lone point becomes a dot.
 std::string broken_line(const std::vector<double>& values, const LinearScale& xs, const LinearScale& ys,
-                        const std::string& color, const std::string& extra) {
+                        const MethodStyle& style, bool dashed, const std::string& width) {
   std::string s;
   std::vector<std::pair<double, double>> run;
   const auto flush = [&] {
     if (run.size() >= 2) {
-      s += polyline(run, "stroke=\"" + color + "\" " + extra);
+      s += polyline(run, style.stroke(width, dashed));
     } else if (run.size() == 1) {
-      s += "<circle cx=\"" + num(run[0].first) + "\" cy=\"" + num(run[0].second) + "\" r=\"2\" fill=\"" + color +
-           "\"/>";
+      s += "<circle cx=\"" + num(run[0].first) + "\" cy=\"" + num(run[0].second) + "\" r=\"2\" fill=\"" +
+           style.color + "\"/>";
     }
     run.clear();
   };
@@ -92,12 +85,13 @@ std::string broken_line(const std::vector<double>& values, const LinearScale& xs
 
 struct DriftPanel {
   std::string title;
-  std::vector<std::pair<Method, DriftProfile>> profiles;
+  std::vector<std::pair<std::string, DriftProfile>> profiles;  // by method id
   double t_max = 0.0;  // [s]
   double e_max = 0.0;  // [m]
 };
 
-std::string drift_panel(const DriftPanel& p, double x0, double y0, double w, double h) {
+std::string drift_panel(const DriftPanel& p, const std::vector<std::string>& methods, double x0, double y0, double w,
+                        double h) {
   const PlotArea area{x0 + 52, y0 + 22, w - 62, h - 62};
   const double t_max = p.t_max > 0.0 ? p.t_max : 1.0;
   const double y_top = nice_ceiling(p.e_max, 4);
@@ -107,20 +101,18 @@ std::string drift_panel(const DriftPanel& p, double x0, double y0, double w, dou
   s += text(x0 + 52, y0 + 14, p.title, "class=\"panel-title\"");
   s += axes(area, xs, nice_ticks(0.0, t_max, 5), ys, nice_ticks(0.0, y_top, 4), "time into outage (s)",
             "2D error (m)");
-  for (const auto& [m, profile] : p.profiles) {
-    const std::string key = method_key(m);
-    s += "<g data-method=\"" + key + "\" data-stat=\"mean\">" +
-         broken_line(profile.mean_m, xs, ys, method_color(m), "stroke-width=\"1.8\"") + "</g>";
-    s += "<g data-method=\"" + key + "\" data-stat=\"p95\">" +
-         broken_line(profile.p95_m, xs, ys, method_color(m),
-                     std::string("stroke-width=\"1.4\" stroke-dasharray=\"") + kDash + "\"") +
+  for (const auto& [id, profile] : p.profiles) {
+    const MethodStyle style = method_style(methods, id);
+    s += "<g data-method=\"" + id + "\" data-stat=\"mean\">" + broken_line(profile.mean_m, xs, ys, style, false, "1.8") +
+         "</g>";
+    s += "<g data-method=\"" + id + "\" data-stat=\"p95\">" + broken_line(profile.p95_m, xs, ys, style, true, "1.4") +
          "</g>";
   }
   s += "</g>";
   return s;
 }
 
-int scored_count(const std::vector<const OutageResult*>& outages, const MethodsRun& methods) {
+int scored_count(const std::vector<const OutageResult*>& outages, const std::vector<std::string>& methods) {
   int n = 0;
   for (const OutageResult* o : outages) n += is_scored(*o, methods) ? 1 : 0;
   return n;
@@ -128,17 +120,17 @@ int scored_count(const std::vector<const OutageResult*>& outages, const MethodsR
 
 }  // namespace
 
-Figure error_cdf_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
+Figure error_cdf_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods) {
   Figure f;
   f.id = "fig-cdf-" + html::id_token(stats.scheme);
   f.kind = "error-cdf";
-  std::vector<std::pair<Method, std::vector<double>>> samples;
+  std::vector<std::pair<std::string, std::vector<double>>> samples;  // by method id
   double x_max = 0.0;
-  for (const Method m : shown(methods)) {
-    std::vector<double> v = scored_rms(stats.outages, m, methods);
+  for (const std::string& id : methods) {
+    std::vector<double> v = scored_rms(stats.outages, id, methods);
     if (v.empty()) continue;
     x_max = std::max(x_max, v.back());
-    samples.emplace_back(m, std::move(v));
+    samples.emplace_back(id, std::move(v));
   }
   if (samples.empty()) return f;
   const std::size_t n = samples.front().second.size();
@@ -146,10 +138,9 @@ Figure error_cdf_figure(const SchemeStatistics& stats, const MethodsRun& methods
   const double x_top = nice_ceiling(x_max, 6);
   const LinearScale xs{0.0, x_top, area.x, area.x + area.w};
   const LinearScale ys{0.0, 1.0, area.y + area.h, area.y};
-  std::string s = open(area.x + area.w + 90, area.y + area.h + 50,
+  const std::vector<LegendEntry> entries = method_legend(methods);
+  std::string s = open(std::max(area.x + area.w + 90, area.x + legend_width(entries)), area.y + area.h + 50,
                        "Empirical distribution of the RMS 2D error per " + stats.scheme + " outage");
-  std::vector<LegendEntry> entries;
-  for (const auto& [m, v] : samples) entries.push_back({method_label(m), method_color(m), false, false});
   s += legend(area.x, 18, entries);
   s += axes(area, xs, nice_ticks(0.0, x_top, 6), ys, nice_ticks(0.0, 1.0, 5), "RMS 2D error per outage (m)",
             "fraction of outages");
@@ -160,24 +151,25 @@ Figure error_cdf_figure(const SchemeStatistics& stats, const MethodsRun& methods
          "\" y2=\"" + num(y) + "\" stroke=\"#999\" stroke-dasharray=\"" + kDash + "\"/>";
     s += text(area.x + area.w + 4, y + 4, label, "class=\"tick\"");
   }
-  for (const auto& [m, v] : samples) {
+  for (const auto& [id, v] : samples) {
     std::vector<std::pair<double, double>> px;
     for (const auto& [x, y] : ecdf_points(v, x_top)) px.emplace_back(xs(x), ys(y));
-    s += "<g data-method=\"" + std::string(method_key(m)) + "\">" +
-         polyline(px, std::string("stroke=\"") + method_color(m) + "\" stroke-width=\"1.8\"") + "</g>";
+    s += "<g data-method=\"" + id + "\">" + polyline(px, method_style(methods, id).stroke("1.8")) +
+         "</g>";
   }
   s += "</svg>";
   f.svg = std::move(s);
   f.caption = "Empirical cumulative distribution of the RMS 2D position error per outage (" + stats.scheme +
-              "), over the " + std::to_string(n) + " outages scored by every method in all runs and vehicles; KF in "
-              "red, KF-PCI in blue. Where a curve crosses the dashed lines reads its median and 95th percentile.";
+              "), over the " + std::to_string(n) + " outages scored by every method in all runs and vehicles; " +
+              colour_phrase(methods, ", ") +
+              ". Where a curve crosses the dashed lines reads its median and 95th percentile.";
   if (n > kMaxCdfPoints) {
     f.caption += " Drawn through " + std::to_string(kMaxCdfPoints) + " evenly spaced ranks.";
   }
   return f;
 }
 
-Figure drift_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
+Figure drift_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods) {
   Figure f;
   f.id = "fig-drift-" + html::id_token(stats.scheme);
   f.kind = "drift";
@@ -194,8 +186,8 @@ Figure drift_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
   std::size_t with_data = 0;
   for (const auto& [title, members] : groups) {
     DriftPanel p;
-    for (const Method m : shown(methods)) {
-      DriftProfile profile = drift_profile(members, m, methods);
+    for (const std::string& id : methods) {
+      DriftProfile profile = drift_profile(members, id, methods);
       bool any = false;
       for (std::size_t k = 0; k < profile.p95_m.size(); ++k) {
         if (!std::isfinite(profile.p95_m[k])) continue;
@@ -203,7 +195,7 @@ Figure drift_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
         p.t_max = std::max(p.t_max, static_cast<double>(k));
         p.e_max = std::max(p.e_max, profile.p95_m[k]);
       }
-      if (any) p.profiles.emplace_back(m, std::move(profile));
+      if (any) p.profiles.emplace_back(id, std::move(profile));
     }
     if (p.profiles.empty()) continue;
     ++with_data;
@@ -215,24 +207,26 @@ Figure drift_figure(const SchemeStatistics& stats, const MethodsRun& methods) {
   const std::size_t cols = std::min<std::size_t>(2, panels.size());
   const std::size_t rows = (panels.size() + cols - 1) / cols;
   const double pw = 460.0, ph = 260.0;
-  std::string s = open(pw * static_cast<double>(cols) + 10.0, 30.0 + ph * static_cast<double>(rows),
-                       "Error growth against time into the " + stats.scheme + " outages");
   std::vector<LegendEntry> entries;
-  for (const Method m : shown(methods)) {
-    entries.push_back({std::string(method_label(m)) + " mean", method_color(m), false, false});
-    entries.push_back({std::string(method_label(m)) + " 95th pct", method_color(m), false, true});
+  for (const std::string& id : methods) {
+    const MethodStyle style = method_style(methods, id);
+    entries.push_back({method_label(id) + " mean", style.color, false, style.solid_dash()});
+    entries.push_back({method_label(id) + " 95th pct", style.color, false, style.dashed_dash()});
   }
+  std::string s = open(std::max(pw * static_cast<double>(cols) + 10.0, 62.0 + legend_width(entries)),
+                       30.0 + ph * static_cast<double>(rows),
+                       "Error growth against time into the " + stats.scheme + " outages");
   s += legend(62, 18, entries);
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    s += drift_panel(panels[k], 5.0 + pw * static_cast<double>(k % cols), 30.0 + ph * static_cast<double>(k / cols),
-                     pw, ph);
+    s += drift_panel(panels[k], methods, 5.0 + pw * static_cast<double>(k % cols),
+                     30.0 + ph * static_cast<double>(k / cols), pw, ph);
   }
   s += "</svg>";
   f.svg = std::move(s);
   f.caption = "Error growth during the outages (" + stats.scheme +
               "): mean (solid) and 95th percentile (dashed) of the 2D error at each second into the outage, over "
-              "the outages scored by every method in all runs and vehicles; KF in red, KF-PCI in blue. At each "
-              "second only the outages with an error value there count.";
+              "the outages scored by every method in all runs and vehicles; " +
+              colour_phrase(methods, ", ") + ". At each second only the outages with an error value there count.";
   if (with_data > panels.size()) {
     f.caption += " The first " + std::to_string(panels.size()) + " of " + std::to_string(with_data) +
                  " durations are shown; " + std::to_string(with_data - panels.size()) + " are omitted.";

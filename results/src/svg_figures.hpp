@@ -1,6 +1,8 @@
 #pragma once
 // The figures of report.html, each an inline <svg> inside a <figure>. A figure without data
 // comes back with an empty `svg` and is left out of the report rather than drawn empty.
+// `methods` are the ids of the methods run (methods_run()); every figure draws each of them
+// in its method_style() (svg_plot.hpp).
 
 #include <string>
 #include <vector>
@@ -38,30 +40,32 @@ inline constexpr std::size_t kMaxCdfPoints = 1000;
 /// Most duration panels in a drift figure; the caption counts the ones left out.
 inline constexpr std::size_t kMaxDriftPanels = 12;
 
-/// (a) Roads, truth and the scheme's KF / KF-PCI tracks, outages highlighted and numbered,
-/// on an equirectangular projection around the tracks' centre with a scale bar.
+/// (a) Roads, truth and the scheme's navigation tracks (those of RunResults::methods in its
+/// order, then any other), outages highlighted and numbered, on an equirectangular projection
+/// around the tracks' centre with a scale bar.
 Figure map_figure(const RunResults& run, const std::string& scheme);
 
-/// (b) 2D error against time into each outage (small multiples), KF and KF-PCI.
-Figure error_vs_time_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+/// (b) 2D error against time into each outage (small multiples), one line per method.
+Figure error_vs_time_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods);
 
-/// (c) RMS error per outage, KF beside KF-PCI. Bars are numbered like the per-outage table.
-Figure outage_bars_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+/// (c) RMS error per outage, the methods' bars side by side. Bars are numbered like the
+/// per-outage table.
+Figure outage_bars_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods);
 
 /// (d) Average RMS error per number of visible satellites.
-Figure visible_sats_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+Figure visible_sats_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods);
 
 /// (e) Polar sky plot of RunResults::sky: azimuth clockwise from north, elevation rings.
 Figure sky_figure(const RunResults& run);
 
 /// (f) Empirical CDF of the RMS 2D error per scored outage (all runs and vehicles), one step
 /// curve per method, with guides at 0.5 and 0.95. Empty when nothing was scored.
-Figure error_cdf_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+Figure error_cdf_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods);
 
 /// (g) Drift: mean and 95th percentile of the 1 Hz 2D error against time into the outage over
 /// the scored outages (drift_profile() of monte_carlo_statistics.hpp), per method; one panel
 /// per outage duration when the scheme has several. Empty without any error series.
-Figure drift_figure(const SchemeStatistics& stats, const MethodsRun& methods);
+Figure drift_figure(const SchemeStatistics& stats, const std::vector<std::string>& methods);
 
 /// Indices of the points of a track to draw: about every n / max_points-th point plus the
 /// first, the last and both sides of every change of outage, so outages keep their ends.

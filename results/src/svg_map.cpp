@@ -7,6 +7,7 @@
 
 #include "html_text.hpp"
 #include "sumonav/core/earth.hpp"
+#include "sumonav/results/outage_statistics.hpp"
 #include "sumonav/core/units.hpp"
 #include "svg_figures.hpp"
 #include "svg_geo.hpp"
@@ -19,14 +20,20 @@ namespace {
 std::string num(double v) { return html::trimmed(v, 1); }
 
 
-const char* track_color(const Track& t) {
-  if (t.method == "kf") return kColorKf;
-  if (t.method == "kf_pci") return kColorKfPci;
-  return kColorTruth;
+bool is_method_run(const RunResults& run, const std::string& method) {
+  return std::find(run.methods.begin(), run.methods.end(), method) != run.methods.end();
+}
+
+// A track of a method the run does not list is drawn like the truth, as it cannot be told apart.
+std::string track_stroke(const RunResults& run, const Track& t) {
+  if (!is_method_run(run, t.method)) return "stroke=\"" + std::string(kColorTruth) + "\"";
+  const MethodStyle style = method_style(run.methods, t.method);
+  return "stroke=\"" + style.color + "\"" +
+         (style.alternate ? " stroke-dasharray=\"" + style.solid_dash() + "\"" : std::string());
 }
 
 std::string track_title(const Track& t) {
-  std::string s = t.vehicle + " \u00b7 " + (t.method == "kf" ? "KF" : t.method == "kf_pci" ? "KF-PCI" : t.method);
+  std::string s = t.vehicle + " \u00b7 " + (t.method == "truth" ? t.method : method_label(t.method));
   if (t.method != "truth" && t.visible_sats >= 0) s += " \u00b7 " + std::to_string(t.visible_sats) + " sats in outages";
   return s;
 }
@@ -162,18 +169,18 @@ Figure map_figure(const RunResults& run, const std::string& scheme) {
   s += "</g>";
 
   std::vector<const Track*> ordered = truth;
-  for (const char* method : {"kf", "kf_pci"}) {
+  for (const std::string& method : run.methods) {
     for (const Track* t : nav) {
       if (t->method == method) ordered.push_back(t);
     }
   }
   for (const Track* t : nav) {
-    if (t->method != "kf" && t->method != "kf_pci") ordered.push_back(t);
+    if (!is_method_run(run, t->method)) ordered.push_back(t);
   }
   for (const Track* t : ordered) {
     const bool is_truth = t->method == "truth";
-    s += "<g class=\"track\" data-method=\"" + html::escape(t->method) + "\" stroke=\"" + track_color(*t) +
-         "\" stroke-linejoin=\"round\" stroke-opacity=\"" + (is_truth ? "0.9" : "0.85") + "\"><title>" +
+    s += "<g class=\"track\" data-method=\"" + html::escape(t->method) + "\" " + track_stroke(run, *t) +
+         " stroke-linejoin=\"round\" stroke-opacity=\"" + (is_truth ? "0.9" : "0.85") + "\"><title>" +
          html::escape(track_title(*t)) + "</title>";
     for (const Segment& seg : segments(*t, proj, per_track)) {
       if (seg.px.size() < 2) continue;
@@ -201,18 +208,19 @@ Figure map_figure(const RunResults& run, const std::string& scheme) {
   s += text(plot_x + plot_w - 14, plot_y + 20, "N \u2191", "text-anchor=\"end\"");
 
   std::vector<LegendEntry> entries;
-  if (!truth.empty()) entries.push_back({"truth", kColorTruth, false});
-  for (const char* method : {"kf", "kf_pci"}) {
+  if (!truth.empty()) entries.push_back({"truth", kColorTruth, false, ""});
+  for (const std::string& method : run.methods) {
     const bool any = std::any_of(nav.begin(), nav.end(), [&](const Track* t) { return t->method == method; });
-    if (any) entries.push_back({method == std::string("kf") ? "KF" : "KF-PCI", method == std::string("kf") ? kColorKf : kColorKfPci, false});
+    const MethodStyle style = method_style(run.methods, method);
+    if (any) entries.push_back({method_label(method), style.color, false, style.solid_dash()});
   }
-  entries.push_back({"outage", kColorOutage, false});
-  if (!run.roads.empty()) entries.push_back({"road", kColorRoad, false});
+  entries.push_back({"outage", kColorOutage, false, ""});
+  if (!run.roads.empty()) entries.push_back({"road", kColorRoad, false, ""});
   s += legend(plot_x, 18, entries);
   s += "</svg>";
   f.svg = std::move(s);
-  f.caption = "Map (" + scheme + "): roads in grey, the truth in black, KF in red and KF-PCI in blue; outages are " +
-              "highlighted, drawn thicker and numbered by their id. Equirectangular projection around " +
+  f.caption = "Map (" + scheme + "): roads in grey, the truth in black, " + colour_phrase(run.methods, " and ") +
+              "; outages are highlighted, drawn thicker and numbered by their id. Equirectangular projection around " +
               html::fixed(proj.lat0_deg, 5) + "\u00b0, " + html::fixed(proj.lon0_deg, 5) + "\u00b0.";
   return f;
 }

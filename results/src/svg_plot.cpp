@@ -1,15 +1,69 @@
 #include "svg_plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "html_text.hpp"
+#include "sumonav/results/outage_statistics.hpp"
 
 namespace sumonav::results::svg {
 
 namespace {
+
 std::string num(double v) { return html::trimmed(v, 1); }
+
+struct Colour {
+  const char* hex;
+  const char* name;
+};
+constexpr Colour kBaselineColour = {"#d62728", "red"};
+// Far from the baseline's red, the truth's black, the roads' grey and the outages' yellow.
+constexpr std::array<Colour, 8> kPalette = {{{"#1f77b4", "blue"},
+                                             {"#2ca02c", "green"},
+                                             {"#9467bd", "purple"},
+                                             {"#ff7f0e", "orange"},
+                                             {"#8c564b", "brown"},
+                                             {"#e377c2", "pink"},
+                                             {"#17becf", "cyan"},
+                                             {"#bcbd22", "olive"}}};
+
 }  // namespace
+
+std::string MethodStyle::stroke(const std::string& width, bool dashed) const {
+  const std::string dash = dashed ? dashed_dash() : solid_dash();
+  return "stroke=\"" + color + "\" stroke-width=\"" + width + "\"" +
+         (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"");
+}
+
+MethodStyle method_style(const std::vector<std::string>& methods, std::string_view id) {
+  if (id == kBaselineMethod) return {kBaselineColour.hex, kBaselineColour.name, false};
+  std::size_t k = 0;
+  for (const std::string& m : methods) {
+    if (m == id) break;
+    if (m != kBaselineMethod) ++k;
+  }
+  const Colour& c = kPalette[k % kPalette.size()];
+  return {c.hex, c.name, k >= kPalette.size()};
+}
+
+std::string colour_phrase(const std::vector<std::string>& methods, const std::string& last_separator) {
+  std::string s;
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    if (i > 0) s += i + 1 == methods.size() ? last_separator : ", ";
+    s += method_label(methods[i]) + " in " + method_style(methods, methods[i]).described();
+  }
+  return s;
+}
+
+std::vector<LegendEntry> method_legend(const std::vector<std::string>& methods) {
+  std::vector<LegendEntry> entries;
+  for (const std::string& id : methods) {
+    const MethodStyle style = method_style(methods, id);
+    entries.push_back({method_label(id), style.color, false, style.solid_dash()});
+  }
+  return entries;
+}
 
 double LinearScale::operator()(double v) const noexcept {
   if (d1 == d0) return r0;
@@ -98,6 +152,11 @@ std::string open(double width, double height, const std::string& label) {
          html::escape(label) + "\">";
 }
 
+namespace {
+// From one entry's swatch to the next: swatch and gap (20), the label, a gap.
+double legend_advance(const LegendEntry& e) { return 32 + 7.0 * static_cast<double>(e.label.size()); }
+}  // namespace
+
 std::string legend(double x, double y, const std::vector<LegendEntry>& entries) {
   std::string s = "<g class=\"legend\">";
   double cx = x;
@@ -106,14 +165,21 @@ std::string legend(double x, double y, const std::vector<LegendEntry>& entries) 
       s += "<circle cx=\"" + num(cx + 6) + "\" cy=\"" + num(y - 4) + "\" r=\"4\" fill=\"" + e.color + "\"/>";
     } else {
       s += "<line x1=\"" + num(cx) + "\" y1=\"" + num(y - 4) + "\" x2=\"" + num(cx + 16) + "\" y2=\"" + num(y - 4) +
-           "\" stroke=\"" + e.color + "\" stroke-width=\"" + (e.dashed ? "2" : "3") + "\"" +
-           (e.dashed ? std::string(" stroke-dasharray=\"") + kDash + "\"" : std::string()) + "/>";
+           "\" stroke=\"" + e.color + "\" stroke-width=\"" + (e.dash.empty() ? "3" : "2") + "\"" +
+           (e.dash.empty() ? std::string() : " stroke-dasharray=\"" + e.dash + "\"") + "/>";
     }
     s += text(cx + 20, y, e.label);
-    cx += 32 + 7.0 * static_cast<double>(e.label.size());
+    cx += legend_advance(e);
   }
   s += "</g>";
   return s;
+}
+
+double legend_width(const std::vector<LegendEntry>& entries) {
+  if (entries.empty()) return 0.0;
+  double w = 0.0;
+  for (std::size_t i = 0; i + 1 < entries.size(); ++i) w += legend_advance(entries[i]);
+  return w + 20.0 + 5.8 * static_cast<double>(entries.back().label.size());
 }
 
 }  // namespace sumonav::results::svg

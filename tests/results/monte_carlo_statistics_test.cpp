@@ -196,6 +196,17 @@ TEST(PairedImprovement, IntervalCoversTheTrueImprovement) {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// One method's statistics of a group; throws (a test failure) when the method has none.
+const MethodStatistics& method_of(const MonteCarloGroup& g, const std::string& id) {
+  const MethodStatistics* m = g.method(id);
+  if (m == nullptr) throw std::logic_error("no statistics of " + id);
+  return *m;
+}
+const SampleStatistics& rms(const MonteCarloGroup& g, const std::string& id) { return method_of(g, id).rms_2d_m; }
+const PairedImprovement& improvement(const MonteCarloGroup& g, const std::string& id = "kf-pci") {
+  return method_of(g, id).improvement;
+}
+
 TEST(MonteCarloStatistics, PoolsScoredOutagesOverRunsAndVehicles) {
   const RunResults r = test::synthetic_monte_carlo_results();
   const std::vector<MonteCarloStatistics> all = monte_carlo_statistics(r);
@@ -205,43 +216,43 @@ TEST(MonteCarloStatistics, PoolsScoredOutagesOverRunsAndVehicles) {
   EXPECT_EQ(lc.runs, 3);
   EXPECT_EQ(lc.all.outages, 10);
   EXPECT_EQ(lc.all.outages_scored, 9);
-  EXPECT_EQ(lc.all.kf.n, 9);
-  EXPECT_DOUBLE_EQ(lc.all.kf.mean, 184.0 / 9.0);
-  EXPECT_DOUBLE_EQ(lc.all.kf.median, 20.0);
-  EXPECT_DOUBLE_EQ(lc.all.kf.p95, 36.0);
-  EXPECT_DOUBLE_EQ(lc.all.kf.sd, std::sqrt(1006.0 / 9.0));
-  EXPECT_DOUBLE_EQ(lc.all.kf_pci.mean, 92.0 / 9.0);
-  EXPECT_DOUBLE_EQ(lc.all.kf_pci.median, 10.0);
-  EXPECT_DOUBLE_EQ(lc.all.kf_pci.p95, 18.0);
-  EXPECT_DOUBLE_EQ(lc.all.kf_pci.sd, std::sqrt(503.0 / 18.0));
-  EXPECT_DOUBLE_EQ(lc.all.improvement.value_pct, 50.0);
-  EXPECT_NEAR(lc.all.improvement.se_pct, 100.0 * std::sqrt(20.0 / 72.0) / (184.0 / 9.0), 1e-12);
-  EXPECT_NEAR(lc.all.improvement.ci95_lo, 43.088117786361027, 1e-9);  // Fieller (mpmath)
-  EXPECT_NEAR(lc.all.improvement.ci95_hi, 56.072442119988904, 1e-9);
+  EXPECT_EQ(rms(lc.all, "kf").n, 9);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf").mean, 184.0 / 9.0);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf").median, 20.0);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf").p95, 36.0);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf").sd, std::sqrt(1006.0 / 9.0));
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf-pci").mean, 92.0 / 9.0);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf-pci").median, 10.0);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf-pci").p95, 18.0);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf-pci").sd, std::sqrt(503.0 / 18.0));
+  EXPECT_DOUBLE_EQ(improvement(lc.all).value_pct, 50.0);
+  EXPECT_NEAR(improvement(lc.all).se_pct, 100.0 * std::sqrt(20.0 / 72.0) / (184.0 / 9.0), 1e-12);
+  EXPECT_NEAR(improvement(lc.all).ci95_lo, 43.088117786361027, 1e-9);  // Fieller (mpmath)
+  EXPECT_NEAR(improvement(lc.all).ci95_hi, 56.072442119988904, 1e-9);
 
   ASSERT_EQ(lc.by_duration_s.size(), 2u);
   EXPECT_EQ(lc.by_duration_s[0].duration_s, 60.0);
   EXPECT_EQ(lc.by_duration_s[0].stats.outages, 5);
   EXPECT_EQ(lc.by_duration_s[0].stats.outages_scored, 4);
-  EXPECT_DOUBLE_EQ(lc.by_duration_s[0].stats.kf.mean, 11.0);
-  EXPECT_DOUBLE_EQ(lc.by_duration_s[0].stats.kf.median, 11.0);
-  EXPECT_DOUBLE_EQ(lc.by_duration_s[0].stats.kf.p95, 13.7);
-  EXPECT_DOUBLE_EQ(lc.by_duration_s[0].stats.kf.sd, std::sqrt(20.0 / 3.0));
-  EXPECT_DOUBLE_EQ(lc.by_duration_s[0].stats.kf_pci.mean, 5.5);
+  EXPECT_DOUBLE_EQ(rms(lc.by_duration_s[0].stats, "kf").mean, 11.0);
+  EXPECT_DOUBLE_EQ(rms(lc.by_duration_s[0].stats, "kf").median, 11.0);
+  EXPECT_DOUBLE_EQ(rms(lc.by_duration_s[0].stats, "kf").p95, 13.7);
+  EXPECT_DOUBLE_EQ(rms(lc.by_duration_s[0].stats, "kf").sd, std::sqrt(20.0 / 3.0));
+  EXPECT_DOUBLE_EQ(rms(lc.by_duration_s[0].stats, "kf-pci").mean, 5.5);
   const MonteCarloGroup& g120 = lc.by_duration_s[1].stats;
   EXPECT_EQ(lc.by_duration_s[1].duration_s, 120.0);
   EXPECT_EQ(g120.outages_scored, 5);
-  EXPECT_DOUBLE_EQ(g120.kf.mean, 28.0);
-  EXPECT_DOUBLE_EQ(g120.kf.median, 26.0);
-  EXPECT_DOUBLE_EQ(g120.kf.p95, 38.0);
-  EXPECT_DOUBLE_EQ(g120.kf.sd, std::sqrt(58.0));
+  EXPECT_DOUBLE_EQ(rms(g120, "kf").mean, 28.0);
+  EXPECT_DOUBLE_EQ(rms(g120, "kf").median, 26.0);
+  EXPECT_DOUBLE_EQ(rms(g120, "kf").p95, 38.0);
+  EXPECT_DOUBLE_EQ(rms(g120, "kf").sd, std::sqrt(58.0));
   const double half = 2.776445105 * std::sqrt(58.0) / std::sqrt(5.0);  // t_{0.975,4}
-  EXPECT_NEAR(g120.kf.ci95_lo, 28.0 - half, 1e-8);
-  EXPECT_NEAR(g120.kf.ci95_hi, 28.0 + half, 1e-8);
-  EXPECT_DOUBLE_EQ(g120.kf_pci.mean, 14.0);
-  EXPECT_NEAR(g120.improvement.se_pct, 100.0 * std::sqrt(18.0 / 20.0) / 28.0, 1e-12);
-  EXPECT_NEAR(g120.improvement.ci95_lo, 38.957135134971335, 1e-9);
-  EXPECT_NEAR(g120.improvement.ci95_hi, 59.04517251069838, 1e-9);
+  EXPECT_NEAR(rms(g120, "kf").ci95_lo, 28.0 - half, 1e-8);
+  EXPECT_NEAR(rms(g120, "kf").ci95_hi, 28.0 + half, 1e-8);
+  EXPECT_DOUBLE_EQ(rms(g120, "kf-pci").mean, 14.0);
+  EXPECT_NEAR(improvement(g120).se_pct, 100.0 * std::sqrt(18.0 / 20.0) / 28.0, 1e-12);
+  EXPECT_NEAR(improvement(g120).ci95_lo, 38.957135134971335, 1e-9);
+  EXPECT_NEAR(improvement(g120).ci95_hi, 59.04517251069838, 1e-9);
 
   ASSERT_EQ(lc.by_visible_sats.size(), 1u);
   EXPECT_EQ(lc.by_visible_sats[0].visible_sats, 0);
@@ -249,28 +260,28 @@ TEST(MonteCarloStatistics, PoolsScoredOutagesOverRunsAndVehicles) {
 
   ASSERT_EQ(lc.by_run.size(), 3u);
   EXPECT_EQ(lc.by_run[0].run, 0);
-  EXPECT_DOUBLE_EQ(lc.by_run[0].average.kf_rms_2d_m, 18.0);
-  EXPECT_DOUBLE_EQ(lc.by_run[0].average.kf_pci_rms_2d_m, 8.5);
+  EXPECT_DOUBLE_EQ(lc.by_run[0].average.method("kf")->rms_2d_m, 18.0);
+  EXPECT_DOUBLE_EQ(lc.by_run[0].average.method("kf-pci")->rms_2d_m, 8.5);
   EXPECT_EQ(lc.by_run[1].average.outages_scored, 3);
-  EXPECT_DOUBLE_EQ(lc.by_run[1].average.kf_rms_2d_m, 64.0 / 3.0);
-  EXPECT_DOUBLE_EQ(lc.by_run[2].average.kf_pci_rms_2d_m, 12.0);
+  EXPECT_DOUBLE_EQ(lc.by_run[1].average.method("kf")->rms_2d_m, 64.0 / 3.0);
+  EXPECT_DOUBLE_EQ(lc.by_run[2].average.method("kf-pci")->rms_2d_m, 12.0);
 
   const MonteCarloStatistics& tc = all[1];
   ASSERT_EQ(tc.by_visible_sats.size(), 2u);
   EXPECT_EQ(tc.by_visible_sats[0].visible_sats, 3);
-  const PairedImprovement& three = tc.by_visible_sats[0].stats.improvement;
+  const PairedImprovement& three = improvement(tc.by_visible_sats[0].stats);
   EXPECT_DOUBLE_EQ(three.value_pct, 50.0);
   EXPECT_DOUBLE_EQ(three.se_pct, 12.5);  // 100 sqrt(2 / 2) / 8
   // Two outages: 8^2 < t_{0.975,1}^2 v_xx = 161.4 * 4, the KF mean is not significantly above 0
   // at this level and Fieller's set is unbounded.
   EXPECT_TRUE(std::isnan(three.ci95_lo));
   EXPECT_TRUE(std::isnan(three.ci95_hi));
-  EXPECT_DOUBLE_EQ(tc.by_visible_sats[1].stats.improvement.value_pct, 3.125);
-  EXPECT_NEAR(tc.by_visible_sats[1].stats.improvement.ci95_lo, -177.70085567764676, 1e-8);
-  EXPECT_NEAR(tc.by_visible_sats[1].stats.improvement.ci95_hi, 23.873244237860802, 1e-9);
-  EXPECT_DOUBLE_EQ(tc.all.kf.mean, 12.0);
-  EXPECT_DOUBLE_EQ(tc.all.kf_pci.mean, 9.75);
-  EXPECT_DOUBLE_EQ(tc.all.improvement.value_pct, 18.75);
+  EXPECT_DOUBLE_EQ(improvement(tc.by_visible_sats[1].stats).value_pct, 3.125);
+  EXPECT_NEAR(improvement(tc.by_visible_sats[1].stats).ci95_lo, -177.70085567764676, 1e-8);
+  EXPECT_NEAR(improvement(tc.by_visible_sats[1].stats).ci95_hi, 23.873244237860802, 1e-9);
+  EXPECT_DOUBLE_EQ(rms(tc.all, "kf").mean, 12.0);
+  EXPECT_DOUBLE_EQ(rms(tc.all, "kf-pci").mean, 9.75);
+  EXPECT_DOUBLE_EQ(improvement(tc.all).value_pct, 18.75);
   ASSERT_EQ(tc.by_run.size(), 2u);  // run 2 has no tc3d outage
 }
 
@@ -279,9 +290,9 @@ TEST(MonteCarloStatistics, MeansAgreeBitForBitWithTheSchemeAverages) {
   const std::vector<SchemeStatistics> schemes = scheme_statistics(r);
   const std::vector<MonteCarloStatistics> mc = monte_carlo_statistics(r);
   for (std::size_t i = 0; i < schemes.size(); ++i) {
-    EXPECT_TRUE(same_bits(mc[i].all.kf.mean, schemes[i].average.kf_rms_2d_m));
-    EXPECT_TRUE(same_bits(mc[i].all.kf_pci.mean, schemes[i].average.kf_pci_rms_2d_m));
-    EXPECT_TRUE(same_bits(mc[i].all.improvement.value_pct, schemes[i].average.improvement_pct));
+    EXPECT_TRUE(same_bits(rms(mc[i].all, "kf").mean, schemes[i].average.method("kf")->rms_2d_m));
+    EXPECT_TRUE(same_bits(rms(mc[i].all, "kf-pci").mean, schemes[i].average.method("kf-pci")->rms_2d_m));
+    EXPECT_TRUE(same_bits(improvement(mc[i].all).value_pct, schemes[i].average.method("kf-pci")->improvement_pct));
   }
 }
 
@@ -289,27 +300,66 @@ TEST(MonteCarloStatistics, Deterministic) {
   const std::vector<MonteCarloStatistics> a = monte_carlo_statistics(test::synthetic_monte_carlo_results());
   const std::vector<MonteCarloStatistics> b = monte_carlo_statistics(test::synthetic_monte_carlo_results());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    for (const auto& [x, y] : {std::pair{a[i].all.kf, b[i].all.kf}, std::pair{a[i].all.kf_pci, b[i].all.kf_pci}}) {
+    for (const char* id : {"kf", "kf-pci"}) {
+      const SampleStatistics& x = rms(a[i].all, id);
+      const SampleStatistics& y = rms(b[i].all, id);
       for (const auto& [u, v] : {std::pair{x.mean, y.mean}, std::pair{x.sd, y.sd}, std::pair{x.p95, y.p95},
                                  std::pair{x.ci95_lo, y.ci95_lo}, std::pair{x.ci95_hi, y.ci95_hi}}) {
         EXPECT_TRUE(same_bits(u, v));
       }
     }
-    EXPECT_TRUE(same_bits(a[i].all.improvement.ci95_lo, b[i].all.improvement.ci95_lo));
+    EXPECT_TRUE(same_bits(improvement(a[i].all).ci95_lo, improvement(b[i].all).ci95_lo));
   }
 }
 
 TEST(MonteCarloStatistics, SingleMethodHasNoImprovement) {
   RunResults r = test::synthetic_monte_carlo_results();
-  r.methods = {"kf"};
-  for (OutageResult& o : r.outages) o.kf_pci.reset();
+  test::remove_method(r, "kf-pci");
   const MonteCarloStatistics lc = monte_carlo_statistics(r)[0];
   EXPECT_EQ(lc.all.outages_scored, 9);  // the KF scored 9 of 10
-  EXPECT_EQ(lc.all.kf.n, 9);
-  EXPECT_EQ(lc.all.kf_pci.n, 0);
-  EXPECT_TRUE(std::isnan(lc.all.kf_pci.mean));
-  EXPECT_EQ(lc.all.improvement.n, 0);
-  EXPECT_TRUE(std::isnan(lc.all.improvement.value_pct));
+  ASSERT_EQ(lc.all.methods.size(), 1u);
+  EXPECT_EQ(rms(lc.all, "kf").n, 9);
+  EXPECT_EQ(lc.all.method("kf-pci"), nullptr);
+  EXPECT_EQ(improvement(lc.all, "kf").n, 0);  // the baseline is not compared with itself
+  EXPECT_TRUE(std::isnan(improvement(lc.all, "kf").value_pct));
+}
+
+TEST(MonteCarloStatistics, WithoutTheBaselineThereIsNoImprovement) {
+  RunResults r = test::synthetic_monte_carlo_results();
+  test::remove_method(r, "kf");
+  const MonteCarloStatistics lc = monte_carlo_statistics(r)[0];
+  EXPECT_EQ(lc.all.outages_scored, 10);
+  EXPECT_DOUBLE_EQ(rms(lc.all, "kf-pci").mean, 100.0 / 10.0);
+  EXPECT_EQ(improvement(lc.all).n, 0);
+  EXPECT_TRUE(std::isnan(improvement(lc.all).value_pct));
+}
+
+TEST(MonteCarloStatistics, EveryMethodIsComparedWithTheBaselineAlone) {
+  // A third method at half KF-PCI's errors: the KF-PCI numbers stay bit for bit, the third's
+  // improvement is the paired one against the KF over the same 9 outages (KF mean 184/9, the
+  // third's 46/9: 75 %).
+  RunResults r = test::synthetic_monte_carlo_results();
+  r.methods.push_back("kf-test");
+  for (OutageResult& o : r.outages) {
+    o.methods.push_back(test::method_metrics("kf-test", test::method(o, "kf-pci").rms_2d_m / 2.0, 10));
+  }
+  const MonteCarloStatistics two = monte_carlo_statistics(test::synthetic_monte_carlo_results())[0];
+  const MonteCarloStatistics three = monte_carlo_statistics(r)[0];
+  ASSERT_EQ(three.all.methods.size(), 3u);
+  EXPECT_EQ(three.all.methods[2].method, "kf-test");
+  EXPECT_TRUE(same_bits(rms(three.all, "kf-pci").mean, rms(two.all, "kf-pci").mean));
+  EXPECT_TRUE(same_bits(improvement(three.all).ci95_lo, improvement(two.all).ci95_lo));
+  EXPECT_DOUBLE_EQ(rms(three.all, "kf-test").mean, 46.0 / 9.0);
+  EXPECT_EQ(improvement(three.all, "kf-test").n, 9);
+  EXPECT_DOUBLE_EQ(improvement(three.all, "kf-test").value_pct, 75.0);
+  // Half KF-PCI's errors, so half its ratio to the KF: Fieller's bounds are 50 + KF-PCI's / 2.
+  EXPECT_NEAR(improvement(three.all, "kf-test").ci95_lo, 50.0 + 43.088117786361027 / 2.0, 1e-9);
+  EXPECT_NEAR(improvement(three.all, "kf-test").ci95_hi, 50.0 + 56.072442119988904 / 2.0, 1e-9);
+  const std::vector<double> kf = {10, 20, 12, 30, 14, 24, 26, 8, 40};
+  const std::vector<double> third = {2.5, 5, 3.5, 6, 3, 7.5, 6.5, 2, 10};
+  const PairedImprovement direct = paired_improvement(kf, third);
+  EXPECT_TRUE(same_bits(improvement(three.all, "kf-test").ci95_lo, direct.ci95_lo));
+  EXPECT_EQ(three.by_run[0].average.methods.size(), 3u);
 }
 
 TEST(MonteCarloStatistics, RejectsRunsOutsideTheStudy) {
@@ -334,15 +384,15 @@ TEST(MonteCarloStatistics, RejectsRunsOutsideTheStudy) {
 
 TEST(DriftProfile, MeanAndP95PerSecondOverScoredOutages) {
   const RunResults r = test::synthetic_monte_carlo_results();
-  const MethodsRun both = methods_run(r);
+  const std::vector<std::string> both = methods_run(r);
   // The 60 s lc2d outages; each series is k * rms / 40 at second k (synthetic_results.hpp).
   std::vector<const OutageResult*> g60;
   for (const OutageResult& o : r.outages) {
     if (o.scheme == "lc2d" && o.duration_s == 60.0) g60.push_back(&o);
   }
   ASSERT_EQ(g60.size(), 5u);  // one of them not scored by the KF: left out of both profiles
-  const DriftProfile kf = drift_profile(g60, Method::kf, both);
-  const DriftProfile pci = drift_profile(g60, Method::kf_pci, both);
+  const DriftProfile kf = drift_profile(g60, "kf", both);
+  const DriftProfile pci = drift_profile(g60, "kf-pci", both);
   ASSERT_EQ(kf.mean_m.size(), 60u);
   ASSERT_EQ(pci.mean_m.size(), 60u);
   for (const std::size_t k : {0u, 1u, 30u, 59u}) {
@@ -360,21 +410,19 @@ TEST(DriftProfile, MeanAndP95PerSecondOverScoredOutages) {
     if (o.scheme == "lc2d") lc.push_back(&o);
   }
   RunResults gap = r;
-  gap.outages[1].kf->error_1hz_m[10] = std::nan("");
+  test::method(gap.outages[1], "kf").error_1hz_m[10] = std::nan("");
   std::vector<const OutageResult*> lc_gap;
   for (const OutageResult& o : gap.outages) {
     if (o.scheme == "lc2d") lc_gap.push_back(&o);
   }
-  const DriftProfile mixed = drift_profile(lc, Method::kf, both);
+  const DriftProfile mixed = drift_profile(lc, "kf", both);
   ASSERT_EQ(mixed.count.size(), 120u);
   EXPECT_EQ(mixed.count[59], 9);
   EXPECT_EQ(mixed.count[60], 5);
   EXPECT_NEAR(mixed.mean_m[100], 28.0 * 100.0 / 40.0, 1e-12);
-  EXPECT_EQ(drift_profile(lc_gap, Method::kf, both).count[10], 8);
+  EXPECT_EQ(drift_profile(lc_gap, "kf", both).count[10], 8);
 
-  MethodsRun kf_only;
-  kf_only.kf = true;
-  EXPECT_TRUE(drift_profile(g60, Method::kf_pci, kf_only).mean_m.empty());
+  EXPECT_TRUE(drift_profile(g60, "kf-pci", {"kf"}).mean_m.empty());
 }
 
 }  // namespace

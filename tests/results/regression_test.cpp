@@ -67,7 +67,7 @@ TEST_F(Regression, ReadsEveryRowOfTheOutageMetricsView) {
   EXPECT_TRUE(std::isnan(none.max_2d_m));
   EXPECT_TRUE(std::isnan(none.end_2d_m));
   EXPECT_EQ(none.samples, 0);
-  const OutageMetric& tc = find(b, "0/tc3d/veh1/o2/2sat/kf_pci");
+  const OutageMetric& tc = find(b, "0/tc3d/veh1/o2/2sat/kf-pci");
   EXPECT_EQ(tc.rms_2d_m, 8.0);
   EXPECT_EQ(tc.samples, 60);
 }
@@ -79,28 +79,62 @@ TEST_F(Regression, SchemeAveragesEqualTheHandComputedOnes) {
   EXPECT_EQ(lc.scheme, "lc2d");
   EXPECT_EQ(lc.outages, 4);
   EXPECT_EQ(lc.outages_scored, 3);  // the odd vehicle's #1 has no KF statistics
-  EXPECT_DOUBLE_EQ(lc.kf_rms_2d_m, 62.0 / 3.0);
-  EXPECT_DOUBLE_EQ(lc.kf_pci_rms_2d_m, 34.0 / 3.0);
-  EXPECT_DOUBLE_EQ(lc.improvement_pct, 100.0 * 28.0 / 62.0);
+  ASSERT_EQ(lc.methods.size(), 2u);
+  EXPECT_EQ(lc.methods[0].method, "kf");
+  EXPECT_DOUBLE_EQ(lc.methods[0].rms_2d_m, 62.0 / 3.0);
+  EXPECT_TRUE(std::isnan(lc.methods[0].improvement_pct));  // the baseline is not compared with itself
+  EXPECT_EQ(lc.methods[1].method, "kf-pci");
+  EXPECT_DOUBLE_EQ(lc.methods[1].rms_2d_m, 34.0 / 3.0);
+  EXPECT_DOUBLE_EQ(lc.methods[1].improvement_pct, 100.0 * 28.0 / 62.0);
   const SchemeAverages& tc = b.averages[1];
   EXPECT_EQ(tc.scheme, "tc3d");
   EXPECT_EQ(tc.outages, 6);
   EXPECT_EQ(tc.outages_scored, 6);
-  EXPECT_DOUBLE_EQ(tc.kf_rms_2d_m, 68.0 / 6.0);
-  EXPECT_DOUBLE_EQ(tc.kf_pci_rms_2d_m, 57.0 / 6.0);
-  EXPECT_DOUBLE_EQ(tc.improvement_pct, 100.0 * 11.0 / 68.0);
+  EXPECT_DOUBLE_EQ(tc.methods[0].rms_2d_m, 68.0 / 6.0);
+  EXPECT_DOUBLE_EQ(tc.methods[1].rms_2d_m, 57.0 / 6.0);
+  EXPECT_DOUBLE_EQ(tc.methods[1].improvement_pct, 100.0 * 11.0 / 68.0);
 }
 
-TEST_F(Regression, OnlyKfRunGivesNullKfPciAverageAndImprovement) {
+TEST_F(Regression, OnlyKfRunGivesTheKfAverageAlone) {
   std::vector<OutageMetric> kf_only;
   for (const OutageMetric& m : metrics()) {
     if (m.key.method == "kf") kf_only.push_back(m);
   }
   const std::vector<SchemeAverages> a = scheme_averages(kf_only);
   ASSERT_EQ(a.size(), 2u);
-  EXPECT_DOUBLE_EQ(a[0].kf_rms_2d_m, 62.0 / 3.0);
-  EXPECT_TRUE(std::isnan(a[0].kf_pci_rms_2d_m));
-  EXPECT_TRUE(std::isnan(a[0].improvement_pct));
+  ASSERT_EQ(a[0].methods.size(), 1u);
+  EXPECT_DOUBLE_EQ(a[0].methods[0].rms_2d_m, 62.0 / 3.0);
+  EXPECT_TRUE(std::isnan(a[0].methods[0].improvement_pct));
+  const nlohmann::json j = nlohmann::json::parse(baseline_json(make_baseline("s", 1, "t", kf_only)));
+  EXPECT_EQ(j["averages"][0]["improvement_pct"], nlohmann::json::object());
+}
+
+TEST_F(Regression, AThirdMethodIsKeyedAveragedAndComparedByItsId) {
+  write_results_sqlite(dir_.file("three.sqlite"), test::synthetic_three_method_results(), "sumonav test");
+  const std::vector<OutageMetric> m = read_outage_metrics(dir_.file("three.sqlite"));
+  ASSERT_EQ(m.size(), 30u);
+  const Baseline b = make_baseline("synthetic", 42, "t", m);
+  EXPECT_EQ(key_text(b.metrics.back().key), "0/tc3d/veh1/o2/3sat/kf-test");
+  const SchemeAverages& lc = b.averages[0];
+  ASSERT_EQ(lc.methods.size(), 3u);
+  EXPECT_EQ(lc.outages_scored, 3);
+  EXPECT_EQ(lc.methods[2].method, "kf-test");
+  EXPECT_DOUBLE_EQ(lc.methods[2].rms_2d_m, 17.0 / 3.0);
+  EXPECT_DOUBLE_EQ(lc.methods[2].improvement_pct, 100.0 * 45.0 / 62.0);
+  const std::string text = baseline_json(b);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["averages"][0]["rms_2d_m"].size(), 3u);
+  EXPECT_EQ(j["averages"][0]["improvement_pct"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["averages"][1]["improvement_pct"]["kf-test"].get<double>(), 100.0 * 79.0 / 136.0);
+  EXPECT_EQ(baseline_json(parse_baseline(text, "x.json")), text);
+
+  // Against a baseline of the two methods: the third's keys and averages are extra.
+  const Comparison c = compare_baselines(baseline(), b, Tolerance{});
+  EXPECT_EQ(c.extra, 10u + 2u);  // ten metric keys, two schemes' kf-test averages
+  EXPECT_EQ(c.missing, 0u);
+  EXPECT_EQ(c.differing, 0u);  // the other methods' numbers do not move
+  EXPECT_EQ(failing(c).back().key, "tc3d/average/kf-test");
+  EXPECT_EQ(failing(c).back().metric, "*");
 }
 
 TEST_F(Regression, BaselineFileReadsBackBitForBit) {
@@ -127,14 +161,18 @@ TEST_F(Regression, BaselineFileReadsBackBitForBit) {
     EXPECT_EQ(back.metrics[i].samples, b.metrics[i].samples);
   }
   ASSERT_EQ(back.averages.size(), 2u);
-  EXPECT_TRUE(same_bits(back.averages[0].kf_rms_2d_m, 62.0 / 3.0));
-  EXPECT_TRUE(same_bits(back.averages[1].improvement_pct, b.averages[1].improvement_pct));
+  EXPECT_TRUE(same_bits(back.averages[0].methods[0].rms_2d_m, 62.0 / 3.0));
+  EXPECT_TRUE(same_bits(back.averages[1].methods[1].improvement_pct, b.averages[1].methods[1].improvement_pct));
   // Written again, the text is the same.
   EXPECT_EQ(baseline_json(back), text);
   // NaN is null; the fields come in the documented order.
   const nlohmann::json j = nlohmann::json::parse(text);
   EXPECT_EQ(j["format"], "sumonav-baseline");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["averages"][0]["rms_2d_m"], nlohmann::json({{"kf", 62.0 / 3.0}, {"kf-pci", 34.0 / 3.0}}));
+  EXPECT_EQ(j["averages"][0]["improvement_pct"].size(), 1u);
+  EXPECT_LT(text.find("\"outages_scored\""), text.find("\"rms_2d_m\": {"));
+  EXPECT_LT(text.find("\"rms_2d_m\": {"), text.find("\"improvement_pct\": {"));
   EXPECT_LT(text.find("\"format\""), text.find("\"version\""));
   EXPECT_LT(text.find("\"created_by\""), text.find("\"metrics\""));
   EXPECT_LT(text.find("\"metrics\""), text.find("\"averages\""));
@@ -153,7 +191,7 @@ TEST_F(Regression, MetricsAreSortedWhateverTheInputOrder) {
   EXPECT_EQ(baseline_json(make_baseline("synthetic", 42, "sumonav test", m)), reversed);
   const Baseline b = parse_baseline(reversed, "x.json");
   EXPECT_EQ(key_text(b.metrics.front().key), std::string("0/lc2d/") + test::kOddVehicle + "/o1/0sat/kf");
-  EXPECT_EQ(key_text(b.metrics.back().key), "0/tc3d/veh1/o2/3sat/kf_pci");
+  EXPECT_EQ(key_text(b.metrics.back().key), "0/tc3d/veh1/o2/3sat/kf-pci");
 }
 
 TEST_F(Regression, DuplicateKeyIsADataError) {
@@ -196,7 +234,7 @@ TEST_F(Regression, IdenticalBaselinesPassWithEveryValueCompared) {
   EXPECT_EQ(c.rows.size(), 90u);
   EXPECT_EQ(c.differing, 0u);
   EXPECT_EQ(c.rows.front().metric, "rms_2d_m");
-  EXPECT_EQ(c.rows.back().key, "tc3d/average");
+  EXPECT_EQ(c.rows.back().key, "tc3d/average/kf-pci");
   EXPECT_EQ(c.rows.back().metric, "improvement_pct");
 }
 
@@ -217,11 +255,11 @@ TEST_F(Regression, AChangedValueFailsWithItsDiffsAndMovesItsSchemeAverage) {
   EXPECT_NEAR(f[0].rel_diff, 5e-5, 1e-12);
   EXPECT_EQ(f[0].status, ComparisonRow::Status::differs);
   // The KF mean over the three scored lc2d outages moves by 1e-3 / 3.
-  EXPECT_EQ(f[1].key, "lc2d/average");
-  EXPECT_EQ(f[1].metric, "kf_rms_2d_m");
+  EXPECT_EQ(f[1].key, "lc2d/average/kf");
+  EXPECT_EQ(f[1].metric, "rms_2d_m");
   EXPECT_NEAR(f[1].abs_diff, 1e-3 / 3.0, 1e-12);
-  // And the improvement 100 (kf - kf_pci) / kf [%]: from 2800 / 62 to 2800.1 / 62.001.
-  EXPECT_EQ(f[2].key, "lc2d/average");
+  // And KF-PCI's improvement 100 (kf - kf-pci) / kf [%]: from 2800 / 62 to 2800.1 / 62.001.
+  EXPECT_EQ(f[2].key, "lc2d/average/kf-pci");
   EXPECT_EQ(f[2].metric, "improvement_pct");
   EXPECT_NEAR(f[2].current - f[2].baseline, 100.0 * 28.001 / 62.001 - 100.0 * 28.0 / 62.0, 1e-9);
   // A looser tolerance lets all three through: 1e-3 <= 1e-4 * 20 + 0, 8.8e-4 % <= 1e-4 * 45 %.
@@ -234,7 +272,7 @@ TEST_F(Regression, SamplesAreComparedExactlyAndNullOnlyEqualsNull) {
   find(cur, "0/tc3d/veh1/o1/1sat/kf").samples = 61;
   // A value where the baseline had none, and none where it had one.
   find(cur, std::string("0/lc2d/") + test::kOddVehicle + "/o1/0sat/kf").rms_2d_m = 1.0;
-  find(cur, "0/lc2d/veh1/o2/0sat/kf_pci").end_2d_m = std::nan("");
+  find(cur, "0/lc2d/veh1/o2/0sat/kf-pci").end_2d_m = std::nan("");
   const Comparison c = compare_baselines(base, cur, Tolerance{1.0, 1e9});
   const std::vector<ComparisonRow> f = failing(c);
   ASSERT_EQ(f.size(), 3u);
@@ -242,7 +280,7 @@ TEST_F(Regression, SamplesAreComparedExactlyAndNullOnlyEqualsNull) {
   EXPECT_TRUE(std::isnan(f[0].baseline));
   EXPECT_EQ(f[0].current, 1.0);
   EXPECT_TRUE(std::isnan(f[0].abs_diff));
-  EXPECT_EQ(f[1].key, "0/lc2d/veh1/o2/0sat/kf_pci");
+  EXPECT_EQ(f[1].key, "0/lc2d/veh1/o2/0sat/kf-pci");
   EXPECT_EQ(f[1].metric, "end_2d_m");
   EXPECT_EQ(f[1].baseline, 18.75);
   EXPECT_EQ(f[2].key, "0/tc3d/veh1/o1/1sat/kf");
@@ -315,7 +353,9 @@ TEST_F(Regression, BadBaselineFilesAreDataErrorsNamingThePathAndField) {
   EXPECT_EQ(with([](nlohmann::json&) {}), "");
   EXPECT_NE(with([](nlohmann::json& j) { j["format"] = "other"; }).find("b.json: format: expected \"sumonav-baseline\""),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["version"] = 2; }).find("b.json: version 2 is not supported"), std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["version"] = 3; }).find("b.json: version 3 is not supported"), std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["version"] = 1; }).find("b.json: version 1 was written before method ids"),
+            std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][3].erase("samples"); }).find("b.json: metrics[3].samples: missing"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][0]["samples"] = -1; }).find("metrics[0].samples: must be an integer"),
@@ -326,7 +366,24 @@ TEST_F(Regression, BadBaselineFilesAreDataErrorsNamingThePathAndField) {
   EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][2]["rms"] = 1; }).find("metrics[2]: unknown field 'rms'"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["metrics"].push_back(j["metrics"][0]); }).find("listed twice"), std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0].erase("kf_rms_2d_m"); }).find("averages[0].kf_rms_2d_m: missing"),
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0].erase("rms_2d_m"); }).find("averages[0].rms_2d_m: missing"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["kf_rms_2d_m"] = 1; }).find("unknown field 'kf_rms_2d_m'"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["rms_2d_m"]["kf_pci"] = 1; })
+                .find("averages[0].rms_2d_m: 'kf_pci' is not a method id"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["rms_2d_m"]["kf"] = "1"; })
+                .find("averages[0].rms_2d_m.kf: must be a number or null"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["improvement_pct"].erase("kf-pci"); })
+                .find("averages[0].improvement_pct.kf-pci: missing"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["improvement_pct"]["kf"] = 0; })
+                .find("averages[0].improvement_pct: holds a method that is the baseline"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["improvement_pct"] = 3.5; })
+                .find("averages[0].improvement_pct: must be an object keyed by method id"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["seed"] = -3; }).find("seed: must be an integer >= 0"), std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j.erase("averages"); }).find("averages: missing"), std::string::npos);

@@ -48,7 +48,7 @@ class ReportInBrowser : public ::testing::Test {
     browser_ = find_browser();
     if (browser_.empty()) {
       if (browser_required()) FAIL() << "SUMONAV_REQUIRE_BROWSER=1 but no chromium binary is on PATH";
-      GTEST_SKIP() << "chromium is not installed (scripts/bootstrap.sh installs it); set "
+      GTEST_SKIP() << "sumonav-skip: chromium is not installed (scripts/bootstrap.sh installs it); set "
                       "SUMONAV_REQUIRE_BROWSER=1 to make this a failure";
     }
   }

@@ -104,7 +104,7 @@ TEST(ReportHtml, EveryFigureWithContent) {
   const std::string map = figure(page, "fig-map-lc2d");
   EXPECT_NE(map.find("class=\"scale-bar\""), std::string::npos);
   EXPECT_NE(map.find("class=\"roads\""), std::string::npos);
-  EXPECT_NE(map.find("data-method=\"kf_pci\""), std::string::npos);
+  EXPECT_NE(map.find("data-method=\"kf-pci\""), std::string::npos);
   EXPECT_EQ(count(map, "<circle"), 4u);  // outages 1 and 2 of two vehicles, numbered
   EXPECT_EQ(count(figure(page, "fig-error-lc2d"), "class=\"panel\""), 4u);
   EXPECT_EQ(count(figure(page, "fig-error-tc3d"), "class=\"panel\""), 6u);
@@ -225,7 +225,7 @@ TEST(ReportHtml, ErrorCdfFigureHasOneStepCurvePerMethod) {
   EXPECT_NE(cdf.find("data-figure=\"error-cdf\""), std::string::npos);
   EXPECT_EQ(test::check_html(cdf), "");
   EXPECT_EQ(count(cdf, "class=\"guide\""), 2u);
-  for (const char* m : {"kf", "kf_pci"}) {
+  for (const char* m : {"kf", "kf-pci"}) {
     const auto lines = polylines_in(cdf, std::string("<g data-method=\"") + m + "\">");
     ASSERT_EQ(lines.size(), 1u) << m;
     const auto& pts = lines[0];
@@ -242,7 +242,7 @@ TEST(ReportHtml, ErrorCdfFigureHasOneStepCurvePerMethod) {
   }
   // The KF curve lies right of the KF-PCI one: its median step is at 20 m, KF-PCI's at 10 m.
   const auto kf = polylines_in(cdf, "<g data-method=\"kf\">")[0];
-  const auto pci = polylines_in(cdf, "<g data-method=\"kf_pci\">")[0];
+  const auto pci = polylines_in(cdf, "<g data-method=\"kf-pci\">")[0];
   EXPECT_GT(kf[9].first, pci[9].first);
   EXPECT_NE(cdf.find("over the 9 outages scored"), std::string::npos);
 }
@@ -297,7 +297,7 @@ TEST(ReportHtml, DriftFigureShowsMeanAndP95PerDuration) {
 
 TEST(ReportHtml, NoScoredOutageNoMonteCarloSection) {
   RunResults r = test::synthetic_monte_carlo_results();
-  for (OutageResult& o : r.outages) o.kf = test::unscored();
+  for (OutageResult& o : r.outages) test::method(o, "kf") = test::method_metrics("kf", std::nan(""), 0);
   const std::string page = report(r);
   EXPECT_EQ(test::check_html(page), "");
   EXPECT_EQ(page.find("id=\"monte-carlo\""), std::string::npos);
@@ -306,8 +306,7 @@ TEST(ReportHtml, NoScoredOutageNoMonteCarloSection) {
   // Scored outages without error series: the CDF stays, the drift figure goes.
   RunResults bare = test::synthetic_monte_carlo_results();
   for (OutageResult& o : bare.outages) {
-    o.kf->error_1hz_m.clear();
-    o.kf_pci->error_1hz_m.clear();
+    for (MethodOutageMetrics& m : o.methods) m.error_1hz_m.clear();
   }
   const std::string bare_page = report(bare);
   EXPECT_FALSE(figure(bare_page, "fig-cdf-lc2d").empty());
@@ -343,8 +342,7 @@ TEST(ReportHtml, FiguresWithoutDataAreLeftOut) {
   }
   // No track, no error series: no map and no error figure, but the bars remain.
   for (OutageResult& o : r.outages) {
-    o.kf->error_1hz_m.clear();
-    o.kf_pci->error_1hz_m.clear();
+    for (MethodOutageMetrics& m : o.methods) m.error_1hz_m.clear();
   }
   r.tracks.clear();
   const std::string bare = report(r);
@@ -356,16 +354,102 @@ TEST(ReportHtml, FiguresWithoutDataAreLeftOut) {
 
 TEST(ReportHtml, SingleMethodRun) {
   RunResults r = test::synthetic_results();
-  r.methods = {"kf"};
-  for (OutageResult& o : r.outages) o.kf_pci.reset();
-  for (Track& t : r.tracks) {
-    if (t.method == "kf_pci") t.points.clear();
-  }
+  test::remove_method(r, "kf-pci");
   const std::string page = report(r);
   EXPECT_EQ(test::check_html(page), "");
+  EXPECT_EQ(test::check_html(report(r, {true})), "");  // the paper's tables show dashes for KF-PCI
   EXPECT_EQ(page.find("Improvement (%)"), std::string::npos);
-  EXPECT_EQ(page.find("data-method=\"kf_pci\""), std::string::npos);
+  EXPECT_EQ(page.find("The improvement"), std::string::npos);
+  EXPECT_EQ(page.find("data-method=\"kf-pci\""), std::string::npos);
+  EXPECT_EQ(page.find("KF-PCI in blue"), std::string::npos);
   EXPECT_NE(page.find(">20.67<"), std::string::npos);
+  // Without the baseline: no improvement column either, and KF-PCI keeps its blue.
+  RunResults pci = test::synthetic_results();
+  test::remove_method(pci, "kf");
+  const std::string pci_page = report(pci);
+  EXPECT_EQ(test::check_html(pci_page), "");
+  EXPECT_EQ(test::check_html(report(pci, {true})), "");
+  EXPECT_EQ(pci_page.find("Improvement (%)"), std::string::npos);
+  EXPECT_NE(figure(pci_page, "fig-cdf-lc2d").find("<g data-method=\"kf-pci\"><polyline"), std::string::npos);
+  EXPECT_NE(figure(pci_page, "fig-error-lc2d").find("KF-PCI in blue"), std::string::npos);
+}
+
+// The <table> element of `page` starting with `opening` ("" when none).
+std::string table(const std::string& page, const std::string& opening, std::size_t from = 0) {
+  const std::size_t start = page.find(opening, from);
+  if (start == std::string::npos) return "";
+  return page.substr(start, page.find("</table>", start) + 8 - start);
+}
+
+TEST(ReportHtml, AThirdMethodHasItsColumnsAndCurves) {
+  const RunResults r = test::synthetic_three_method_results();
+  const std::string page = report(r, {true});
+  EXPECT_EQ(test::check_html(page), "");
+  EXPECT_NE(page.find("KF, KF-PCI, KF-TEST"), std::string::npos);
+  // Per-outage table: three columns under each error, an improvement column per compared method.
+  const std::string outages = table(page, "<table class=\"data outages\">");
+  EXPECT_NE(outages.find("<th colspan=\"3\">RMS error in position (m)</th>"), std::string::npos) << outages;
+  EXPECT_NE(outages.find("<th colspan=\"2\">Improvement (%)</th>"), std::string::npos);
+  EXPECT_NE(outages.find("<th>KF</th><th>KF-PCI</th><th>KF-TEST</th><th>KF</th>"), std::string::npos);
+  EXPECT_NE(outages.find("<th>KF-TEST</th><th>KF-PCI</th><th>KF-TEST</th></tr></thead>"), std::string::npos);
+  // lc2d veh1 #1: RMS 20 / 10 / 5, improvements 50 % and 75 %; the averages 62/3, 34/3, 17/3
+  // with 45.16 % and 72.58 %.
+  EXPECT_NE(outages.find("<td class=\"num\">20.00</td><td class=\"num\">10.00</td><td class=\"num\">5.00</td>"),
+            std::string::npos);
+  EXPECT_NE(outages.find("<td class=\"num\">50.00</td><td class=\"num\">75.00</td></tr>"), std::string::npos);
+  EXPECT_NE(outages.find("<td class=\"num\">20.67</td><td class=\"num\">11.33</td><td class=\"num\">5.67</td>"),
+            std::string::npos);
+  EXPECT_NE(outages.find("<td class=\"num\">45.16</td><td class=\"num\">72.58</td></tr></tfoot>"), std::string::npos);
+  // tc3d by satellites: 3 -> 8 / 4.5 / 2.25, 43.75 % and 71.88 %.
+  const std::string sats = table(page, "<table class=\"data by-sats\">", page.find("id=\"scheme-tc3d\""));
+  EXPECT_NE(sats.find("<td class=\"num\">8.00</td><td class=\"num\">4.50</td><td class=\"num\">2.25</td>"
+                      "<td class=\"num\">43.75</td><td class=\"num\">71.88</td>"),
+            std::string::npos)
+      << sats;
+  // Monte Carlo: a block of five columns and an improvement pair per method.
+  const std::string mc = table(page, "<table class=\"data monte-carlo\">");
+  EXPECT_NE(mc.find("<th colspan=\"5\">KF-TEST: RMS 2D error per outage (m)</th>"), std::string::npos) << mc;
+  EXPECT_NE(mc.find("<th colspan=\"2\">KF-TEST: improvement of the mean (%)</th>"), std::string::npos);
+  EXPECT_NE(page.find("The improvement of each method M other than KF is 100 (KF \u2212 M) / KF"), std::string::npos);
+
+  // The third's curves, in the palette's third colour (green).
+  const std::string green = "stroke=\"#2ca02c\"";
+  const std::string cdf = figure(page, "fig-cdf-lc2d");
+  ASSERT_EQ(polylines_in(cdf, "<g data-method=\"kf-test\">").size(), 1u);
+  EXPECT_NE(cdf.find("<g data-method=\"kf-test\"><polyline"), std::string::npos);
+  EXPECT_NE(cdf.substr(cdf.find("<g data-method=\"kf-test\">")).find(green), std::string::npos);
+  EXPECT_NE(cdf.find("KF in red, KF-PCI in blue, KF-TEST in green."), std::string::npos);
+  const std::string drift = figure(page, "fig-drift-lc2d");
+  EXPECT_EQ(count(drift, "data-stat=\"mean\""), 6u);  // 3 methods x 2 panels
+  EXPECT_EQ(polylines_in(drift, "<g data-method=\"kf-test\" data-stat=\"p95\">").size(), 1u);
+  EXPECT_NE(drift.find(">KF-TEST 95th pct<"), std::string::npos);
+  EXPECT_GE(count(figure(page, "fig-error-lc2d"), green), 4u);  // a line per panel
+  EXPECT_EQ(count(figure(page, "fig-bars-lc2d"), "fill=\"#2ca02c\""), 4u);
+  const std::string map = figure(page, "fig-map-lc2d");
+  EXPECT_NE(map.find("data-method=\"kf-test\" " + green), std::string::npos);
+  EXPECT_NE(map.find(">KF-TEST<"), std::string::npos);
+  // A one-duration drift figure is widened to hold its six legend entries.
+  const std::string tc = figure(page, "fig-drift-tc3d");
+  EXPECT_EQ(count(tc, "class=\"panel\""), 1u);
+  EXPECT_EQ(tc.find("viewBox=\"0 0 470 "), std::string::npos);
+  EXPECT_NE(figure(report(test::synthetic_results()), "fig-drift-tc3d").find("viewBox=\"0 0 470 "), std::string::npos);
+}
+
+TEST(ReportHtml, MethodStylesAreFixedByTheMethodsOrder) {
+  const std::vector<std::string> methods = {"kf-a", "kf", "kf-b", "kf-c", "kf-d", "kf-e", "kf-f", "kf-g", "kf-h",
+                                            "kf-i"};
+  EXPECT_EQ(svg::method_style(methods, "kf").color, "#d62728");  // the baseline is red wherever it is listed
+  EXPECT_EQ(svg::method_style(methods, "kf-a").color, "#1f77b4");
+  EXPECT_EQ(svg::method_style(methods, "kf-b").color, "#2ca02c");
+  EXPECT_FALSE(svg::method_style(methods, "kf-h").alternate);
+  // Beyond the eight colours they repeat, dotted.
+  const svg::MethodStyle ninth = svg::method_style(methods, "kf-i");
+  EXPECT_EQ(ninth.color, "#1f77b4");
+  EXPECT_TRUE(ninth.alternate);
+  EXPECT_EQ(ninth.stroke("1"), "stroke=\"#1f77b4\" stroke-width=\"1\" stroke-dasharray=\"1.5 2.5\"");
+  EXPECT_EQ(ninth.described(), "dotted blue");
+  EXPECT_EQ(svg::colour_phrase({"kf", "kf-pci"}, " and "), "KF in red and KF-PCI in blue");
+  EXPECT_EQ(method_label("kf-oracle-azimuth"), "KF-ORACLE-AZIMUTH");
 }
 
 TEST(ReportHtml, PaperTablesOnlyWhenAsked) {

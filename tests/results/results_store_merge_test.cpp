@@ -20,9 +20,9 @@ namespace {
 using Unit = std::variant<UnitRecord, FailedUnit>;
 
 /// Every unit of the study, done and failed, in unit order.
-std::vector<Unit> every_unit() {
+std::vector<Unit> every_unit(bool third = false) {
   std::vector<Unit> out;
-  for (const UnitRecord& u : test::study_units()) out.emplace_back(u);
+  for (const UnitRecord& u : test::study_units(third)) out.emplace_back(u);
   out.emplace(out.begin() + 7, test::study_failed_vehicle());  // run 2, position 3
   out.emplace_back(test::study_failed_traffic());
   return out;
@@ -31,9 +31,9 @@ std::vector<Unit> every_unit() {
 /// A shard as `sumonav run --shard` leaves it: its work store (units added last first) and
 /// its finished results.sqlite. Returns the finished file.
 std::string make_shard(const test::TempDir& dir, const std::string& name, const std::vector<Unit>& units,
-                       const StudyKeys& study) {
+                       const StudyKeys& study, bool third = false) {
   std::filesystem::create_directory(dir.file(name));
-  ResultsStore store = ResultsStore::open(dir.file(name + "/work.sqlite"), test::study_header(), study);
+  ResultsStore store = ResultsStore::open(dir.file(name + "/work.sqlite"), test::study_header(third), study);
   for (auto it = units.rbegin(); it != units.rend(); ++it) {
     if (const auto* done = std::get_if<UnitRecord>(&*it)) {
       store.add_unit(*done);
@@ -48,15 +48,15 @@ std::string make_shard(const test::TempDir& dir, const std::string& name, const 
 }
 
 /// The study split over `count` shards, unit i going to shard i % count.
-std::vector<std::string> make_shards(const test::TempDir& dir, int count) {
-  const std::vector<Unit> units = every_unit();
+std::vector<std::string> make_shards(const test::TempDir& dir, int count, bool third = false) {
+  const std::vector<Unit> units = every_unit(third);
   std::vector<std::string> files;
   for (int s = 0; s < count; ++s) {
     std::vector<Unit> mine;
     for (std::size_t i = 0; i < units.size(); ++i) {
       if (static_cast<int>(i % static_cast<std::size_t>(count)) == s) mine.push_back(units[i]);
     }
-    files.push_back(make_shard(dir, "shard" + std::to_string(s), mine, test::study_keys(s, count)));
+    files.push_back(make_shard(dir, "shard" + std::to_string(s), mine, test::study_keys(s, count), third));
   }
   return files;
 }
@@ -96,6 +96,30 @@ TEST_P(ResultsStoreMerge, GivesTheBytesOfASingleProcessRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shards, ResultsStoreMerge, ::testing::Values(2, 3));
+
+TEST(ResultsStoreMergeThirdMethod, MergesIntoTheBytesOfASingleProcessRun) {
+  const test::TempDir dir("merge-third");
+  write_results_sqlite(dir.file("single.sqlite"), test::study_results(true), "sumonav 0.2.0", test::study_keys(0, 1));
+  const MergedStores merged = merge_results_stores(dir.file("merged.sqlite"), make_shards(dir, 2, true), "sumonav 0.2.0");
+  EXPECT_EQ(test::file_bytes(dir.file("merged.sqlite")), test::file_bytes(dir.file("single.sqlite")));
+  test::expect_same_results(merged.results, test::study_results(true));
+  EXPECT_EQ(merged.results.methods, (std::vector<std::string>{"kf", "kf-test", "kf-pci"}));
+}
+
+TEST(ResultsStoreMergeErrors, NamesAShardRunningOtherMethods) {
+  const test::TempDir dir("merge-methods");
+  const std::vector<Unit> units = every_unit();
+  std::vector<Unit> first(units.begin(), units.begin() + 5);
+  std::vector<Unit> second;
+  for (std::size_t i = 5; i < units.size(); ++i) {
+    const auto* done = std::get_if<UnitRecord>(&units[i]);
+    second.push_back(done != nullptr ? Unit(test::with_test_method(*done)) : units[i]);
+  }
+  const std::string a = make_shard(dir, "a", first, test::study_keys(0, 2));
+  const std::string b = make_shard(dir, "b", second, test::study_keys(1, 2), true);
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(dir.file("m.sqlite"), {a, b}, "x"); }),
+            b + ": its methods differs from " + a + "'s");
+}
 
 TEST(ResultsStoreMergeErrors, NamesMissingAndDuplicateShards) {
   const test::TempDir dir("merge-missing");

@@ -12,7 +12,9 @@
 //  - run 2: the odd vehicle failed (its sensors threw), the others drive.
 //  - run 3: the whole traffic failed (vehicle "", unit_order 3 * 2^20 + 2^20 - 1).
 // Each driven unit has lc2d outages #1, #2 with 0 satellites and tc3d #1 with 3, 2, 0
-// satellites, with error series holding a NaN second.
+// satellites, with error series holding a NaN second. With `third`, a third method "kf-test"
+// runs, listed between the other two (so not in the byte order SQL sorts method ids in): a
+// third of the KF's RMS in every outage, and a track beside each lc2d KF track.
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -46,7 +48,7 @@ inline const std::vector<StudyVehicle>& study_vehicles() {
 }
 
 /// The description a study opens its store with.
-inline results::RunResults study_header() {
+inline results::RunResults study_header(bool third = false) {
   results::RunResults h;
   h.scenario = "store study <x> & y";
   h.scenario_file = "scenarios/store.yaml";
@@ -57,7 +59,7 @@ inline results::RunResults study_header() {
   h.duration_s = 600.0;
   h.imu_preset = "adi-mems";
   h.schemes = {"lc2d", "tc3d"};
-  h.methods = {"kf", "kf_pci"};
+  h.methods = third ? std::vector<std::string>{"kf", "kf-test", "kf-pci"} : std::vector<std::string>{"kf", "kf-pci"};
   h.runs = kStudyRuns;
   h.traffic_seeds = {kSeedA, kSeedB};
   return h;
@@ -72,8 +74,9 @@ inline results::StudyKeys study_keys(int shard_index = 0, int shard_count = 1,
           {"scenario_yaml", "name: store study\nseed: 42\n"}};
 }
 
-inline results::MethodOutageMetrics study_metrics(double rms, int samples, double slope) {
+inline results::MethodOutageMetrics study_metrics(const std::string& method, double rms, int samples, double slope) {
   results::MethodOutageMetrics m;
+  m.method = method;
   m.rms_2d_m = rms;
   m.max_2d_m = std::isnan(rms) ? rms : rms * 1.5;
   m.end_2d_m = std::isnan(rms) ? rms : rms * 1.25;
@@ -122,8 +125,8 @@ inline results::UnitRecord study_unit(int run, std::size_t vehicle) {
     o.run = run;
     const int n = static_cast<int>(row.duration);
     const double rms = unscored ? nan : base + row.visible + row.id;
-    o.kf = study_metrics(rms, unscored ? 0 : n, rms / 40.0);
-    o.kf_pci = study_metrics(unscored ? nan : rms / 2.0, unscored ? 0 : n, rms / 80.0);
+    o.methods = {study_metrics("kf", rms, unscored ? 0 : n, rms / 40.0),
+                 study_metrics("kf-pci", unscored ? nan : rms / 2.0, unscored ? 0 : n, rms / 80.0)};
     if (row.id == 2) o.mean_speed_mps = nan;
     u.outages.push_back(std::move(o));
   }
@@ -131,7 +134,7 @@ inline results::UnitRecord study_unit(int run, std::size_t vehicle) {
     const std::vector<Window> w = {{100, 129, 1}, {200, 239, 2}};
     const double off = 0.001 * static_cast<double>(vehicle);
     u.tracks = {track(sv.id, "", "truth", -1, 60, w, off), track(sv.id, "lc2d", "kf", 0, 60, w, off + 0.0004),
-                track(sv.id, "tc3d", "kf_pci", 3, 60, w, off + 0.0002)};
+                track(sv.id, "tc3d", "kf-pci", 3, 60, w, off + 0.0002)};
     u.tracks[1].points[5].lat_deg = nan;  // a NaN latitude survives too
     for (int prn : {17, 3}) {
       results::SkyTrack s;
@@ -170,21 +173,40 @@ inline results::FailedUnit study_failed_traffic() {
   return f;
 }
 
+/// `u` with the third method's metrics and tracks.
+inline results::UnitRecord with_test_method(results::UnitRecord u) {
+  for (results::OutageResult& o : u.outages) {
+    const results::MethodOutageMetrics& kf = o.methods[0];
+    o.methods.insert(o.methods.begin() + 1, study_metrics("kf-test", kf.rms_2d_m / 3.0, kf.samples, kf.rms_2d_m / 120.0));
+  }
+  std::vector<results::Track> tracks;
+  for (const results::Track& t : u.tracks) {
+    tracks.push_back(t);
+    if (t.method != "kf") continue;
+    tracks.push_back(t);
+    tracks.back().method = "kf-test";
+    for (results::TrackPoint& p : tracks.back().points) p.lon_deg += 0.0003;
+  }
+  u.tracks = std::move(tracks);
+  return u;
+}
+
 /// Every done unit of the study, in unit order.
-inline std::vector<results::UnitRecord> study_units() {
+inline std::vector<results::UnitRecord> study_units(bool third = false) {
   std::vector<results::UnitRecord> out;
   for (int run = 0; run < 3; ++run) {
     for (std::size_t v = 0; v < study_vehicles().size(); ++v) {
-      if (!study_unit_fails(run, study_vehicles()[v].id)) out.push_back(study_unit(run, v));
+      if (study_unit_fails(run, study_vehicles()[v].id)) continue;
+      out.push_back(third ? with_test_method(study_unit(run, v)) : study_unit(run, v));
     }
   }
   return out;
 }
 
 /// What a store holding every unit reads back, assembled by hand in the canonical order.
-inline results::RunResults study_results() {
-  results::RunResults r = study_header();
-  const std::vector<results::UnitRecord> units = study_units();
+inline results::RunResults study_results(bool third = false) {
+  results::RunResults r = study_header(third);
+  const std::vector<results::UnitRecord> units = study_units(third);
   for (const results::UnitRecord& u : units) {
     results::VehicleResult v = u.vehicle;
     v.unit_order = u.unit_order;
@@ -214,18 +236,16 @@ inline bool same_number(double a, double b) { return (std::isnan(a) && std::isna
 
 #define SUMONAV_EXPECT_SAME_NUMBER(a, b) EXPECT_PRED2(::sumonav::test::same_number, a, b)
 
-inline void expect_same_metrics(const std::optional<results::MethodOutageMetrics>& a,
-                                const std::optional<results::MethodOutageMetrics>& b) {
-  ASSERT_EQ(a.has_value(), b.has_value());
-  if (!a) return;
-  SUMONAV_EXPECT_SAME_NUMBER(a->rms_2d_m, b->rms_2d_m);
-  SUMONAV_EXPECT_SAME_NUMBER(a->max_2d_m, b->max_2d_m);
-  SUMONAV_EXPECT_SAME_NUMBER(a->end_2d_m, b->end_2d_m);
-  EXPECT_EQ(a->samples, b->samples);
-  ASSERT_EQ(a->error_1hz_m.size(), b->error_1hz_m.size());
-  for (std::size_t i = 0; i < a->error_1hz_m.size(); ++i) {
+inline void expect_same_metrics(const results::MethodOutageMetrics& a, const results::MethodOutageMetrics& b) {
+  EXPECT_EQ(a.method, b.method);
+  SUMONAV_EXPECT_SAME_NUMBER(a.rms_2d_m, b.rms_2d_m);
+  SUMONAV_EXPECT_SAME_NUMBER(a.max_2d_m, b.max_2d_m);
+  SUMONAV_EXPECT_SAME_NUMBER(a.end_2d_m, b.end_2d_m);
+  EXPECT_EQ(a.samples, b.samples);
+  ASSERT_EQ(a.error_1hz_m.size(), b.error_1hz_m.size());
+  for (std::size_t i = 0; i < a.error_1hz_m.size(); ++i) {
     // Blobs keep every bit, NaN included.
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a->error_1hz_m[i]), std::bit_cast<std::uint64_t>(b->error_1hz_m[i])) << i;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.error_1hz_m[i]), std::bit_cast<std::uint64_t>(b.error_1hz_m[i])) << i;
   }
 }
 
@@ -274,8 +294,8 @@ inline void expect_same_results(const results::RunResults& a, const results::Run
     EXPECT_EQ(x.visible_sats, y.visible_sats);
     EXPECT_EQ(x.placed_by, y.placed_by);
     SUMONAV_EXPECT_SAME_NUMBER(x.mean_speed_mps, y.mean_speed_mps);
-    expect_same_metrics(x.kf, y.kf);
-    expect_same_metrics(x.kf_pci, y.kf_pci);
+    ASSERT_EQ(x.methods.size(), y.methods.size());
+    for (std::size_t k = 0; k < x.methods.size(); ++k) expect_same_metrics(x.methods[k], y.methods[k]);
   }
   ASSERT_EQ(a.failed_units.size(), b.failed_units.size());
   for (std::size_t i = 0; i < a.failed_units.size(); ++i) {

@@ -91,7 +91,7 @@ TEST(ResultsStore, WritesEveryTable) {
   EXPECT_EQ(db.number("SELECT duration_s FROM runs"), 600.0);
   EXPECT_EQ(db.text("SELECT imu_preset FROM runs"), "adi-mems");
   EXPECT_EQ(db.text("SELECT schemes FROM runs"), "lc2d,tc3d");
-  EXPECT_EQ(db.text("SELECT methods FROM runs"), "kf,kf_pci");
+  EXPECT_EQ(db.text("SELECT methods FROM runs"), "kf,kf-pci");
   EXPECT_EQ(db.text("SELECT created_by FROM runs"), "sumonav 0.1.0");
 
   EXPECT_EQ(db.number("SELECT nav_start_s FROM vehicles WHERE vehicle = 'veh1'"), 5.0);
@@ -107,7 +107,7 @@ TEST(ResultsStore, WritesEveryTable) {
                       "AND method = 'kf'"),
             20.0);
   EXPECT_EQ(db.number("SELECT end_2d_m FROM outage_metrics WHERE scheme = 'tc3d' AND outage = 1 AND visible_sats = 2 "
-                      "AND method = 'kf_pci'"),
+                      "AND method = 'kf-pci'"),
             11.25);
   EXPECT_EQ(db.integer("SELECT samples FROM outage_metrics WHERE scheme = 'tc3d' AND outage = 2 AND visible_sats = 3 "
                        "AND method = 'kf'"),
@@ -148,7 +148,7 @@ TEST(ResultsStore, WritesEveryTable) {
   EXPECT_EQ(db.number("SELECT json_extract(points, '$[1][1]') FROM sky WHERE prn = 17"), 40.0 * 17 / 3.0 + 2.0);
   EXPECT_EQ(db.text("SELECT json_extract(points, '$[25][3]') FROM sky WHERE prn = 3"), "nlos");
   EXPECT_NEAR(db.number("SELECT AVG(rms_2d_m) FROM outage_metrics WHERE scheme = 'tc3d' AND visible_sats = 3 AND "
-                        "method = 'kf_pci'"),
+                        "method = 'kf-pci'"),
               4.5, 1e-12);
 }
 
@@ -330,6 +330,58 @@ TEST(ResultsStore, RejectsResultsOutOfOrder) {
   comma.schemes = {"lc2d,x", "tc3d"};
   EXPECT_EQ(message(comma), "RunResults::schemes: scheme 'lc2d,x' contains a comma");
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(ResultsStore, AThirdMethodRoundTripsInTheStudysMethodOrder) {
+  const test::TempDir dir("store-third");
+  const std::string path = dir.file("results.sqlite");
+  const RunResults study = test::study_results(true);
+  write_results_sqlite(path, study, "sumonav 0.2.0", test::study_keys());
+  {
+    const Db db(path);
+    EXPECT_EQ(db.text("SELECT methods FROM runs"), "kf,kf-test,kf-pci");
+    EXPECT_EQ(db.integer("SELECT COUNT(*) FROM metrics"), 35 * 3);
+    EXPECT_EQ(db.integer("SELECT COUNT(*) FROM error_series WHERE method = 'kf-test'"), 35);
+    EXPECT_EQ(db.number("SELECT rms_2d_m FROM outage_metrics WHERE run = 1 AND scheme = 'lc2d' AND vehicle = 'veh1' "
+                        "AND outage = 2 AND method = 'kf-test'"),
+              (10.0 + 3.0 + 0.0 + 2.0) / 3.0);
+    EXPECT_EQ(db.integer("SELECT COUNT(*) FROM tracks WHERE method = 'kf-test'"), 2);
+  }
+  // SQL hands the metrics back by method text (kf, kf-pci, kf-test); they come back in the
+  // study's order (kf, kf-test, kf-pci), so the file reads back as written, and again as bytes.
+  const StoredResults back = read_results_sqlite(path);
+  ASSERT_EQ(back.results.outages.front().methods.size(), 3u);
+  EXPECT_EQ(back.results.outages.front().methods[1].method, "kf-test");
+  test::expect_same_results(back.results, study);
+  write_results_sqlite(dir.file("again.sqlite"), back.results, "sumonav 0.2.0", back.study);
+  EXPECT_EQ(test::file_bytes(dir.file("again.sqlite")), test::file_bytes(path));
+}
+
+TEST(ResultsStore, RefusesMethodsThatAreNotTheStudys) {
+  const test::TempDir dir("store-methods");
+  const std::string path = dir.file("results.sqlite");
+  write_results_sqlite(path, test::study_results(), "sumonav 0.2.0", test::study_keys());
+  const auto edited = [&](const char* sql) {
+    const std::string copy = dir.file("copy.sqlite");
+    std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);
+    sqlite3* db = nullptr;
+    EXPECT_EQ(sqlite3_open(copy.c_str(), &db), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    sqlite3_close(db);
+    try {
+      read_results_sqlite(copy);
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no DataError");
+  };
+  // A file of the spelling before method ids.
+  const std::string old = edited("UPDATE runs SET methods = 'kf,kf_pci'");
+  EXPECT_NE(old.find("'kf_pci' is not a method id"), std::string::npos) << old;
+  EXPECT_NE(old.find("copy.sqlite"), std::string::npos) << old;
+  const std::string other = edited(
+      "PRAGMA foreign_keys = OFF; UPDATE metrics SET method = 'kf-other' WHERE outage_row = 3 AND method = 'kf-pci'");
+  EXPECT_NE(other.find("method 'kf-other' is not among the study's methods 'kf,kf-pci'"), std::string::npos) << other;
 }
 
 TEST(ResultsStore, RefusesFilesOfOtherSchemas) {

@@ -98,6 +98,27 @@ TEST(ResultsStoreWork, ReadsUnitsAddedInAnyOrderInStudyOrder) {
   test::expect_same_results(read_results_sqlite(path).results, test::study_results());
 }
 
+TEST(ResultsStoreWork, AThirdMethodReadsBackInTheStudysMethodOrder) {
+  const test::TempDir dir("work-third");
+  const std::string path = dir.file("work.sqlite");
+  {
+    ResultsStore store = ResultsStore::open(path, test::study_header(true), test::study_keys());
+    for (const UnitRecord& u : test::study_units(true)) store.add_unit(u);
+    store.add_failed(test::study_failed_vehicle(), test::study_failed_vehicle().unit_order);
+    store.add_failed(test::study_failed_traffic(), test::study_failed_traffic().unit_order);
+  }
+  ResultsStore reopened = ResultsStore::open(path, test::study_header(true), test::study_keys());
+  test::expect_same_results(reopened.read(), test::study_results(true));
+  // A unit whose outages carry a method the study does not run is refused whole.
+  UnitRecord stranger = test::study_units(true)[0];
+  stranger.run = 3;
+  stranger.vehicle.run = 3;
+  for (OutageResult& o : stranger.outages) o.run = 3;
+  stranger.outages[0].methods[1].method = "kf-other";
+  EXPECT_NE(error_of([&] { reopened.add_unit(stranger); }).find("method 'kf-other'"), std::string::npos);
+  EXPECT_EQ(reopened.done_units().count({3, "veh1"}), 0u);
+}
+
 TEST(ResultsStoreWork, ListsTheUnitsSeedsWhenOpenedWithout) {
   const test::TempDir dir("work-seeds");
   RunResults header = test::study_header();

@@ -23,7 +23,7 @@ TEST(RunSummary, DescribesTheRun) {
   EXPECT_EQ(s.at("gps_tow_s"), 309618.0);
   EXPECT_EQ(s.at("duration_s"), 600.0);
   EXPECT_EQ(s.at("imu_preset"), "adi-mems");
-  EXPECT_EQ(s.at("methods"), json({"kf", "kf_pci"}));
+  EXPECT_EQ(s.at("methods"), json({"kf", "kf-pci"}));
   EXPECT_EQ(s.at("scheme_order"), json({"lc2d", "tc3d"}));
   ASSERT_EQ(s.at("vehicles").size(), 2u);
   const json& v = s.at("vehicles")[1];
@@ -47,14 +47,16 @@ TEST(RunSummary, SchemeAveragesOverOutagesScoredByBothMethods) {
   const json& avg = lc.at("average");
   EXPECT_EQ(avg.at("outages_scored"), 3);  // outage 1 of the odd vehicle has no KF statistics
   EXPECT_DOUBLE_EQ(avg.at("kf").get<double>(), 62.0 / 3.0);
-  EXPECT_DOUBLE_EQ(avg.at("kf_pci").get<double>(), 34.0 / 3.0);
-  EXPECT_NEAR(lc.at("improvement_pct").get<double>(), 100.0 * 28.0 / 62.0, 1e-12);
+  EXPECT_DOUBLE_EQ(avg.at("kf-pci").get<double>(), 34.0 / 3.0);
+  EXPECT_EQ(avg.size(), 3u);  // kf, kf-pci, outages_scored
+  EXPECT_NEAR(lc.at("improvement_pct").at("kf-pci").get<double>(), 100.0 * 28.0 / 62.0, 1e-12);
+  EXPECT_EQ(lc.at("improvement_pct").size(), 1u);  // the baseline is not compared with itself
 
   const json tc = summarize(test::synthetic_results()).at("schemes").at("tc3d");
   EXPECT_EQ(tc.at("average").at("outages_scored"), 6);
   EXPECT_DOUBLE_EQ(tc.at("average").at("kf").get<double>(), 68.0 / 6.0);
-  EXPECT_DOUBLE_EQ(tc.at("average").at("kf_pci").get<double>(), 57.0 / 6.0);
-  EXPECT_NEAR(tc.at("improvement_pct").get<double>(), 100.0 * 11.0 / 68.0, 1e-12);
+  EXPECT_DOUBLE_EQ(tc.at("average").at("kf-pci").get<double>(), 57.0 / 6.0);
+  EXPECT_NEAR(tc.at("improvement_pct").at("kf-pci").get<double>(), 100.0 * 11.0 / 68.0, 1e-12);
 }
 
 TEST(RunSummary, OutageEntries) {
@@ -69,7 +71,7 @@ TEST(RunSummary, OutageEntries) {
   EXPECT_EQ(first.at("placed_by"), "explicit");
   EXPECT_EQ(first.at("mean_speed_mps"), 11.0);
   EXPECT_EQ(first.at("kf"), json({{"rms_2d_m", 20.0}, {"max_2d_m", 30.0}, {"end_2d_m", 25.0}, {"samples", 120}}));
-  EXPECT_EQ(first.at("kf_pci").at("rms_2d_m"), 10.0);
+  EXPECT_EQ(first.at("kf-pci").at("rms_2d_m"), 10.0);
   EXPECT_FALSE(first.at("kf").contains("error_1hz_m"));
 
   // NaN statistics and speeds are null, not 0 and not NaN.
@@ -80,7 +82,7 @@ TEST(RunSummary, OutageEntries) {
   EXPECT_TRUE(odd.at("kf").at("max_2d_m").is_null());
   EXPECT_TRUE(odd.at("kf").at("end_2d_m").is_null());
   EXPECT_EQ(odd.at("kf").at("samples"), 0);
-  EXPECT_EQ(odd.at("kf_pci").at("rms_2d_m"), 8.0);
+  EXPECT_EQ(odd.at("kf-pci").at("rms_2d_m"), 8.0);
 }
 
 TEST(RunSummary, NoOneHertzSeriesInTheSummary) {
@@ -96,13 +98,13 @@ TEST(RunSummary, GroupsByVisibleSatellitesDescending) {
   EXPECT_EQ(groups[0].at("outages"), 2);
   EXPECT_EQ(groups[0].at("durations_s"), json({60.0}));
   EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf").get<double>(), 8.0);
-  EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf_pci").get<double>(), 4.5);
-  EXPECT_DOUBLE_EQ(groups[0].at("improvement_pct").get<double>(), 43.75);
+  EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf-pci").get<double>(), 4.5);
+  EXPECT_DOUBLE_EQ(groups[0].at("improvement_pct").at("kf-pci").get<double>(), 43.75);
   EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf").get<double>(), 10.5);
-  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf_pci").get<double>(), 8.5);
-  EXPECT_NEAR(groups[1].at("improvement_pct").get<double>(), 100.0 * 2.0 / 10.5, 1e-12);
+  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf-pci").get<double>(), 8.5);
+  EXPECT_NEAR(groups[1].at("improvement_pct").at("kf-pci").get<double>(), 100.0 * 2.0 / 10.5, 1e-12);
   EXPECT_EQ(groups[2].at("outages"), 1);
-  EXPECT_DOUBLE_EQ(groups[2].at("improvement_pct").get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(groups[2].at("improvement_pct").at("kf-pci").get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(groups[3].at("average").at("kf").get<double>(), 15.0);
 
   const json lc = summarize(test::synthetic_results()).at("schemes").at("lc2d").at("by_visible_sats");
@@ -120,35 +122,45 @@ TEST(RunSummary, GroupsByDurationAscending) {
   EXPECT_EQ(groups[0].at("outages"), 2);
   EXPECT_EQ(groups[0].at("average").at("outages_scored"), 1);
   EXPECT_DOUBLE_EQ(groups[0].at("average").at("kf").get<double>(), 12.0);
-  EXPECT_DOUBLE_EQ(groups[0].at("improvement_pct").get<double>(), 25.0);
+  EXPECT_DOUBLE_EQ(groups[0].at("improvement_pct").at("kf-pci").get<double>(), 25.0);
   EXPECT_EQ(groups[1].at("duration_s"), 120.0);
   EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf").get<double>(), 25.0);
-  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf_pci").get<double>(), 12.5);
-  EXPECT_DOUBLE_EQ(groups[1].at("improvement_pct").get<double>(), 50.0);
+  EXPECT_DOUBLE_EQ(groups[1].at("average").at("kf-pci").get<double>(), 12.5);
+  EXPECT_DOUBLE_EQ(groups[1].at("improvement_pct").at("kf-pci").get<double>(), 50.0);
 }
 
-TEST(RunSummary, MethodNotRunIsAbsentAndItsAverageNull) {
+TEST(RunSummary, MethodNotRunIsAbsentAndNothingIsComparedWithoutAnother) {
   RunResults r = test::synthetic_results();
-  r.methods = {"kf"};
-  for (OutageResult& o : r.outages) o.kf_pci.reset();
+  test::remove_method(r, "kf-pci");
   const json lc = summarize(r).at("schemes").at("lc2d");
-  EXPECT_FALSE(lc.at("outages")[0].contains("kf_pci"));
-  EXPECT_TRUE(lc.at("average").at("kf_pci").is_null());
-  EXPECT_TRUE(lc.at("improvement_pct").is_null());
+  EXPECT_FALSE(lc.at("outages")[0].contains("kf-pci"));
+  EXPECT_FALSE(lc.at("average").contains("kf-pci"));
+  EXPECT_EQ(lc.at("improvement_pct"), json::object());
   // With the KF alone, every outage the KF scored counts (3 of 4: one has no KF sample).
   EXPECT_EQ(lc.at("average").at("outages_scored"), 3);
   EXPECT_DOUBLE_EQ(lc.at("average").at("kf").get<double>(), 62.0 / 3.0);
-  EXPECT_TRUE(lc.at("by_visible_sats")[0].at("improvement_pct").is_null());
+  EXPECT_EQ(lc.at("by_visible_sats")[0].at("improvement_pct"), json::object());
+}
+
+TEST(RunSummary, WithoutTheBaselineTheImprovementIsNull) {
+  RunResults r = test::synthetic_results();
+  test::remove_method(r, "kf");
+  const json lc = summarize(r).at("schemes").at("lc2d");
+  EXPECT_FALSE(lc.at("average").contains("kf"));
+  EXPECT_EQ(lc.at("average").at("outages_scored"), 4);  // KF-PCI scored all four
+  EXPECT_DOUBLE_EQ(lc.at("average").at("kf-pci").get<double>(), 42.0 / 4.0);
+  EXPECT_TRUE(lc.at("improvement_pct").at("kf-pci").is_null());
+  EXPECT_TRUE(lc.at("monte_carlo").at("improvement_pct").at("kf-pci").at("value").is_null());
 }
 
 TEST(RunSummary, NothingScoredGivesNulls) {
   RunResults r = test::synthetic_results();
-  for (OutageResult& o : r.outages) o.kf = test::unscored();
+  for (OutageResult& o : r.outages) test::method(o, "kf") = test::method_metrics("kf", std::nan(""), 0);
   const json tc = summarize(r).at("schemes").at("tc3d");
   EXPECT_EQ(tc.at("average").at("outages_scored"), 0);
   EXPECT_TRUE(tc.at("average").at("kf").is_null());
-  EXPECT_TRUE(tc.at("average").at("kf_pci").is_null());
-  EXPECT_TRUE(tc.at("improvement_pct").is_null());
+  EXPECT_TRUE(tc.at("average").at("kf-pci").is_null());
+  EXPECT_TRUE(tc.at("improvement_pct").at("kf-pci").is_null());
 }
 
 TEST(RunSummary, SchemeWithoutOutagesIsListedEmpty) {
@@ -157,16 +169,58 @@ TEST(RunSummary, SchemeWithoutOutagesIsListedEmpty) {
   const json tc = summarize(r).at("schemes").at("tc3d");
   EXPECT_TRUE(tc.at("outages").empty());
   EXPECT_TRUE(tc.at("by_visible_sats").empty());
-  EXPECT_TRUE(tc.at("improvement_pct").is_null());
+  EXPECT_TRUE(tc.at("improvement_pct").at("kf-pci").is_null());
+}
+
+// The message of the DataError `f` throws ("" when it throws none).
+template <typename F>
+std::string data_error(F f) {
+  try {
+    f();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunSummary, BadOrRepeatedMethodIdsAreDataErrorsNamingThem) {
+  for (const char* bad : {"kf_pci", "KF", "kf-", "-kf", "kf--pci", "kf pci", "", "truth", "vehicle", "outages"}) {
+    RunResults r = test::synthetic_results();
+    r.methods = {"kf", bad};
+    const std::string message = data_error([&] { summarize(r); });
+    EXPECT_NE(message.find("'" + std::string(bad) + "' is not a method id"), std::string::npos) << message;
+    EXPECT_NE(data_error([&] { outages_csv(r); }), "");
+  }
+  RunResults twice = test::synthetic_results();
+  twice.methods = {"kf", "kf-pci", "kf"};
+  EXPECT_NE(data_error([&] { summarize(twice); }).find("method 'kf' is listed twice"), std::string::npos);
+  RunResults none = test::synthetic_results();
+  none.methods.clear();
+  EXPECT_NE(data_error([&] { summarize(none); }).find("no method"), std::string::npos);
+  // Ids the format allows: digits, several words.
+  RunResults fine = test::synthetic_three_method_results();
+  fine.methods = {"kf", "kf-pci", "kf-oracle-azimuth2"};
+  for (OutageResult& o : fine.outages) o.methods[2].method = "kf-oracle-azimuth2";
+  for (Track& t : fine.tracks) {
+    if (t.method == "kf-test") t.method = "kf-oracle-azimuth2";
+  }
+  EXPECT_NO_THROW(summarize(fine));
+}
+
+TEST(RunSummary, OutageMetricsMustFollowTheMethodsRun) {
+  RunResults twice = test::synthetic_results();
+  twice.outages[3].methods.push_back(twice.outages[3].methods[1]);
+  EXPECT_NE(data_error([&] { summarize(twice); }).find("method 'kf-pci' twice"), std::string::npos);
+  RunResults swapped = test::synthetic_results();
+  std::swap(swapped.outages[3].methods[0], swapped.outages[3].methods[1]);
+  EXPECT_NE(data_error([&] { summarize(swapped); }).find("out of RunResults.methods order"), std::string::npos);
+  RunResults other = test::synthetic_results();
+  other.outages[0].methods[1].method = "kf-other";
+  EXPECT_NE(data_error([&] { outages_csv(other); }).find("'kf-other', which RunResults.methods does not list"),
+            std::string::npos);
 }
 
 TEST(RunSummary, RejectsInconsistentResults) {
-  RunResults unknown = test::synthetic_results();
-  unknown.methods = {"kf", "kf-pci"};
-  EXPECT_THROW(summarize(unknown), DataError);
-  RunResults twice = test::synthetic_results();
-  twice.methods = {"kf", "kf"};
-  EXPECT_THROW(summarize(twice), DataError);
   RunResults scheme = test::synthetic_results();
   scheme.outages[0].scheme = "lc3d";
   try {
@@ -177,7 +231,7 @@ TEST(RunSummary, RejectsInconsistentResults) {
   }
   RunResults not_run = test::synthetic_results();
   not_run.methods = {"kf"};
-  EXPECT_THROW(summarize(not_run), DataError);  // outages still carry kf_pci metrics
+  EXPECT_THROW(summarize(not_run), DataError);  // outages still carry kf-pci metrics
   EXPECT_THROW(outages_csv(not_run), DataError);
 }
 
@@ -188,18 +242,23 @@ TEST(RunSummary, Deterministic) {
 }
 
 // The keys of one `monte_carlo` group (the scheme's own object and each by_* entry).
-void expect_group_keys(const json& g) {
-  for (const char* key : {"outages", "outages_scored", "kf", "kf_pci", "improvement_pct"}) {
+void expect_group_keys(const json& g, const std::vector<std::string>& methods = {"kf", "kf-pci"}) {
+  for (const char* key : {"outages", "outages_scored", "improvement_pct"}) {
     EXPECT_TRUE(g.contains(key)) << key << " in " << g.dump();
   }
-  for (const char* m : {"kf", "kf_pci"}) {
+  std::size_t compared = 0;
+  for (const std::string& m : methods) {
     for (const char* key : {"n", "mean", "median", "p95", "sd", "ci95"}) {
       EXPECT_TRUE(g.at(m).contains(key)) << m << "." << key;
     }
     EXPECT_EQ(g.at(m).at("ci95").size(), 2u);
+    if (m == "kf") continue;
+    ++compared;
+    const json& imp = g.at("improvement_pct").at(m);
+    for (const char* key : {"value", "se", "ci95"}) EXPECT_TRUE(imp.contains(key)) << m << "." << key;
+    EXPECT_EQ(imp.at("ci95").size(), 2u);
   }
-  for (const char* key : {"value", "se", "ci95"}) EXPECT_TRUE(g.at("improvement_pct").contains(key)) << key;
-  EXPECT_EQ(g.at("improvement_pct").at("ci95").size(), 2u);
+  EXPECT_EQ(g.at("improvement_pct").size(), compared);
 }
 
 TEST(RunSummary, SingleRunHasMonteCarloStatisticsOfItsFleet) {
@@ -211,8 +270,8 @@ TEST(RunSummary, SingleRunHasMonteCarloStatisticsOfItsFleet) {
   EXPECT_EQ(mc.at("outages_scored"), 3);
   // The same numbers as `average`, bit for bit: KF {20, 30, 12}, KF-PCI {10, 15, 9}.
   EXPECT_EQ(mc.at("kf").at("mean"), lc.at("average").at("kf"));
-  EXPECT_EQ(mc.at("kf_pci").at("mean"), lc.at("average").at("kf_pci"));
-  EXPECT_EQ(mc.at("improvement_pct").at("value"), lc.at("improvement_pct"));
+  EXPECT_EQ(mc.at("kf-pci").at("mean"), lc.at("average").at("kf-pci"));
+  EXPECT_EQ(mc.at("improvement_pct").at("kf-pci").at("value"), lc.at("improvement_pct").at("kf-pci"));
   EXPECT_DOUBLE_EQ(mc.at("kf").at("median").get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(mc.at("kf").at("p95").get<double>(), 29.0);  // h = 1.9: 20 + 0.9 (30 - 20)
   EXPECT_DOUBLE_EQ(mc.at("kf").at("sd").get<double>(), std::sqrt((4.0 + 784.0 + 676.0) / 9.0 / 2.0));
@@ -247,10 +306,10 @@ TEST(RunSummary, MonteCarloStudyKeysAndNumbers) {
   const double half = 2.306004135 * std::sqrt(1006.0 / 9.0) / 3.0;  // t_{0.975,8} s / sqrt(9)
   EXPECT_NEAR(mc.at("kf").at("ci95")[0].get<double>(), 184.0 / 9.0 - half, 1e-8);
   EXPECT_NEAR(mc.at("kf").at("ci95")[1].get<double>(), 184.0 / 9.0 + half, 1e-8);
-  EXPECT_DOUBLE_EQ(mc.at("kf_pci").at("p95").get<double>(), 18.0);
-  EXPECT_DOUBLE_EQ(mc.at("improvement_pct").at("value").get<double>(), 50.0);
-  EXPECT_NEAR(mc.at("improvement_pct").at("ci95")[0].get<double>(), 43.088117786361027, 1e-9);
-  EXPECT_NEAR(mc.at("improvement_pct").at("ci95")[1].get<double>(), 56.072442119988904, 1e-9);
+  EXPECT_DOUBLE_EQ(mc.at("kf-pci").at("p95").get<double>(), 18.0);
+  EXPECT_DOUBLE_EQ(mc.at("improvement_pct").at("kf-pci").at("value").get<double>(), 50.0);
+  EXPECT_NEAR(mc.at("improvement_pct").at("kf-pci").at("ci95")[0].get<double>(), 43.088117786361027, 1e-9);
+  EXPECT_NEAR(mc.at("improvement_pct").at("kf-pci").at("ci95")[1].get<double>(), 56.072442119988904, 1e-9);
   // The existing average is the Monte Carlo mean.
   EXPECT_EQ(lc.at("average").at("kf"), mc.at("kf").at("mean"));
 
@@ -272,30 +331,57 @@ TEST(RunSummary, MonteCarloStudyKeysAndNumbers) {
   EXPECT_EQ(runs[1].at("outages"), 4);
   EXPECT_EQ(runs[1].at("average").at("outages_scored"), 3);
   EXPECT_DOUBLE_EQ(runs[1].at("average").at("kf").get<double>(), 64.0 / 3.0);
-  EXPECT_DOUBLE_EQ(runs[2].at("improvement_pct").get<double>(), 50.0);
+  EXPECT_DOUBLE_EQ(runs[2].at("improvement_pct").at("kf-pci").get<double>(), 50.0);
 
   // tc3d with 3 satellites: two outages, an unbounded interval is null; 1 value has no sd.
   const json& tc = s.at("schemes").at("tc3d").at("monte_carlo");
   ASSERT_EQ(tc.at("by_visible_sats").size(), 2u);
   const json& three = tc.at("by_visible_sats")[0];
   EXPECT_EQ(three.at("visible_sats"), 3);
-  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("value").get<double>(), 50.0);
-  EXPECT_EQ(three.at("improvement_pct").at("ci95"), json({nullptr, nullptr}));
-  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("se").get<double>(), 12.5);
+  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("kf-pci").at("value").get<double>(), 50.0);
+  EXPECT_EQ(three.at("improvement_pct").at("kf-pci").at("ci95"), json({nullptr, nullptr}));
+  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("kf-pci").at("se").get<double>(), 12.5);
   EXPECT_EQ(s.dump().find("NaN"), std::string::npos);
 }
 
-TEST(RunSummary, MonteCarloWithOneMethodHasNullImprovement) {
+TEST(RunSummary, MonteCarloWithOneMethodHasNoImprovement) {
   RunResults r = test::synthetic_monte_carlo_results();
-  r.methods = {"kf"};
-  for (OutageResult& o : r.outages) o.kf_pci.reset();
+  test::remove_method(r, "kf-pci");
   const json mc = summarize(r).at("schemes").at("lc2d").at("monte_carlo");
-  expect_group_keys(mc);
-  EXPECT_EQ(mc.at("kf_pci").at("n"), 0);
-  EXPECT_TRUE(mc.at("kf_pci").at("mean").is_null());
-  EXPECT_EQ(mc.at("kf_pci").at("ci95"), json({nullptr, nullptr}));
-  EXPECT_TRUE(mc.at("improvement_pct").at("value").is_null());
+  expect_group_keys(mc, {"kf"});
+  EXPECT_FALSE(mc.contains("kf-pci"));
+  EXPECT_EQ(mc.at("improvement_pct"), json::object());
   EXPECT_EQ(mc.at("kf").at("n"), 9);
+}
+
+TEST(RunSummary, AThirdMethodHasItsKeysEverywhere) {
+  const json s = summarize(test::synthetic_three_method_results());
+  EXPECT_EQ(s.at("methods"), json({"kf", "kf-pci", "kf-test"}));
+  const json& lc = s.at("schemes").at("lc2d");
+  EXPECT_EQ(lc.at("outages")[0].at("kf-test"),
+            json({{"rms_2d_m", 5.0}, {"max_2d_m", 7.5}, {"end_2d_m", 6.25}, {"samples", 120}}));
+  EXPECT_EQ(lc.at("average").at("outages_scored"), 3);
+  EXPECT_DOUBLE_EQ(lc.at("average").at("kf").get<double>(), 62.0 / 3.0);  // unchanged by the third
+  EXPECT_DOUBLE_EQ(lc.at("average").at("kf-test").get<double>(), 17.0 / 3.0);
+  EXPECT_NEAR(lc.at("improvement_pct").at("kf-pci").get<double>(), 100.0 * 28.0 / 62.0, 1e-12);
+  EXPECT_NEAR(lc.at("improvement_pct").at("kf-test").get<double>(), 100.0 * 45.0 / 62.0, 1e-12);
+  EXPECT_EQ(lc.at("improvement_pct").size(), 2u);
+
+  const json& tc = s.at("schemes").at("tc3d");
+  EXPECT_DOUBLE_EQ(tc.at("average").at("kf-test").get<double>(), 57.0 / 12.0);
+  EXPECT_NEAR(tc.at("improvement_pct").at("kf-test").get<double>(), 100.0 * 79.0 / 136.0, 1e-12);
+  const json& three = tc.at("by_visible_sats")[0];
+  EXPECT_DOUBLE_EQ(three.at("average").at("kf-test").get<double>(), 2.25);
+  EXPECT_DOUBLE_EQ(three.at("improvement_pct").at("kf-test").get<double>(), 71.875);
+  EXPECT_DOUBLE_EQ(tc.at("by_duration_s")[0].at("average").at("kf-test").get<double>(), 57.0 / 12.0);
+
+  const json& mc = lc.at("monte_carlo");
+  expect_group_keys(mc, {"kf", "kf-pci", "kf-test"});
+  EXPECT_EQ(mc.at("kf-test").at("mean"), lc.at("average").at("kf-test"));
+  EXPECT_EQ(mc.at("improvement_pct").at("kf-test").at("value"), lc.at("improvement_pct").at("kf-test"));
+  expect_group_keys(mc.at("by_duration_s")[0], {"kf", "kf-pci", "kf-test"});
+  EXPECT_EQ(mc.at("by_run")[0].at("improvement_pct").size(), 2u);
+  EXPECT_EQ(s.dump().find("NaN"), std::string::npos);
 }
 
 TEST(RunSummary, RejectsRunNumbersOutsideTheStudy) {
@@ -318,29 +404,41 @@ std::vector<std::string> lines(const std::string& text) {
 
 TEST(OutagesCsv, OneRowPerOutageAndMethod) {
   RunResults r = test::synthetic_results();
-  r.outages[1].kf->max_2d_m = 0.1 + 0.2;  // needs all 17 significant digits
+  test::method(r.outages[1], "kf").max_2d_m = 0.1 + 0.2;  // needs all 17 significant digits
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 1u + 10u * 2u);
   EXPECT_EQ(rows[0],
             "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
             "samples");
   EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
-  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120");
   EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120");
   // A quote in the vehicle id is doubled inside a quoted cell; NaN statistics are empty cells.
   EXPECT_EQ(rows[5], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0");
-  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf_pci,8,12,10,60");
+  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-pci,8,12,10,60");
   EXPECT_EQ(rows[9], "0,tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60");
-  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf_pci,8,12,10,60");
+  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf-pci,8,12,10,60");
 }
 
 TEST(OutagesCsv, OnlyTheMethodsRun) {
   RunResults r = test::synthetic_results();
-  r.methods = {"kf_pci"};
-  for (OutageResult& o : r.outages) o.kf.reset();
+  test::remove_method(r, "kf");
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 11u);
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf_pci,10,15,12.5,120");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120");
+}
+
+TEST(OutagesCsv, AThirdMethodHasItsRowsInTheMethodsOrder) {
+  RunResults r = test::synthetic_three_method_results();
+  // A method missing from an outage still has its row, without statistics.
+  r.outages[9].methods.pop_back();
+  const std::vector<std::string> rows = lines(outages_csv(r));
+  ASSERT_EQ(rows.size(), 1u + 10u * 3u);
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120");
+  EXPECT_EQ(rows[3], "0,lc2d,veh1,1,100,120,0,explicit,kf-test,5,7.5,6.25,120");
+  EXPECT_EQ(rows[9], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-test,4,6,5,60");
+  EXPECT_EQ(rows[30], "0,tc3d,veh1,2,400,60,2,high_speed,kf-test,,,,0");
 }
 
 TEST(OutagesCsv, EveryRowCarriesItsRun) {
@@ -350,8 +448,8 @@ TEST(OutagesCsv, EveryRowCarriesItsRun) {
   EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,60,0,explicit,kf,10,15,12.5,60");
   EXPECT_EQ(rows[9], "1,lc2d,veh1,1,100,60,0,explicit,kf,14,21,17.5,60");
   EXPECT_EQ(rows[13], "1,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,explicit,kf,,,,0");
-  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf_pci,20,30,25,120");
-  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf_pci,16,24,20,60");
+  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf-pci,20,30,25,120");
+  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf-pci,16,24,20,60");
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const char run = rows[i][0];
     EXPECT_TRUE(run == '0' || run == '1' || run == '2') << rows[i];

@@ -2,7 +2,9 @@
 // A hand-made RunResults with round numbers, so every average the results layer computes can
 // be checked against arithmetic done by hand (see the comments on each outage).
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,34 @@ inline results::MethodOutageMetrics unscored() {
   return m;
 }
 
+/// Metrics of method `id` with RMS `rms` over `samples` seconds (NaN: unscored), the maximum
+/// and end errors 1.5 and 1.25 times the RMS and a 1 Hz series growing by rms / 40 per second.
+inline results::MethodOutageMetrics method_metrics(const std::string& id, double rms, int samples) {
+  results::MethodOutageMetrics m = std::isnan(rms) ? unscored() : metrics(rms, rms * 1.5, rms * 1.25, samples, rms / 40.0);
+  m.method = id;
+  return m;
+}
+
+/// The metrics of method `id` in `o`, to edit them; throws when `o` has none.
+inline results::MethodOutageMetrics& method(results::OutageResult& o, const std::string& id) {
+  for (results::MethodOutageMetrics& m : o.methods) {
+    if (m.method == id) return m;
+  }
+  throw std::logic_error("outage has no metrics of " + id);
+}
+
+/// `r` as if method `id` had not run: gone from the methods, the outages and the tracks.
+inline void remove_method(results::RunResults& r, const std::string& id) {
+  r.methods.erase(std::remove(r.methods.begin(), r.methods.end(), id), r.methods.end());
+  for (results::OutageResult& o : r.outages) {
+    o.methods.erase(std::remove_if(o.methods.begin(), o.methods.end(),
+                                   [&](const results::MethodOutageMetrics& m) { return m.method == id; }),
+                    o.methods.end());
+  }
+  r.tracks.erase(std::remove_if(r.tracks.begin(), r.tracks.end(), [&](const results::Track& t) { return t.method == id; }),
+                 r.tracks.end());
+}
+
 inline results::OutageResult outage(const std::string& scheme, const std::string& vehicle, int id, double start,
                                     double duration, int visible, const std::string& placed_by, double kf_rms,
                                     double kf_pci_rms) {
@@ -40,9 +70,7 @@ inline results::OutageResult outage(const std::string& scheme, const std::string
   o.placed_by = placed_by;
   o.mean_speed_mps = 10.0 + id;
   const int n = static_cast<int>(duration);
-  o.kf = std::isnan(kf_rms) ? unscored() : metrics(kf_rms, kf_rms * 1.5, kf_rms * 1.25, n, kf_rms / 40.0);
-  o.kf_pci = std::isnan(kf_pci_rms) ? unscored() : metrics(kf_pci_rms, kf_pci_rms * 1.5, kf_pci_rms * 1.25, n,
-                                                           kf_pci_rms / 40.0);
+  o.methods = {method_metrics("kf", kf_rms, n), method_metrics("kf-pci", kf_pci_rms, n)};
   return o;
 }
 
@@ -93,7 +121,7 @@ inline results::RunResults synthetic_results() {
   r.duration_s = 600.0;
   r.imu_preset = "adi-mems";
   r.schemes = {"lc2d", "tc3d"};
-  r.methods = {"kf", "kf_pci"};
+  r.methods = {"kf", "kf-pci"};
 
   results::VehicleResult v1;
   v1.vehicle = "veh1";
@@ -128,12 +156,12 @@ inline results::RunResults synthetic_results() {
   const std::vector<Window> w2 = {{200, 259, 1}, {500, 559, 2}};
   r.tracks = {track("veh1", "", "truth", -1, 600, w1),
               track("veh1", "lc2d", "kf", 0, 600, w1, 0.0004),
-              track("veh1", "lc2d", "kf_pci", 0, 600, w1, 0.0002),
+              track("veh1", "lc2d", "kf-pci", 0, 600, w1, 0.0002),
               track(kOddVehicle, "", "truth", -1, 600, w2, 0.003),
               track(kOddVehicle, "lc2d", "kf", 0, 600, w2, 0.0034),
-              track(kOddVehicle, "lc2d", "kf_pci", 0, 600, w2, 0.0032),
+              track(kOddVehicle, "lc2d", "kf-pci", 0, 600, w2, 0.0032),
               track("veh1", "tc3d", "kf", 3, 600, {{100, 159, 1}, {400, 459, 2}}, 0.0003),
-              track("veh1", "tc3d", "kf_pci", 3, 600, {{100, 159, 1}, {400, 459, 2}}, 0.0001)};
+              track("veh1", "tc3d", "kf-pci", 3, 600, {{100, 159, 1}, {400, 459, 2}}, 0.0001)};
 
   r.sky_vehicle = "veh1";
   for (int prn : {3, 17}) {
@@ -223,6 +251,30 @@ inline results::RunResults synthetic_monte_carlo_results() {
   failed.traffic_seed = 1003;
   failed.reason = "sensors threw: <bad \"fix\">, & more";
   r.failed_units = {failed};
+  return r;
+}
+
+/// synthetic_results() with a third method, "kf-test", whose RMS is half KF-PCI's in every
+/// outage (unscored where KF-PCI is), run after the other two, with a track beside each
+/// lc2d KF-PCI track:
+///   lc2d average over the same 3 scored outages: KF-TEST 17/3, improvement 100 * 45 / 62 %
+///   tc3d by satellites: 3 -> 2.25 (71.875 %); average 57/12 (100 * 79 / 136 %)
+inline results::RunResults synthetic_three_method_results() {
+  results::RunResults r = synthetic_results();
+  r.methods.push_back("kf-test");
+  for (results::OutageResult& o : r.outages) {
+    const results::MethodOutageMetrics& pci = method(o, "kf-pci");
+    o.methods.push_back(method_metrics("kf-test", pci.rms_2d_m / 2.0, static_cast<int>(o.duration_s)));
+  }
+  std::vector<results::Track> tracks;
+  for (const results::Track& t : r.tracks) {
+    tracks.push_back(t);
+    if (t.method != "kf-pci" || t.scheme != "lc2d") continue;
+    tracks.push_back(t);
+    tracks.back().method = "kf-test";
+    for (results::TrackPoint& p : tracks.back().points) p.lat_deg += 0.0001;
+  }
+  r.tracks = std::move(tracks);
   return r;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Fleet Monte Carlo statistics of the per-outage RMS 2D errors (metres) and of the KF-PCI
-// improvement (percent), shared by summary.json's `monte_carlo` objects and the report's
-// Monte Carlo section; docs/monte-carlo.md defines every number.
+// Fleet Monte Carlo statistics of the per-outage RMS 2D errors (metres) of every method run and
+// of each method's improvement over kBaselineMethod (percent), shared by summary.json's
+// `monte_carlo` objects and the report's Monte Carlo section; docs/monte-carlo.md defines every
+// number.
 //
 // A sample is the set of scored outages (outage_statistics.hpp's rule: every method run has
 // statistics for the outage) of a scheme, or of one of its duration or satellite-count groups,
@@ -12,6 +13,7 @@
 
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sumonav/results/outage_statistics.hpp"
@@ -61,10 +63,11 @@ struct SampleStatistics {
 /// deviations). Throws DataError for a value that is not finite.
 SampleStatistics sample_statistics(const std::vector<double>& values);
 
-/// The paired KF-PCI improvement over the outages scored by both methods.
+/// The paired improvement of a method over the baseline (the KF) over the outages scored by
+/// both.
 struct PairedImprovement {
   int n = 0;                        ///< outage pairs
-  double value_pct = std::nan("");  ///< 100 (mean_kf - mean_kf_pci) / mean_kf
+  double value_pct = std::nan("");  ///< 100 (mean_kf - mean_other) / mean_kf
   double se_pct = std::nan("");     ///< its delta-method standard error; NaN for n < 2
   /// The 95 % Fieller interval; NaN for n < 2 or when it is unbounded (the KF mean is not
   /// significantly above 0).
@@ -72,10 +75,10 @@ struct PairedImprovement {
   double ci95_hi = std::nan("");
 };
 
-/// improvement_pct() of the two means, with R = mean_kf_pci / mean_kf = 1 - value / 100 and
+/// improvement_pct() of the two means, with R = mean_other / mean_kf = 1 - value / 100 and
 /// the means' sample (co)variances v_xx, v_yy, v_xy (divisor (n - 1) n):
 ///  - se: the delta method, 100 sqrt(v_yy - 2 R v_xy + R^2 v_xx) / mean_kf;
-///  - the interval: Fieller's, the ratios r with (mean_kf_pci - r mean_kf)^2 <=
+///  - the interval: Fieller's, the ratios r with (mean_other - r mean_kf)^2 <=
 ///    t_{0.975,n-1}^2 (v_yy - 2 r v_xy + r^2 v_xx), mapped to 100 (1 - r). It is the exact
 ///    pivot of the same linearisation the delta method uses, asymmetric about the value as a
 ///    ratio's interval should be; its coverage is the nominal one for skewed per-outage errors
@@ -84,19 +87,29 @@ struct PairedImprovement {
 /// Deterministic: no resampling. The value is NaN when mean_kf is not positive (as
 /// improvement_pct()). Throws DataError for vectors of different lengths or values that are
 /// not finite.
-PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std::vector<double>& kf_pci_m);
+PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std::vector<double>& other_m);
+
+/// One method's statistics over a group's scored outages.
+struct MethodStatistics {
+  std::string method;          ///< its id
+  SampleStatistics rms_2d_m;   ///< of the per-outage RMS 2D errors
+  /// Over kBaselineMethod; n 0 and NaN for the baseline itself and when the baseline did not run.
+  PairedImprovement improvement;
+};
 
 /// The statistics of one group of outages.
 struct MonteCarloGroup {
   int outages = 0;         ///< outages in the group
   int outages_scored = 0;  ///< of which scored: the sample behind every number below
-  SampleStatistics kf;      ///< n 0 and NaN when the KF did not run
-  SampleStatistics kf_pci;  ///< n 0 and NaN when KF-PCI did not run
-  PairedImprovement improvement;  ///< n 0 and NaN unless both methods ran
+  std::vector<MethodStatistics> methods;  ///< one per method run, in RunResults::methods order
+
+  /// The statistics of method `id`, or nullptr when it did not run.
+  const MethodStatistics* method(std::string_view id) const noexcept;
 };
 
 /// The statistics of the scored outages among `outages`, taken in the order given.
-MonteCarloGroup monte_carlo_group(const std::vector<const OutageResult*>& outages, const MethodsRun& methods);
+MonteCarloGroup monte_carlo_group(const std::vector<const OutageResult*>& outages,
+                                  const std::vector<std::string>& methods);
 
 struct MonteCarloDurationGroup {
   double duration_s = 0.0;
@@ -134,7 +147,8 @@ void check_run_numbers(const RunResults& run);
 std::vector<MonteCarloStatistics> monte_carlo_statistics(const RunResults& run);
 
 /// The same for one scheme whose SchemeStatistics are already at hand (no run checks).
-MonteCarloStatistics monte_carlo_statistics(const SchemeStatistics& stats, const MethodsRun& methods, int runs);
+MonteCarloStatistics monte_carlo_statistics(const SchemeStatistics& stats, const std::vector<std::string>& methods,
+                                            int runs);
 
 /// Error growth against time into the outage for one method: slot k is second k into the
 /// outage (MethodOutageMetrics::error_1hz_m[k]), over the scored outages given that have a
@@ -146,8 +160,9 @@ struct DriftProfile {
   std::vector<double> p95_m;    ///< their quantile_type7(0.95) [m]
 };
 
-/// The drift profile of method `m` over the scored outages among `outages`. Empty when `m`
-/// did not run.
-DriftProfile drift_profile(const std::vector<const OutageResult*>& outages, Method m, const MethodsRun& methods);
+/// The drift profile of method `id` over the scored outages among `outages`. Empty when `id`
+/// is not among `methods`.
+DriftProfile drift_profile(const std::vector<const OutageResult*>& outages, const std::string& id,
+                           const std::vector<std::string>& methods);
 
 }  // namespace sumonav::results

@@ -3,64 +3,75 @@
 // that every output shows the same numbers. Errors are in metres, durations in seconds,
 // improvements in percent.
 //
+// Methods are data: the ids of RunResults::methods ("kf", "kf-pci", "kf-oracle-azimuth", ...),
+// lower-case words of letters and digits joined by '-', in the study's order, which every
+// writer keeps. Each method other than kBaselineMethod is compared with it.
+//
 // An outage counts towards an average ("is scored") only when every method the run scored
-// has statistics for it (at least one sample and a finite RMS): comparing KF with KF-PCI over
+// has statistics for it (at least one sample and a finite RMS): comparing methods over
 // different sets of outages would flatter whichever method missed the hard ones. Sums run in
 // the order of RunResults::outages, so the same results always give bit-identical averages.
 
-#include <array>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sumonav/results/run_results.hpp"
 
 namespace sumonav::results {
 
-/// The two methods a run can score, in the fixed order every writer uses.
-enum class Method { kf, kf_pci };
-inline constexpr std::array<Method, 2> kMethods = {Method::kf, Method::kf_pci};
+/// True when `id` is a method id: one or more words of [a-z0-9] joined by single '-'
+/// ("kf", "kf-pci"), other than the reserved "truth" (the truth tracks) and "id", "run",
+/// "runs", "vehicle", "outages" (keys of summary.json objects that hold per-method keys).
+bool is_method_id(std::string_view id) noexcept;
 
-/// The method's name in files and keys: "kf" or "kf_pci".
-const char* method_key(Method m) noexcept;
-/// The method's name for people: "KF" or "KF-PCI".
-const char* method_label(Method m) noexcept;
+/// The method's name for people: its id in upper case ("KF", "KF-PCI").
+std::string method_label(std::string_view id);
 
-/// Which methods a run scored.
-struct MethodsRun {
-  bool kf = false;
-  bool kf_pci = false;
-  bool has(Method m) const noexcept { return m == Method::kf ? kf : kf_pci; }
-  bool both() const noexcept { return kf && kf_pci; }
-};
+/// RunResults::methods, checked. Throws DataError naming the id when one is not a method id
+/// (is_method_id()) or is listed twice, and when none is listed.
+std::vector<std::string> methods_run(const RunResults& run);
 
-/// The methods listed in RunResults::methods. Throws DataError for a name other than "kf" or
-/// "kf_pci", or a name listed twice.
-MethodsRun methods_run(const RunResults& run);
-
-/// One outage's metrics for method `m`, or nullptr when the outage carries none.
-const MethodOutageMetrics* metrics_of(const OutageResult& outage, Method m) noexcept;
+/// The methods compared with kBaselineMethod: every one of `methods` but the baseline, in
+/// order (whether or not the baseline ran).
+std::vector<std::string> compared_methods(const std::vector<std::string>& methods);
 
 /// True when `metrics` exists, has at least one sample and a finite RMS.
 bool has_statistics(const MethodOutageMetrics* metrics) noexcept;
 
 /// True when every method in `methods` has statistics for `outage` (and at least one ran).
-bool is_scored(const OutageResult& outage, const MethodsRun& methods) noexcept;
+bool is_scored(const OutageResult& outage, const std::vector<std::string>& methods) noexcept;
 
-/// 100 (kf - kf_pci) / kf [%]; NaN unless both are finite and kf > 0.
-double improvement_pct(double kf_m, double kf_pci_m) noexcept;
+/// The metrics of each of `methods` for `outage`, in that order, when it is scored (so none is
+/// null); empty when it is not.
+std::vector<const MethodOutageMetrics*> scored_metrics(const OutageResult& outage,
+                                                       const std::vector<std::string>& methods);
 
-/// Mean RMS 2D error of each method over the scored outages of a group.
+/// 100 (baseline - other) / baseline [%]; NaN unless both are finite and baseline > 0.
+double improvement_pct(double baseline_m, double other_m) noexcept;
+
+/// One method's mean RMS 2D error over the scored outages of a group.
+struct MethodAverage {
+  std::string method;              ///< its id
+  double rms_2d_m = std::nan("");  ///< NaN when nothing was scored
+  /// improvement_pct(the baseline's rms_2d_m, this rms_2d_m); NaN for the baseline itself
+  /// and when the baseline did not run (see improvement_pct()).
+  double improvement_pct = std::nan("");
+};
+
+/// The averages of a group of outages.
 struct GroupAverage {
   int outages = 0;         ///< outages in the group
-  int outages_scored = 0;  ///< of which scored (the count behind both means)
-  double kf_rms_2d_m = std::nan("");      ///< NaN when the KF did not run or nothing was scored
-  double kf_pci_rms_2d_m = std::nan("");  ///< NaN when KF-PCI did not run or nothing was scored
-  double improvement_pct = std::nan("");  ///< NaN unless both means exist (see improvement_pct())
+  int outages_scored = 0;  ///< of which scored (the count behind every mean)
+  std::vector<MethodAverage> methods;  ///< one per method run, in RunResults::methods order
+
+  /// The average of method `id`, or nullptr when it did not run.
+  const MethodAverage* method(std::string_view id) const noexcept;
 };
 
 /// Averages a group of outages, summing in the order given.
-GroupAverage average_outages(const std::vector<const OutageResult*>& outages, const MethodsRun& methods);
+GroupAverage average_outages(const std::vector<const OutageResult*>& outages, const std::vector<std::string>& methods);
 
 /// The outages that kept the same number of satellites (the rows of the paper's Table 3).
 struct VisibleSatsGroup {
@@ -86,8 +97,9 @@ struct SchemeStatistics {
 };
 
 /// One entry per scheme, in RunResults::schemes order (schemes without outages included).
-/// Throws DataError when a scheme is listed twice, an outage names a scheme that is not
-/// listed, or an outage carries metrics of a method the run does not list.
+/// Throws DataError as methods_run() does, and when a scheme is listed twice, an outage names
+/// a scheme that is not listed, or an outage carries metrics of a method the run does not
+/// list, of one method twice, or out of RunResults::methods order.
 std::vector<SchemeStatistics> scheme_statistics(const RunResults& run);
 
 }  // namespace sumonav::results

@@ -6,22 +6,27 @@
 // Baseline file (UTF-8 JSON, numbers written as the shortest text that reads back exactly,
 // NaN written as null):
 //
-//   {"format": "sumonav-baseline", "version": 1,
+//   {"format": "sumonav-baseline", "version": 2,
 //    "scenario": "ci-regress", "seed": 42, "created_by": "sumonav 0.1.0",
 //    "metrics": [{"run": 0, "scheme": "lc2d", "vehicle": "probe", "outage": 1, "visible_sats": 3,
 //                 "method": "kf", "rms_2d_m": 1.5, "max_2d_m": 2.5, "end_2d_m": 2.0,
 //                 "samples": 300}, ...],
-//    "averages": [{"scheme": "lc2d", "outages": 4, "outages_scored": 2, "kf_rms_2d_m": 1.5,
-//                  "kf_pci_rms_2d_m": 1.2, "improvement_pct": 20.0}, ...]}
+//    "averages": [{"scheme": "lc2d", "outages": 4, "outages_scored": 2,
+//                  "rms_2d_m": {"kf": 1.5, "kf-pci": 1.2}, "improvement_pct": {"kf-pci": 20.0}},
+//                 ...]}
 //
 // `metrics` is sorted by (run, scheme, vehicle, outage, visible_sats, method), ascending, text
-// compared byte by byte; `averages` by scheme. A metric's key is those six fields; no key may
-// appear twice.
+// compared byte by byte; `averages` by scheme, each keyed by method id: `rms_2d_m` one per
+// method of the scheme's metrics, `improvement_pct` one per such method but kBaselineMethod.
+// A metric's key is those six fields; no key may appear twice. Version 1 (before method ids:
+// "kf_pci", "kf_rms_2d_m", ...) is refused with a message saying to regenerate the file.
 
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "sumonav/results/outage_statistics.hpp"
 
 namespace sumonav::results {
 
@@ -32,7 +37,7 @@ struct MetricKey {
   std::string vehicle;
   int outage = 0;            ///< 1-based id in the vehicle's outage list
   int visible_sats = 0;
-  std::string method;        ///< "kf" or "kf_pci"
+  std::string method;        ///< the method's id ("kf", "kf-pci", ...)
 };
 
 /// The compared values of one key. NaN stands for "no value" (SQL NULL, JSON null).
@@ -50,9 +55,10 @@ struct SchemeAverages {
   std::string scheme;
   long long outages = 0;         ///< (run, vehicle, outage, visible_sats) groups (exact)
   long long outages_scored = 0;  ///< of which scored (exact)
-  double kf_rms_2d_m = std::nan("");      ///< mean RMS 2D error of the KF [m]; NaN when none
-  double kf_pci_rms_2d_m = std::nan("");  ///< mean RMS 2D error of KF-PCI [m]; NaN when none
-  double improvement_pct = std::nan("");  ///< 100 (kf - kf_pci) / kf [%]; NaN unless both exist
+  /// One per method of the scheme's metrics, by id (byte order): its mean RMS 2D error [m]
+  /// (NaN when nothing was scored) and, but for kBaselineMethod, its improvement over the
+  /// baseline [%] (NaN unless both means exist).
+  std::vector<MethodAverage> methods;
 };
 
 /// The content of a baseline file.
@@ -71,8 +77,8 @@ struct Baseline {
 /// the view, or holds a value of the wrong type (SQLite's message included).
 std::vector<OutageMetric> read_outage_metrics(const std::string& path);
 
-/// The averages of each scheme present in `metrics`, sorted by scheme. Throws DataError when a
-/// method is neither "kf" nor "kf_pci".
+/// The averages of each scheme present in `metrics`, sorted by scheme. Throws DataError naming
+/// the key when a method is not a method id (is_method_id()).
 std::vector<SchemeAverages> scheme_averages(const std::vector<OutageMetric>& metrics);
 
 /// A baseline of `metrics`: sorted, with their averages. Throws DataError when a key appears
@@ -112,12 +118,13 @@ struct ComparisonRow {
     missing,  ///< the baseline has the key, the current run does not
     extra,    ///< the current run has a key the baseline lacks
   };
-  /// "run/scheme/vehicle/o<outage>/<visible_sats>sat/method", e.g. "0/lc2d/probe/o1/3sat/kf", or
-  /// "<scheme>/average" for a scheme's averages.
+  /// "run/scheme/vehicle/o<outage>/<visible_sats>sat/method", e.g. "0/lc2d/probe/o1/3sat/kf",
+  /// "<scheme>/average" for a scheme's outage counts, or "<scheme>/average/<method>" for one
+  /// method's averages.
   std::string key;
-  /// "rms_2d_m", "max_2d_m", "end_2d_m", "samples", or of an average "outages",
-  /// "outages_scored", "kf_rms_2d_m", "kf_pci_rms_2d_m", "improvement_pct"; "*" for a whole
-  /// missing or extra key.
+  /// "rms_2d_m", "max_2d_m", "end_2d_m", "samples"; of "<scheme>/average" "outages" and
+  /// "outages_scored"; of "<scheme>/average/<method>" "rms_2d_m" and (but for the baseline)
+  /// "improvement_pct"; "*" for a whole missing or extra key.
   std::string metric;
   double baseline = std::nan("");  ///< NaN when absent or null
   double current = std::nan("");   ///< NaN when absent or null
@@ -130,11 +137,12 @@ struct ComparisonRow {
 /// Every value of two baselines compared.
 struct Comparison {
   /// The metrics by baseline key order (a current-only key where it sorts), each key's
-  /// values in the order rms_2d_m, max_2d_m, end_2d_m, samples; then the averages by scheme.
+  /// values in the order rms_2d_m, max_2d_m, end_2d_m, samples; then the averages by scheme:
+  /// its counts, then each method's (by id) rms_2d_m and improvement_pct.
   std::vector<ComparisonRow> rows;
   std::size_t compared = 0;  ///< values present on both sides
   std::size_t differing = 0; ///< of which outside tolerance
-  std::size_t missing = 0;   ///< keys only in the baseline (metric keys and scheme averages)
+  std::size_t missing = 0;   ///< keys only in the baseline (metric keys, scheme and method averages)
   std::size_t extra = 0;     ///< keys only in the current run
   /// True when every value is within tolerance and no key is missing or extra.
   bool passed() const noexcept { return differing == 0 && missing == 0 && extra == 0; }

@@ -23,7 +23,8 @@
 //     scenario TEXT, scenario_file TEXT, seed INTEGER (scenario seed),
 //     start_utc TEXT (ISO 8601), gps_week INTEGER, gps_tow_s REAL, duration_s REAL,
 //     imu_preset TEXT,
-//     schemes TEXT, methods TEXT   comma-separated, in the study's order ("lc2d,tc3d", "kf,kf_pci"),
+//     schemes TEXT, methods TEXT   comma-separated, in the study's order ("lc2d,tc3d", "kf,kf-pci");
+//                           methods are method ids (outage_statistics.hpp: is_method_id()),
 //     created_by TEXT       the writing program and version, e.g. "sumonav 0.1.0"
 //     runs INTEGER          number of Monte Carlo runs (1 for a single run)
 //     traffic_seeds TEXT    RunResults::traffic_seeds, comma-separated decimal; NULL in a work
@@ -50,15 +51,17 @@
 //     visible_sats INTEGER, placed_by TEXT, mean_speed_mps REAL
 //   metrics    one row per outage and method run, PRIMARY KEY(outage_row, method)
 //     outage_row INTEGER REFERENCES outages(id), run INTEGER,
-//     method TEXT ('kf' or 'kf_pci'), rms_2d_m REAL, max_2d_m REAL, end_2d_m REAL,
-//     samples INTEGER (0, with NULL errors, when the method has no instant in the outage)
+//     method TEXT (the method's id, one of runs.methods: 'kf', 'kf-pci', ...), rms_2d_m REAL,
+//     max_2d_m REAL, end_2d_m REAL,
+//     samples INTEGER (0, with NULL errors, when the method has no instant in the outage);
+//     every method of runs.methods has a row for every outage
 //   error_series   one row per metrics row, PRIMARY KEY(outage_row, method) -> metrics
 //     outage_row INTEGER, method TEXT,
 //     error_1hz_m BLOB      MethodOutageMetrics::error_1hz_m: 8 bytes per second, IEEE 754
 //                           binary64 little-endian (NaN kept bit for bit); empty for none
 //   tracks     one row per Track, in the order given (RunResults carries run 0's only)
 //     id INTEGER PRIMARY KEY, run INTEGER, vehicle TEXT, scheme TEXT ('' for the truth),
-//     method TEXT ('truth', 'kf', 'kf_pci'), visible_sats INTEGER (-1 for the truth),
+//     method TEXT ('truth' or the method's id), visible_sats INTEGER (-1 for the truth),
 //     points BLOB           28 bytes per point, little-endian: t_s, lat_deg, lon_deg as
 //                           binary64 then outage as a two's-complement 32-bit integer
 //   sky        one row per satellite of a unit's sky plot, PRIMARY KEY(run, vehicle, prn);
@@ -168,7 +171,8 @@ class ResultsStore {
 
   /// Everything stored, rebuilt as RunResults: the stored header; vehicles in unit order, with
   /// their unit_order; outages by (scheme in header order, unit order, outage id,
-  /// visible_sats descending), the order summarize() expects; run 0's tracks in unit order,
+  /// visible_sats descending), the order summarize() expects, each with its metrics in the
+  /// header's methods order; run 0's tracks in unit order,
   /// each unit's in the order stored; failed_units in unit order, with their unit_order;
   /// traffic_seeds as opened (else the units' in order of first use); sky and sky_vehicle of
   /// the first run-0 unit in unit order having a sky and an outage scored by some method
@@ -200,8 +204,9 @@ class ResultsStore {
 /// seed when run.traffic_seeds lists exactly one, else NULL (RunResults has no per-vehicle seed).
 ///
 /// `run` must be in the canonical order read_results_sqlite() returns, so that reading the
-/// file back gives `run` again (roads aside, tracks regrouped by vehicle in unit order, and
-/// unit_order -1 read back as the position): run.vehicles and run.failed_units each unique
+/// file back gives `run` again (roads aside, tracks regrouped by vehicle in unit order,
+/// unit_order -1 read back as the position, and an outage lacking a method's metrics read back
+/// with that method's empty ones: NaN, 0 samples): run.vehicles and run.failed_units each unique
 /// by (run, vehicle), disjoint, and ascending by (unit_order, run, vehicle); outages of
 /// listed vehicles, by (scheme in run.schemes order, vehicle position, id, visible_sats
 /// descending); tracks of run-0 vehicles; a sky only with a sky_vehicle that is a run-0
@@ -217,8 +222,10 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
 /// Reads a schema-2 file (a finished results.sqlite or a work store) back, ordered as
 /// ResultsStore::read() describes; runs.traffic_seeds when set, else the units' seeds in order
 /// of first use. Throws DataError naming the path for a file of another schema version
-/// ("written by an older sumonav (schema 1); re-run the study") or inconsistent content, and
-/// Error with SQLite's message when it cannot be read.
+/// ("written by an older sumonav (schema 1); re-run the study") or inconsistent content (a
+/// method that is not a method id, such as the 'kf_pci' of files written before method ids,
+/// or metrics of a method runs.methods does not list), and Error with SQLite's message when
+/// it cannot be read.
 StoredResults read_results_sqlite(const std::string& path);
 
 /// Merges the files of a study's shards (their finished results.sqlite or their work stores)

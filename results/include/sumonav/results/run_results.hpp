@@ -6,17 +6,21 @@
 
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace sumonav::results {
 
+/// The method every other one is compared with: the plain Kalman filter.
+inline constexpr std::string_view kBaselineMethod = "kf";
+
 /// One method's horizontal error over one outage. The statistics cover the output instants
 /// inside [start, start + duration); with no instant (the run or the truth did not cover the
 /// outage) `samples` is 0 and the statistics are NaN (written as null).
 struct MethodOutageMetrics {
+  std::string method;  ///< the method's id ("kf", "kf-pci", ...: nav's method registry)
   double rms_2d_m = std::nan("");
   double max_2d_m = std::nan("");
   double end_2d_m = std::nan("");  ///< at the last output instant inside the outage
@@ -37,8 +41,16 @@ struct OutageResult {
   int visible_sats = 0;      ///< satellites the outage kept
   std::string placed_by;     ///< "explicit", or the condition that placed it ("high_speed", ...)
   double mean_speed_mps = std::nan("");  ///< the truth's mean horizontal speed inside the outage
-  std::optional<MethodOutageMetrics> kf;      ///< absent when the scenario does not run the KF
-  std::optional<MethodOutageMetrics> kf_pci;  ///< absent when it does not run KF-PCI
+  /// One entry per method the run scored, in RunResults::methods order.
+  std::vector<MethodOutageMetrics> methods;
+
+  /// The metrics of the method with id `method`, or nullptr when it did not run.
+  const MethodOutageMetrics* metrics(std::string_view method) const noexcept {
+    for (const MethodOutageMetrics& m : methods) {
+      if (m.method == method) return &m;
+    }
+    return nullptr;
+  }
 };
 
 /// A horizontal track sampled at the scenario's track rate.
@@ -52,7 +64,7 @@ struct TrackPoint {
 struct Track {
   std::string vehicle;
   std::string scheme;   ///< "" for the truth
-  std::string method;   ///< "truth", "kf" or "kf_pci"
+  std::string method;   ///< "truth" or the method's id
   int visible_sats = -1;  ///< the satellite-count variant the track comes from; -1 for the truth
   std::vector<TrackPoint> points;
 };
@@ -115,7 +127,9 @@ struct RunResults {
   double duration_s = 0.0;
   std::string imu_preset;
   std::vector<std::string> schemes;  ///< in the order the scenario lists them
-  std::vector<std::string> methods;  ///< "kf", "kf_pci" (the ones run)
+  /// The ids of the methods run, in the study's order ("kf", "kf-pci", ...). Every other
+  /// method's improvement is measured against kBaselineMethod, when it ran.
+  std::vector<std::string> methods;
   int runs = 1;                       ///< Monte Carlo runs (1: a single run)
   std::vector<std::uint64_t> traffic_seeds;  ///< SUMO seeds used, in run order of first use
   /// Ordered by (run, vehicle order).

@@ -13,7 +13,7 @@ namespace sumonav::results {
 /// starts with the last point of the segment before it, so the drawn line has no gaps; a
 /// segment with a single position (a one-point track) is a Point, every other a LineString.
 /// Coordinates are [lon, lat] in degrees with 7 decimals (about 1 cm). Properties:
-/// vehicle, scheme (null for the truth), method ("truth", "kf", "kf_pci"), visible_sats
+/// vehicle, scheme (null for the truth), method ("truth" or the method's id), visible_sats
 /// (null for the truth), outage (its id, 0 outside every outage), in_outage (bool),
 /// start_s and end_s (scenario time of the segment's own first and last point [s]).
 /// Tracks without points give no feature. Throws DataError naming the vehicle, method and
