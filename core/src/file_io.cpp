@@ -1,5 +1,6 @@
 #include "sumonav/core/file_io.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -129,6 +130,17 @@ void StagedDirectory::commit() {
   fs::rename(staging_, final_, ec);
   if (ec) throw Error("cannot move '" + staging_ + "' to '" + final_ + "': " + ec.message());
   committed_ = true;
+}
+
+std::string unique_file_name(std::set<std::string>& used, const std::string& prefix, const std::string& id,
+                             const std::string& suffix) {
+  std::string safe = id;
+  for (char& c : safe) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '#')) c = '_';
+  }
+  std::string name = prefix + safe + suffix;
+  for (int n = 2; !used.insert(name).second; ++n) name = prefix + safe + "~" + std::to_string(n) + suffix;
+  return name;
 }
 
 }  // namespace sumonav

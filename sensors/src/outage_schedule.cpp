@@ -5,6 +5,7 @@
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 
 namespace sumonav::sensors {
 namespace {
@@ -39,19 +40,23 @@ const std::vector<ZoneRule>& zone_rules() {
   return rules;
 }
 
-OutageSchedule::OutageSchedule(std::vector<OutageWindow> windows, std::vector<OutageZone> zones,
+OutageSchedule::OutageSchedule(std::vector<Outage> windows, std::vector<OutageZone> zones,
                                std::uint64_t seed, const std::string& where)
     : windows_(std::move(windows)), zones_(std::move(zones)), seed_(seed) {
   for (std::size_t i = 0; i < windows_.size(); ++i) {
-    const OutageWindow& w = windows_[i];
+    const Outage& w = windows_[i];
     const std::string tag = "outage " + std::to_string(i + 1) + ": ";
+    if (w.acts != OutageActs::receiver || w.visible.size() != 1) {
+      throw ConfigError(where, tag + "a receiver outage keeps one satellite count (got " +
+                                   std::to_string(w.visible.size()) + (w.acts == OutageActs::receiver ? ")" : ", and it acts on the navigation)"));
+    }
     if (!(w.start_s >= 0.0) || !std::isfinite(w.start_s)) {
       throw ConfigError(where, tag + "start_s must be >= 0, got " + std::to_string(w.start_s));
     }
     if (!(w.duration_s > 0.0) || !std::isfinite(w.duration_s)) {
       throw ConfigError(where, tag + "duration_s must be > 0, got " + std::to_string(w.duration_s));
     }
-    if (w.visible < 0) throw ConfigError(where, tag + "visible must be >= 0, got " + std::to_string(w.visible));
+    if (w.visible.front() < 0) throw ConfigError(where, tag + "visible must be >= 0, got " + std::to_string(w.visible.front()));
   }
   for (OutageZone& z : zones_) {
     const std::string tag = "outage zone '" + z.name + "': ";
@@ -120,8 +125,8 @@ OutageEffects OutageSchedule::effects(double t_s, std::string_view edge_id, cons
     if (!out.limit || visible < out.limit->visible) out.limit = OutageLimit{visible, selection, source};
   };
   for (std::size_t i = 0; i < windows_.size(); ++i) {
-    const OutageWindow& w = windows_[i];
-    if (t_s >= w.start_s && t_s < w.start_s + w.duration_s) consider(w.visible, w.selection, static_cast<int>(i));
+    const Outage& w = windows_[i];
+    if (t_s >= w.start_s && t_s < w.start_s + w.duration_s) consider(w.visible.front(), w.selection, static_cast<int>(i));
   }
   for (std::size_t i = 0; i < zones_.size(); ++i) {
     if (!covers(i, edge_id, xy_m)) continue;
@@ -160,10 +165,7 @@ std::optional<OutageLimit> OutageSchedule::limit(double t_s, std::string_view ed
 }
 
 std::uint64_t OutageSchedule::random_rank(int source, int prn) const noexcept {
-  SplitMix64 mix(seed_ ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(source)) << 32) ^
-                 static_cast<std::uint64_t>(prn));
-  mix.next();
-  return mix.next();
+  return seeds::outage_rank(seed_, source, prn);
 }
 
 bool inside_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/seed_tree.hpp"
 #include "sumonav/core/units.hpp"
 #include "gps_calendar.hpp"
 #include "sumonav/sensors/gauss_markov.hpp"
@@ -72,7 +73,7 @@ SatelliteSky::SatelliteSky(const GnssConstellation& constellation, const GnssCon
   std::map<int, std::vector<double>> sis;
   std::map<int, std::vector<double>> iono_own;
   for (const auto& [prn, list] : by_prn) {
-    RngStream own = RngStream::derive(base_seed, 0, static_cast<std::uint64_t>(prn), "satellite");
+    RngStream own = seeds::satellite(base_seed, prn);
     sis[prn] = gauss_markov_knots(errors ? config.orbit_clock_sigma_m : 0.0,
                                   config.orbit_clock_correlation_s, knots, own);
     iono_own[prn] = gauss_markov_knots(errors ? config.iono_scale_sigma * std::sqrt(1.0 - kIonoCommonShare) : 0.0,

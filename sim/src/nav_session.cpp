@@ -6,6 +6,7 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/geodesy.hpp"
+#include "sumonav/core/seed_tree.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/sensors/gnss_fix.hpp"
 
@@ -15,85 +16,16 @@ namespace {
 // Odometer samples replayed into the filters at their start: the TC differentiator's window.
 constexpr std::size_t kOdoKeptBeforeStart = static_cast<std::size_t>(nav::OdometerDifferentiator::kMaxWindow);
 
-// The methods share one interface so that LC and TC, KF and KF-PCI are fed alike.
-class Method {
- public:
-  virtual ~Method() = default;
-  virtual void start(const NavSolution& s, double speed, const GnssFix& fix) = 0;
-  virtual void imu(const ImuSample& m) = 0;
-  virtual void odometer(const OdoSample& m) = 0;
-  virtual void gnss(const GnssEpoch& e) = 0;
-  virtual NavSolution solution() const = 0;
-};
-
-// The sessions keep no update records (the per-outage scores are what a study keeps); the
-// filters' rings are drained at every epoch.
-nav::Lc2dFilter::RecordRing& records_of(nav::Lc2dFilter& f) { return f.records(); }
-nav::Lc2dFilter::RecordRing& records_of(nav::Lc2dKfPci& f) { return f.kf().records(); }
-nav::Tc3dFilter::RecordRing& records_of(nav::Tc3dFilter& f) { return f.records(); }
-nav::Tc3dFilter::RecordRing& records_of(nav::Tc3dKfPci& f) { return f.filter().records(); }
-
-/// One filter behind the Method interface; kTight: it takes observations (TC), else fixes.
-template <class Filter, bool kTight>
-class FilterMethod final : public Method {
- public:
-  template <class... Configs>
-  explicit FilterMethod(const Configs&... configs) : f_(configs...) {}
-  void start(const NavSolution& s, double speed, const GnssFix& fix) override {
-    if constexpr (kTight) {
-      f_.initialize(s, speed, fix.clock_bias_m, fix.clock_drift_mps);
-    } else {
-      f_.initialize(s, speed);
-    }
-  }
-  void imu(const ImuSample& m) override { f_.on_imu(m); }
-  void odometer(const OdoSample& m) override { f_.on_odometer(m); }
-  void gnss(const GnssEpoch& e) override {
-    if constexpr (kTight) {
-      f_.on_gnss(e);
-    } else {
-      f_.on_gnss_fix(e.t_s, e.fix);
-    }
-    records_of(f_).clear();
-  }
-  NavSolution solution() const override { return f_.solution(); }
-  const Filter& filter() const noexcept { return f_; }
-
- private:
-  Filter f_;
-};
-
-using LcKf = FilterMethod<nav::Lc2dFilter, false>;
-using LcKfPci = FilterMethod<nav::Lc2dKfPci, false>;
-
-// The LC KF when KF-PCI runs too: Lc2dKfPci already runs that very filter (its KF solution is
-// the KF's, bit for bit), so the KF output reads it instead of running a second copy. The
-// KF-PCI method, fed by the session, drives both.
-class LcKfView final : public Method {
- public:
-  explicit LcKfView(const LcKfPci& source) : source_(source) {}
-  void start(const NavSolution&, double, const GnssFix&) override {}
-  void imu(const ImuSample&) override {}
-  void odometer(const OdoSample&) override {}
-  void gnss(const GnssEpoch&) override {}
-  NavSolution solution() const override { return source_.filter().kf_solution(); }
-
- private:
-  const LcKfPci& source_;
-};
-using TcKf = FilterMethod<nav::Tc3dFilter, true>;
-using TcKfPci = FilterMethod<nav::Tc3dKfPci, true>;
-
-std::vector<sensors::OutageWindow> windows_of(const std::vector<NavOutage>& outages) {
-  std::vector<sensors::OutageWindow> w;
-  for (const NavOutage& o : outages) w.push_back({o.start_s, o.duration_s, o.visible.front(), o.selection});
-  return w;
-}
-
 double horizontal_error_m(const NavSolution& n, const Eigen::Vector3d& r_true_ecef) {
   const Eigen::Matrix3d c = rot_ecef_to_enu(n.position.lat_rad, n.position.lon_rad);
   const Eigen::Vector3d d = c * (geodetic_to_ecef(n.position) - r_true_ecef);
   return std::hypot(d.x(), d.y());
+}
+
+std::string join_ids(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const std::string& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out;
 }
 
 results::TrackPoint track_point(double t_s, const Geodetic& g, int outage) {
@@ -102,11 +34,50 @@ results::TrackPoint track_point(double t_s, const Geodetic& g, int outage) {
 
 }  // namespace
 
+bool NavSettings::runs(nav::Scheme s) const noexcept {
+  return std::find(schemes.begin(), schemes.end(), s) != schemes.end();
+}
+
+bool NavSettings::runs(std::string_view method) const noexcept {
+  return std::find(methods.begin(), methods.end(), method) != methods.end();
+}
+
+std::vector<const nav::MethodRow*> method_rows(const NavSettings& n, const std::string& where) {
+  for (const std::string& id : n.methods) {
+    bool known = false;
+    bool on_a_scheme = false;
+    for (const nav::MethodRow& row : nav::MethodRegistry::rows()) {
+      if (row.id != id) continue;
+      known = true;
+      on_a_scheme = on_a_scheme || n.runs(row.scheme);
+    }
+    if (!known) throw ConfigError(where, "no navigation method '" + id + "' (methods: " + join_ids(nav::MethodRegistry::ids()) + ")");
+    if (!on_a_scheme) throw ConfigError(where, "method '" + id + "' runs on none of the schemes listed");
+  }
+  std::vector<const nav::MethodRow*> rows;
+  for (const nav::Scheme scheme : {nav::Scheme::lc2d, nav::Scheme::tc3d}) {
+    if (!n.runs(scheme)) continue;
+    for (const nav::MethodRow& row : nav::MethodRegistry::rows()) {
+      if (row.scheme == scheme && n.runs(std::string_view(row.id))) rows.push_back(&row);
+    }
+  }
+  if (rows.empty()) throw ConfigError(where, "no scheme or no method to run");
+  return rows;
+}
+
+std::vector<std::string> method_ids(const NavSettings& n, const std::string& where) {
+  const std::vector<const nav::MethodRow*> rows = method_rows(n, where);
+  std::vector<std::string> ids;
+  for (const std::string& id : nav::MethodRegistry::ids()) {
+    if (std::any_of(rows.begin(), rows.end(), [&](const nav::MethodRow* r) { return r->id == id; })) ids.push_back(id);
+  }
+  return ids;
+}
+
 struct NavSession::Filter {
   std::string scheme;
   std::string method;
-  std::unique_ptr<Method> m;
-  bool tight = false;
+  std::unique_ptr<nav::NavMethod> m;
   std::vector<results::MethodOutageMetrics> scores;  // per outage
   std::vector<double> sum2;
   results::Track track;
@@ -117,11 +88,11 @@ struct NavSession::Variant {
   std::vector<Filter> filters;
 };
 
-NavSession::NavSession(const NavSessionConfig& config, std::vector<NavOutage> outages, std::string vehicle)
+NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outage> outages, std::string vehicle)
     : config_(config), outages_(std::move(outages)), vehicle_(std::move(vehicle)) {
-  std::sort(outages_.begin(), outages_.end(), [](const NavOutage& a, const NavOutage& b) { return a.start_s < b.start_s; });
+  std::sort(outages_.begin(), outages_.end(), [](const sensors::Outage& a, const sensors::Outage& b) { return a.start_s < b.start_s; });
   for (std::size_t i = 0; i < outages_.size(); ++i) {
-    const NavOutage& o = outages_[i];
+    const sensors::Outage& o = outages_[i];
     if (o.visible.empty() || !(o.duration_s > 0.0)) {
       throw ConfigError(vehicle_, "the outage at " + format_number(o.start_s) + " s needs a positive duration (got " +
                                       format_number(o.duration_s) + " s) and at least one satellite count");
@@ -139,39 +110,38 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<NavOutage> ou
     throw ConfigError(vehicle_, "the output rate (" + format_number(config_.output_rate_hz) + " Hz) and the IMU interval (" +
                                     format_number(config_.imu_step_s) + " s) must be positive");
   }
-  if (!(config_.lc2d || config_.tc3d) || !(config_.kf || config_.kf_pci)) {
-    throw ConfigError(vehicle_, "no scheme or no method to run");
-  }
-  ranks_ = sensors::OutageSchedule(windows_of(outages_), {}, config_.seed, vehicle_);
+  const std::vector<const nav::MethodRow*> rows = method_rows(config_, vehicle_);
   for (int k = 0; k < variants_; ++k) {
     auto v = std::make_unique<Variant>();
     v->index = k;
-    for (const char* scheme : {"lc2d", "tc3d"}) {
-      const bool lc = std::string(scheme) == "lc2d";
-      if (lc ? !config_.lc2d : !config_.tc3d) continue;
-      std::unique_ptr<LcKfPci> lc_pci;
-      if (lc && config_.kf_pci) lc_pci = std::make_unique<LcKfPci>(config_.lc2d_filter, config_.lc2d_pci);
-      for (const char* method : {"kf", "kf_pci"}) {
-        const bool pci = std::string(method) == "kf_pci";
-        if (pci ? !config_.kf_pci : !config_.kf) continue;
-        Filter f;
-        f.scheme = scheme;
-        f.method = method;
-        f.tight = !lc;
-        if (lc && pci) {
-          f.m = std::move(lc_pci);
-        } else if (lc) {
-          f.m = lc_pci ? std::unique_ptr<Method>(std::make_unique<LcKfView>(*lc_pci))
-                       : std::unique_ptr<Method>(std::make_unique<LcKf>(config_.lc2d_filter));
-        } else {
-          f.m = pci ? std::unique_ptr<Method>(std::make_unique<TcKfPci>(config_.tc3d_pci))
-                    : std::unique_ptr<Method>(std::make_unique<TcKf>(config_.tc3d_pci.filter));
-        }
-        f.scores.resize(outages_.size());
-        f.sum2.assign(outages_.size(), 0.0);
-        f.track = {vehicle_, scheme, method, visible_of(0, k), {}};
-        v->filters.push_back(std::move(f));
+    // A method that reads another's filter (MethodRow::reads_from) is made once that one is:
+    // the hosts first, then every method in registry order.
+    std::vector<std::unique_ptr<nav::NavMethod>> made(rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const bool is_host = std::any_of(rows.begin(), rows.end(), [&](const nav::MethodRow* o) {
+        return o->scheme == rows[r]->scheme && o->reads_from == rows[r]->id;
+      });
+      if (is_host) made[r] = rows[r]->make(config_.filters);
+    }
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const nav::MethodRow& row = *rows[r];
+      Filter f;
+      f.scheme = std::string(nav::scheme_id(row.scheme));
+      f.method = row.id;
+      if (!made[r]) {
+        const auto host = std::find_if(rows.begin(), rows.end(), [&](const nav::MethodRow* o) {
+          return o->scheme == row.scheme && o->id == row.reads_from;
+        });
+        f.m = host != rows.end() ? row.view(*made[static_cast<std::size_t>(host - rows.begin())])
+                                 : row.make(config_.filters);
+      } else {
+        f.m = std::move(made[r]);
       }
+      f.scores.resize(outages_.size());
+      for (results::MethodOutageMetrics& sc : f.scores) sc.method = row.id;
+      f.sum2.assign(outages_.size(), 0.0);
+      f.track = {vehicle_, f.scheme, row.id, visible_of(0, k), {}};
+      v->filters.push_back(std::move(f));
     }
     variant_states_.push_back(std::move(v));
   }
@@ -281,7 +251,7 @@ void NavSession::fuse(const GnssEpoch& e, bool has_observations) {
     }
     return;
   }
-  const NavOutage& o = outages_[static_cast<std::size_t>(outage)];
+  const sensors::Outage& o = outages_[static_cast<std::size_t>(outage)];
   int previous_visible = -1;
   GnssEpoch limited;
   for (auto& v : variant_states_) {
@@ -297,7 +267,7 @@ void NavSession::fuse(const GnssEpoch& e, bool has_observations) {
             });
           } else {
             std::stable_sort(obs.begin(), obs.end(), [&](const GnssSatObservation& a, const GnssSatObservation& b) {
-              return ranks_.random_rank(outage, a.prn) < ranks_.random_rank(outage, b.prn);
+              return seeds::outage_rank(config_.seed, outage, a.prn) < seeds::outage_rank(config_.seed, outage, b.prn);
             });
           }
           for (std::size_t i = static_cast<std::size_t>(keep); i < obs.size(); ++i) {
@@ -372,13 +342,10 @@ std::vector<results::OutageResult> NavSession::outage_results() const {
         const int vis = visible_of(i, v->index);
         if (std::find(seen.begin(), seen.end(), vis) != seen.end()) continue;
         results::OutageResult r;
-        bool any = false;
         for (const Filter& f : v->filters) {
-          if (f.scheme != scheme) continue;
-          any = true;
-          (f.method == "kf" ? r.kf : r.kf_pci) = f.scores[i];
+          if (f.scheme == scheme) r.methods.push_back(f.scores[i]);
         }
-        if (!any) break;
+        if (r.methods.empty()) break;
         seen.push_back(vis);
         r.id = static_cast<int>(i) + 1;
         r.vehicle = vehicle_;
@@ -388,10 +355,8 @@ std::vector<results::OutageResult> NavSession::outage_results() const {
         r.visible_sats = vis;
         r.placed_by = outages_[i].placed_by;
         const auto expected = static_cast<int>(std::floor(outages_[i].duration_s * config_.output_rate_hz + 1e-6));
-        for (std::optional<results::MethodOutageMetrics>* m : {&r.kf, &r.kf_pci}) {
-          if (*m && (*m)->samples > 0 && (*m)->samples + 1 < expected) {
-            (*m)->rms_2d_m = (*m)->max_2d_m = (*m)->end_2d_m = std::nan("");
-          }
+        for (results::MethodOutageMetrics& m : r.methods) {
+          if (m.samples > 0 && m.samples + 1 < expected) m.rms_2d_m = m.max_2d_m = m.end_2d_m = std::nan("");
         }
         if (speed_n_[i] > 0) r.mean_speed_mps = speed_sum_[i] / speed_n_[i];
         out.push_back(std::move(r));

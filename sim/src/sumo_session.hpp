@@ -68,7 +68,7 @@ class SumoSession {
     error_log = (std::filesystem::temp_directory_path() /
                  ("sumonav-" + log_tag + "-" + std::to_string(::getpid()) + ".log")).string();
     remove_logs();
-    const std::string net = c.net_file.empty() ? maps::net_file_of_sumocfg(c.sumocfg) : c.net_file;
+    const std::string net = resolved_net_file(c);
     projection = maps::NetProjection::from_net_file(net, c.origin);
     std::vector<std::string> routes = c.route_files;
     if (!c.sumocfg.empty()) {

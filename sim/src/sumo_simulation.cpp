@@ -11,6 +11,7 @@
 
 #include "sumo_session.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/maps/net_projection.hpp"
 
 namespace sumonav::sim {
 namespace {
@@ -24,6 +25,10 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 }  // namespace
+
+std::string resolved_net_file(const SumoConfig& config) {
+  return config.net_file.empty() ? maps::net_file_of_sumocfg(config.sumocfg) : config.net_file;
+}
 
 void adopt_sumocfg_settings(SumoConfig& config) {
   if (config.sumocfg.empty()) return;

@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 
 namespace sumonav::sim {
 
 bool equipped_by_draw(std::uint64_t seed, const std::string& id) {
-  return RngStream::derive(seed, 0, hash_name(id), "equip").uniform() < 0.5;
+  return seeds::equip(seed, id).uniform() < 0.5;
 }
 
 TrackCollector::TrackCollector(std::vector<std::string> named, int random, std::uint64_t seed,

@@ -7,6 +7,7 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/sensors/sensor_csv.hpp"
 
@@ -52,11 +53,11 @@ class SkyRecorder {
 
 }  // namespace
 
-std::vector<NavOutage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
+std::vector<sensors::Outage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
                                        const PipelineConfig& config, const std::string& vehicle) {
-  std::vector<NavOutage> out;
+  std::vector<sensors::Outage> out;
   std::vector<std::pair<double, double>> taken;
-  for (const NavOutage& o : config.explicit_outages) {
+  for (const sensors::Outage& o : config.explicit_outages) {
     out.push_back(o);
     taken.emplace_back(o.start_s, o.start_s + o.duration_s);
   }
@@ -70,12 +71,12 @@ std::vector<NavOutage> vehicle_outages(const std::vector<DriveProfileSample>& pr
     }
     for (const AutoOutages& spec : config.auto_outages) {
       for (const PlacedOutage& p : place_outages(profile, nav_start_s, spec, taken, vehicle)) {
-        out.push_back({p.start_s, p.duration_s, spec.visible, spec.selection, p.placed_by});
+        out.push_back({p.start_s, p.duration_s, spec.visible, spec.selection, sensors::OutageActs::navigation, p.placed_by});
         taken.emplace_back(p.start_s, p.start_s + p.duration_s);
       }
     }
   }
-  std::sort(out.begin(), out.end(), [](const NavOutage& a, const NavOutage& b) { return a.start_s < b.start_s; });
+  std::sort(out.begin(), out.end(), [](const sensors::Outage& a, const sensors::Outage& b) { return a.start_s < b.start_s; });
   return out;
 }
 
@@ -88,7 +89,7 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   v.end_s = truth.end_s();
   const std::vector<DriveProfileSample> profile = drive_profile(truth);
   v.distance_m = path_length_m(profile);
-  std::vector<NavOutage> outages;
+  std::vector<sensors::Outage> outages;
   try {
     outages = vehicle_outages(profile, truth.start_s(), config, track.vehicle_id);
   } catch (const DataError& e) {
@@ -97,7 +98,7 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   }
   NavSessionConfig nav = config.nav;
   nav.imu_step_s = 1.0 / suite.imu.rate_hz;
-  nav.seed = RngStream::derive(suite.seed, suite.run, vehicle_stream_key(track.vehicle_id), "outage-selection").next_u64();
+  nav.seed = seeds::outage_selection(suite.seed, suite.run, track.vehicle_id);
   NavSession session(nav, std::move(outages), track.vehicle_id);
   if (config.rows) session.set_row_sink(config.rows);
   SkyRecorder sky(config.sky_interval_s);

@@ -5,23 +5,21 @@
 #include <optional>
 
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 #include "sumonav/sensors/gnss_receiver.hpp"
 
 namespace sumonav::sim {
 
-std::uint64_t vehicle_stream_key(const std::string& vehicle_id) { return hash_name(vehicle_id); }
-
 void synthesize_sensors(const TruthTrajectory& truth, const VehicleTrack& track, const SensorSuite& suite,
                         const SensorSinks& sinks) {
-  const std::uint64_t key = vehicle_stream_key(track.vehicle_id);
-  sensors::ImuModel imu(suite.imu, RngStream::derive(suite.seed, suite.run, key, "imu"));
-  sensors::OdometerModel odo(suite.odometer, suite.imu.rate_hz, RngStream::derive(suite.seed, suite.run, key, "odometer"));
+  sensors::ImuModel imu(suite.imu, seeds::imu(suite.seed, suite.run, track.vehicle_id));
+  sensors::OdometerModel odo(suite.odometer, suite.imu.rate_hz, seeds::odometer(suite.seed, suite.run, track.vehicle_id));
   std::optional<sensors::GnssReceiver> gnss;
   std::size_t epoch = 0;
   std::size_t last_epoch = 0;
   bool has_epochs = false;
   if (suite.sky != nullptr) {
-    gnss.emplace(suite.gnss, *suite.sky, suite.canyon, suite.outages, RngStream::derive(suite.seed, suite.run, key, "gnss"));
+    gnss.emplace(suite.gnss, *suite.sky, suite.canyon, suite.outages, seeds::gnss_receiver(suite.seed, suite.run, track.vehicle_id));
     const double rate = suite.sky->rate_hz();
     const double first = std::ceil(truth.start_s() * rate - 1e-9);
     const double last = std::min(std::floor(truth.end_s() * rate + 1e-9), static_cast<double>(suite.sky->epochs()) - 1.0);

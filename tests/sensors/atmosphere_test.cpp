@@ -19,7 +19,7 @@ using units::deg_to_rad;
 // rtklib_t_atmos_vectors.csv), whose Klobuchar coefficients are given in its header comment.
 TEST(Atmosphere, KlobucharAndSaastamoinenMatchRtklibVectors) {
   const std::string path = std::string(SUMONAV_GNSS_DATA_DIR) + "/rtklib_t_atmos_vectors.csv";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << path;
   const std::array<double, 4> alpha{0.2e-7, -0.8e-8, -0.5e-7, 0.1e-6};
   const std::array<double, 4> beta{0.2e6, 0.2e6, -0.1e6, -0.1e7};
   std::ifstream in(path);
@@ -54,7 +54,7 @@ TEST(Atmosphere, KlobucharAndSaastamoinenMatchRtklibVectors) {
 // The Niell rows of the same file: dry and wet mapping at the given UTC epoch.
 TEST(Atmosphere, NiellMappingMatchesRtklibVectors) {
   const std::string path = std::string(SUMONAV_GNSS_DATA_DIR) + "/rtklib_t_atmos_vectors.csv";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << path;
   std::ifstream in(path);
   std::string line;
   int rows = 0;

@@ -50,7 +50,7 @@ TEST(GnssPvt, RecoversReceiverAndClockFromExactPseudoranges) {
 // against the surveyed ground truth (../shared/data/gnss).
 TEST(GnssPvt, AndroidLogFixesAreWithinMetresOfGroundTruth) {
   const std::string dir = SUMONAV_GNSS_DATA_DIR;
-  if (!std::filesystem::exists(dir + "/device_gnss.csv")) GTEST_SKIP() << "reference data absent: " << dir;
+  if (!std::filesystem::exists(dir + "/device_gnss.csv")) GTEST_SKIP() << "sumonav-skip: reference data absent: " << dir;
   const RinexNav nav = read_rinex_nav(dir + "/brdc1190.21n");
   const CsvFile log = CsvFile::read(dir + "/device_gnss.csv");
   const CsvFile truth = CsvFile::read(dir + "/ground_truth.csv");

@@ -181,8 +181,8 @@ std::map<int, GnssSatObservation> by_prn(const GnssEpoch& ep) {
 TEST(GnssReceiver, OutageKeepsTheHighestSatellitesUnchanged) {
   const GnssConfig cfg;
   const SatelliteSky sky(nominal(), cfg, kStart, 100.0, kKingston, RngStream(1));
-  const OutageSchedule outages({{30.0, 20.0, 3, OutageSelection::highest_elevation},
-                                {60.0, 10.0, 2, OutageSelection::random}},
+  const OutageSchedule outages({{30.0, 20.0, {3}, OutageSelection::highest_elevation, OutageActs::receiver},
+                                {60.0, 10.0, {2}, OutageSelection::random, OutageActs::receiver}},
                                {}, 9, "test");
   GnssReceiver plain(cfg, sky, nullptr, nullptr, RngStream(5));
   GnssReceiver cut(cfg, sky, nullptr, &outages, RngStream(5));

@@ -24,7 +24,7 @@ TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
   const std::string nav_path = kData + "/brdc1190.21n";
   const std::string log_path = kData + "/device_gnss.csv";
   if (!std::filesystem::exists(nav_path) || !std::filesystem::exists(log_path)) {
-    GTEST_SKIP() << "reference data absent: " << kData;
+    GTEST_SKIP() << "sumonav-skip: reference data absent: " << kData;
   }
   const RinexNav nav = read_rinex_nav(nav_path);
   ASSERT_EQ(nav.version_major, 2);
@@ -73,7 +73,7 @@ TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
 
 TEST(RinexNav, ReadsMixedRinex3GpsRecordsAndKlobuchar) {
   const std::string path = kData + "/BRDM00DLR_S_20230730000_01D_MN.rnx";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << path;
   const RinexNav nav = read_rinex_nav(path);
   EXPECT_EQ(nav.version_major, 3);
   ASSERT_TRUE(nav.has_klobuchar);

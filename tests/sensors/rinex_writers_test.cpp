@@ -126,7 +126,7 @@ RinexNav round_trip(const RinexNav& nav, const std::string& name, std::string* t
 TEST(RinexNavWriter, RoundTripsBroadcastFiles) {
   for (const char* file : {"brdc1190.21n", "BRDM00DLR_S_20230730000_01D_MN.rnx"}) {
     const std::string path = kData + "/" + file;
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << kData;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << kData;
     const RinexNav nav = read_rinex_nav(path);
     std::string text;
     const RinexNav back = round_trip(nav, std::string("sumonav_nav_rt_") + file, &text);

@@ -146,8 +146,8 @@ const Geodetic kKingston{units::deg_to_rad(44.23), units::deg_to_rad(-76.49), 10
 
 TEST(RtklibRoundTrip, BroadcastEphemeridesFromBrdc) {
   const std::string nav_path = kData + "/brdc1190.21n";
-  if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "reference data absent: " << kData;
-  if (!have_rnx2rtkp()) GTEST_SKIP() << "rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
+  if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << kData;
+  if (!have_rnx2rtkp()) GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   const RinexNav nav = read_rinex_nav(nav_path);
   const GpsTime start = gps_from_calendar({2021, 4, 29, 22, 10, 0.0});
   const RunResult r = run_rtklib(nav, kKingston, start, 60, "brdc");
@@ -160,7 +160,7 @@ TEST(RtklibRoundTrip, BroadcastEphemeridesFromBrdc) {
 }
 
 TEST(RtklibRoundTrip, NominalConstellationWrittenAsNavFile) {
-  if (!have_rnx2rtkp()) GTEST_SKIP() << "rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
+  if (!have_rnx2rtkp()) GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   const GpsTime start = gps_from_utc({2024, 6, 16, 14, 0, 0.0});
   RinexNav nav;
   nav.gps = nominal_gps_constellation(start);

@@ -128,7 +128,7 @@ TEST(YumaAlmanac, MalformedInputIsRejectedWithFileAndLine) {
 // af2, as the almanac format does) stays within a few km of the ephemeris over +-3 h.
 TEST(YumaAlmanac, AgreesWithTheEphemerisItWasMadeFrom) {
   const std::string nav_path = kData + "/brdc1190.21n";
-  if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "reference data absent: " << kData;
+  if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << kData;
   const RinexNav nav = read_rinex_nav(nav_path);
   std::string text;
   std::vector<const GpsEphemeris*> sources;

@@ -2,6 +2,7 @@
 // Writing result files so that a reader never sees half a file: content goes to a temporary
 // file in the same directory, is flushed, and is renamed over the target in one step.
 
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,12 @@ void write_file_atomically(const std::string& path, std::string_view content);
 /// The whole content of a file. Throws DataError naming the path when it cannot be read.
 std::string read_file(const std::string& path);
 
+/// "prefix<id>suffix" with characters a file name cannot carry replaced by '_', and "~2",
+/// "~3", ... appended before the suffix when `used` already holds the name; records it in
+/// `used`. Vehicle ids that differ only in such characters thus get distinct files.
+std::string unique_file_name(std::set<std::string>& used, const std::string& prefix, const std::string& id,
+                             const std::string& suffix);
+
 }  // namespace sumonav
 
 namespace sumonav {
@@ -41,6 +48,8 @@ class StagedDirectory {
 
   /// Path of a file inside the staging folder.
   std::string file(const std::string& name) const;
+  /// The staging folder itself.
+  const std::string& staging_path() const noexcept { return staging_; }
   /// Moves the staging folder to the final path. Throws Error when the rename fails.
   void commit();
   const std::string& final_path() const noexcept { return final_; }

@@ -30,11 +30,28 @@ enum class OutageSelection {
   random,             ///< N chosen by a seeded ranking of PRNs, fixed over the window
 };
 
-struct OutageWindow {
+/// Where an outage acts.
+enum class OutageActs {
+  /// Imposed on the navigation: the sensors record every signal and the filters see the
+  /// epochs reduced to `visible` satellites (the seed's post-processed outages: `sumonav run`
+  /// and `sumonav replay`, where several counts run on the very same sensor streams).
+  navigation,
+  /// Inside the receiver: the satellites beyond `visible` are never received, so the logs
+  /// lack them (`sumonav sensors`; zones always act here).
+  receiver,
+};
+
+/// A GNSS outage: a time window in which only `visible` satellites remain.
+struct Outage {
   double start_s = 0.0;     ///< scenario time [s]
   double duration_s = 0.0;  ///< > 0 [s]
-  int visible = 0;          ///< satellites kept, >= 0
+  /// Satellites kept, each >= 0. Several counts run the navigation once per count on the same
+  /// sensor streams (the seed's 3, 2, 1 and 0 satellites): variant k keeps
+  /// visible[min(k, size - 1)]. A receiver outage has exactly one.
+  std::vector<int> visible{0};
   OutageSelection selection = OutageSelection::highest_elevation;
+  OutageActs acts = OutageActs::navigation;
+  std::string placed_by = "explicit";  ///< or the drive condition that placed it ("high_speed", ...)
 };
 
 /// What a zone does to the signals inside it.
@@ -115,13 +132,15 @@ struct OutageEffects {
 class OutageSchedule {
  public:
   OutageSchedule() = default;
-  /// Throws ConfigError(where) naming the window or zone and the offending value for: a
-  /// negative start, non-positive duration, negative visible in a window; a zone with neither
+  /// `windows` are receiver outages (OutageActs::receiver, one visible count each). Throws
+  /// ConfigError(where) naming the window or zone and the offending value for: a navigation
+  /// outage or several counts, a negative start, non-positive duration, negative visible in a
+  /// window; a zone with neither
   /// edges nor a polygon of at least three points (a jammer may instead have a position); a
   /// visible below kNoVisibleLimit, or kNoVisibleLimit in a `visible` zone; a rule parameter
   /// outside the range its field documents. Fills in each jammer's default position and
   /// radius (zones() returns them resolved).
-  OutageSchedule(std::vector<OutageWindow> windows, std::vector<OutageZone> zones, std::uint64_t seed,
+  OutageSchedule(std::vector<Outage> windows, std::vector<OutageZone> zones, std::uint64_t seed,
                  const std::string& where);
 
   /// The satellite-count limit at scenario time t_s for a receiver on `edge_id` at network
@@ -141,12 +160,12 @@ class OutageSchedule {
   /// a seeded hash, so the same satellites stay selected through the window.
   std::uint64_t random_rank(int source, int prn) const noexcept;
 
-  const std::vector<OutageWindow>& windows() const noexcept { return windows_; }
+  const std::vector<Outage>& windows() const noexcept { return windows_; }
   const std::vector<OutageZone>& zones() const noexcept { return zones_; }
   bool empty() const noexcept { return windows_.empty() && zones_.empty(); }
 
  private:
-  std::vector<OutageWindow> windows_;
+  std::vector<Outage> windows_;
   std::vector<OutageZone> zones_;
   std::uint64_t seed_ = 0;
 };

@@ -1,6 +1,7 @@
 #pragma once
 // The navigation of one vehicle in a study: every requested scheme (LC 2D, TC 3D) x method
-// (KF, KF-PCI) x satellite-count variant on the very same sensor stream, with the study's
+// (nav's method registry: KF, KF-PCI, ...) x satellite-count variant on the very same sensor
+// stream, with the study's
 // outages imposed on the GNSS the filters see, scored outage by outage against the truth.
 // Fed in time order by the sensor pipeline (sumonav run) or by recorded logs (sumonav
 // replay); both feeding paths go through the same calls, so a run and a replay of its logs
@@ -20,33 +21,38 @@
 #include <vector>
 
 #include "sumonav/core/types.hpp"
-#include "sumonav/nav/lc2d_kf_pci.hpp"
-#include "sumonav/nav/tc3d_kf_pci.hpp"
+#include "sumonav/nav/method_registry.hpp"
+#include "sumonav/results/nav_csv.hpp"
 #include "sumonav/results/run_results.hpp"
 #include "sumonav/sensors/outage_schedule.hpp"
 
 namespace sumonav::sim {
 
-/// A study outage of one vehicle with its satellite counts: variant k keeps
-/// visible[min(k, size - 1)] satellites.
-struct NavOutage {
-  double start_s = 0.0;     ///< scenario time [s]
-  double duration_s = 0.0;  ///< [s]
-  std::vector<int> visible{0};
-  sensors::OutageSelection selection = sensors::OutageSelection::highest_elevation;
-  std::string placed_by = "explicit";
+/// What the navigation layer runs on every vehicle: a scenario's `nav` section, and what a
+/// session takes.
+struct NavSettings {
+  std::vector<nav::Scheme> schemes{nav::Scheme::lc2d};  ///< in the order the scenario lists them
+  /// Method ids (nav::MethodRegistry); each runs on every listed scheme that has it, in
+  /// registry order.
+  std::vector<std::string> methods{"kf", "kf-pci"};
+  nav::MethodSettings filters;
+  double output_rate_hz = 10.0;     ///< scored instants and nav_*.csv rows [Hz]
+  double start_speed_mps = 3.0;     ///< the filters start at the first fix this fast [m/s]
+
+  bool runs(nav::Scheme s) const noexcept;
+  bool runs(std::string_view method) const noexcept;
 };
 
-struct NavSessionConfig {
-  bool lc2d = true;
-  bool tc3d = false;
-  bool kf = true;
-  bool kf_pci = true;
-  nav::Lc2dConfig lc2d_filter;
-  nav::PciAidingConfig lc2d_pci;
-  nav::Tc3dKfPciConfig tc3d_pci;    ///< its `filter` is the TC KF's configuration too
-  double output_rate_hz = 10.0;     ///< scored instants [Hz]
-  double start_speed_mps = 3.0;     ///< the filters start at the first fix this fast [m/s]
+/// The (scheme, method) rows `n` runs, schemes in lc2d, tc3d order and methods in registry
+/// order. Throws ConfigError naming `where` for an unknown method id, a method that none of the
+/// listed schemes has, or nothing to run.
+std::vector<const nav::MethodRow*> method_rows(const NavSettings& n, const std::string& where);
+
+/// The method ids `n` runs, in registry order (the order of RunResults::methods).
+std::vector<std::string> method_ids(const NavSettings& n, const std::string& where);
+
+/// A session's settings: the scenario's, and what the feeding path knows of its streams.
+struct NavSessionConfig : NavSettings {
   double imu_step_s = 0.01;         ///< nominal IMU interval; epochs inside larger gaps are skipped [s]
   double max_pdop = 25.0;           ///< the receiver's PDOP mask for the recomputed fixes
   double track_rate_hz = 0.0;       ///< 0: no tracks kept [Hz]
@@ -56,20 +62,12 @@ struct NavSessionConfig {
 };
 
 /// One output instant of one filter, for callers that write navigation files.
-struct NavRow {
-  std::string_view scheme;   ///< "lc2d" / "tc3d"
-  std::string_view method;   ///< "kf" / "kf_pci"
-  int visible_variant = 0;   ///< index of the satellite-count variant
-  int variants = 1;          ///< how many variants the session runs
-  const NavSolution* solution = nullptr;
-  int outage = 0;            ///< 1-based outage id, 0 outside
-  double err_2d_m = 0.0;     ///< NaN without truth
-};
+using NavRow = results::NavRow;
 
 class NavSession {
  public:
   /// `outages` must not overlap (ConfigError otherwise, naming `vehicle`).
-  NavSession(const NavSessionConfig& config, std::vector<NavOutage> outages, std::string vehicle);
+  NavSession(const NavSessionConfig& config, std::vector<sensors::Outage> outages, std::string vehicle);
   ~NavSession();
   NavSession(const NavSession&) = delete;
   NavSession& operator=(const NavSession&) = delete;
@@ -95,7 +93,7 @@ class NavSession {
   int variants() const noexcept { return variants_; }
   /// Satellite count of outage i (0-based) in variant k.
   int visible_of(std::size_t outage, int variant) const;
-  const std::vector<NavOutage>& outages() const noexcept { return outages_; }
+  const std::vector<sensors::Outage>& outages() const noexcept { return outages_; }
 
   /// The scored outages, per scheme (lc2d first), outage and distinct satellite count (each
   /// from the first variant with that count), in that order. An outage the drive does not
@@ -116,9 +114,8 @@ class NavSession {
   void output(double t_s, const TruthSample* truth);
 
   NavSessionConfig config_;
-  std::vector<NavOutage> outages_;
+  std::vector<sensors::Outage> outages_;
   std::string vehicle_;
-  sensors::OutageSchedule ranks_;
   int variants_ = 1;
   std::vector<std::unique_ptr<Variant>> variant_states_;
   std::deque<std::pair<GnssEpoch, bool>> pending_;

@@ -26,7 +26,7 @@ struct AutoOutages {
   double min_gap_s = 60.0;    ///< between the end of one and the start of the next [s]
   double earliest_s = 300.0;  ///< after the navigation start [s]
   std::vector<DriveCondition> where;  ///< empty: spread evenly over the drive
-  /// Satellites kept; several run the navigation once per count (see StudyOutage).
+  /// Satellites kept; several run the navigation once per count (see sensors::Outage).
   std::vector<int> visible{0};
   sensors::OutageSelection selection = sensors::OutageSelection::highest_elevation;
 };

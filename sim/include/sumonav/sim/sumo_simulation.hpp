@@ -46,6 +46,10 @@ struct SumoConfig {
 /// value.
 void adopt_sumocfg_settings(SumoConfig& config);
 
+/// The network file SUMO runs on: `net_file`, or the one the .sumocfg names (resolved against
+/// the .sumocfg's folder). Throws DataError when the .sumocfg names none.
+std::string resolved_net_file(const SumoConfig& config);
+
 /// The SUMO command-line arguments a config stands for (without the program name).
 std::vector<std::string> sumo_arguments(const SumoConfig& config, const std::string& error_log);
 

@@ -19,7 +19,7 @@ namespace sumonav::sim {
 
 struct PipelineConfig {
   NavSessionConfig nav;
-  std::vector<NavOutage> explicit_outages;  ///< scenario times, for every vehicle
+  std::vector<sensors::Outage> explicit_outages;  ///< scenario times, for every vehicle
   std::vector<AutoOutages> auto_outages;    ///< placed on each vehicle's own drive
   bool keep_sky = false;                    ///< record the satellites' paths for the sky plot
   double sky_interval_s = 30.0;             ///< between sky-plot samples [s]
@@ -45,7 +45,7 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
 /// The outages of one vehicle: the explicit ones, then the auto ones placed around them on
 /// its drive profile (drive_profile of its truth), sorted by start. Throws DataError (from
 /// place_outages) when they do not fit.
-std::vector<NavOutage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
+std::vector<sensors::Outage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
                                        const PipelineConfig& config, const std::string& vehicle);
 
 }  // namespace sumonav::sim

@@ -42,10 +42,6 @@ struct SensorSinks {
   std::function<void(const TruthSample&, const GnssEpoch&)> gnss;
 };
 
-/// Key of a vehicle in the RNG derivation: a stable hash of its id (track segments "#2" are
-/// vehicles of their own).
-std::uint64_t vehicle_stream_key(const std::string& vehicle_id);
-
 /// Runs the sensors over `truth` (IMU samples at start + i / imu.rate_hz while inside the
 /// truth's span; GNSS at the sky epochs inside it). `track` gives the SUMO edge at each epoch
 /// for edge zones. Throws DataError / ConfigError from the models.

@@ -1,0 +1,97 @@
+#pragma once
+// The seed tree of a study: every random stream of a run is named and derived here, and
+// nowhere else. A stream is keyed by (study seed, Monte Carlo run, vehicle, component name),
+// so the numbers one component draws never depend on which other components, methods or
+// vehicles ran, nor in which order (common random numbers across variants of a study):
+//
+//   study seed
+//   +- "gnss-space"        the sky: satellite orbits' signal-in-space, ionosphere, troposphere;
+//   |  |                   shared by every vehicle and run
+//   |  +- "satellite" (PRN) each satellite's own error processes, below the sky's stream
+//   +- "equip" (vehicle)   which vehicles a random equipped share takes; the same in every run
+//   +- per run r and vehicle v:
+//      +- "imu"            the IMU's error realisation and noise
+//      +- "odometer"       the odometer's scale factor and noise
+//      +- "gnss"           the receiver: code and multipath noise, C/N0
+//      +- "outage-selection" the seed ranking satellites for a random outage selection
+//         +- rank (source, PRN) the rank of one satellite under one outage source
+//   +- "pci-demo-train-input", "pci-demo-validation-input"  the `sumonav demo` inputs
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "sumonav/core/rng.hpp"
+
+namespace sumonav::seeds {
+
+/// How far down the tree a stream sits: what, besides the study seed, keys it.
+enum class StreamLevel {
+  study,        ///< the study seed alone (shared by every run and vehicle)
+  vehicle,      ///< study seed and vehicle (the same in every run)
+  run_vehicle,  ///< study seed, Monte Carlo run and vehicle
+  satellite,    ///< below the sky's stream, per PRN
+};
+
+struct StreamName {
+  std::string_view component;  ///< the name hashed into the key
+  StreamLevel level;
+  std::string_view owner;      ///< the code that draws from it
+};
+
+/// Every stream a run or a command draws from.
+inline constexpr std::array<StreamName, 9> kStreams = {{
+    {"gnss-space", StreamLevel::study, "sensors::SatelliteSky"},
+    {"satellite", StreamLevel::satellite, "sensors::SatelliteSky (per PRN)"},
+    {"equip", StreamLevel::vehicle, "sim::TrackCollector"},
+    {"imu", StreamLevel::run_vehicle, "sensors::ImuModel"},
+    {"odometer", StreamLevel::run_vehicle, "sensors::OdometerModel"},
+    {"gnss", StreamLevel::run_vehicle, "sensors::GnssReceiver"},
+    {"outage-selection", StreamLevel::run_vehicle, "sim::NavSession (random outage selection)"},
+    {"pci-demo-train-input", StreamLevel::study, "sumonav demo"},
+    {"pci-demo-validation-input", StreamLevel::study, "sumonav demo"},
+}};
+
+/// The key of a vehicle in the tree: a stable hash of its SUMO id (the segments "#2", "#3" of a
+/// split track are vehicles of their own).
+inline std::uint64_t vehicle_key(std::string_view vehicle_id) noexcept { return hash_name(vehicle_id); }
+
+/// The sky's stream (satellite-side errors), shared by every vehicle and run.
+inline RngStream gnss_space(std::uint64_t study_seed) noexcept {
+  return RngStream::derive(study_seed, 0, 0, "gnss-space");
+}
+/// One satellite's own error processes, below the sky's stream (`sky_seed` is a draw of it).
+inline RngStream satellite(std::uint64_t sky_seed, int prn) noexcept {
+  return RngStream::derive(sky_seed, 0, static_cast<std::uint64_t>(prn), "satellite");
+}
+/// The draw deciding whether a randomly equipped share takes `vehicle_id`.
+inline RngStream equip(std::uint64_t study_seed, std::string_view vehicle_id) noexcept {
+  return RngStream::derive(study_seed, 0, vehicle_key(vehicle_id), "equip");
+}
+inline RngStream imu(std::uint64_t study_seed, std::uint64_t run, std::string_view vehicle_id) noexcept {
+  return RngStream::derive(study_seed, run, vehicle_key(vehicle_id), "imu");
+}
+inline RngStream odometer(std::uint64_t study_seed, std::uint64_t run, std::string_view vehicle_id) noexcept {
+  return RngStream::derive(study_seed, run, vehicle_key(vehicle_id), "odometer");
+}
+inline RngStream gnss_receiver(std::uint64_t study_seed, std::uint64_t run, std::string_view vehicle_id) noexcept {
+  return RngStream::derive(study_seed, run, vehicle_key(vehicle_id), "gnss");
+}
+/// The seed of the satellite ranking for OutageSelection::random of one vehicle in one run.
+inline std::uint64_t outage_selection(std::uint64_t study_seed, std::uint64_t run, std::string_view vehicle_id) noexcept {
+  return RngStream::derive(study_seed, run, vehicle_key(vehicle_id), "outage-selection").next_u64();
+}
+/// The rank of satellite `prn` under outage source `source` (a window or zone index), from
+/// a ranking seed: lower ranks are removed first by a random selection.
+inline std::uint64_t outage_rank(std::uint64_t ranking_seed, int source, int prn) noexcept {
+  SplitMix64 mix(ranking_seed ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(source)) << 32) ^
+                 static_cast<std::uint64_t>(prn));
+  mix.next();
+  return mix.next();
+}
+/// The `sumonav demo` input sequences.
+inline RngStream pci_demo(std::uint64_t seed, std::string_view component) noexcept {
+  return RngStream::derive(seed, 0, 0, component);
+}
+
+}  // namespace sumonav::seeds
