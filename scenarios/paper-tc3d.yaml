@@ -34,6 +34,7 @@ nav:
   methods: [kf, kf-pci]
   output_rate_hz: 10
 outputs:
+  paper_tables: true   # the seed paper's Tables 2 and 3 beside ours in the report
   report: true
   tracks: true
   sqlite: true

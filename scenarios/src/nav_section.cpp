@@ -9,7 +9,9 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/nav/lc2d_kf_pci.hpp"
+#include "sumonav/nav/method_registry.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
+#include "sumonav/sim/nav_session.hpp"
 
 namespace sumonav::scenarios::detail {
 namespace {
@@ -159,17 +161,20 @@ void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
   rd.expect_keys(node, "nav", {"schemes", "methods", "output_rate_hz", "start_speed_mps", "pci", "tc3d_pci"});
   NavSettings& n = s.nav;
   if (const YAML::Node v = node["schemes"]) {
-    const std::vector<std::string> known = {"lc2d", "tc3d"};
-    n.lc2d = n.tc3d = false;
-    n.scheme_order.clear();
-    for (std::size_t i : name_list(rd, v, "schemes", known)) {
-      (i == 0 ? n.lc2d : n.tc3d) = true;
-      n.scheme_order.push_back(known[i]);
+    n.schemes.clear();
+    for (std::size_t i : name_list(rd, v, "schemes", {"lc2d", "tc3d"})) {
+      n.schemes.push_back(i == 0 ? nav::Scheme::lc2d : nav::Scheme::tc3d);
     }
   }
   if (const YAML::Node v = node["methods"]) {
-    n.kf = n.kf_pci = false;
-    for (std::size_t i : name_list(rd, v, "methods", {"kf", "kf-pci"})) (i == 0 ? n.kf : n.kf_pci) = true;
+    const std::vector<std::string> known = nav::MethodRegistry::ids();
+    n.methods.clear();
+    for (std::size_t i : name_list(rd, v, "methods", known)) n.methods.push_back(known[i]);
+    try {
+      sim::method_rows(n, "nav.methods");
+    } catch (const ConfigError& e) {
+      rd.fail(v, e.what());
+    }
   }
   if (const YAML::Node v = node["output_rate_hz"]) {
     n.output_rate_hz = rd.number(v, "output_rate_hz", 0.1, 1000.0);
@@ -179,17 +184,17 @@ void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
     }
   }
   if (const YAML::Node v = node["start_speed_mps"]) n.start_speed_mps = rd.number(v, "start_speed_mps", 0.0, 50.0);
-  if (const YAML::Node v = node["pci"]) load_lc_pci(rd, v, n.lc2d_pci);
-  if (const YAML::Node v = node["tc3d_pci"]) load_tc_pci(rd, v, n.tc3d_config);
+  if (const YAML::Node v = node["pci"]) load_lc_pci(rd, v, n.filters.lc2d_pci);
+  if (const YAML::Node v = node["tc3d_pci"]) load_tc_pci(rd, v, n.filters.tc3d);
   // The filters' own checks (cross-field ones included), at the section they concern.
   try {
-    nav::validate(n.lc2d_filter);
-    nav::validate(n.lc2d_pci);
+    nav::validate(n.filters.lc2d_filter);
+    nav::validate(n.filters.lc2d_pci);
   } catch (const ConfigError& e) {
     rethrow_at(rd, node["pci"] ? node["pci"] : node, "nav.pci", e);
   }
   try {
-    const nav::Tc3dKfPci probe(n.tc3d_config);  // its constructor is the TC KF-PCI's validation
+    const nav::Tc3dKfPci probe(n.filters.tc3d);  // its constructor is the TC KF-PCI's validation
   } catch (const ConfigError& e) {
     rethrow_at(rd, node["tc3d_pci"] ? node["tc3d_pci"] : node, "nav.tc3d_pci", e);
   }

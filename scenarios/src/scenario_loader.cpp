@@ -136,7 +136,7 @@ Scenario load_scenario(const std::string& path) {
   if (doc["gnss"]) detail::load_gnss(rd, doc["gnss"], s);
   if (doc["outages"]) detail::load_outages(rd, doc["outages"], s);
   // The LC PCI's ring buffer holds window_s of GNSS epochs.
-  s.nav.lc2d_pci.sample_interval_s = 1.0 / s.gnss.receiver.rate_hz;
+  s.nav.filters.lc2d_pci.sample_interval_s = 1.0 / s.gnss.receiver.rate_hz;
   if (doc["nav"]) {
     detail::load_nav(rd, doc["nav"], s);
   } else if (s.nav.output_rate_hz > s.sensors.imu.rate_hz) {

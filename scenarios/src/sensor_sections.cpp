@@ -13,6 +13,7 @@
 #include "sumonav/sensors/outage_schedule.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
 #include "sumonav/sensors/yuma_almanac.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
 
 namespace sumonav::scenarios::detail {
 
@@ -135,7 +136,7 @@ namespace {
 
 // The ids of the <edge> elements of the scenario's network (internal ":..." edges included).
 std::vector<std::string> edge_ids_of(const Scenario& s) {
-  const std::string net = s.traffic.net_file.empty() ? maps::net_file_of_sumocfg(s.traffic.sumocfg) : s.traffic.net_file;
+  const std::string net = sim::resolved_net_file(s.traffic);
   const std::string text = read_file(net);
   std::vector<std::string> ids;
   for (std::size_t at = text.find("<edge "); at != std::string::npos; at = text.find("<edge ", at + 6)) {

@@ -52,12 +52,12 @@ const std::vector<std::string>& condition_names() {
   return names;
 }
 
-StudyOutage load_window(const YamlReader& rd, const YAML::Node& item, const Scenario& s) {
+sensors::Outage load_window(const YamlReader& rd, const YAML::Node& item, const Scenario& s) {
   rd.expect_keys(item, "an outage window", {"start_s", "duration_s", "visible", "selection"});
   for (const char* key : {"start_s", "duration_s", "visible"}) {
     if (!item[key]) rd.fail(item, std::string("an outage window needs '") + key + "'");
   }
-  StudyOutage w;
+  sensors::Outage w;
   w.start_s = rd.number(item["start_s"], "start_s", 0.0, s.duration_s);
   w.duration_s = rd.number(item["duration_s"], "duration_s", 1e-3, s.duration_s);
   if (w.start_s + w.duration_s > s.duration_s + 1e-9) {
@@ -118,7 +118,7 @@ void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
     rd.fail(node, "outages must be a list of windows {start_s, duration_s, visible}, {auto: {...}} entries or zones");
   }
   std::vector<std::string> net_edges;
-  std::vector<std::pair<StudyOutage, YAML::Node>> windows;
+  std::vector<std::pair<sensors::Outage, YAML::Node>> windows;
   for (const auto& item : node) {
     if (!item.IsMap()) rd.fail(item, "an outage must be a mapping");
     if (item["zone"]) {
@@ -132,8 +132,8 @@ void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
   std::stable_sort(windows.begin(), windows.end(),
                    [](const auto& a, const auto& b) { return a.first.start_s < b.first.start_s; });
   for (std::size_t i = 1; i < windows.size(); ++i) {
-    const StudyOutage& a = windows[i - 1].first;
-    const StudyOutage& b = windows[i].first;
+    const sensors::Outage& a = windows[i - 1].first;
+    const sensors::Outage& b = windows[i].first;
     if (a.start_s + a.duration_s > b.start_s + 1e-9) {
       rd.fail(windows[i].second, "the outage window at " + format_number(b.start_s) + " s overlaps the window at " +
                                      format_number(a.start_s) + " s lasting " + format_number(a.duration_s) + " s (" +
@@ -144,7 +144,7 @@ void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
 }
 
 void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
-  rd.expect_keys(node, "outputs", {"dir", "report", "sqlite", "tracks", "track_rate_hz", "nav_csv"});
+  rd.expect_keys(node, "outputs", {"dir", "report", "sqlite", "tracks", "track_rate_hz", "nav_csv", "paper_tables"});
   OutputSettings& o = s.outputs;
   if (node["dir"]) o.dir = rd.resolved_path(node["dir"], "dir");
   if (node["report"]) o.report = rd.boolean(node["report"], "report");
@@ -152,6 +152,7 @@ void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
   if (node["tracks"]) o.tracks = rd.boolean(node["tracks"], "tracks");
   if (node["track_rate_hz"]) o.track_rate_hz = rd.number(node["track_rate_hz"], "track_rate_hz", 0.01, 100.0);
   if (node["nav_csv"]) o.nav_csv = rd.boolean(node["nav_csv"], "nav_csv");
+  if (node["paper_tables"]) o.paper_tables = rd.boolean(node["paper_tables"], "paper_tables");
 }
 
 void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s) {

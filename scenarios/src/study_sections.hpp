@@ -14,7 +14,7 @@ namespace sumonav::scenarios::detail {
 /// Fills s.outages (sorted by start, no two overlapping), s.auto_outages and s.outage_zones.
 void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 /// Needs s.sensors loaded (the output rate is checked against the IMU rate) and
-/// s.nav.lc2d_pci.sample_interval_s set from the GNSS rate (the PCI validation sees it).
+/// s.nav.filters.lc2d_pci.sample_interval_s set from the GNSS rate (the PCI validation sees it).
 void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s);

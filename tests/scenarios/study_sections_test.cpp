@@ -115,14 +115,11 @@ TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
   EXPECT_EQ(s.outage_zones[0].name, "plaza");
   EXPECT_EQ(s.outage_zones[0].visible, 1);
   // nav
-  EXPECT_TRUE(s.nav.lc2d);
-  EXPECT_TRUE(s.nav.tc3d);
-  EXPECT_EQ(s.nav.scheme_order, (std::vector<std::string>{"tc3d", "lc2d"}));
-  EXPECT_FALSE(s.nav.kf);
-  EXPECT_TRUE(s.nav.kf_pci);
+  EXPECT_EQ(s.nav.schemes, (std::vector<nav::Scheme>{nav::Scheme::tc3d, nav::Scheme::lc2d}));
+  EXPECT_EQ(s.nav.methods, (std::vector<std::string>{"kf-pci"}));
   EXPECT_EQ(s.nav.output_rate_hz, 20.0);
   EXPECT_EQ(s.nav.start_speed_mps, 2.5);
-  const nav::PciAidingConfig& lc = s.nav.lc2d_pci;
+  const nav::PciAidingConfig& lc = s.nav.filters.lc2d_pci;
   EXPECT_EQ(lc.fit.max_lag, 7);
   EXPECT_EQ(lc.fit.degree, 2);
   EXPECT_EQ(lc.fit.max_order, 3);
@@ -136,7 +133,7 @@ TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
   EXPECT_EQ(lc.refit, nav::LcPciRefit::periodic);
   EXPECT_EQ(lc.refit_period_s, 45.0);
   EXPECT_EQ(lc.sample_interval_s, 0.5);  // follows gnss.rate_hz
-  const nav::Tc3dKfPciConfig& tc = s.nav.tc3d_config;
+  const nav::Tc3dKfPciConfig& tc = s.nav.filters.tc3d;
   EXPECT_EQ(tc.fit.max_lag, 3);
   EXPECT_EQ(tc.fit.degree, 2);
   EXPECT_EQ(tc.fit.max_order, 1);
@@ -164,23 +161,17 @@ TEST_F(StudySections, DefaultsWithoutTheSections) {
   const OutputSettings out_defaults;
   EXPECT_TRUE(s.outages.empty());
   EXPECT_TRUE(s.auto_outages.empty());
-  EXPECT_EQ(s.nav.lc2d, nav_defaults.lc2d);
-  EXPECT_EQ(s.nav.tc3d, nav_defaults.tc3d);
-  EXPECT_EQ(s.nav.scheme_order, nav_defaults.scheme_order);
-  EXPECT_EQ(s.nav.kf, nav_defaults.kf);
-  EXPECT_EQ(s.nav.kf_pci, nav_defaults.kf_pci);
+  EXPECT_EQ(s.nav.schemes, nav_defaults.schemes);
+  EXPECT_EQ(s.nav.methods, nav_defaults.methods);
   EXPECT_EQ(s.nav.output_rate_hz, nav_defaults.output_rate_hz);
-  EXPECT_EQ(s.nav.lc2d_pci.fit.max_lag, nav_defaults.lc2d_pci.fit.max_lag);
+  EXPECT_EQ(s.nav.filters.lc2d_pci.fit.max_lag, nav_defaults.filters.lc2d_pci.fit.max_lag);
   EXPECT_EQ(s.outputs.dir, out_defaults.dir);
   EXPECT_EQ(s.outputs.report, out_defaults.report);
   EXPECT_EQ(s.outputs.nav_csv, out_defaults.nav_csv);
   // A single scheme or method may be given as a bare name.
   const Scenario one = load_scenario(write(base() + "nav: {schemes: tc3d, methods: kf}\n"));
-  EXPECT_FALSE(one.nav.lc2d);
-  EXPECT_TRUE(one.nav.tc3d);
-  EXPECT_EQ(one.nav.scheme_order, (std::vector<std::string>{"tc3d"}));
-  EXPECT_TRUE(one.nav.kf);
-  EXPECT_FALSE(one.nav.kf_pci);
+  EXPECT_EQ(one.nav.schemes, (std::vector<nav::Scheme>{nav::Scheme::tc3d}));
+  EXPECT_EQ(one.nav.methods, (std::vector<std::string>{"kf"}));
   EXPECT_EQ(s.monte_carlo.runs, 1);
   EXPECT_EQ(s.monte_carlo.traffic_seeds, 1);
 }

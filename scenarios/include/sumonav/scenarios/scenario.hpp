@@ -9,13 +9,12 @@
 #include <vector>
 
 #include "sumonav/core/gps_time.hpp"
-#include "sumonav/nav/lc2d_kf_pci.hpp"
-#include "sumonav/nav/tc3d_kf_pci.hpp"
 #include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/imu_config.hpp"
 #include "sumonav/sensors/odometer_config.hpp"
 #include "sumonav/sensors/outage_schedule.hpp"
 #include "sumonav/sensors/satellite_sky.hpp"
+#include "sumonav/sim/nav_session.hpp"
 #include "sumonav/sim/outage_placement.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
 #include "sumonav/sim/truth_builder.hpp"
@@ -46,32 +45,11 @@ struct GnssSettings {
   bool canyon = true;  ///< buildings block and reflect signals (when the scenario has buildings)
 };
 
-/// A study outage placed by hand: a time window in which only `visible` satellites reach the
-/// filters. Several counts run the navigation once per count on the same sensor streams (the
-/// seed's 3, 2, 1 and 0 satellites); variant k uses visible[min(k, size - 1)].
-struct StudyOutage {
-  double start_s = 0.0;     ///< scenario time [s]
-  double duration_s = 0.0;  ///< [s]
-  std::vector<int> visible{0};
-  sensors::OutageSelection selection = sensors::OutageSelection::highest_elevation;
-};
-
 using sim::AutoOutages;
 using sim::DriveCondition;
 
-/// What the navigation layer runs on every studied vehicle.
-struct NavSettings {
-  bool lc2d = true;      ///< loosely coupled 2D RISS/GNSS (receiver fixes)
-  bool tc3d = false;     ///< tightly coupled 3D RISS/GNSS (pseudoranges and rates)
-  std::vector<std::string> scheme_order{"lc2d"};  ///< as listed in the scenario
-  bool kf = true;
-  bool kf_pci = true;
-  nav::Lc2dConfig lc2d_filter;
-  nav::PciAidingConfig lc2d_pci;
-  nav::Tc3dKfPciConfig tc3d_config;  ///< TC filter and its PCI (named apart from the bool tc3d)
-  double output_rate_hz = 10.0;     ///< scored instants and nav_*.csv rows [Hz]
-  double start_speed_mps = 3.0;     ///< the filters start at the first fix at least this fast
-};
+/// What the navigation layer runs on every studied vehicle: the type the session takes.
+using NavSettings = sim::NavSettings;
 
 /// What a run writes besides summary.json and outages.csv.
 struct OutputSettings {
@@ -81,6 +59,7 @@ struct OutputSettings {
   bool tracks = true;         ///< tracks.geojson (and the report's map)
   double track_rate_hz = 1.0; ///< [Hz]
   bool nav_csv = false;       ///< nav_<vehicle>_<scheme>_<method>[_<visible>].csv at the output rate
+  bool paper_tables = false;  ///< the report sets the seed paper's Tables 2 and 3 beside ours
 };
 
 /// A Monte Carlo study: `runs` runs over the equipped vehicles, run r with its own sensor and
@@ -105,7 +84,7 @@ struct Scenario {
   sim::TruthConfig truth;
   SensorSettings sensors;
   GnssSettings gnss;
-  std::vector<StudyOutage> outages;        ///< explicit study outages, by start time
+  std::vector<sensors::Outage> outages;        ///< explicit study outages, by start time
   std::vector<AutoOutages> auto_outages;   ///< auto-placed study outages
   std::vector<sensors::OutageZone> outage_zones;  ///< where the receiver loses satellites
   NavSettings nav;
