@@ -38,6 +38,7 @@ add_subdirectory(sensors)
 add_subdirectory(results)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
+add_subdirectory(study)
 add_subdirectory(apps)
 
 if(SUMONAV_BUILD_TESTS)

@@ -1,11 +1,11 @@
 add_executable(sumonav src/main.cpp src/cli_support.cpp src/cmd_pci.cpp src/cmd_demo.cpp src/cmd_map.cpp
-  src/cmd_traffic.cpp src/cmd_sensors.cpp src/traffic_input.cpp
+  src/cmd_traffic.cpp src/cmd_sensors.cpp src/source_options.cpp
   src/truth_csv.cpp src/cmd_replay.cpp
-  src/cmd_validate.cpp src/cmd_run.cpp src/run_progress.cpp src/scenario_environment.cpp
-  src/cmd_canyon.cpp src/study_runner.cpp src/traffic_worker.cpp src/run_outputs.cpp src/cmd_merge.cpp src/mpi_study.cpp
+  src/cmd_validate.cpp src/cmd_run.cpp src/run_progress.cpp src/cli_study.cpp
+  src/cmd_canyon.cpp src/traffic_worker.cpp src/summary_tables.cpp src/cmd_merge.cpp src/mpi_study.cpp
   src/cmd_regress.cpp)
-target_link_libraries(sumonav PRIVATE sumonav::core sumonav::nav sumonav::maps sumonav::sim sumonav::scenarios sumonav::results
-  cxxopts::cxxopts nlohmann_json::nlohmann_json)
+target_link_libraries(sumonav PRIVATE sumonav::core sumonav::nav sumonav::maps sumonav::sensors sumonav::results
+  sumonav::sim sumonav::scenarios sumonav::study cxxopts::cxxopts nlohmann_json::nlohmann_json)
 sumonav_warnings(sumonav)
 
 # Distributed studies (sumonav run --mpi, docs/cluster.md): ON when an MPI is found.

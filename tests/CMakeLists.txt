@@ -14,7 +14,10 @@ function(sumonav_test name)
     SUMONAV_GNSS_DATA_DIR="${SUMONAV_GNSS_DATA_DIR}"
     SUMONAV_BINARY="$<TARGET_FILE:sumonav>")
   sumonav_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # A test is skipped only when it says so with GTEST_SKIP() << "sumonav-skip: ...". Googletest's
+  # own "[  SKIPPED ]" also marks the tests of a suite whose SetUpTestSuite failed; ctest's default
+  # pattern would then report a broken suite as skipped and the run as green.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "sumonav-skip: ")
 endfunction()
 
 sumonav_test(core_tests
@@ -39,7 +42,7 @@ sumonav_test(cli_tests SOURCES apps/cli_test.cpp DEPS sumonav::nav)
 add_dependencies(cli_tests sumonav)
 
 # Suites of the other modules live in their own folders, each with its own CMakeLists.txt.
-foreach(module maps sim scenarios sensors results)
+foreach(module maps sim scenarios sensors results study)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

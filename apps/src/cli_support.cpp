@@ -106,15 +106,4 @@ double double_in_range(const cxxopts::ParseResult& r, const std::string& name, d
   }
   return v;
 }
-std::string unique_file_name(std::set<std::string>& used, const std::string& prefix, const std::string& id,
-                             const std::string& suffix) {
-  std::string safe = id;
-  for (char& c : safe) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '#')) c = '_';
-  }
-  std::string name = prefix + safe + suffix;
-  for (int n = 2; !used.insert(name).second; ++n) name = prefix + safe + "~" + std::to_string(n) + suffix;
-  return name;
-}
-
 }  // namespace sumonav::cli

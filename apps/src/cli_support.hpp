@@ -10,6 +10,7 @@
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
 
 namespace sumonav::cli {
 
@@ -45,11 +46,6 @@ std::vector<std::string> parse_name_list(const std::string& text, const std::str
 long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo,
                        long long hi);
 
-/// "prefix<id>suffix" with characters a file name cannot carry replaced by '_', and "~2",
-/// "~3", ... appended before the suffix when `used` already holds the name; records it in
-/// `used`. Vehicle ids that differ only in such characters thus get distinct files.
-std::string unique_file_name(std::set<std::string>& used, const std::string& prefix, const std::string& id,
-                             const std::string& suffix);
 /// Current UTC time as "YYYYMMDDTHHMMSSZ", for default output folder names.
 std::string utc_timestamp();
 

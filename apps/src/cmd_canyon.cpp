@@ -15,7 +15,6 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "scenario_environment.hpp"
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
@@ -26,6 +25,7 @@
 #include "sumonav/scenarios/scenario.hpp"
 #include "sumonav/sensors/canyon_survey.hpp"
 #include "sumonav/sim/route_validation.hpp"
+#include "sumonav/study/scenario_world.hpp"
 
 namespace sumonav::cli {
 namespace {
@@ -222,7 +222,7 @@ int run_canyon(const std::vector<std::string>& args) {
   check_writable_folder(out, "--out");
 
   const scenarios::Scenario s = scenarios::load_scenario(input);
-  const ScenarioEnvironment env(s, {});
+  const study::ScenarioWorld env(s, {});
   const sim::SensorSuite suite = env.suite(s);
   const maps::NetProjection& projection = env.projection();
   const sensors::SatelliteSky& sky = env.sky();

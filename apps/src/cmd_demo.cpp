@@ -9,6 +9,7 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 #include "sumonav/nav/pci/pci_fit.hpp"
 #include "sumonav/nav/pci/pci_json.hpp"
 #include "sumonav/nav/pci/pci_synthetic.hpp"
@@ -50,8 +51,8 @@ int run_demo(const std::vector<std::string>& args) {
   StagedDirectory dir(out, "--out");
 
   const pci::LnSystem system = pci::three_branch_system();
-  RngStream rng_train = RngStream::derive(seed, 0, 0, "pci-demo-train-input");
-  RngStream rng_val = RngStream::derive(seed, 0, 0, "pci-demo-validation-input");
+  RngStream rng_train = seeds::pci_demo(seed, "pci-demo-train-input");
+  RngStream rng_val = seeds::pci_demo(seed, "pci-demo-validation-input");
   pci::Record train;
   train.x = pci::make_input(samples, 1, pci::InputKind::coloured_non_gaussian, rng_train);
   train.y = system.simulate(train.x);

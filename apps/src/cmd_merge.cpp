@@ -8,11 +8,14 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "run_outputs.hpp"
+#include "summary_tables.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/version.hpp"
 #include "sumonav/results/results_store.hpp"
+#include "sumonav/results/run_folder_files.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/scenario_world.hpp"
 
 namespace sumonav::cli {
 
@@ -63,7 +66,7 @@ int run_merge(const std::vector<std::string>& args) {
   const std::string scratch = dir.file("merging.sqlite");
   results::MergedStores merged = results::merge_results_stores(scratch, stores, kProgramVersion);
   fs::remove(scratch);
-  OutputFlags flags;
+  results::RunFolderFiles flags;
   const std::string outputs = merged.study.count("outputs") ? merged.study.at("outputs") : "sqlite,tracks,report";
   flags.sqlite = outputs.find("sqlite") != std::string::npos;
   flags.tracks = outputs.find("tracks") != std::string::npos;
@@ -75,7 +78,7 @@ int run_merge(const std::vector<std::string>& args) {
       throw ConfigError(stores.front(),
                         "the study's scenario '" + path + "' is needed for the report's road map and is not there");
     }
-    merged.results.roads = scenario_road_lines(scenarios::load_scenario(path));
+    merged.results.roads = study::scenario_road_lines(scenarios::load_scenario(path));
   }
   // The shards' navigation files (outputs.nav_csv): their names are unique across shards.
   for (const std::string& in : a["inputs"].as<std::vector<std::string>>()) {
@@ -94,7 +97,7 @@ int run_merge(const std::vector<std::string>& args) {
     write_file_atomically(dir.file("scenario.yaml"), merged.study.at("scenario_yaml"));
   }
   const nlohmann::json summary =
-      write_run_outputs(fs::path(dir.file("x")).parent_path().string(), merged.results, merged.study, flags);
+      results::write_run_folder_files(dir.staging_path(), merged.results, merged.study, flags, kProgramVersion);
   dir.commit();
   if (!a.count("quiet")) {
     print_summary_tables(summary);

@@ -14,14 +14,14 @@
 #include <iostream>
 #include <set>
 
+#include "cli_study.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "mpi_study.hpp"
-#include "run_outputs.hpp"
-#include "study_runner.hpp"
+#include "source_options.hpp"
+#include "summary_tables.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/scenarios/scenario.hpp"
-#include "traffic_input.hpp"
 
 namespace sumonav::cli {
 namespace {
@@ -119,12 +119,12 @@ int run_run(const std::vector<std::string>& args) {
     return 0;
   }
   const std::string cmd = "sumonav run";
-  StudyOptions opt;
+  study::StudyOptions opt;
   opt.input = required(a, "input", cmd);
   opt.threads = static_cast<int>(int_in_range(a, "threads", 1, 256));
   if (a.count("vehicles")) opt.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
   opt.source = source_choice(a, cmd);
-  opt.quiet = a.count("quiet") > 0;
+  const bool quiet = a.count("quiet") > 0;
   if (a.count("shard")) std::tie(opt.shard_index, opt.shard_count) = parse_shard(a["shard"].as<std::string>(), cmd);
   const bool mpi = a.count("mpi") > 0;
   if (mpi && a.count("shard")) throw UsageError(cmd, "give --mpi or --shard, not both (the ranks are the shards)");
@@ -173,8 +173,8 @@ int run_run(const std::vector<std::string>& args) {
                           "--shard I/N and sumonav merge, which copies them");
   }
   if (mpi && !s.outputs.sqlite) throw UsageError(cmd, "--mpi gathers the ranks' results.sqlite: outputs.sqlite must be on");
-  if (mpi) return run_study_mpi(s, opt, g_stop);
-  const StudyOutcome r = run_study(s, opt, g_stop);
+  if (mpi) return run_study_mpi(s, opt, quiet, g_stop);
+  const study::StudyOutcome r = run_cli_study(s, opt, quiet, g_stop);
   if (r.interrupted) {
     std::string again = "sumonav run " + shell_quoted(opt.input) + " --out " + shell_quoted(opt.out);
     for (std::size_t i = 1; i < args.size(); ++i) {

@@ -24,8 +24,9 @@
 #include "sumonav/sensors/sensor_csv.hpp"
 #include "sumonav/sensors/tracking_noise.hpp"
 #include "sumonav/sim/vehicle_sensors.hpp"
-#include "scenario_environment.hpp"
-#include "traffic_input.hpp"
+#include "source_options.hpp"
+#include "sumonav/study/scenario_world.hpp"
+#include "sumonav/study/traffic_input.hpp"
 #include "truth_csv.hpp"
 
 namespace sumonav::cli {
@@ -139,23 +140,20 @@ void print_fields() {
 
 // The scenario's explicit outages applied inside the receiver. Several visible counts and
 // auto-placed outages are study variants scored by `sumonav run`, not sensor-level windows.
-std::vector<sensors::OutageWindow> receiver_windows(const scenarios::Scenario& s) {
+std::vector<sensors::Outage> receiver_windows(const scenarios::Scenario& s) {
   if (!s.auto_outages.empty()) {
     throw ConfigError(s.source, "auto-placed outages ('auto:' in outages) need 'sumonav run'; "
                                 "'sumonav sensors' applies only explicit windows and zones");
   }
-  std::vector<sensors::OutageWindow> out;
-  for (const scenarios::StudyOutage& o : s.outages) {
+  std::vector<sensors::Outage> out;
+  for (const sensors::Outage& o : s.outages) {
     if (o.visible.size() != 1) {
       throw ConfigError(s.source, "the outage at " + shown(o.start_s) + " s lists " + std::to_string(o.visible.size()) +
                                       " visible counts; several counts need 'sumonav run' ('sumonav sensors' "
                                       "applies one count per window)");
     }
-    sensors::OutageWindow w;
-    w.start_s = o.start_s;
-    w.duration_s = o.duration_s;
-    w.visible = o.visible.front();
-    w.selection = o.selection;
+    sensors::Outage w = o;
+    w.acts = sensors::OutageActs::receiver;
     out.push_back(w);
   }
   return out;
@@ -193,14 +191,14 @@ int run_sensors(const std::vector<std::string>& args) {
   const std::string out = required(a, "out", cmd);
   std::vector<std::string> vehicles;
   if (a.count("vehicles")) vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
-  const SourceChoice choice = source_choice(a, cmd);
+  const study::SourceChoice choice = source_choice(a, cmd);
   const bool with_truth = a.count("with-truth") > 0;
   check_writable_folder(out, "--out");
 
   const scenarios::Scenario s = scenarios::load_scenario(input);
-  const std::vector<sensors::OutageWindow> windows = receiver_windows(s);
-  const TrafficInput in = traffic_input(s, vehicles);
-  const ScenarioEnvironment env(s, windows);
+  const std::vector<sensors::Outage> windows = receiver_windows(s);
+  const study::TrafficInput in = study::traffic_input(s, vehicles);
+  const study::ScenarioWorld env(s, windows);
   if (!env.building_summary().empty()) std::cout << env.building_summary() << "\n";
   const nlohmann::json& building_report = env.building_report();
   const sim::SensorSuite suite = env.suite(s);
@@ -221,7 +219,7 @@ int run_sensors(const std::vector<std::string>& args) {
   std::cout << "sensors of " << s.name << ": IMU " << s.sensors.imu_preset << " at " << s.sensors.imu.rate_hz
             << " Hz, odometer at " << s.sensors.odometer.rate_hz << " Hz, GNSS at " << s.gnss.receiver.rate_hz
             << " Hz from " << s.gnss.constellation.source << "\n";
-  run_traffic(in, choice, input, [&](sim::VehicleTrack&& track) {
+  study::run_traffic(in, choice, input, [&](sim::VehicleTrack&& track) {
     const sim::TruthTrajectory truth(track, in.truth);
     const std::string id = track.vehicle_id;
     const std::string stem = unique_file_name(used, "", id, "");

@@ -17,7 +17,8 @@
 #include "sumonav/sim/track_collector.hpp"
 #include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/sim/truth_builder.hpp"
-#include "traffic_input.hpp"
+#include "source_options.hpp"
+#include "sumonav/study/traffic_input.hpp"
 #include "truth_csv.hpp"
 
 namespace sumonav::cli {
@@ -73,12 +74,12 @@ int run_truth(const std::vector<std::string>& args) {
   const CommonArgs c = common_args(a, cmd);
   const std::string& input = c.input;
   const std::string& out = c.out;
-  TrafficInput in = traffic_input(input, c.vehicles, c.duration_s);
+  study::TrafficInput in = study::traffic_input(input, c.vehicles, c.duration_s);
   if (in.equipped.vehicles.empty() && in.equipped.random == 0) {
     throw UsageError(cmd, "no vehicle to follow: give --vehicles ID,... (a .sumocfg names none)");
   }
   if (a.count("rate")) in.truth.rate_hz = double_in_range(a, "rate", 1.0, 1000.0);
-  const SourceChoice choice = source_choice(a, cmd);
+  const study::SourceChoice choice = source_choice(a, cmd);
   StagedDirectory dir(out, "--out");
 
   nlohmann::json features = nlohmann::json::array();
@@ -87,7 +88,7 @@ int run_truth(const std::vector<std::string>& args) {
   int written = 0;
   char line[512];
   std::cout << "truth of " << in.name << " at " << in.truth.rate_hz << " Hz:\n";
-  run_traffic(in, choice, input, [&](sim::VehicleTrack&& track) {
+  study::run_traffic(in, choice, input, [&](sim::VehicleTrack&& track) {
     const sim::TruthTrajectory truth(track, in.truth);
     const sim::TruthExtremes e = truth.extremes();
     const std::string file = unique_file_name(used_files, "truth_", track.vehicle_id, ".csv");
@@ -144,7 +145,7 @@ int run_record(const std::vector<std::string>& args) {
   }
   const CommonArgs c = common_args(a, "sumonav record");
   const std::string& out = c.out;
-  TrafficInput in = traffic_input(c.input, {}, c.duration_s);
+  study::TrafficInput in = study::traffic_input(c.input, {}, c.duration_s);
   in.sumo.only_vehicles = c.vehicles;
   check_writable_target(out, "--out");
   sim::SumoSimulation sim(in.sumo);

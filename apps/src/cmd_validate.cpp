@@ -46,15 +46,15 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
       << format_number(s.gnss.receiver.rate_hz) << " Hz from " << s.gnss.constellation.source << "\n";
   out << "  buildings: " << (s.buildings.empty() ? std::string("none") : s.buildings)
       << (s.buildings.empty() ? "" : (s.gnss.canyon ? " (canyon on)" : " (canyon off)")) << "\n";
-  std::vector<std::string> methods;
-  if (s.nav.kf) methods.emplace_back("kf");
-  if (s.nav.kf_pci) methods.emplace_back("kf-pci");
-  out << "  nav:       schemes " << joined(s.nav.scheme_order) << "; methods " << joined(methods) << "; output "
+  std::vector<std::string> schemes;
+  for (const nav::Scheme scheme : s.nav.schemes) schemes.emplace_back(nav::scheme_id(scheme));
+  out << "  nav:       schemes " << joined(schemes) << "; methods " << joined(sim::method_ids(s.nav, s.source))
+      << "; output "
       << format_number(s.nav.output_rate_hz) << " Hz; start at " << format_number(s.nav.start_speed_mps) << " m/s\n";
   out << "  outages:   " << s.outages.size() << " explicit, " << s.auto_outages.size() << " auto "
       << (s.auto_outages.size() == 1 ? "entry" : "entries") << ", " << s.outage_zones.size() << " zone"
       << (s.outage_zones.size() == 1 ? "" : "s") << "\n";
-  for (const scenarios::StudyOutage& o : s.outages) {
+  for (const sensors::Outage& o : s.outages) {
     out << "    " << format_number(o.start_s) << " s + " << format_number(o.duration_s) << " s, visible "
         << counts(o.visible) << " (" << selection_name(o.selection) << ")\n";
   }

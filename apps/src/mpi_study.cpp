@@ -9,7 +9,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "run_outputs.hpp"
+#include "cli_study.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/results/results_store.hpp"
@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 bool mpi_available() noexcept { return false; }
 
-int run_study_mpi(const scenarios::Scenario&, StudyOptions, const std::atomic<bool>&) {
+int run_study_mpi(const scenarios::Scenario&, study::StudyOptions, bool, const std::atomic<bool>&) {
   throw UsageError("sumonav run",
                    "--mpi: this sumonav was built without MPI (install libopenmpi-dev and "
                    "configure with -DSUMONAV_WITH_MPI=ON)");
@@ -78,14 +78,14 @@ std::string rank_folder(const std::string& out, int rank, int size) {
 
 }  // namespace
 
-int run_study_mpi(const scenarios::Scenario& s, StudyOptions o, const std::atomic<bool>& stop) {
+int run_study_mpi(const scenarios::Scenario& s, study::StudyOptions o, bool quiet, const std::atomic<bool>& stop) {
   const MpiSession mpi;
   const std::string final_out = o.out;
   const std::string ranks_dir = fs::path(rank_folder(final_out, 0, 1)).parent_path().string();
   o.shard_index = mpi.rank();
   o.shard_count = mpi.size();
   o.out = rank_folder(final_out, mpi.rank(), mpi.size());
-  if (mpi.rank() != 0) o.quiet = true;
+  if (mpi.rank() != 0) quiet = true;
 
   int status = 0;
   std::string message;
@@ -96,7 +96,7 @@ int run_study_mpi(const scenarios::Scenario& s, StudyOptions o, const std::atomi
     // A rank whose folder is complete finished in an earlier session: only its
     // results travel.
     if (!fs::is_regular_file(fs::path(o.out) / "results.sqlite")) {
-      const StudyOutcome r = run_study(s, o, stop);
+      const study::StudyOutcome r = run_cli_study(s, o, quiet, stop);
       if (r.interrupted) status = 130;
     }
   } catch (const ConfigError& e) {
@@ -167,7 +167,7 @@ int run_study_mpi(const scenarios::Scenario& s, StudyOptions o, const std::atomi
         stores.push_back(path);
       }
       std::vector<std::string> merge_args = {"sumonav merge", "--out", final_out};
-      if (o.quiet) merge_args.emplace_back("--quiet");
+      if (quiet) merge_args.emplace_back("--quiet");
       for (const std::string& p : stores) merge_args.push_back(p);
       status = run_merge(merge_args);
       if (status == 0) fs::remove_all(ranks_dir);

@@ -6,7 +6,8 @@
 
 #include <atomic>
 
-#include "study_runner.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/study.hpp"
 
 namespace sumonav::cli {
 
@@ -16,6 +17,6 @@ bool mpi_available() noexcept;
 /// Runs the study on every rank and merges on rank 0; the same exit code on every rank
 /// (0, 1 when some rank failed, 130 when interrupted). Only rank 0 prints the summary.
 /// Throws UsageError when the binary was built without MPI.
-int run_study_mpi(const scenarios::Scenario& s, StudyOptions o, const std::atomic<bool>& stop);
+int run_study_mpi(const scenarios::Scenario& s, study::StudyOptions o, bool quiet, const std::atomic<bool>& stop);
 
 }  // namespace sumonav::cli

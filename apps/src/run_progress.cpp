@@ -29,6 +29,12 @@ void RunProgress::finish(std::size_t drives_done) {
   draw(1.0, drives_done, true);
 }
 
+void RunProgress::break_line() {
+  if (!bar_drawn_) return;
+  std::fputc('\n', stderr);
+  bar_drawn_ = false;
+}
+
 void RunProgress::draw(double fraction, std::size_t drives_done, bool final) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (terminal_) {
@@ -36,6 +42,7 @@ void RunProgress::draw(double fraction, std::size_t drives_done, bool final) {
     const int filled = static_cast<int>(fraction * kWidth + 0.5);
     std::fprintf(stderr, "\r[%-*.*s] %5.1f %%  traffic %7.0f s  %zu drives done  %6.1f s elapsed%s", kWidth, filled,
                  "##############################", 100.0 * fraction, last_t_s_, drives_done, wall, final ? "\n" : "");
+    bar_drawn_ = !final;
   } else {
     std::fprintf(stderr, "progress: %5.1f %% of the traffic (%.0f s simulated), %zu drives done, %.1f s elapsed\n",
                  100.0 * fraction, last_t_s_, drives_done, wall);

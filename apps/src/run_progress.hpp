@@ -15,6 +15,9 @@ class RunProgress {
   void update(double t_s, std::size_t drives_done);
   /// Ends the bar (a newline on a terminal).
   void finish(std::size_t drives_done);
+  /// Before a line of text: ends a bar drawn in place on a terminal, so the text starts on a
+  /// line of its own (the next update draws the bar again below it).
+  void break_line();
 
  private:
   void draw(double fraction, std::size_t drives_done, bool final);
@@ -24,6 +27,7 @@ class RunProgress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
   double last_t_s_ = 0.0;
+  bool bar_drawn_ = false;  // a bar without its newline is on the terminal
 };
 
 }  // namespace sumonav::cli

@@ -18,10 +18,8 @@
 
 #include "cli_support.hpp"
 #include "sumonav/core/errors.hpp"
-#include "sumonav/sim/sumo_simulation.hpp"
-#include "sumonav/sim/track_collector.hpp"
-#include "sumonav/sim/traffic_recording.hpp"
-#include "traffic_input.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/traffic_input.hpp"
 
 extern char** environ;
 
@@ -49,33 +47,19 @@ int run_traffic_worker(const std::vector<std::string>& args) {
   std::vector<std::string> vehicles;
   if (a.count("vehicles")) vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
 
-  TrafficInput in = traffic_input(scenarios::load_scenario(input), vehicles);
+  study::TrafficInput in = study::traffic_input(scenarios::load_scenario(input), vehicles);
   in.seed = seed;
   in.sumo.seed = traffic_seed;
   const char* fault = std::getenv("SUMONAV_FAULT_ABORT_TRAFFIC_SEED");
   const bool abort_after_first_step = fault != nullptr && std::to_string(traffic_seed) == fault;
-  sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, [](sim::VehicleTrack&&) {});
-  sim::SumoSimulation sumo(in.sumo);
-  sumo.select([&collector](const std::string& id) { return collector.equips(id); });
-  sim::TrafficRecorder rec(out, sumo.step_length_s(), sumo.projection());
-  sim::TrafficStep step;
   double reported_s = -1e300;
-  while (sumo.step(step)) {
-    if (in.sumo.end_s >= 0.0 && step.t_s > in.sumo.end_s + 1e-9) break;
-    rec.record(step);
+  study::record_traffic(in, {}, input, out, [&](double t_s) {
     if (abort_after_first_step) std::abort();
-    if (step.t_s - reported_s >= 5.0) {
-      std::cout << "t " << step.t_s << std::endl;
-      reported_s = step.t_s;
+    if (t_s - reported_s >= 5.0) {
+      std::cout << "t " << t_s << std::endl;
+      reported_s = t_s;
     }
-  }
-  const std::vector<std::string> missing = collector.missing_named();
-  if (!missing.empty()) {
-    std::string list;
-    for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
-    throw DataError(input, "these equipped vehicles never appeared in the traffic: " + list);
-  }
-  rec.finish();
+  });
   return 0;
 }
 
@@ -119,17 +103,18 @@ struct SpawnSetup {
 
 }  // namespace
 
-WorkerOutcome record_traffic_supervised(const std::string& scenario_path, std::uint64_t study_seed,
-                                        std::uint64_t traffic_seed, const std::vector<std::string>& vehicles,
-                                        const std::string& recording, const std::atomic<bool>& stop,
-                                        const std::function<void(double t_s)>& on_time) {
+study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request,
+                                                 const std::atomic<bool>& stop,
+                                                 const std::function<void(double t_s)>& on_time) {
+  const std::string& recording = request.recording;
+  const std::vector<std::string>& vehicles = request.vehicles;
   std::vector<std::string> words = {"sumonav",
                                     "_traffic-worker",
-                                    scenario_path,
+                                    request.scenario_path,
                                     "--seed",
-                                    std::to_string(study_seed),
+                                    std::to_string(request.study_seed),
                                     "--traffic-seed",
-                                    std::to_string(traffic_seed),
+                                    std::to_string(request.traffic_seed),
                                     "--out",
                                     recording};
   if (!vehicles.empty()) {
@@ -162,7 +147,7 @@ WorkerOutcome record_traffic_supervised(const std::string& scenario_path, std::u
     throw Error(std::string("cannot start the SUMO worker (/proc/self/exe): ") + std::strerror(rc));
   }
 
-  WorkerOutcome outcome;
+  study::RecordingOutcome outcome;
   std::string pending;
   bool killed = false;
   for (;;) {
@@ -193,9 +178,7 @@ WorkerOutcome record_traffic_supervised(const std::string& scenario_path, std::u
     if (errno != EINTR) throw Error(std::string("cannot wait for the SUMO worker: ") + std::strerror(errno));
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::is_regular_file(recording)) {
-    // Finished before the stop reached it: the recording is complete and worth
-    // keeping.
-    outcome.ok = true;
+    // Finished before the stop reached it: the recording is complete and worth keeping.
     return outcome;
   }
   if (killed) {

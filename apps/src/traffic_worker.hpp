@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sumonav/study/study.hpp"
+
 namespace sumonav::cli {
 
 /// The hidden command run in the child:
@@ -21,21 +23,15 @@ namespace sumonav::cli {
 /// test of the supervision; documented in docs/monte-carlo.md).
 int run_traffic_worker(const std::vector<std::string>& args);
 
-/// What became of one supervised recording.
-struct WorkerOutcome {
-  bool ok = false;
-  bool interrupted = false;  ///< `stop` was raised; the child was killed, nothing recorded
-  bool bad_input = false;    ///< the child exited 2: the scenario's traffic is bad input, not a crash
-  std::string reason;        ///< why it failed: exit status or signal, and the child's last stderr lines
-};
-
-/// Runs the worker for `scenario_path` and waits for it, killing it when `stop` becomes true.
-/// `on_time` (optional) receives the child's simulated time. The recording appears at
-/// `recording` only when the child succeeded (the recorder writes it atomically); the child's
-/// stderr is kept in `recording` + ".log". Throws Error when the child cannot be started.
-WorkerOutcome record_traffic_supervised(const std::string& scenario_path, std::uint64_t study_seed,
-                                        std::uint64_t traffic_seed, const std::vector<std::string>& vehicles,
-                                        const std::string& recording, const std::atomic<bool>& stop,
-                                        const std::function<void(double t_s)>& on_time);
+/// Records `request` in the worker and waits for it, killing it when `stop` becomes true (the
+/// study's StudyHooks::record_traffic). `on_time` (optional) receives the child's simulated
+/// time. The recording appears only when the child succeeded (the recorder writes it
+/// atomically); the child's stderr is kept in the recording's name + ".log". A child that
+/// exits 2 is bad input (its message is the reason); any other failure (an exit status, a
+/// signal) is a failed traffic with the status and the child's last stderr lines. Throws
+/// Error when the child cannot be started.
+study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request,
+                                                 const std::atomic<bool>& stop,
+                                                 const std::function<void(double t_s)>& on_time);
 
 }  // namespace sumonav::cli

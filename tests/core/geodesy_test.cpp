@@ -22,7 +22,7 @@ using units::rad_to_deg;
 // RTKLIB t_coord.c ecef2pos cases, read from ../shared/data/gnss (tolerances 1e-7 deg, 1e-4 m).
 TEST(Geodesy, EcefToGeodeticMatchesRtklibVectors) {
   const std::string path = std::string(SUMONAV_GNSS_DATA_DIR) + "/rtklib_t_atmos_vectors.csv";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "reference data absent: " << path;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << path;
   std::ifstream in(path);
   std::string line;
   int cases = 0;

@@ -65,7 +65,7 @@ class OsmBuildings : public ::testing::Test {
       if (tools_required()) {
         FAIL() << "polyconvert/netconvert or " << typemap << " missing and SUMONAV_REQUIRE_SUMO_TOOLS=1";
       }
-      GTEST_SKIP() << "SUMO's polyconvert/netconvert (or " << typemap << ") not installed";
+      GTEST_SKIP() << "sumonav-skip: SUMO's polyconvert/netconvert (or " << typemap << ") not installed";
     }
     typemap_ = typemap;
     dir_ = fs::temp_directory_path() / ("sumonav_osm_" + std::to_string(::getpid()) + "_" +

@@ -183,7 +183,7 @@ TEST_F(CanyonCli, ReportRendersInChromium) {
   if (test::shell("command -v chromium").code != 0) {
     const char* need = std::getenv("SUMONAV_REQUIRE_BROWSER");
     if (need != nullptr && std::string(need) == "1") FAIL() << "SUMONAV_REQUIRE_BROWSER=1 but chromium is missing";
-    GTEST_SKIP() << "chromium is not installed (scripts/bootstrap.sh installs it)";
+    GTEST_SKIP() << "sumonav-skip: chromium is not installed (scripts/bootstrap.sh installs it)";
   }
   const std::string out = path("browser");
   if (!fs::exists(out + "/canyon.html")) {

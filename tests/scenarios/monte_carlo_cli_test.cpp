@@ -180,7 +180,7 @@ TEST_F(MonteCarloCli, SummaryGivesConfidenceIntervalsPerScheme) {
     const double hi = kf["ci95"][1].get<double>();
     EXPECT_LT(lo, kf["mean"].get<double>());
     EXPECT_GT(hi, kf["mean"].get<double>());
-    EXPECT_TRUE(mc["improvement_pct"]["ci95"].is_array());
+    EXPECT_TRUE(mc["improvement_pct"]["kf-pci"]["ci95"].is_array());
   }
 }
 
@@ -198,7 +198,7 @@ TEST_F(MonteCarloCli, RunZeroEqualsASingleRun) {
     ASSERT_EQ(run0.size(), a.size()) << scheme;
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(run0[i]["kf"]["rms_2d_m"], a[i]["kf"]["rms_2d_m"]) << scheme << " " << i;
-      EXPECT_EQ(run0[i]["kf_pci"]["rms_2d_m"], a[i]["kf_pci"]["rms_2d_m"]) << scheme << " " << i;
+      EXPECT_EQ(run0[i]["kf-pci"]["rms_2d_m"], a[i]["kf-pci"]["rms_2d_m"]) << scheme << " " << i;
     }
   }
 }
@@ -324,14 +324,14 @@ TEST_F(MonteCarloCli, TwoMpiRanksOnLoopbackGiveTheSingleProcessFiles) {
   const test::CommandResult has = test::shell("command -v mpirun");
   if (has.code != 0) {
     if (require) FAIL() << "mpirun not found and SUMONAV_REQUIRE_MPI is set";
-    GTEST_SKIP() << "mpirun not installed";
+    GTEST_SKIP() << "sumonav-skip: mpirun not installed";
   }
   const test::CommandResult r = test::shell(
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp "
       "OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo OMPI_MCA_plm=isolated "
       "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --oversubscribe -np 2 " + std::string(SUMONAV_BINARY) +
       " run " + path("mc.yaml") + " --quiet --mpi --out " + path("mpi"));
-  if (r.output.find("built without MPI") != std::string::npos && !require) GTEST_SKIP() << r.output;
+  if (r.output.find("built without MPI") != std::string::npos && !require) GTEST_SKIP() << "sumonav-skip: " << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
   expect_same_files("mc", "mpi");
   EXPECT_FALSE(fs::exists(path("mpi.ranks")));

@@ -121,7 +121,7 @@ TEST_F(RegressCli, UpdateWritesABaselineThatThenPasses) {
   EXPECT_TRUE(fs::is_regular_file(path("kept/results.sqlite")));
   const nlohmann::json b = nlohmann::json::parse(read_file(file));
   EXPECT_EQ(b["format"], "sumonav-baseline");
-  EXPECT_EQ(b["version"], 1);
+  EXPECT_EQ(b["version"], 2);
   EXPECT_EQ(b["scenario"], "ci-regress");
   // The same metric keys as the shipped baseline.
   const nlohmann::json shipped = nlohmann::json::parse(read_file(kBaseline));

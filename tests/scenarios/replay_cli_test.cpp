@@ -72,7 +72,7 @@ void expect_scored(const std::string& folder, std::size_t rows, double bound_m) 
 TEST_F(ReplayCli, LooselyCoupledFromFixesBothMethodsScoredPerOutage) {
   ASSERT_GT(end_ - start_, 100.0);
   const test::CommandResult r = test::sumonav(common() + " --gnss-fix " + log("gnss_fix_probe2.csv") +
-                                              " --scheme lc2d --method both" + outage(40.0, 30.0, 0) +
+                                              " --scheme lc2d --method kf,kf-pci" + outage(40.0, 30.0, 0) +
                                               " --out " + out("lc"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out("lc") + "/nav_lc2d_kf.csv"));

@@ -87,7 +87,7 @@ TEST_F(RunCli, SummaryScoresEveryOutageOfEverySchemeWithSaneValues) {
       EXPECT_TRUE(o["vehicle"] == "probe" || o["vehicle"] == "probe2");
       EXPECT_TRUE(o["visible_sats"] == 3 || o["visible_sats"] == 0);
       EXPECT_DOUBLE_EQ(o["duration_s"].get<double>(), o["id"] == 1 ? 30.0 : 40.0);
-      for (const char* m : {"kf", "kf_pci"}) {
+      for (const char* m : {"kf", "kf-pci"}) {
         if (o["vehicle"] == "probe2") {
           // probe2 arrives at 142 s, before either outage: nothing to score, null not 0.
           EXPECT_TRUE(o[m]["rms_2d_m"].is_null()) << o.dump();
@@ -101,7 +101,7 @@ TEST_F(RunCli, SummaryScoresEveryOutageOfEverySchemeWithSaneValues) {
         EXPECT_GE(o[m]["samples"].get<int>(), 290);  // 10 Hz over >= 30 s
       }
     }
-    EXPECT_TRUE(std::isfinite(s["improvement_pct"].get<double>()));
+    EXPECT_TRUE(std::isfinite(s["improvement_pct"]["kf-pci"].get<double>()));
     ASSERT_EQ(s["by_visible_sats"].size(), 2u);
     EXPECT_EQ(s["by_visible_sats"][0]["visible_sats"], 3);
     EXPECT_EQ(s["by_visible_sats"][1]["visible_sats"], 0);
@@ -109,7 +109,7 @@ TEST_F(RunCli, SummaryScoresEveryOutageOfEverySchemeWithSaneValues) {
   // Zero satellites: the tightly coupled KF-PCI has nothing to correct and equals the KF.
   for (const nlohmann::json& o : summary_["schemes"]["tc3d"]["outages"]) {
     if (o["visible_sats"] == 0 && o["vehicle"] == "probe") {
-      EXPECT_DOUBLE_EQ(o["kf"]["rms_2d_m"].get<double>(), o["kf_pci"]["rms_2d_m"].get<double>());
+      EXPECT_DOUBLE_EQ(o["kf"]["rms_2d_m"].get<double>(), o["kf-pci"]["rms_2d_m"].get<double>());
     }
   }
   // Three satellites aid the tightly coupled filter: on average it beats dead reckoning.
@@ -130,7 +130,7 @@ TEST_F(RunCli, ReportHoldsEveryFigureAndRendersInChromium) {
   if (test::shell("command -v chromium").code != 0) {
     const char* need = std::getenv("SUMONAV_REQUIRE_BROWSER");
     if (need != nullptr && std::string(need) == "1") FAIL() << "SUMONAV_REQUIRE_BROWSER=1 but chromium is missing";
-    GTEST_SKIP() << "chromium is not installed (scripts/bootstrap.sh installs it)";
+    GTEST_SKIP() << "sumonav-skip: chromium is not installed (scripts/bootstrap.sh installs it)";
   }
   // The page's own script sets the title to report-ok once every figure has content and a
   // size, and to report-error on an empty figure or any script error.
@@ -157,7 +157,7 @@ TEST_F(RunCli, ZeroNoiseSensorsGiveNearZeroError) {
       // What remains is the filters' own modelling: the held 10 Hz odometer speed lags the
       // stop-and-go grid drive (LC, ~1 m over 40 s; docs/lc2d.md), the TC clock and geometry.
       const double bound_m = std::string(scheme) == "lc2d" ? 1.5 : 1.0;
-      for (const char* m : {"kf", "kf_pci"}) {
+      for (const char* m : {"kf", "kf-pci"}) {
         EXPECT_LT(o[m]["rms_2d_m"].get<double>(), bound_m) << scheme << " " << m << " " << o.dump();
       }
     }
@@ -198,10 +198,10 @@ TEST_F(RunCli, RunEqualsSensorsThenReplayOfItsLogs) {
     const test::CommandResult r = test::sumonav(common + " --scheme " + scheme + " --out " + path(std::string("replay-") + scheme));
     ASSERT_EQ(r.code, 0) << r.output;
     const nlohmann::json rep = nlohmann::json::parse(read_file(path(std::string("replay-") + scheme + "/summary.json")));
-    ASSERT_EQ(rep["outages"].size(), 1u);
+    ASSERT_EQ(rep["schemes"][scheme]["outages"].size(), 1u);
     const nlohmann::json& a = run["schemes"][scheme]["outages"][0];
-    const nlohmann::json& b = rep["outages"][0];
-    for (const char* m : {"kf", "kf_pci"}) {
+    const nlohmann::json& b = rep["schemes"][scheme]["outages"][0];
+    for (const char* m : {"kf", "kf-pci"}) {
       for (const char* k : {"rms_2d_m", "max_2d_m", "end_2d_m"}) {
         EXPECT_NEAR(a[m][k].get<double>(), b[m][k].get<double>(), 1e-6) << scheme << " " << m << " " << k;
       }
@@ -261,7 +261,7 @@ TEST_F(RunCli, ReplayFusesEveryEpochWhenTheImuClockIsOffset) {
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json s = nlohmann::json::parse(read_file(path("offset-replay/summary.json")));
   EXPECT_EQ(s["gnss_epochs_skipped_in_imu_gaps"], 0);
-  EXPECT_LT(s["outages"][0]["kf"]["rms_2d_m"].get<double>(), 60.0);
+  EXPECT_LT(s["schemes"]["lc2d"]["outages"][0]["kf"]["rms_2d_m"].get<double>(), 60.0);
 }
 
 TEST_F(RunCli, BadScenarioExitsTwoAndLeavesNoFolder) {

@@ -82,7 +82,7 @@ TEST_F(SensorsCli, WritesEveryFileWithDocumentedColumnsAndSameSeedSameBytes) {
 // truth at each epoch: truth = fix - error).
 TEST_F(SensorsCli, RnxToRtkpSolvesOurRinexWithinMetresOfTruth) {
   if (std::system("command -v rnx2rtkp > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
+    GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   }
   ASSERT_EQ(sensors(scenario(""), path("out")).code, 0);
   std::ofstream(path("single.conf")) << "pos1-posmode =single\npos1-ionoopt =brdc\npos1-tropopt =saas\n"

@@ -1,11 +1,15 @@
-#include "scenario_environment.hpp"
+#include "sumonav/study/scenario_world.hpp"
 
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/rng.hpp"
 #include "sumonav/maps/building_sources.hpp"
 #include "sumonav/maps/net_location.hpp"
+#include "sumonav/maps/road_shapes.hpp"
+#include "sumonav/core/units.hpp"
+#include "sumonav/core/seed_tree.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
 
-namespace sumonav::cli {
+namespace sumonav::study {
 namespace {
 
 // The scenario's area: the middle of the network's converted boundary.
@@ -16,14 +20,10 @@ Geodetic region_centre(const std::string& net_file, const maps::NetProjection& p
   return projection.to_geodetic(x, y, 0.0);
 }
 
-std::string net_file_of(const scenarios::Scenario& s) {
-  return s.traffic.net_file.empty() ? maps::net_file_of_sumocfg(s.traffic.sumocfg) : s.traffic.net_file;
-}
-
 }  // namespace
 
-ScenarioEnvironment::ScenarioEnvironment(const scenarios::Scenario& s, std::vector<sensors::OutageWindow> windows)
-    : net_file_(net_file_of(s)),
+ScenarioWorld::ScenarioWorld(const scenarios::Scenario& s, std::vector<sensors::Outage> windows)
+    : net_file_(sim::resolved_net_file(s.traffic)),
       projection_(maps::NetProjection::from_net_file(net_file_, s.traffic.origin)),
       building_report_(nullptr) {
   if (!s.buildings.empty() && s.gnss.canyon) {
@@ -56,10 +56,10 @@ ScenarioEnvironment::ScenarioEnvironment(const scenarios::Scenario& s, std::vect
   outages_ = std::make_unique<sensors::OutageSchedule>(std::move(windows), s.outage_zones, s.seed, s.source);
   sky_ = std::make_unique<sensors::SatelliteSky>(s.gnss.constellation, s.gnss.receiver, s.start_gps, s.duration_s,
                                                  region_centre(net_file_, projection_),
-                                                 RngStream::derive(s.seed, 0, 0, "gnss-space"));
+                                                 seeds::gnss_space(s.seed));
 }
 
-sim::SensorSuite ScenarioEnvironment::suite(const scenarios::Scenario& s) const {
+sim::SensorSuite ScenarioWorld::suite(const scenarios::Scenario& s) const {
   sim::SensorSuite suite;
   suite.imu = s.sensors.imu;
   suite.odometer = s.sensors.odometer;
@@ -71,4 +71,19 @@ sim::SensorSuite ScenarioEnvironment::suite(const scenarios::Scenario& s) const 
   return suite;
 }
 
-}  // namespace sumonav::cli
+std::vector<results::RoadLine> scenario_road_lines(const scenarios::Scenario& s) {
+  const std::string net_file = sim::resolved_net_file(s.traffic);
+  const maps::NetProjection projection = maps::NetProjection::from_net_file(net_file, s.traffic.origin);
+  std::vector<results::RoadLine> out;
+  for (const maps::RoadShape& r : maps::read_road_shapes(net_file)) {
+    results::RoadLine line;
+    for (const Eigen::Vector2d& p : r.shape_m) {
+      const Geodetic g = projection.to_geodetic(p.x(), p.y(), 0.0);
+      line.lat_lon_deg.emplace_back(units::rad_to_deg(g.lat_rad), units::rad_to_deg(g.lon_rad));
+    }
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+}  // namespace sumonav::study

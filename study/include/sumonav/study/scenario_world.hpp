@@ -1,7 +1,7 @@
 #pragma once
 // What every vehicle of a scenario shares, built once: the network's projection, the
 // buildings, the canyon model over them, the receiver-side outage schedule and the sky
-// (satellite states at every epoch). Used by `sumonav sensors` and `sumonav run`.
+// (satellite states at every epoch). Used by `sumonav sensors`, `sumonav canyon` and the study.
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,21 +10,22 @@
 
 #include "sumonav/maps/building_map.hpp"
 #include "sumonav/maps/net_projection.hpp"
+#include "sumonav/results/run_results.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 #include "sumonav/sensors/canyon_visibility.hpp"
 #include "sumonav/sensors/outage_schedule.hpp"
 #include "sumonav/sensors/satellite_sky.hpp"
 #include "sumonav/sim/vehicle_sensors.hpp"
 
-namespace sumonav::cli {
+namespace sumonav::study {
 
-class ScenarioEnvironment {
+class ScenarioWorld {
  public:
   /// Loads the buildings (when the scenario has them and the canyon is on) and computes the
   /// sky. `windows` are the outage windows the receiver itself applies (zones always are).
-  ScenarioEnvironment(const scenarios::Scenario& s, std::vector<sensors::OutageWindow> windows);
+  ScenarioWorld(const scenarios::Scenario& s, std::vector<sensors::Outage> windows);
 
-  /// The sensor settings of every vehicle, pointing into this environment.
+  /// The sensor settings of every vehicle, pointing into this world.
   sim::SensorSuite suite(const scenarios::Scenario& s) const;
 
   const std::string& net_file() const noexcept { return net_file_; }
@@ -46,4 +47,8 @@ class ScenarioEnvironment {
   std::unique_ptr<sensors::SatelliteSky> sky_;
 };
 
-}  // namespace sumonav::cli
+/// The scenario's roads as WGS84 polylines, for the report's map (its net file, projected as
+/// the run projects it).
+std::vector<results::RoadLine> scenario_road_lines(const scenarios::Scenario& s);
+
+}  // namespace sumonav::study

@@ -1,0 +1,78 @@
+#include "summary_tables.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <string>
+
+#include "sumonav/results/run_results.hpp"
+
+namespace sumonav::cli {
+
+namespace {
+
+std::string num(const nlohmann::json& v) {
+  if (v.is_null()) return "-";
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f", v.get<double>());
+  return t;
+}
+
+std::string interval(const nlohmann::json& stats) {
+  if (!stats.is_object() || !stats.contains("ci95") || !stats["ci95"].is_array()) return "";
+  return " [" + num(stats["ci95"][0]) + ", " + num(stats["ci95"][1]) + "]";
+}
+
+std::string label(const std::string& id) {
+  std::string out = id;
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string baseline() { return label(std::string(results::kBaselineMethod)); }
+
+// "  KF 1.23 m  KF-PCI 1.20 m  KF-PCI vs KF 2.44 %": each method's mean, then each
+// improvement over the baseline.
+std::string means_and_gains(const nlohmann::json& methods, const nlohmann::json& average, const nlohmann::json& gains) {
+  std::string line;
+  for (const auto& m : methods) line += "  " + label(m.get<std::string>()) + " " + num(average.value(m.get<std::string>(), nlohmann::json())) + " m";
+  if (!gains.is_object()) return line;
+  for (const auto& [id, g] : gains.items()) line += "  " + label(id) + " vs " + baseline() + " " + num(g) + " %";
+  return line;
+}
+
+std::string intervals(const nlohmann::json& methods, const nlohmann::json& mc) {
+  std::string line;
+  for (const auto& m : methods) {
+    line += "  " + label(m.get<std::string>()) + interval(mc.value(m.get<std::string>(), nlohmann::json())) + " m";
+  }
+  // A named copy: items() of the temporary value() returns would outlive it.
+  const nlohmann::json gains = mc.value("improvement_pct", nlohmann::json::object());
+  for (const auto& [id, g] : gains.items()) line += "  " + label(id) + " vs " + baseline() + interval(g) + " %";
+  return line;
+}
+
+}  // namespace
+
+void print_summary_tables(const nlohmann::json& summary) {
+  const bool monte_carlo = summary.value("runs", 1) > 1;
+  const nlohmann::json methods = summary.value("methods", nlohmann::json::array());
+  for (const auto& [scheme, sc] : summary["schemes"].items()) {
+    std::printf("%s: %d of %zu outages scored; average 2D RMS%s\n", scheme.c_str(),
+                sc["average"]["outages_scored"].get<int>(), sc["outages"].size(),
+                means_and_gains(methods, sc["average"], sc["improvement_pct"]).c_str());
+    if (monte_carlo && sc.contains("monte_carlo")) {
+      const nlohmann::json& mc = sc["monte_carlo"];
+      std::printf("  %d runs, 95 %% CI of the mean RMS:%s\n", mc.value("runs", 0), intervals(methods, mc).c_str());
+    }
+    if (sc["by_visible_sats"].size() > 1) {
+      for (const auto& g : sc["by_visible_sats"]) {
+        std::printf("  %d satellites:%s\n", g["visible_sats"].get<int>(),
+                    means_and_gains(methods, g["average"], g["improvement_pct"]).c_str());
+      }
+    }
+  }
+  const nlohmann::json failed = summary.value("failed_units", nlohmann::json::array());
+  if (!failed.empty()) std::printf("%zu work units failed (summary.json: failed_units)\n", failed.size());
+}
+
+}  // namespace sumonav::cli

@@ -1,0 +1,12 @@
+#pragma once
+// The console tables of a run's summary.json.
+
+#include <nlohmann/json.hpp>
+
+namespace sumonav::cli {
+
+/// The console tables of a summary (per scheme: outages scored, average RMS, improvement; with
+/// Monte Carlo runs, the 95 % confidence intervals).
+void print_summary_tables(const nlohmann::json& summary);
+
+}  // namespace sumonav::cli

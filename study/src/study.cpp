@@ -1,0 +1,450 @@
+#include "sumonav/study/study.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/core/gps_time.hpp"
+#include "sumonav/core/version.hpp"
+#include "sumonav/results/nav_csv.hpp"
+#include "sumonav/results/results_store.hpp"
+#include "sumonav/results/run_folder_files.hpp"
+#include "sumonav/sim/drive_pool.hpp"
+#include "sumonav/sim/vehicle_pipeline.hpp"
+#include "sumonav/study/scenario_world.hpp"
+#include "sumonav/study/study_pipeline.hpp"
+#include "sumonav/study/work_folder.hpp"
+#include "sumonav/study/work_units.hpp"
+
+namespace sumonav::study {
+
+namespace fs = std::filesystem;
+
+double progress_span_s(const scenarios::Scenario& s) { return s.duration_s * s.monte_carlo.traffic_seeds * 2.0; }
+
+namespace {
+
+struct Interrupted {};
+
+// Raises `flag` when the scope is left by an exception (a unit that could not be stored):
+// the traffic loop then stops feeding the pool, whose finish() rethrows the error.
+class FlagOnThrow {
+ public:
+  explicit FlagOnThrow(std::atomic<bool>& flag) : flag_(flag), exceptions_(std::uncaught_exceptions()) {}
+  ~FlagOnThrow() {
+    if (std::uncaught_exceptions() > exceptions_) flag_.store(true);
+  }
+  FlagOnThrow(const FlagOnThrow&) = delete;
+  FlagOnThrow& operator=(const FlagOnThrow&) = delete;
+
+ private:
+  std::atomic<bool>& flag_;
+  int exceptions_;
+};
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& i : items) out += (out.empty() ? "" : ",") + i;
+  return out;
+}
+
+// The study's arguments that change its results: they make its fingerprint.
+std::string study_identity_text(const scenarios::Scenario& s, const StudyOptions& o, const std::string& scenario_text) {
+  return std::string(kProgramVersion) + "\n" + scenario_text + "\nseed=" + std::to_string(s.seed) +
+         "\nruns=" + std::to_string(s.monte_carlo.runs) + "\ntraffic_seeds=" +
+         std::to_string(s.monte_carlo.traffic_seeds) + "\nvehicles=" + join(o.vehicles) + "\nreplay=" +
+         o.source.replay + "\ntraci=" + std::to_string(o.source.traci_port) + "\nlaunch=" + o.source.launch;
+}
+
+void check_study_options(const scenarios::Scenario& s, const StudyOptions& o) {
+  const int groups = s.monte_carlo.traffic_seeds;
+  const bool external_traffic = !o.source.replay.empty() || o.source.traci_port > 0;
+  if (external_traffic && groups > 1) {
+    throw ConfigError(s.source + ": monte_carlo.traffic_seeds",
+                      std::to_string(groups) +
+                          " traffic seeds need SUMO to run here; --replay and "
+                          "--traci-port give one traffic");
+  }
+  if (o.shard_count > 1 && !s.outputs.sqlite) {
+    throw ConfigError(s.source + ": outputs.sqlite",
+                      "is false, but a shard's results reach the merge through its results.sqlite");
+  }
+}
+
+results::RunResults results_header(const scenarios::Scenario& s) {
+  results::RunResults header;
+  header.scenario = s.name;
+  header.scenario_file = s.source;
+  header.seed = s.seed;
+  header.start_utc = format_utc_iso8601(s.start_utc);
+  header.gps_week = s.start_gps.week;
+  header.gps_tow_s = s.start_gps.tow_s;
+  header.duration_s = s.duration_s;
+  header.imu_preset = s.sensors.imu_preset;
+  for (const nav::Scheme scheme : s.nav.schemes) header.schemes.emplace_back(nav::scheme_id(scheme));
+  header.methods = sim::method_ids(s.nav, s.source + ": nav.methods");
+  header.runs = s.monte_carlo.runs;
+  for (int g = 0; g < s.monte_carlo.traffic_seeds; ++g) {
+    header.traffic_seeds.push_back(s.traffic.seed + static_cast<std::uint64_t>(g));
+  }
+  return header;
+}
+
+std::map<std::string, std::string> study_keys(const scenarios::Scenario& s, const StudyOptions& o,
+                                              const StudyIdentity& me, const std::string& scenario_text) {
+  std::error_code abs_ec;
+  return {{"fingerprint", me.fingerprint},
+          {"shard_index", std::to_string(o.shard_index)},
+          {"shard_count", std::to_string(o.shard_count)},
+          {"runs", std::to_string(s.monte_carlo.runs)},
+          {"traffic_seeds", std::to_string(s.monte_carlo.traffic_seeds)},
+          {"scenario_path", fs::absolute(o.input, abs_ec).string()},
+          {"scenario_yaml", scenario_text},
+          {"paper_tables", s.outputs.paper_tables ? "1" : "0"},
+          {"outputs", std::string(s.outputs.sqlite ? "sqlite," : "") + (s.outputs.tracks ? "tracks," : "") +
+                          (s.outputs.report ? "report" : "")}};
+}
+
+// One study from its work folder to its run folder. The steps, in order: claim the work
+// folder, build the world, open the store, then per traffic seed obtain its recording and
+// replay it into work units on the pool, and finally write the run folder and publish it.
+class StudyRun {
+ public:
+  StudyRun(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks, const std::atomic<bool>& stop,
+           std::size_t& stored)
+      : s_(s), o_(o), hooks_(hooks), stop_(stop), stored_(stored), in_(traffic_input(s, o.vehicles)) {}
+
+  StudyOutcome run() {
+    check_study_options(s_, o_);
+    claim_work_folder_and_scenario();
+    build_world();
+    open_store();
+    start_pool();
+    for (int g = 0; g < s_.monte_carlo.traffic_seeds && !stop_.load() && !failed_.load(); ++g) {
+      if (!run_traffic_seed(g)) break;
+    }
+    if (stop_.load()) return interrupted();
+    pool_->finish();
+    pool_.reset();
+    outcome_.units_stored = stored_;
+    write_and_publish();
+    return outcome_;
+  }
+
+ private:
+  void claim_work_folder_and_scenario() {
+    scenario_text_ = read_file(o_.input);
+    me_ = StudyIdentity{fingerprint_of(study_identity_text(s_, o_, scenario_text_)), o_.shard_index, o_.shard_count};
+    outcome_.partial = partial_folder(o_.out);
+    claim_work_folder(outcome_.partial, me_);
+    write_file_atomically((fs::path(outcome_.partial) / "scenario.yaml").string(), scenario_text_);
+  }
+
+  void build_world() {
+    world_ = std::make_unique<ScenarioWorld>(s_, std::vector<sensors::Outage>{});
+    if (!world_->building_summary().empty()) info(world_->building_summary());
+    suite_ = world_->suite(s_);
+    pipeline_ = pipeline_config(s_);
+  }
+
+  void open_store() {
+    study_keys_ = study_keys(s_, o_, me_, scenario_text_);
+    store_ = std::make_unique<results::ResultsStore>(results::ResultsStore::open(
+        (fs::path(outcome_.partial) / "work.sqlite").string(), results_header(s_), study_keys_));
+    done_ = store_->done_units();
+    outcome_.units_resumed = done_.size();
+    stored_ = done_.size();
+    if (!done_.empty()) {
+      info("resuming " + outcome_.partial + ": " + std::to_string(done_.size()) + " work units already stored");
+    }
+  }
+
+  void start_pool() {
+    pool_ = std::make_unique<sim::DrivePool>(o_.threads, [this](const sim::VehicleTrack& track, std::size_t index) {
+      run_unit(track, index);
+      return sim::VehicleRun{};
+    });
+  }
+
+  // One drive on the pool: its results, or the DataError that made it a failed unit, are
+  // committed in one transaction.
+  void run_unit(const sim::VehicleTrack& track, std::size_t index) {
+    UnitKey key;
+    {
+      const std::lock_guard<std::mutex> lock(unit_keys_mutex_);
+      key = unit_keys_.at(index);
+    }
+    results::UnitRecord unit;
+    unit.run = key.run;
+    unit.unit_order = key.order;
+    unit.traffic_seed = key.traffic_seed;
+    std::string failure;
+    try {
+      drive(track, key, unit);
+    } catch (const DataError& e) {
+      // What the models and filters throw for a drive they cannot handle. Anything else (an
+      // unwritable file, memory) stops the study and leaves the unit to the resume.
+      failure = e.what();
+    } catch (...) {
+      failed_.store(true);
+      throw;
+    }
+    const std::lock_guard<std::mutex> lock(store_mutex_);
+    const FlagOnThrow flag(failed_);
+    if (failure.empty()) {
+      unit.vehicle.run = key.run;
+      unit.vehicle.unit_order = key.order;
+      for (results::OutageResult& x : unit.outages) x.run = key.run;
+      store_->add_unit(unit);
+    } else {
+      results::FailedUnit f;
+      f.run = key.run;
+      f.unit_order = key.order;
+      f.vehicle = track.vehicle_id;
+      f.traffic_seed = key.traffic_seed;
+      f.reason = failure;
+      store_->add_failed(f, key.order);
+    }
+    ++stored_;
+  }
+
+  void drive(const sim::VehicleTrack& track, const UnitKey& key, results::UnitRecord& unit) const {
+    const sim::TruthTrajectory truth(track, in_.truth);
+    sim::SensorSuite run_suite = suite_;
+    run_suite.run = static_cast<std::uint64_t>(key.run);
+    sim::PipelineConfig c = pipeline_;
+    // The report draws run 0 only: later runs keep neither tracks nor sky.
+    c.keep_sky = key.run == 0;
+    if (key.run != 0) c.nav.track_rate_hz = 0.0;
+    std::unique_ptr<results::NavCsvWriter> files;
+    if (s_.outputs.nav_csv) {
+      files = std::make_unique<results::NavCsvWriter>(outcome_.partial, key.stem);
+      c.rows = [&files](const results::NavRow& r) { files->write(r); };
+    }
+    sim::VehicleRun v = sim::run_vehicle(truth, track, run_suite, c);
+    if (files) files->close();
+    unit.vehicle = std::move(v.vehicle);
+    unit.outages = std::move(v.outages);
+    unit.tracks = std::move(v.tracks);
+    unit.sky = std::move(v.sky);
+  }
+
+  void report_progress(double position_s) {
+    if (!hooks_.progress) return;
+    const std::lock_guard<std::mutex> lock(store_mutex_);
+    hooks_.progress(position_s, stored_);
+  }
+
+  // Records (or finds) traffic seed g's recording and replays it; false ends the loop (an
+  // interruption).
+  bool run_traffic_seed(int g) {
+    const std::uint64_t traffic_seed = s_.traffic.seed + static_cast<std::uint64_t>(g);
+    const fs::path traffic_dir = fs::path(outcome_.partial) / "traffic";
+    const std::string failed_marker = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".failed")).string();
+    if (fs::exists(failed_marker)) return true;
+    TrafficInput in_g = in_;
+    in_g.sumo.seed = traffic_seed;
+    std::string recording = o_.source.replay;
+    if (recording.empty()) {
+      recording = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".trec")).string();
+      if (!fs::is_regular_file(recording)) {
+        const RecordingOutcome r = record(in_g, g, recording);
+        if (r.interrupted || stop_.load()) return false;
+        if (r.bad_input) throw DataError(o_.input, "traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
+        if (!r.reason.empty()) {
+          record_failed_traffic(g, traffic_seed, failed_marker, r.reason);
+          return true;
+        }
+      }
+    }
+    return replay_into_units(in_g, g, traffic_seed, recording);
+  }
+
+  RecordingOutcome record(const TrafficInput& in_g, int g, const std::string& recording) {
+    const double phase0_s = 2.0 * s_.duration_s * g;
+    const auto on_time = [this, phase0_s](double t_s) { report_progress(phase0_s + (t_s - s_.traffic.begin_s)); };
+    RecordingOutcome r;
+    if (o_.source.over_traci()) {
+      // TraCI's SUMO is a process of its own already.
+      try {
+        record_traffic(in_g, o_.source, o_.input, recording, [&](double t_s) {
+          if (stop_.load()) throw Interrupted{};
+          on_time(t_s);
+        });
+      } catch (const Interrupted&) {
+        r.interrupted = true;
+      } catch (const std::exception&) {
+        // A Ctrl-C reaches a launched SUMO too; its broken connection is the interruption.
+        if (!stop_.load()) throw;
+        r.interrupted = true;
+      }
+      return r;
+    }
+    const RecordingRequest request{o_.input, s_.seed, in_g.sumo.seed, o_.vehicles, recording};
+    if (hooks_.record_traffic) return hooks_.record_traffic(request, stop_, on_time);
+    try {
+      record_traffic(in_g, o_.source, o_.input, recording, [&](double t_s) {
+        if (stop_.load()) throw Interrupted{};
+        on_time(t_s);
+      });
+    } catch (const Interrupted&) {
+      r.interrupted = true;
+    }
+    return r;
+  }
+
+  // Kept for the resume: a failed traffic is not run again (it would fail again).
+  void record_failed_traffic(int g, std::uint64_t traffic_seed, const std::string& marker, const std::string& reason) {
+    write_file_atomically(marker, reason + "\n");
+    {
+      const std::lock_guard<std::mutex> lock(store_mutex_);
+      for (const int r : runs_of_traffic(s_.monte_carlo, g)) {
+        // Every shard runs this traffic; the failure of run r is recorded by one of them.
+        if (done_.count({r, std::string()}) || r % o_.shard_count != o_.shard_index) continue;
+        results::FailedUnit f;
+        f.run = r;
+        f.unit_order = unit_order(r, kMaxPosition);
+        f.traffic_seed = traffic_seed;
+        f.reason = reason;
+        store_->add_failed(f, f.unit_order);
+        ++stored_;
+      }
+    }
+    warning("traffic seed " + std::to_string(traffic_seed) + " failed: " + reason);
+  }
+
+  // Every equipped track of the recording becomes one work unit per run of this traffic that
+  // belongs to this shard and is not stored yet.
+  bool replay_into_units(const TrafficInput& in_g, int g, std::uint64_t traffic_seed, const std::string& recording) {
+    const std::vector<int> group_runs = runs_of_traffic(s_.monte_carlo, g);
+    const double replay0_s = 2.0 * s_.duration_s * g + s_.duration_s;
+    UnitPlanner planner(s_.monte_carlo.runs, ShardChoice{o_.shard_index, o_.shard_count}, s_.outputs.nav_csv,
+                        used_stems_);
+    std::int64_t position = 0;
+    try {
+      run_traffic(
+          in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input,
+          [&](sim::VehicleTrack&& track) {
+            if (stop_.load() || failed_.load()) throw Interrupted{};
+            if (position >= kMaxPosition) {
+              throw DataError(recording, "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
+            }
+            std::vector<UnitKey> mine = planner.units_of(track.vehicle_id, position, group_runs, traffic_seed, done_);
+            for (std::size_t k = 0; k < mine.size(); ++k) {
+              {
+                const std::lock_guard<std::mutex> lock(unit_keys_mutex_);
+                unit_keys_.push_back(std::move(mine[k]));
+              }
+              if (k + 1 == mine.size()) {
+                pool_->submit(std::move(track));
+              } else {
+                sim::VehicleTrack copy = track;
+                pool_->submit(std::move(copy));
+              }
+            }
+            ++position;
+          },
+          [&](double t_s) {
+            if (stop_.load() || failed_.load()) throw Interrupted{};
+            report_progress(replay0_s + (t_s - s_.traffic.begin_s));
+          });
+    } catch (const Interrupted&) {
+      return false;
+    }
+    return true;
+  }
+
+  StudyOutcome interrupted() {
+    outcome_.interrupted = true;
+    // Dropping the pool drops what is queued; drives already running finish and commit.
+    pool_.reset();
+    outcome_.units_stored = stored_;
+    return outcome_;
+  }
+
+  void write_and_publish() {
+    results::RunResults r = store_->read();
+    store_->close();
+    warn_unscored(r);
+    if (s_.outputs.report) r.roads = scenario_road_lines(s_);
+    results::RunFolderFiles files;
+    files.sqlite = s_.outputs.sqlite;
+    files.tracks = s_.outputs.tracks;
+    files.report = s_.outputs.report;
+    files.paper_tables = s_.outputs.paper_tables;
+    outcome_.summary = results::write_run_folder_files(outcome_.partial, r, study_keys_, files, kProgramVersion);
+    publish_run_folder(outcome_.partial, o_.out);
+    outcome_.final_path = o_.out;
+  }
+
+  void warn_unscored(const results::RunResults& r) {
+    std::size_t skipped = 0;
+    for (const results::VehicleResult& v : r.vehicles) {
+      if (v.skipped_reason.empty()) continue;
+      ++skipped;
+      if (s_.monte_carlo.runs == 1) warning("not scored: " + v.skipped_reason);
+    }
+    if (s_.monte_carlo.runs > 1 && skipped > 0) {
+      warning(std::to_string(skipped) + " drives not scored (summary.json: vehicles[].skipped_reason)");
+    }
+  }
+
+  void info(const std::string& line) const {
+    if (hooks_.info) hooks_.info(line);
+  }
+  void warning(const std::string& line) const {
+    if (hooks_.warning) hooks_.warning(line);
+  }
+
+  const scenarios::Scenario& s_;
+  const StudyOptions& o_;
+  const StudyHooks& hooks_;
+  const std::atomic<bool>& stop_;
+  std::size_t& stored_;
+  const TrafficInput in_;
+  std::string scenario_text_;
+  StudyIdentity me_;
+  StudyOutcome outcome_;
+  std::unique_ptr<ScenarioWorld> world_;
+  sim::SensorSuite suite_;
+  sim::PipelineConfig pipeline_;
+  std::map<std::string, std::string> study_keys_;
+  std::unique_ptr<results::ResultsStore> store_;
+  std::set<std::pair<int, std::string>> done_;
+  std::mutex unit_keys_mutex_;
+  std::vector<UnitKey> unit_keys_;
+  std::mutex store_mutex_;
+  std::atomic<bool> failed_{false};
+  std::map<int, std::set<std::string>> used_stems_;
+  std::unique_ptr<sim::DrivePool> pool_;
+};
+
+}  // namespace
+
+StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks,
+                       const std::atomic<bool>& stop) {
+  const std::string partial = partial_folder(o.out);
+  const bool fresh = !fs::exists(partial);
+  std::size_t stored = 0;
+  try {
+    StudyRun run(s, o, hooks, stop, stored);
+    return run.run();
+  } catch (const ConfigError&) {
+    // Bad input: a new study could never finish, so it leaves nothing behind.
+    if (fresh) remove_quietly(partial);
+    throw;
+  } catch (const DataError&) {
+    if (fresh) remove_quietly(partial);
+    throw;
+  } catch (const std::exception&) {
+    // A runtime failure (disk full, ...) keeps the stored units for the resume.
+    if (fresh && stored == 0) remove_quietly(partial);
+    throw;
+  }
+}
+
+}  // namespace sumonav::study

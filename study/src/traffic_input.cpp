@@ -1,0 +1,118 @@
+#include "sumonav/study/traffic_input.hpp"
+
+#include <filesystem>
+#include <memory>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sim/sumo_traci_simulation.hpp"
+#include "sumonav/sim/track_collector.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
+
+namespace sumonav::study {
+
+TrafficInput traffic_input(const scenarios::Scenario& s, const std::vector<std::string>& vehicles) {
+  TrafficInput in;
+  in.sumo = s.traffic;
+  in.equipped = s.equipped;
+  in.truth = s.truth;
+  in.seed = s.seed;
+  in.name = s.name;
+  if (!vehicles.empty()) {
+    in.equipped.vehicles = vehicles;
+    in.equipped.random = 0;
+  }
+  return in;
+}
+
+TrafficInput traffic_input(const std::string& path, const std::vector<std::string>& vehicles, double duration_s) {
+  TrafficInput in;
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".yaml" || ext == ".yml") {
+    in = traffic_input(scenarios::load_scenario(path), vehicles);
+  } else if (ext == ".sumocfg") {
+    if (!std::filesystem::is_regular_file(path)) {
+      throw ConfigError(path, "SUMO configuration file does not exist");
+    }
+    in.sumo.sumocfg = path;
+    sim::adopt_sumocfg_settings(in.sumo);
+    in.name = std::filesystem::path(path).stem().string();
+    if (!vehicles.empty()) in.equipped.vehicles = vehicles;
+  } else {
+    throw ConfigError(path, "expected a scenario (.yaml, .yml) or a SUMO configuration (.sumocfg)");
+  }
+  if (duration_s > 0.0) in.sumo.end_s = in.sumo.begin_s + duration_s;
+  return in;
+}
+
+namespace {
+
+// SUMO reads only the equipped vehicles' states (the collector decides at departure), which
+// keeps the adapter's cost small.
+template <class Simulation>
+std::unique_ptr<sim::TrafficSource> selecting(std::unique_ptr<Simulation> sumo, sim::TrackCollector& collector) {
+  sumo->select([&collector](const std::string& id) { return collector.equips(id); });
+  return sumo;
+}
+
+std::unique_ptr<sim::TrafficSource> open_sumo(const TrafficInput& in, const SourceChoice& choice,
+                                              sim::TrackCollector& collector) {
+  if (choice.traci_port > 0) {
+    return selecting(std::make_unique<sim::SumoTraciSimulation>(in.sumo, choice.traci_port, choice.traci_host),
+                     collector);
+  }
+  if (!choice.launch.empty()) return selecting(sim::SumoTraciSimulation::launch(in.sumo, choice.launch), collector);
+  return selecting(std::make_unique<sim::SumoSimulation>(in.sumo), collector);
+}
+
+// A replay delivers what was recorded.
+std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const SourceChoice& choice,
+                                                sim::TrackCollector& collector) {
+  if (!choice.replay.empty()) return std::make_unique<sim::TrafficReplay>(choice.replay);
+  return open_sumo(in, choice, collector);
+}
+
+void throw_if_missing(const sim::TrackCollector& collector, const std::string& input) {
+  const std::vector<std::string> missing = collector.missing_named();
+  if (missing.empty()) return;
+  std::string list;
+  for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+  throw DataError(input, "these equipped vehicles never appeared in the traffic: " + list);
+}
+
+bool past_end(const TrafficInput& in, double t_s) { return in.sumo.end_s >= 0.0 && t_s > in.sumo.end_s + 1e-9; }
+
+}  // namespace
+
+void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
+                 const std::function<void(sim::VehicleTrack&&)>& sink, const std::function<void(double t_s)>& on_step) {
+  sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, sink);
+  std::unique_ptr<sim::TrafficSource> source = open_source(in, choice, collector);
+  sim::TrafficStep step;
+  // A replay runs as long as its recording unless cut here.
+  while (source->step(step)) {
+    if (past_end(in, step.t_s)) break;
+    collector.add(step);
+    if (on_step) on_step(step.t_s);
+  }
+  collector.finish();
+  throw_if_missing(collector, input);
+}
+
+void record_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
+                    const std::string& recording, const std::function<void(double t_s)>& on_step) {
+  if (!choice.replay.empty()) throw ConfigError(input, "a replayed traffic is not recorded again");
+  sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, [](sim::VehicleTrack&&) {});
+  std::unique_ptr<sim::TrafficSource> source = open_sumo(in, choice, collector);
+  sim::TrafficRecorder rec(recording, source->step_length_s(), source->projection());
+  sim::TrafficStep step;
+  while (source->step(step)) {
+    if (past_end(in, step.t_s)) break;
+    rec.record(step);
+    if (on_step) on_step(step.t_s);
+  }
+  throw_if_missing(collector, input);
+  rec.finish();
+}
+
+}  // namespace sumonav::study

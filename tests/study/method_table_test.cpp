@@ -1,0 +1,124 @@
+// Navigation methods as data: a method registered here, in the test, and nowhere else (a
+// dead-reckoning LC filter that stops fusing GNSS once started) runs in a study named in the
+// scenario's method list, and reaches summary.json, outages.csv, results.sqlite and the
+// report under its own id, beside the built-in methods whose numbers it leaves unchanged.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/nav/lc2d_filter.hpp"
+#include "sumonav/nav/method_registry.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/study.hpp"
+
+namespace sumonav::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+
+// The LC KF started like every method, then left to dead-reckon: no GNSS is fused after the
+// start, so its error grows from the start instead of from each outage's start.
+class DeadReckoning final : public nav::NavMethod {
+ public:
+  explicit DeadReckoning(const nav::Lc2dConfig& c) : f_(c) {}
+  void start(const NavSolution& s, double speed_mps, const GnssFix&) override { f_.initialize(s, speed_mps); }
+  void imu(const ImuSample& m) override { f_.on_imu(m); }
+  void odometer(const OdoSample& m) override { f_.on_odometer(m); }
+  void gnss(const GnssEpoch&) override {}
+  NavSolution solution() const override { return f_.solution(); }
+
+ private:
+  nav::Lc2dFilter f_;
+};
+
+void register_test_method() {
+  if (nav::MethodRegistry::find(nav::Scheme::lc2d, "kf-dr") != nullptr) return;
+  nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-dr", "test only: the LC KF without GNSS after its start",
+                            [](const nav::MethodSettings& s) { return std::make_unique<DeadReckoning>(s.lc2d_filter); },
+                            "",
+                            {}});
+}
+
+class MethodTable : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    register_test_method();
+    dir_ = fs::temp_directory_path() / ("sumonav-method-table-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  StudyOutcome run(const std::string& name, const std::string& methods) const {
+    const std::string path = (dir_ / (name + ".yaml")).string();
+    std::ofstream(path) << "name: " << name
+                        << "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
+                           "traffic:\n  sumocfg: "
+                        << kGrid
+                        << "\n  equipped: {vehicles: [probe]}\n"
+                           "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n"
+                           "nav:\n  schemes: [lc2d]\n  methods: ["
+                        << methods << "]\noutputs: {tracks: true, report: true}\n";
+    StudyOptions o;
+    o.input = path;
+    o.out = (dir_ / name).string();
+    const std::atomic<bool> stop{false};
+    return run_study(scenarios::load_scenario(path), o, {}, stop);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(MethodTable, ARegisteredMethodRunsAndReachesEveryOutputUnderItsId) {
+  const StudyOutcome with = run("with", "kf, kf-dr");
+  const nlohmann::json& lc = with.summary["schemes"]["lc2d"];
+  ASSERT_EQ(lc["outages"].size(), 1u);
+  const nlohmann::json& outage = lc["outages"][0];
+  ASSERT_TRUE(outage.contains("kf-dr")) << outage.dump();
+  EXPECT_GT(outage["kf-dr"]["samples"].get<int>(), 0);
+  // Dead reckoning since the start is worse than a KF aided until the outage.
+  EXPECT_GT(outage["kf-dr"]["rms_2d_m"].get<double>(), outage["kf"]["rms_2d_m"].get<double>());
+  EXPECT_TRUE(lc["improvement_pct"].contains("kf-dr")) << lc["improvement_pct"].dump();
+
+  const std::string csv = read_file((fs::path(with.final_path) / "outages.csv").string());
+  EXPECT_NE(csv.find(",kf-dr,"), std::string::npos) << csv;
+  const std::string html = read_file((fs::path(with.final_path) / "report.html").string());
+  EXPECT_NE(html.find("KF-DR"), std::string::npos);
+  const std::string tracks = read_file((fs::path(with.final_path) / "tracks.geojson").string());
+  EXPECT_NE(tracks.find("\"kf-dr\""), std::string::npos);
+
+  // The KF ran on the same sensor streams: its numbers are those of a study without kf-dr.
+  const StudyOutcome without = run("without", "kf");
+  EXPECT_EQ(without.summary["schemes"]["lc2d"]["outages"][0]["kf"], outage["kf"]);
+}
+
+TEST_F(MethodTable, MethodsRunInRegistryOrderWhateverTheScenariosOrder) {
+  const StudyOutcome a = run("a", "kf-dr, kf-pci, kf");
+  EXPECT_EQ(a.summary["methods"], nlohmann::json::array({"kf", "kf-pci", "kf-dr"}));
+}
+
+TEST(MethodRegistry, RefusesMalformedDuplicateAndDanglingRows) {
+  const auto make = [](const nav::MethodSettings& s) -> std::unique_ptr<nav::NavMethod> {
+    return std::make_unique<DeadReckoning>(s.lc2d_filter);
+  };
+  EXPECT_THROW(nav::MethodRegistry::add({nav::Scheme::lc2d, "KF_2", "", make, "", {}}), ConfigError);
+  EXPECT_THROW(nav::MethodRegistry::add({nav::Scheme::lc2d, "kf", "", make, "", {}}), ConfigError);
+  EXPECT_THROW(nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-x", "", {}, "", {}}), ConfigError);
+  EXPECT_THROW(nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-y", "", make, "kf-none", {}}), ConfigError);
+  EXPECT_TRUE(nav::is_method_id("kf-oracle-azimuth"));
+  EXPECT_FALSE(nav::is_method_id("kf--pci"));
+  EXPECT_FALSE(nav::is_method_id("-kf"));
+  EXPECT_FALSE(nav::is_method_id("kf_pci"));
+}
+
+}  // namespace
+}  // namespace sumonav::study

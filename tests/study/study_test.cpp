@@ -1,0 +1,247 @@
+// The study without the binary: run_study on the test grid with SUMO embedded in the test
+// process or recorded by an injected recorder; the work folder's lifecycle (claimed, refused
+// when another study's, published complete, nothing left after bad input); a failed traffic;
+// an interruption and its resume; the work units spread over shards.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/study.hpp"
+#include "sumonav/study/work_folder.hpp"
+#include "sumonav/study/work_units.hpp"
+
+namespace sumonav::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+
+class StudyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sumonav-study-test-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A 200 s study of the grid's probe vehicle: one outage, LC with KF and KF-PCI.
+  std::string write_scenario(const std::string& extra = "") const {
+    const std::string path = (dir_ / "study.yaml").string();
+    std::ofstream(path) << "name: study-test\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
+                           "traffic:\n  sumocfg: "
+                        << kGrid
+                        << "\n  equipped: {vehicles: [probe]}\n"
+                           "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n"
+                           "nav:\n  schemes: [lc2d]\n  methods: [kf, kf-pci]\n"
+                           "outputs: {report: false, tracks: false}\n"
+                        << extra;
+    return path;
+  }
+
+  StudyOptions options(const std::string& scenario, const std::string& out_name) const {
+    StudyOptions o;
+    o.input = scenario;
+    o.out = (dir_ / out_name).string();
+    return o;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(StudyTest, EmbeddedSumoPublishesACompleteRunFolderAndRemovesTheWorkFiles) {
+  const std::string path = write_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const StudyOptions o = options(path, "run");
+  std::vector<double> positions;
+  StudyHooks hooks;
+  hooks.progress = [&](double position_s, std::size_t) { positions.push_back(position_s); };
+  const std::atomic<bool> stop{false};
+  const StudyOutcome r = run_study(s, o, hooks, stop);
+
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(r.final_path, o.out);
+  EXPECT_EQ(r.units_stored, 1u);
+  EXPECT_EQ(r.units_resumed, 0u);
+  for (const char* f : {"summary.json", "outages.csv", "results.sqlite", "scenario.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(fs::path(o.out) / f)) << f;
+  }
+  for (const char* f : {"work.sqlite", "study.json", "traffic"}) EXPECT_FALSE(fs::exists(fs::path(o.out) / f)) << f;
+  EXPECT_FALSE(fs::exists(partial_folder(o.out)));
+  ASSERT_EQ(r.summary["vehicles"].size(), 1u);
+  EXPECT_EQ(r.summary["schemes"]["lc2d"]["outages"].size(), 1u);
+  // The traffic is recorded (positions below the duration) and then replayed (above it).
+  ASSERT_FALSE(positions.empty());
+  EXPECT_LT(positions.front(), s.duration_s);
+  EXPECT_GT(positions.back(), s.duration_s);
+  EXPECT_LE(positions.back(), progress_span_s(s) + 1e-9);
+}
+
+TEST_F(StudyTest, InjectedRecorderIsAskedOncePerTrafficSeedWithTheStudysRequest) {
+  const std::string path = write_scenario("monte_carlo: {runs: 3, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  StudyOptions o = options(path, "run");
+  std::vector<RecordingRequest> asked;
+  StudyHooks hooks;
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&,
+                             const std::function<void(double)>& on_time) {
+    asked.push_back(q);
+    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
+    in.seed = q.study_seed;
+    in.sumo.seed = q.traffic_seed;
+    record_traffic(in, {}, q.scenario_path, q.recording, on_time);
+    return RecordingOutcome{};
+  };
+  const std::atomic<bool> stop{false};
+  const StudyOutcome r = run_study(s, o, hooks, stop);
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(asked[0].traffic_seed, s.traffic.seed);
+  EXPECT_EQ(asked[1].traffic_seed, s.traffic.seed + 1);
+  EXPECT_EQ(asked[0].study_seed, 7u);
+  EXPECT_EQ(asked[0].scenario_path, path);
+  EXPECT_EQ(fs::path(asked[0].recording).parent_path(), fs::path(partial_folder(o.out)) / "traffic");
+  EXPECT_EQ(r.units_stored, 3u);  // 3 runs x 1 vehicle
+  EXPECT_EQ(r.summary["runs"], 3);
+}
+
+TEST_F(StudyTest, AFailedTrafficBecomesFailedUnitsAndAWarning) {
+  const std::string path = write_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const StudyOptions o = options(path, "run");
+  std::vector<std::string> warnings;
+  StudyHooks hooks;
+  hooks.warning = [&](const std::string& w) { warnings.push_back(w); };
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
+    if (q.traffic_seed == s.traffic.seed + 1) return RecordingOutcome{false, false, "SUMO was killed by signal 6"};
+    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
+    in.seed = q.study_seed;
+    in.sumo.seed = q.traffic_seed;
+    record_traffic(in, {}, q.scenario_path, q.recording);
+    return RecordingOutcome{};
+  };
+  const std::atomic<bool> stop{false};
+  const StudyOutcome r = run_study(s, o, hooks, stop);
+  ASSERT_EQ(r.summary["failed_units"].size(), 1u);
+  EXPECT_EQ(r.summary["failed_units"][0]["run"], 1);
+  EXPECT_EQ(r.summary["failed_units"][0]["reason"], "SUMO was killed by signal 6");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "traffic seed " + std::to_string(s.traffic.seed + 1) + " failed: SUMO was killed by signal 6");
+}
+
+TEST_F(StudyTest, BadInputFromTheRecorderLeavesNothingBehind) {
+  const std::string path = write_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const StudyOptions o = options(path, "run");
+  StudyHooks hooks;
+  hooks.record_traffic = [](const RecordingRequest&, const std::atomic<bool>&, const std::function<void(double)>&) {
+    return RecordingOutcome{false, true, "routes.xml:3: bad departSpeed"};
+  };
+  const std::atomic<bool> stop{false};
+  try {
+    run_study(s, o, hooks, stop);
+    FAIL() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad departSpeed"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(partial_folder(o.out)));
+  EXPECT_FALSE(fs::exists(o.out));
+}
+
+TEST_F(StudyTest, AnotherStudysWorkFolderIsRefusedAndLeftUntouched) {
+  const std::string path = write_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const StudyOptions o = options(path, "run");
+  claim_work_folder(partial_folder(o.out), StudyIdentity{"0123456789abcdef", 0, 1});
+  const std::string marker = (fs::path(partial_folder(o.out)) / "traffic" / "keep.me").string();
+  std::ofstream(marker) << "x";
+  const std::atomic<bool> stop{false};
+  EXPECT_THROW(run_study(s, o, {}, stop), ConfigError);
+  EXPECT_TRUE(fs::is_regular_file(marker));
+  EXPECT_FALSE(fs::exists(o.out));
+}
+
+TEST_F(StudyTest, AnInterruptedStudyKeepsItsUnitsAndResumesToTheSameFiles) {
+  const std::string path = write_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> never{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
+
+  // Stopped during the second traffic's recording: the first traffic's unit is stored.
+  const StudyOptions o = options(path, "resumed");
+  std::atomic<bool> stop{false};
+  StudyHooks hooks;
+  hooks.progress = [&](double position_s, std::size_t) {
+    if (position_s > 2.0 * s.duration_s + 10.0) stop.store(true);
+  };
+  const StudyOutcome first = run_study(s, o, hooks, stop);
+  ASSERT_TRUE(first.interrupted);
+  EXPECT_EQ(first.units_stored, 1u);
+  EXPECT_TRUE(fs::is_regular_file(fs::path(partial_folder(o.out)) / "work.sqlite"));
+  EXPECT_FALSE(fs::exists(o.out));
+
+  const StudyOutcome second = run_study(s, o, {}, never);
+  EXPECT_FALSE(second.interrupted);
+  EXPECT_EQ(second.units_resumed, 1u);
+  EXPECT_EQ(second.units_stored, 2u);
+  for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
+    EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
+  }
+}
+
+TEST(WorkUnits, ShardsPartitionTheUnitsAndAgreeOnFileStems) {
+  scenarios::MonteCarloSettings mc;
+  mc.runs = 5;
+  mc.traffic_seeds = 2;
+  EXPECT_EQ(runs_of_traffic(mc, 0), (std::vector<int>{0, 2, 4}));
+  EXPECT_EQ(runs_of_traffic(mc, 1), (std::vector<int>{1, 3}));
+  const std::vector<std::string> vehicles = {"a", "b/c", "b_c", "d"};
+  std::map<std::pair<int, std::int64_t>, std::string> seen;  // (run, order) -> stem
+  for (int shard = 0; shard < 3; ++shard) {
+    std::map<int, std::set<std::string>> stems;
+    UnitPlanner planner(mc.runs, ShardChoice{shard, 3}, true, stems);
+    for (int g = 0; g < 2; ++g) {
+      for (std::size_t p = 0; p < vehicles.size(); ++p) {
+        for (const UnitKey& k :
+             planner.units_of(vehicles[p], static_cast<std::int64_t>(p), runs_of_traffic(mc, g), static_cast<unsigned>(100 + g), {})) {
+          EXPECT_EQ(k.order, unit_order(k.run, static_cast<std::int64_t>(p)));
+          EXPECT_EQ((static_cast<std::int64_t>(p) * mc.runs + k.run) % 3, shard);
+          EXPECT_TRUE(seen.emplace(std::make_pair(k.run, k.order), k.stem).second) << "unit in two shards";
+        }
+      }
+    }
+  }
+  // Every (run, track) unit exactly once over the shards, with the same stem any shard would give.
+  EXPECT_EQ(seen.size(), static_cast<std::size_t>(mc.runs) * vehicles.size());
+  EXPECT_EQ(seen.at({2, unit_order(2, 1)}), "r2_b_c");
+  EXPECT_EQ(seen.at({2, unit_order(2, 2)}), "r2_b_c~2");
+}
+
+TEST(WorkUnits, StoredUnitsAreNotPlannedAgain) {
+  std::map<int, std::set<std::string>> stems;
+  UnitPlanner planner(2, ShardChoice{0, 1}, false, stems);
+  const std::vector<UnitKey> keys = planner.units_of("veh", 0, {0, 1}, 5, {{1, "veh"}});
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys[0].run, 0);
+  EXPECT_EQ(keys[0].stem, "");
+}
+
+TEST(WorkFolder, PartialFolderDropsTrailingSlashesAndFingerprintIsStable) {
+  EXPECT_EQ(partial_folder("out/run//"), "out/run.partial");
+  // FNV-1a of the empty string and of "a" (the published test vectors).
+  EXPECT_EQ(fingerprint_of(""), "cbf29ce484222325");
+  EXPECT_EQ(fingerprint_of("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace
+}  // namespace sumonav::study
