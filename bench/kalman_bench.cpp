@@ -6,6 +6,7 @@
 
 #include "sumonav/core/rng.hpp"
 #include "sumonav/nav/kalman.hpp"
+#include "sumonav/nav/kalman_discretisation_expm.hpp"
 
 namespace {
 

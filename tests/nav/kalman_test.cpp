@@ -28,6 +28,7 @@ inline int eigen_assert_failures = 0;
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/rng.hpp"
 #include "sumonav/nav/kalman.hpp"
+#include "sumonav/nav/kalman_discretisation_expm.hpp"
 
 namespace kf_test {
 inline std::size_t new_calls = 0;
