@@ -31,7 +31,16 @@ sumonav_test(nav_pci_tests
 target_include_directories(nav_pci_tests PRIVATE "${PROJECT_SOURCE_DIR}/nav/src/pci")
 sumonav_test(nav_riss_tests SOURCES nav/riss_test.cpp DEPS sumonav::nav)
 
-sumonav_test(nav_kf_tests SOURCES nav/kalman_test.cpp DEPS sumonav::nav)
+# One file per topic: together, the fixed-size Eigen kernels these instantiate (Van Loan at four
+# sizes, long-double eigensolvers, Eigen's assertions on for the allocation counter) took one
+# translation unit over two minutes to compile.
+sumonav_test(nav_kf_tests
+  SOURCES
+    nav/kalman_steady_state_test.cpp nav/kalman_joseph_spd_test.cpp
+    nav/kalman_joseph_ill_conditioned_test.cpp nav/kalman_van_loan_test.cpp
+    nav/kalman_discretisation_error_test.cpp nav/kalman_consistency_test.cpp
+    nav/kalman_gating_test.cpp nav/kalman_guards_test.cpp nav/kalman_allocation_test.cpp
+  DEPS sumonav::nav)
 sumonav_test(nav_lc_tests SOURCES nav/lc2d_test.cpp DEPS sumonav::nav)
 sumonav_test(nav_tc_tests SOURCES nav/tc3d_test.cpp DEPS sumonav::nav)
 
