@@ -23,12 +23,9 @@ find_package(GeographicLib REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(cxxopts 3 REQUIRED)
 
-if(NOT TARGET GeographicLib::GeographicLib)
-  add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
-  set_target_properties(GeographicLib::GeographicLib PROPERTIES
-    IMPORTED_LOCATION "${GeographicLib_LIBRARIES}"
-    INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
-endif()
+# Debian's FindGeographicLib.cmake defines no target: the helper makes one (shared with the
+# installed package config).
+include(sumonavGeographicLib)
 
 # Module order follows the dependency table of DESIGN.md: no target links "up".
 add_subdirectory(core)
@@ -39,6 +36,10 @@ add_subdirectory(results)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(apps)
+
+# cmake --install: the module libraries, their headers, the CLI and lib/cmake/sumonav
+# (find_package(sumonav); docs/architecture.md "Using the libraries from your own code").
+sumonav_install_package()
 
 if(SUMONAV_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,7 @@ add_executable(sumonav src/main.cpp src/cli_support.cpp src/cmd_pci.cpp src/cmd_
 target_link_libraries(sumonav PRIVATE sumonav::core sumonav::nav sumonav::maps sumonav::sim sumonav::scenarios sumonav::results
   cxxopts::cxxopts nlohmann_json::nlohmann_json)
 sumonav_warnings(sumonav)
+install(TARGETS sumonav RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # Distributed studies (sumonav run --mpi, docs/cluster.md): ON when an MPI is found.
 find_package(MPI QUIET COMPONENTS CXX)
