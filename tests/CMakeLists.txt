@@ -44,3 +44,11 @@ foreach(module maps sim scenarios sensors results)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The installed package from a user's side (tests/install/consumer_test.sh): cmake --install
+# into a prefix under the build tree, examples/lc_from_log built against it and run on a drive
+# the installed CLI simulates. ctest runs after the build, so every installed file exists.
+add_test(NAME install_consumer
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh" "${PROJECT_BINARY_DIR}"
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CXX_COMPILER}" "${CMAKE_GENERATOR}" "${CMAKE_INSTALL_LIBDIR}")
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
