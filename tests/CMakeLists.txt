@@ -49,6 +49,7 @@ sumonav_test(nav_tc_tests SOURCES nav/tc3d_test.cpp DEPS sumonav::nav)
 
 sumonav_test(cli_tests SOURCES apps/cli_test.cpp DEPS sumonav::nav)
 add_dependencies(cli_tests sumonav)
+target_compile_definitions(cli_tests PRIVATE SUMONAV_PROJECT_VERSION="${PROJECT_VERSION}")
 
 # Suites of the other modules live in their own folders, each with its own CMakeLists.txt.
 foreach(module maps sim scenarios sensors results study)

@@ -24,13 +24,13 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/version.hpp"
 #include "sumonav/results/regression.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 
 namespace sumonav::cli {
 namespace {
 
-constexpr const char* kVersion = "sumonav 0.1.0";
 
 // A folder under the system's temporary directory, removed with everything in it on scope exit.
 class TemporaryFolder {
@@ -134,14 +134,20 @@ void print_table(const results::Comparison& c, bool all) {
   }
 }
 
-}  // namespace
+// What the command line asks for.
+struct RegressOptions {
+  std::string input;
+  std::string baseline_path;
+  results::Tolerance tolerance;
+  bool update = false;
+  bool verbose = false;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> out;
+  // --seed, --threads and --runs as given, for `sumonav run` to check and use.
+  std::vector<std::string> run_args;
+};
 
-int run_regress(const std::vector<std::string>& args) {
-  cxxopts::Options o("sumonav regress",
-                     "Run a scenario and compare its per-outage metrics (RMS, max and end 2D error, samples; "
-                     "per-scheme averages) with a baseline file. A value passes when |current - baseline| <= "
-                     "atol + rtol |baseline|; samples and outage counts must be equal; null equals only null. "
-                     "Exit 0 within tolerance, 1 outside it or with missing or extra metrics, 2 bad input.");
+void add_regress_options(cxxopts::Options& o) {
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("baseline", "baseline file (.json, docs/regress.md)", cxxopts::value<std::string>())
@@ -157,95 +163,139 @@ int run_regress(const std::vector<std::string>& args) {
     ("h,help", "show this help");
   o.parse_positional({"input"});
   o.positional_help("SCENARIO --baseline FILE.json");
+}
+
+RegressOptions regress_options(const cxxopts::ParseResult& a, const std::string& cmd) {
+  RegressOptions r;
+  r.input = required(a, "input", cmd);
+  r.baseline_path = required(a, "baseline", cmd);
+  r.tolerance.rtol = double_in_range(a, "rtol", 0.0, 1e9);
+  r.tolerance.atol = double_in_range(a, "atol", 0.0, 1e9);
+  r.update = a.count("update") > 0;
+  r.verbose = a.count("verbose") > 0;
+  if (a.count("seed")) r.seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
+  if (a.count("out")) r.out = a["out"].as<std::string>();
+  for (const char* pass : {"seed", "threads", "runs"}) {
+    if (a.count(pass)) {
+      r.run_args.push_back(std::string("--") + pass);
+      r.run_args.push_back(a[pass].as<std::string>());
+    }
+  }
+  return r;
+}
+
+// The baseline (empty with --update) and the scenario, checked against each other.
+struct RegressInputs {
+  results::Baseline baseline;
+  scenarios::Scenario s;
+  std::uint64_t run_seed = 0;
+};
+
+// Everything that can be checked before the run is: a bad baseline never costs a run.
+RegressInputs read_inputs(const RegressOptions& r) {
+  RegressInputs in;
+  if (r.update) {
+    check_writable_target(r.baseline_path, "--baseline");
+  } else {
+    in.baseline = results::read_baseline(r.baseline_path);
+  }
+  in.s = scenarios::load_scenario(r.input);
+  if (!in.s.outputs.sqlite) {
+    throw ConfigError(r.input, "outputs.sqlite is false, but regress reads the run's results.sqlite");
+  }
+  in.run_seed = r.seed ? *r.seed : in.s.seed;
+  if (!r.update) {
+    if (in.baseline.scenario != in.s.name) {
+      throw ConfigError(r.baseline_path, "a baseline of scenario '" + in.baseline.scenario + "', not of '" +
+                                             in.s.name + "' (" + r.input + ")");
+    }
+    if (in.baseline.seed != in.run_seed) {
+      throw ConfigError(r.baseline_path, "made with seed " + std::to_string(in.baseline.seed) +
+                                             ", but this run uses seed " + std::to_string(in.run_seed) +
+                                             " (pass --seed " + std::to_string(in.baseline.seed) + ", or --update)");
+    }
+  }
+  if (r.out) check_writable_folder(*r.out, "--out");
+  return in;
+}
+
+// `sumonav run` into `out`; its exit code.
+int run_scenario(const RegressOptions& r, const std::string& out) {
+  std::vector<std::string> run_args = {"sumonav run", r.input, "--out", out, "--quiet"};
+  run_args.insert(run_args.end(), r.run_args.begin(), r.run_args.end());
+  std::optional<SilencedStdout> silence;
+  if (!r.verbose) silence.emplace();
+  return run_run(run_args);
+}
+
+// The run's metrics in the baseline's form.
+results::Baseline run_metrics(const RegressInputs& in, const std::string& out) {
+  const std::string sqlite = (std::filesystem::path(out) / "results.sqlite").string();
+  try {
+    return results::make_baseline(in.s.name, in.run_seed, kProgramVersion, results::read_outage_metrics(sqlite));
+  } catch (const DataError& e) {
+    // The run's own output is unusable: a runtime failure (exit 1), not bad input.
+    throw Error(std::string("the run's results: ") + e.what());
+  }
+}
+
+void write_baseline(const RegressOptions& r, const RegressInputs& in, const results::Baseline& current) {
+  write_file_atomically(r.baseline_path, results::baseline_json(current));
+  std::cout << "wrote " << r.baseline_path << ": " << current.metrics.size() << " metrics and "
+            << current.averages.size() << " scheme averages of scenario " << in.s.name << " (seed " << in.run_seed
+            << ")\n";
+}
+
+// The table (when asked for or failed) and the summary line; the exit code.
+int report_comparison(const RegressOptions& r, const RegressInputs& in, const results::Baseline& current) {
+  const results::Comparison c = results::compare_baselines(in.baseline, current, r.tolerance);
+  if (r.verbose || !c.passed()) print_table(c, r.verbose);
+  char tol[80];
+  std::snprintf(tol, sizeof tol, "rtol %g, atol %g", r.tolerance.rtol, r.tolerance.atol);
+  if (c.passed()) {
+    std::cout << in.s.name << ": " << c.compared << " values within tolerance (" << tol << ") of " << r.baseline_path
+              << ": ok\n";
+    return 0;
+  }
+  std::cout << in.s.name << ": " << c.differing << " of " << c.compared << " values outside tolerance (" << tol
+            << "), " << c.missing << " missing and " << c.extra << " extra keys against " << r.baseline_path
+            << ": FAILED\n";
+  return 1;
+}
+
+}  // namespace
+
+int run_regress(const std::vector<std::string>& args) {
+  cxxopts::Options o("sumonav regress",
+                     "Run a scenario and compare its per-outage metrics (RMS, max and end 2D error, samples; "
+                     "per-scheme averages) with a baseline file. A value passes when |current - baseline| <= "
+                     "atol + rtol |baseline|; samples and outage counts must be equal; null equals only null. "
+                     "Exit 0 within tolerance, 1 outside it or with missing or extra metrics, 2 bad input.");
+  add_regress_options(o);
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
     return 0;
   }
   const std::string cmd = "sumonav regress";
-  const std::string input = required(a, "input", cmd);
-  const std::string baseline_path = required(a, "baseline", cmd);
-  results::Tolerance tolerance;
-  tolerance.rtol = double_in_range(a, "rtol", 0.0, 1e9);
-  tolerance.atol = double_in_range(a, "atol", 0.0, 1e9);
-  const bool update = a.count("update") > 0;
-  const bool verbose = a.count("verbose") > 0;
-  std::optional<std::uint64_t> seed;
-  if (a.count("seed")) seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
-
-  // Everything that can be checked before the run is: a bad baseline never costs a run.
-  results::Baseline baseline;
-  if (update) {
-    check_writable_target(baseline_path, "--baseline");
-  } else {
-    baseline = results::read_baseline(baseline_path);
-  }
-  const scenarios::Scenario s = scenarios::load_scenario(input);
-  if (!s.outputs.sqlite) {
-    throw ConfigError(input, "outputs.sqlite is false, but regress reads the run's results.sqlite");
-  }
-  const std::uint64_t run_seed = seed ? *seed : s.seed;
-  if (!update) {
-    if (baseline.scenario != s.name) {
-      throw ConfigError(baseline_path, "a baseline of scenario '" + baseline.scenario + "', not of '" + s.name +
-                                           "' (" + input + ")");
-    }
-    if (baseline.seed != run_seed) {
-      throw ConfigError(baseline_path, "made with seed " + std::to_string(baseline.seed) + ", but this run uses seed " +
-                                           std::to_string(run_seed) + " (pass --seed " +
-                                           std::to_string(baseline.seed) + ", or --update)");
-    }
-  }
-  if (a.count("out")) check_writable_folder(a["out"].as<std::string>(), "--out");
+  const RegressOptions r = regress_options(a, cmd);
+  const RegressInputs in = read_inputs(r);
 
   std::optional<TemporaryFolder> temporary;
   std::string out;
-  if (a.count("out")) {
-    out = a["out"].as<std::string>();
+  if (r.out) {
+    out = *r.out;
   } else {
     temporary.emplace();
     out = (std::filesystem::path(temporary->path()) / "run").string();
   }
-  std::vector<std::string> run_args = {"sumonav run", input, "--out", out, "--quiet"};
-  for (const char* pass : {"seed", "threads", "runs"}) {
-    if (a.count(pass)) {
-      run_args.push_back(std::string("--") + pass);
-      run_args.push_back(a[pass].as<std::string>());
-    }
-  }
-  {
-    std::optional<SilencedStdout> silence;
-    if (!verbose) silence.emplace();
-    if (const int code = run_run(run_args); code != 0) return code;
-  }
-  const std::string sqlite = (std::filesystem::path(out) / "results.sqlite").string();
-  results::Baseline current;
-  try {
-    current = results::make_baseline(s.name, run_seed, kVersion, results::read_outage_metrics(sqlite));
-  } catch (const DataError& e) {
-    // The run's own output is unusable: a runtime failure (exit 1), not bad input.
-    throw Error(std::string("the run's results: ") + e.what());
-  }
-
-  if (update) {
-    write_file_atomically(baseline_path, results::baseline_json(current));
-    std::cout << "wrote " << baseline_path << ": " << current.metrics.size() << " metrics and "
-              << current.averages.size() << " scheme averages of scenario " << s.name << " (seed " << run_seed
-              << ")\n";
+  if (const int code = run_scenario(r, out); code != 0) return code;
+  const results::Baseline current = run_metrics(in, out);
+  if (r.update) {
+    write_baseline(r, in, current);
     return 0;
   }
-  const results::Comparison c = results::compare_baselines(baseline, current, tolerance);
-  if (verbose || !c.passed()) print_table(c, verbose);
-  char tol[80];
-  std::snprintf(tol, sizeof tol, "rtol %g, atol %g", tolerance.rtol, tolerance.atol);
-  if (c.passed()) {
-    std::cout << s.name << ": " << c.compared << " values within tolerance (" << tol << ") of " << baseline_path
-              << ": ok\n";
-    return 0;
-  }
-  std::cout << s.name << ": " << c.differing << " of " << c.compared << " values outside tolerance (" << tol << "), "
-            << c.missing << " missing and " << c.extra << " extra keys against " << baseline_path << ": FAILED\n";
-  return 1;
+  return report_comparison(r, in, current);
 }
 
 }  // namespace sumonav::cli

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "traffic_worker.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/version.hpp"
 
 namespace {
 
@@ -47,7 +48,7 @@ int dispatch(const std::vector<std::string>& args) {
     return 0;
   }
   if (cmd == "--version") {
-    std::cout << "sumonav 0.1.0\n";
+    std::cout << sumonav::kProgramVersion << "\n";
     return 0;
   }
   std::vector<std::string> rest(args.begin() + 1, args.end());

@@ -24,6 +24,13 @@ using test::CommandResult;
 
 CommandResult run(const std::string& args) { return test::sumonav(args); }
 
+// --version is project(VERSION) of the top-level CMakeLists.txt, handed to this test by CMake.
+TEST(CliVersion, IsTheProjectVersion) {
+  const CommandResult r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.output, std::string("sumonav ") + SUMONAV_PROJECT_VERSION + "\n");
+}
+
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
