@@ -1,9 +1,9 @@
 #include "summary_tables.hpp"
 
-#include <cctype>
 #include <cstdio>
 #include <string>
 
+#include "sumonav/results/outage_statistics.hpp"
 #include "sumonav/results/run_results.hpp"
 
 namespace sumonav::cli {
@@ -22,11 +22,7 @@ std::string interval(const nlohmann::json& stats) {
   return " [" + num(stats["ci95"][0]) + ", " + num(stats["ci95"][1]) + "]";
 }
 
-std::string label(const std::string& id) {
-  std::string out = id;
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string label(const std::string& id) { return results::method_label(id); }
 
 std::string baseline() { return label(std::string(results::kBaselineMethod)); }
 

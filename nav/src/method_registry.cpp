@@ -6,17 +6,6 @@ namespace sumonav::nav {
 
 std::string_view scheme_id(Scheme s) noexcept { return s == Scheme::lc2d ? "lc2d" : "tc3d"; }
 
-bool is_method_id(std::string_view id) noexcept {
-  if (id.empty() || id.front() == '-' || id.back() == '-') return false;
-  char previous = '\0';
-  for (const char c : id) {
-    const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
-    if (!word && !(c == '-' && previous != '-')) return false;
-    previous = c;
-  }
-  return true;
-}
-
 namespace {
 
 // The sessions keep no update records (the per-outage scores are what a study keeps); the

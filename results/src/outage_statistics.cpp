@@ -12,10 +12,6 @@ namespace {
 
 // Words a method id cannot be: "truth" names the truth tracks, and the others are keys that
 // summary.json puts beside the per-method keys in one object.
-constexpr std::array<std::string_view, 6> kReservedIds = {"truth", "id", "run", "runs", "vehicle", "outages"};
-
-bool is_word_char(char c) noexcept { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'); }
-
 std::string outage_place(const OutageResult& o) {
   return "outage " + std::to_string(o.id) + " of vehicle '" + o.vehicle + "' (scheme '" + o.scheme + "')";
 }
@@ -44,23 +40,6 @@ void check_outage_methods(const OutageResult& o, const std::vector<std::string>&
 }
 
 }  // namespace
-
-bool is_method_id(std::string_view id) noexcept {
-  if (id.empty() || id.front() == '-' || id.back() == '-') return false;
-  if (std::find(kReservedIds.begin(), kReservedIds.end(), id) != kReservedIds.end()) return false;
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    if (id[i] == '-' ? id[i - 1] == '-' : !is_word_char(id[i])) return false;
-  }
-  return true;
-}
-
-std::string method_label(std::string_view id) {
-  std::string label(id);
-  for (char& c : label) {
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-  }
-  return label;
-}
 
 std::vector<std::string> methods_run(const RunResults& run) {
   if (run.methods.empty()) throw DataError("RunResults.methods", "no method is listed");

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sumonav/core/method_id.hpp"
 #include "sumonav/core/types.hpp"
 #include "sumonav/nav/lc2d_kf_pci.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
@@ -79,7 +80,7 @@ class MethodRegistry {
   static void add(MethodRow row);
 };
 
-/// Whether `id` is a well-formed method id: [a-z0-9]+ words joined by single '-'.
-bool is_method_id(std::string_view id) noexcept;
+/// Whether `id` is a well-formed method id (core/method_id.hpp).
+using sumonav::is_method_id;
 
 }  // namespace sumonav::nav

@@ -17,17 +17,14 @@
 #include <string_view>
 #include <vector>
 
+#include "sumonav/core/method_id.hpp"
 #include "sumonav/results/run_results.hpp"
 
 namespace sumonav::results {
 
-/// True when `id` is a method id: one or more words of [a-z0-9] joined by single '-'
-/// ("kf", "kf-pci"), other than the reserved "truth" (the truth tracks) and "id", "run",
-/// "runs", "vehicle", "outages" (keys of summary.json objects that hold per-method keys).
-bool is_method_id(std::string_view id) noexcept;
-
-/// The method's name for people: its id in upper case ("KF", "KF-PCI").
-std::string method_label(std::string_view id);
+/// The method id spelling and label (core/method_id.hpp), here too for the readers of results.
+using sumonav::is_method_id;
+using sumonav::method_label;
 
 /// RunResults::methods, checked. Throws DataError naming the id when one is not a method id
 /// (is_method_id()) or is listed twice, and when none is listed.
