@@ -12,6 +12,7 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 #include "sumonav/maps/canyon_generator.hpp"
 
 namespace sumonav::maps {
@@ -59,8 +60,7 @@ std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
   const auto long_route = static_cast<std::size_t>(
       std::min(static_cast<double>(kMaxRouteEdges), std::ceil(drive_m / g.street_pitch_m) + 1.0));
   for (int k = 0; k < c.equipped_vehicles; ++k) {
-    RngStream rng =
-        RngStream::derive(c.seed, 0, static_cast<std::uint64_t>(k), "canyon-equipped-route");
+    RngStream rng = seeds::canyon_equipped_route(c.seed, static_cast<std::uint64_t>(k));
     Draft d{k * spacing_ds, {}};
     d.v.id = "equipped_" + std::to_string(k);
     d.v.kind = VehicleKind::equipped;
@@ -70,8 +70,7 @@ std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
   const auto max_trip =
       static_cast<std::uint64_t>(c.blocks_east + c.blocks_north + 1);  // 2 .. N + M + 2 edges
   for (int k = 0; k < c.background_vehicles; ++k) {
-    RngStream rng =
-        RngStream::derive(c.seed, 0, static_cast<std::uint64_t>(k), "canyon-background-trip");
+    RngStream rng = seeds::canyon_background_trip(c.seed, static_cast<std::uint64_t>(k));
     Draft d{static_cast<std::int64_t>(rng.uniform_index(static_cast<std::uint64_t>(duration_ds) + 1)),
             {}};
     d.v.id = "background_" + std::to_string(k);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sumonav/core/rng.hpp"
+#include "sumonav/core/seed_tree.hpp"
 
 namespace sumonav::maps {
 namespace {
@@ -88,7 +89,7 @@ std::vector<std::array<double, 2>> lot_spans(double face_lo, double face_hi, int
 
 void build_buildings(CanyonLayout& g) {
   const CanyonConfig& c = g.config;
-  RngStream rng = RngStream::derive(c.seed, 0, 0, "canyon-buildings");
+  RngStream rng = seeds::canyon_buildings(c.seed);
   const int k = lots_per_side(c);
   const double half_w = 0.5 * c.street_width_m;
   g.buildings.reserve(static_cast<std::size_t>(c.blocks_east * c.blocks_north * k * k));

@@ -9,7 +9,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <string>
+#include <vector>
 
+#include "sumonav/core/file_io.hpp"
 #include "sumonav/core/seed_tree.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 #include "sumonav/sim/truth_builder.hpp"
@@ -24,6 +27,28 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+
+// The tree is the only place a library derives a stream: a derivation elsewhere would be a
+// stream the tree does not list (tests and benchmarks make their own).
+TEST(SeedTree, NoLibraryOrCommandDerivesAStreamOfItsOwn) {
+  const fs::path root = SUMONAV_SOURCE_DIR;
+  std::vector<std::string> offenders;
+  for (const char* module : {"core", "maps", "nav", "sensors", "results", "sim", "scenarios", "study", "apps"}) {
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(root / module)) {
+      if (!e.is_regular_file()) continue;
+      const std::string ext = e.path().extension().string();
+      if (ext != ".cpp" && ext != ".hpp") continue;
+      const std::string rel = fs::relative(e.path(), root).string();
+      if (rel == "core/include/sumonav/core/seed_tree.hpp" || rel == "core/include/sumonav/core/rng.hpp" ||
+          rel == "core/src/rng.cpp") {
+        continue;
+      }
+      const std::string text = read_file(e.path().string());
+      if (text.find("RngStream::derive(") != std::string::npos) offenders.push_back(rel);
+    }
+  }
+  EXPECT_TRUE(offenders.empty()) << offenders.front();
+}
 
 TEST(SeedTree, EveryStreamIsListedOnceAndDrawsItsOwnNumbers) {
   std::set<std::string_view> names;

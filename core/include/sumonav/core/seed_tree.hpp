@@ -16,6 +16,11 @@
 //      +- "outage-selection" the seed ranking satellites for a random outage selection
 //         +- rank (source, PRN) the rank of one satellite under one outage source
 //   +- "pci-demo-train-input", "pci-demo-validation-input"  the `sumonav demo` inputs
+//
+//   map seed (`sumonav map generate`, a canyon map's own seed)
+//   +- "canyon-buildings"                 the generated buildings' heights and gaps
+//   +- "canyon-equipped-route" (vehicle k) the k-th equipped vehicle's random walk
+//   +- "canyon-background-trip" (trip k)  the k-th background trip
 
 #include <array>
 #include <cstdint>
@@ -31,6 +36,7 @@ enum class StreamLevel {
   vehicle,      ///< study seed and vehicle (the same in every run)
   run_vehicle,  ///< study seed, Monte Carlo run and vehicle
   satellite,    ///< below the sky's stream, per PRN
+  map,          ///< a generated map's own seed (and an index), not a study's
 };
 
 struct StreamName {
@@ -40,7 +46,7 @@ struct StreamName {
 };
 
 /// Every stream a run or a command draws from.
-inline constexpr std::array<StreamName, 9> kStreams = {{
+inline constexpr std::array<StreamName, 12> kStreams = {{
     {"gnss-space", StreamLevel::study, "sensors::SatelliteSky"},
     {"satellite", StreamLevel::satellite, "sensors::SatelliteSky (per PRN)"},
     {"equip", StreamLevel::vehicle, "sim::TrackCollector"},
@@ -50,6 +56,9 @@ inline constexpr std::array<StreamName, 9> kStreams = {{
     {"outage-selection", StreamLevel::run_vehicle, "sim::NavSession (random outage selection)"},
     {"pci-demo-train-input", StreamLevel::study, "sumonav demo"},
     {"pci-demo-validation-input", StreamLevel::study, "sumonav demo"},
+    {"canyon-buildings", StreamLevel::map, "maps::generate_canyon"},
+    {"canyon-equipped-route", StreamLevel::map, "maps canyon demand (equipped routes)"},
+    {"canyon-background-trip", StreamLevel::map, "maps canyon demand (background trips)"},
 }};
 
 /// The key of a vehicle in the tree: a stable hash of its SUMO id (the segments "#2", "#3" of a
@@ -92,6 +101,19 @@ inline std::uint64_t outage_rank(std::uint64_t ranking_seed, int source, int prn
 /// The `sumonav demo` input sequences.
 inline RngStream pci_demo(std::uint64_t seed, std::string_view component) noexcept {
   return RngStream::derive(seed, 0, 0, component);
+}
+
+/// A generated canyon map's buildings.
+inline RngStream canyon_buildings(std::uint64_t map_seed) noexcept {
+  return RngStream::derive(map_seed, 0, 0, "canyon-buildings");
+}
+/// The random walk of a generated map's `k`-th equipped vehicle.
+inline RngStream canyon_equipped_route(std::uint64_t map_seed, std::uint64_t k) noexcept {
+  return RngStream::derive(map_seed, 0, k, "canyon-equipped-route");
+}
+/// A generated map's `k`-th background trip.
+inline RngStream canyon_background_trip(std::uint64_t map_seed, std::uint64_t k) noexcept {
+  return RngStream::derive(map_seed, 0, k, "canyon-background-trip");
 }
 
 }  // namespace sumonav::seeds
