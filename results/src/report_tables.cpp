@@ -59,10 +59,12 @@ std::string durations_text(const json& list) {
   return s.empty() ? std::string("\u2014") : s;
 }
 
-// A titled group of header columns, one per label.
+// A titled group of header columns, one per label; with `alone`, one column under its title
+// spanning both header rows instead.
 struct ColumnGroup {
   std::string title;
   std::vector<std::string> columns;
+  bool alone = false;
 };
 
 // The two header rows of a table whose columns come in groups: `lead` single columns, then
@@ -71,6 +73,10 @@ std::string grouped_header(const std::vector<std::string>& lead, const std::vect
   std::string row1 = "<tr>", row2 = "<tr>";
   for (const std::string& l : lead) row1 += th(l, "rowspan=\"2\"");
   for (const ColumnGroup& g : groups) {
+    if (g.alone) {
+      row1 += th(g.title, "rowspan=\"2\"");
+      continue;
+    }
     if (g.columns.empty()) continue;
     row1 += th(g.title, "colspan=\"" + std::to_string(g.columns.size()) + "\"");
     for (const std::string& c : g.columns) row2 += th(c);
@@ -83,7 +89,9 @@ std::string method_header(const std::vector<std::string>& lead, const std::vecto
                           const std::vector<std::string>& methods) {
   std::vector<ColumnGroup> groups;
   for (const std::string& t : titles) groups.push_back({t, labels(methods)});
-  groups.push_back({"Improvement (%)", labels(improved(methods))});
+  // One compared method (KF-PCI against KF) needs no label under the improvement.
+  const std::vector<std::string> compared = improved(methods);
+  groups.push_back({"Improvement (%)", labels(compared), compared.size() == 1});
   return grouped_header(lead, groups);
 }
 
@@ -265,8 +273,12 @@ std::string monte_carlo_table(const json& monte_carlo, const std::vector<std::st
     groups.push_back({method_label(id) + ": RMS 2D error per outage (m)",
                       {"Mean", "95 % CI of the mean", "Median", "95th pct", "SD"}});
   }
-  for (const std::string& id : improved(methods)) {
-    groups.push_back({method_label(id) + ": improvement of the mean (%)", {"Value", "95 % CI (Fieller)"}});
+  const std::vector<std::string> compared = improved(methods);
+  for (const std::string& id : compared) {
+    // With one compared method the title needs no name.
+    const std::string title = compared.size() == 1 ? "Improvement of the mean (%)"
+                                                   : method_label(id) + ": improvement of the mean (%)";
+    groups.push_back({title, {"Value", "95 % CI (Fieller)"}});
   }
   std::string s = "<table class=\"data monte-carlo\">" + grouped_header({"Group", "Outages", "Scored"}, groups) +
                   "<tbody>";

@@ -381,6 +381,18 @@ std::string table(const std::string& page, const std::string& opening, std::size
   return page.substr(start, page.find("</table>", start) + 8 - start);
 }
 
+// KF and KF-PCI alone: one compared method, so the improvement columns carry no method name
+// (the layout of the reports written before methods were a list).
+TEST(ReportHtml, OneComparedMethodHasUnnamedImprovementColumns) {
+  const RunResults r = test::synthetic_results();
+  const std::string page = report(r, {true});
+  const std::string outages = table(page, "<table class=\"data outages\">");
+  EXPECT_NE(outages.find("<th rowspan=\"2\">Improvement (%)</th></tr><tr>"), std::string::npos) << outages;
+  EXPECT_EQ(outages.find("<th colspan=\"1\">"), std::string::npos) << outages;
+  const std::string mc = table(page, "<table class=\"data monte-carlo\">");
+  EXPECT_NE(mc.find("<th colspan=\"2\">Improvement of the mean (%)</th>"), std::string::npos) << mc;
+}
+
 TEST(ReportHtml, AThirdMethodHasItsColumnsAndCurves) {
   const RunResults r = test::synthetic_three_method_results();
   const std::string page = report(r, {true});
