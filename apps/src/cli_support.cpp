@@ -3,7 +3,9 @@
 #include <cctype>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <optional>
 
 namespace sumonav::cli {
 
@@ -72,11 +74,9 @@ std::vector<std::string> parse_name_list(const std::string& text, const std::str
 long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo,
                        long long hi) {
   const std::string text = r[name].as<std::string>();
-  long long v = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || ptr != text.data() + text.size()) {
-    throw ConfigError("--" + name, "expected an integer, got '" + text + "'");
-  }
+  const std::optional<long long> parsed = parse_integer(text);
+  if (!parsed) throw ConfigError("--" + name, "expected an integer, got '" + text + "'");
+  const long long v = *parsed;
   if (v < lo || v > hi) {
     throw ConfigError("--" + name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
                                        ", got " + text);
@@ -98,9 +98,9 @@ std::string utc_timestamp() {
 namespace sumonav::cli {
 double double_in_range(const cxxopts::ParseResult& r, const std::string& name, double lo, double hi) {
   const std::string text = r[name].as<std::string>();
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || ptr != text.data() + text.size() || !(v >= lo && v <= hi)) {
+  const std::optional<double> parsed = parse_finite_number(text);
+  const double v = parsed.value_or(std::nan(""));
+  if (!(v >= lo && v <= hi)) {
     throw ConfigError("--" + name, "expected a number in [" + format_number(lo) + ", " +
                                        format_number(hi) + "], got '" + text + "'");
   }

@@ -95,5 +95,29 @@ TEST(FormatNumber, RoundTripsExactly) {
   EXPECT_EQ(format_number(0.1), "0.1");
 }
 
+// RFC 4180: quote a field holding a comma, a quote or a line break, doubling its quotes.
+TEST(CsvQuoted, QuotesOnlyWhatNeedsIt) {
+  EXPECT_EQ(csv_quoted("edge_1"), "edge_1");
+  EXPECT_EQ(csv_quoted(""), "");
+  EXPECT_EQ(csv_quoted("a,b"), "\"a,b\"");
+  EXPECT_EQ(csv_quoted("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_quoted("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csv_quoted("cr\r"), "\"cr\r\"");
+}
+
+TEST(ParseNumber, WholeTextFiniteOnly) {
+  EXPECT_EQ(parse_finite_number("25"), 25.0);
+  EXPECT_EQ(parse_finite_number("-1.5e3"), -1500.0);
+  EXPECT_EQ(parse_finite_number("0.1"), 0.1);
+  for (const char* bad : {"", " 1", "1 ", "1x", "nan", "inf", "-inf", "1e999", "+1", "0x10", ","}) {
+    EXPECT_FALSE(parse_finite_number(bad).has_value()) << "'" << bad << "'";
+  }
+  EXPECT_EQ(parse_integer("-42"), -42);
+  EXPECT_EQ(parse_integer("9223372036854775807"), 9223372036854775807LL);
+  for (const char* bad : {"", "1.0", "9223372036854775808", "12a", " 3"}) {
+    EXPECT_FALSE(parse_integer(bad).has_value()) << "'" << bad << "'";
+  }
+}
+
 }  // namespace
 }  // namespace sumonav

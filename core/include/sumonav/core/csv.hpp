@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sumonav {
@@ -56,5 +58,15 @@ std::string format_number(double value);
 
 /// Splits one CSV line on commas and trims blanks and a trailing '\r' from every cell.
 std::vector<std::string> split_csv_line(const std::string& line);
+
+/// A CSV field as RFC 4180 writes it: unchanged, or in double quotes (quotes doubled) when it
+/// holds a comma, a double quote or a line break.
+std::string csv_quoted(const std::string& text);
+
+/// The number `text` spells in full (decimal or exponent form, as std::from_chars reads it; no
+/// blanks, no trailing characters), or nullopt, also for nan and inf.
+std::optional<double> parse_finite_number(std::string_view text);
+/// The integer `text` spells in full, or nullopt (also out of range).
+std::optional<long long> parse_integer(std::string_view text);
 
 }  // namespace sumonav
