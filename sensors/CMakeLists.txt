@@ -1,12 +1,12 @@
-# IMU, odometer and GNSS synthesis. The GNSS part starts with broadcast ephemerides (RINEX
-# navigation files, IS-GPS-200 orbit and clock); the rest arrives with the sensor issue.
+# The sensors: IMU and odometer error models, GNSS synthesis (broadcast ephemerides, the sky,
+# the receiver, fixes, RINEX and NMEA output), outage schedules and zones, the canyon survey.
 sumonav_module(sensors
   SOURCES src/gps_ephemeris.cpp src/rinex_nav.cpp src/atmosphere.cpp src/gnss_pvt.cpp
     src/gnss_config.cpp src/tracking_noise.cpp src/satellite_sky.cpp src/outage_schedule.cpp
     src/canyon_visibility.cpp src/gnss_fix.cpp src/gnss_receiver.cpp src/sensor_csv.cpp src/sensor_log_reader.cpp
     src/gps_calendar.cpp src/nominal_constellation.cpp src/yuma_almanac.cpp src/rinex_obs_writer.cpp
     src/rinex_nav_writer.cpp src/nmea_writer.cpp
-    src/canyon_survey.cpp
+    src/canyon_survey.cpp src/canyon_road_survey.cpp
     src/config_field.cpp src/imu_config.cpp src/bias_instability.cpp src/imu_model.cpp
     src/odometer_config.cpp src/odometer_model.cpp src/allan_deviation.cpp src/ziggurat_normal.cpp
   DEPS sumonav::core sumonav::maps)

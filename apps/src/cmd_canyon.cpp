@@ -4,12 +4,12 @@
 // (docs/canyon.md).
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -23,6 +23,8 @@
 #include "sumonav/maps/route_edges.hpp"
 #include "sumonav/results/canyon_report.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/results/canyon_files.hpp"
+#include "sumonav/sensors/canyon_road_survey.hpp"
 #include "sumonav/sensors/canyon_survey.hpp"
 #include "sumonav/sim/route_validation.hpp"
 #include "sumonav/study/scenario_world.hpp"
@@ -34,31 +36,10 @@ constexpr std::size_t kMaxEpochs = 3600;
 constexpr std::size_t kMaxSkyEpochs = 120;  // epochs drawn per sky plot
 constexpr std::size_t kWorstEdges = 10;
 
-struct Sample {
-  sensors::SurveyPoint point;
-  double length_m = 0.0;  // road length the sample stands for
-  Geodetic geo;
-  sensors::PointSurvey survey;
-};
-
 double parse_double(const std::string& text, const std::string& option) {
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || ptr != text.data() + text.size() || text.empty() || !std::isfinite(v)) {
-    throw ConfigError(option, "'" + text + "' is not a number");
-  }
-  return v;
-}
-
-// A CSV field, quoted when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
+  const std::optional<double> v = parse_finite_number(text);
+  if (!v) throw ConfigError(option, "'" + text + "' is not a number");
+  return *v;
 }
 
 // Sky epochs to survey: --time T (the epoch nearest T) or --span A:B (every epoch in [A, B],
@@ -101,29 +82,6 @@ std::vector<std::size_t> epochs_of(const cxxopts::ParseResult& a, const sensors:
   }
   out.push_back(best);
   return out;
-}
-
-// Samples at the middle of n equal pieces of a polyline, n = max(1, round(length / step)).
-void sample_shape(const maps::RoadShape& road, double step_m, std::vector<Sample>& out) {
-  std::vector<double> cumulative{0.0};
-  for (std::size_t i = 1; i < road.shape_m.size(); ++i) {
-    cumulative.push_back(cumulative.back() + (road.shape_m[i] - road.shape_m[i - 1]).norm());
-  }
-  const double length = cumulative.back();
-  if (!(length > 0.0)) return;
-  const auto n = static_cast<std::size_t>(std::max(1.0, std::round(length / step_m)));
-  std::size_t seg = 1;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double s = (static_cast<double>(k) + 0.5) * length / static_cast<double>(n);
-    while (seg + 1 < cumulative.size() && cumulative[seg] < s) ++seg;
-    const double piece = cumulative[seg] - cumulative[seg - 1];
-    const double f = piece > 0.0 ? (s - cumulative[seg - 1]) / piece : 0.0;
-    Sample x;
-    x.point.edge_id = road.edge_id;
-    x.point.xy_m = road.shape_m[seg - 1] + f * (road.shape_m[seg] - road.shape_m[seg - 1]);
-    x.length_m = length / static_cast<double>(n);
-    out.push_back(std::move(x));
-  }
 }
 
 // The edges to sample, in order, each once.
@@ -189,13 +147,8 @@ results::LatLonLine lat_lon(const std::vector<Eigen::Vector2d>& xy, const maps::
   return out;
 }
 
-}  // namespace
 
-int run_canyon(const std::vector<std::string>& args) {
-  cxxopts::Options o("sumonav canyon",
-                     "Survey a scenario's GNSS canyons: along every edge, a route or given edges, the satellites "
-                     "received (LOS, NLOS), blocked and cut by outage zones, PDOP, and where a loosely coupled fix "
-                     "and tightly coupled aiding are available; writes canyon.csv, canyon.json and canyon.html.");
+void add_canyon_options(cxxopts::Options& o) {
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("time", "one epoch at this scenario time [s] (default 0)", cxxopts::value<std::string>())
@@ -208,6 +161,191 @@ int run_canyon(const std::vector<std::string>& args) {
     ("h,help", "show this help");
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
+}
+
+// The scenario's world, the epochs and roads chosen on the command line, and the survey of them.
+struct CanyonRun {
+  scenarios::Scenario s;
+  study::ScenarioWorld world;
+  std::vector<std::size_t> epochs;
+  std::string epoch_note;
+  std::vector<maps::RoadShape> roads;
+  std::map<std::string, const maps::RoadShape*> by_id;
+  std::vector<std::string> edges;
+  std::string what;  // what was sampled, for the reader
+  double step_m = 0.0;
+  sensors::CanyonSurvey survey;
+  sensors::RoadSurvey road;
+
+  CanyonRun(scenarios::Scenario scenario, const cxxopts::ParseResult& a, double step)
+      : s(std::move(scenario)),
+        world(s, {}),
+        step_m(step),
+        survey(world.projection(), *world.suite(s).canyon, s.gnss.receiver, s.outage_zones) {
+    const sensors::SatelliteSky& sky = world.sky();
+    if (sky.epochs() == 0) throw DataError(s.source, "the scenario has no GNSS epoch");
+    epochs = epochs_of(a, sky, s.duration_s, epoch_note);
+    roads = maps::read_road_shapes(world.net_file());
+    for (const maps::RoadShape& r : roads) by_id.emplace(r.edge_id, &r);
+    edges = selected_edges(a, s, by_id, roads, what);
+    std::vector<const maps::RoadShape*> chosen;
+    for (const std::string& id : edges) chosen.push_back(by_id.at(id));
+    road = sensors::survey_roads(survey, world.projection(), sky, epochs, chosen, step_m, what);
+  }
+  std::string zone_name(int z) const {
+    return z >= 0 ? survey.zones()[static_cast<std::size_t>(z)].name : std::string();
+  }
+};
+
+std::vector<results::CanyonEdgeRow> worst_edge_rows(const CanyonRun& c) {
+  std::vector<results::CanyonEdgeRow> rows;
+  for (const sensors::RoadShare& e : sensors::worst_edges(c.road, kWorstEdges)) {
+    rows.push_back({e.edge_id, e.length_m, e.points, e.mean_received(), e.lc_fix_pct(), e.tc_aiding_pct()});
+  }
+  return rows;
+}
+
+std::vector<results::CanyonPointRow> point_rows(const CanyonRun& c) {
+  std::vector<results::CanyonPointRow> rows;
+  for (const sensors::RoadSample& x : c.road.samples) {
+    const sensors::PointSurvey& p = x.survey;
+    rows.push_back({x.point.edge_id, x.point.xy_m.x(), x.point.xy_m.y(), units::rad_to_deg(x.geo.lat_rad),
+                    units::rad_to_deg(x.geo.lon_rad), p.mean_los, p.mean_nlos, p.mean_blocked, p.mean_outage,
+                    p.mean_received, p.median_pdop, 100.0 * p.lc_fix_fraction, 100.0 * p.tc_aiding_fraction,
+                    p.inside_building, c.zone_name(p.zone)});
+  }
+  return rows;
+}
+
+results::CanyonSummary canyon_summary(const CanyonRun& c) {
+  const sensors::GnssConfig& rx = c.s.gnss.receiver;
+  results::CanyonSummary j;
+  j.scenario = c.s.name;
+  j.scenario_file = c.s.source;
+  j.sampled = c.what;
+  j.step_m = c.step_m;
+  j.epochs = c.epochs.size();
+  j.first_t_s = c.world.sky().epoch(c.epochs.front()).t_s;
+  j.last_t_s = c.world.sky().epoch(c.epochs.back()).t_s;
+  j.epoch_note = c.epoch_note;
+  j.receiver = {{"mask_deg", units::rad_to_deg(rx.mask_rad)},
+                {"antenna_height_m", rx.antenna_height_m},
+                {"nlos", rx.nlos == sensors::NlosMode::reflect ? "reflect" : "drop"},
+                {"max_reflection_distance_m", rx.max_reflection_distance_m},
+                {"max_pdop", rx.max_pdop}};
+  j.buildings = c.world.building_report();
+  j.points = c.road.samples.size();
+  j.edges = c.edges.size();
+  j.road_length_m = c.road.total.length_m;
+  j.lc_fix_share = c.road.total.lc_fix_share();
+  j.tc_aiding_share = c.road.total.tc_aiding_share();
+  j.mean_received = c.road.total.mean_received();
+  j.worst_edges = worst_edge_rows(c);
+  const std::vector<sensors::OutageZone>& zones = c.survey.zones();
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    int n = 0;
+    for (const sensors::RoadSample& x : c.road.samples) n += x.survey.zone == static_cast<int>(z) ? 1 : 0;
+    const bool counted = zones[z].visible != sensors::kNoVisibleLimit;
+    j.zones.push_back({zones[z].name, sensors::zone_rule_name(zones[z].rule),
+                       counted ? std::optional<int>(zones[z].visible) : std::nullopt, n});
+  }
+  return j;
+}
+
+results::CanyonZoneShape zone_shape(const CanyonRun& c, const sensors::OutageZone& z) {
+  const maps::NetProjection& projection = c.world.projection();
+  results::CanyonZoneShape shape;
+  shape.name = z.name;
+  shape.effect = z.rule == sensors::ZoneRule::visible ? std::to_string(z.visible) + " satellites"
+                                                       : sensors::zone_rule_name(z.rule);
+  if (z.rule == sensors::ZoneRule::jammer) shape.effect += " " + format_number(z.power_db) + " dB";
+  if (!z.polygon_m.empty()) shape.polygon = lat_lon(z.polygon_m, projection);
+  if (z.rule == sensors::ZoneRule::jammer && z.polygon_m.empty() && z.edges.empty() && z.position_m && z.radius_m) {
+    // A jammer bounded by its radius only: drawn as that circle.
+    std::vector<Eigen::Vector2d> circle;
+    for (int k = 0; k <= 48; ++k) {
+      const double angle_rad = 2.0 * units::kPi * k / 48.0;
+      circle.push_back(*z.position_m + *z.radius_m * Eigen::Vector2d(std::cos(angle_rad), std::sin(angle_rad)));
+    }
+    shape.polygon = lat_lon(circle, projection);
+  }
+  for (const std::string& e : z.edges) {
+    const auto it = c.by_id.find(e);
+    if (it != c.by_id.end()) shape.edges.push_back(lat_lon(it->second->shape_m, projection));
+  }
+  return shape;
+}
+
+// Sky plots at the worst, the best and two points in between, over at most kMaxSkyEpochs epochs.
+std::vector<results::CanyonSkyPlot> sky_plots(const CanyonRun& c) {
+  std::vector<std::size_t> sky_epochs;
+  const std::size_t sky_stride = (c.epochs.size() + kMaxSkyEpochs - 1) / kMaxSkyEpochs;
+  for (std::size_t i = 0; i < c.epochs.size(); i += sky_stride) sky_epochs.push_back(c.epochs[i]);
+  std::vector<results::CanyonSkyPlot> plots;
+  for (const auto& [idx, label] : sensors::sky_plot_samples(c.road)) {
+    const sensors::RoadSample& x = c.road.samples[idx];
+    results::CanyonSkyPlot plot;
+    char where[160];
+    std::snprintf(where, sizeof where, "%s: edge %s at %.5f, %.5f (LC fix %.0f %%, %.1f received)", label.c_str(),
+                  x.point.edge_id.c_str(), units::rad_to_deg(x.geo.lat_rad), units::rad_to_deg(x.geo.lon_rad),
+                  100.0 * x.survey.lc_fix_fraction, x.survey.mean_received);
+    plot.title = where;
+    for (const sensors::MaskSample& m : c.survey.obstruction_mask(c.survey.antenna(x.point), units::deg_to_rad(2.0))) {
+      plot.mask_deg.emplace_back(units::rad_to_deg(m.azimuth_rad), units::rad_to_deg(m.elevation_rad));
+    }
+    for (const std::size_t k : sky_epochs) {
+      for (const sensors::SurveySatellite& sat : c.survey.satellites(x.point, c.world.sky().epoch(k))) {
+        plot.satellites.push_back({sat.prn, units::rad_to_deg(sat.azimuth_rad), units::rad_to_deg(sat.elevation_rad),
+                                   sensors::to_string(sat.signal)});
+      }
+    }
+    plots.push_back(std::move(plot));
+  }
+  return plots;
+}
+
+results::CanyonReport canyon_report(const CanyonRun& c, const results::CanyonSummary& j) {
+  const maps::NetProjection& projection = c.world.projection();
+  const sensors::RoadShare& total = c.road.total;
+  results::CanyonReport report;
+  report.title = c.s.name;
+  report.facts = {{"scenario", c.s.source},
+                  {"sampled", c.what + ", every " + format_number(c.step_m) + " m: " + std::to_string(j.points) +
+                                  " points on " + std::to_string(j.edges) + " edges, " +
+                                  format_number(std::round(total.length_m)) + " m of road"},
+                  {"epochs", std::to_string(j.epochs) + " (t = " + format_number(j.first_t_s) + " .. " +
+                                 format_number(j.last_t_s) + " s)" + (c.epoch_note.empty() ? "" : "; " + c.epoch_note)},
+                  {"buildings", c.world.building_summary().empty() ? "none (open sky)" : c.world.building_summary()},
+                  {"road with an LC fix", pct_text(total.lc_fix_share())},
+                  {"road with TC aiding", pct_text(total.tc_aiding_share())},
+                  {"mean received satellites", format_number(std::round(100.0 * total.mean_received()) / 100.0)}};
+  for (const maps::RoadShape& r : c.roads) report.roads.push_back(lat_lon(r.shape_m, projection));
+  if (!c.s.buildings.empty() && c.s.gnss.canyon) {
+    maps::BuildingReadOptions options;
+    options.projection = &projection;
+    for (const maps::ExtrudedBuilding& b : maps::read_building_polygons(c.s.buildings, options).buildings) {
+      report.buildings.push_back(lat_lon(b.footprint_xy_m, projection));
+    }
+  }
+  for (const sensors::RoadSample& x : c.road.samples) {
+    report.points.push_back({units::rad_to_deg(x.geo.lat_rad), units::rad_to_deg(x.geo.lon_rad), x.point.edge_id,
+                             x.survey.mean_received, 100.0 * x.survey.lc_fix_fraction,
+                             100.0 * x.survey.tc_aiding_fraction});
+  }
+  for (const sensors::OutageZone& z : c.survey.zones()) report.zones.push_back(zone_shape(c, z));
+  report.skies = sky_plots(c);
+  report.worst_edges = j.worst_edges;
+  return report;
+}
+
+}  // namespace
+
+int run_canyon(const std::vector<std::string>& args) {
+  cxxopts::Options o("sumonav canyon",
+                     "Survey a scenario's GNSS canyons: along every edge, a route or given edges, the satellites "
+                     "received (LOS, NLOS), blocked and cut by outage zones, PDOP, and where a loosely coupled fix "
+                     "and tightly coupled aiding are available; writes canyon.csv, canyon.json and canyon.html.");
+  add_canyon_options(o);
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
@@ -221,223 +359,19 @@ int run_canyon(const std::vector<std::string>& args) {
   const double step_m = double_in_range(a, "step", 1.0, 1000.0);
   check_writable_folder(out, "--out");
 
-  const scenarios::Scenario s = scenarios::load_scenario(input);
-  const study::ScenarioWorld env(s, {});
-  const sim::SensorSuite suite = env.suite(s);
-  const maps::NetProjection& projection = env.projection();
-  const sensors::SatelliteSky& sky = env.sky();
-  if (sky.epochs() == 0) throw DataError(input, "the scenario has no GNSS epoch");
-  std::string epoch_note;
-  const std::vector<std::size_t> epochs = epochs_of(a, sky, s.duration_s, epoch_note);
-
-  const std::vector<maps::RoadShape> roads = maps::read_road_shapes(env.net_file());
-  std::map<std::string, const maps::RoadShape*> by_id;
-  for (const maps::RoadShape& r : roads) by_id.emplace(r.edge_id, &r);
-  std::string what;
-  const std::vector<std::string> edges = selected_edges(a, s, by_id, roads, what);
-
-  std::vector<Sample> samples;
-  for (const std::string& id : edges) sample_shape(*by_id.at(id), step_m, samples);
-  if (samples.empty()) throw DataError(what, "no road length to sample");
-
-  const sensors::CanyonSurvey survey(projection, *suite.canyon, s.gnss.receiver, s.outage_zones);
-  for (Sample& x : samples) {
-    x.geo = projection.to_geodetic(x.point.xy_m.x(), x.point.xy_m.y(), 0.0);
-    x.survey = survey.point(x.point, sky, epochs);
-  }
-
-  // Aggregates, weighted by the road length each sample stands for.
-  double total_m = 0.0, lc_m = 0.0, tc_m = 0.0, received_m = 0.0;
-  struct EdgeAgg {
-    double length_m = 0.0, lc_m = 0.0, tc_m = 0.0, received_m = 0.0;
-    int points = 0;
-  };
-  std::map<std::string, EdgeAgg> per_edge;
-  for (const Sample& x : samples) {
-    total_m += x.length_m;
-    lc_m += x.length_m * x.survey.lc_fix_fraction;
-    tc_m += x.length_m * x.survey.tc_aiding_fraction;
-    received_m += x.length_m * x.survey.mean_received;
-    EdgeAgg& e = per_edge[x.point.edge_id];
-    e.length_m += x.length_m;
-    e.lc_m += x.length_m * x.survey.lc_fix_fraction;
-    e.tc_m += x.length_m * x.survey.tc_aiding_fraction;
-    e.received_m += x.length_m * x.survey.mean_received;
-    ++e.points;
-  }
-  std::vector<results::CanyonEdgeRow> edge_rows;
-  for (const std::string& id : edges) {
-    const auto it = per_edge.find(id);
-    if (it == per_edge.end()) continue;
-    const EdgeAgg& e = it->second;
-    edge_rows.push_back({id, e.length_m, e.points, e.received_m / e.length_m, 100.0 * e.lc_m / e.length_m,
-                         100.0 * e.tc_m / e.length_m});
-  }
-  std::stable_sort(edge_rows.begin(), edge_rows.end(), [](const results::CanyonEdgeRow& x, const results::CanyonEdgeRow& y) {
-    if (x.lc_fix_pct != y.lc_fix_pct) return x.lc_fix_pct < y.lc_fix_pct;
-    return x.mean_received < y.mean_received;
-  });
-  if (edge_rows.size() > kWorstEdges) edge_rows.resize(kWorstEdges);
-
-  const std::vector<sensors::OutageZone>& zones = survey.zones();
-  const auto zone_name = [&](int z) { return z >= 0 ? zones[static_cast<std::size_t>(z)].name : std::string(); };
-
-  // canyon.csv
-  std::string csv = "edge,x_m,y_m,lat_deg,lon_deg,los,nlos,blocked,outage,received,pdop,lc_fix_pct,tc_aiding_pct,"
-                    "inside_building,in_zone\n";
-  for (const Sample& x : samples) {
-    const sensors::PointSurvey& p = x.survey;
-    csv += csv_field(x.point.edge_id);
-    for (const double v : {x.point.xy_m.x(), x.point.xy_m.y(), units::rad_to_deg(x.geo.lat_rad),
-                           units::rad_to_deg(x.geo.lon_rad), p.mean_los, p.mean_nlos, p.mean_blocked, p.mean_outage,
-                           p.mean_received}) {
-      csv += ',' + format_number(v);
-    }
-    csv += ',' + (std::isfinite(p.median_pdop) ? format_number(p.median_pdop) : std::string());
-    csv += ',' + format_number(100.0 * p.lc_fix_fraction) + ',' + format_number(100.0 * p.tc_aiding_fraction);
-    csv += std::string(",") + (p.inside_building ? "1" : "0") + ',' + csv_field(zone_name(p.zone)) + '\n';
-  }
-
-  // canyon.json
-  const double t_first = sky.epoch(epochs.front()).t_s;
-  const double t_last = sky.epoch(epochs.back()).t_s;
-  nlohmann::json j;
-  j["scenario"] = s.name;
-  j["scenario_file"] = s.source;
-  j["sampled"] = what;
-  j["step_m"] = step_m;
-  j["epochs"] = {{"count", epochs.size()}, {"first_t_s", t_first}, {"last_t_s", t_last}};
-  if (!epoch_note.empty()) j["epochs"]["note"] = epoch_note;
-  j["receiver"] = {{"mask_deg", units::rad_to_deg(s.gnss.receiver.mask_rad)},
-                   {"antenna_height_m", s.gnss.receiver.antenna_height_m},
-                   {"nlos", s.gnss.receiver.nlos == sensors::NlosMode::reflect ? "reflect" : "drop"},
-                   {"max_reflection_distance_m", s.gnss.receiver.max_reflection_distance_m},
-                   {"max_pdop", s.gnss.receiver.max_pdop}};
-  j["buildings"] = env.building_report();
-  j["points"] = samples.size();
-  j["edges"] = edges.size();
-  j["road_length_m"] = total_m;
-  j["lc_fix_share"] = lc_m / total_m;
-  j["tc_aiding_share"] = tc_m / total_m;
-  j["mean_received"] = received_m / total_m;
-  nlohmann::json worst = nlohmann::json::array();
-  for (const results::CanyonEdgeRow& e : edge_rows) {
-    worst.push_back({{"edge", e.edge}, {"length_m", e.length_m}, {"points", e.points}, {"mean_received", e.mean_received},
-                     {"lc_fix_pct", e.lc_fix_pct}, {"tc_aiding_pct", e.tc_aiding_pct}});
-  }
-  j["worst_edges"] = worst;
-  nlohmann::json zone_json = nlohmann::json::array();
-  for (std::size_t z = 0; z < zones.size(); ++z) {
-    int n = 0;
-    for (const Sample& x : samples) n += x.survey.zone == static_cast<int>(z) ? 1 : 0;
-    zone_json.push_back({{"name", zones[z].name},
-                         {"rule", sensors::zone_rule_name(zones[z].rule)},
-                         {"visible", zones[z].visible == sensors::kNoVisibleLimit ? nlohmann::json(nullptr)
-                                                                                   : nlohmann::json(zones[z].visible)},
-                         {"points", n}});
-  }
-  j["zones"] = zone_json;
-  j["geometry_only"] = "C/N0 and the tracking threshold are not modelled; study windows are not applied";
-
-  // canyon.html
-  results::CanyonReport report;
-  report.title = s.name;
-  report.facts = {{"scenario", s.source},
-                  {"sampled", what + ", every " + format_number(step_m) + " m: " + std::to_string(samples.size()) +
-                                  " points on " + std::to_string(edges.size()) + " edges, " +
-                                  format_number(std::round(total_m)) + " m of road"},
-                  {"epochs", std::to_string(epochs.size()) + " (t = " + format_number(t_first) + " .. " +
-                                 format_number(t_last) + " s)" + (epoch_note.empty() ? "" : "; " + epoch_note)},
-                  {"buildings", env.building_summary().empty() ? "none (open sky)" : env.building_summary()},
-                  {"road with an LC fix", pct_text(lc_m / total_m)},
-                  {"road with TC aiding", pct_text(tc_m / total_m)},
-                  {"mean received satellites", format_number(std::round(100.0 * received_m / total_m) / 100.0)}};
-  for (const maps::RoadShape& r : roads) report.roads.push_back(lat_lon(r.shape_m, projection));
-  if (!s.buildings.empty() && s.gnss.canyon) {
-    maps::BuildingReadOptions options;
-    options.projection = &projection;
-    for (const maps::ExtrudedBuilding& b : maps::read_building_polygons(s.buildings, options).buildings) {
-      report.buildings.push_back(lat_lon(b.footprint_xy_m, projection));
-    }
-  }
-  for (const Sample& x : samples) {
-    report.points.push_back({units::rad_to_deg(x.geo.lat_rad), units::rad_to_deg(x.geo.lon_rad), x.point.edge_id,
-                             x.survey.mean_received, 100.0 * x.survey.lc_fix_fraction,
-                             100.0 * x.survey.tc_aiding_fraction});
-  }
-  for (const sensors::OutageZone& z : zones) {
-    results::CanyonZoneShape shape;
-    shape.name = z.name;
-    shape.effect = z.rule == sensors::ZoneRule::visible ? std::to_string(z.visible) + " satellites"
-                                                         : sensors::zone_rule_name(z.rule);
-    if (z.rule == sensors::ZoneRule::jammer) shape.effect += " " + format_number(z.power_db) + " dB";
-    if (!z.polygon_m.empty()) shape.polygon = lat_lon(z.polygon_m, projection);
-    if (z.rule == sensors::ZoneRule::jammer && z.polygon_m.empty() && z.edges.empty() && z.position_m && z.radius_m) {
-      // A jammer bounded by its radius only: drawn as that circle.
-      std::vector<Eigen::Vector2d> circle;
-      for (int k = 0; k <= 48; ++k) {
-        const double angle_rad = 2.0 * units::kPi * k / 48.0;
-        circle.push_back(*z.position_m + *z.radius_m * Eigen::Vector2d(std::cos(angle_rad), std::sin(angle_rad)));
-      }
-      shape.polygon = lat_lon(circle, projection);
-    }
-    for (const std::string& e : z.edges) {
-      const auto it = by_id.find(e);
-      if (it != by_id.end()) shape.edges.push_back(lat_lon(it->second->shape_m, projection));
-    }
-    report.zones.push_back(std::move(shape));
-  }
-  // Sky plots: the worst, the best and two in between by LC fix share (then received).
-  std::vector<std::size_t> order(samples.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    const sensors::PointSurvey& p = samples[x].survey;
-    const sensors::PointSurvey& q = samples[y].survey;
-    if (p.lc_fix_fraction != q.lc_fix_fraction) return p.lc_fix_fraction < q.lc_fix_fraction;
-    return p.mean_received < q.mean_received;
-  });
-  std::vector<std::pair<std::size_t, std::string>> chosen;
-  const std::size_t last = order.size() - 1;
-  for (const auto& [pos, label] : std::vector<std::pair<std::size_t, std::string>>{
-           {0, "worst"}, {last / 3, "between"}, {(2 * last) / 3, "between"}, {last, "best"}}) {
-    const std::size_t idx = order[pos];
-    bool dup = false;
-    for (const auto& c : chosen) dup = dup || c.first == idx;
-    if (!dup) chosen.emplace_back(idx, label);
-  }
-  std::vector<std::size_t> sky_epochs;
-  const std::size_t sky_stride = (epochs.size() + kMaxSkyEpochs - 1) / kMaxSkyEpochs;
-  for (std::size_t i = 0; i < epochs.size(); i += sky_stride) sky_epochs.push_back(epochs[i]);
-  for (const auto& [idx, label] : chosen) {
-    const Sample& x = samples[idx];
-    results::CanyonSkyPlot plot;
-    char where[160];
-    std::snprintf(where, sizeof where, "%s: edge %s at %.5f, %.5f (LC fix %.0f %%, %.1f received)", label.c_str(),
-                  x.point.edge_id.c_str(), units::rad_to_deg(x.geo.lat_rad), units::rad_to_deg(x.geo.lon_rad),
-                  100.0 * x.survey.lc_fix_fraction, x.survey.mean_received);
-    plot.title = where;
-    for (const sensors::MaskSample& m : survey.obstruction_mask(survey.antenna(x.point), units::deg_to_rad(2.0))) {
-      plot.mask_deg.emplace_back(units::rad_to_deg(m.azimuth_rad), units::rad_to_deg(m.elevation_rad));
-    }
-    for (const std::size_t k : sky_epochs) {
-      for (const sensors::SurveySatellite& sat : survey.satellites(x.point, sky.epoch(k))) {
-        plot.satellites.push_back({sat.prn, units::rad_to_deg(sat.azimuth_rad), units::rad_to_deg(sat.elevation_rad),
-                                   sensors::to_string(sat.signal)});
-      }
-    }
-    report.skies.push_back(std::move(plot));
-  }
-  report.worst_edges = edge_rows;
-
+  const CanyonRun c(scenarios::load_scenario(input), a, step_m);
+  const results::CanyonSummary summary = canyon_summary(c);
   StagedDirectory dir(out, "--out");
-  write_file_atomically(dir.file("canyon.csv"), csv);
-  write_file_atomically(dir.file("canyon.json"), j.dump(2) + "\n");
-  write_file_atomically(dir.file("canyon.html"), results::canyon_report_html(report));
+  write_file_atomically(dir.file("canyon.csv"), results::canyon_csv(point_rows(c)));
+  write_file_atomically(dir.file("canyon.json"), results::canyon_json(summary).dump(2) + "\n");
+  write_file_atomically(dir.file("canyon.html"), results::canyon_report_html(canyon_report(c, summary)));
   dir.commit();
-  std::cout << samples.size() << " points on " << edges.size() << " edges (" << format_number(std::round(total_m))
-            << " m of road), " << epochs.size() << " epoch" << (epochs.size() == 1 ? "" : "s") << "\n";
-  std::cout << "road with an LC fix: " << pct_text(lc_m / total_m) << ", with TC aiding: " << pct_text(tc_m / total_m)
-            << "\n";
+  const sensors::RoadShare& total = c.road.total;
+  std::cout << summary.points << " points on " << summary.edges << " edges ("
+            << format_number(std::round(total.length_m)) << " m of road), " << summary.epochs << " epoch"
+            << (summary.epochs == 1 ? "" : "s") << "\n";
+  std::cout << "road with an LC fix: " << pct_text(total.lc_fix_share())
+            << ", with TC aiding: " << pct_text(total.tc_aiding_share()) << "\n";
   std::cout << "report: " << (std::filesystem::path(dir.final_path()) / "canyon.html").string() << "\n";
   return 0;
 }
