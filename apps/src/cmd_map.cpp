@@ -263,17 +263,8 @@ void print_summary(const maps::CanyonLayout& g, const maps::NetLocation& loc,
   std::cout << line;
 }
 
-int map_generate(const std::vector<std::string>& args) {
+void add_generate_options(cxxopts::Options& o) {
   const maps::CanyonConfig d;
-  cxxopts::Options o(
-      kGenerateCommand,
-      "Generate a synthetic urban canyon as a geo-referenced SUMO scenario: a grid of NxM "
-      "square blocks of BLOCK-SIZE metres with two-way streets and traffic lights, buildings "
-      "filling every block up to the street corridors (so that building faces across a street "
-      "are STREET-WIDTH apart) on lots with heights drawn from normal(HEIGHT-MEAN, HEIGHT-SD) "
-      "truncated at >= 3 m (or with HEIGHT-MEAN = ASPECT-RATIO x STREET-WIDTH), and seeded demand. Writes canyon.nod.xml, canyon.edg.xml, "
-      "canyon.net.xml (netconvert, UTM), buildings.poly.xml, routes.rou.xml and canyon.sumocfg "
-      "into a new folder. See docs/canyon_generator.md.");
   o.add_options()
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
     ("blocks", "NxM: N blocks east by M blocks north", cxxopts::value<std::string>())
@@ -300,26 +291,20 @@ int map_generate(const std::vector<std::string>& args) {
     ("duration", "scenario length [s]: departures in [0, duration], SUMO end time",
      cxxopts::value<std::string>()->default_value(format_number(d.duration_s)))
     ("h,help", "show this help");
-  const cxxopts::ParseResult a = parse(o, args);
-  if (a.count("help")) {
-    std::cout << o.help() << "\n";
-    return 0;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const std::string out = required(a, "out", kGenerateCommand);
-  const maps::CanyonConfig config = config_from(a);
-  StagedDirectory dir(out, "--out");
+}
 
-  const maps::CanyonLayout layout = maps::generate_canyon(config);
+// Everything but the net, which netconvert makes from the nodes and edges written here.
+void write_canyon_files(const StagedDirectory& dir, const maps::CanyonLayout& layout) {
   const maps::CanyonFiles files = maps::render_canyon_files(layout);
   write_file_atomically(dir.file(maps::kNodesFile), files.nodes_xml);
   write_file_atomically(dir.file(maps::kEdgesFile), files.edges_xml);
   write_file_atomically(dir.file(maps::kBuildingsFile), files.buildings_xml);
   write_file_atomically(dir.file(maps::kRoutesFile), files.routes_xml);
   write_file_atomically(dir.file(maps::kSumoConfigFile), files.sumo_config);
+}
 
-  const std::string warnings = run_netconvert(dir.file(""));
-  const std::string net_path = dir.file(maps::kNetFile);
+// The net's geo-reference, checked to cover the layout's junctions.
+maps::NetLocation checked_net_location(const maps::CanyonLayout& layout, const std::string& net_path) {
   const maps::NetLocation loc = maps::parse_net_location(read_file(net_path), maps::kNetFile);
   double lon_min = 1e9, lat_min = 1e9, lon_max = -1e9, lat_max = -1e9;
   for (const maps::GridNode& n : layout.nodes) {
@@ -334,13 +319,45 @@ int map_generate(const std::vector<std::string>& args) {
   } catch (const DataError& e) {
     throw Error(std::string("netconvert produced an unusable net: ") + e.what());
   }
-  dir.commit();
+  return loc;
+}
 
+void print_netconvert_warnings(const std::string& warnings) {
   for (std::size_t b = 0; b < warnings.size();) {
     const std::size_t e = std::min(warnings.find('\n', b), warnings.size());
     std::cerr << "netconvert: " << warnings.substr(b, e - b) << "\n";
     b = e + 1;
   }
+}
+
+int map_generate(const std::vector<std::string>& args) {
+  cxxopts::Options o(
+      kGenerateCommand,
+      "Generate a synthetic urban canyon as a geo-referenced SUMO scenario: a grid of NxM "
+      "square blocks of BLOCK-SIZE metres with two-way streets and traffic lights, buildings "
+      "filling every block up to the street corridors (so that building faces across a street "
+      "are STREET-WIDTH apart) on lots with heights drawn from normal(HEIGHT-MEAN, HEIGHT-SD) "
+      "truncated at >= 3 m (or with HEIGHT-MEAN = ASPECT-RATIO x STREET-WIDTH), and seeded demand. Writes canyon.nod.xml, canyon.edg.xml, "
+      "canyon.net.xml (netconvert, UTM), buildings.poly.xml, routes.rou.xml and canyon.sumocfg "
+      "into a new folder. See docs/canyon_generator.md.");
+  add_generate_options(o);
+  const cxxopts::ParseResult a = parse(o, args);
+  if (a.count("help")) {
+    std::cout << o.help() << "\n";
+    return 0;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string out = required(a, "out", kGenerateCommand);
+  const maps::CanyonConfig config = config_from(a);
+  StagedDirectory dir(out, "--out");
+
+  const maps::CanyonLayout layout = maps::generate_canyon(config);
+  write_canyon_files(dir, layout);
+  const std::string warnings = run_netconvert(dir.file(""));
+  const maps::NetLocation loc = checked_net_location(layout, dir.file(maps::kNetFile));
+  dir.commit();
+
+  print_netconvert_warnings(warnings);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_summary(layout, loc, dir.final_path(), seconds);

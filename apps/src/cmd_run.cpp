@@ -12,6 +12,7 @@
 #include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 
 #include "cli_study.hpp"
@@ -84,14 +85,18 @@ std::string shell_quoted(const std::string& s) {
   return out + "'";
 }
 
-}  // namespace
+// What the command line asks for.
+struct RunOptions {
+  study::StudyOptions study;  // its out is set once the scenario is read (outputs.dir)
+  std::optional<std::string> out;
+  bool quiet = false;
+  bool mpi = false;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> runs;
+  std::optional<int> traffic_seeds;
+};
 
-int run_run(const std::vector<std::string>& args) {
-  cxxopts::Options o("sumonav run",
-                     "Run a scenario end to end: SUMO -> truth -> sensors -> KF and KF-PCI -> per-outage "
-                     "errors; writes summary.json, outages.csv, results.sqlite, tracks.geojson and report.html. "
-                     "With --runs, a Monte Carlo study; started again with the same --out, an interrupted "
-                     "study resumes.");
+void add_run_options(cxxopts::Options& o) {
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("out", "run folder (must not exist, or be empty); default results/runs/<scenario>-<UTC time>",
@@ -113,87 +118,133 @@ int run_run(const std::vector<std::string>& args) {
   add_source_options(o);
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
+}
+
+RunOptions run_options(const cxxopts::ParseResult& a, const std::string& cmd) {
+  RunOptions r;
+  study::StudyOptions& opt = r.study;
+  opt.input = required(a, "input", cmd);
+  opt.threads = static_cast<int>(int_in_range(a, "threads", 1, 256));
+  if (a.count("vehicles")) opt.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
+  opt.source = source_choice(a, cmd);
+  r.quiet = a.count("quiet") > 0;
+  if (a.count("shard")) std::tie(opt.shard_index, opt.shard_count) = parse_shard(a["shard"].as<std::string>(), cmd);
+  r.mpi = a.count("mpi") > 0;
+  if (r.mpi && a.count("shard")) throw UsageError(cmd, "give --mpi or --shard, not both (the ranks are the shards)");
+  if (r.mpi && !a.count("out")) throw UsageError(cmd, "--mpi needs --out (every rank must write to the same folder)");
+  if (r.mpi && !mpi_available()) throw UsageError(cmd, "--mpi: this sumonav was built without MPI (see docs/cluster.md)");
+  if (a.count("seed")) r.seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
+  if (a.count("runs")) r.runs = static_cast<int>(int_in_range(a, "runs", 1, 1'000'000));
+  if (a.count("traffic-seeds")) r.traffic_seeds = static_cast<int>(int_in_range(a, "traffic-seeds", 1, 1'000'000));
+  if (a.count("out")) {
+    r.out = a["out"].as<std::string>();
+    check_writable_folder(*r.out, "--out");
+  }
+  return r;
+}
+
+// The command line's seed and Monte Carlo counts over the scenario's.
+void apply_overrides(scenarios::Scenario& s, const RunOptions& r, const std::string& cmd) {
+  if (r.seed) s.seed = *r.seed;
+  if (r.runs) {
+    s.monte_carlo.runs = *r.runs;
+    if (!r.traffic_seeds) s.monte_carlo.traffic_seeds = std::min(s.monte_carlo.traffic_seeds, *r.runs);
+  }
+  if (r.traffic_seeds) s.monte_carlo.traffic_seeds = *r.traffic_seeds;
+  if (s.monte_carlo.traffic_seeds > s.monte_carlo.runs) {
+    throw UsageError(cmd, "--traffic-seeds (" + std::to_string(s.monte_carlo.traffic_seeds) +
+                              ") cannot exceed the runs (" + std::to_string(s.monte_carlo.runs) + ")");
+  }
+}
+
+// A new folder under outputs.dir (default results/runs), named by the scenario and the time.
+std::string default_run_folder(const scenarios::Scenario& s) {
+  const std::filesystem::path parent =
+      s.outputs.dir.empty() ? std::filesystem::path("results/runs") : std::filesystem::path(s.outputs.dir);
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec) {
+    throw ConfigError(s.outputs.dir.empty() ? std::string("results/runs") : s.source + ": outputs.dir",
+                      "cannot create the run folder's parent '" + parent.string() + "': " + ec.message());
+  }
+  std::set<std::string> none;
+  const std::string out = (parent / unique_file_name(none, "", s.name + "-" + utc_timestamp(), "")).string();
+  check_writable_folder(out, "outputs.dir");
+  return out;
+}
+
+void check_mpi_outputs(const scenarios::Scenario& s, const std::string& cmd) {
+  if (s.outputs.nav_csv) {
+    throw UsageError(cmd, "--mpi gathers results.sqlite only, not nav_*.csv: turn outputs.nav_csv off, or use "
+                          "--shard I/N and sumonav merge, which copies them");
+  }
+  if (!s.outputs.sqlite) throw UsageError(cmd, "--mpi gathers the ranks' results.sqlite: outputs.sqlite must be on");
+}
+
+// The command line again with --out made explicit: a resumed study must find the same work
+// folder, which a default (timestamped) folder name would not.
+std::string resume_command(const study::StudyOptions& opt, const std::vector<std::string>& args) {
+  std::string again = "sumonav run " + shell_quoted(opt.input) + " --out " + shell_quoted(opt.out);
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--out" || args[i] == opt.input || (i > 1 && args[i - 1] == "--out") ||
+        args[i].rfind("--out=", 0) == 0) {
+      continue;
+    }
+    again += " " + shell_quoted(args[i]);
+  }
+  return again;
+}
+
+void print_interrupted(const study::StudyOutcome& outcome, const std::string& again) {
+  std::cerr << "\ninterrupted: " << outcome.units_stored << " work units are stored in " << outcome.partial
+            << "\nto resume, run the same command again with the same --out:\n  " << again << "\n";
+}
+
+void print_outcome(const scenarios::Scenario& s, const study::StudyOutcome& outcome) {
+  const nlohmann::json& summary = outcome.summary;
+  print_summary_tables(summary);
+  if (outcome.units_resumed > 0) {
+    std::cout << "resumed: " << outcome.units_resumed << " work units came from the earlier session\n";
+  }
+  std::cout << summary["vehicles"].size() << " drives in " << outcome.final_path << "\n";
+  if (s.outputs.report)
+    std::cout << "report: " << (std::filesystem::path(outcome.final_path) / "report.html").string() << "\n";
+}
+
+}  // namespace
+
+int run_run(const std::vector<std::string>& args) {
+  cxxopts::Options o("sumonav run",
+                     "Run a scenario end to end: SUMO -> truth -> sensors -> KF and KF-PCI -> per-outage "
+                     "errors; writes summary.json, outages.csv, results.sqlite, tracks.geojson and report.html. "
+                     "With --runs, a Monte Carlo study; started again with the same --out, an interrupted "
+                     "study resumes.");
+  add_run_options(o);
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
     return 0;
   }
   const std::string cmd = "sumonav run";
-  study::StudyOptions opt;
-  opt.input = required(a, "input", cmd);
-  opt.threads = static_cast<int>(int_in_range(a, "threads", 1, 256));
-  if (a.count("vehicles")) opt.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
-  opt.source = source_choice(a, cmd);
-  const bool quiet = a.count("quiet") > 0;
-  if (a.count("shard")) std::tie(opt.shard_index, opt.shard_count) = parse_shard(a["shard"].as<std::string>(), cmd);
-  const bool mpi = a.count("mpi") > 0;
-  if (mpi && a.count("shard")) throw UsageError(cmd, "give --mpi or --shard, not both (the ranks are the shards)");
-  if (mpi && !a.count("out")) throw UsageError(cmd, "--mpi needs --out (every rank must write to the same folder)");
-  if (mpi && !mpi_available()) throw UsageError(cmd, "--mpi: this sumonav was built without MPI (see docs/cluster.md)");
-  std::optional<std::uint64_t> seed;
-  if (a.count("seed")) seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
-  std::optional<int> runs;
-  if (a.count("runs")) runs = static_cast<int>(int_in_range(a, "runs", 1, 1'000'000));
-  std::optional<int> traffic_seeds;
-  if (a.count("traffic-seeds")) traffic_seeds = static_cast<int>(int_in_range(a, "traffic-seeds", 1, 1'000'000));
-  if (a.count("out")) check_writable_folder(a["out"].as<std::string>(), "--out");
+  RunOptions r = run_options(a, cmd);
 
-  scenarios::Scenario s = scenarios::load_scenario(opt.input);
-  if (seed) s.seed = *seed;
-  if (runs) {
-    s.monte_carlo.runs = *runs;
-    if (!traffic_seeds) s.monte_carlo.traffic_seeds = std::min(s.monte_carlo.traffic_seeds, *runs);
-  }
-  if (traffic_seeds) s.monte_carlo.traffic_seeds = *traffic_seeds;
-  if (s.monte_carlo.traffic_seeds > s.monte_carlo.runs) {
-    throw UsageError(cmd, "--traffic-seeds (" + std::to_string(s.monte_carlo.traffic_seeds) +
-                              ") cannot exceed the runs (" + std::to_string(s.monte_carlo.runs) + ")");
-  }
-  if (a.count("out")) {
-    opt.out = a["out"].as<std::string>();
-  } else {
-    const std::filesystem::path parent =
-        s.outputs.dir.empty() ? std::filesystem::path("results/runs") : std::filesystem::path(s.outputs.dir);
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-    if (ec) {
-      throw ConfigError(s.outputs.dir.empty() ? std::string("results/runs") : s.source + ": outputs.dir",
-                        "cannot create the run folder's parent '" + parent.string() + "': " + ec.message());
-    }
-    std::set<std::string> none;
-    opt.out = (parent / unique_file_name(none, "", s.name + "-" + utc_timestamp(), "")).string();
-    check_writable_folder(opt.out, "outputs.dir");
-  }
+  scenarios::Scenario s = scenarios::load_scenario(r.study.input);
+  apply_overrides(s, r, cmd);
+  r.study.out = r.out ? *r.out : default_run_folder(s);
 
   g_stop.store(false);
   g_signals.store(0);
   const StopSignals signals;
-  if (mpi && s.outputs.nav_csv) {
-    throw UsageError(cmd, "--mpi gathers results.sqlite only, not nav_*.csv: turn outputs.nav_csv off, or use "
-                          "--shard I/N and sumonav merge, which copies them");
+  if (r.mpi) {
+    check_mpi_outputs(s, cmd);
+    return run_study_mpi(s, r.study, r.quiet, g_stop);
   }
-  if (mpi && !s.outputs.sqlite) throw UsageError(cmd, "--mpi gathers the ranks' results.sqlite: outputs.sqlite must be on");
-  if (mpi) return run_study_mpi(s, opt, quiet, g_stop);
-  const study::StudyOutcome r = run_cli_study(s, opt, quiet, g_stop);
-  if (r.interrupted) {
-    std::string again = "sumonav run " + shell_quoted(opt.input) + " --out " + shell_quoted(opt.out);
-    for (std::size_t i = 1; i < args.size(); ++i) {
-      if (args[i] == "--out" || args[i] == opt.input || (i > 1 && args[i - 1] == "--out") ||
-          args[i].rfind("--out=", 0) == 0) {
-        continue;
-      }
-      again += " " + shell_quoted(args[i]);
-    }
-    std::cerr << "\ninterrupted: " << r.units_stored << " work units are stored in " << r.partial
-              << "\nto resume, run the same command again with the same --out:\n  " << again << "\n";
+  const study::StudyOutcome outcome = run_cli_study(s, r.study, r.quiet, g_stop);
+  if (outcome.interrupted) {
+    print_interrupted(outcome, resume_command(r.study, args));
     return 130;
   }
-  const nlohmann::json& summary = r.summary;
-  print_summary_tables(summary);
-  if (r.units_resumed > 0) std::cout << "resumed: " << r.units_resumed << " work units came from the earlier session\n";
-  std::cout << summary["vehicles"].size() << " drives in " << r.final_path << "\n";
-  if (s.outputs.report)
-    std::cout << "report: " << (std::filesystem::path(r.final_path) / "report.html").string() << "\n";
+  print_outcome(s, outcome);
   return 0;
 }
 

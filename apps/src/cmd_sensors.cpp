@@ -90,8 +90,8 @@ struct VehicleStats {
   long long nlos = 0;
   long long blocked = 0;
   long long outage = 0;
-  double sum_err2_h = 0.0;
-  double max_err_h = 0.0;
+  double sum_err2_h_m2 = 0.0;
+  double max_err_h_m = 0.0;
 };
 
 template <class Config>
@@ -159,13 +159,16 @@ std::vector<sensors::Outage> receiver_windows(const scenarios::Scenario& s) {
   return out;
 }
 
-}  // namespace
+// What the command line asks for.
+struct SensorsOptions {
+  std::string input;
+  std::string out;
+  std::vector<std::string> vehicles;
+  study::SourceChoice source;
+  bool with_truth = false;
+};
 
-int run_sensors(const std::vector<std::string>& args) {
-  cxxopts::Options o("sumonav sensors",
-                     "Synthesize the sensors of every equipped vehicle of a scenario: imu_<id>.csv, odo_<id>.csv, "
-                     "gnss_obs_<id>.csv, gnss_fix_<id>.csv (each with its true errors), gnss_<id>.obs (RINEX "
-                     "3.04), gnss.nav, gnss_<id>.nmea and sensors.json.");
+void add_sensors_options(cxxopts::Options& o) {
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
@@ -177,143 +180,201 @@ int run_sensors(const std::vector<std::string>& args) {
   add_source_options(o);
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
-  const cxxopts::ParseResult a = parse(o, args);
-  if (a.count("help")) {
-    std::cout << o.help() << "\n";
-    return 0;
-  }
-  if (a.count("fields")) {
-    print_fields();
-    return 0;
-  }
-  const std::string cmd = "sumonav sensors";
-  const std::string input = required(a, "input", cmd);
-  const std::string out = required(a, "out", cmd);
-  std::vector<std::string> vehicles;
-  if (a.count("vehicles")) vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
-  const study::SourceChoice choice = source_choice(a, cmd);
-  const bool with_truth = a.count("with-truth") > 0;
-  check_writable_folder(out, "--out");
+}
 
-  const scenarios::Scenario s = scenarios::load_scenario(input);
-  const std::vector<sensors::Outage> windows = receiver_windows(s);
-  const study::TrafficInput in = study::traffic_input(s, vehicles);
-  const study::ScenarioWorld env(s, windows);
-  if (!env.building_summary().empty()) std::cout << env.building_summary() << "\n";
-  const nlohmann::json& building_report = env.building_report();
-  const sim::SensorSuite suite = env.suite(s);
+SensorsOptions sensors_options(const cxxopts::ParseResult& a, const std::string& cmd) {
+  SensorsOptions r;
+  r.input = required(a, "input", cmd);
+  r.out = required(a, "out", cmd);
+  if (a.count("vehicles")) r.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
+  r.source = source_choice(a, cmd);
+  r.with_truth = a.count("with-truth") > 0;
+  check_writable_folder(r.out, "--out");
+  return r;
+}
 
-  StagedDirectory dir(out, "--out");
-  const int leap_s = gps_minus_utc_s(s.start_utc);
-  {
-    std::ofstream nav = open_output(dir.file("gnss.nav"));
-    sensors::RinexNavWriteOptions options;
-    options.leap_seconds = leap_s;
-    options.date = rinex_date(s.start_utc);
-    sensors::write_rinex3_gps_nav(nav, nav_for_span(s.gnss.constellation, s.start_gps, s.duration_s), options);
-    close_output(nav, dir.file("gnss.nav"));
-  }
+// What every vehicle's sensors and files share.
+struct VehicleContext {
+  const scenarios::Scenario& s;
+  const sim::TruthConfig& truth_config;
+  const sim::SensorSuite& suite;
+  const StagedDirectory& dir;
+  int leap_s;
+  bool with_truth;
+};
 
-  std::set<std::string> used;
-  nlohmann::json vehicle_list = nlohmann::json::array();
-  std::cout << "sensors of " << s.name << ": IMU " << s.sensors.imu_preset << " at " << s.sensors.imu.rate_hz
-            << " Hz, odometer at " << s.sensors.odometer.rate_hz << " Hz, GNSS at " << s.gnss.receiver.rate_hz
-            << " Hz from " << s.gnss.constellation.source << "\n";
-  study::run_traffic(in, choice, input, [&](sim::VehicleTrack&& track) {
-    const sim::TruthTrajectory truth(track, in.truth);
-    const std::string id = track.vehicle_id;
-    const std::string stem = unique_file_name(used, "", id, "");
-    const std::vector<std::string> names = {"imu_" + stem + ".csv", "odo_" + stem + ".csv", "gnss_obs_" + stem + ".csv",
-                                            "gnss_fix_" + stem + ".csv", "gnss_" + stem + ".obs", "gnss_" + stem + ".nmea"};
-    std::ofstream imu_file = open_output(dir.file(names[0]));
-    std::ofstream odo_file = open_output(dir.file(names[1]));
-    std::ofstream obs_file = open_output(dir.file(names[2]));
-    std::ofstream fix_file = open_output(dir.file(names[3]));
-    std::ofstream rinex_file = open_output(dir.file(names[4]));
-    std::ofstream nmea_file = open_output(dir.file(names[5]));
-    sensors::ImuCsvWriter imu_csv(imu_file);
-    sensors::OdoCsvWriter odo_csv(odo_file);
-    sensors::GnssObsCsvWriter obs_csv(obs_file);
-    sensors::GnssFixCsvWriter fix_csv(fix_file);
-    std::unique_ptr<sensors::RinexObsWriter> rinex;
-    VehicleStats st;
-    sim::SensorSinks sinks;
-    sinks.imu = [&](const TruthSample&, const ImuSample& m, const sensors::ImuTrueError& e) {
-      imu_csv.write(m, e);
-      ++st.imu_samples;
-    };
-    sinks.odometer = [&](const OdoSample& m, const sensors::OdoTrueError& e) {
-      odo_csv.write(m, e);
-      ++st.odo_samples;
-    };
-    sinks.gnss = [&](const TruthSample& t, const GnssEpoch& e) {
-      const GpsTime t_gps = s.start_gps.plus(e.t_s);
-      obs_csv.write(e, t_gps);
-      fix_csv.write(e, t_gps, t);
-      if (!rinex) {
-        sensors::RinexObsHeader h;
-        h.marker_name = id.substr(0, 60);
-        h.approx_position_ecef_m = geodetic_to_ecef(t.position);
-        h.interval_s = 1.0 / s.gnss.receiver.rate_hz;
-        h.time_of_first_obs = t_gps;
-        h.leap_seconds = leap_s;
-        h.date = rinex_date(s.start_utc);
-        rinex = std::make_unique<sensors::RinexObsWriter>(rinex_file, h);
-      }
-      std::vector<sensors::RinexObservation> ro;
-      for (const GnssSatObservation& ob : e.observations) {
-        ro.push_back({ob.system, ob.prn, ob.pseudorange_m, -ob.pseudorange_rate_mps / sensors::kGpsL1WavelengthM, ob.cn0_dbhz});
-      }
-      rinex->write_epoch(t_gps, ro);
-      const sensors::NmeaEpoch n = nmea_epoch(e, t_gps);
-      nmea_file << sensors::format_gga(n) << sensors::format_rmc(n);
-      for (const std::string& line : sensors::format_gsa(n)) nmea_file << line;
-      for (const std::string& line : sensors::format_gsv(n)) nmea_file << line;
-      ++st.epochs;
-      for (const GnssSatObservation& ob : e.observations) (ob.path == SignalPath::los ? st.los : st.nlos) += 1;
-      for (const GnssSatMissing& m : e.missing) {
-        if (m.reason == NotReceivedReason::blocked) ++st.blocked;
-        if (m.reason == NotReceivedReason::outage || m.reason == NotReceivedReason::no_signal) ++st.outage;
-      }
-      if (e.fix.valid) {
-        ++st.fixes;
-        const Eigen::Matrix3d c = rot_ecef_to_enu(t.position.lat_rad, t.position.lon_rad);
-        const Eigen::Vector3d d = c * (geodetic_to_ecef(e.fix.position) - geodetic_to_ecef(t.position));
-        const double h = std::hypot(d.x(), d.y());
-        st.sum_err2_h += h * h;
-        st.max_err_h = std::max(st.max_err_h, h);
-      }
-    };
-    sim::synthesize_sensors(truth, track, suite, sinks);
-    std::vector<std::string> files = names;
-    if (with_truth) {
-      files.push_back("truth_" + stem + ".csv");
-      write_truth(truth, s.sensors.imu.rate_hz, dir.file(files.back()));
-    }
+// One vehicle's six files, open while its sensors are synthesized.
+struct VehicleFiles {
+  VehicleFiles(const StagedDirectory& dir, const std::string& stem)
+      : names{"imu_" + stem + ".csv",      "odo_" + stem + ".csv",  "gnss_obs_" + stem + ".csv",
+              "gnss_fix_" + stem + ".csv", "gnss_" + stem + ".obs", "gnss_" + stem + ".nmea"},
+        imu_file(open_output(dir.file(names[0]))),
+        odo_file(open_output(dir.file(names[1]))),
+        obs_file(open_output(dir.file(names[2]))),
+        fix_file(open_output(dir.file(names[3]))),
+        rinex_file(open_output(dir.file(names[4]))),
+        nmea_file(open_output(dir.file(names[5]))),
+        imu_csv(imu_file),
+        odo_csv(odo_file),
+        obs_csv(obs_file),
+        fix_csv(fix_file) {}
+
+  // Flushed and checked here, since a full disk shows only then; the messages name the files
+  // as the manifest lists them.
+  void close() {
     close_output(imu_file, names[0]);
     close_output(odo_file, names[1]);
     close_output(obs_file, names[2]);
     close_output(fix_file, names[3]);
     close_output(rinex_file, names[4]);
     close_output(nmea_file, names[5]);
-    const double received = static_cast<double>(st.los + st.nlos);
-    const double rms_h = st.fixes > 0 ? std::sqrt(st.sum_err2_h / static_cast<double>(st.fixes)) : 0.0;
-    char line[400];
-    std::snprintf(line, sizeof line,
-                  "  %-24s %8.1f-%8.1f s  %lld IMU, %lld odometer, %lld GNSS epochs; fix %5.1f %%, %.1f sats/epoch "
-                  "(%.1f %% NLOS), fix error rms %.2f m, max %.2f m\n",
-                  id.c_str(), truth.start_s(), truth.end_s(), st.imu_samples, st.odo_samples, st.epochs,
-                  st.epochs > 0 ? 100.0 * static_cast<double>(st.fixes) / static_cast<double>(st.epochs) : 0.0,
-                  st.epochs > 0 ? received / static_cast<double>(st.epochs) : 0.0,
-                  received > 0 ? 100.0 * static_cast<double>(st.nlos) / received : 0.0, rms_h, st.max_err_h);
-    std::cout << line;
-    vehicle_list.push_back({{"vehicle", id}, {"start_s", truth.start_s()}, {"end_s", truth.end_s()},
-                            {"files", files}, {"imu_samples", st.imu_samples}, {"odometer_samples", st.odo_samples},
-                            {"gnss_epochs", st.epochs}, {"fixes", st.fixes}, {"los", st.los}, {"nlos", st.nlos},
-                            {"blocked", st.blocked}, {"outage", st.outage}, {"fix_error_rms_2d_m", rms_h},
-                            {"fix_error_max_2d_m", st.max_err_h}});
-  });
-  const nlohmann::json manifest = {
+  }
+
+  std::vector<std::string> names;
+  std::ofstream imu_file;
+  std::ofstream odo_file;
+  std::ofstream obs_file;
+  std::ofstream fix_file;
+  std::ofstream rinex_file;
+  std::ofstream nmea_file;
+  sensors::ImuCsvWriter imu_csv;
+  sensors::OdoCsvWriter odo_csv;
+  sensors::GnssObsCsvWriter obs_csv;
+  sensors::GnssFixCsvWriter fix_csv;
+  // Created on the first epoch: the RINEX header carries the vehicle's first position.
+  std::unique_ptr<sensors::RinexObsWriter> rinex;
+};
+
+// gnss.nav, shared by every vehicle's receiver.
+void write_nav_file(const StagedDirectory& dir, const scenarios::Scenario& s, int leap_s) {
+  std::ofstream nav = open_output(dir.file("gnss.nav"));
+  sensors::RinexNavWriteOptions options;
+  options.leap_seconds = leap_s;
+  options.date = rinex_date(s.start_utc);
+  sensors::write_rinex3_gps_nav(nav, nav_for_span(s.gnss.constellation, s.start_gps, s.duration_s), options);
+  close_output(nav, dir.file("gnss.nav"));
+}
+
+sensors::RinexObsHeader rinex_header(const VehicleContext& ctx, const std::string& id, const TruthSample& first,
+                                     const GpsTime& first_gps) {
+  sensors::RinexObsHeader h;
+  h.marker_name = id.substr(0, 60);
+  h.approx_position_ecef_m = geodetic_to_ecef(first.position);
+  h.interval_s = 1.0 / ctx.s.gnss.receiver.rate_hz;
+  h.time_of_first_obs = first_gps;
+  h.leap_seconds = ctx.leap_s;
+  h.date = rinex_date(ctx.s.start_utc);
+  return h;
+}
+
+// One epoch into the observation and fix CSVs, the RINEX observation file and the NMEA log.
+void write_gnss_epoch(const VehicleContext& ctx, const std::string& id, VehicleFiles& f, const TruthSample& t,
+                      const GnssEpoch& e, const GpsTime& t_gps) {
+  f.obs_csv.write(e, t_gps);
+  f.fix_csv.write(e, t_gps, t);
+  if (!f.rinex) f.rinex = std::make_unique<sensors::RinexObsWriter>(f.rinex_file, rinex_header(ctx, id, t, t_gps));
+  std::vector<sensors::RinexObservation> ro;
+  for (const GnssSatObservation& ob : e.observations) {
+    ro.push_back({ob.system, ob.prn, ob.pseudorange_m, -ob.pseudorange_rate_mps / sensors::kGpsL1WavelengthM, ob.cn0_dbhz});
+  }
+  f.rinex->write_epoch(t_gps, ro);
+  const sensors::NmeaEpoch n = nmea_epoch(e, t_gps);
+  f.nmea_file << sensors::format_gga(n) << sensors::format_rmc(n);
+  for (const std::string& line : sensors::format_gsa(n)) f.nmea_file << line;
+  for (const std::string& line : sensors::format_gsv(n)) f.nmea_file << line;
+}
+
+void count_gnss_epoch(VehicleStats& st, const TruthSample& t, const GnssEpoch& e) {
+  ++st.epochs;
+  for (const GnssSatObservation& ob : e.observations) (ob.path == SignalPath::los ? st.los : st.nlos) += 1;
+  for (const GnssSatMissing& m : e.missing) {
+    if (m.reason == NotReceivedReason::blocked) ++st.blocked;
+    if (m.reason == NotReceivedReason::outage || m.reason == NotReceivedReason::no_signal) ++st.outage;
+  }
+  if (e.fix.valid) {
+    ++st.fixes;
+    const Eigen::Matrix3d c = rot_ecef_to_enu(t.position.lat_rad, t.position.lon_rad);
+    const Eigen::Vector3d d = c * (geodetic_to_ecef(e.fix.position) - geodetic_to_ecef(t.position));
+    const double h_m = std::hypot(d.x(), d.y());
+    st.sum_err2_h_m2 += h_m * h_m;
+    st.max_err_h_m = std::max(st.max_err_h_m, h_m);
+  }
+}
+
+// Every sample into the vehicle's files, and counted in `st`.
+sim::SensorSinks vehicle_sinks(const VehicleContext& ctx, const std::string& id, VehicleFiles& f, VehicleStats& st) {
+  sim::SensorSinks sinks;
+  sinks.imu = [&f, &st](const TruthSample&, const ImuSample& m, const sensors::ImuTrueError& e) {
+    f.imu_csv.write(m, e);
+    ++st.imu_samples;
+  };
+  sinks.odometer = [&f, &st](const OdoSample& m, const sensors::OdoTrueError& e) {
+    f.odo_csv.write(m, e);
+    ++st.odo_samples;
+  };
+  sinks.gnss = [&ctx, &id, &f, &st](const TruthSample& t, const GnssEpoch& e) {
+    const GpsTime t_gps = ctx.s.start_gps.plus(e.t_s);
+    write_gnss_epoch(ctx, id, f, t, e, t_gps);
+    count_gnss_epoch(st, t, e);
+  };
+  return sinks;
+}
+
+double fix_error_rms_m(const VehicleStats& st) {
+  return st.fixes > 0 ? std::sqrt(st.sum_err2_h_m2 / static_cast<double>(st.fixes)) : 0.0;
+}
+
+void print_vehicle(const std::string& id, const sim::TruthTrajectory& truth, const VehicleStats& st) {
+  const double received = static_cast<double>(st.los + st.nlos);
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "  %-24s %8.1f-%8.1f s  %lld IMU, %lld odometer, %lld GNSS epochs; fix %5.1f %%, %.1f sats/epoch "
+                "(%.1f %% NLOS), fix error rms %.2f m, max %.2f m\n",
+                id.c_str(), truth.start_s(), truth.end_s(), st.imu_samples, st.odo_samples, st.epochs,
+                st.epochs > 0 ? 100.0 * static_cast<double>(st.fixes) / static_cast<double>(st.epochs) : 0.0,
+                st.epochs > 0 ? received / static_cast<double>(st.epochs) : 0.0,
+                received > 0 ? 100.0 * static_cast<double>(st.nlos) / received : 0.0, fix_error_rms_m(st),
+                st.max_err_h_m);
+  std::cout << line;
+}
+
+nlohmann::json vehicle_entry(const std::string& id, const sim::TruthTrajectory& truth,
+                             const std::vector<std::string>& files, const VehicleStats& st) {
+  return {{"vehicle", id}, {"start_s", truth.start_s()}, {"end_s", truth.end_s()},
+          {"files", files}, {"imu_samples", st.imu_samples}, {"odometer_samples", st.odo_samples},
+          {"gnss_epochs", st.epochs}, {"fixes", st.fixes}, {"los", st.los}, {"nlos", st.nlos},
+          {"blocked", st.blocked}, {"outage", st.outage}, {"fix_error_rms_2d_m", fix_error_rms_m(st)},
+          {"fix_error_max_2d_m", st.max_err_h_m}};
+}
+
+// One vehicle's files, its console line, and its entry of the manifest.
+nlohmann::json write_vehicle(const VehicleContext& ctx, const sim::VehicleTrack& track, std::set<std::string>& used) {
+  const sim::TruthTrajectory truth(track, ctx.truth_config);
+  const std::string id = track.vehicle_id;
+  const std::string stem = unique_file_name(used, "", id, "");
+  VehicleFiles f(ctx.dir, stem);
+  VehicleStats st;
+  sim::synthesize_sensors(truth, track, ctx.suite, vehicle_sinks(ctx, id, f, st));
+  std::vector<std::string> files = f.names;
+  if (ctx.with_truth) {
+    files.push_back("truth_" + stem + ".csv");
+    write_truth(truth, ctx.s.sensors.imu.rate_hz, ctx.dir.file(files.back()));
+  }
+  f.close();
+  print_vehicle(id, truth, st);
+  return vehicle_entry(id, truth, files, st);
+}
+
+void print_sensor_rates(const scenarios::Scenario& s) {
+  std::cout << "sensors of " << s.name << ": IMU " << s.sensors.imu_preset << " at " << s.sensors.imu.rate_hz
+            << " Hz, odometer at " << s.sensors.odometer.rate_hz << " Hz, GNSS at " << s.gnss.receiver.rate_hz
+            << " Hz from " << s.gnss.constellation.source << "\n";
+}
+
+// sensors.json.
+nlohmann::json sensors_manifest(const scenarios::Scenario& s, const nlohmann::json& building_report,
+                                const nlohmann::json& vehicle_list) {
+  return {
       {"scenario", s.name},
       {"source", s.source},
       {"seed", s.seed},
@@ -325,7 +386,46 @@ int run_sensors(const std::vector<std::string>& args) {
       {"odometer", resolved_fields(sensors::odometer_fields(), s.sensors.odometer)},
       {"gnss", resolved_fields(sensors::gnss_fields(), s.gnss.receiver)},
       {"vehicles", vehicle_list}};
-  write_file_atomically(dir.file("sensors.json"), manifest.dump(2) + "\n");
+}
+
+}  // namespace
+
+int run_sensors(const std::vector<std::string>& args) {
+  cxxopts::Options o("sumonav sensors",
+                     "Synthesize the sensors of every equipped vehicle of a scenario: imu_<id>.csv, odo_<id>.csv, "
+                     "gnss_obs_<id>.csv, gnss_fix_<id>.csv (each with its true errors), gnss_<id>.obs (RINEX "
+                     "3.04), gnss.nav, gnss_<id>.nmea and sensors.json.");
+  add_sensors_options(o);
+  const cxxopts::ParseResult a = parse(o, args);
+  if (a.count("help")) {
+    std::cout << o.help() << "\n";
+    return 0;
+  }
+  if (a.count("fields")) {
+    print_fields();
+    return 0;
+  }
+  const std::string cmd = "sumonav sensors";
+  const SensorsOptions r = sensors_options(a, cmd);
+
+  const scenarios::Scenario s = scenarios::load_scenario(r.input);
+  const std::vector<sensors::Outage> windows = receiver_windows(s);
+  const study::TrafficInput in = study::traffic_input(s, r.vehicles);
+  const study::ScenarioWorld env(s, windows);
+  if (!env.building_summary().empty()) std::cout << env.building_summary() << "\n";
+  const sim::SensorSuite suite = env.suite(s);
+
+  StagedDirectory dir(r.out, "--out");
+  const int leap_s = gps_minus_utc_s(s.start_utc);
+  write_nav_file(dir, s, leap_s);
+  print_sensor_rates(s);
+  const VehicleContext ctx{s, in.truth, suite, dir, leap_s, r.with_truth};
+  std::set<std::string> used;
+  nlohmann::json vehicle_list = nlohmann::json::array();
+  study::run_traffic(in, r.source, r.input, [&](sim::VehicleTrack&& track) {
+    vehicle_list.push_back(write_vehicle(ctx, track, used));
+  });
+  write_file_atomically(dir.file("sensors.json"), sensors_manifest(s, env.building_report(), vehicle_list).dump(2) + "\n");
   dir.commit();
   std::cout << vehicle_list.size() << " vehicles' sensors in " << dir.final_path() << "\n";
   return 0;

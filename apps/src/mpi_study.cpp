@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,17 +77,14 @@ std::string rank_folder(const std::string& out, int rank, int size) {
   return (fs::path(base + ".ranks") / ("rank-" + std::to_string(rank) + "-of-" + std::to_string(size))).string();
 }
 
-}  // namespace
+void print_rank_failure(int rank, const std::string& message) {
+  if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << rank << ": " << message << "\n";
+}
 
-int run_study_mpi(const scenarios::Scenario& s, study::StudyOptions o, bool quiet, const std::atomic<bool>& stop) {
-  const MpiSession mpi;
-  const std::string final_out = o.out;
-  const std::string ranks_dir = fs::path(rank_folder(final_out, 0, 1)).parent_path().string();
-  o.shard_index = mpi.rank();
-  o.shard_count = mpi.size();
-  o.out = rank_folder(final_out, mpi.rank(), mpi.size());
-  if (mpi.rank() != 0) quiet = true;
-
+// This rank's share of the study: 0 finished, 1 failed, 2 bad input, 130 interrupted. A
+// failure's message goes to stderr here, since the ranks agree only on the worst status.
+int run_share(const scenarios::Scenario& s, const study::StudyOptions& o, bool quiet, const std::atomic<bool>& stop,
+              const std::string& ranks_dir, int rank) {
   int status = 0;
   std::string message;
   try {
@@ -109,27 +107,25 @@ int run_study_mpi(const scenarios::Scenario& s, study::StudyOptions o, bool quie
     status = 1;
     message = e.what();
   }
-  if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << mpi.rank() << ": " << message << "\n";
-  status = worst_status(status);
-  if (status != 0) {
-    if (mpi.rank() == 0 && status == 130) {
-      std::cerr << "\ninterrupted: every rank keeps its finished work units under " << ranks_dir
-                << "\nto resume, run the same mpirun command again with the same "
-                   "--out\n";
-    }
-    return status;
-  }
+  print_rank_failure(rank, message);
+  return status;
+}
 
+// This rank's results.sqlite; nullopt on every rank when some rank cannot read its own or
+// send it.
+std::optional<std::string> read_rank_store(const std::string& rank_out, const MpiSession& mpi) {
   std::string bytes;
+  std::string message;
+  int status = 0;
   try {
-    bytes = read_file((fs::path(o.out) / "results.sqlite").string());
+    bytes = read_file((fs::path(rank_out) / "results.sqlite").string());
   } catch (const std::exception& e) {
     message = e.what();
     status = 1;
   }
   if (worst_status(status) != 0) {
-    if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << mpi.rank() << ": " << message << "\n";
-    return 1;
+    print_rank_failure(mpi.rank(), message);
+    return std::nullopt;
   }
   // MPI counts are ints: a rank's store beyond 2 GiB goes through --shard and merge instead.
   if (bytes.size() > static_cast<std::size_t>(INT_MAX) / static_cast<std::size_t>(mpi.size())) {
@@ -138,44 +134,84 @@ int run_study_mpi(const scenarios::Scenario& s, study::StudyOptions o, bool quie
     status = 1;
   }
   if (worst_status(status) != 0) {
-    if (!message.empty()) std::cerr << "sumonav run --mpi: rank " << mpi.rank() << ": " << message << "\n";
-    return 1;
+    print_rank_failure(mpi.rank(), message);
+    return std::nullopt;
   }
-  const int size = static_cast<int>(bytes.size());
-  std::vector<int> sizes(static_cast<std::size_t>(mpi.size()));
-  MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<int> offsets(sizes.size(), 0);
-  std::string all;
+  return bytes;
+}
+
+// Every rank's store, end to end on rank 0 (empty elsewhere).
+struct GatheredStores {
+  std::string bytes;
+  std::vector<int> sizes;
+  std::vector<int> offsets;
+};
+
+GatheredStores gather_stores(const std::string& mine, const MpiSession& mpi) {
+  GatheredStores g;
+  const int size = static_cast<int>(mine.size());
+  g.sizes.resize(static_cast<std::size_t>(mpi.size()));
+  MPI_Gather(&size, 1, MPI_INT, g.sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  g.offsets.assign(g.sizes.size(), 0);
   if (mpi.rank() == 0) {
     long long total = 0;
-    for (std::size_t i = 0; i < sizes.size(); ++i) {
-      offsets[i] = static_cast<int>(total);
-      total += sizes[i];
+    for (std::size_t i = 0; i < g.sizes.size(); ++i) {
+      g.offsets[i] = static_cast<int>(total);
+      total += g.sizes[i];
     }
-    all.resize(static_cast<std::size_t>(total));
+    g.bytes.resize(static_cast<std::size_t>(total));
   }
-  MPI_Gatherv(bytes.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+  MPI_Gatherv(mine.data(), size, MPI_BYTE, g.bytes.data(), g.sizes.data(), g.offsets.data(), MPI_BYTE, 0,
+              MPI_COMM_WORLD);
+  return g;
+}
 
-  status = 0;
-  if (mpi.rank() == 0) {
-    try {
-      std::vector<std::string> stores;
-      for (std::size_t i = 0; i < sizes.size(); ++i) {
-        const std::string path = (fs::path(ranks_dir) / ("gathered-" + std::to_string(i) + ".sqlite")).string();
-        write_file_atomically(path, std::string_view(all).substr(static_cast<std::size_t>(offsets[i]),
-                                                                 static_cast<std::size_t>(sizes[i])));
-        stores.push_back(path);
-      }
-      std::vector<std::string> merge_args = {"sumonav merge", "--out", final_out};
-      if (quiet) merge_args.emplace_back("--quiet");
-      for (const std::string& p : stores) merge_args.push_back(p);
-      status = run_merge(merge_args);
-      if (status == 0) fs::remove_all(ranks_dir);
-    } catch (const std::exception& e) {
-      std::cerr << "sumonav run --mpi: merging on rank 0: " << e.what() << "\n";
-      status = 1;
+// On rank 0: the gathered stores as files, merged into the run folder by `sumonav merge`;
+// its exit code.
+int merge_on_rank_0(const GatheredStores& g, const std::string& ranks_dir, const std::string& final_out, bool quiet) {
+  try {
+    std::vector<std::string> stores;
+    for (std::size_t i = 0; i < g.sizes.size(); ++i) {
+      const std::string path = (fs::path(ranks_dir) / ("gathered-" + std::to_string(i) + ".sqlite")).string();
+      write_file_atomically(path, std::string_view(g.bytes).substr(static_cast<std::size_t>(g.offsets[i]),
+                                                                   static_cast<std::size_t>(g.sizes[i])));
+      stores.push_back(path);
     }
+    std::vector<std::string> merge_args = {"sumonav merge", "--out", final_out};
+    if (quiet) merge_args.emplace_back("--quiet");
+    for (const std::string& p : stores) merge_args.push_back(p);
+    const int status = run_merge(merge_args);
+    if (status == 0) fs::remove_all(ranks_dir);
+    return status;
+  } catch (const std::exception& e) {
+    std::cerr << "sumonav run --mpi: merging on rank 0: " << e.what() << "\n";
+    return 1;
   }
+}
+
+}  // namespace
+
+int run_study_mpi(const scenarios::Scenario& s, study::StudyOptions o, bool quiet, const std::atomic<bool>& stop) {
+  const MpiSession mpi;
+  const std::string final_out = o.out;
+  const std::string ranks_dir = fs::path(rank_folder(final_out, 0, 1)).parent_path().string();
+  o.shard_index = mpi.rank();
+  o.shard_count = mpi.size();
+  o.out = rank_folder(final_out, mpi.rank(), mpi.size());
+  if (mpi.rank() != 0) quiet = true;
+
+  if (const int status = worst_status(run_share(s, o, quiet, stop, ranks_dir, mpi.rank())); status != 0) {
+    if (mpi.rank() == 0 && status == 130) {
+      std::cerr << "\ninterrupted: every rank keeps its finished work units under " << ranks_dir
+                << "\nto resume, run the same mpirun command again with the same "
+                   "--out\n";
+    }
+    return status;
+  }
+  const std::optional<std::string> bytes = read_rank_store(o.out, mpi);
+  if (!bytes) return 1;
+  const GatheredStores gathered = gather_stores(*bytes, mpi);
+  int status = mpi.rank() == 0 ? merge_on_rank_0(gathered, ranks_dir, final_out, quiet) : 0;
   MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (status == 0 && mpi.rank() != 0) {
     // Without a shared file system, rank 0 could not remove this node's folder.
