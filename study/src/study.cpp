@@ -10,6 +10,7 @@
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/gps_time.hpp"
 #include "sumonav/core/version.hpp"
+#include "sumonav/nav/method_registry.hpp"
 #include "sumonav/results/nav_csv.hpp"
 #include "sumonav/results/results_store.hpp"
 #include "sumonav/results/run_folder_files.hpp"
