@@ -58,7 +58,7 @@ struct OutputSettings {
   bool sqlite = true;         ///< results.sqlite
   bool tracks = true;         ///< tracks.geojson (and the report's map)
   double track_rate_hz = 1.0; ///< [Hz]
-  bool nav_csv = false;       ///< nav_<vehicle>_<scheme>_<method>[_<visible>].csv at the output rate
+  bool nav_csv = false;       ///< nav_[r<run>_]<vehicle>_<scheme>_<method>[_variant<k>].csv at the output rate
   bool paper_tables = false;  ///< the report sets the seed paper's Tables 2 and 3 beside ours
 };
 

@@ -100,7 +100,8 @@ class NavSession {
   /// cover entirely (it starts before the filters or ends after the truth) keeps its sample
   /// count but has no statistics (NaN): a partial outage is not comparable with full ones.
   std::vector<results::OutageResult> outage_results() const;
-  /// Truth, then per scheme the variant-0 KF and KF-PCI tracks (empty when track_rate_hz is 0).
+  /// Truth, then per scheme the variant-0 track of every method run, in registry order (empty when
+  /// track_rate_hz is 0).
   std::vector<results::Track> tracks() const;
 
   /// Outage index (0-based) covering t_s, or -1.
