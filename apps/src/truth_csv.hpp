@@ -1,6 +1,6 @@
 #pragma once
-// The truth trajectory file `truth_<id>.csv` (docs/formats.md "Truth trajectory"), written by
-// `sumonav truth` and `sumonav sensors --with-truth`.
+// Samples a truth trajectory into `truth_<id>.csv` (its format: sensors/sensor_csv.hpp, beside
+// its reader) for `sumonav truth` and `sumonav sensors --with-truth`.
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -57,6 +57,10 @@ const char* const kGnssFixCsvHeader =
     "sigma_v_mps,err_east_m,err_north_m,err_up_m,err_v_east_mps,err_v_north_mps,true_clock_bias_m,"
     "true_clock_drift_mps";
 
+const char* const kTruthCsvHeader =
+    "t_s,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,azimuth_deg,"
+    "w_ib_x_radps,w_ib_y_radps,w_ib_z_radps,f_x_mps2,f_y_mps2,f_z_mps2,forward_speed_mps";
+
 const char* label_name(SignalPath path) { return path == SignalPath::los ? "los" : "nlos"; }
 
 const char* label_name(NotReceivedReason reason) {
@@ -181,6 +185,24 @@ void GnssFixCsvWriter::write(const GnssEpoch& epoch, const GpsTime& t_gps, const
   }
   cell(line_, epoch.true_clock_bias_m);
   cell(line_, epoch.true_clock_drift_mps);
+  end_row(out_, line_);
+}
+
+TruthCsvWriter::TruthCsvWriter(std::ostream& out) : out_(out) { out_ << kTruthCsvHeader << '\n'; }
+
+void TruthCsvWriter::write(const TruthSample& s) {
+  using units::rad_to_deg;
+  cell(line_, s.t_s);
+  cell(line_, rad_to_deg(s.position.lat_rad));
+  cell(line_, rad_to_deg(s.position.lon_rad));
+  cell(line_, s.position.h_m);
+  cells(line_, s.v_enu);
+  cell(line_, rad_to_deg(s.roll_rad));
+  cell(line_, rad_to_deg(s.pitch_rad));
+  cell(line_, rad_to_deg(s.azimuth_rad));
+  cells(line_, s.w_ib_b);
+  cells(line_, s.f_b);
+  cell(line_, s.forward_speed_mps);
   end_row(out_, line_);
 }
 

@@ -63,6 +63,42 @@ TEST_F(LogReader, ImuWriterOutputReadsBackExactly) {
   }
 }
 
+// The truth file as `sumonav truth` writes it reads back to the same samples: times, heights and
+// velocities exactly, angles through the degree columns to within a rounding of each.
+TEST_F(LogReader, TruthWriterOutputReadsBack) {
+  std::ostringstream out;
+  TruthCsvWriter w(out);
+  std::vector<TruthSample> in;
+  for (int i = 0; i < 20; ++i) {
+    TruthSample s;
+    s.t_s = 5.0 + 0.1 * i;
+    s.position = {units::deg_to_rad(44.2312 + 1e-5 * i), units::deg_to_rad(-76.486 - 2e-5 * i), 80.0 + 0.01 * i};
+    s.v_enu = Eigen::Vector3d(3.0 + 0.1 * i, -1.5, 0.02 * i);
+    s.roll_rad = 0.001 * i;
+    s.pitch_rad = -0.002 * i;
+    s.azimuth_rad = 0.3 * i - 2.0;
+    s.w_ib_b = Eigen::Vector3d(1e-4, 2e-4, 0.05);
+    s.f_b = Eigen::Vector3d(0.1, 0.2, 9.8);
+    s.forward_speed_mps = 3.4;
+    w.write(s);
+    in.push_back(s);
+  }
+  EXPECT_EQ(out.str().substr(0, out.str().find('\n')), kTruthCsvHeader);
+  const TruthLog log = read_truth_log(write("truth.csv", out.str()));
+  ASSERT_EQ(log.samples.size(), in.size());
+  EXPECT_NEAR(log.step_s, 0.1, 1e-12);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    EXPECT_EQ(log.samples[i].t_s, in[i].t_s);
+    EXPECT_EQ(log.samples[i].position.h_m, in[i].position.h_m);
+    EXPECT_EQ(log.samples[i].v_enu, in[i].v_enu);
+    EXPECT_NEAR(log.samples[i].position.lat_rad, in[i].position.lat_rad, 1e-15);
+    EXPECT_NEAR(log.samples[i].position.lon_rad, in[i].position.lon_rad, 1e-15);
+    EXPECT_NEAR(log.samples[i].azimuth_rad, in[i].azimuth_rad, 2e-15);
+    EXPECT_NEAR(log.samples[i].pitch_rad, in[i].pitch_rad, 1e-16);
+    EXPECT_NEAR(log.samples[i].roll_rad, in[i].roll_rad, 1e-16);
+  }
+}
+
 TEST_F(LogReader, BadLogsNameRowAndColumn) {
   const std::string head = "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2\n";
   const std::string backwards = write("b.csv", head + "0,0,0,0,0,0,9.8\n0.01,0,0,0,0,0,9.8\n0.005,0,0,0,0,0,9.8\n");

@@ -19,6 +19,8 @@ extern const char* const kImuCsvHeader;
 extern const char* const kOdoCsvHeader;
 extern const char* const kGnssObsCsvHeader;
 extern const char* const kGnssFixCsvHeader;
+/// `truth_<id>.csv` (docs/formats.md "Truth trajectory"); read back by read_truth_log.
+extern const char* const kTruthCsvHeader;
 
 /// Name of a signal path or missing reason as the `label` column writes it: los, nlos,
 /// blocked, below_mask, weak, no_signal, outage.
@@ -63,6 +65,18 @@ class GnssFixCsvWriter {
  public:
   explicit GnssFixCsvWriter(std::ostream& out);
   void write(const GnssEpoch& epoch, const GpsTime& t_gps, const TruthSample& truth);
+
+ private:
+  std::ostream& out_;
+  std::string line_;
+};
+
+/// One row per truth sample: position, ENU velocity, attitude, body rates and specific force,
+/// forward speed (`sumonav truth`, `sumonav sensors --with-truth`).
+class TruthCsvWriter {
+ public:
+  explicit TruthCsvWriter(std::ostream& out);
+  void write(const TruthSample& sample);
 
  private:
   std::ostream& out_;
