@@ -8,13 +8,13 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -33,12 +33,9 @@ constexpr const char* kGenerateCommand = "sumonav map generate";
 // ---- option parsing -------------------------------------------------------------------------
 
 double parse_double(const std::string& text, const std::string& option) {
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
-    throw ConfigError(option, "expected a number, got '" + text + "'");
-  }
-  return v;
+  const std::optional<double> v = parse_finite_number(text);
+  if (!v) throw ConfigError(option, "expected a number, got '" + text + "'");
+  return *v;
 }
 
 double number_option(const cxxopts::ParseResult& a, const std::string& name) {
@@ -46,13 +43,13 @@ double number_option(const cxxopts::ParseResult& a, const std::string& name) {
 }
 
 int positive_count(const std::string& text, const std::string& option, const std::string& full) {
-  int v = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || v < 1) {
+  const std::optional<long long> parsed = parse_integer(text);
+  const long long v = parsed.value_or(0);
+  if (v < 1 || v > std::numeric_limits<int>::max()) {
     throw ConfigError(option, "expected NxM with positive integers N (blocks east) and M (blocks "
                               "north), e.g. 3x4, got '" + full + "'");
   }
-  return v;
+  return static_cast<int>(v);
 }
 
 void parse_blocks(const std::string& text, maps::CanyonConfig& c) {

@@ -1,17 +1,20 @@
 #include "sumo_shape.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <optional>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 
 namespace sumonav::maps::detail {
 namespace {
 
+// SUMO writes an optional '+' that std::from_chars (and so core's parser) does not take.
 bool parse_number(std::string_view text, double& out) {
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size() && !text.empty() && std::isfinite(out);
+  const std::optional<double> v = parse_finite_number(text);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
