@@ -268,31 +268,22 @@ class StudyRun {
   RecordingOutcome record(const TrafficInput& in_g, int g, const std::string& recording) {
     const double phase0_s = 2.0 * s_.duration_s * g;
     const auto on_time = [this, phase0_s](double t_s) { report_progress(phase0_s + (t_s - s_.traffic.begin_s)); };
-    RecordingOutcome r;
-    if (o_.source.over_traci()) {
-      // TraCI's SUMO is a process of its own already.
-      try {
-        record_traffic(in_g, o_.source, o_.input, recording, [&](double t_s) {
-          if (stop_.load()) throw Interrupted{};
-          on_time(t_s);
-        });
-      } catch (const Interrupted&) {
-        r.interrupted = true;
-      } catch (const std::exception&) {
-        // A Ctrl-C reaches a launched SUMO too; its broken connection is the interruption.
-        if (!stop_.load()) throw;
-        r.interrupted = true;
-      }
-      return r;
+    // TraCI's SUMO is a process of its own already; embedded SUMO goes to the recorder hook.
+    if (!o_.source.over_traci() && hooks_.record_traffic) {
+      const RecordingRequest request{o_.input, s_.seed, in_g.sumo.seed, o_.vehicles, recording};
+      return hooks_.record_traffic(request, stop_, on_time);
     }
-    const RecordingRequest request{o_.input, s_.seed, in_g.sumo.seed, o_.vehicles, recording};
-    if (hooks_.record_traffic) return hooks_.record_traffic(request, stop_, on_time);
+    RecordingOutcome r;
     try {
       record_traffic(in_g, o_.source, o_.input, recording, [&](double t_s) {
         if (stop_.load()) throw Interrupted{};
         on_time(t_s);
       });
     } catch (const Interrupted&) {
+      r.interrupted = true;
+    } catch (const std::exception&) {
+      // Over TraCI a Ctrl-C reaches the launched SUMO too; its broken connection is the interruption.
+      if (!o_.source.over_traci() || !stop_.load()) throw;
       r.interrupted = true;
     }
     return r;
