@@ -42,6 +42,9 @@ add_subdirectory(apps)
 # (find_package(sumonav); docs/architecture.md "Using the libraries from your own code").
 sumonav_install_package()
 
+if(SUMONAV_BUILD_TESTS OR SUMONAV_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(SUMONAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

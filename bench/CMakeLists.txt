@@ -49,6 +49,5 @@ target_link_libraries(lc2d_bench PRIVATE sumonav::nav benchmark::benchmark bench
 sumonav_warnings(lc2d_bench)
 
 add_executable(tc3d_bench tc3d_bench.cpp)
-target_link_libraries(tc3d_bench PRIVATE sumonav::nav benchmark::benchmark benchmark::benchmark_main)
-target_include_directories(tc3d_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/nav")
+target_link_libraries(tc3d_bench PRIVATE sumonav::nav sumonav::test_support benchmark::benchmark benchmark::benchmark_main)
 sumonav_warnings(tc3d_bench)

@@ -8,8 +8,7 @@ set(SUMONAV_GNSS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/gnss")
 function(sumonav_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+  target_link_libraries(${name} PRIVATE ${T_DEPS} sumonav::test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SUMONAV_GNSS_DATA_DIR="${SUMONAV_GNSS_DATA_DIR}"
     SUMONAV_BINARY="$<TARGET_FILE:sumonav>")
