@@ -37,8 +37,8 @@ const BuildingMap& kingston_map(double cell_m) {
   for (const auto& [c, m] : maps_by_cell) {
     if (c == cell_m) return *m;
   }
-  maps_by_cell.emplace_back(cell_m, std::make_unique<BuildingMap>(kingston_buildings().buildings,
-                                                                  maps::BuildingMapConfig{cell_m}));
+  maps_by_cell.emplace_back(
+      cell_m, std::make_unique<BuildingMap>(kingston_buildings().buildings, maps::BuildingMapConfig{cell_m}));
   return *maps_by_cell.back().second;
 }
 
@@ -141,8 +141,8 @@ void BM_Epoch12(benchmark::State& state) {
   state.counters["antennas"] = static_cast<double>(ants.size());
   state.counters["blocked_per_epoch"] = static_cast<double>(blocked) / static_cast<double>(n);
   state.counters["nlos_per_epoch"] = static_cast<double>(reflected) / static_cast<double>(n);
-  state.counters["us_per_satellite"] = benchmark::Counter(
-      static_cast<double>(n) * 12.0 * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_satellite"] = benchmark::Counter(static_cast<double>(n) * 12.0 * 1e-6,
+                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Epoch12)->Arg(10)->Arg(15)->Arg(20)->Unit(benchmark::kMicrosecond);
 

@@ -18,8 +18,9 @@ using namespace sumonav;
 const char* name(pci::Acceptance a) { return a == pci::Acceptance::paper ? "paper" : "chi-square"; }
 
 void noise_study() {
-  std::printf("1. Output independent of the input (white noise, 3000 samples, R = 20, D = 3, 200 "
-              "candidates, 100 records)\n");
+  std::printf(
+      "1. Output independent of the input (white noise, 3000 samples, R = 20, D = 3, 200 "
+      "candidates, 100 records)\n");
   for (const pci::Acceptance acc : {pci::Acceptance::chi_square, pci::Acceptance::paper}) {
     int fits_with_any = 0;
     int accepted = 0;
@@ -41,15 +42,17 @@ void noise_study() {
       accepted += f.report.cascades_accepted;
       tried += f.report.candidates_tried;
     }
-    std::printf("   acceptance %-10s: records with a cascade %3d/100, cascades accepted %4d of %5d "
-                "candidates\n",
-                name(acc), fits_with_any, accepted, tried);
+    std::printf(
+        "   acceptance %-10s: records with a cascade %3d/100, cascades accepted %4d of %5d "
+        "candidates\n",
+        name(acc), fits_with_any, accepted, tried);
   }
 }
 
 void system_study() {
-  std::printf("2. Three LN branches, coloured skewed input, 8000 training + 8000 validation "
-              "samples, R = 20, D = 3, <= 30 cascades, <= 600 candidates\n");
+  std::printf(
+      "2. Three LN branches, coloured skewed input, 8000 training + 8000 validation "
+      "samples, R = 20, D = 3, <= 30 cascades, <= 600 candidates\n");
   for (const double noise : {0.0, 0.1}) {
     RngStream rng_train(21);
     RngStream rng_val(22);
@@ -74,12 +77,12 @@ void system_study() {
         c.refit = refit;
         const pci::FitResult f = pci::fit(train, c);
         const Eigen::VectorXd y_hat = pci::predict(f.model, x_val);
-        std::printf("   output noise %3.0f %%  acceptance %-10s refit %-5s: cascades %2d, candidates "
-                    "%3d, training NMSE %.3e, validation NMSE (noise-free truth) %.3e\n",
-                    100.0 * noise, name(acc), pci::to_string(refit).c_str(),
-                    f.report.cascades_accepted, f.report.candidates_tried,
-                    f.report.mse.back() / f.report.output_variance,
-                    pci::nmse(y_val.tail(y_hat.size()), y_hat));
+        std::printf(
+            "   output noise %3.0f %%  acceptance %-10s refit %-5s: cascades %2d, candidates "
+            "%3d, training NMSE %.3e, validation NMSE (noise-free truth) %.3e\n",
+            100.0 * noise, name(acc), pci::to_string(refit).c_str(), f.report.cascades_accepted,
+            f.report.candidates_tried, f.report.mse.back() / f.report.output_variance,
+            pci::nmse(y_val.tail(y_hat.size()), y_hat));
       }
     }
   }

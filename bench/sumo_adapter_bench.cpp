@@ -57,11 +57,11 @@ Comparison compare(const std::string& sumocfg, double warmup_s, int steps, sim::
 }
 
 void report(const char* name, const Comparison& r) {
-  std::printf("  %-38s %6.1f vehicles, %6.1f read  bare %6.3f ms/step  adapter %6.3f ms/step  %+6.1f %%  "
-              "(%.0f vehicle updates/s by SUMO alone)\n",
-              name, r.vehicles_in_net / r.steps, r.vehicles_read / r.steps, 1e3 * r.bare_s / r.steps,
-              1e3 * r.adapter_s / r.steps, 100.0 * (r.adapter_s - r.bare_s) / r.bare_s,
-              r.vehicles_in_net / r.bare_s);
+  std::printf(
+      "  %-38s %6.1f vehicles, %6.1f read  bare %6.3f ms/step  adapter %6.3f ms/step  %+6.1f %%  "
+      "(%.0f vehicle updates/s by SUMO alone)\n",
+      name, r.vehicles_in_net / r.steps, r.vehicles_read / r.steps, 1e3 * r.bare_s / r.steps,
+      1e3 * r.adapter_s / r.steps, 100.0 * (r.adapter_s - r.bare_s) / r.bare_s, r.vehicles_in_net / r.bare_s);
 }
 
 }  // namespace
@@ -72,10 +72,8 @@ int main(int argc, char** argv) {
   const int steps = argc > 3 ? std::atoi(argv[3]) : 2000;
   std::printf("%s: after %.0f s, %d steps of each kind, alternating blocks of 50\n", sumocfg.c_str(), warmup, steps);
   report("getters, every vehicle", compare(sumocfg, warmup, steps, sim::StateExtraction::getters, {}));
-  report("getters, 1 in 20 vehicles equipped",
-         compare(sumocfg, warmup, steps, sim::StateExtraction::getters,
-                 [](const std::string& id) { return hash_name(id) % 20 == 0; }));
-  report("subscriptions, every vehicle",
-         compare(sumocfg, warmup, steps, sim::StateExtraction::subscriptions, {}));
+  report("getters, 1 in 20 vehicles equipped", compare(sumocfg, warmup, steps, sim::StateExtraction::getters,
+                                                       [](const std::string& id) { return hash_name(id) % 20 == 0; }));
+  report("subscriptions, every vehicle", compare(sumocfg, warmup, steps, sim::StateExtraction::subscriptions, {}));
   return 0;
 }

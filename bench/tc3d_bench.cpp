@@ -62,8 +62,8 @@ void run(benchmark::State& state, const Config& config) {
     }
     benchmark::DoNotOptimize(f.solution());
   }
-  state.counters["vehicle_s_per_core_s"] = benchmark::Counter(
-      s.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["vehicle_s_per_core_s"] =
+      benchmark::Counter(s.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_Tc3dKf(benchmark::State& state) {

@@ -25,8 +25,7 @@ cxxopts::ParseResult parse(cxxopts::Options& options, const std::vector<std::str
   }
 }
 
-std::string required(const cxxopts::ParseResult& r, const std::string& name,
-                     const std::string& command) {
+std::string required(const cxxopts::ParseResult& r, const std::string& name, const std::string& command) {
   if (r.count(name) == 0) throw UsageError(command, "missing required option --" + name);
   return r[name].as<std::string>();
 }
@@ -71,15 +70,13 @@ std::vector<std::string> parse_name_list(const std::string& text, const std::str
   return names;
 }
 
-long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo,
-                       long long hi) {
+long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo, long long hi) {
   const std::string text = r[name].as<std::string>();
   const std::optional<long long> parsed = parse_integer(text);
   if (!parsed) throw ConfigError("--" + name, "expected an integer, got '" + text + "'");
   const long long v = *parsed;
   if (v < lo || v > hi) {
-    throw ConfigError("--" + name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                                       ", got " + text);
+    throw ConfigError("--" + name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + text);
   }
   return v;
 }
@@ -101,8 +98,8 @@ double double_in_range(const cxxopts::ParseResult& r, const std::string& name, d
   const std::optional<double> parsed = parse_finite_number(text);
   const double v = parsed.value_or(std::nan(""));
   if (!(v >= lo && v <= hi)) {
-    throw ConfigError("--" + name, "expected a number in [" + format_number(lo) + ", " +
-                                       format_number(hi) + "], got '" + text + "'");
+    throw ConfigError(
+        "--" + name, "expected a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'");
   }
   return v;
 }

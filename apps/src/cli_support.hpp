@@ -17,8 +17,7 @@ namespace sumonav::cli {
 /// Bad command-line usage; exit code 2, message followed by a pointer to --help.
 class UsageError : public Error {
  public:
-  UsageError(const std::string& command, const std::string& message)
-      : Error(message), command_(command) {}
+  UsageError(const std::string& command, const std::string& message) : Error(message), command_(command) {}
   const std::string& command() const noexcept { return command_; }
 
  private:
@@ -30,8 +29,7 @@ class UsageError : public Error {
 cxxopts::ParseResult parse(cxxopts::Options& options, const std::vector<std::string>& args);
 
 /// The value of a required option, or UsageError naming it.
-std::string required(const cxxopts::ParseResult& r, const std::string& name,
-                     const std::string& command);
+std::string required(const cxxopts::ParseResult& r, const std::string& name, const std::string& command);
 
 /// Parses "A:B" (0-based data rows, half-open; either side may be empty: "A:" to the end,
 /// ":B" from the start) against a file with `rows` data rows. Throws ConfigError naming
@@ -43,8 +41,7 @@ std::vector<std::string> parse_name_list(const std::string& text, const std::str
                                          const std::string& command);
 
 /// An integer option value within [lo, hi]; throws ConfigError naming the option.
-long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo,
-                       long long hi);
+long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo, long long hi);
 
 /// Current UTC time as "YYYYMMDDTHHMMSSZ", for default output folder names.
 std::string utc_timestamp();

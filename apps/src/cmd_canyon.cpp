@@ -55,8 +55,8 @@ std::vector<std::size_t> epochs_of(const cxxopts::ParseResult& a, const sensors:
     const double t0 = parse_double(text.substr(0, colon), "--span");
     const double t1 = parse_double(text.substr(colon + 1), "--span");
     if (t0 < 0.0 || t1 < t0 || t1 > duration_s) {
-      throw ConfigError("--span", "'" + text + "' is not within the scenario's 0:" + format_number(duration_s) +
-                                      " s with A <= B");
+      throw ConfigError(
+          "--span", "'" + text + "' is not within the scenario's 0:" + format_number(duration_s) + " s with A <= B");
     }
     for (std::size_t k = 0; k < sky.epochs(); ++k) {
       const double t = sky.epoch(k).t_s;
@@ -74,7 +74,8 @@ std::vector<std::size_t> epochs_of(const cxxopts::ParseResult& a, const sensors:
   }
   const double t = a.count("time") ? parse_double(a["time"].as<std::string>(), "--time") : 0.0;
   if (t < 0.0 || t > duration_s || t > last_t + 0.5 / sky.rate_hz()) {
-    throw ConfigError("--time", format_number(t) + " s is outside the scenario's 0.." + format_number(duration_s) + " s");
+    throw ConfigError("--time",
+                      format_number(t) + " s is outside the scenario's 0.." + format_number(duration_s) + " s");
   }
   std::size_t best = 0;
   for (std::size_t k = 1; k < sky.epochs(); ++k) {
@@ -147,8 +148,8 @@ results::LatLonLine lat_lon(const std::vector<Eigen::Vector2d>& xy, const maps::
   return out;
 }
 
-
 void add_canyon_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("time", "one epoch at this scenario time [s] (default 0)", cxxopts::value<std::string>())
@@ -159,6 +160,7 @@ void add_canyon_options(cxxopts::Options& o) {
     ("step", "sample spacing along the roads [m], 1..1000", cxxopts::value<std::string>()->default_value("25"))
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
     ("h,help", "show this help");
+  // clang-format on
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
 }
@@ -257,7 +259,7 @@ results::CanyonZoneShape zone_shape(const CanyonRun& c, const sensors::OutageZon
   results::CanyonZoneShape shape;
   shape.name = z.name;
   shape.effect = z.rule == sensors::ZoneRule::visible ? std::to_string(z.visible) + " satellites"
-                                                       : sensors::zone_rule_name(z.rule);
+                                                      : sensors::zone_rule_name(z.rule);
   if (z.rule == sensors::ZoneRule::jammer) shape.effect += " " + format_number(z.power_db) + " dB";
   if (!z.polygon_m.empty()) shape.polygon = lat_lon(z.polygon_m, projection);
   if (z.rule == sensors::ZoneRule::jammer && z.polygon_m.empty() && z.edges.empty() && z.position_m && z.radius_m) {
@@ -309,16 +311,16 @@ results::CanyonReport canyon_report(const CanyonRun& c, const results::CanyonSum
   const sensors::RoadShare& total = c.road.total;
   results::CanyonReport report;
   report.title = c.s.name;
-  report.facts = {{"scenario", c.s.source},
-                  {"sampled", c.what + ", every " + format_number(c.step_m) + " m: " + std::to_string(j.points) +
-                                  " points on " + std::to_string(j.edges) + " edges, " +
-                                  format_number(std::round(total.length_m)) + " m of road"},
-                  {"epochs", std::to_string(j.epochs) + " (t = " + format_number(j.first_t_s) + " .. " +
-                                 format_number(j.last_t_s) + " s)" + (c.epoch_note.empty() ? "" : "; " + c.epoch_note)},
-                  {"buildings", c.world.building_summary().empty() ? "none (open sky)" : c.world.building_summary()},
-                  {"road with an LC fix", pct_text(total.lc_fix_share())},
-                  {"road with TC aiding", pct_text(total.tc_aiding_share())},
-                  {"mean received satellites", format_number(std::round(100.0 * total.mean_received()) / 100.0)}};
+  report.facts = {
+      {"scenario", c.s.source},
+      {"sampled", c.what + ", every " + format_number(c.step_m) + " m: " + std::to_string(j.points) + " points on " +
+                      std::to_string(j.edges) + " edges, " + format_number(std::round(total.length_m)) + " m of road"},
+      {"epochs", std::to_string(j.epochs) + " (t = " + format_number(j.first_t_s) + " .. " + format_number(j.last_t_s) +
+                     " s)" + (c.epoch_note.empty() ? "" : "; " + c.epoch_note)},
+      {"buildings", c.world.building_summary().empty() ? "none (open sky)" : c.world.building_summary()},
+      {"road with an LC fix", pct_text(total.lc_fix_share())},
+      {"road with TC aiding", pct_text(total.tc_aiding_share())},
+      {"mean received satellites", format_number(std::round(100.0 * total.mean_received()) / 100.0)}};
   for (const maps::RoadShape& r : c.roads) report.roads.push_back(lat_lon(r.shape_m, projection));
   if (!c.s.buildings.empty() && c.s.gnss.canyon) {
     maps::BuildingReadOptions options;

@@ -33,12 +33,14 @@ struct DemoOptions {
 };
 
 void add_demo_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("out", "output folder (default results/runs/pci-demo-<UTC timestamp>)",
      cxxopts::value<std::string>())
     ("seed", "seed of the records and of PCI", cxxopts::value<std::string>()->default_value("42"))
     ("samples", "rows of each record", cxxopts::value<std::string>()->default_value("8000"))
     ("h,help", "show this help");
+  // clang-format on
 }
 
 DemoOptions demo_options(const cxxopts::ParseResult& a) {
@@ -110,13 +112,12 @@ void write_demo_files(const StagedDirectory& dir, const DemoRecords& rec, const 
   pci::save_model(f.plain.model, dir.file("model_paper.json"));
   pci::save_model(f.joint.model, dir.file("model_joint.json"));
   write_file_atomically(dir.file("report_paper.json"), pci::report_to_json(f.plain.report, f.config, true));
-  write_file_atomically(dir.file("report_joint.json"),
-                        pci::report_to_json(f.joint.report, f.joint_config, true));
+  write_file_atomically(dir.file("report_joint.json"), pci::report_to_json(f.joint.report, f.joint_config, true));
   std::string pred = "row,x,y,y_hat_paper,y_hat_joint\n";
   for (Eigen::Index i = 0; i < f.hat_plain.size(); ++i) {
     const Eigen::Index n = i + f.config.max_lag;
-    pred += std::to_string(n) + "," + format_number(rec.x_val(n, 0)) + "," + format_number(rec.y_val[n]) +
-            "," + format_number(f.hat_plain[i]) + "," + format_number(f.hat_joint[i]) + "\n";
+    pred += std::to_string(n) + "," + format_number(rec.x_val(n, 0)) + "," + format_number(rec.y_val[n]) + "," +
+            format_number(f.hat_plain[i]) + "," + format_number(f.hat_joint[i]) + "\n";
   }
   write_file_atomically(dir.file("validation_predictions.csv"), pred);
 }
@@ -127,8 +128,8 @@ void print_demo(const DemoOptions& r, const DemoFits& f, const std::string& fold
                "coloured, skewed input\n";
   std::snprintf(line, sizeof line,
                 "  %lld training + %lld validation samples; R = %d, D = %d, order <= %d, seed %llu\n",
-                static_cast<long long>(r.samples), static_cast<long long>(r.samples), f.config.max_lag,
-                f.config.degree, f.config.max_order, static_cast<unsigned long long>(r.seed));
+                static_cast<long long>(r.samples), static_cast<long long>(r.samples), f.config.max_lag, f.config.degree,
+                f.config.max_order, static_cast<unsigned long long>(r.seed));
   std::cout << line;
   std::cout << "  cascades  training NMSE (paper PCI)  training NMSE (joint refit)\n";
   const std::size_t rows = std::max(f.plain.report.mse.size(), f.joint.report.mse.size());
@@ -145,8 +146,8 @@ void print_demo(const DemoOptions& r, const DemoFits& f, const std::string& fold
   std::snprintf(line, sizeof line,
                 "  validation NMSE: paper PCI %.3e (%d cascades, %d candidates), joint refit %.3e "
                 "(%d cascades, %d candidates)\n",
-                f.nmse_plain, f.plain.report.cascades_accepted, f.plain.report.candidates_tried,
-                f.nmse_joint, f.joint.report.cascades_accepted, f.joint.report.candidates_tried);
+                f.nmse_plain, f.plain.report.cascades_accepted, f.plain.report.candidates_tried, f.nmse_joint,
+                f.joint.report.cascades_accepted, f.joint.report.candidates_tried);
   std::cout << line;
   std::cout << "results in " << folder << "\n";
 }

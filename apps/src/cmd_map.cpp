@@ -46,8 +46,10 @@ int positive_count(const std::string& text, const std::string& option, const std
   const std::optional<long long> parsed = parse_integer(text);
   const long long v = parsed.value_or(0);
   if (v < 1 || v > std::numeric_limits<int>::max()) {
-    throw ConfigError(option, "expected NxM with positive integers N (blocks east) and M (blocks "
-                              "north), e.g. 3x4, got '" + full + "'");
+    throw ConfigError(option,
+                      "expected NxM with positive integers N (blocks east) and M (blocks "
+                      "north), e.g. 3x4, got '" +
+                          full + "'");
   }
   return static_cast<int>(v);
 }
@@ -55,8 +57,10 @@ int positive_count(const std::string& text, const std::string& option, const std
 void parse_blocks(const std::string& text, maps::CanyonConfig& c) {
   const std::size_t x = text.find('x');
   if (x == std::string::npos) {
-    throw ConfigError("--blocks", "expected NxM with positive integers N (blocks east) and M "
-                                  "(blocks north), e.g. 3x4, got '" + text + "'");
+    throw ConfigError("--blocks",
+                      "expected NxM with positive integers N (blocks east) and M "
+                      "(blocks north), e.g. 3x4, got '" +
+                          text + "'");
   }
   c.blocks_east = positive_count(text.substr(0, x), "--blocks", text);
   c.blocks_north = positive_count(text.substr(x + 1), "--blocks", text);
@@ -65,8 +69,7 @@ void parse_blocks(const std::string& text, maps::CanyonConfig& c) {
 Geodetic parse_origin(const std::string& text) {
   const std::size_t comma = text.find(',');
   if (comma == std::string::npos) {
-    throw ConfigError("--origin", "expected LAT,LON in degrees, e.g. 44.2312,-76.4860, got '" +
-                                      text + "'");
+    throw ConfigError("--origin", "expected LAT,LON in degrees, e.g. 44.2312,-76.4860, got '" + text + "'");
   }
   const double lat_deg = parse_double(text.substr(0, comma), "--origin latitude");
   const double lon_deg = parse_double(text.substr(comma + 1), "--origin longitude");
@@ -80,8 +83,9 @@ maps::CanyonConfig config_from(const cxxopts::ParseResult& a) {
   // --height-sd (default 0.2 x the mean).
   const bool by_ratio = a.count("aspect-ratio") > 0;
   if (by_ratio && a.count("height-mean") > 0) {
-    throw UsageError(kGenerateCommand, "--aspect-ratio and --height-mean are mutually exclusive: "
-                                       "--aspect-ratio R sets the mean height to R x --street-width");
+    throw UsageError(kGenerateCommand,
+                     "--aspect-ratio and --height-mean are mutually exclusive: "
+                     "--aspect-ratio R sets the mean height to R x --street-width");
   }
   std::vector<const char*> needed = {"block-size", "street-width", "seed"};
   if (!by_ratio) needed.insert(needed.end(), {"height-mean", "height-sd"});
@@ -116,7 +120,7 @@ maps::CanyonConfig config_from(const cxxopts::ParseResult& a) {
 // ---- running netconvert ---------------------------------------------------------------------
 
 struct ToolRun {
-  int exit_status = 0;   // exit code, or -signal when killed
+  int exit_status = 0;  // exit code, or -signal when killed
   std::string stderr_text;
 };
 
@@ -170,8 +174,7 @@ ToolRun run_tool(const std::vector<std::string>& args, const std::string& cwd) {
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (got == static_cast<ssize_t>(sizeof child_errno)) {
-    throw Error("cannot run '" + args[0] + "': " + std::strerror(child_errno) +
-                " (SUMO's netconvert must be on PATH)");
+    throw Error("cannot run '" + args[0] + "': " + std::strerror(child_errno) + " (SUMO's netconvert must be on PATH)");
   }
   run.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
   return run;
@@ -188,9 +191,8 @@ std::string trimmed(const std::string& s) {
 // relative names so the net's header names the files, not a temporary path. Without SUMO_HOME
 // it cannot find SUMO's schemas and would try to fetch them, so validation is off then.
 std::string run_netconvert(const std::string& folder) {
-  std::vector<std::string> args = {"netconvert",     "--node-files",  maps::kNodesFile,
-                                   "--edge-files",   maps::kEdgesFile, "--proj.utm",
-                                   "true",           "--output-file", maps::kNetFile};
+  std::vector<std::string> args = {"netconvert", "--node-files", maps::kNodesFile, "--edge-files", maps::kEdgesFile,
+                                   "--proj.utm", "true",         "--output-file",  maps::kNetFile};
   const char* sumo_home = std::getenv("SUMO_HOME");
   if (sumo_home == nullptr || *sumo_home == '\0') {
     args.insert(args.end(), {"--xml-validation", "never"});
@@ -225,8 +227,8 @@ HeightStats height_stats(const std::vector<maps::Building>& b) {
   return s;
 }
 
-void print_summary(const maps::CanyonLayout& g, const maps::NetLocation& loc,
-                   const std::string& folder, double seconds) {
+void print_summary(const maps::CanyonLayout& g, const maps::NetLocation& loc, const std::string& folder,
+                   double seconds) {
   const maps::CanyonConfig& c = g.config;
   std::size_t lights = 0;
   for (const maps::GridNode& n : g.nodes) lights += n.traffic_light ? 1 : 0;
@@ -242,26 +244,24 @@ void print_summary(const maps::CanyonLayout& g, const maps::NetLocation& loc,
   std::snprintf(line, sizeof line,
                 "  %zu junctions (%zu with traffic lights), %zu edges; %zu buildings (%dx%d lots "
                 "per block), height mean %.2f m, sd %.2f m, range %.2f..%.2f m\n",
-                g.nodes.size(), lights, g.edges.size(), g.buildings.size(), lots, lots, h.mean,
-                h.sd, h.min, h.max);
+                g.nodes.size(), lights, g.edges.size(), g.buildings.size(), lots, lots, h.mean, h.sd, h.min, h.max);
   std::cout << line;
   std::snprintf(line, sizeof line,
                 "  aspect ratio H/W: requested mean %.3f, realised %.3f (mean height / street width)\n",
                 c.height_mean_m / c.street_width_m, h.mean / c.street_width_m);
   std::cout << line;
-  std::snprintf(line, sizeof line,
-                "  demand: %d equipped + %d background vehicles over %g s; seed %llu\n",
-                c.equipped_vehicles, c.background_vehicles, c.duration_s,
-                static_cast<unsigned long long>(c.seed));
+  std::snprintf(line, sizeof line, "  demand: %d equipped + %d background vehicles over %g s; seed %llu\n",
+                c.equipped_vehicles, c.background_vehicles, c.duration_s, static_cast<unsigned long long>(c.seed));
   std::cout << line;
   std::cout << "  net: UTM zone " << loc.utm_zone << " (" << loc.proj_parameter << ")\n";
-  std::snprintf(line, sizeof line, "wrote %s in %.2f s; run: sumo -c %s/%s\n", folder.c_str(),
-                seconds, folder.c_str(), maps::kSumoConfigFile);
+  std::snprintf(line, sizeof line, "wrote %s in %.2f s; run: sumo -c %s/%s\n", folder.c_str(), seconds, folder.c_str(),
+                maps::kSumoConfigFile);
   std::cout << line;
 }
 
 void add_generate_options(cxxopts::Options& o) {
   const maps::CanyonConfig d;
+  // clang-format off
   o.add_options()
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
     ("blocks", "NxM: N blocks east by M blocks north", cxxopts::value<std::string>())
@@ -288,6 +288,7 @@ void add_generate_options(cxxopts::Options& o) {
     ("duration", "scenario length [s]: departures in [0, duration], SUMO end time",
      cxxopts::value<std::string>()->default_value(format_number(d.duration_s)))
     ("h,help", "show this help");
+  // clang-format on
 }
 
 // Everything but the net, which netconvert makes from the nodes and edges written here.
@@ -328,15 +329,15 @@ void print_netconvert_warnings(const std::string& warnings) {
 }
 
 int map_generate(const std::vector<std::string>& args) {
-  cxxopts::Options o(
-      kGenerateCommand,
-      "Generate a synthetic urban canyon as a geo-referenced SUMO scenario: a grid of NxM "
-      "square blocks of BLOCK-SIZE metres with two-way streets and traffic lights, buildings "
-      "filling every block up to the street corridors (so that building faces across a street "
-      "are STREET-WIDTH apart) on lots with heights drawn from normal(HEIGHT-MEAN, HEIGHT-SD) "
-      "truncated at >= 3 m (or with HEIGHT-MEAN = ASPECT-RATIO x STREET-WIDTH), and seeded demand. Writes canyon.nod.xml, canyon.edg.xml, "
-      "canyon.net.xml (netconvert, UTM), buildings.poly.xml, routes.rou.xml and canyon.sumocfg "
-      "into a new folder. See docs/canyon_generator.md.");
+  cxxopts::Options o(kGenerateCommand,
+                     "Generate a synthetic urban canyon as a geo-referenced SUMO scenario: a grid of NxM "
+                     "square blocks of BLOCK-SIZE metres with two-way streets and traffic lights, buildings "
+                     "filling every block up to the street corridors (so that building faces across a street "
+                     "are STREET-WIDTH apart) on lots with heights drawn from normal(HEIGHT-MEAN, HEIGHT-SD) "
+                     "truncated at >= 3 m (or with HEIGHT-MEAN = ASPECT-RATIO x STREET-WIDTH), and seeded demand. "
+                     "Writes canyon.nod.xml, canyon.edg.xml, "
+                     "canyon.net.xml (netconvert, UTM), buildings.poly.xml, routes.rou.xml and canyon.sumocfg "
+                     "into a new folder. See docs/canyon_generator.md.");
   add_generate_options(o);
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
@@ -355,8 +356,7 @@ int map_generate(const std::vector<std::string>& args) {
   dir.commit();
 
   print_netconvert_warnings(warnings);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   print_summary(layout, loc, dir.final_path(), seconds);
   return 0;
 }
@@ -364,8 +364,7 @@ int map_generate(const std::vector<std::string>& args) {
 }  // namespace
 
 int run_map(const std::vector<std::string>& args) {
-  const std::string usage =
-      "usage: sumonav map generate [options]   (sumonav map generate --help for options)";
+  const std::string usage = "usage: sumonav map generate [options]   (sumonav map generate --help for options)";
   if (args.size() < 2 || args[1] == "-h" || args[1] == "--help") {
     if (args.size() < 2) throw UsageError("sumonav map", "missing subcommand\n" + usage);
     std::cout << usage << "\n"

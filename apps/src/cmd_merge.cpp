@@ -43,11 +43,13 @@ int run_merge(const std::vector<std::string>& args) {
                      "equal to a single-process run's: results.sqlite, "
                      "summary.json, outages.csv, "
                      "tracks.geojson, report.html.");
+  // clang-format off
   o.add_options()
     ("out", "run folder to create (must not exist, or be empty)", cxxopts::value<std::string>())
     ("inputs", "shard run folders or results.sqlite files", cxxopts::value<std::vector<std::string>>())
     ("quiet", "print nothing but errors")
     ("h,help", "show this help");
+  // clang-format on
   o.parse_positional({"inputs"});
   o.positional_help("SHARD...");
   const cxxopts::ParseResult a = parse(o, args);

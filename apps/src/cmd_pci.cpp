@@ -19,9 +19,7 @@ constexpr const char* kPredictCommand = "sumonav pci predict";
 
 std::string origin_text(const pci::CandidateOrigin& o, const pci::Model& m) {
   std::ostringstream s;
-  const auto name = [&](int ch) {
-    return ch < 0 ? std::string("all") : m.inputs[static_cast<std::size_t>(ch)].name;
-  };
+  const auto name = [&](int ch) { return ch < 0 ? std::string("all") : m.inputs[static_cast<std::size_t>(ch)].name; };
   s << name(o.channel);
   if (o.order >= 2) s << " A1=" << o.lag_a1 << (o.sign_a1 > 0 ? "+" : "-");
   if (o.order >= 3) s << " A2=" << o.lag_a2 << (o.sign_a2 > 0 ? "+" : "-");
@@ -32,20 +30,18 @@ void print_fit_report(std::ostream& out, const pci::FitResult& r, const pci::Fit
                       const std::string& model_path) {
   const pci::FitReport& rep = r.report;
   char line[256];
-  out << "PCI fit: " << rep.samples_used << " usable samples (rows R..T), "
-      << r.model.input_count() << " input(s), output '" << r.model.output_name << "'\n";
-  std::snprintf(line, sizeof line,
-                "  R = %d, D = %d, order <= %d, element %s, acceptance %s, refit %s, seed %llu\n",
+  out << "PCI fit: " << rep.samples_used << " usable samples (rows R..T), " << r.model.input_count()
+      << " input(s), output '" << r.model.output_name << "'\n";
+  std::snprintf(line, sizeof line, "  R = %d, D = %d, order <= %d, element %s, acceptance %s, refit %s, seed %llu\n",
                 c.max_lag, c.degree, c.max_order, pci::to_string(c.linear_element).c_str(),
                 pci::to_string(c.acceptance).c_str(), pci::to_string(c.refit).c_str(),
                 static_cast<unsigned long long>(c.seed));
   out << line;
-  std::snprintf(line, sizeof line,
-                "  candidates tried %d, cascades accepted %d, stopped: %s\n", rep.candidates_tried,
+  std::snprintf(line, sizeof line, "  candidates tried %d, cascades accepted %d, stopped: %s\n", rep.candidates_tried,
                 rep.cascades_accepted, pci::to_string(rep.stop_reason).c_str());
   out << line;
-  std::snprintf(line, sizeof line, "  MSE %.6g -> %.6g, NMSE %.6g, VAF %.3f %%\n", rep.mse.front(),
-                rep.mse.back(), rep.mse.back() / rep.output_ms, rep.vaf_pct);
+  std::snprintf(line, sizeof line, "  MSE %.6g -> %.6g, NMSE %.6g, VAF %.3f %%\n", rep.mse.front(), rep.mse.back(),
+                rep.mse.back() / rep.output_ms, rep.vaf_pct);
   out << line;
   if (!r.model.cascades.empty()) {
     out << "  cascade  order  linear element        MSE after\n";
@@ -82,6 +78,7 @@ int pci_fit(const std::vector<std::string>& args) {
   cxxopts::Options o(kFitCommand,
                      "Identify a parallel-cascade model of OUTPUT from INPUT column(s) of a CSV "
                      "record (seed paper section 4) and save it as JSON.");
+  // clang-format off
   o.add_options()
     ("data", "CSV file: header row, comma-separated numeric cells", cxxopts::value<std::string>())
     ("input", "input column(s), comma-separated (multi-input record)", cxxopts::value<std::string>())
@@ -117,6 +114,7 @@ int pci_fit(const std::vector<std::string>& args) {
     ("model", "where to write the model (JSON)", cxxopts::value<std::string>())
     ("json", "print the fit report as JSON (with every candidate) instead of text")
     ("h,help", "show this help");
+  // clang-format on
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
@@ -124,16 +122,14 @@ int pci_fit(const std::vector<std::string>& args) {
   }
   const std::string data = required(a, "data", kFitCommand);
   const std::string model_path = required(a, "model", kFitCommand);
-  const std::vector<std::string> inputs =
-      parse_name_list(required(a, "input", kFitCommand), "input", kFitCommand);
+  const std::vector<std::string> inputs = parse_name_list(required(a, "input", kFitCommand), "input", kFitCommand);
   const std::string output = required(a, "output", kFitCommand);
   const pci::FitConfig config = fit_config_from(a);
   pci::validate(config);
   check_writable_target(model_path, "--model");
 
   const CsvFile csv = CsvFile::read(data);
-  const RowRange range =
-      a.count("rows") ? parse_row_range(a["rows"].as<std::string>(), csv.rows()) : csv.all_rows();
+  const RowRange range = a.count("rows") ? parse_row_range(a["rows"].as<std::string>(), csv.rows()) : csv.all_rows();
   pci::Record record;
   record.x = csv.numeric(inputs, range);
   record.y = csv.numeric({output}, range).col(0);
@@ -154,12 +150,14 @@ int pci_predict(const std::vector<std::string>& args) {
                      "Evaluate a saved parallel-cascade model on a CSV record. Writes one row per "
                      "sample with a full input history (the first R rows of the range have none): "
                      "row, the model's input columns, y_hat.");
+  // clang-format off
   o.add_options()
     ("model", "model file written by 'sumonav pci fit'", cxxopts::value<std::string>())
     ("data", "CSV file holding the model's input columns", cxxopts::value<std::string>())
     ("rows", "0-based data rows A:B (B excluded)", cxxopts::value<std::string>())
     ("out", "where to write the predictions (CSV)", cxxopts::value<std::string>())
     ("h,help", "show this help");
+  // clang-format on
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
     std::cout << o.help() << "\n";
@@ -171,14 +169,12 @@ int pci_predict(const std::vector<std::string>& args) {
   check_writable_target(out_path, "--out");
   const pci::Model model = pci::load_model(model_path);
   const CsvFile csv = CsvFile::read(data);
-  const RowRange range =
-      a.count("rows") ? parse_row_range(a["rows"].as<std::string>(), csv.rows()) : csv.all_rows();
+  const RowRange range = a.count("rows") ? parse_row_range(a["rows"].as<std::string>(), csv.rows()) : csv.all_rows();
   std::vector<std::string> names;
   for (const pci::ChannelScaling& s : model.inputs) names.push_back(s.name);
   if (range.size() < static_cast<std::size_t>(model.max_lag) + 1) {
-    throw DataError(data, "row range has " + std::to_string(range.size()) +
-                              " rows; the model's maximum lag R = " + std::to_string(model.max_lag) +
-                              " needs at least " + std::to_string(model.max_lag + 1));
+    throw DataError(data, "row range has " + std::to_string(range.size()) + " rows; the model's maximum lag R = " +
+                              std::to_string(model.max_lag) + " needs at least " + std::to_string(model.max_lag + 1));
   }
   const Eigen::MatrixXd x = csv.numeric(names, range);
   const Eigen::VectorXd y_hat = pci::predict(model, x);
@@ -199,8 +195,7 @@ int pci_predict(const std::vector<std::string>& args) {
 }  // namespace
 
 int run_pci(const std::vector<std::string>& args) {
-  const std::string usage =
-      "usage: sumonav pci <fit|predict> [options]   (sumonav pci <cmd> --help for options)";
+  const std::string usage = "usage: sumonav pci <fit|predict> [options]   (sumonav pci <cmd> --help for options)";
   if (args.size() < 2 || args[1] == "-h" || args[1] == "--help") {
     if (args.size() < 2) throw UsageError("sumonav pci", "missing subcommand\n" + usage);
     std::cout << usage << "\n"

@@ -31,7 +31,6 @@
 namespace sumonav::cli {
 namespace {
 
-
 // A folder under the system's temporary directory, removed with everything in it on scope exit.
 class TemporaryFolder {
  public:
@@ -103,16 +102,21 @@ std::string diff_text(double v) {
 
 const char* status_text(results::ComparisonRow::Status s) {
   switch (s) {
-    case results::ComparisonRow::Status::ok: return "ok";
-    case results::ComparisonRow::Status::differs: return "DIFFERS";
-    case results::ComparisonRow::Status::missing: return "MISSING";
-    case results::ComparisonRow::Status::extra: return "EXTRA";
+    case results::ComparisonRow::Status::ok:
+      return "ok";
+    case results::ComparisonRow::Status::differs:
+      return "DIFFERS";
+    case results::ComparisonRow::Status::missing:
+      return "MISSING";
+    case results::ComparisonRow::Status::extra:
+      return "EXTRA";
   }
   return "?";
 }
 
 void print_table(const results::Comparison& c, bool all) {
-  std::vector<std::vector<std::string>> cells = {{"key", "metric", "baseline", "current", "abs diff", "rel diff", "status"}};
+  std::vector<std::vector<std::string>> cells = {
+      {"key", "metric", "baseline", "current", "abs diff", "rel diff", "status"}};
   for (const results::ComparisonRow& r : c.rows) {
     if (r.ok() && !all) continue;
     cells.push_back({r.key, r.metric, value_text(r, true), value_text(r, false), diff_text(r.abs_diff),
@@ -148,6 +152,7 @@ struct RegressOptions {
 };
 
 void add_regress_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("baseline", "baseline file (.json, docs/regress.md)", cxxopts::value<std::string>())
@@ -161,6 +166,7 @@ void add_regress_options(cxxopts::Options& o) {
     ("runs", "passed to sumonav run", cxxopts::value<std::string>())
     ("verbose", "print every compared value, and the run's own output")
     ("h,help", "show this help");
+  // clang-format on
   o.parse_positional({"input"});
   o.positional_help("SCENARIO --baseline FILE.json");
 }
@@ -206,8 +212,8 @@ RegressInputs read_inputs(const RegressOptions& r) {
   in.run_seed = r.seed ? *r.seed : in.s.seed;
   if (!r.update) {
     if (in.baseline.scenario != in.s.name) {
-      throw ConfigError(r.baseline_path, "a baseline of scenario '" + in.baseline.scenario + "', not of '" +
-                                             in.s.name + "' (" + r.input + ")");
+      throw ConfigError(r.baseline_path, "a baseline of scenario '" + in.baseline.scenario + "', not of '" + in.s.name +
+                                             "' (" + r.input + ")");
     }
     if (in.baseline.seed != in.run_seed) {
       throw ConfigError(r.baseline_path, "made with seed " + std::to_string(in.baseline.seed) +
@@ -257,9 +263,8 @@ int report_comparison(const RegressOptions& r, const RegressInputs& in, const re
               << ": ok\n";
     return 0;
   }
-  std::cout << in.s.name << ": " << c.differing << " of " << c.compared << " values outside tolerance (" << tol
-            << "), " << c.missing << " missing and " << c.extra << " extra keys against " << r.baseline_path
-            << ": FAILED\n";
+  std::cout << in.s.name << ": " << c.differing << " of " << c.compared << " values outside tolerance (" << tol << "), "
+            << c.missing << " missing and " << c.extra << " extra keys against " << r.baseline_path << ": FAILED\n";
   return 1;
 }
 

@@ -108,6 +108,7 @@ struct ReplayInputs {
 };
 
 void add_replay_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("imu", "IMU log (t_s, w_*_radps, f_*_mps2)", cxxopts::value<std::string>())
     ("odo", "odometer log (t_s, speed_mps)", cxxopts::value<std::string>())
@@ -123,11 +124,13 @@ void add_replay_options(cxxopts::Options& o) {
     ("rate", "output rate [Hz]", cxxopts::value<std::string>()->default_value("10"))
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
     ("h,help", "show this help");
+  // clang-format on
 }
 
 void check_outages(const std::vector<OutageSpec>& outages, bool fix_log, const std::string& cmd) {
   std::vector<OutageSpec> sorted = outages;
-  std::sort(sorted.begin(), sorted.end(), [](const OutageSpec& x, const OutageSpec& y) { return x.start_s < y.start_s; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const OutageSpec& x, const OutageSpec& y) { return x.start_s < y.start_s; });
   for (std::size_t i = 1; i < sorted.size(); ++i) {
     if (sorted[i].start_s < sorted[i - 1].start_s + sorted[i - 1].duration_s) {
       throw ConfigError("--outage", "windows overlap: the one at " + format_number(sorted[i].start_s) +
@@ -151,11 +154,12 @@ ReplayOptions replay_options(const cxxopts::ParseResult& a, const std::string& c
   r.odo_path = required(a, "odo", cmd);
   r.out = required(a, "out", cmd);
   r.scheme = required(a, "scheme", cmd);
-  if (r.scheme != "lc2d" && r.scheme != "tc3d") throw UsageError(cmd, "--scheme must be lc2d or tc3d, got '" + r.scheme + "'");
+  if (r.scheme != "lc2d" && r.scheme != "tc3d")
+    throw UsageError(cmd, "--scheme must be lc2d or tc3d, got '" + r.scheme + "'");
   for (const std::string& m : parse_name_list(a["method"].as<std::string>(), "method", cmd)) {
     if (nav::MethodRegistry::find(scheme_of(r.scheme), m) == nullptr) {
-      throw UsageError(cmd, "--method: no method '" + m + "' for " + r.scheme + " (methods: " +
-                                joined_ids(nav::MethodRegistry::ids()) + ")");
+      throw UsageError(cmd, "--method: no method '" + m + "' for " + r.scheme +
+                                " (methods: " + joined_ids(nav::MethodRegistry::ids()) + ")");
     }
     r.methods.push_back(m);
   }
@@ -188,8 +192,10 @@ ReplayInputs read_inputs(const ReplayOptions& r, const cxxopts::ParseResult& a) 
   for (const std::vector<std::string>* w : {&in.imu.warnings, &in.odo.warnings}) {
     for (const std::string& line : *w) std::cerr << "warning: " << line << "\n";
   }
-  if (in.fixes) for (const std::string& line : in.fixes->warnings) std::cerr << "warning: " << line << "\n";
-  if (in.obs) for (const std::string& line : in.obs->warnings) std::cerr << "warning: " << line << "\n";
+  if (in.fixes)
+    for (const std::string& line : in.fixes->warnings) std::cerr << "warning: " << line << "\n";
+  if (in.obs)
+    for (const std::string& line : in.obs->warnings) std::cerr << "warning: " << line << "\n";
   return in;
 }
 
@@ -260,7 +266,8 @@ nlohmann::json replay_summary(const ReplayOptions& r, const ReplayInputs& in, co
   v.fixes = session.fixes();
   v.gnss_epochs_in_imu_gaps = session.epochs_skipped_in_imu_gaps();
   run.vehicles.push_back(v);
-  nlohmann::json summary = {{"scheme", r.scheme}, {"methods", methods}, {"start_s", session.start_s()}, {"imu", r.imu_path}};
+  nlohmann::json summary = {
+      {"scheme", r.scheme}, {"methods", methods}, {"start_s", session.start_s()}, {"imu", r.imu_path}};
   if (in.truth) {
     run.outages = session.outage_results();
     for (results::OutageResult& x : run.outages) x.vehicle = v.vehicle;
@@ -331,7 +338,8 @@ int run_replay(const std::vector<std::string>& args) {
   const nlohmann::json summary = replay_summary(r, in, session, methods, aided, dir);
   write_file_atomically(dir.file("summary.json"), summary.dump(2) + "\n");
   dir.commit();
-  std::cout << "navigation solutions (" << r.scheme << ", " << joined_ids(methods) << ") in " << dir.final_path() << "\n";
+  std::cout << "navigation solutions (" << r.scheme << ", " << joined_ids(methods) << ") in " << dir.final_path()
+            << "\n";
   return 0;
 }
 

@@ -97,6 +97,7 @@ struct RunOptions {
 };
 
 void add_run_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("out", "run folder (must not exist, or be empty); default results/runs/<scenario>-<UTC time>",
@@ -115,6 +116,7 @@ void add_run_options(cxxopts::Options& o) {
     ("vehicles", "study these vehicles (comma-separated ids) instead of the scenario's", cxxopts::value<std::string>())
     ("quiet", "no progress on stderr")
     ("h,help", "show this help");
+  // clang-format on
   add_source_options(o);
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
@@ -132,7 +134,8 @@ RunOptions run_options(const cxxopts::ParseResult& a, const std::string& cmd) {
   r.mpi = a.count("mpi") > 0;
   if (r.mpi && a.count("shard")) throw UsageError(cmd, "give --mpi or --shard, not both (the ranks are the shards)");
   if (r.mpi && !a.count("out")) throw UsageError(cmd, "--mpi needs --out (every rank must write to the same folder)");
-  if (r.mpi && !mpi_available()) throw UsageError(cmd, "--mpi: this sumonav was built without MPI (see docs/cluster.md)");
+  if (r.mpi && !mpi_available())
+    throw UsageError(cmd, "--mpi: this sumonav was built without MPI (see docs/cluster.md)");
   if (a.count("seed")) r.seed = static_cast<std::uint64_t>(int_in_range(a, "seed", 0, INT64_MAX));
   if (a.count("runs")) r.runs = static_cast<int>(int_in_range(a, "runs", 1, 1'000'000));
   if (a.count("traffic-seeds")) r.traffic_seeds = static_cast<int>(int_in_range(a, "traffic-seeds", 1, 1'000'000));
@@ -175,8 +178,9 @@ std::string default_run_folder(const scenarios::Scenario& s) {
 
 void check_mpi_outputs(const scenarios::Scenario& s, const std::string& cmd) {
   if (s.outputs.nav_csv) {
-    throw UsageError(cmd, "--mpi gathers results.sqlite only, not nav_*.csv: turn outputs.nav_csv off, or use "
-                          "--shard I/N and sumonav merge, which copies them");
+    throw UsageError(cmd,
+                     "--mpi gathers results.sqlite only, not nav_*.csv: turn outputs.nav_csv off, or use "
+                     "--shard I/N and sumonav merge, which copies them");
   }
   if (!s.outputs.sqlite) throw UsageError(cmd, "--mpi gathers the ranks' results.sqlite: outputs.sqlite must be on");
 }

@@ -73,7 +73,8 @@ sensors::NmeaEpoch nmea_epoch(const GnssEpoch& e, const GpsTime& t) {
     n.satellites.push_back({o.system, o.prn, o.elevation_rad, o.azimuth_rad, o.cn0_dbhz, e.fix.valid});
   }
   for (const GnssSatMissing& m : e.missing) {
-    if (m.reason != NotReceivedReason::below_mask) n.satellites.push_back({m.system, m.prn, m.elevation_rad, m.azimuth_rad, 0.0, false});
+    if (m.reason != NotReceivedReason::below_mask)
+      n.satellites.push_back({m.system, m.prn, m.elevation_rad, m.azimuth_rad, 0.0, false});
   }
   std::sort(n.satellites.begin(), n.satellites.end(),
             [](const sensors::NmeaSatellite& a, const sensors::NmeaSatellite& b) { return a.prn < b.prn; });
@@ -122,7 +123,8 @@ void print_table(const std::string& section, const std::vector<sensors::ConfigFi
                  const std::vector<std::pair<std::string, Config>>& defaults) {
   std::cout << section << ":\n";
   for (const auto& f : fields) {
-    std::cout << "  " << f.key << " [" << f.unit << "] " << shown(f.min_user) << ".." << shown(f.max_user) << (f.integer ? " (whole number)" : "") << ": " << f.doc << "; default";
+    std::cout << "  " << f.key << " [" << f.unit << "] " << shown(f.min_user) << ".." << shown(f.max_user)
+              << (f.integer ? " (whole number)" : "") << ": " << f.doc << "; default";
     for (const auto& [name, config] : defaults) {
       std::cout << (name.empty() ? " " : " " + name + " ") << shown(sensors::get_user_value(f, config));
     }
@@ -142,8 +144,9 @@ void print_fields() {
 // auto-placed outages are study variants scored by `sumonav run`, not sensor-level windows.
 std::vector<sensors::Outage> receiver_windows(const scenarios::Scenario& s) {
   if (!s.auto_outages.empty()) {
-    throw ConfigError(s.source, "auto-placed outages ('auto:' in outages) need 'sumonav run'; "
-                                "'sumonav sensors' applies only explicit windows and zones");
+    throw ConfigError(s.source,
+                      "auto-placed outages ('auto:' in outages) need 'sumonav run'; "
+                      "'sumonav sensors' applies only explicit windows and zones");
   }
   std::vector<sensors::Outage> out;
   for (const sensors::Outage& o : s.outages) {
@@ -169,6 +172,7 @@ struct SensorsOptions {
 };
 
 void add_sensors_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
@@ -177,6 +181,7 @@ void add_sensors_options(cxxopts::Options& o) {
     ("fields", "list every field a scenario's sensors.imu, sensors.odometer and gnss sections may set, "
      "with unit, range and default, and exit")
     ("h,help", "show this help");
+  // clang-format on
   add_source_options(o);
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
@@ -275,7 +280,8 @@ void write_gnss_epoch(const VehicleContext& ctx, const std::string& id, VehicleF
   if (!f.rinex) f.rinex = std::make_unique<sensors::RinexObsWriter>(f.rinex_file, rinex_header(ctx, id, t, t_gps));
   std::vector<sensors::RinexObservation> ro;
   for (const GnssSatObservation& ob : e.observations) {
-    ro.push_back({ob.system, ob.prn, ob.pseudorange_m, -ob.pseudorange_rate_mps / sensors::kGpsL1WavelengthM, ob.cn0_dbhz});
+    ro.push_back(
+        {ob.system, ob.prn, ob.pseudorange_m, -ob.pseudorange_rate_mps / sensors::kGpsL1WavelengthM, ob.cn0_dbhz});
   }
   f.rinex->write_epoch(t_gps, ro);
   const sensors::NmeaEpoch n = nmea_epoch(e, t_gps);
@@ -340,10 +346,19 @@ void print_vehicle(const std::string& id, const sim::TruthTrajectory& truth, con
 
 nlohmann::json vehicle_entry(const std::string& id, const sim::TruthTrajectory& truth,
                              const std::vector<std::string>& files, const VehicleStats& st) {
-  return {{"vehicle", id}, {"start_s", truth.start_s()}, {"end_s", truth.end_s()},
-          {"files", files}, {"imu_samples", st.imu_samples}, {"odometer_samples", st.odo_samples},
-          {"gnss_epochs", st.epochs}, {"fixes", st.fixes}, {"los", st.los}, {"nlos", st.nlos},
-          {"blocked", st.blocked}, {"outage", st.outage}, {"fix_error_rms_2d_m", fix_error_rms_m(st)},
+  return {{"vehicle", id},
+          {"start_s", truth.start_s()},
+          {"end_s", truth.end_s()},
+          {"files", files},
+          {"imu_samples", st.imu_samples},
+          {"odometer_samples", st.odo_samples},
+          {"gnss_epochs", st.epochs},
+          {"fixes", st.fixes},
+          {"los", st.los},
+          {"nlos", st.nlos},
+          {"blocked", st.blocked},
+          {"outage", st.outage},
+          {"fix_error_rms_2d_m", fix_error_rms_m(st)},
           {"fix_error_max_2d_m", st.max_err_h_m}};
 }
 
@@ -422,10 +437,10 @@ int run_sensors(const std::vector<std::string>& args) {
   const VehicleContext ctx{s, in.truth, suite, dir, leap_s, r.with_truth};
   std::set<std::string> used;
   nlohmann::json vehicle_list = nlohmann::json::array();
-  study::run_traffic(in, r.source, r.input, [&](sim::VehicleTrack&& track) {
-    vehicle_list.push_back(write_vehicle(ctx, track, used));
-  });
-  write_file_atomically(dir.file("sensors.json"), sensors_manifest(s, env.building_report(), vehicle_list).dump(2) + "\n");
+  study::run_traffic(in, r.source, r.input,
+                     [&](sim::VehicleTrack&& track) { vehicle_list.push_back(write_vehicle(ctx, track, used)); });
+  write_file_atomically(dir.file("sensors.json"),
+                        sensors_manifest(s, env.building_report(), vehicle_list).dump(2) + "\n");
   dir.commit();
   std::cout << vehicle_list.size() << " vehicles' sensors in " << dir.final_path() << "\n";
   return 0;

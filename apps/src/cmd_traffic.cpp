@@ -35,6 +35,7 @@ struct CommonArgs {
 };
 
 void add_common_options(cxxopts::Options& o, const std::string& out_help, const std::string& vehicles_help) {
+  // clang-format off
   o.add_options()
     ("input", "scenario (.yaml) or SUMO configuration (.sumocfg)", cxxopts::value<std::string>())
     ("out", out_help, cxxopts::value<std::string>())
@@ -42,6 +43,7 @@ void add_common_options(cxxopts::Options& o, const std::string& out_help, const 
     ("duration", "simulated seconds to run (default: the scenario's, or until the traffic ends)",
      cxxopts::value<std::string>())
     ("h,help", "show this help");
+  // clang-format on
   o.parse_positional({"input"});
   o.positional_help("SCENARIO_OR_SUMOCFG");
 }
@@ -63,7 +65,9 @@ int run_truth(const std::vector<std::string>& args) {
                      "every equipped vehicle: truth_<id>.csv (units in the header) and tracks.geojson.");
   add_common_options(o, "output folder (must not exist, or be empty)",
                      "equip these vehicles (comma-separated ids) instead of the scenario's");
+  // clang-format off
   o.add_options()("rate", "truth rate [Hz]", cxxopts::value<std::string>());
+  // clang-format on
   add_source_options(o);
   const cxxopts::ParseResult a = parse(o, args);
   if (a.count("help")) {
@@ -109,9 +113,8 @@ int run_truth(const std::vector<std::string>& args) {
     std::snprintf(line, sizeof line,
                   "  %-24s %8.1f-%8.1f s  max speed %5.1f m/s, lateral %4.2f m/s^2, longitudinal %4.2f "
                   "m/s^2, yaw rate %5.1f deg/s, path deviation %4.2f m\n",
-                  track.vehicle_id.c_str(), truth.start_s(), truth.end_s(), e.max_speed_mps,
-                  e.max_lateral_accel_mps2, e.max_longitudinal_accel_mps2, rad_to_deg(e.max_yaw_rate_radps),
-                  e.max_path_deviation_m);
+                  track.vehicle_id.c_str(), truth.start_s(), truth.end_s(), e.max_speed_mps, e.max_lateral_accel_mps2,
+                  e.max_longitudinal_accel_mps2, rad_to_deg(e.max_yaw_rate_radps), e.max_path_deviation_m);
     std::cout << line;
     worst.max_speed_mps = std::max(worst.max_speed_mps, e.max_speed_mps);
     worst.max_lateral_accel_mps2 = std::max(worst.max_lateral_accel_mps2, e.max_lateral_accel_mps2);
@@ -127,8 +130,7 @@ int run_truth(const std::vector<std::string>& args) {
                 "%d truth trajectories in %s; maxima: speed %.1f m/s, lateral accel %.2f m/s^2, "
                 "longitudinal accel %.2f m/s^2, yaw rate %.1f deg/s, path deviation %.2f m\n",
                 written, dir.final_path().c_str(), worst.max_speed_mps, worst.max_lateral_accel_mps2,
-                worst.max_longitudinal_accel_mps2, rad_to_deg(worst.max_yaw_rate_radps),
-                worst.max_path_deviation_m);
+                worst.max_longitudinal_accel_mps2, rad_to_deg(worst.max_yaw_rate_radps), worst.max_path_deviation_m);
   std::cout << line;
   return 0;
 }

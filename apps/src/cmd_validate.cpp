@@ -34,11 +34,12 @@ std::string selection_name(sensors::OutageSelection s) {
 void print_summary(const scenarios::Scenario& s, std::ostream& out) {
   out << "scenario '" << s.name << "' (" << s.source << ") is valid\n";
   out << "  time:      " << format_number(s.duration_s) << " s from " << format_utc_iso8601(s.start_utc)
-      << " (GPS week " << s.start_gps.week << ", TOW " << format_number(s.start_gps.tow_s) << " s), seed "
-      << s.seed << "\n";
+      << " (GPS week " << s.start_gps.week << ", TOW " << format_number(s.start_gps.tow_s) << " s), seed " << s.seed
+      << "\n";
   out << "  traffic:   " << (s.traffic.sumocfg.empty() ? "net " + s.traffic.net_file : "sumocfg " + s.traffic.sumocfg)
       << ", step " << format_number(s.traffic.step_s) << " s\n";
-  out << "  equipped:  " << (s.equipped.vehicles.empty() ? std::string("no named vehicle") : joined(s.equipped.vehicles));
+  out << "  equipped:  "
+      << (s.equipped.vehicles.empty() ? std::string("no named vehicle") : joined(s.equipped.vehicles));
   if (s.equipped.random > 0) out << " + " << s.equipped.random << " drawn at random";
   out << "\n";
   out << "  sensors:   IMU " << s.sensors.imu_preset << " at " << format_number(s.sensors.imu.rate_hz)
@@ -49,8 +50,8 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
   std::vector<std::string> schemes;
   for (const nav::Scheme scheme : s.nav.schemes) schemes.emplace_back(nav::scheme_id(scheme));
   out << "  nav:       schemes " << joined(schemes) << "; methods " << joined(sim::method_ids(s.nav, s.source))
-      << "; output "
-      << format_number(s.nav.output_rate_hz) << " Hz; start at " << format_number(s.nav.start_speed_mps) << " m/s\n";
+      << "; output " << format_number(s.nav.output_rate_hz) << " Hz; start at " << format_number(s.nav.start_speed_mps)
+      << " m/s\n";
   out << "  outages:   " << s.outages.size() << " explicit, " << s.auto_outages.size() << " auto "
       << (s.auto_outages.size() == 1 ? "entry" : "entries") << ", " << s.outage_zones.size() << " zone"
       << (s.outage_zones.size() == 1 ? "" : "s") << "\n";
@@ -63,15 +64,14 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
     for (scenarios::DriveCondition c : a.where) where.emplace_back(sim::drive_condition_name(c));
     out << "    auto: " << a.count << " x " << format_number(a.duration_s) << " s, " << format_number(a.min_gap_s)
         << " s apart, from " << format_number(a.earliest_s) << " s after the navigation start, at "
-        << (where.empty() ? std::string("evenly spread") : joined(where)) << ", visible " << counts(a.visible)
-        << " (" << selection_name(a.selection) << ")\n";
+        << (where.empty() ? std::string("evenly spread") : joined(where)) << ", visible " << counts(a.visible) << " ("
+        << selection_name(a.selection) << ")\n";
   }
   for (const sensors::OutageZone& z : s.outage_zones) {
-    const std::string where = !z.edges.empty()     ? std::to_string(z.edges.size()) + " edges"
+    const std::string where = !z.edges.empty()       ? std::to_string(z.edges.size()) + " edges"
                               : !z.polygon_m.empty() ? std::to_string(z.polygon_m.size()) + "-point polygon"
                                                      : std::string("around its position");
-    out << "    zone " << z.name << ": " << where
-        << ", rule " << sensors::zone_rule_name(z.rule) << ", visible "
+    out << "    zone " << z.name << ": " << where << ", rule " << sensors::zone_rule_name(z.rule) << ", visible "
         << (z.visible == sensors::kNoVisibleLimit ? std::string("no limit") : std::to_string(z.visible)) << "\n";
   }
   const scenarios::OutputSettings& o = s.outputs;
@@ -88,9 +88,11 @@ int run_validate(const std::vector<std::string>& args) {
                      "Check a scenario file (every error as file:line:column, exit code 2) and print what it "
                      "resolves to: time, traffic, equipped vehicles, sensors, navigation schemes and methods, "
                      "study outages and outputs. Runs nothing.");
+  // clang-format off
   o.add_options()
     ("input", "scenario (.yaml)", cxxopts::value<std::string>())
     ("h,help", "show this help");
+  // clang-format on
   o.parse_positional({"input"});
   o.positional_help("SCENARIO");
   const cxxopts::ParseResult a = parse(o, args);

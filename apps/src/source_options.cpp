@@ -5,6 +5,7 @@
 namespace sumonav::cli {
 
 void add_source_options(cxxopts::Options& o) {
+  // clang-format off
   o.add_options()
     ("replay", "take the traffic from this recording (sumonav record) instead of running SUMO",
      cxxopts::value<std::string>())
@@ -13,6 +14,7 @@ void add_source_options(cxxopts::Options& o) {
     ("traci-host", "host of --traci-port (loopback)", cxxopts::value<std::string>()->default_value("localhost"))
     ("launch", "start this SUMO binary (e.g. sumo-gui, to watch the fleet) and read it over TraCI",
      cxxopts::value<std::string>());
+  // clang-format on
 }
 
 study::SourceChoice source_choice(const cxxopts::ParseResult& a, const std::string& command) {

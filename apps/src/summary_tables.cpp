@@ -30,7 +30,9 @@ std::string baseline() { return label(std::string(results::kBaselineMethod)); }
 // improvement over the baseline.
 std::string means_and_gains(const nlohmann::json& methods, const nlohmann::json& average, const nlohmann::json& gains) {
   std::string line;
-  for (const auto& m : methods) line += "  " + label(m.get<std::string>()) + " " + num(average.value(m.get<std::string>(), nlohmann::json())) + " m";
+  for (const auto& m : methods)
+    line +=
+        "  " + label(m.get<std::string>()) + " " + num(average.value(m.get<std::string>(), nlohmann::json())) + " m";
   if (!gains.is_object()) return line;
   for (const auto& [id, g] : gains.items()) line += "  " + label(id) + " vs " + baseline() + " " + num(g) + " %";
   return line;

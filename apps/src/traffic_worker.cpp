@@ -31,12 +31,14 @@ int run_traffic_worker(const std::vector<std::string>& args) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() == 1) return 1;
   cxxopts::Options o("sumonav _traffic-worker", "internal: one traffic seed's SUMO run, recorded");
+  // clang-format off
   o.add_options()
     ("input", "scenario", cxxopts::value<std::string>())
     ("seed", "study seed", cxxopts::value<std::string>())
     ("traffic-seed", "SUMO seed", cxxopts::value<std::string>())
     ("vehicles", "equipped vehicles", cxxopts::value<std::string>())
     ("out", "recording", cxxopts::value<std::string>());
+  // clang-format on
   o.parse_positional({"input"});
   const cxxopts::ParseResult a = parse(o, args);
   const std::string cmd = "sumonav _traffic-worker";
@@ -103,9 +105,8 @@ struct SpawnSetup {
 
 }  // namespace
 
-study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request,
-                                                 const std::atomic<bool>& stop,
-                                                 const std::function<void(double t_s)>& on_time) {
+study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request, const std::atomic<bool>& stop,
+                                                  const std::function<void(double t_s)>& on_time) {
   const std::string& recording = request.recording;
   const std::vector<std::string>& vehicles = request.vehicles;
   std::vector<std::string> words = {"sumonav",

@@ -30,8 +30,7 @@ int run_traffic_worker(const std::vector<std::string>& args);
 /// exits 2 is bad input (its message is the reason); any other failure (an exit status, a
 /// signal) is a failed traffic with the status and the child's last stderr lines. Throws
 /// Error when the child cannot be started.
-study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request,
-                                                 const std::atomic<bool>& stop,
-                                                 const std::function<void(double t_s)>& on_time);
+study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request, const std::atomic<bool>& stop,
+                                                  const std::function<void(double t_s)>& on_time);
 
 }  // namespace sumonav::cli

@@ -63,9 +63,8 @@ CsvFile CsvFile::read(const std::string& path) {
     }
     if (cells.size() != csv.header_.size()) {
       throw DataError(path + " line " + std::to_string(line_no),
-                      "data row " + std::to_string(csv.rows_.size()) + " has " +
-                          std::to_string(cells.size()) + " cells, the header has " +
-                          std::to_string(csv.header_.size()));
+                      "data row " + std::to_string(csv.rows_.size()) + " has " + std::to_string(cells.size()) +
+                          " cells, the header has " + std::to_string(csv.header_.size()));
     }
     csv.rows_.push_back(std::move(cells));
     csv.lines_.push_back(line_no);
@@ -85,20 +84,17 @@ std::size_t CsvFile::column_index(const std::string& name) const {
 
 RowRange CsvFile::check_range(const RowRange& range) const {
   if (range.begin >= range.end) {
-    throw DataError(path_, "row range " + std::to_string(range.begin) + ":" +
-                               std::to_string(range.end) + " is empty");
+    throw DataError(path_, "row range " + std::to_string(range.begin) + ":" + std::to_string(range.end) + " is empty");
   }
   if (range.end > rows_.size()) {
-    throw DataError(path_, "row range " + std::to_string(range.begin) + ":" +
-                               std::to_string(range.end) + " goes past the last data row (the file has " +
-                               std::to_string(rows_.size()) + " data rows, 0:" +
-                               std::to_string(rows_.size()) + ")");
+    throw DataError(path_, "row range " + std::to_string(range.begin) + ":" + std::to_string(range.end) +
+                               " goes past the last data row (the file has " + std::to_string(rows_.size()) +
+                               " data rows, 0:" + std::to_string(rows_.size()) + ")");
   }
   return range;
 }
 
-Eigen::MatrixXd CsvFile::numeric(const std::vector<std::string>& names,
-                                 const RowRange& range) const {
+Eigen::MatrixXd CsvFile::numeric(const std::vector<std::string>& names, const RowRange& range) const {
   check_range(range);
   std::vector<std::size_t> cols;
   cols.reserve(names.size());
@@ -112,8 +108,8 @@ Eigen::MatrixXd CsvFile::numeric(const std::vector<std::string>& names,
       const char* last = cell.data() + cell.size();
       const auto [ptr, ec] = std::from_chars(first, last, value);
       const auto where = [&] {
-        return path_ + " data row " + std::to_string(r) + " (line " + std::to_string(lines_[r]) +
-               "), column '" + names[k] + "'";
+        return path_ + " data row " + std::to_string(r) + " (line " + std::to_string(lines_[r]) + "), column '" +
+               names[k] + "'";
       };
       if (cell.empty()) throw DataError(where(), "cell is empty; expected a number");
       if (ec != std::errc() || ptr != last) {

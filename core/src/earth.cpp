@@ -24,9 +24,7 @@ Eigen::Vector3d gravity_enu(double lat_rad, double h_m) {
   return {0.0, g_n, g_u};
 }
 
-Eigen::Vector3d w_ie_enu(double lat_rad) {
-  return {0.0, kOmegaIe * std::cos(lat_rad), kOmegaIe * std::sin(lat_rad)};
-}
+Eigen::Vector3d w_ie_enu(double lat_rad) { return {0.0, kOmegaIe * std::cos(lat_rad), kOmegaIe * std::sin(lat_rad)}; }
 
 Eigen::Vector3d w_en_enu(const Eigen::Vector3d& v_enu, double lat_rad, double h_m) {
   const double rn_h = r_normal(lat_rad) + h_m;

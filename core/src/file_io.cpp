@@ -21,15 +21,13 @@ void check_writable_target(const std::string& path, const std::string& option) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() +
-                                  "' does not exist");
+    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() + "' does not exist");
   }
   if (fs::is_directory(target, ec)) {
     throw ConfigError(option, "cannot write '" + path + "': it is a directory");
   }
   if (::access(dir.c_str(), W_OK) != 0) {
-    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() +
-                                  "' is not writable");
+    throw ConfigError(option, "cannot write '" + path + "': directory '" + dir.string() + "' is not writable");
   }
 }
 
@@ -85,16 +83,14 @@ std::string read_file(const std::string& path) {
 
 namespace sumonav {
 
-StagedDirectory::StagedDirectory(std::string final_path, const std::string& option)
-    : final_(std::move(final_path)) {
+StagedDirectory::StagedDirectory(std::string final_path, const std::string& option) : final_(std::move(final_path)) {
   if (final_.empty()) throw ConfigError(option, "output folder path is empty");
   while (final_.size() > 1 && final_.back() == '/') final_.pop_back();
   const fs::path target(final_);
   std::error_code ec;
   if (fs::exists(target, ec)) {
     if (!fs::is_directory(target, ec) || !fs::is_empty(target, ec)) {
-      throw ConfigError(option, "output folder '" + final_ +
-                                    "' already exists and is not empty; choose another --out");
+      throw ConfigError(option, "output folder '" + final_ + "' already exists and is not empty; choose another --out");
     }
   }
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -120,9 +116,7 @@ StagedDirectory::~StagedDirectory() {
   }
 }
 
-std::string StagedDirectory::file(const std::string& name) const {
-  return (fs::path(staging_) / name).string();
-}
+std::string StagedDirectory::file(const std::string& name) const { return (fs::path(staging_) / name).string(); }
 
 void StagedDirectory::commit() {
   std::error_code ec;

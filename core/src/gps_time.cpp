@@ -15,10 +15,24 @@ struct LeapStep {
   int year, month, day, gps_minus_utc;
 };
 constexpr std::array<LeapStep, 18> kLeapSteps{{
-    {1981, 7, 1, 1},  {1982, 7, 1, 2},  {1983, 7, 1, 3},  {1985, 7, 1, 4},  {1988, 1, 1, 5},
-    {1990, 1, 1, 6},  {1991, 1, 1, 7},  {1992, 7, 1, 8},  {1993, 7, 1, 9},  {1994, 7, 1, 10},
-    {1996, 1, 1, 11}, {1997, 7, 1, 12}, {1999, 1, 1, 13}, {2006, 1, 1, 14}, {2009, 1, 1, 15},
-    {2012, 7, 1, 16}, {2015, 7, 1, 17}, {2017, 1, 1, 18},
+    {1981, 7, 1, 1},
+    {1982, 7, 1, 2},
+    {1983, 7, 1, 3},
+    {1985, 7, 1, 4},
+    {1988, 1, 1, 5},
+    {1990, 1, 1, 6},
+    {1991, 1, 1, 7},
+    {1992, 7, 1, 8},
+    {1993, 7, 1, 9},
+    {1994, 7, 1, 10},
+    {1996, 1, 1, 11},
+    {1997, 7, 1, 12},
+    {1999, 1, 1, 13},
+    {2006, 1, 1, 14},
+    {2009, 1, 1, 15},
+    {2012, 7, 1, 16},
+    {2015, 7, 1, 17},
+    {2017, 1, 1, 18},
 }};
 
 constexpr std::int64_t kGpsEpochDays = 3657;  // 1980-01-06 minus 1970-01-01
@@ -31,9 +45,8 @@ int days_in_month(int y, int m) {
 }
 
 void check_calendar(const UtcTime& t, const std::string& where) {
-  const bool ok = t.month >= 1 && t.month <= 12 && t.day >= 1 &&
-                  t.day <= days_in_month(t.year, t.month) && t.hour >= 0 && t.hour <= 23 &&
-                  t.minute >= 0 && t.minute <= 59 && t.second >= 0.0 && t.second < 60.0;
+  const bool ok = t.month >= 1 && t.month <= 12 && t.day >= 1 && t.day <= days_in_month(t.year, t.month) &&
+                  t.hour >= 0 && t.hour <= 23 && t.minute >= 0 && t.minute <= 59 && t.second >= 0.0 && t.second < 60.0;
   if (!ok) throw ConfigError(where, "invalid UTC date/time " + format_utc_iso8601(t));
 }
 
@@ -66,8 +79,8 @@ UtcTime parse_utc_iso8601(std::string_view text, const std::string& where) {
   const std::string s(text);
   int consumed = 0;
   char zulu = '\0';
-  const int n = std::sscanf(s.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%c%n", &t.year, &t.month, &t.day,
-                            &t.hour, &t.minute, &t.second, &zulu, &consumed);
+  const int n = std::sscanf(s.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%c%n", &t.year, &t.month, &t.day, &t.hour, &t.minute,
+                            &t.second, &zulu, &consumed);
   if (n != 7 || zulu != 'Z' || static_cast<std::size_t>(consumed) != s.size()) {
     throw ConfigError(where, "expected a UTC time like 2021-06-16T14:00:00Z, got '" + s + "'");
   }
@@ -77,8 +90,8 @@ UtcTime parse_utc_iso8601(std::string_view text, const std::string& where) {
 
 std::string format_utc_iso8601(const UtcTime& t) {
   std::array<char, 48> buf{};
-  std::snprintf(buf.data(), buf.size(), "%04d-%02d-%02dT%02d:%02d:%06.3fZ", t.year, t.month,
-                t.day, t.hour, t.minute, t.second);
+  std::snprintf(buf.data(), buf.size(), "%04d-%02d-%02dT%02d:%02d:%06.3fZ", t.year, t.month, t.day, t.hour, t.minute,
+                t.second);
   return buf.data();
 }
 
@@ -96,8 +109,7 @@ int gps_minus_utc_s(const UtcTime& t) {
 
 GpsTime gps_from_calendar(const UtcTime& t) {
   const std::int64_t days = days_from_civil(t.year, t.month, t.day) - kGpsEpochDays;
-  const double tow = static_cast<double>(days % 7) * 86400.0 + t.hour * 3600.0 + t.minute * 60.0 +
-                     t.second;
+  const double tow = static_cast<double>(days % 7) * 86400.0 + t.hour * 3600.0 + t.minute * 60.0 + t.second;
   return GpsTime{static_cast<int>(days / 7), 0.0}.plus(tow);
 }
 

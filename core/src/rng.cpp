@@ -64,17 +64,14 @@ RngStream RngStream::derive(std::uint64_t seed, std::uint64_t run, std::uint64_t
   return RngStream(d.next());
 }
 
-double RngStream::uniform() noexcept {
-  return static_cast<double>(next_u64() >> 11) * 0x1.0p-53;
-}
+double RngStream::uniform() noexcept { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
 double RngStream::uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
 
 std::uint64_t RngStream::uniform_index(std::uint64_t n) noexcept {
   if (n == 0) return 0;
   // Rejection from the largest multiple of n below 2^64.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
+  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
   std::uint64_t r = next_u64();
   while (r >= limit) r = next_u64();
   return r % n;

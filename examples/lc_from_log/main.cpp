@@ -48,8 +48,8 @@ int run(const std::string& imu_path, const std::string& odo_path, const std::str
   print_warnings(imu.warnings);
   print_warnings(odo.warnings);
   print_warnings(fixes.warnings);
-  std::printf("read %zu IMU samples, %zu odometer samples, %zu GNSS fixes\n", imu.samples.size(),
-              odo.samples.size(), fixes.fixes.size());
+  std::printf("read %zu IMU samples, %zu odometer samples, %zu GNSS fixes\n", imu.samples.size(), odo.samples.size(),
+              fixes.fixes.size());
 
   sumonav::nav::Lc2dFilter filter{sumonav::nav::Lc2dConfig{}};
   std::optional<sumonav::OdoSample> odo_before_start;

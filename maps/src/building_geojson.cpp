@@ -100,8 +100,8 @@ class FeatureReader {
     if (it == props.end() || it->is_null()) return std::nullopt;
     if (it->is_string()) return HeightTag{key, it->get<std::string>(), where()};
     if (it->is_number()) return HeightTag{key, it->dump(), where()};
-    fail("building '" + id + "' \"" + key + "\" must be a number or a string, got " + type_name(*it) +
-         " " + it->dump());
+    fail("building '" + id + "' \"" + key + "\" must be a number or a string, got " + type_name(*it) + " " +
+         it->dump());
   }
 
   Eigen::Vector2d position(const json& pos, const std::string& id) const {
@@ -160,8 +160,9 @@ void check_crs(const json& doc, const std::string& source) {
   const bool wgs84 = name.find("CRS84") != std::string::npos || name.find("crs84") != std::string::npos ||
                      (name.size() >= 4 && name.compare(name.size() - 4, 4, "4326") == 0);
   if (!wgs84) {
-    throw DataError(source, "\"crs\" " + crs->dump() + " is not WGS84 lon/lat (OGC CRS84 or EPSG:4326); "
-                            "GeoJSON footprints must be in WGS84 degrees");
+    throw DataError(source, "\"crs\" " + crs->dump() +
+                                " is not WGS84 lon/lat (OGC CRS84 or EPSG:4326); "
+                                "GeoJSON footprints must be in WGS84 degrees");
   }
 }
 

@@ -25,8 +25,8 @@ constexpr double kMinArea_m2 = 1e-6;
 // Whether the segment p0 -> p0 + e meets the box [x0, x1] x [y0, y1] grown by `slack` on every
 // side (the caller has already checked the bounding boxes overlap): the remaining separating
 // axis is the segment's normal, so the grown box's corners must not all lie on one side.
-bool segment_meets_box(double px, double py, double ex, double ey, double x0, double y0, double x1,
-                       double y1, double slack) {
+bool segment_meets_box(double px, double py, double ex, double ey, double x0, double y0, double x1, double y1,
+                       double slack) {
   bool left = false;
   bool right = false;
   for (const double cx : {x0 - slack, x1 + slack}) {
@@ -126,10 +126,10 @@ BuildingMap::BuildingMap(std::vector<ExtrudedBuilding> buildings, const Building
   };
   // Calls visit(cell) for each cell facade f comes within kRegisterSlack_m of.
   const auto for_cells_of_facade = [&](const Facade& f, auto&& visit) {
-    const auto [i0, i1] = cell_range(std::min(f.x0_m, f.x0_m + f.ex_m), std::max(f.x0_m, f.x0_m + f.ex_m),
-                                     grid_x0_m_, nx_);
-    const auto [j0, j1] = cell_range(std::min(f.y0_m, f.y0_m + f.ey_m), std::max(f.y0_m, f.y0_m + f.ey_m),
-                                     grid_y0_m_, ny_);
+    const auto [i0, i1] =
+        cell_range(std::min(f.x0_m, f.x0_m + f.ex_m), std::max(f.x0_m, f.x0_m + f.ex_m), grid_x0_m_, nx_);
+    const auto [j0, j1] =
+        cell_range(std::min(f.y0_m, f.y0_m + f.ey_m), std::max(f.y0_m, f.y0_m + f.ey_m), grid_y0_m_, ny_);
     for (std::size_t j = j0; j <= j1; ++j) {
       for (std::size_t i = i0; i <= i1; ++i) {
         const double cx0 = grid_x0_m_ + static_cast<double>(i) * cell_m_;
@@ -166,7 +166,8 @@ BuildingMap::BuildingMap(std::vector<ExtrudedBuilding> buildings, const Building
   {
     std::vector<std::uint32_t> fill(facade_offsets_.begin(), facade_offsets_.end() - 1);
     for (std::size_t fi = 0; fi < facades_.size(); ++fi) {
-      for_cells_of_facade(facades_[fi], [&](std::size_t c) { facade_items_[fill[c]++] = static_cast<std::uint32_t>(fi); });
+      for_cells_of_facade(facades_[fi],
+                          [&](std::size_t c) { facade_items_[fill[c]++] = static_cast<std::uint32_t>(fi); });
     }
   }
   building_offsets_.assign(n_cells + 1, 0);
@@ -221,17 +222,16 @@ bool BuildingMap::inside_building(double x_m, double y_m, double z_m) const {
 
 void BuildingMap::check_query(const Eigen::Vector3d& antenna_xyz_m, const Eigen::Vector3d& dir) {
   if (!antenna_xyz_m.allFinite() || !dir.allFinite()) {
-    throw DataError("building map query", "antenna " + format_number(antenna_xyz_m.x()) + "," +
-                                              format_number(antenna_xyz_m.y()) + "," + format_number(antenna_xyz_m.z()) +
-                                              " m or direction " + format_number(dir.x()) + "," + format_number(dir.y()) +
-                                              "," + format_number(dir.z()) + " is not finite");
+    throw DataError("building map query",
+                    "antenna " + format_number(antenna_xyz_m.x()) + "," + format_number(antenna_xyz_m.y()) + "," +
+                        format_number(antenna_xyz_m.z()) + " m or direction " + format_number(dir.x()) + "," +
+                        format_number(dir.y()) + "," + format_number(dir.z()) + " is not finite");
   }
 }
 
 double BuildingMap::horizon_s(const Ray& ray) const { return (max_height_m_ - ray.oz) / ray.tan_el; }
 
-bool BuildingMap::ray_blocked(const Ray& ray, double s_begin, double s_end, std::size_t skip,
-                              Blockage* first) const {
+bool BuildingMap::ray_blocked(const Ray& ray, double s_begin, double s_end, std::size_t skip, Blockage* first) const {
   if (nx_ == 0 || !(s_end > s_begin)) return false;
   // Clip the horizontal ray to the grid's box (slabs).
   double t0 = s_begin;
@@ -252,8 +252,10 @@ bool BuildingMap::ray_blocked(const Ray& ray, double s_begin, double s_end, std:
   // Amanatides-Woo walk over the cells the ray's horizontal projection crosses in [t0, t1].
   const double top_i = static_cast<double>(nx_ - 1);
   const double top_j = static_cast<double>(ny_ - 1);
-  std::size_t i = static_cast<std::size_t>(std::clamp(std::floor((ray.ox + t0 * ray.vx - grid_x0_m_) / cell_m_), 0.0, top_i));
-  std::size_t j = static_cast<std::size_t>(std::clamp(std::floor((ray.oy + t0 * ray.vy - grid_y0_m_) / cell_m_), 0.0, top_j));
+  std::size_t i =
+      static_cast<std::size_t>(std::clamp(std::floor((ray.ox + t0 * ray.vx - grid_x0_m_) / cell_m_), 0.0, top_i));
+  std::size_t j =
+      static_cast<std::size_t>(std::clamp(std::floor((ray.oy + t0 * ray.vy - grid_y0_m_) / cell_m_), 0.0, top_j));
   const auto next_boundary = [this](std::size_t cell, double v, double origin, double o) {
     if (v == 0.0) return kInf;
     const double edge = origin + static_cast<double>(v > 0.0 ? cell + 1 : cell) * cell_m_;
@@ -277,7 +279,7 @@ bool BuildingMap::ray_blocked(const Ray& ray, double s_begin, double s_end, std:
         if (fi == skip) continue;
         const Facade& f = facades_[fi];
         const double denom = ray.vx * f.ey_m - ray.vy * f.ex_m;  // v x e
-        if (denom == 0.0) continue;  // parallel: a ray along a wall only grazes it
+        if (denom == 0.0) continue;                              // parallel: a ray along a wall only grazes it
         const double wx = f.x0_m - ray.ox;
         const double wy = f.y0_m - ray.oy;
         const double inv = 1.0 / denom;
@@ -313,7 +315,8 @@ bool BuildingMap::ray_blocked(const Ray& ray, double s_begin, double s_end, std:
   first->building = f.building;
   first->facade = best_f;
   first->distance_m = best_s * std::sqrt(1.0 + ray.tan_el * ray.tan_el);
-  first->point_xyz_m = Eigen::Vector3d(ray.ox + best_s * ray.vx, ray.oy + best_s * ray.vy, ray.oz + best_s * ray.tan_el);
+  first->point_xyz_m =
+      Eigen::Vector3d(ray.ox + best_s * ray.vx, ray.oy + best_s * ray.vy, ray.oz + best_s * ray.tan_el);
   return true;
 }
 

@@ -42,12 +42,12 @@ struct PendingPoly {
   std::vector<XmlAttribute> params;  // owns the attributes the pointers above refer to
 };
 
-std::vector<Eigen::Vector2d> parse_shape(const XmlScanner& xml, const XmlAttribute& shape,
-                                         const std::string& id, bool geo,
-                                         const NetProjection* projection) {
+std::vector<Eigen::Vector2d> parse_shape(const XmlScanner& xml, const XmlAttribute& shape, const std::string& id,
+                                         bool geo, const NetProjection* projection) {
   if (geo && projection == nullptr) {
-    throw DataError(xml.where(shape.line), "poly '" + id + "' has a geo shape (lon,lat); reading "
-                                           "it needs the network's projection");
+    throw DataError(xml.where(shape.line), "poly '" + id +
+                                               "' has a geo shape (lon,lat); reading "
+                                               "it needs the network's projection");
   }
   std::vector<Eigen::Vector2d> ring;
   for (const detail::ShapePoint& p : detail::parse_shape_points(xml, shape, "poly '" + id + "'")) {
@@ -56,8 +56,7 @@ std::vector<Eigen::Vector2d> parse_shape(const XmlScanner& xml, const XmlAttribu
         ring.push_back(projection->to_net(Geodetic{units::deg_to_rad(p.b), units::deg_to_rad(p.a), 0.0}));
       } catch (const std::exception& failure) {  // e.g. GeographicLib: too far from the UTM zone
         throw DataError(xml.where(shape.line), "poly '" + id + "' shape point '" + std::string(p.token) +
-                                                   "' (lon,lat) cannot be projected into the net: " +
-                                                   failure.what());
+                                                   "' (lon,lat) cannot be projected into the net: " + failure.what());
       }
     } else {
       ring.emplace_back(p.a, p.b);
@@ -121,8 +120,7 @@ std::optional<double> parse_height_m(std::string_view text) {
   if (!take_number(t, v)) return std::nullopt;
   const std::string unit = lower(std::string(trim(t)));
   double metres = 0.0;
-  if (unit.empty() || unit == "m" || unit == "meter" || unit == "meters" || unit == "metre" ||
-      unit == "metres") {
+  if (unit.empty() || unit == "m" || unit == "meter" || unit == "meters" || unit == "metre" || unit == "metres") {
     metres = v;
   } else if (unit == "ft" || unit == "feet" || unit == "'") {
     metres = v * kFoot_m;
@@ -151,12 +149,12 @@ std::optional<double> parse_levels(std::string_view text) {
 
 void validate(const BuildingReadOptions& options) {
   if (!(options.level_height_m > 0.0) || !std::isfinite(options.level_height_m)) {
-    throw ConfigError("level_height_m", "must be a positive number of metres, got " +
-                                            std::to_string(options.level_height_m));
+    throw ConfigError("level_height_m",
+                      "must be a positive number of metres, got " + std::to_string(options.level_height_m));
   }
   if (!(options.default_height_m > 0.0) || !std::isfinite(options.default_height_m)) {
-    throw ConfigError("default_height_m", "must be a positive number of metres, got " +
-                                              std::to_string(options.default_height_m));
+    throw ConfigError("default_height_m",
+                      "must be a positive number of metres, got " + std::to_string(options.default_height_m));
   }
 }
 

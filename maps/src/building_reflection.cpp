@@ -36,8 +36,7 @@ bool before(double delay_a, std::uint32_t facade_a, double delay_b, std::uint32_
 
 }  // namespace
 
-std::optional<Reflection> BuildingMap::reflection(const Eigen::Vector3d& antenna_xyz_m,
-                                                  const Eigen::Vector3d& dir,
+std::optional<Reflection> BuildingMap::reflection(const Eigen::Vector3d& antenna_xyz_m, const Eigen::Vector3d& dir,
                                                   double max_distance_m) const {
   check_query(antenna_xyz_m, dir);
   if (nx_ == 0 || !(dir.z() > 0.0) || !(max_distance_m > 0.0)) return std::nullopt;
@@ -97,7 +96,7 @@ std::optional<Reflection> BuildingMap::reflection(const Eigen::Vector3d& antenna
           if (!(wall_m > 0.0)) continue;  // antenna behind the wall
           const double delay = 2.0 * wall_m * dn;
           if (!first_pass && !before(floor_delay, floor_facade, delay, fi)) continue;  // done
-          const double s = wall_m / dn;  // |P - A|
+          const double s = wall_m / dn;                                                // |P - A|
           if (s * cos_el > reach || !(az + s * d.z() < f.height_m)) continue;
           const double px = ax + s * (d.x() - 2.0 * dn * f.nx) - f.x0_m;
           const double py = ay + s * (d.y() - 2.0 * dn * f.ny) - f.y0_m;

@@ -22,8 +22,9 @@ BuildingFormat building_format_of(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c); });
   if (ends_with(name, ".geojson") || ends_with(name, ".json")) return BuildingFormat::geojson;
   if (ends_with(name, ".xml")) return BuildingFormat::sumo_polygons;
-  throw DataError(path, "unknown building file type: expected a SUMO polygon file (.xml, e.g. "
-                        "buildings.poly.xml) or GeoJSON (.geojson or .json)");
+  throw DataError(path,
+                  "unknown building file type: expected a SUMO polygon file (.xml, e.g. "
+                  "buildings.poly.xml) or GeoJSON (.geojson or .json)");
 }
 
 BuildingFile read_buildings(const std::string& path, const BuildingReadOptions& options) {

@@ -29,14 +29,13 @@ double min_street_width_m(int lanes_per_direction) {
 
 void set_aspect_ratio(CanyonConfig& c, double ratio, std::optional<double> sd_m) {
   require(std::isfinite(ratio) && ratio > 0.0 && ratio <= kMaxAspectRatio, "--aspect-ratio",
-          "building height over street width must be in (0, " + num(kMaxAspectRatio) + "], got " +
-              num(ratio));
+          "building height over street width must be in (0, " + num(kMaxAspectRatio) + "], got " + num(ratio));
   require(finite_positive(c.street_width_m), "--street-width",
           "must be a positive length in metres, got " + num(c.street_width_m));
   const double mean = ratio * c.street_width_m;
   require(mean >= kMinBuildingHeight_m && mean <= 1000.0, "--aspect-ratio",
-          num(ratio) + " x street width " + num(c.street_width_m) + " m gives a mean height of " +
-              num(mean) + " m; it must be in [" + num(kMinBuildingHeight_m) + ", 1000] m");
+          num(ratio) + " x street width " + num(c.street_width_m) + " m gives a mean height of " + num(mean) +
+              " m; it must be in [" + num(kMinBuildingHeight_m) + ", 1000] m");
   c.height_mean_m = mean;
   c.height_sd_m = sd_m ? *sd_m : kAspectSdFraction * mean;
 }
@@ -49,11 +48,9 @@ int lots_per_side(const CanyonConfig& c) {
 }
 
 void validate(const CanyonConfig& c) {
-  require(c.blocks_east >= 1 && c.blocks_east <= 100 && c.blocks_north >= 1 &&
-              c.blocks_north <= 100,
-          "--blocks",
-          "each of N and M must be in 1..100, got " + std::to_string(c.blocks_east) + "x" +
-              std::to_string(c.blocks_north));
+  require(
+      c.blocks_east >= 1 && c.blocks_east <= 100 && c.blocks_north >= 1 && c.blocks_north <= 100, "--blocks",
+      "each of N and M must be in 1..100, got " + std::to_string(c.blocks_east) + "x" + std::to_string(c.blocks_north));
   require(finite_positive(c.block_size_m), "--block-size",
           "must be a positive length in metres, got " + num(c.block_size_m));
   require(finite_positive(c.street_width_m), "--street-width",
@@ -63,47 +60,39 @@ void validate(const CanyonConfig& c) {
   const double w_min = min_street_width_m(c.lanes_per_direction);
   require(c.street_width_m >= w_min, "--street-width",
           num(c.street_width_m) + " m is too narrow for " + std::to_string(c.lanes_per_direction) +
-              " lane(s) per direction: face to face it must hold 2 x " +
-              std::to_string(c.lanes_per_direction) + " x " + num(kLaneWidth_m) +
-              " m of lanes plus 2 x " + num(kMinSidewalkWidth_m) + " m of sidewalk = " +
-              num(w_min) + " m");
+              " lane(s) per direction: face to face it must hold 2 x " + std::to_string(c.lanes_per_direction) + " x " +
+              num(kLaneWidth_m) + " m of lanes plus 2 x " + num(kMinSidewalkWidth_m) +
+              " m of sidewalk = " + num(w_min) + " m");
   const double pitch = c.block_size_m + c.street_width_m;
-  const double extent =
-      pitch * static_cast<double>(c.blocks_east > c.blocks_north ? c.blocks_east : c.blocks_north);
+  const double extent = pitch * static_cast<double>(c.blocks_east > c.blocks_north ? c.blocks_east : c.blocks_north);
   require(extent <= kMaxGridExtent_m, "--blocks",
           "the grid spans " + num(extent) + " m (blocks x (block size + street width)); at most " +
               num(kMaxGridExtent_m) + " m keeps the tangent-plane layout accurate");
-  require(std::isfinite(c.height_mean_m) && c.height_mean_m >= kMinBuildingHeight_m &&
-              c.height_mean_m <= 1000.0,
+  require(std::isfinite(c.height_mean_m) && c.height_mean_m >= kMinBuildingHeight_m && c.height_mean_m <= 1000.0,
           "--height-mean",
-          "must be in [" + num(kMinBuildingHeight_m) + ", 1000] m (heights are drawn from a "
-          "normal distribution truncated below at " + num(kMinBuildingHeight_m) + " m), got " +
-              num(c.height_mean_m));
-  require(std::isfinite(c.height_sd_m) && c.height_sd_m >= 0.0 && c.height_sd_m <= 1000.0,
-          "--height-sd", "must be in [0, 1000] m, got " + num(c.height_sd_m));
-  require(std::isfinite(c.origin.lat_rad) && std::abs(c.origin.lat_rad) <= units::deg_to_rad(80.0),
-          "--origin",
-          "latitude must be within +-80 deg (UTM projection), got " +
-              num(units::rad_to_deg(c.origin.lat_rad)));
+          "must be in [" + num(kMinBuildingHeight_m) +
+              ", 1000] m (heights are drawn from a "
+              "normal distribution truncated below at " +
+              num(kMinBuildingHeight_m) + " m), got " + num(c.height_mean_m));
+  require(std::isfinite(c.height_sd_m) && c.height_sd_m >= 0.0 && c.height_sd_m <= 1000.0, "--height-sd",
+          "must be in [0, 1000] m, got " + num(c.height_sd_m));
+  require(std::isfinite(c.origin.lat_rad) && std::abs(c.origin.lat_rad) <= units::deg_to_rad(80.0), "--origin",
+          "latitude must be within +-80 deg (UTM projection), got " + num(units::rad_to_deg(c.origin.lat_rad)));
   require(std::isfinite(c.origin.lon_rad) && std::abs(c.origin.lon_rad) <= units::kPi, "--origin",
           "longitude must be within +-180 deg, got " + num(units::rad_to_deg(c.origin.lon_rad)));
-  require(std::isfinite(c.speed_limit_mps) && c.speed_limit_mps > 0.0 &&
-              c.speed_limit_mps <= 200.0 / 3.6,
-          "--speed-kmh",
-          "must be in (0, 200] km/h, got " + num(c.speed_limit_mps * 3.6));
+  require(std::isfinite(c.speed_limit_mps) && c.speed_limit_mps > 0.0 && c.speed_limit_mps <= 200.0 / 3.6,
+          "--speed-kmh", "must be in (0, 200] km/h, got " + num(c.speed_limit_mps * 3.6));
   require(c.equipped_vehicles >= 0 && c.equipped_vehicles <= 10000, "--vehicles",
           "must be in 0..10000, got " + std::to_string(c.equipped_vehicles));
   require(c.background_vehicles >= 0 && c.background_vehicles <= 100000, "--background",
           "must be in 0..100000, got " + std::to_string(c.background_vehicles));
-  require(std::isfinite(c.duration_s) && c.duration_s >= 1.0 && c.duration_s <= 86400.0,
-          "--duration", "must be in [1, 86400] s, got " + num(c.duration_s));
+  require(std::isfinite(c.duration_s) && c.duration_s >= 1.0 && c.duration_s <= 86400.0, "--duration",
+          "must be in [1, 86400] s, got " + num(c.duration_s));
   require(finite_positive(c.lot_target_m), "lot target", "must be positive, got " + num(c.lot_target_m));
-  require(std::isfinite(c.lot_gap_m) && c.lot_gap_m >= 0.0, "lot gap",
-          "must be >= 0, got " + num(c.lot_gap_m));
+  require(std::isfinite(c.lot_gap_m) && c.lot_gap_m >= 0.0, "lot gap", "must be >= 0, got " + num(c.lot_gap_m));
   const int k = lots_per_side(c);
   const double lot = (c.block_size_m - (k - 1) * c.lot_gap_m) / k;
-  require(lot > 0.0, "--block-size",
-          "lots of " + num(lot) + " m do not fit; block size " + num(c.block_size_m) + " m");
+  require(lot > 0.0, "--block-size", "lots of " + num(lot) + " m do not fit; block size " + num(c.block_size_m) + " m");
 }
 
 }  // namespace sumonav::maps

@@ -53,9 +53,7 @@ std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
   drafts.reserve(static_cast<std::size_t>(c.equipped_vehicles + c.background_vehicles));
 
   const std::int64_t spacing_ds =
-      c.equipped_vehicles > 0
-          ? std::min<std::int64_t>(kEquippedSpacing_ds, duration_ds / c.equipped_vehicles)
-          : 0;
+      c.equipped_vehicles > 0 ? std::min<std::int64_t>(kEquippedSpacing_ds, duration_ds / c.equipped_vehicles) : 0;
   const double drive_m = c.duration_s * c.speed_limit_mps;
   const auto long_route = static_cast<std::size_t>(
       std::min(static_cast<double>(kMaxRouteEdges), std::ceil(drive_m / g.street_pitch_m) + 1.0));
@@ -67,12 +65,10 @@ std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
     d.v.route = random_walk(g, rng, long_route);
     drafts.push_back(std::move(d));
   }
-  const auto max_trip =
-      static_cast<std::uint64_t>(c.blocks_east + c.blocks_north + 1);  // 2 .. N + M + 2 edges
+  const auto max_trip = static_cast<std::uint64_t>(c.blocks_east + c.blocks_north + 1);  // 2 .. N + M + 2 edges
   for (int k = 0; k < c.background_vehicles; ++k) {
     RngStream rng = seeds::canyon_background_trip(c.seed, static_cast<std::uint64_t>(k));
-    Draft d{static_cast<std::int64_t>(rng.uniform_index(static_cast<std::uint64_t>(duration_ds) + 1)),
-            {}};
+    Draft d{static_cast<std::int64_t>(rng.uniform_index(static_cast<std::uint64_t>(duration_ds) + 1)), {}};
     d.v.id = "background_" + std::to_string(k);
     d.v.kind = VehicleKind::background;
     d.v.route = random_walk(g, rng, 2 + static_cast<std::size_t>(rng.uniform_index(max_trip)));
@@ -96,8 +92,8 @@ void validate_layout(const CanyonLayout& g) {
         !std::isfinite(n.lon_rad)) {
       throw DataError(std::string(kNodesFile) + " node '" + n.id + "'",
                       "non-finite coordinate (east " + format_number(n.east_m) + " m, north " +
-                          format_number(n.north_m) + " m, lat " + format_number(n.lat_rad) +
-                          " rad, lon " + format_number(n.lon_rad) + " rad)");
+                          format_number(n.north_m) + " m, lat " + format_number(n.lat_rad) + " rad, lon " +
+                          format_number(n.lon_rad) + " rad)");
     }
   }
   for (const GridEdge& e : g.edges) {
@@ -108,14 +104,13 @@ void validate_layout(const CanyonLayout& g) {
   for (const Building& b : g.buildings) {
     for (const Point2& p : b.footprint) {
       if (!std::isfinite(p.east_m) || !std::isfinite(p.north_m)) {
-        throw DataError(std::string(kBuildingsFile) + " building '" + b.id + "'",
-                        "non-finite footprint vertex");
+        throw DataError(std::string(kBuildingsFile) + " building '" + b.id + "'", "non-finite footprint vertex");
       }
     }
     if (!std::isfinite(b.height_m) || b.height_m < kMinBuildingHeight_m) {
       throw DataError(std::string(kBuildingsFile) + " building '" + b.id + "'",
-                      "height " + format_number(b.height_m) + " m is not a finite value >= " +
-                          format_number(kMinBuildingHeight_m) + " m");
+                      "height " + format_number(b.height_m) +
+                          " m is not a finite value >= " + format_number(kMinBuildingHeight_m) + " m");
     }
   }
   std::set<std::string> ids;
@@ -128,17 +123,15 @@ void validate_layout(const CanyonLayout& g) {
                                  format_number(g.config.duration_s) + "] s");
     }
     if (v.depart_s < previous_s) {
-      throw DataError(where, "departure " + format_number(v.depart_s) +
-                                 " s is before the previous vehicle's " +
+      throw DataError(where, "departure " + format_number(v.depart_s) + " s is before the previous vehicle's " +
                                  format_number(previous_s) + " s (SUMO needs them sorted)");
     }
     previous_s = v.depart_s;
     if (v.route.empty()) throw DataError(where, "empty route");
     for (std::size_t k = 0; k < v.route.size(); ++k) {
       if (v.route[k] >= g.edges.size()) {
-        throw DataError(where, "route edge " + std::to_string(k) + " has index " +
-                                   std::to_string(v.route[k]) + ", the grid has " +
-                                   std::to_string(g.edges.size()) + " edges");
+        throw DataError(where, "route edge " + std::to_string(k) + " has index " + std::to_string(v.route[k]) +
+                                   ", the grid has " + std::to_string(g.edges.size()) + " edges");
       }
       if (k == 0) continue;
       const GridEdge& a = g.edges[v.route[k - 1]];

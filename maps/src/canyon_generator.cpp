@@ -13,9 +13,7 @@ namespace {
 std::string node_id(int i, int j) { return "J" + std::to_string(i) + "_" + std::to_string(j); }
 
 // Street centreline coordinate k (0..blocks) along one axis; the grid is centred on the origin.
-double centreline_m(int k, int blocks, double pitch_m) {
-  return (k - 0.5 * blocks) * pitch_m;
-}
+double centreline_m(int k, int blocks, double pitch_m) { return (k - 0.5 * blocks) * pitch_m; }
 
 void build_grid(CanyonLayout& g) {
   const CanyonConfig& c = g.config;
@@ -104,8 +102,8 @@ void build_buildings(CanyonLayout& g) {
       for (std::size_t b = 0; b < rows.size(); ++b) {
         for (std::size_t a = 0; a < cols.size(); ++a) {
           Building bl;
-          bl.id = "b" + std::to_string(bi) + "_" + std::to_string(bj) + "_" + std::to_string(a) +
-                  "_" + std::to_string(b);
+          bl.id =
+              "b" + std::to_string(bi) + "_" + std::to_string(bj) + "_" + std::to_string(a) + "_" + std::to_string(b);
           bl.block_i = bi;
           bl.block_j = bj;
           const auto [x0, x1] = cols[a];

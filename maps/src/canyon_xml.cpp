@@ -12,8 +12,9 @@ namespace sumonav::maps {
 namespace {
 
 constexpr const char* kXmlDecl = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-constexpr const char* kXsi = "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
-                             "xsi:noNamespaceSchemaLocation=\"http://sumo.dlr.de/xsd/";
+constexpr const char* kXsi =
+    "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+    "xsi:noNamespaceSchemaLocation=\"http://sumo.dlr.de/xsd/";
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -25,17 +26,14 @@ std::string deg(double rad) { return format_number(units::rad_to_deg(rad)); }
 
 // Every file names the parameters that made it, so a folder documents itself.
 std::string provenance(const CanyonConfig& c, const std::string& what) {
-  return "<!-- " + what + " | sumonav map generate: blocks " + std::to_string(c.blocks_east) +
-         "x" + std::to_string(c.blocks_north) + ", block size " + format_number(c.block_size_m) +
-         " m, street width " + format_number(c.street_width_m) + " m (face to face), heights " +
-         "normal(" + format_number(c.height_mean_m) + ", " + format_number(c.height_sd_m) +
-         ") m truncated at >= " + format_number(kMinBuildingHeight_m) + " m, lanes " +
-         std::to_string(c.lanes_per_direction) + " per direction, speed " +
-         format_number(c.speed_limit_mps) + " m/s, vehicles " +
-         std::to_string(c.equipped_vehicles) + " equipped + " +
-         std::to_string(c.background_vehicles) + " background, duration " +
-         format_number(c.duration_s) + " s, seed " + std::to_string(c.seed) + ", origin " +
-         deg(c.origin.lat_rad) + "," + deg(c.origin.lon_rad) + " -->\n";
+  return "<!-- " + what + " | sumonav map generate: blocks " + std::to_string(c.blocks_east) + "x" +
+         std::to_string(c.blocks_north) + ", block size " + format_number(c.block_size_m) + " m, street width " +
+         format_number(c.street_width_m) + " m (face to face), heights " + "normal(" + format_number(c.height_mean_m) +
+         ", " + format_number(c.height_sd_m) + ") m truncated at >= " + format_number(kMinBuildingHeight_m) +
+         " m, lanes " + std::to_string(c.lanes_per_direction) + " per direction, speed " +
+         format_number(c.speed_limit_mps) + " m/s, vehicles " + std::to_string(c.equipped_vehicles) + " equipped + " +
+         std::to_string(c.background_vehicles) + " background, duration " + format_number(c.duration_s) + " s, seed " +
+         std::to_string(c.seed) + ", origin " + deg(c.origin.lat_rad) + "," + deg(c.origin.lon_rad) + " -->\n";
 }
 
 std::string nodes_xml(const CanyonLayout& g) {
@@ -43,8 +41,8 @@ std::string nodes_xml(const CanyonLayout& g) {
   s += provenance(g.config, "street-grid nodes, x = lon, y = lat [deg WGS84]; read by netconvert with proj.utm");
   s += "<nodes " + std::string(kXsi) + "nodes_file.xsd\">\n";
   for (const GridNode& n : g.nodes) {
-    s += "    <node id=\"" + n.id + "\" x=\"" + deg(n.lon_rad) + "\" y=\"" + deg(n.lat_rad) +
-         "\" type=\"" + (n.traffic_light ? "traffic_light" : "priority") + "\"/>\n";
+    s += "    <node id=\"" + n.id + "\" x=\"" + deg(n.lon_rad) + "\" y=\"" + deg(n.lat_rad) + "\" type=\"" +
+         (n.traffic_light ? "traffic_light" : "priority") + "\"/>\n";
   }
   s += "</nodes>\n";
   return s;
@@ -52,15 +50,13 @@ std::string nodes_xml(const CanyonLayout& g) {
 
 std::string edges_xml(const CanyonLayout& g) {
   const CanyonConfig& c = g.config;
-  const std::string attrs = "\" numLanes=\"" + std::to_string(c.lanes_per_direction) +
-                            "\" speed=\"" + format_number(c.speed_limit_mps) + "\" width=\"" +
-                            format_number(kLaneWidth_m) + "\"/>\n";
+  const std::string attrs = "\" numLanes=\"" + std::to_string(c.lanes_per_direction) + "\" speed=\"" +
+                            format_number(c.speed_limit_mps) + "\" width=\"" + format_number(kLaneWidth_m) + "\"/>\n";
   std::string s = kXmlDecl;
   s += provenance(c, "street-grid edges, one per direction of every street");
   s += "<edges " + std::string(kXsi) + "edges_file.xsd\">\n";
   for (const GridEdge& e : g.edges) {
-    s += "    <edge id=\"" + e.id + "\" from=\"" + g.nodes[e.from].id + "\" to=\"" +
-         g.nodes[e.to].id + attrs;
+    s += "    <edge id=\"" + e.id + "\" from=\"" + g.nodes[e.from].id + "\" to=\"" + g.nodes[e.to].id + attrs;
   }
   s += "</edges>\n";
   return s;
@@ -84,9 +80,8 @@ std::string buildings_xml(const CanyonLayout& g) {
     }
     s += "    <poly id=\"" + b.id +
          "\" type=\"building\" color=\"0.72,0.66,0.58\" fill=\"1\" layer=\"-1\" geo=\"1\" "
-         "shape=\"" + shape + "\">\n" +
-         "        <param key=\"height\" value=\"" + fixed(b.height_m, 2) + "\"/>\n" +
-         "    </poly>\n";
+         "shape=\"" +
+         shape + "\">\n" + "        <param key=\"height\" value=\"" + fixed(b.height_m, 2) + "\"/>\n" + "    </poly>\n";
   }
   s += "</additional>\n";
   return s;
@@ -106,9 +101,8 @@ std::string routes_xml(const CanyonLayout& g) {
       if (k > 0) edges += ' ';
       edges += g.edges[v.route[k]].id;
     }
-    s += "    <vehicle id=\"" + v.id + "\" type=\"" +
-         (v.kind == VehicleKind::equipped ? "equipped" : "background") + "\" depart=\"" +
-         fixed(v.depart_s, 1) + "\" departLane=\"best\">\n" + "        <route edges=\"" + edges +
+    s += "    <vehicle id=\"" + v.id + "\" type=\"" + (v.kind == VehicleKind::equipped ? "equipped" : "background") +
+         "\" depart=\"" + fixed(v.depart_s, 1) + "\" departLane=\"best\">\n" + "        <route edges=\"" + edges +
          "\"/>\n" + "    </vehicle>\n";
   }
   s += "</routes>\n";

@@ -12,8 +12,7 @@
 namespace sumonav::maps {
 namespace {
 
-std::string attribute(const std::string& element, const std::string& name,
-                      const std::string& where) {
+std::string attribute(const std::string& element, const std::string& name, const std::string& where) {
   const std::string key = " " + name + "=\"";
   const std::size_t at = element.find(key);
   if (at == std::string::npos) {
@@ -26,8 +25,7 @@ std::string attribute(const std::string& element, const std::string& name,
 }
 
 template <std::size_t N>
-std::array<double, N> numbers(const std::string& text, const std::string& name,
-                              const std::string& where) {
+std::array<double, N> numbers(const std::string& text, const std::string& name, const std::string& where) {
   std::array<double, N> out{};
   const char* p = text.data();
   const char* const end = text.data() + text.size();
@@ -35,8 +33,8 @@ std::array<double, N> numbers(const std::string& text, const std::string& name,
     const auto [ptr, ec] = std::from_chars(p, end, out[k]);
     const bool last = k + 1 == N;
     if (ec != std::errc() || !std::isfinite(out[k]) || (last ? ptr != end : (ptr == end || *ptr != ','))) {
-      throw DataError(where, "<location> " + name + "=\"" + text + "\" is not " +
-                                 std::to_string(N) + " comma-separated numbers");
+      throw DataError(
+          where, "<location> " + name + "=\"" + text + "\" is not " + std::to_string(N) + " comma-separated numbers");
     }
     p = last ? ptr : ptr + 1;
   }
@@ -71,22 +69,21 @@ NetLocation parse_net_location(const std::string& net_xml, const std::string& wh
   return loc;
 }
 
-void check_utm_location(const NetLocation& loc, double lon_min_deg, double lat_min_deg,
-                        double lon_max_deg, double lat_max_deg, double tolerance_deg,
-                        const std::string& where) {
+void check_utm_location(const NetLocation& loc, double lon_min_deg, double lat_min_deg, double lon_max_deg,
+                        double lat_max_deg, double tolerance_deg, const std::string& where) {
   if (loc.utm_zone == 0) {
     throw DataError(where, "projection '" + loc.proj_parameter + "' is not UTM with a zone");
   }
   const auto& b = loc.orig_boundary_deg;
   const auto near = [tolerance_deg](double a, double e) { return std::abs(a - e) <= tolerance_deg; };
-  const bool matches = near(b[0], lon_min_deg) && near(b[1], lat_min_deg) &&
-                       near(b[2], lon_max_deg) && near(b[3], lat_max_deg);
+  const bool matches =
+      near(b[0], lon_min_deg) && near(b[1], lat_min_deg) && near(b[2], lon_max_deg) && near(b[3], lat_max_deg);
   if (!matches) {
     throw DataError(where, "origBoundary " + format_number(b[0]) + "," + format_number(b[1]) + "," +
                                format_number(b[2]) + "," + format_number(b[3]) +
-                               " does not match the extent of the generated nodes " + format_number(lon_min_deg) +
-                               "," + format_number(lat_min_deg) + "," +
-                               format_number(lon_max_deg) + "," + format_number(lat_max_deg) +
+                               " does not match the extent of the generated nodes " + format_number(lon_min_deg) + "," +
+                               format_number(lat_min_deg) + "," + format_number(lon_max_deg) + "," +
+                               format_number(lat_max_deg) +
                                " (lon,lat deg): netconvert did not read them as geo-coordinates");
   }
 }

@@ -13,8 +13,7 @@
 
 namespace sumonav::maps {
 
-std::optional<std::string> xml_attribute(const std::string& text, const std::string& tag,
-                                         const std::string& name) {
+std::optional<std::string> xml_attribute(const std::string& text, const std::string& tag, const std::string& name) {
   std::size_t pos = 0;
   const std::string open = "<" + tag;
   while ((pos = text.find(open, pos)) != std::string::npos) {
@@ -58,8 +57,7 @@ std::string read_head(const std::string& path, std::size_t max_bytes) {
 }  // namespace
 
 NetProjection NetProjection::from_location(const std::string& net_offset, const std::string& proj,
-                                           const std::string& source,
-                                           const std::optional<Geodetic>& origin) {
+                                           const std::string& source, const std::optional<Geodetic>& origin) {
   NetProjection p;
   p.proj_ = proj;
   double ox = 0.0;
@@ -70,8 +68,9 @@ NetProjection NetProjection::from_location(const std::string& net_offset, const 
   p.offset_ = {ox, oy};
   if (proj == "!" || proj.empty()) {
     if (!origin) {
-      throw DataError(source, "the network has no geo-reference (projParameter \"!\"); give the "
-                              "scenario an origin (lat/lon) to place it");
+      throw DataError(source,
+                      "the network has no geo-reference (projParameter \"!\"); give the "
+                      "scenario an origin (lat/lon) to place it");
     }
     p.plane_origin_ = *origin;
     p.plane_.emplace(*origin);
@@ -93,12 +92,11 @@ NetProjection NetProjection::from_location(const std::string& net_offset, const 
   return p;
 }
 
-NetProjection NetProjection::from_net_file(const std::string& net_path,
-                                           const std::optional<Geodetic>& origin) {
+NetProjection NetProjection::from_net_file(const std::string& net_path, const std::optional<Geodetic>& origin) {
   // <location> is among the first elements netconvert writes.
   const NetLocation loc = parse_net_location(read_head(net_path, 1 << 16), net_path);
-  return from_location(format_number(loc.net_offset_x_m) + "," + format_number(loc.net_offset_y_m),
-                       loc.proj_parameter, net_path, origin);
+  return from_location(format_number(loc.net_offset_x_m) + "," + format_number(loc.net_offset_y_m), loc.proj_parameter,
+                       net_path, origin);
 }
 
 Geodetic NetProjection::to_geodetic(double x_m, double y_m, double z_m) const {
@@ -122,8 +120,7 @@ Eigen::Vector2d NetProjection::to_net(const Geodetic& p) const {
   bool north = true;
   double e = 0.0;
   double n = 0.0;
-  GeographicLib::UTMUPS::Forward(units::rad_to_deg(p.lat_rad), units::rad_to_deg(p.lon_rad), zone,
-                                 north, e, n, zone_);
+  GeographicLib::UTMUPS::Forward(units::rad_to_deg(p.lat_rad), units::rad_to_deg(p.lon_rad), zone, north, e, n, zone_);
   return {e + offset_.x(), n + offset_.y()};
 }
 
@@ -133,8 +130,7 @@ double NetProjection::grid_convergence_rad(double x_m, double y_m) const {
   double lon_deg = 0.0;
   double gamma_deg = 0.0;
   double k = 0.0;
-  GeographicLib::UTMUPS::Reverse(zone_, north_, x_m - offset_.x(), y_m - offset_.y(), lat_deg,
-                                 lon_deg, gamma_deg, k);
+  GeographicLib::UTMUPS::Reverse(zone_, north_, x_m - offset_.x(), y_m - offset_.y(), lat_deg, lon_deg, gamma_deg, k);
   return units::deg_to_rad(gamma_deg);
 }
 
@@ -144,8 +140,7 @@ double NetProjection::grid_scale(double x_m, double y_m) const {
   double lon_deg = 0.0;
   double gamma_deg = 0.0;
   double k = 0.0;
-  GeographicLib::UTMUPS::Reverse(zone_, north_, x_m - offset_.x(), y_m - offset_.y(), lat_deg,
-                                 lon_deg, gamma_deg, k);
+  GeographicLib::UTMUPS::Reverse(zone_, north_, x_m - offset_.x(), y_m - offset_.y(), lat_deg, lon_deg, gamma_deg, k);
   return k;
 }
 

@@ -93,7 +93,8 @@ std::vector<NamedRoute> read_named_routes(const std::vector<std::string>& route_
       const bool opening = tag.kind != XmlTag::Kind::end;
       if ((tag.name == "vehicle" || tag.name == "flow") && opening) {
         const XmlAttribute* id = tag.find("id");
-        if (id == nullptr || id->value.empty()) throw DataError(xml.where(tag.line), "<" + tag.name + "> without an id");
+        if (id == nullptr || id->value.empty())
+          throw DataError(xml.where(tag.line), "<" + tag.name + "> without an id");
         Pending p;
         p.route.kind = tag.name == "vehicle" ? NamedRoute::Kind::vehicle : NamedRoute::Kind::flow;
         p.route.id = id->value;
@@ -155,8 +156,8 @@ const NamedRoute& find_named_route(const std::vector<NamedRoute>& routes, const 
   for (const NamedRoute& r : routes) {
     if (std::find(names.begin(), names.end(), r.id) == names.end()) names.push_back(r.id);
   }
-  std::string message = "no route, vehicle or flow '" + id + "' in the route files (" + std::to_string(names.size()) +
-                        " known)";
+  std::string message =
+      "no route, vehicle or flow '" + id + "' in the route files (" + std::to_string(names.size()) + " known)";
   const std::vector<std::string> near = closest_names(names, id, 5);
   if (!near.empty()) {
     message += "; did you mean";

@@ -37,14 +37,11 @@ const XmlAttribute* XmlTag::find(std::string_view attribute) const {
   return nullptr;
 }
 
-XmlScanner::XmlScanner(std::string_view text, std::string source)
-    : text_(text), source_(std::move(source)) {}
+XmlScanner::XmlScanner(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
 
 std::string XmlScanner::where(std::size_t line) const { return source_ + ":" + std::to_string(line); }
 
-void XmlScanner::fail(std::size_t line, const std::string& message) const {
-  throw DataError(where(line), message);
-}
+void XmlScanner::fail(std::size_t line, const std::string& message) const { throw DataError(where(line), message); }
 
 void XmlScanner::advance_to(std::size_t pos) {
   for (; pos_ < pos && pos_ < text_.size(); ++pos_) {
@@ -72,11 +69,16 @@ std::string XmlScanner::decode(std::string_view raw, std::size_t line) const {
     const std::size_t semi = raw.find(';', k);
     if (semi == std::string_view::npos) fail(line, "unterminated entity in '" + std::string(raw) + "'");
     const std::string_view name = raw.substr(k + 1, semi - k - 1);
-    if (name == "lt") out += '<';
-    else if (name == "gt") out += '>';
-    else if (name == "amp") out += '&';
-    else if (name == "quot") out += '"';
-    else if (name == "apos") out += '\'';
+    if (name == "lt")
+      out += '<';
+    else if (name == "gt")
+      out += '>';
+    else if (name == "amp")
+      out += '&';
+    else if (name == "quot")
+      out += '"';
+    else if (name == "apos")
+      out += '\'';
     else if (name.size() > 1 && name[0] == '#') {
       const bool hex = name[1] == 'x' || name[1] == 'X';
       const std::string_view digits = name.substr(hex ? 2 : 1);
@@ -142,10 +144,10 @@ bool XmlScanner::next(XmlTag& tag) {
     if (at_end() || text_[p] != '>') unterminated();
     advance_to(p + 1);
     if (open_.empty() || open_.back().first != tag.name) {
-      fail(tag.line, "</" + tag.name + "> does not close " +
-                         (open_.empty() ? std::string("any open element")
-                                        : "<" + open_.back().first + "> of line " +
-                                              std::to_string(open_.back().second)));
+      fail(tag.line,
+           "</" + tag.name + "> does not close " +
+               (open_.empty() ? std::string("any open element")
+                              : "<" + open_.back().first + "> of line " + std::to_string(open_.back().second)));
     }
     open_.pop_back();
     tag.kind = XmlTag::Kind::end;

@@ -37,8 +37,8 @@ Lc2dMat transition(const Lc2dMat& f, double dt) {
 }
 
 // Trapezoidal average of F and Qc over [t0, t1], Phi to second order, Qd trapezoidal.
-Discrete<S::size> discretize_interval(const Lc2dMat& f0, const Lc2dMat& qc0, const Lc2dMat& f1,
-                                      const Lc2dMat& qc1, double dt) {
+Discrete<S::size> discretize_interval(const Lc2dMat& f0, const Lc2dMat& qc0, const Lc2dMat& f1, const Lc2dMat& qc1,
+                                      double dt) {
   const Lc2dMat f = 0.5 * (f0 + f1);
   const Lc2dMat qc = 0.5 * (qc0 + qc1);
   Discrete<S::size> d;
@@ -66,8 +66,8 @@ void validate(const Lc2dConfig& c) {
   require_positive(c.initial_position_sigma_m, "initial_position_sigma_m");
   require_positive(c.initial_azimuth_sigma_rad, "initial_azimuth_sigma_rad");
   if (c.reset_after_rejections < 0) {
-    throw ConfigError("lc2d.reset_after_rejections", "must be >= 0 (0: never reset), got " +
-                                                         std::to_string(c.reset_after_rejections));
+    throw ConfigError("lc2d.reset_after_rejections",
+                      "must be >= 0 (0: never reset), got " + std::to_string(c.reset_after_rejections));
   }
   require_positive(c.gnss_position_sigma_floor_m, "gnss_position_sigma_floor_m");
   require_positive(c.gnss_position_sigma_default_m, "gnss_position_sigma_default_m");
@@ -135,18 +135,15 @@ Lc2dErrorModel lc2d_error_model(const Riss2dState& s, const Lc2dConfig& c) {
 
   e.q(W::gyro_white) = c.gyro_arw_radpsqrts * c.gyro_arw_radpsqrts;
   e.q(W::odo_white) = c.odo_speed_noise_mps * c.odo_speed_noise_mps * c.odo_period_s;
-  e.q(W::odo_accel_drive) =
-      2.0 * c.odo_accel_gm_sigma_mps2 * c.odo_accel_gm_sigma_mps2 / c.odo_accel_gm_tau_s;
-  e.q(W::gyro_bias_drive) =
-      2.0 * c.gyro_bias_gm_sigma_radps * c.gyro_bias_gm_sigma_radps / c.gyro_bias_gm_tau_s;
+  e.q(W::odo_accel_drive) = 2.0 * c.odo_accel_gm_sigma_mps2 * c.odo_accel_gm_sigma_mps2 / c.odo_accel_gm_tau_s;
+  e.q(W::gyro_bias_drive) = 2.0 * c.gyro_bias_gm_sigma_radps * c.gyro_bias_gm_sigma_radps / c.gyro_bias_gm_tau_s;
   const Eigen::Matrix<double, S::size, W::size> gq = e.g * e.q.asDiagonal();
   e.qc.noalias() = gq * e.g.transpose();
   detail::symmetrize<S::size>(e.qc);
   return e;
 }
 
-Lc2dFilter::Lc2dFilter(const Lc2dConfig& config)
-    : config_(config), kf_(Lc2dMat::Identity()) {
+Lc2dFilter::Lc2dFilter(const Lc2dConfig& config) : config_(config), kf_(Lc2dMat::Identity()) {
   validate(config_);
   gate_ = GateConfig::chi_square(config_.gate_probability, 2);
   cov_interval_s_ = 1.0 / config_.covariance_rate_hz;
@@ -224,22 +221,20 @@ void Lc2dFilter::on_imu(const ImuSample& imu) {
     if (std::abs(dt) <= 1e-9) return;
   }
   if (!(dt > 0.0)) {
-    throw DataError(kWhere, "IMU time must increase: " + std::to_string(imu.t_s) + " after " +
-                                std::to_string(nominal_.t_s));
+    throw DataError(kWhere,
+                    "IMU time must increase: " + std::to_string(imu.t_s) + " after " + std::to_string(nominal_.t_s));
   }
   // Sensor-error estimates follow their conditional mean (Gauss-Markov decay).
   const double bias0 = sensors_.gyro_bias_radps;
   const double ea = std::exp(-dt / config_.odo_accel_gm_tau_s);
-  sensors_.odo_speed_error_mps +=
-      sensors_.odo_accel_error_mps2 * config_.odo_accel_gm_tau_s * (1.0 - ea);
+  sensors_.odo_speed_error_mps += sensors_.odo_accel_error_mps2 * config_.odo_accel_gm_tau_s * (1.0 - ea);
   sensors_.odo_accel_error_mps2 *= ea;
   sensors_.gyro_bias_radps *= std::exp(-dt / config_.gyro_bias_gm_tau_s);
   azimuth_correction_sum_ += 0.5 * (bias0 + sensors_.gyro_bias_radps) * dt;
 
   gyro_raw_radps_ = imu.w_ib_b.z();
   if (config_.odo_extrapolate && odo_count_ >= 2 && odo_t_s_ > odo_prev_t_s_) {
-    odo_speed_raw_mps_ =
-        odo_v_ + (odo_v_ - odo_prev_v_) / (odo_t_s_ - odo_prev_t_s_) * (imu.t_s - odo_t_s_);
+    odo_speed_raw_mps_ = odo_v_ + (odo_v_ - odo_prev_v_) / (odo_t_s_ - odo_prev_t_s_) * (imu.t_s - odo_t_s_);
   }
   RissInput u;
   u.t_s = imu.t_s;

@@ -19,17 +19,21 @@ double wrap_pi(double a) { return std::remainder(a, kTwoPi); }
 
 std::string to_string(LcPciInput input) {
   switch (input) {
-    case LcPciInput::kf_azimuth_correction: return "kf_azimuth_correction";
-    case LcPciInput::gyro_rate: return "gyro_rate";
-    case LcPciInput::forward_speed: return "forward_speed";
-    case LcPciInput::time_since_outage: return "time_since_outage";
+    case LcPciInput::kf_azimuth_correction:
+      return "kf_azimuth_correction";
+    case LcPciInput::gyro_rate:
+      return "gyro_rate";
+    case LcPciInput::forward_speed:
+      return "forward_speed";
+    case LcPciInput::time_since_outage:
+      return "time_since_outage";
   }
   return "unknown";
 }
 
 LcPciInput parse_lc_pci_input(const std::string& text, const std::string& where) {
-  for (LcPciInput v : {LcPciInput::kf_azimuth_correction, LcPciInput::gyro_rate,
-                       LcPciInput::forward_speed, LcPciInput::time_since_outage}) {
+  for (LcPciInput v : {LcPciInput::kf_azimuth_correction, LcPciInput::gyro_rate, LcPciInput::forward_speed,
+                       LcPciInput::time_since_outage}) {
     if (text == to_string(v)) return v;
   }
   throw ConfigError(where, "unknown PCI input '" + text +
@@ -95,9 +99,15 @@ void Lc2dKfPci::inputs_now(double* out) const {
   for (int i = 0; i < channels_; ++i) {
     double v = 0.0;
     switch (pci_config_.inputs[static_cast<std::size_t>(i)]) {
-      case LcPciInput::kf_azimuth_correction: v = kf_.accumulated_azimuth_correction_rad(); break;
-      case LcPciInput::gyro_rate: v = kf_.corrected_gyro_radps(); break;
-      case LcPciInput::forward_speed: v = kf_.corrected_speed_mps(); break;
+      case LcPciInput::kf_azimuth_correction:
+        v = kf_.accumulated_azimuth_correction_rad();
+        break;
+      case LcPciInput::gyro_rate:
+        v = kf_.corrected_gyro_radps();
+        break;
+      case LcPciInput::forward_speed:
+        v = kf_.corrected_speed_mps();
+        break;
       case LcPciInput::time_since_outage:
         v = in_outage_ ? kf_.nominal().t_s - outage_start_s_ : 0.0;
         break;
@@ -123,8 +133,7 @@ std::string Lc2dKfPci::fit_window(double t_s, LcPciOutageReport& report) {
     --n;
   }
   report.training_samples = static_cast<int>(n);
-  const auto needed = static_cast<std::size_t>(
-      std::ceil(pci_config_.min_training_s / pci_config_.sample_interval_s));
+  const auto needed = static_cast<std::size_t>(std::ceil(pci_config_.min_training_s / pci_config_.sample_interval_s));
   if (n == 0 || n < needed) {
     return "too few training samples (" + std::to_string(n) + ", need " + std::to_string(needed) + ")";
   }

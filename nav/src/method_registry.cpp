@@ -67,19 +67,28 @@ class LcKfView final : public NavMethod {
 
 std::vector<MethodRow> built_in_rows() {
   std::vector<MethodRow> rows;
-  rows.push_back({Scheme::lc2d, "kf", "the loosely coupled 2D RISS/GNSS Kalman filter (seed section 7)",
-                  [](const MethodSettings& s) { return std::make_unique<LcKf>(s.lc2d_filter); }, "kf-pci",
-                  [](const NavMethod& host) {
-                    return std::make_unique<LcKfView>(dynamic_cast<const LcKfPci&>(host));
-                  }});
-  rows.push_back({Scheme::lc2d, "kf-pci", "the LC KF with PCI azimuth corrections through outages (seed section 8)",
+  rows.push_back(
+      {Scheme::lc2d, "kf", "the loosely coupled 2D RISS/GNSS Kalman filter (seed section 7)",
+       [](const MethodSettings& s) { return std::make_unique<LcKf>(s.lc2d_filter); }, "kf-pci",
+       [](const NavMethod& host) { return std::make_unique<LcKfView>(dynamic_cast<const LcKfPci&>(host)); }});
+  rows.push_back({Scheme::lc2d,
+                  "kf-pci",
+                  "the LC KF with PCI azimuth corrections through outages (seed section 8)",
                   [](const MethodSettings& s) { return std::make_unique<LcKfPci>(s.lc2d_filter, s.lc2d_pci); },
                   "",
                   {}});
-  rows.push_back({Scheme::tc3d, "kf", "the tightly coupled 3D RISS/GNSS Kalman filter (seed sections 6-7)",
-                  [](const MethodSettings& s) { return std::make_unique<TcKf>(s.tc3d.filter); }, "", {}});
-  rows.push_back({Scheme::tc3d, "kf-pci", "the TC KF with PCI pseudorange corrections in partial outages (seed section 9)",
-                  [](const MethodSettings& s) { return std::make_unique<TcKfPci>(s.tc3d); }, "", {}});
+  rows.push_back({Scheme::tc3d,
+                  "kf",
+                  "the tightly coupled 3D RISS/GNSS Kalman filter (seed sections 6-7)",
+                  [](const MethodSettings& s) { return std::make_unique<TcKf>(s.tc3d.filter); },
+                  "",
+                  {}});
+  rows.push_back({Scheme::tc3d,
+                  "kf-pci",
+                  "the TC KF with PCI pseudorange corrections in partial outages (seed section 9)",
+                  [](const MethodSettings& s) { return std::make_unique<TcKfPci>(s.tc3d); },
+                  "",
+                  {}});
   return rows;
 }
 

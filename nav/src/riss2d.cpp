@@ -14,12 +14,11 @@ Eigen::Vector3d velocity_enu(const Riss2dState& s) {
   return {s.speed_mps * std::sin(s.azimuth_rad), s.speed_mps * std::cos(s.azimuth_rad), 0.0};
 }
 
-RissRates riss2d_rates(const Geodetic& position, double azimuth_rad, double speed_mps,
-                       double w_z_radps, const LocalEarth& earth) {
+RissRates riss2d_rates(const Geodetic& position, double azimuth_rad, double speed_mps, double w_z_radps,
+                       const LocalEarth& earth) {
   const double lat = position.lat_rad;
-  return riss_detail::rates2d(riss_detail::sincos(azimuth_rad), riss_detail::sincos(lat),
-                              speed_mps, w_z_radps, earth.r_meridian(lat) + position.h_m,
-                              earth.r_normal(lat) + position.h_m);
+  return riss_detail::rates2d(riss_detail::sincos(azimuth_rad), riss_detail::sincos(lat), speed_mps, w_z_radps,
+                              earth.r_meridian(lat) + position.h_m, earth.r_normal(lat) + position.h_m);
 }
 
 Riss2dState riss2d_init(const Geodetic& position, double azimuth_rad, const RissInput& u) {
@@ -65,9 +64,9 @@ Riss2dState riss2d_step(const Riss2dState& s, const RissInput& u, double dt_s) {
   // Predictor (Euler) with the rates stored at s.t_s, then the rates there with the new sample.
   const double lat_p = lat0 + dt_s * k1.lat_rate_radps;
   const double az_p = s.azimuth_rad + dt_s * k1.azimuth_rate_radps;
-  const RissRates k2 = riss_detail::rates2d(
-      riss_detail::sincos(az_p), riss_detail::sincos_near(lat0, lat0_sc, lat_p), u.odo_speed_mps,
-      u.w_z_radps, earth.r_meridian(lat_p) + h, earth.r_normal(lat_p) + h);
+  const RissRates k2 =
+      riss_detail::rates2d(riss_detail::sincos(az_p), riss_detail::sincos_near(lat0, lat0_sc, lat_p), u.odo_speed_mps,
+                           u.w_z_radps, earth.r_meridian(lat_p) + h, earth.r_normal(lat_p) + h);
 
   // Corrector: trapezoid of the two rate evaluations.
   const double half_dt = 0.5 * dt_s;
@@ -83,17 +82,13 @@ Riss2dState riss2d_step(const Riss2dState& s, const RissInput& u, double dt_s) {
 
   // Rates at the new state (the first stage of the next step).
   const double lat1 = out.position.lat_rad;
-  out.rates = riss_detail::rates2d(riss_detail::sincos(az),
-                                   riss_detail::sincos_near(lat0, lat0_sc, lat1), out.speed_mps,
-                                   out.w_z_radps, earth.r_meridian(lat1) + h,
-                                   earth.r_normal(lat1) + h);
+  out.rates = riss_detail::rates2d(riss_detail::sincos(az), riss_detail::sincos_near(lat0, lat0_sc, lat1),
+                                   out.speed_mps, out.w_z_radps, earth.r_meridian(lat1) + h, earth.r_normal(lat1) + h);
   out.azimuth_rad = riss_detail::wrap_azimuth_once(az);
   return out;
 }
 
-Riss2dState riss2d_step(const Riss2dState& s, const RissInput& u) {
-  return riss2d_step(s, u, u.t_s - s.t_s);
-}
+Riss2dState riss2d_step(const Riss2dState& s, const RissInput& u) { return riss2d_step(s, u, u.t_s - s.t_s); }
 
 NavSolution to_nav_solution(const Riss2dState& s) {
   NavSolution n;

@@ -10,22 +10,19 @@ namespace sumonav::nav {
 using riss_detail::earth_near;
 using riss_detail::SinCos;
 
-RissTilt riss3d_tilt(const RissInput& u, double g_mps2, double g_north_mps2, double lat_rad,
-                     double azimuth_rad) {
+RissTilt riss3d_tilt(const RissInput& u, double g_mps2, double g_north_mps2, double lat_rad, double azimuth_rad) {
   const riss_detail::Tilt t = riss_detail::tilt(u, g_mps2, g_north_mps2, riss_detail::sincos(lat_rad),
                                                 riss_detail::sincos(azimuth_rad), "riss3d_tilt");
   return {std::asin(t.pitch.s), std::asin(t.roll.s)};
 }
 
-RissRates riss3d_rates(const Geodetic& position, double azimuth_rad, double pitch_rad,
-                       double roll_rad, double speed_mps, double w_z_radps,
-                       const LocalEarth& earth) {
+RissRates riss3d_rates(const Geodetic& position, double azimuth_rad, double pitch_rad, double roll_rad,
+                       double speed_mps, double w_z_radps, const LocalEarth& earth) {
   const double lat = position.lat_rad;
   Eigen::Vector3d v_enu;
   return riss_detail::rates3d(riss_detail::sincos(azimuth_rad), riss_detail::sincos(pitch_rad),
-                              riss_detail::sincos(roll_rad), riss_detail::sincos(lat), speed_mps,
-                              w_z_radps, earth.r_meridian(lat) + position.h_m,
-                              earth.r_normal(lat) + position.h_m, v_enu);
+                              riss_detail::sincos(roll_rad), riss_detail::sincos(lat), speed_mps, w_z_radps,
+                              earth.r_meridian(lat) + position.h_m, earth.r_normal(lat) + position.h_m, v_enu);
 }
 
 Riss3dState riss3d_init(const Geodetic& position, double azimuth_rad, const RissInput& u) {
@@ -43,11 +40,9 @@ Riss3dState riss3d_init(const Geodetic& position, double azimuth_rad, const Riss
   s.speed_mps = u.odo_speed_mps;
   s.w_z_radps = u.w_z_radps;
   s.earth = local_earth_at(position.lat_rad, position.h_m);
-  const riss_detail::Tilt t =
-      riss_detail::tilt(u, s.earth.gravity(position.lat_rad, position.h_m),
-                        s.earth.gravity_north(position.lat_rad, position.h_m),
-                        riss_detail::sincos(position.lat_rad), riss_detail::sincos(s.azimuth_rad),
-                        kWhere);
+  const riss_detail::Tilt t = riss_detail::tilt(
+      u, s.earth.gravity(position.lat_rad, position.h_m), s.earth.gravity_north(position.lat_rad, position.h_m),
+      riss_detail::sincos(position.lat_rad), riss_detail::sincos(s.azimuth_rad), kWhere);
   s.pitch_rad = std::asin(t.pitch.s);
   s.roll_rad = std::asin(t.roll.s);
   return riss3d_reevaluate(s);
@@ -59,11 +54,10 @@ Riss3dState riss3d_reevaluate(const Riss3dState& s) {
   out.azimuth_rad = riss_detail::wrap_azimuth(s.azimuth_rad);
   out.earth = earth_near(s.earth, s.position.lat_rad, s.position.h_m);
   const double lat = out.position.lat_rad;
-  out.rates = riss_detail::rates3d(
-      riss_detail::sincos(out.azimuth_rad), riss_detail::sincos(out.pitch_rad),
-      riss_detail::sincos(out.roll_rad), riss_detail::sincos(lat), out.speed_mps, out.w_z_radps,
-      out.earth.r_meridian(lat) + out.position.h_m, out.earth.r_normal(lat) + out.position.h_m,
-      out.v_enu);
+  out.rates = riss_detail::rates3d(riss_detail::sincos(out.azimuth_rad), riss_detail::sincos(out.pitch_rad),
+                                   riss_detail::sincos(out.roll_rad), riss_detail::sincos(lat), out.speed_mps,
+                                   out.w_z_radps, out.earth.r_meridian(lat) + out.position.h_m,
+                                   out.earth.r_normal(lat) + out.position.h_m, out.v_enu);
   return out;
 }
 
@@ -87,14 +81,12 @@ Riss3dState riss3d_step(const Riss3dState& s, const RissInput& u, double dt_s) {
   const SinCos az_p_sc = riss_detail::sincos(az_p);
 
   // Pitch and roll at the new sample (algebraic, seed eqs. 13-14), gravity at the predictor.
-  const riss_detail::Tilt t = riss_detail::tilt(u, earth.gravity(lat_p, h_p),
-                                                earth.gravity_north(lat_p, h_p), lat_p_sc,
-                                                az_p_sc, kWhere);
+  const riss_detail::Tilt t =
+      riss_detail::tilt(u, earth.gravity(lat_p, h_p), earth.gravity_north(lat_p, h_p), lat_p_sc, az_p_sc, kWhere);
 
   Eigen::Vector3d v_enu;
-  const RissRates k2 = riss_detail::rates3d(az_p_sc, t.pitch, t.roll, lat_p_sc, u.odo_speed_mps,
-                                            u.w_z_radps, earth.r_meridian(lat_p) + h_p,
-                                            earth.r_normal(lat_p) + h_p, v_enu);
+  const RissRates k2 = riss_detail::rates3d(az_p_sc, t.pitch, t.roll, lat_p_sc, u.odo_speed_mps, u.w_z_radps,
+                                            earth.r_meridian(lat_p) + h_p, earth.r_normal(lat_p) + h_p, v_enu);
 
   // Corrector: trapezoid of the two rate evaluations.
   const double half_dt = 0.5 * dt_s;
@@ -114,16 +106,13 @@ Riss3dState riss3d_step(const Riss3dState& s, const RissInput& u, double dt_s) {
   const double lat1 = out.position.lat_rad;
   const double h1 = out.position.h_m;
   out.rates = riss_detail::rates3d(riss_detail::sincos(az), t.pitch, t.roll,
-                                   riss_detail::sincos_near(lat0, lat0_sc, lat1), out.speed_mps,
-                                   out.w_z_radps, earth.r_meridian(lat1) + h1,
-                                   earth.r_normal(lat1) + h1, out.v_enu);
+                                   riss_detail::sincos_near(lat0, lat0_sc, lat1), out.speed_mps, out.w_z_radps,
+                                   earth.r_meridian(lat1) + h1, earth.r_normal(lat1) + h1, out.v_enu);
   out.azimuth_rad = riss_detail::wrap_azimuth_once(az);
   return out;
 }
 
-Riss3dState riss3d_step(const Riss3dState& s, const RissInput& u) {
-  return riss3d_step(s, u, u.t_s - s.t_s);
-}
+Riss3dState riss3d_step(const Riss3dState& s, const RissInput& u) { return riss3d_step(s, u, u.t_s - s.t_s); }
 
 NavSolution to_nav_solution(const Riss3dState& s) {
   NavSolution n;

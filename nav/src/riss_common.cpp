@@ -40,10 +40,8 @@ LocalEarth local_earth_at(double lat_rad, double h_m) {
   e.h_ref_m = h_m;
   e.r_meridian_m = earth::r_meridian(lat_rad);
   e.r_normal_m = earth::r_normal(lat_rad);
-  e.dr_meridian_dlat_m =
-      (earth::r_meridian(lat_rad + kDLat) - earth::r_meridian(lat_rad - kDLat)) / (2.0 * kDLat);
-  e.dr_normal_dlat_m =
-      (earth::r_normal(lat_rad + kDLat) - earth::r_normal(lat_rad - kDLat)) / (2.0 * kDLat);
+  e.dr_meridian_dlat_m = (earth::r_meridian(lat_rad + kDLat) - earth::r_meridian(lat_rad - kDLat)) / (2.0 * kDLat);
+  e.dr_normal_dlat_m = (earth::r_normal(lat_rad + kDLat) - earth::r_normal(lat_rad - kDLat)) / (2.0 * kDLat);
   const Eigen::Vector3d g0 = earth::gravity_enu(lat_rad, h_m);
   const Eigen::Vector3d g_lat_plus = earth::gravity_enu(lat_rad + kDLat, h_m);
   const Eigen::Vector3d g_lat_minus = earth::gravity_enu(lat_rad - kDLat, h_m);
@@ -61,8 +59,7 @@ LocalEarth local_earth_at(double lat_rad, double h_m) {
 OdometerDifferentiator::OdometerDifferentiator(int window) : window_(window) {
   if (window < 2 || window > kMaxWindow) {
     throw ConfigError("OdometerDifferentiator",
-                      "window must be in [2, " + std::to_string(kMaxWindow) + "], got " +
-                          std::to_string(window));
+                      "window must be in [2, " + std::to_string(kMaxWindow) + "], got " + std::to_string(window));
   }
 }
 

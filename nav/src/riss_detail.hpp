@@ -69,8 +69,8 @@ inline double wrap_azimuth(double a) {
 
 /// 2D rates (seed eq. 12 and the horizontal part of eq. 17, pitch 0).
 /// m_h = r_meridian + h, n_h = r_normal + h.
-inline RissRates rates2d(const SinCos& az, const SinCos& lat, double speed_mps, double w_z_radps,
-                         double m_h, double n_h) {
+inline RissRates rates2d(const SinCos& az, const SinCos& lat, double speed_mps, double w_z_radps, double m_h,
+                         double n_h) {
   const double v_e = speed_mps * az.s;
   const double v_n = speed_mps * az.c;
   const double lon_rate = v_e / (n_h * lat.c);
@@ -85,9 +85,8 @@ inline RissRates rates2d(const SinCos& az, const SinCos& lat, double speed_mps, 
 
 /// 3D rates (seed eqs. 15-17 with the Earth and transport rates projected on body z):
 /// dA/dt = -(w_z - w_in . z_b) / (cos p cos r). Writes v_enu.
-inline RissRates rates3d(const SinCos& az, const SinCos& pitch, const SinCos& roll,
-                         const SinCos& lat, double speed_mps, double w_z_radps, double m_h,
-                         double n_h, Eigen::Vector3d& v_enu) {
+inline RissRates rates3d(const SinCos& az, const SinCos& pitch, const SinCos& roll, const SinCos& lat, double speed_mps,
+                         double w_z_radps, double m_h, double n_h, Eigen::Vector3d& v_enu) {
   const double v_h = speed_mps * pitch.c;
   const double v_e = v_h * az.s;
   const double v_n = v_h * az.c;
@@ -124,8 +123,8 @@ struct Tilt {
   SinCos roll;
 };
 
-inline Tilt tilt(const RissInput& u, double g_mps2, double g_north_mps2, const SinCos& lat,
-                 const SinCos& az, const char* where) {
+inline Tilt tilt(const RissInput& u, double g_mps2, double g_north_mps2, const SinCos& lat, const SinCos& az,
+                 const char* where) {
   Tilt t;
   const double inv_g = 1.0 / g_mps2;
   const double x = u.f_y_mps2 - u.odo_accel_mps2;
@@ -142,8 +141,8 @@ inline Tilt tilt(const RissInput& u, double g_mps2, double g_north_mps2, const S
   double cr = 1.0;
   for (int pass = 0; pass < 3; ++pass) {
     const double w_ie_z = wc * (-az.s * sr - az.c * sp * cr) + ws * t.pitch.c * cr;
-    const double num = u.f_x_mps2 + u.odo_speed_mps * (u.w_z_radps + w_ie_z) -
-                       g_north_mps2 * (az.s * cr - az.c * sp * sr);
+    const double num =
+        u.f_x_mps2 + u.odo_speed_mps * (u.w_z_radps + w_ie_z) - g_north_mps2 * (az.s * cr - az.c * sp * sr);
     const double minus_sr = num * inv_g_cp;
     if (!(std::abs(minus_sr) <= 1.0)) {
       throw_bad_value(where, "(f_x + v (w_z + w_ie_z)) / (g cos p) (roll asin argument)", minus_sr);

@@ -99,7 +99,8 @@ void validate(const Tc3dConfig& c) {
     throw ConfigError("tc3d.gate_probability", "must be in (0, 1], got " + std::to_string(c.gate_probability));
   }
   if (!(c.elevation_mask_rad >= -1.5707963267948966 && c.elevation_mask_rad < 1.5707963267948966)) {
-    throw ConfigError("tc3d.elevation_mask_rad", "must be in [-pi/2, pi/2), got " + std::to_string(c.elevation_mask_rad));
+    throw ConfigError("tc3d.elevation_mask_rad",
+                      "must be in [-pi/2, pi/2), got " + std::to_string(c.elevation_mask_rad));
   }
   require_positive(c.init_pos_sigma_m, "init_pos_sigma_m");
   require_positive(c.init_up_sigma_m, "init_up_sigma_m");
@@ -110,8 +111,8 @@ void validate(const Tc3dConfig& c) {
   require_non_negative(c.init_accel_bias_sigma_mps2, "init_accel_bias_sigma_mps2");
   require_non_negative(c.odo_speed_white_sigma_mps, "odo_speed_white_sigma_mps");
   if (c.reset_after_rejections < 0) {
-    throw ConfigError("tc3d.reset_after_rejections", "must be >= 0 (0: never reset), got " +
-                                                         std::to_string(c.reset_after_rejections));
+    throw ConfigError("tc3d.reset_after_rejections",
+                      "must be >= 0 (0: never reset), got " + std::to_string(c.reset_after_rejections));
   }
   require_positive(c.covariance_rate_hz, "covariance_rate_hz");
 }
@@ -181,8 +182,7 @@ Tc3dMat tc3d_qc_matrix(const Tc3dLinearization& lin, const Tc3dConfig& c) {
   q.block<3, 3>(S::pos_e, S::pos_e) += c.odo_speed_psd_m2ps * (d.u * d.u.transpose());
   // White forward specific-force noise through the pitch: d v_enu = v du/dp (-n_f / (g cp)).
   const Eigen::Vector3d gp = (s.speed_mps / (g * cp)) * d.du_dp;
-  q.block<3, 3>(S::pos_e, S::pos_e) +=
-      c.accel_vrw_mps2_sqrthz * c.accel_vrw_mps2_sqrthz * (gp * gp.transpose());
+  q.block<3, 3>(S::pos_e, S::pos_e) += c.accel_vrw_mps2_sqrthz * c.accel_vrw_mps2_sqrthz * (gp * gp.transpose());
   // Gyro white noise.
   q(S::azimuth, S::azimuth) = c.gyro_arw_radps_sqrthz * c.gyro_arw_radps_sqrthz / (cp * cr * cp * cr);
   // Gauss-Markov drivers: q = 2 sigma^2 / tau.
@@ -209,8 +209,7 @@ Eigen::Vector4d tc3d_true_rates(const Tc3dLinearization& lin, const Tc3dVec& x) 
   const double a = s.azimuth_rad + x(S::azimuth);
   const double lat = s.position.lat_rad, h = s.position.h_m;
   const RissTilt tilt = riss3d_tilt(u, s.earth.gravity(lat, h), s.earth.gravity_north(lat, h), lat, a);
-  const RissRates r = riss3d_rates(s.position, a, tilt.pitch_rad, tilt.roll_rad, u.odo_speed_mps,
-                                   u.w_z_radps, s.earth);
+  const RissRates r = riss3d_rates(s.position, a, tilt.pitch_rad, tilt.roll_rad, u.odo_speed_mps, u.w_z_radps, s.earth);
   const Direction d = direction(a, tilt.pitch_rad);
   const Eigen::Vector3d v = u.odo_speed_mps * d.u;
   return {v.x(), v.y(), v.z(), r.azimuth_rate_radps};
@@ -241,13 +240,11 @@ Tc3dMat initial_covariance(const Tc3dConfig& c) {
 Tc3dFilter::Tc3dFilter(const Tc3dConfig& config)
     : config_(config), kf_(Tc3dMat::Identity()), odo_diff_(config.odo_diff_window) {
   validate(config_);
-  gate_ = config_.gate_probability < 1.0 ? GateConfig::chi_square(config_.gate_probability, 1)
-                                         : GateConfig::disabled();
+  gate_ = config_.gate_probability < 1.0 ? GateConfig::chi_square(config_.gate_probability, 1) : GateConfig::disabled();
   kf_.set_sink(&records_);
 }
 
-void Tc3dFilter::initialize(const NavSolution& start, double speed, double clock_bias_m,
-                            double clock_drift_mps) {
+void Tc3dFilter::initialize(const NavSolution& start, double speed, double clock_bias_m, double clock_drift_mps) {
   if (!std::isfinite(speed) || !std::isfinite(clock_bias_m) || !std::isfinite(clock_drift_mps) ||
       !std::isfinite(start.t_s)) {
     throw DataError("Tc3dFilter::initialize", "non-finite speed, clock or time");
@@ -351,12 +348,10 @@ Eigen::Vector3d Tc3dFilter::v_ecef() const {
 }
 
 bool Tc3dFilter::usable(const GnssSatObservation& o) const noexcept {
-  return std::isfinite(o.pseudorange_m) && std::isfinite(o.pseudorange_rate_mps) &&
-         o.r_sat_ecef.allFinite() && o.v_sat_ecef.allFinite() && std::isfinite(o.sat_clock_m) &&
-         std::isfinite(o.sat_clock_drift_mps) && std::isfinite(o.iono_model_m) &&
-         std::isfinite(o.tropo_model_m) && o.sigma_m > 0.0 && o.sigma_rate_mps > 0.0 &&
-         std::isfinite(o.sigma_m) && std::isfinite(o.sigma_rate_mps) &&
-         o.elevation_rad >= config_.elevation_mask_rad;
+  return std::isfinite(o.pseudorange_m) && std::isfinite(o.pseudorange_rate_mps) && o.r_sat_ecef.allFinite() &&
+         o.v_sat_ecef.allFinite() && std::isfinite(o.sat_clock_m) && std::isfinite(o.sat_clock_drift_mps) &&
+         std::isfinite(o.iono_model_m) && std::isfinite(o.tropo_model_m) && o.sigma_m > 0.0 && o.sigma_rate_mps > 0.0 &&
+         std::isfinite(o.sigma_m) && std::isfinite(o.sigma_rate_mps) && o.elevation_rad >= config_.elevation_mask_rad;
 }
 
 double Tc3dFilter::predicted_pseudorange(const GnssSatObservation& obs) const {
@@ -369,8 +364,7 @@ Tc3dEpochSummary Tc3dFilter::on_gnss(const GnssEpoch& epoch) {
   if (!riss_ready_) throw DataError("Tc3dFilter::on_gnss", "GNSS epoch before the first IMU sample");
   if (!(std::abs(epoch.t_s - last_imu_t_s_) <= 1.01 * last_imu_dt_s_)) {
     throw DataError("Tc3dFilter::on_gnss", "epoch time " + std::to_string(epoch.t_s) +
-                                               " is not within one IMU interval of " +
-                                               std::to_string(last_imu_t_s_));
+                                               " is not within one IMU interval of " + std::to_string(last_imu_t_s_));
   }
   for (const GnssSatObservation& o : epoch.observations) {
     if (usable(o)) ++sum.usable;
@@ -382,8 +376,7 @@ Tc3dEpochSummary Tc3dFilter::on_gnss(const GnssEpoch& epoch) {
   }
   const Eigen::Vector3d r = r_ecef();
   const Eigen::Vector3d v = v_ecef();
-  const Eigen::Matrix3d c_n_e =
-      rot_ecef_to_enu(riss_.position.lat_rad, riss_.position.lon_rad).transpose();
+  const Eigen::Matrix3d c_n_e = rot_ecef_to_enu(riss_.position.lat_rad, riss_.position.lon_rad).transpose();
   const Tc3dVelJac jv = tc3d_velocity_jacobian(linearization());
   for (const GnssSatObservation& o : epoch.observations) {
     if (!usable(o)) continue;
@@ -405,10 +398,9 @@ Tc3dEpochSummary Tc3dFilter::on_gnss(const GnssEpoch& epoch) {
     const Eigen::Matrix<double, 1, 3> dv_enu = (c_n_e.transpose() * j.drate_dv).transpose();
     hr += dv_enu * jv;
     hr(S::clock_drift) += j.drate_ddrift;
-    const double sr = std::hypot(std::max(o.sigma_rate_mps, config_.rate_sigma_floor_mps),
-                                 config_.odo_speed_white_sigma_mps);
-    const double innov_r =
-        o.pseudorange_rate_mps - predicted_pseudorange_rate(o, r, v, clock_drift_mps_);
+    const double sr =
+        std::hypot(std::max(o.sigma_rate_mps, config_.rate_sigma_floor_mps), config_.odo_speed_white_sigma_mps);
+    const double innov_r = o.pseudorange_rate_mps - predicted_pseudorange_rate(o, r, v, clock_drift_mps_);
     const UpdateRecord rr = kf_.update_scalar(hr, innov_r, sr * sr, gate_, "tc3d_rate", o.prn);
     if (rr.fused) {
       ++sum.rate_fused;
@@ -481,8 +473,7 @@ void Tc3dFilter::apply_feedback() {
   // Re-derive the sensor-dependent primary fields with the new corrections.
   const RissInput u = corrected(raw_);
   const RissTilt tilt = riss3d_tilt(u, riss_.earth.gravity(p.lat_rad, p.h_m),
-                                    riss_.earth.gravity_north(p.lat_rad, p.h_m), p.lat_rad,
-                                    riss_.azimuth_rad);
+                                    riss_.earth.gravity_north(p.lat_rad, p.h_m), p.lat_rad, riss_.azimuth_rad);
   riss_.pitch_rad = tilt.pitch_rad;
   riss_.roll_rad = tilt.roll_rad;
   riss_.speed_mps = u.odo_speed_mps;

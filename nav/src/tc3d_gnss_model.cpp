@@ -37,14 +37,13 @@ GnssRange gnss_range(const Eigen::Vector3d& r_sat_ecef, const Eigen::Vector3d& r
   g.tau_s = tau;
   g.los_ecef = d / g.range_m;
   // rho = |R(w rho / c) r_s - r|  =>  d rho (1 - e . R'(a) r_s w / c) = -e . dr.
-  const double k = g.los_ecef.dot(rotate_z_derivative(r_sat_ecef, kGpsOmegaEDot * tau)) *
-                   kGpsOmegaEDot / units::kSpeedOfLight;
+  const double k =
+      g.los_ecef.dot(rotate_z_derivative(r_sat_ecef, kGpsOmegaEDot * tau)) * kGpsOmegaEDot / units::kSpeedOfLight;
   g.drange_dr = -g.los_ecef / (1.0 - k);
   return g;
 }
 
-double predicted_pseudorange(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
-                             double clock_bias_m) {
+double predicted_pseudorange(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef, double clock_bias_m) {
   const GnssRange g = gnss_range(obs.r_sat_ecef, r_rx_ecef);
   return g.range_m + clock_bias_m - obs.sat_clock_m + obs.iono_model_m + obs.tropo_model_m;
 }

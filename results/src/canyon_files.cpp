@@ -7,8 +7,9 @@
 namespace sumonav::results {
 
 std::string canyon_csv(const std::vector<CanyonPointRow>& rows) {
-  std::string csv = "edge,x_m,y_m,lat_deg,lon_deg,los,nlos,blocked,outage,received,pdop,lc_fix_pct,tc_aiding_pct,"
-                    "inside_building,in_zone\n";
+  std::string csv =
+      "edge,x_m,y_m,lat_deg,lon_deg,los,nlos,blocked,outage,received,pdop,lc_fix_pct,tc_aiding_pct,"
+      "inside_building,in_zone\n";
   for (const CanyonPointRow& r : rows) {
     csv += csv_quoted(r.edge);
     for (const double v : {r.x_m, r.y_m, r.lat_deg, r.lon_deg, r.los, r.nlos, r.blocked, r.outage, r.received}) {
@@ -39,8 +40,12 @@ nlohmann::json canyon_json(const CanyonSummary& s) {
   j["mean_received"] = s.mean_received;
   nlohmann::json worst = nlohmann::json::array();
   for (const CanyonEdgeRow& e : s.worst_edges) {
-    worst.push_back({{"edge", e.edge}, {"length_m", e.length_m}, {"points", e.points}, {"mean_received", e.mean_received},
-                     {"lc_fix_pct", e.lc_fix_pct}, {"tc_aiding_pct", e.tc_aiding_pct}});
+    worst.push_back({{"edge", e.edge},
+                     {"length_m", e.length_m},
+                     {"points", e.points},
+                     {"mean_received", e.mean_received},
+                     {"lc_fix_pct", e.lc_fix_pct},
+                     {"tc_aiding_pct", e.tc_aiding_pct}});
   }
   j["worst_edges"] = worst;
   nlohmann::json zones = nlohmann::json::array();

@@ -39,7 +39,6 @@ svg text.prn { font-size: 9px; fill: #444; }
 .note { font-size: 0.85em; color: #444; }
 )css";
 
-
 struct SignalStyle {
   const char* label;
   const char* color;
@@ -53,7 +52,6 @@ const char* signal_color(const std::string& label) {
   }
   return "#17becf";
 }
-
 
 svg::GeoBounds bounds_of(const LatLonLine& line) {
   svg::GeoBounds b;
@@ -116,7 +114,8 @@ std::string map_figure(const CanyonReport& r) {
     double ly = lx;
     if (!z.polygon.empty()) {
       s += "<polygon points=\"" + points_attr(z.polygon, proj) +
-           "\" fill=\"#6a0dad\" fill-opacity=\"0.08\" stroke=\"#6a0dad\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\">" +
+           "\" fill=\"#6a0dad\" fill-opacity=\"0.08\" stroke=\"#6a0dad\" stroke-width=\"1.5\" stroke-dasharray=\"5 "
+           "3\">" +
            title + "</polygon>";
       const auto [x, y] = proj(z.polygon.front().first, z.polygon.front().second);
       lx = x;
@@ -133,7 +132,8 @@ std::string map_figure(const CanyonReport& r) {
         ly = y;
       }
     }
-    if (std::isfinite(lx)) zone_labels += svg::text(lx + 4.0, ly - 6.0, z.name + " (" + z.effect + ")", "class=\"zone\"");
+    if (std::isfinite(lx))
+      zone_labels += svg::text(lx + 4.0, ly - 6.0, z.name + " (" + z.effect + ")", "class=\"zone\"");
   }
   s += "</g><g class=\"samples\" stroke=\"#333\" stroke-width=\"0.3\">";
   const auto& classes = received_classes();
@@ -149,8 +149,8 @@ std::string map_figure(const CanyonReport& r) {
   // Scale bar: a nice length about a fifth of the width.
   const double bar_m = svg::nice_step(ext_x / 5.0);
   const double bar_px = bar_m * proj.px_per_m;
-  s += "<line x1=\"12\" y1=\"" + num(height - 14.0) + "\" x2=\"" + num(12.0 + bar_px) + "\" y2=\"" + num(height - 14.0) +
-       "\" stroke=\"#222\" stroke-width=\"2\"/>";
+  s += "<line x1=\"12\" y1=\"" + num(height - 14.0) + "\" x2=\"" + num(12.0 + bar_px) + "\" y2=\"" +
+       num(height - 14.0) + "\" stroke=\"#222\" stroke-width=\"2\"/>";
   s += svg::text(12.0, height - 20.0, html::trimmed(bar_m, 0) + " m", "class=\"tick\"");
   // Legend.
   double x = 10.0;
@@ -158,12 +158,14 @@ std::string map_figure(const CanyonReport& r) {
   s += svg::text(x, y + 4.0, "received satellites:", "class=\"axis-title\"");
   x += 120.0;
   for (const auto& [label, color] : classes) {
-    s += "<circle cx=\"" + num(x) + "\" cy=\"" + num(y) + "\" r=\"5\" fill=\"" + color + "\" stroke=\"#333\" stroke-width=\"0.3\"/>";
+    s += "<circle cx=\"" + num(x) + "\" cy=\"" + num(y) + "\" r=\"5\" fill=\"" + color +
+         "\" stroke=\"#333\" stroke-width=\"0.3\"/>";
     s += svg::text(x + 9.0, y + 4.0, label);
     x += 52.0;
   }
   if (!r.zones.empty()) {
-    s += "<rect x=\"" + num(x) + "\" y=\"" + num(y - 5.0) + "\" width=\"16\" height=\"10\" fill=\"#6a0dad\" fill-opacity=\"0.3\"/>";
+    s += "<rect x=\"" + num(x) + "\" y=\"" + num(y - 5.0) +
+         "\" width=\"16\" height=\"10\" fill=\"#6a0dad\" fill-opacity=\"0.3\"/>";
     s += svg::text(x + 20.0, y + 4.0, "outage zone (satellites kept)");
   }
   s += "</svg>";
@@ -193,7 +195,8 @@ std::string sky_figure(const CanyonSkyPlot& sky, std::size_t index) {
       d += (i == 0 ? "" : " L") + num(x) + "," + num(y);
     }
     d += " Z";
-    s += "<path d=\"" + d + "\" fill=\"#9a9a9a\" fill-opacity=\"0.45\" fill-rule=\"evenodd\" stroke=\"none\">"
+    s += "<path d=\"" + d +
+         "\" fill=\"#9a9a9a\" fill-opacity=\"0.45\" fill-rule=\"evenodd\" stroke=\"none\">"
          "<title>buildings (direct path blocked)</title></path>";
   }
   s += "<g fill=\"none\" stroke=\"#bbb\">";
@@ -233,7 +236,8 @@ std::string sky_figure(const CanyonSkyPlot& sky, std::size_t index) {
   }
   double x = 8.0;
   for (const SignalStyle& st : kSignals) {
-    s += "<circle cx=\"" + num(x + 4.0) + "\" cy=\"318\" r=\"4\" fill=\"" + st.color + "\"/>" + svg::text(x + 11.0, 322.0, st.label);
+    s += "<circle cx=\"" + num(x + 4.0) + "\" cy=\"318\" r=\"4\" fill=\"" + st.color + "\"/>" +
+         svg::text(x + 11.0, 322.0, st.label);
     x += 62.0;
   }
   s += "</svg>";
@@ -251,13 +255,14 @@ std::string facts_table(const CanyonReport& r) {
 
 std::string edges_table(const CanyonReport& r) {
   if (r.worst_edges.empty()) return "";
-  std::string s = "<h2>Worst edges</h2>\n<table class=\"edges\"><tr><th>edge</th><th>length [m]</th><th>points</th>"
-                  "<th>mean received</th><th>LC fix [%]</th><th>TC aiding [%]</th></tr>";
+  std::string s =
+      "<h2>Worst edges</h2>\n<table class=\"edges\"><tr><th>edge</th><th>length [m]</th><th>points</th>"
+      "<th>mean received</th><th>LC fix [%]</th><th>TC aiding [%]</th></tr>";
   for (const CanyonEdgeRow& e : r.worst_edges) {
     s += "<tr><td>" + html::escape(e.edge) + "</td><td class=\"num\">" + html::fixed(e.length_m, 0) +
-         "</td><td class=\"num\">" + std::to_string(e.points) + "</td><td class=\"num\">" + html::fixed(e.mean_received, 1) +
-         "</td><td class=\"num\">" + html::fixed(e.lc_fix_pct, 1) + "</td><td class=\"num\">" +
-         html::fixed(e.tc_aiding_pct, 1) + "</td></tr>";
+         "</td><td class=\"num\">" + std::to_string(e.points) + "</td><td class=\"num\">" +
+         html::fixed(e.mean_received, 1) + "</td><td class=\"num\">" + html::fixed(e.lc_fix_pct, 1) +
+         "</td><td class=\"num\">" + html::fixed(e.tc_aiding_pct, 1) + "</td></tr>";
   }
   return s + "</table>\n";
 }

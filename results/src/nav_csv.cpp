@@ -14,8 +14,7 @@ const char* const kNavCsvHeader =
 
 std::string nav_csv_name(const std::string& stem, const NavRow& row) {
   return "nav_" + (stem.empty() ? std::string() : stem + "_") + std::string(row.scheme) + "_" +
-         std::string(row.method) + (row.variants > 1 ? "_variant" + std::to_string(row.visible_variant) : "") +
-         ".csv";
+         std::string(row.method) + (row.variants > 1 ? "_variant" + std::to_string(row.visible_variant) : "") + ".csv";
 }
 
 NavCsvWriter::NavCsvWriter(std::string folder, std::string stem) : folder_(std::move(folder)), stem_(std::move(stem)) {}
@@ -31,10 +30,10 @@ void NavCsvWriter::write(const NavRow& row) {
   }
   const NavSolution& n = *row.solution;
   line_.clear();
-  for (const double v : {n.t_s, units::rad_to_deg(n.position.lat_rad), units::rad_to_deg(n.position.lon_rad),
-                         n.position.h_m, n.v_enu.x(), n.v_enu.y(), n.v_enu.z(), units::rad_to_deg(n.roll_rad),
-                         units::rad_to_deg(n.pitch_rad), units::rad_to_deg(n.azimuth_rad),
-                         static_cast<double>(row.outage)}) {
+  for (const double v :
+       {n.t_s, units::rad_to_deg(n.position.lat_rad), units::rad_to_deg(n.position.lon_rad), n.position.h_m,
+        n.v_enu.x(), n.v_enu.y(), n.v_enu.z(), units::rad_to_deg(n.roll_rad), units::rad_to_deg(n.pitch_rad),
+        units::rad_to_deg(n.azimuth_rad), static_cast<double>(row.outage)}) {
     line_ += format_number(v);
     line_ += ',';
   }

@@ -27,13 +27,12 @@ void check_outage_methods(const OutageResult& o, const std::vector<std::string>&
   for (const MethodOutageMetrics& m : o.methods) {
     const std::ptrdiff_t at = position_of(methods, m.method);
     if (at == static_cast<std::ptrdiff_t>(methods.size())) {
-      throw DataError(outage_place(o), "carries metrics of method '" + m.method +
-                                           "', which RunResults.methods does not list");
+      throw DataError(outage_place(o),
+                      "carries metrics of method '" + m.method + "', which RunResults.methods does not list");
     }
     if (at == previous) throw DataError(outage_place(o), "carries metrics of method '" + m.method + "' twice");
     if (at < previous) {
-      throw DataError(outage_place(o), "carries metrics of method '" + m.method +
-                                           "' out of RunResults.methods order");
+      throw DataError(outage_place(o), "carries metrics of method '" + m.method + "' out of RunResults.methods order");
     }
     previous = at;
   }

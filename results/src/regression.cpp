@@ -23,9 +23,7 @@ constexpr int kVersion = 2;
 
 using KeyTuple = std::tuple<int, std::string, std::string, int, int, std::string>;
 
-KeyTuple tuple_of(const MetricKey& k) {
-  return {k.run, k.scheme, k.vehicle, k.outage, k.visible_sats, k.method};
-}
+KeyTuple tuple_of(const MetricKey& k) { return {k.run, k.scheme, k.vehicle, k.outage, k.visible_sats, k.method}; }
 
 bool key_less(const OutageMetric& a, const OutageMetric& b) { return tuple_of(a.key) < tuple_of(b.key); }
 
@@ -51,9 +49,7 @@ class ReadOnlyDatabase {
   ReadOnlyDatabase(const ReadOnlyDatabase&) = delete;
   ReadOnlyDatabase& operator=(const ReadOnlyDatabase&) = delete;
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw DataError(path_, what + ": " + sqlite3_errmsg(db_));
-  }
+  [[noreturn]] void fail(const std::string& what) const { throw DataError(path_, what + ": " + sqlite3_errmsg(db_)); }
   sqlite3* handle() const noexcept { return db_; }
   const std::string& path() const noexcept { return path_; }
 
@@ -111,7 +107,8 @@ class Statement {
 };
 
 int int_of(long long v, const std::string& where, const char* column) {
-  if (v < INT32_MIN || v > INT32_MAX) throw DataError(where, std::string(column) + " out of range: " + std::to_string(v));
+  if (v < INT32_MIN || v > INT32_MAX)
+    throw DataError(where, std::string(column) + " out of range: " + std::to_string(v));
   return static_cast<int>(v);
 }
 
@@ -125,8 +122,7 @@ nlohmann::ordered_json number_or_null(double v) {
 // Field readers of one object: each names "<place>.<field>" in its message.
 class Fields {
  public:
-  Fields(const nlohmann::json& object, std::string where, std::string place,
-         std::initializer_list<const char*> allowed)
+  Fields(const nlohmann::json& object, std::string where, std::string place, std::initializer_list<const char*> allowed)
       : j_(object), where_(std::move(where)), place_(std::move(place)) {
     if (!j_.is_object()) fail(place_, "must be an object");
     const std::set<std::string> names(allowed.begin(), allowed.end());
@@ -153,7 +149,8 @@ class Fields {
       const auto x = v.get<long long>();
       if (x >= lo && x <= hi) return x;
     }
-    fail(name(field), "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+    fail(name(field),
+         "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
   }
   std::uint64_t unsigned_integer(const char* field) const {
     const nlohmann::json& v = get(field);
@@ -250,8 +247,8 @@ std::vector<MethodAverage> method_averages(const Fields& f, const std::string& p
   std::size_t matched = 0;
   for (MethodAverage& m : out) {
     if (m.method == kBaselineMethod) continue;
-    const auto it = std::find_if(improvements.begin(), improvements.end(),
-                                 [&](const auto& p) { return p.first == m.method; });
+    const auto it =
+        std::find_if(improvements.begin(), improvements.end(), [&](const auto& p) { return p.first == m.method; });
     if (it == improvements.end()) throw DataError(f.where(), place + ".improvement_pct." + m.method + ": missing");
     m.improvement_pct = it->second;
     ++matched;
@@ -421,8 +418,9 @@ Baseline parse_baseline(const std::string& text, const std::string& where) {
   }
   const long long version = top.integer("version", 0, INT32_MAX);
   if (version == 1) {
-    throw DataError(where, "version 1 was written before method ids (\"kf_pci\" is now \"kf-pci\" and the averages "
-                           "are keyed by method): regenerate it with sumonav regress --update");
+    throw DataError(where,
+                    "version 1 was written before method ids (\"kf_pci\" is now \"kf-pci\" and the averages "
+                    "are keyed by method): regenerate it with sumonav regress --update");
   }
   if (version != kVersion) {
     throw DataError(where, "version " + std::to_string(version) + " is not supported (this program reads version " +
@@ -437,8 +435,8 @@ Baseline parse_baseline(const std::string& text, const std::string& where) {
   std::set<KeyTuple> seen;
   for (std::size_t i = 0; i < metrics.size(); ++i) {
     const Fields f(metrics[i], where, "metrics[" + std::to_string(i) + "]",
-                   {"run", "scheme", "vehicle", "outage", "visible_sats", "method", "rms_2d_m", "max_2d_m",
-                    "end_2d_m", "samples"});
+                   {"run", "scheme", "vehicle", "outage", "visible_sats", "method", "rms_2d_m", "max_2d_m", "end_2d_m",
+                    "samples"});
     OutageMetric m;
     m.key.run = static_cast<int>(f.integer("run", 0, INT32_MAX));
     m.key.scheme = f.text("scheme");
@@ -461,8 +459,7 @@ Baseline parse_baseline(const std::string& text, const std::string& where) {
   std::set<std::string> schemes;
   for (std::size_t i = 0; i < averages.size(); ++i) {
     const std::string place = "averages[" + std::to_string(i) + "]";
-    const Fields f(averages[i], where, place,
-                   {"scheme", "outages", "outages_scored", "rms_2d_m", "improvement_pct"});
+    const Fields f(averages[i], where, place, {"scheme", "outages", "outages_scored", "rms_2d_m", "improvement_pct"});
     SchemeAverages a;
     a.scheme = f.text("scheme");
     a.outages = f.integer("outages", 0, INT64_MAX);

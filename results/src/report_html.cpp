@@ -38,7 +38,6 @@ svg text.prn { font-size: 9px; fill: #444; }
 .note { font-size: 0.85em; color: #444; }
 )css";
 
-
 std::string scheme_title(const std::string& scheme) {
   if (scheme == "lc2d") return "lc2d: loosely coupled 2D RISS/GNSS";
   if (scheme == "tc3d") return "tc3d: tightly coupled 3D RISS/GNSS";
@@ -103,10 +102,11 @@ std::string monte_carlo_section(const RunResults& run, const std::vector<SchemeS
     body += "</section>\n";
   }
   if (body.empty()) return "";
-  const std::string over = run.runs > 1 ? "all " + std::to_string(run.runs) + " runs and every vehicle"
-                                        : "every vehicle of the run";
+  const std::string over =
+      run.runs > 1 ? "all " + std::to_string(run.runs) + " runs and every vehicle" : "every vehicle of the run";
   return "<section id=\"monte-carlo\"><h2>Monte Carlo statistics</h2>\n<p class=\"note\">Per-outage RMS 2D errors "
-         "over " + html::escape(over) +
+         "over " +
+         html::escape(over) +
          ", counting the outages scored by every method. Mean with its 95 % Student-t interval; median and 95th "
          "percentile by linear interpolation between order statistics (type 7); SD with divisor n \u2212 1." +
          improvement_note(methods) +
@@ -137,7 +137,8 @@ std::string report_html(const RunResults& run, const nlohmann::json& summary, co
   page += "<title>sumonav report: " + html::escape(run.scenario) + "</title>\n";
   page += "<style>" + std::string(kStyle) + "</style>\n";
   page += "<script>" + std::string(html::kFigureCheckScript) + "</script>\n";
-  page += "</head>\n<body>\n" + body + "<footer class=\"note\">Written by sumonav. Errors are horizontal (2D) position errors "
+  page += "</head>\n<body>\n" + body +
+          "<footer class=\"note\">Written by sumonav. Errors are horizontal (2D) position errors "
           "against the truth in metres; the tables hold the numbers of summary.json (docs/results.md).</footer>\n";
   page += "</body>\n</html>\n";
   return page;

@@ -108,7 +108,8 @@ std::string averages_rows(const json& groups, const char* key, bool sats_key, co
     s += "<tr>";
     s += sats_key ? td(sats(g.at(key).get<int>())) + td(durations_text(g.at("durations_s")))
                   : td(html::trimmed(g.at(key).get<double>(), 2));
-    s += td(std::to_string(g.at("outages").get<int>())) + td(std::to_string(g.at("average").at("outages_scored").get<int>()));
+    s += td(std::to_string(g.at("outages").get<int>())) +
+         td(std::to_string(g.at("average").at("outages_scored").get<int>()));
     for (const std::string& id : methods) s += td(html::cell(number(g.at("average"), id), 2));
     s += improvement_cells(g.at("improvement_pct"), methods);
     s += "</tr>";
@@ -121,7 +122,8 @@ std::string averages_rows(const json& groups, const char* key, bool sats_key, co
 std::string header_section(const json& summary) {
   std::string schemes, methods;
   for (const json& s : summary.at("scheme_order")) schemes += (schemes.empty() ? "" : ", ") + s.get<std::string>();
-  for (const json& m : summary.at("methods")) methods += (methods.empty() ? "" : ", ") + method_label(m.get<std::string>());
+  for (const json& m : summary.at("methods"))
+    methods += (methods.empty() ? "" : ", ") + method_label(m.get<std::string>());
   const json& vehicles = summary.at("vehicles");
   const int runs = summary.at("runs").get<int>();
   std::set<std::string> vehicle_ids;
@@ -141,8 +143,8 @@ std::string header_section(const json& summary) {
   s += fact("Scenario file", summary.at("scenario_file").get<std::string>());
   s += fact("Seed", std::to_string(summary.at("seed").get<std::uint64_t>()));
   s += fact("Start (UTC)", summary.at("start_utc").get<std::string>());
-  s += fact("GPS week, time of week (s)", std::to_string(summary.at("gps_week").get<int>()) + ", " +
-                                              html::trimmed(number(summary, "gps_tow_s"), 3));
+  s += fact("GPS week, time of week (s)",
+            std::to_string(summary.at("gps_week").get<int>()) + ", " + html::trimmed(number(summary, "gps_tow_s"), 3));
   s += fact("Duration (s)", html::trimmed(number(summary, "duration_s"), 3));
   s += fact("IMU preset", summary.at("imu_preset").get<std::string>());
   s += fact("Schemes", schemes.empty() ? "\u2014" : schemes);
@@ -178,9 +180,9 @@ std::string header_section(const json& summary) {
     s += "<tr>" + (runs > 1 ? td(std::to_string(v.at("run").get<int>())) : std::string()) +
          td_text(v.at("vehicle").get<std::string>()) + td(html::cell(number(v, "start_s"), 1)) +
          td(html::cell(number(v, "end_s"), 1)) + td(html::cell(number(v, "nav_start_s"), 1)) +
-         td(html::cell(number(v, "distance_m") / 1000.0, 3)) + td(std::to_string(v.at("gnss_epochs").get<long long>())) +
-         td(std::to_string(v.at("fixes").get<long long>())) + td_text(reason.empty() ? "scored" : "skipped: " + reason) +
-         "</tr>";
+         td(html::cell(number(v, "distance_m") / 1000.0, 3)) +
+         td(std::to_string(v.at("gnss_epochs").get<long long>())) + td(std::to_string(v.at("fixes").get<long long>())) +
+         td_text(reason.empty() ? "scored" : "skipped: " + reason) + "</tr>";
   }
   s += "</tbody></table></section>\n";
   return s;
@@ -189,8 +191,8 @@ std::string header_section(const json& summary) {
 std::string outage_table(const json& scheme_summary, const std::vector<std::string>& methods, bool with_run) {
   const json& outages = scheme_summary.at("outages");
   std::string s = "<table class=\"data outages\">";
-  std::vector<std::string> lead = {"No.", "Vehicle", "Outage", "Start (s)", "Outage Dur. (s)", "Visible sats",
-                                   "Placed by", "Mean speed (m/s)"};
+  std::vector<std::string> lead = {"No.",          "Vehicle",   "Outage",          "Start (s)", "Outage Dur. (s)",
+                                   "Visible sats", "Placed by", "Mean speed (m/s)"};
   if (with_run) lead.insert(lead.begin() + 1, "Run");
   s += method_header(lead, {"RMS error in position (m)", "Max error (m)", "End error (m)"}, methods);
   s += "<tbody>";
@@ -199,12 +201,13 @@ std::string outage_table(const json& scheme_summary, const std::vector<std::stri
     ++number_in_table;
     s += "<tr>" + td(std::to_string(number_in_table)) +
          (with_run ? td(std::to_string(o.at("run").get<int>())) : std::string()) +
-         td_text(o.at("vehicle").get<std::string>()) +
-         td(std::to_string(o.at("id").get<int>())) + td(html::cell(number(o, "start_s"), 1)) +
-         td(html::trimmed(number(o, "duration_s"), 2)) + td(sats(o.at("visible_sats").get<int>())) +
-         td_text(o.at("placed_by").get<std::string>()) + td(html::cell(number(o, "mean_speed_mps"), 1));
+         td_text(o.at("vehicle").get<std::string>()) + td(std::to_string(o.at("id").get<int>())) +
+         td(html::cell(number(o, "start_s"), 1)) + td(html::trimmed(number(o, "duration_s"), 2)) +
+         td(sats(o.at("visible_sats").get<int>())) + td_text(o.at("placed_by").get<std::string>()) +
+         td(html::cell(number(o, "mean_speed_mps"), 1));
     for (const char* stat : {"rms_2d_m", "max_2d_m", "end_2d_m"}) {
-      for (const std::string& id : methods) s += td(html::cell(o.contains(id) ? number(o.at(id), stat) : std::nan(""), 2));
+      for (const std::string& id : methods)
+        s += td(html::cell(o.contains(id) ? number(o.at(id), stat) : std::nan(""), 2));
     }
     for (const std::string& id : improved(methods)) {
       s += td(html::cell(improvement_pct(outage_rms(o, std::string(kBaselineMethod)), outage_rms(o, id)), 2));
@@ -276,12 +279,12 @@ std::string monte_carlo_table(const json& monte_carlo, const std::vector<std::st
   const std::vector<std::string> compared = improved(methods);
   for (const std::string& id : compared) {
     // With one compared method the title needs no name.
-    const std::string title = compared.size() == 1 ? "Improvement of the mean (%)"
-                                                   : method_label(id) + ": improvement of the mean (%)";
+    const std::string title =
+        compared.size() == 1 ? "Improvement of the mean (%)" : method_label(id) + ": improvement of the mean (%)";
     groups.push_back({title, {"Value", "95 % CI (Fieller)"}});
   }
-  std::string s = "<table class=\"data monte-carlo\">" + grouped_header({"Group", "Outages", "Scored"}, groups) +
-                  "<tbody>";
+  std::string s =
+      "<table class=\"data monte-carlo\">" + grouped_header({"Group", "Outages", "Scored"}, groups) + "<tbody>";
   s += mc_row("All", monte_carlo, methods);
   const json& durations = monte_carlo.at("by_duration_s");
   if (durations.size() > 1) {
@@ -359,7 +362,8 @@ std::string paper_table3(const json& tc3d_summary) {
   std::string s =
       "<table class=\"data paper-compare\"><caption>The paper's Table 3 (Iqbal et al. 2021, tightly coupled 3D, "
       "60 s partial outages) beside this run's averages per satellite count</caption><thead><tr>" +
-      th("The Number of Visible Satellites", "rowspan=\"2\"") + th("Outage Dur. (s), paper", "rowspan=\"2\" class=\"paper\"") +
+      th("The Number of Visible Satellites", "rowspan=\"2\"") +
+      th("Outage Dur. (s), paper", "rowspan=\"2\" class=\"paper\"") +
       th("RMS error, paper (m)", "colspan=\"2\" class=\"paper\"") + th("RMS error, this run (m)", "colspan=\"3\"") +
       "</tr><tr>" + th("KF", "class=\"paper\"") + th("KF-PCI", "class=\"paper\"") + th("KF") + th("KF-PCI") +
       th("Improvement (%)") + "</tr></thead><tbody>";

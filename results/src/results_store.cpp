@@ -85,8 +85,8 @@ UnitPlan plan_units(const RunResults& run) {
       throw DataError(where, "outage " + std::to_string(o.id) + " of " + unit_name(o.run, o.vehicle) +
                                  ", which is not in RunResults::vehicles");
     }
-    const auto scheme = static_cast<std::size_t>(
-        std::find(run.schemes.begin(), run.schemes.end(), o.scheme) - run.schemes.begin());
+    const auto scheme =
+        static_cast<std::size_t>(std::find(run.schemes.begin(), run.schemes.end(), o.scheme) - run.schemes.begin());
     const std::tuple<std::size_t, std::size_t, int, int> key{scheme, pos->second, o.id, -o.visible_sats};
     if (k > 0 && key < previous) {
       throw DataError(where, "outage " + std::to_string(o.id) + " of " + unit_name(o.run, o.vehicle) + " (" + o.scheme +
@@ -183,8 +183,8 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
 StoredResults read_results_sqlite(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw Error("results database '" + path + "': cannot read: " +
-                (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+    throw Error("results database '" + path +
+                "': cannot read: " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
   }
   // Read-write although only read: a store left by a killed process may hold a hot journal,
   // which only a writable connection can roll back.

@@ -174,8 +174,8 @@ std::string where_row(const Database& db, const char* table, long long row) {
 
 std::vector<double> decode_series(const std::vector<unsigned char>& bytes, const std::string& where) {
   if (bytes.size() % 8 != 0) {
-    throw DataError(where, "error_1hz_m blob of " + std::to_string(bytes.size()) +
-                               " bytes is not a whole number of doubles");
+    throw DataError(where,
+                    "error_1hz_m blob of " + std::to_string(bytes.size()) + " bytes is not a whole number of doubles");
   }
   std::vector<double> out(bytes.size() / 8);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = get_f64(bytes.data() + 8 * i);
@@ -590,7 +590,9 @@ void load_description(Database& db, Contents& c) {
 // SQL returns the metrics by method text; OutageResult::methods goes in the study's order.
 void insert_in_study_order(OutageResult& o, MethodOutageMetrics m, const std::vector<std::string>& methods,
                            const std::string& where) {
-  const auto rank = [&](const std::string& id) { return std::find(methods.begin(), methods.end(), id) - methods.begin(); };
+  const auto rank = [&](const std::string& id) {
+    return std::find(methods.begin(), methods.end(), id) - methods.begin();
+  };
   if (rank(m.method) == static_cast<std::ptrdiff_t>(methods.size())) {
     throw DataError(where, "method '" + m.method + "' is not among the study's methods '" + join(methods) + "'");
   }
@@ -793,9 +795,9 @@ RunResults assemble(const Contents& c) {
     for (const OutageResult& o : u.outages) {
       const auto s = std::find(r.schemes.begin(), r.schemes.end(), o.scheme);
       if (s == r.schemes.end()) {
-        throw DataError("outage " + std::to_string(o.id) + " of vehicle '" + o.vehicle + "' in run " +
-                            std::to_string(o.run),
-                        "scheme '" + o.scheme + "' is not among the study's schemes '" + join(r.schemes) + "'");
+        throw DataError(
+            "outage " + std::to_string(o.id) + " of vehicle '" + o.vehicle + "' in run " + std::to_string(o.run),
+            "scheme '" + o.scheme + "' is not among the study's schemes '" + join(r.schemes) + "'");
       }
       keys.push_back({static_cast<std::size_t>(s - r.schemes.begin()), i, o.id, -o.visible_sats, &o});
     }

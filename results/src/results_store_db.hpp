@@ -101,8 +101,8 @@ struct StoredUnit {
   std::int64_t unit_order = 0;
   bool done = true;
   std::optional<std::uint64_t> traffic_seed;
-  std::string reason;           ///< failed units only
-  VehicleResult result;         ///< done units only
+  std::string reason;    ///< failed units only
+  VehicleResult result;  ///< done units only
   std::vector<OutageResult> outages;
   std::vector<Track> tracks;
   std::vector<SkyTrack> sky;

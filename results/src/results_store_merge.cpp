@@ -72,8 +72,8 @@ StoredResults merge_results_stores(const std::string& out_path, const std::vecto
   for (const std::string& file : inputs) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) {
-      throw Error("results database '" + file + "': cannot read: " +
-                  (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
+      throw Error("results database '" + file +
+                  "': cannot read: " + (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
     }
     store::Database db(file, file, store::Database::Mode::existing);
     shards.push_back(store::load(db));
@@ -93,8 +93,8 @@ StoredResults merge_results_stores(const std::string& out_path, const std::vecto
     }
     const long long c = shard_number(study, kStudyShardCount, inputs[i]);
     if (c != count) {
-      throw DataError(inputs[i], "has shard_count " + std::to_string(c) + ", " + inputs.front() + " has " +
-                                     std::to_string(count));
+      throw DataError(inputs[i],
+                      "has shard_count " + std::to_string(c) + ", " + inputs.front() + " has " + std::to_string(count));
     }
     files_of_shard[shard_number(study, kStudyShardIndex, inputs[i])].push_back(inputs[i]);
     for (const auto& [key, value] : study) {

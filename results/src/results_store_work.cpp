@@ -100,8 +100,7 @@ ResultsStore ResultsStore::open(const std::string& path, const RunResults& heade
   store::Database& db = impl->db;
   // Rollback journal with a full sync at each commit (see the header for why not WAL), and
   // the file locked for as long as the store is open.
-  db.exec("PRAGMA locking_mode = EXCLUSIVE; PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL",
-          "configure");
+  db.exec("PRAGMA locking_mode = EXCLUSIVE; PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL", "configure");
   // BEGIN EXCLUSIVE in EXCLUSIVE locking mode keeps the file locked from here on, so that a
   // second process fails now rather than at its first unit.
   impl->transaction("BEGIN EXCLUSIVE", [&] {
@@ -133,15 +132,16 @@ ResultsStore ResultsStore::open(const std::string& path, const RunResults& heade
     const std::string given = study_value(study, kStudyFingerprint);
     if (mine != given) {
       throw ConfigError(path, "belongs to a different study (fingerprint " + shortened(mine) + " in the file, " +
-                                  shortened(given) + " given): resume it with the scenario and options that made it, "
+                                  shortened(given) +
+                                  " given): resume it with the scenario and options that made it, "
                                   "or choose another output");
     }
     for (const char* key : {kStudyShardIndex, kStudyShardCount}) {
       const std::string a = study_value(c.study, key);
       const std::string b = study_value(study, key);
       if (!a.empty() && !b.empty() && a != b) {
-        throw ConfigError(path, "holds another shard of the study (" + std::string(key) + " " + a + " in the file, " +
-                                    b + " given)");
+        throw ConfigError(
+            path, "holds another shard of the study (" + std::string(key) + " " + a + " in the file, " + b + " given)");
       }
     }
     impl->header = c.header;
@@ -193,9 +193,9 @@ void ResultsStore::add_unit(const UnitRecord& unit) {
 
 void ResultsStore::add_failed(const FailedUnit& failed, std::int64_t unit_order) {
   if (failed.unit_order != -1 && failed.unit_order != unit_order) {
-    throw DataError(impl_->path + " failed " + unit_name(failed.run, failed.vehicle),
-                    "unit_order " + std::to_string(unit_order) + ", but the failed unit says " +
-                        std::to_string(failed.unit_order));
+    throw DataError(
+        impl_->path + " failed " + unit_name(failed.run, failed.vehicle),
+        "unit_order " + std::to_string(unit_order) + ", but the failed unit says " + std::to_string(failed.unit_order));
   }
   impl_->transaction("BEGIN IMMEDIATE", [&] {
     impl_->check_new(failed.run, failed.vehicle);

@@ -208,8 +208,8 @@ std::string outages_csv(const RunResults& run) {
       "samples\n";
   for (const OutageResult& o : run.outages) {
     const std::string head = std::to_string(o.run) + ',' + csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' +
-                             std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) +
-                             ',' + std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
+                             std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +
+                             std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
     for (const std::string& id : methods) csv += head + id + ',' + csv_metrics(o.metrics(id)) + '\n';
   }
   return csv;

@@ -70,8 +70,7 @@ std::string error_panel(const OutageResult& o, std::size_t number, const std::ve
             "No. " + std::to_string(number) + " \u00b7 " + html::shorten(o.vehicle, 20) + " \u00b7 outage " +
                 std::to_string(o.id) + " \u00b7 " + sats_text(o.visible_sats),
             "class=\"panel-title\"");
-  s += axes(area, xs, nice_ticks(0.0, t_max, 5), ys, nice_ticks(0.0, y_top, 4), "time into outage (s)",
-            "2D error (m)");
+  s += axes(area, xs, nice_ticks(0.0, t_max, 5), ys, nice_ticks(0.0, y_top, 4), "time into outage (s)", "2D error (m)");
   for (const std::string& id : methods) {
     const MethodOutageMetrics* mm = o.metrics(id);
     if (mm != nullptr) s += error_line(mm->error_1hz_m, xs, ys, method_style(methods, id));
@@ -176,8 +175,9 @@ Figure error_vs_time_figure(const SchemeStatistics& stats, const std::vector<std
   const std::size_t rows = (drawn.size() + cols - 1) / cols;
   const double pw = 310.0, ph = 210.0;
   const std::vector<LegendEntry> entries = method_legend(methods);
-  std::string s = open(std::max(pw * static_cast<double>(cols) + 10.0, 62.0 + legend_width(entries)),
-                       30.0 + ph * static_cast<double>(rows), "2D error against time into each " + stats.scheme + " outage");
+  std::string s =
+      open(std::max(pw * static_cast<double>(cols) + 10.0, 62.0 + legend_width(entries)),
+           30.0 + ph * static_cast<double>(rows), "2D error against time into each " + stats.scheme + " outage");
   s += legend(62, 18, entries);
   for (std::size_t k = 0; k < drawn.size(); ++k) {
     const double x0 = 5.0 + pw * static_cast<double>(k % cols);

@@ -47,8 +47,8 @@ std::vector<std::pair<double, double>> ecdf_points(const std::vector<double>& so
     const std::size_t m = kMaxCdfPoints;
     std::size_t last = n;  // no rank yet
     for (std::size_t j = 0; j < m; ++j) {
-      const std::size_t i = static_cast<std::size_t>(std::llround(static_cast<double>(j) * (nd - 1.0) /
-                                                                  static_cast<double>(m - 1)));
+      const std::size_t i =
+          static_cast<std::size_t>(std::llround(static_cast<double>(j) * (nd - 1.0) / static_cast<double>(m - 1)));
       if (i == last) continue;
       pts.emplace_back(sorted[i], static_cast<double>(i + 1) / nd);
       last = i;
@@ -67,8 +67,8 @@ std::string broken_line(const std::vector<double>& values, const LinearScale& xs
     if (run.size() >= 2) {
       s += polyline(run, style.stroke(width, dashed));
     } else if (run.size() == 1) {
-      s += "<circle cx=\"" + num(run[0].first) + "\" cy=\"" + num(run[0].second) + "\" r=\"2\" fill=\"" +
-           style.color + "\"/>";
+      s += "<circle cx=\"" + num(run[0].first) + "\" cy=\"" + num(run[0].second) + "\" r=\"2\" fill=\"" + style.color +
+           "\"/>";
     }
     run.clear();
   };
@@ -86,8 +86,8 @@ std::string broken_line(const std::vector<double>& values, const LinearScale& xs
 struct DriftPanel {
   std::string title;
   std::vector<std::pair<std::string, DriftProfile>> profiles;  // by method id
-  double t_max = 0.0;  // [s]
-  double e_max = 0.0;  // [m]
+  double t_max = 0.0;                                          // [s]
+  double e_max = 0.0;                                          // [m]
 };
 
 std::string drift_panel(const DriftPanel& p, const std::vector<std::string>& methods, double x0, double y0, double w,
@@ -99,12 +99,11 @@ std::string drift_panel(const DriftPanel& p, const std::vector<std::string>& met
   const LinearScale ys{0.0, y_top, area.y + area.h, area.y};
   std::string s = "<g class=\"panel\">";
   s += text(x0 + 52, y0 + 14, p.title, "class=\"panel-title\"");
-  s += axes(area, xs, nice_ticks(0.0, t_max, 5), ys, nice_ticks(0.0, y_top, 4), "time into outage (s)",
-            "2D error (m)");
+  s += axes(area, xs, nice_ticks(0.0, t_max, 5), ys, nice_ticks(0.0, y_top, 4), "time into outage (s)", "2D error (m)");
   for (const auto& [id, profile] : p.profiles) {
     const MethodStyle style = method_style(methods, id);
-    s += "<g data-method=\"" + id + "\" data-stat=\"mean\">" + broken_line(profile.mean_m, xs, ys, style, false, "1.8") +
-         "</g>";
+    s += "<g data-method=\"" + id + "\" data-stat=\"mean\">" +
+         broken_line(profile.mean_m, xs, ys, style, false, "1.8") + "</g>";
     s += "<g data-method=\"" + id + "\" data-stat=\"p95\">" + broken_line(profile.p95_m, xs, ys, style, true, "1.4") +
          "</g>";
   }
@@ -154,8 +153,7 @@ Figure error_cdf_figure(const SchemeStatistics& stats, const std::vector<std::st
   for (const auto& [id, v] : samples) {
     std::vector<std::pair<double, double>> px;
     for (const auto& [x, y] : ecdf_points(v, x_top)) px.emplace_back(xs(x), ys(y));
-    s += "<g data-method=\"" + id + "\">" + polyline(px, method_style(methods, id).stroke("1.8")) +
-         "</g>";
+    s += "<g data-method=\"" + id + "\">" + polyline(px, method_style(methods, id).stroke("1.8")) + "</g>";
   }
   s += "</svg>";
   f.svg = std::move(s);
@@ -213,9 +211,9 @@ Figure drift_figure(const SchemeStatistics& stats, const std::vector<std::string
     entries.push_back({method_label(id) + " mean", style.color, false, style.solid_dash()});
     entries.push_back({method_label(id) + " 95th pct", style.color, false, style.dashed_dash()});
   }
-  std::string s = open(std::max(pw * static_cast<double>(cols) + 10.0, 62.0 + legend_width(entries)),
-                       30.0 + ph * static_cast<double>(rows),
-                       "Error growth against time into the " + stats.scheme + " outages");
+  std::string s =
+      open(std::max(pw * static_cast<double>(cols) + 10.0, 62.0 + legend_width(entries)),
+           30.0 + ph * static_cast<double>(rows), "Error growth against time into the " + stats.scheme + " outages");
   s += legend(62, 18, entries);
   for (std::size_t k = 0; k < panels.size(); ++k) {
     s += drift_panel(panels[k], methods, 5.0 + pw * static_cast<double>(k % cols),

@@ -19,7 +19,6 @@ namespace {
 
 std::string num(double v) { return html::trimmed(v, 1); }
 
-
 bool is_method_run(const RunResults& run, const std::string& method) {
   return std::find(run.methods.begin(), run.methods.end(), method) != run.methods.end();
 }
@@ -66,9 +65,11 @@ std::vector<Segment> segments(const Track& t, const MapProjection& proj, std::si
 std::string scale_bar(double x, double y, double px_per_m, double plot_w) {
   const double metres = nice_step(plot_w / px_per_m / 5.0);
   const double len = metres * px_per_m;
-  const std::string label = metres >= 1000.0 ? html::trimmed(metres / 1000.0, 3) + " km" : html::trimmed(metres, 3) + " m";
+  const std::string label =
+      metres >= 1000.0 ? html::trimmed(metres / 1000.0, 3) + " km" : html::trimmed(metres, 3) + " m";
   std::string s = "<g class=\"scale-bar\">";
-  s += "<rect x=\"" + num(x - 4) + "\" y=\"" + num(y - 16) + "\" width=\"" + num(len + 8 + 8.0 * static_cast<double>(label.size())) +
+  s += "<rect x=\"" + num(x - 4) + "\" y=\"" + num(y - 16) + "\" width=\"" +
+       num(len + 8 + 8.0 * static_cast<double>(label.size())) +
        "\" height=\"24\" fill=\"#ffffff\" fill-opacity=\"0.8\"/>";
   s += "<path d=\"M" + num(x) + " " + num(y - 5) + "V" + num(y) + "H" + num(x + len) + "V" + num(y - 5) +
        "\" fill=\"none\" stroke=\"#222\" stroke-width=\"2\"/>";
@@ -85,8 +86,8 @@ std::vector<std::size_t> downsample(const std::vector<TrackPoint>& points, std::
   if (n == 0) return keep;
   const std::size_t stride = max_points == 0 || n <= max_points ? 1 : (n + max_points - 1) / max_points;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool boundary = (i > 0 && points[i].outage != points[i - 1].outage) ||
-                          (i + 1 < n && points[i].outage != points[i + 1].outage);
+    const bool boundary =
+        (i > 0 && points[i].outage != points[i - 1].outage) || (i + 1 < n && points[i].outage != points[i + 1].outage);
     if (i % stride == 0 || i + 1 == n || boundary) keep.push_back(i);
   }
   return keep;
@@ -135,8 +136,8 @@ Figure map_figure(const RunResults& run, const std::string& scheme) {
   std::string s = open(width, height, "Map of the " + scheme + " tracks");
   s += "<defs><clipPath id=\"" + clip + "\"><rect x=\"" + num(plot_x) + "\" y=\"" + num(plot_y) + "\" width=\"" +
        num(plot_w) + "\" height=\"" + num(plot_h) + "\"/></clipPath></defs>";
-  s += "<rect x=\"" + num(plot_x) + "\" y=\"" + num(plot_y) + "\" width=\"" + num(plot_w) + "\" height=\"" + num(plot_h) +
-       "\" fill=\"#fafafa\" stroke=\"#888\"/>";
+  s += "<rect x=\"" + num(plot_x) + "\" y=\"" + num(plot_y) + "\" width=\"" + num(plot_w) + "\" height=\"" +
+       num(plot_h) + "\" fill=\"#fafafa\" stroke=\"#888\"/>";
   s += "<g clip-path=\"url(#" + clip + ")\">";
 
   // Roads wholly outside the drawn area are skipped: a city network can be much larger.

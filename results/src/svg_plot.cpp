@@ -147,9 +147,8 @@ std::string text(double x, double y, const std::string& content, const std::stri
 }
 
 std::string open(double width, double height, const std::string& label) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + num(width) + " " + num(height) +
-         "\" width=\"" + num(width) + "\" height=\"" + num(height) + "\" role=\"img\" aria-label=\"" +
-         html::escape(label) + "\">";
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + num(width) + " " + num(height) + "\" width=\"" +
+         num(width) + "\" height=\"" + num(height) + "\" role=\"img\" aria-label=\"" + html::escape(label) + "\">";
 }
 
 namespace {
@@ -183,4 +182,3 @@ double legend_width(const std::vector<LegendEntry>& entries) {
 }
 
 }  // namespace sumonav::results::svg
-

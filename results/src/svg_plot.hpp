@@ -71,9 +71,8 @@ struct PlotArea {
 };
 
 /// A frame around `area` with ticks, tick labels and axis titles (escaped here).
-std::string axes(const PlotArea& area, const LinearScale& x, const std::vector<double>& x_ticks,
-                 const LinearScale& y, const std::vector<double>& y_ticks, const std::string& x_title,
-                 const std::string& y_title);
+std::string axes(const PlotArea& area, const LinearScale& x, const std::vector<double>& x_ticks, const LinearScale& y,
+                 const std::vector<double>& y_ticks, const std::string& x_title, const std::string& y_title);
 
 /// A <polyline> through `points` (already in user units) with the given extra attributes.
 std::string polyline(const std::vector<std::pair<double, double>>& points, const std::string& attributes);

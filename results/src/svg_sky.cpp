@@ -20,7 +20,7 @@ struct LabelStyle {
   const char* label;
   const char* color;
 };
-constexpr LabelStyle kLabels[] = {{"los", "#2ca02c"},     {"nlos", "#ff7f0e"},      {"blocked", "#7f7f7f"},
+constexpr LabelStyle kLabels[] = {{"los", "#2ca02c"},        {"nlos", "#ff7f0e"}, {"blocked", "#7f7f7f"},
                                   {"below_mask", "#bcbd22"}, {"weak", "#9467bd"}, {"no_signal", "#8c564b"},
                                   {"outage", "#d62728"}};
 constexpr const char* kOtherColor = "#17becf";
@@ -73,8 +73,8 @@ Figure sky_figure(const RunResults& run) {
     }
     const SkyPoint& last = track.points[keep.back()];
     const auto [lx, ly] = at(last.azimuth_deg, last.elevation_deg);
-    points += text(lx + 5, ly - 5, "G" + std::string(track.prn < 10 ? "0" : "") + std::to_string(track.prn),
-                   "class=\"prn\"");
+    points +=
+        text(lx + 5, ly - 5, "G" + std::string(track.prn < 10 ? "0" : "") + std::to_string(track.prn), "class=\"prn\"");
     points += "</g>";
   }
   if (drawn == 0) return f;

@@ -28,16 +28,15 @@ void append_position(std::string& out, const TrackPoint& p) {
 
 void check_point(const Track& track, const TrackPoint& p) {
   if (!std::isfinite(p.lat_deg) || !std::isfinite(p.lon_deg)) {
-    throw DataError("track of vehicle '" + track.vehicle + "' (" + track.method + ") at t = " +
-                        format_number(p.t_s) + " s",
-                    "latitude/longitude is not finite (" + format_number(p.lat_deg) + ", " +
-                        format_number(p.lon_deg) + ")");
+    throw DataError(
+        "track of vehicle '" + track.vehicle + "' (" + track.method + ") at t = " + format_number(p.t_s) + " s",
+        "latitude/longitude is not finite (" + format_number(p.lat_deg) + ", " + format_number(p.lon_deg) + ")");
   }
 }
 
 // `first` is the segment's own first point; `lead` (or -1) the shared point before it.
-void append_feature(std::string& out, bool& comma, const Track& track, const nlohmann::json& base,
-                    std::ptrdiff_t lead, std::size_t first, std::size_t end) {
+void append_feature(std::string& out, bool& comma, const Track& track, const nlohmann::json& base, std::ptrdiff_t lead,
+                    std::size_t first, std::size_t end) {
   const std::vector<TrackPoint>& pts = track.points;
   nlohmann::json props = base;
   props["outage"] = pts[first].outage;
@@ -78,7 +77,8 @@ std::string tracks_geojson(const RunResults& run) {
         {"vehicle", track.vehicle},
         {"scheme", truth || track.scheme.empty() ? nlohmann::json(nullptr) : nlohmann::json(track.scheme)},
         {"method", track.method},
-        {"visible_sats", truth || track.visible_sats < 0 ? nlohmann::json(nullptr) : nlohmann::json(track.visible_sats)}};
+        {"visible_sats",
+         truth || track.visible_sats < 0 ? nlohmann::json(nullptr) : nlohmann::json(track.visible_sats)}};
     std::size_t first = 0;
     std::ptrdiff_t lead = -1;
     for (std::size_t i = 1; i <= track.points.size(); ++i) {

@@ -87,15 +87,16 @@ std::vector<std::size_t> name_list(const YamlReader& rd, const YAML::Node& node,
     const auto it = std::find(known.begin(), known.end(), names[i]);
     if (it == known.end()) rd.unknown_key(at, names[i], "nav." + key, known);
     const auto index = static_cast<std::size_t>(it - known.begin());
-    if (std::find(out.begin(), out.end(), index) != out.end()) rd.fail(at, "'" + key + "' lists '" + names[i] + "' twice");
+    if (std::find(out.begin(), out.end(), index) != out.end())
+      rd.fail(at, "'" + key + "' lists '" + names[i] + "' twice");
     out.push_back(index);
   }
   return out;
 }
 
 void load_lc_pci(const YamlReader& rd, const YAML::Node& node, nav::PciAidingConfig& c) {
-  const std::vector<std::string> keys = with_fit_keys(
-      {"window_s", "min_training_s", "min_speed_mps", "inputs", "refit", "refit_period_s"});
+  const std::vector<std::string> keys =
+      with_fit_keys({"window_s", "min_training_s", "min_speed_mps", "inputs", "refit", "refit_period_s"});
   rd.expect_keys(node, "nav.pci", keys);
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();

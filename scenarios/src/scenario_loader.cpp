@@ -15,8 +15,8 @@ using detail::YamlReader;
 
 void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
   rd.expect_keys(t, "traffic",
-                 {"sumocfg", "net", "routes", "additional", "step_s", "lanechange_duration_s",
-                  "sumo_seed", "extraction", "equipped", "origin", "sumo_args"});
+                 {"sumocfg", "net", "routes", "additional", "step_s", "lanechange_duration_s", "sumo_seed",
+                  "extraction", "equipped", "origin", "sumo_args"});
   sim::SumoConfig& c = s.traffic;
   // The scenario's seed is SUMO's unless the .sumocfg or sumo_seed says otherwise.
   c.seed = s.seed % 2147483648ULL;  // SUMO takes a 31-bit seed
@@ -82,8 +82,9 @@ void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
 }
 
 void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) {
-  rd.expect_keys(t, "truth", {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing",
-                              "smoothing_speed_mps", "height_offset_m"});
+  rd.expect_keys(
+      t, "truth",
+      {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing", "smoothing_speed_mps", "height_offset_m"});
   if (t["rate_hz"]) c.rate_hz = rd.number(t["rate_hz"], "rate_hz", 1.0, 1000.0);
   if (t["speed_knot_s"]) c.speed_knot_s = rd.number(t["speed_knot_s"], "speed_knot_s", 0.05, 5.0);
   if (t["path_knot_m"]) c.path_knot_m = rd.number(t["path_knot_m"], "path_knot_m", 0.1, 50.0);
@@ -109,8 +110,8 @@ Scenario load_scenario(const std::string& path) {
   const YamlReader rd(path);
   if (!doc.IsMap()) throw ConfigError(path, "a scenario must be a YAML mapping (key: value lines)");
   rd.expect_keys(doc, "the scenario",
-                 {"name", "seed", "start_time", "duration_s", "traffic", "buildings", "truth", "sensors",
-                  "gnss", "outages", "nav", "outputs", "monte_carlo"});
+                 {"name", "seed", "start_time", "duration_s", "traffic", "buildings", "truth", "sensors", "gnss",
+                  "outages", "nav", "outputs", "monte_carlo"});
   Scenario s;
   s.source = path;
   const auto required = [&](const char* key) {
@@ -146,8 +147,9 @@ Scenario load_scenario(const std::string& path) {
     const YAML::Node imu = sensors && sensors.IsMap() ? sensors["imu"] : sensors;
     const bool has_rate = imu && imu.IsMap() && imu["rate_hz"];
     rd.fail(has_rate ? imu["rate_hz"] : cdoc, "the IMU rate of " + format_number(s.sensors.imu.rate_hz) +
-                                   " Hz is below the default nav.output_rate_hz of " +
-                                   format_number(s.nav.output_rate_hz) + " Hz; give nav: {output_rate_hz: ...}");
+                                                  " Hz is below the default nav.output_rate_hz of " +
+                                                  format_number(s.nav.output_rate_hz) +
+                                                  " Hz; give nav: {output_rate_hz: ...}");
   }
   if (doc["outputs"]) detail::load_outputs(rd, doc["outputs"], s);
   if (doc["monte_carlo"]) detail::load_monte_carlo(rd, doc["monte_carlo"], s);

@@ -56,7 +56,8 @@ namespace {
 sensors::GnssConstellation load_constellation(const YamlReader& rd, const YAML::Node& c, const Scenario& s) {
   rd.expect_keys(c, "gnss.constellation", {"source", "rinex_nav", "yuma"});
   const int given = (c["source"] ? 1 : 0) + (c["rinex_nav"] ? 1 : 0) + (c["yuma"] ? 1 : 0);
-  if (given != 1) rd.fail(c, "gnss.constellation needs exactly one of source: nominal-gps, rinex_nav: FILE, yuma: FILE");
+  if (given != 1)
+    rd.fail(c, "gnss.constellation needs exactly one of source: nominal-gps, rinex_nav: FILE, yuma: FILE");
   if (c["source"]) {
     const std::string src = rd.text(c["source"], "source");
     if (src != "nominal-gps") rd.unknown_key(c["source"], src, "gnss.constellation.source", {"nominal-gps"});
@@ -154,7 +155,8 @@ std::vector<std::string> edge_ids_of(const Scenario& s) {
 std::vector<std::string> nearest_ids(const std::vector<std::string>& ids, const std::string& id) {
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const std::string& e : ids) scored.emplace_back(edit_distance(id, e), e);
-  std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(5, scored.size())),
+  std::partial_sort(scored.begin(),
+                    scored.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(5, scored.size())),
                     scored.end());
   std::vector<std::string> out;
   for (std::size_t i = 0; i < std::min<std::size_t>(5, scored.size()); ++i) out.push_back(scored[i].second);
@@ -182,9 +184,12 @@ struct RuleKey {
   sensors::ZoneRule rule;
 };
 constexpr RuleKey kRuleKeys[] = {
-    {"elevation_above_deg", sensors::ZoneRule::underpass}, {"multipath_factor", sensors::ZoneRule::deep_canyon},
-    {"nlos_delay_factor", sensors::ZoneRule::deep_canyon}, {"position", sensors::ZoneRule::jammer},
-    {"power_db", sensors::ZoneRule::jammer},               {"reference_m", sensors::ZoneRule::jammer},
+    {"elevation_above_deg", sensors::ZoneRule::underpass},
+    {"multipath_factor", sensors::ZoneRule::deep_canyon},
+    {"nlos_delay_factor", sensors::ZoneRule::deep_canyon},
+    {"position", sensors::ZoneRule::jammer},
+    {"power_db", sensors::ZoneRule::jammer},
+    {"reference_m", sensors::ZoneRule::jammer},
     {"radius_m", sensors::ZoneRule::jammer},
 };
 
@@ -218,8 +223,9 @@ void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s,
   const std::string rule_name = sensors::zone_rule_name(z.rule);
   for (const RuleKey& k : kRuleKeys) {
     if (item[k.key] && k.rule != z.rule) {
-      rd.fail(key_node(item, k.key), std::string("'") + k.key + "' belongs to rule: " + sensors::zone_rule_name(k.rule) +
-                                         ", but zone '" + z.name + "' has rule: " + rule_name);
+      rd.fail(key_node(item, k.key), std::string("'") + k.key +
+                                         "' belongs to rule: " + sensors::zone_rule_name(k.rule) + ", but zone '" +
+                                         z.name + "' has rule: " + rule_name);
     }
   }
   if (item["edges"]) {
@@ -233,7 +239,8 @@ void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s,
     }
   }
   if (const YAML::Node poly = item["polygon"]) {
-    if (!poly.IsSequence() || poly.size() < 3) rd.fail(poly, "'polygon' must be a list of at least 3 [x, y] points (network metres)");
+    if (!poly.IsSequence() || poly.size() < 3)
+      rd.fail(poly, "'polygon' must be a list of at least 3 [x, y] points (network metres)");
     for (const auto& pt : poly) {
       if (!pt.IsSequence() || pt.size() != 2) rd.fail(pt, "a polygon point must be [x, y]");
       z.polygon_m.emplace_back(rd.number(pt[0], "x", -1e8, 1e8), rd.number(pt[1], "y", -1e8, 1e8));
@@ -245,7 +252,8 @@ void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s,
   }
   if (z.rule == sensors::ZoneRule::jammer) {
     if (!z.position_m && z.polygon_m.empty()) {
-      rd.fail(item, "jammer zone '" + z.name + "' needs 'position: [x, y]' (or a 'polygon', whose centroid it then uses)");
+      rd.fail(item,
+              "jammer zone '" + z.name + "' needs 'position: [x, y]' (or a 'polygon', whose centroid it then uses)");
     }
   } else if (z.edges.empty() && z.polygon_m.empty()) {
     rd.fail(item, "outage zone '" + z.name + "' needs 'edges' or 'polygon'");
@@ -255,11 +263,14 @@ void load_outage_zone(const YamlReader& rd, const YAML::Node& item, Scenario& s,
   }
   if (const YAML::Node n = item["multipath_factor"]) {
     z.multipath_factor = rd.number(n, "multipath_factor", 1.0, 100.0);
-    if (!(z.multipath_factor > 1.0)) rd.fail(n, "'multipath_factor' must be > 1 (a deep canyon adds multipath), got " + n.Scalar());
+    if (!(z.multipath_factor > 1.0))
+      rd.fail(n, "'multipath_factor' must be > 1 (a deep canyon adds multipath), got " + n.Scalar());
   }
-  if (const YAML::Node n = item["nlos_delay_factor"]) z.nlos_delay_factor = rd.number(n, "nlos_delay_factor", 1.0, 100.0);
+  if (const YAML::Node n = item["nlos_delay_factor"])
+    z.nlos_delay_factor = rd.number(n, "nlos_delay_factor", 1.0, 100.0);
   if (z.rule == sensors::ZoneRule::jammer) {
-    if (!item["power_db"]) rd.fail(item, "jammer zone '" + z.name + "' needs 'power_db' (its J/S at reference_m [dB], 0..150)");
+    if (!item["power_db"])
+      rd.fail(item, "jammer zone '" + z.name + "' needs 'power_db' (its J/S at reference_m [dB], 0..150)");
     z.power_db = rd.number(item["power_db"], "power_db", 0.0, 150.0);
   }
   if (const YAML::Node n = item["reference_m"]) z.reference_m = rd.number(n, "reference_m", 1.0, 1e6);

@@ -62,8 +62,8 @@ sensors::Outage load_window(const YamlReader& rd, const YAML::Node& item, const 
   w.duration_s = rd.number(item["duration_s"], "duration_s", 1e-3, s.duration_s);
   if (w.start_s + w.duration_s > s.duration_s + 1e-9) {
     rd.fail(item["duration_s"], "the outage at " + format_number(w.start_s) + " s lasting " +
-                                    format_number(w.duration_s) + " s ends after the scenario's duration_s = " +
-                                    format_number(s.duration_s) + " s");
+                                    format_number(w.duration_s) +
+                                    " s ends after the scenario's duration_s = " + format_number(s.duration_s) + " s");
   }
   w.visible = visible_list(rd, item["visible"], s);
   if (item["selection"]) w.selection = selection_of(rd, item["selection"]);
@@ -83,15 +83,17 @@ AutoOutages load_auto(const YamlReader& rd, const YAML::Node& item, const Scenar
   if (a["min_gap_s"]) o.min_gap_s = rd.number(a["min_gap_s"], "min_gap_s", 0.0, s.duration_s);
   if (a["earliest_s"]) o.earliest_s = rd.number(a["earliest_s"], "earliest_s", 0.0, s.duration_s);
   if (o.duration_s > s.duration_s) {
-    rd.fail(a, "the default duration_s = " + format_number(o.duration_s) + " s of an auto outage is longer than the scenario's " +
-                   format_number(s.duration_s) + " s; give 'duration_s'");
+    rd.fail(a, "the default duration_s = " + format_number(o.duration_s) +
+                   " s of an auto outage is longer than the scenario's " + format_number(s.duration_s) +
+                   " s; give 'duration_s'");
   }
   if (const YAML::Node w = a["where"]) {
     const std::vector<std::string> names = rd.text_list(w, "where");
     const std::vector<std::string>& known = condition_names();
     for (std::size_t i = 0; i < names.size(); ++i) {
       const auto it = std::find(known.begin(), known.end(), names[i]);
-      if (it == known.end()) rd.unknown_key(w.IsSequence() ? w[i] : w, names[i], "the drive conditions of 'where'", known);
+      if (it == known.end())
+        rd.unknown_key(w.IsSequence() ? w[i] : w, names[i], "the drive conditions of 'where'", known);
       o.where.push_back(static_cast<DriveCondition>(it - known.begin()));
     }
   }
@@ -102,7 +104,9 @@ AutoOutages load_auto(const YamlReader& rd, const YAML::Node& item, const Scenar
   const double needed = o.earliest_s + o.count * o.duration_s + (o.count - 1) * o.min_gap_s;
   if (needed > s.duration_s + 1e-9) {
     const double room = s.duration_s - o.earliest_s;
-    const int fit = room < o.duration_s ? 0 : static_cast<int>(std::floor((room + o.min_gap_s) / (o.duration_s + o.min_gap_s) + 1e-9));
+    const int fit = room < o.duration_s
+                        ? 0
+                        : static_cast<int>(std::floor((room + o.min_gap_s) / (o.duration_s + o.min_gap_s) + 1e-9));
     rd.fail(a["count"], std::to_string(o.count) + " auto outages of " + format_number(o.duration_s) + " s, " +
                             format_number(o.min_gap_s) + " s apart, from earliest_s = " + format_number(o.earliest_s) +
                             " s need " + format_number(needed) + " s, more than the scenario's duration_s = " +
@@ -162,8 +166,8 @@ void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s)
   if (node["traffic_seeds"]) {
     m.traffic_seeds = static_cast<int>(rd.integer(node["traffic_seeds"], "traffic_seeds", 1, 1'000'000));
     if (m.traffic_seeds > m.runs) {
-      rd.fail(node["traffic_seeds"], "traffic_seeds (" + std::to_string(m.traffic_seeds) +
-                                         ") cannot exceed runs (" + std::to_string(m.runs) + ")");
+      rd.fail(node["traffic_seeds"], "traffic_seeds (" + std::to_string(m.traffic_seeds) + ") cannot exceed runs (" +
+                                         std::to_string(m.runs) + ")");
     }
   }
 }

@@ -68,21 +68,18 @@ double YamlReader::number(const YAML::Node& node, const std::string& key, double
     fail(node, "'" + key + "' must be a number, got '" + (node.IsScalar() ? node.Scalar() : "a collection") + "'");
   }
   if (v < lo || v > hi) {
-    fail(node, "'" + key + "' must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
-                   node.Scalar());
+    fail(node, "'" + key + "' must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + node.Scalar());
   }
   return v;
 }
 
-long long YamlReader::integer(const YAML::Node& node, const std::string& key, long long lo,
-                              long long hi) const {
+long long YamlReader::integer(const YAML::Node& node, const std::string& key, long long lo, long long hi) const {
   long long v = 0;
   if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v)) {
     fail(node, "'" + key + "' must be an integer, got '" + (node.IsScalar() ? node.Scalar() : "a collection") + "'");
   }
   if (v < lo || v > hi) {
-    fail(node, "'" + key + "' must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                   node.Scalar());
+    fail(node, "'" + key + "' must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + node.Scalar());
   }
   return v;
 }
@@ -111,7 +108,8 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& key) const {
 std::vector<long long> YamlReader::integer_list(const YAML::Node& node, const std::string& key, long long lo,
                                                 long long hi) const {
   if (node.IsScalar()) return {integer(node, key, lo, hi)};
-  if (!node.IsSequence() || node.size() == 0) fail(node, "'" + key + "' must be an integer or a non-empty list of integers");
+  if (!node.IsSequence() || node.size() == 0)
+    fail(node, "'" + key + "' must be an integer or a non-empty list of integers");
   std::vector<long long> out;
   for (const auto& item : node) out.push_back(integer(item, key, lo, hi));
   return out;

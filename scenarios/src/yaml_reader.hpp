@@ -19,8 +19,7 @@ class YamlReader {
 
   /// Checks that `map` is a mapping with only `allowed` keys; an unknown key fails with the
   /// closest allowed one.
-  void expect_keys(const YAML::Node& map, const std::string& what,
-                   const std::vector<std::string>& allowed) const;
+  void expect_keys(const YAML::Node& map, const std::string& what, const std::vector<std::string>& allowed) const;
   /// Fails at `key_node`: `key` is not one of `allowed` in `what`, with the closest one.
   [[noreturn]] void unknown_key(const YAML::Node& key_node, const std::string& key, const std::string& what,
                                 const std::vector<std::string>& allowed) const;
@@ -32,8 +31,7 @@ class YamlReader {
   /// true/false (also yes/no, on/off as YAML 1.1 spells them).
   bool boolean(const YAML::Node& node, const std::string& key) const;
   /// One integer or a list of integers, each in [lo, hi]; a list must be non-empty.
-  std::vector<long long> integer_list(const YAML::Node& node, const std::string& key, long long lo,
-                                      long long hi) const;
+  std::vector<long long> integer_list(const YAML::Node& node, const std::string& key, long long lo, long long hi) const;
   /// A path relative to the YAML file's folder, which must exist.
   std::string existing_path(const YAML::Node& node, const std::string& key) const;
   /// A path relative to the YAML file's folder that need not exist (an output folder).

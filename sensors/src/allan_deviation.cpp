@@ -30,8 +30,7 @@ AllanPoint point_from_sum(const std::vector<double>& s, double dt_s, std::size_t
   if (m == 0) throw ConfigError("allan_deviation", "cluster size must be >= 1");
   if (2 * m > n) {
     throw DataError("allan_deviation", "cluster size " + std::to_string(m) + " needs at least " +
-                                           std::to_string(2 * m) + " samples, have " +
-                                           std::to_string(n));
+                                           std::to_string(2 * m) + " samples, have " + std::to_string(n));
   }
   const std::size_t terms = n - 2 * m + 1;
   double sum_sq = 0.0;

@@ -52,8 +52,7 @@ FlickerTerms flicker_terms(double floor, double tau_min_s, double tau_max_s) {
   out.count = std::min(kMaxFlickerTerms, static_cast<int>(std::ceil(decades - 1e-9)) + 1);
   for (int k = 0; k < out.count; ++k) {
     const double frac = static_cast<double>(k) / static_cast<double>(out.count - 1);
-    out.terms[static_cast<std::size_t>(k)] =
-        GaussMarkovTerm{1.0, lo * std::pow(hi / lo, frac) / kPeakTauRatio};
+    out.terms[static_cast<std::size_t>(k)] = GaussMarkovTerm{1.0, lo * std::pow(hi / lo, frac) / kPeakTauRatio};
   }
   double adev_min = 0.0;
   double adev_max = 0.0;

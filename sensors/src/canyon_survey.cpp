@@ -32,10 +32,14 @@ ReceiverFrame frame_at(const maps::NetProjection& projection, const SurveyPoint&
 
 const char* to_string(SurveySignal s) noexcept {
   switch (s) {
-    case SurveySignal::los: return "los";
-    case SurveySignal::nlos: return "nlos";
-    case SurveySignal::blocked: return "blocked";
-    case SurveySignal::outage: return "outage";
+    case SurveySignal::los:
+      return "los";
+    case SurveySignal::nlos:
+      return "nlos";
+    case SurveySignal::blocked:
+      return "blocked";
+    case SurveySignal::outage:
+      return "outage";
   }
   return "?";
 }
@@ -147,10 +151,18 @@ SurveyEpoch CanyonSurvey::summarize(const std::vector<SurveySatellite>& satellit
   std::vector<double> el;
   for (const SurveySatellite& s : satellites) {
     switch (s.signal) {
-      case SurveySignal::los: ++e.los; break;
-      case SurveySignal::nlos: ++e.nlos; break;
-      case SurveySignal::blocked: ++e.blocked; break;
-      case SurveySignal::outage: ++e.outage; break;
+      case SurveySignal::los:
+        ++e.los;
+        break;
+      case SurveySignal::nlos:
+        ++e.nlos;
+        break;
+      case SurveySignal::blocked:
+        ++e.blocked;
+        break;
+      case SurveySignal::outage:
+        ++e.outage;
+        break;
     }
     if (s.signal == SurveySignal::los || s.signal == SurveySignal::nlos) {
       az.push_back(s.azimuth_rad);
@@ -213,8 +225,8 @@ PointSurvey CanyonSurvey::point(const SurveyPoint& point, const SatelliteSky& sk
 
 std::vector<MaskSample> CanyonSurvey::obstruction_mask(const CanyonAntenna& antenna, double azimuth_step_rad) const {
   if (!(azimuth_step_rad > 0.0 && azimuth_step_rad <= 2.0 * units::kPi)) {
-    throw ConfigError("obstruction mask", "azimuth step " + std::to_string(azimuth_step_rad) +
-                                              " rad is not in (0, 2 pi]");
+    throw ConfigError("obstruction mask",
+                      "azimuth step " + std::to_string(azimuth_step_rad) + " rad is not in (0, 2 pi]");
   }
   const double half_pi = 0.5 * units::kPi;
   const double tolerance = units::deg_to_rad(0.01);
@@ -231,8 +243,8 @@ std::vector<MaskSample> CanyonSurvey::obstruction_mask(const CanyonAntenna& ante
         return canyon_->trace(antenna, az, el, false, 0.0).kind == SignalGeometry::Kind::blocked;
       };
       if (blocked(lowest)) {
-        double lo = lowest;    // blocked
-        double hi = half_pi;   // clear (the zenith always is, outside a building)
+        double lo = lowest;   // blocked
+        double hi = half_pi;  // clear (the zenith always is, outside a building)
         if (blocked(hi - tolerance)) {
           lo = hi;
         } else {

@@ -5,8 +5,8 @@
 
 namespace sumonav::sensors {
 
-void check_user_value(const std::string& key, const std::string& unit, double min_user,
-                      double max_user, bool integer, double user_value, const std::string& where) {
+void check_user_value(const std::string& key, const std::string& unit, double min_user, double max_user, bool integer,
+                      double user_value, const std::string& where) {
   std::ostringstream msg;
   msg.precision(10);
   if (!std::isfinite(user_value)) {
@@ -18,8 +18,7 @@ void check_user_value(const std::string& key, const std::string& unit, double mi
     throw ConfigError(where, msg.str());
   }
   if (user_value < min_user || user_value > max_user) {
-    msg << key << " = " << user_value << " " << unit << " is outside [" << min_user << ", "
-        << max_user << "] " << unit;
+    msg << key << " = " << user_value << " " << unit << " is outside [" << min_user << ", " << max_user << "] " << unit;
     throw ConfigError(where, msg.str());
   }
 }

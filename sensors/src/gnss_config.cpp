@@ -8,8 +8,9 @@ namespace {
 
 GnssField field(std::string key, std::string unit, double to_si, double lo, double hi, double GnssConfig::*member,
                 std::string doc) {
-  return make_field<GnssConfig>(std::move(key), std::move(unit), to_si, lo, hi,
-                                [member](GnssConfig& c) -> double& { return c.*member; }, std::move(doc));
+  return make_field<GnssConfig>(
+      std::move(key), std::move(unit), to_si, lo, hi, [member](GnssConfig& c) -> double& { return c.*member; },
+      std::move(doc));
 }
 
 std::vector<GnssField> make_fields() {
@@ -26,13 +27,14 @@ std::vector<GnssField> make_fields() {
       field("tracking_threshold_dbhz", "dB-Hz", 1.0, 0.0, 50.0, &C::tracking_threshold_dbhz,
             "weaker signals are not tracked"),
       field("dll_bandwidth_hz", "Hz", 1.0, 0.01, 10.0, &C::dll_bandwidth_hz, "code loop noise bandwidth"),
-      field("correlator_spacing_chips", "chip", 1.0, 0.01, 1.0, &C::correlator_spacing_chips,
-            "early-late spacing"),
+      field("correlator_spacing_chips", "chip", 1.0, 0.01, 1.0, &C::correlator_spacing_chips, "early-late spacing"),
       field("fll_bandwidth_hz", "Hz", 1.0, 0.01, 20.0, &C::fll_bandwidth_hz, "frequency loop noise bandwidth"),
       field("coherent_integration_ms", "ms", 1e-3, 1.0, 20.0, &C::coherent_integration_s,
             "predetection integration time"),
-      field("mp_sigma_zenith_m", "m", 1.0, 0.0, 100.0, &C::mp_sigma_zenith_m, "LOS multipath sigma, elevation-independent part"),
-      field("mp_sigma_horizon_m", "m", 1.0, 0.0, 100.0, &C::mp_sigma_horizon_m, "LOS multipath sigma added at the horizon"),
+      field("mp_sigma_zenith_m", "m", 1.0, 0.0, 100.0, &C::mp_sigma_zenith_m,
+            "LOS multipath sigma, elevation-independent part"),
+      field("mp_sigma_horizon_m", "m", 1.0, 0.0, 100.0, &C::mp_sigma_horizon_m,
+            "LOS multipath sigma added at the horizon"),
       field("mp_elevation_scale_deg", "deg", deg, 0.1, 90.0, &C::mp_elevation_scale_rad,
             "elevation over which the horizon part decays by 1/e"),
       field("mp_correlation_s", "s", 1.0, 0.01, 3600.0, &C::mp_correlation_s, "multipath correlation time"),
@@ -41,8 +43,7 @@ std::vector<GnssField> make_fields() {
       field("max_reflection_distance_m", "m", 1.0, 1.0, 2000.0, &C::max_reflection_distance_m,
             "farthest reflecting facade considered"),
       field("orbit_clock_sigma_m", "m", 1.0, 0.0, 100.0, &C::orbit_clock_sigma_m, "signal-in-space range error"),
-      field("orbit_clock_correlation_s", "s", 1.0, 1.0, big, &C::orbit_clock_correlation_s,
-            "its correlation time"),
+      field("orbit_clock_correlation_s", "s", 1.0, 1.0, big, &C::orbit_clock_correlation_s, "its correlation time"),
       field("iono_scale_sigma", "1", 1.0, 0.0, 1.0, &C::iono_scale_sigma, "Klobuchar's relative error"),
       field("iono_scale_correlation_s", "s", 1.0, 1.0, big, &C::iono_scale_correlation_s, "its correlation time"),
       field("tropo_zenith_residual_m", "m", 1.0, 0.0, 1.0, &C::tropo_zenith_residual_m,

@@ -57,8 +57,7 @@ VelocityFix solve_velocity(const std::vector<GnssSatObservation>& obs, const Eig
   return fix;
 }
 
-GnssFix receiver_fix(const std::vector<GnssSatObservation>& obs, const Eigen::Vector3d& initial_ecef,
-                     double max_pdop) {
+GnssFix receiver_fix(const std::vector<GnssSatObservation>& obs, const Eigen::Vector3d& initial_ecef, double max_pdop) {
   GnssFix out;
   const auto n = static_cast<Eigen::Index>(obs.size());
   if (n < 4) return out;
@@ -82,7 +81,8 @@ GnssFix receiver_fix(const std::vector<GnssSatObservation>& obs, const Eigen::Ve
   Eigen::VectorXd w(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const GnssSatObservation& o = obs[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d los = sagnac_rotate(o.r_sat_ecef, (o.r_sat_ecef - pvt.r_ecef).norm() / units::kSpeedOfLight) - pvt.r_ecef;
+    const Eigen::Vector3d los =
+        sagnac_rotate(o.r_sat_ecef, (o.r_sat_ecef - pvt.r_ecef).norm() / units::kSpeedOfLight) - pvt.r_ecef;
     const Eigen::Vector3d e_enu = c_enu * los.normalized();
     h.row(i) << -e_enu.x(), -e_enu.y(), -e_enu.z(), 1.0;
     w[i] = 1.0 / (o.sigma_m * o.sigma_m);

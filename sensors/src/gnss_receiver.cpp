@@ -64,15 +64,16 @@ GnssReceiver::GnssReceiver(const GnssConfig& config, const SatelliteSky& sky, co
 GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::string_view edge_id) {
   if (k >= sky_->epochs()) {
     throw DataError("GNSS receiver", "epoch " + std::to_string(k) + " is past the scenario's last epoch " +
-                    std::to_string(sky_->epochs() - 1));
+                                         std::to_string(sky_->epochs() - 1));
   }
   if (last_epoch_ && k <= *last_epoch_) {
-    throw DataError("GNSS receiver", "epoch " + std::to_string(k) + " does not follow epoch " + std::to_string(*last_epoch_));
+    throw DataError("GNSS receiver",
+                    "epoch " + std::to_string(k) + " does not follow epoch " + std::to_string(*last_epoch_));
   }
   const SkyEpoch& sky = sky_->epoch(k);
   if (std::abs(truth.t_s - sky.t_s) > 1e-6) {
-    throw DataError("GNSS receiver", "truth at t = " + std::to_string(truth.t_s) + " s given for the GNSS epoch at t = " +
-                    std::to_string(sky.t_s) + " s");
+    throw DataError("GNSS receiver", "truth at t = " + std::to_string(truth.t_s) +
+                                         " s given for the GNSS epoch at t = " + std::to_string(sky.t_s) + " s");
   }
   if (last_epoch_) {
     const double step_s = 1.0 / sky_->rate_hz();
@@ -176,7 +177,8 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     const bool nlos = geometry.kind == SignalGeometry::Kind::nlos;
 
     const double one_minus_sin = 1.0 - std::sin(el);
-    double cn0 = config_.cn0_zenith_dbhz - (config_.cn0_zenith_dbhz - config_.cn0_horizon_dbhz) * one_minus_sin * one_minus_sin;
+    double cn0 =
+        config_.cn0_zenith_dbhz - (config_.cn0_zenith_dbhz - config_.cn0_horizon_dbhz) * one_minus_sin * one_minus_sin;
     if (nlos) cn0 -= config_.reflection_loss_db;
     if (errors) cn0 += config_.cn0_noise_db * n_cn0;
     cn0 -= zone.cn0_drop_db;  // a jammer; the tracking noise below follows this C/N0
@@ -202,8 +204,8 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     // A deep canyon lengthens the reflection's excess path (and its rate) by its factor.
     o.nlos_delay_m = nlos ? geometry.extra_delay_m * zone.nlos_delay_factor : 0.0;
 
-    const double sigma_code = dll_sigma_m(cn0, config_.dll_bandwidth_hz, config_.correlator_spacing_chips,
-                                          config_.coherent_integration_s);
+    const double sigma_code =
+        dll_sigma_m(cn0, config_.dll_bandwidth_hz, config_.correlator_spacing_chips, config_.coherent_integration_s);
     const double sigma_fll = fll_sigma_mps(cn0, config_.fll_bandwidth_hz, config_.coherent_integration_s);
     // A deep canyon scales the multipath envelope, so the same unit Gauss-Markov value (and
     // the same rate draw) give factor-times-larger errors and the budget below grows alike.
@@ -263,18 +265,19 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
       out.missing.push_back({o.system, o.prn, o.elevation_rad, o.azimuth_rad, NotReceivedReason::outage});
     }
     received.resize(static_cast<std::size_t>(limit->visible));
-    std::sort(received.begin(), received.end(), [](const Candidate& a, const Candidate& b) { return a.index < b.index; });
+    std::sort(received.begin(), received.end(),
+              [](const Candidate& a, const Candidate& b) { return a.index < b.index; });
   }
   for (const Candidate& c : received) {
     if (no_signal) {
-      out.missing.push_back({c.obs.system, c.obs.prn, c.obs.elevation_rad, c.obs.azimuth_rad, NotReceivedReason::no_signal});
+      out.missing.push_back(
+          {c.obs.system, c.obs.prn, c.obs.elevation_rad, c.obs.azimuth_rad, NotReceivedReason::no_signal});
     } else {
       out.observations.push_back(c.obs);
     }
   }
-  std::sort(out.missing.begin(), out.missing.end(), [](const GnssSatMissing& a, const GnssSatMissing& b) {
-    return a.prn < b.prn;
-  });
+  std::sort(out.missing.begin(), out.missing.end(),
+            [](const GnssSatMissing& a, const GnssSatMissing& b) { return a.prn < b.prn; });
 
   out.fix = receiver_fix(out.observations, last_fix_ecef_, config_.max_pdop);
   if (out.fix.valid) last_fix_ecef_ = geodetic_to_ecef(out.fix.position);

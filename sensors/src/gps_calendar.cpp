@@ -26,7 +26,8 @@ UtcTime calendar_from_gps(const GpsTime& t) {
   const GpsTime n = GpsTime{t.week, 0.0}.plus(t.tow_s);  // tow in [0, 604800)
   const double day_in_week = std::floor(n.tow_s / kSecondsPerDay);
   double sod = n.tow_s - day_in_week * kSecondsPerDay;
-  const std::int64_t days = kGpsEpochDays + 7 * static_cast<std::int64_t>(n.week) + static_cast<std::int64_t>(day_in_week);
+  const std::int64_t days =
+      kGpsEpochDays + 7 * static_cast<std::int64_t>(n.week) + static_cast<std::int64_t>(day_in_week);
   UtcTime c;
   civil_from_days(days, c.year, c.month, c.day);
   c.hour = static_cast<int>(std::floor(sod / 3600.0));

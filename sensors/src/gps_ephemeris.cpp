@@ -45,8 +45,7 @@ Eigen::Vector3d gps_satellite_position(const GpsEphemeris& eph, const GpsTime& t
   const double i = eph.i0_rad + eph.cis_rad * s2 + eph.cic_rad * c2 + eph.idot_radps * tk;
   const double xp = r * std::cos(u);
   const double yp = r * std::sin(u);
-  const double omega = eph.omega0_rad + (eph.omega_dot_radps - kGpsOmegaEDot) * tk -
-                       kGpsOmegaEDot * eph.toe.tow_s;
+  const double omega = eph.omega0_rad + (eph.omega_dot_radps - kGpsOmegaEDot) * tk - kGpsOmegaEDot * eph.toe.tow_s;
   return {xp * std::cos(omega) - yp * std::cos(i) * std::sin(omega),
           xp * std::sin(omega) + yp * std::cos(i) * std::cos(omega), yp * std::sin(i)};
 }

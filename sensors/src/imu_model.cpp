@@ -61,17 +61,16 @@ double round_to_integer(double v) {
 // Sensing model of one triad, without noise and bias: misalignment, then per axis linear,
 // asymmetric and quadratic scale factor; then bias and noise are added, and the result clamped
 // and quantised.
-Eigen::Vector3d triad_output(const TriadRealisation& r, const Eigen::Vector3d& x,
-                             const Eigen::Vector3d& scale_factor, const Eigen::Vector3d& bias,
-                             const Eigen::Vector3d& noise, double range, double lsb, double inv_lsb,
-                             bool& saturated) {
+Eigen::Vector3d triad_output(const TriadRealisation& r, const Eigen::Vector3d& x, const Eigen::Vector3d& scale_factor,
+                             const Eigen::Vector3d& bias, const Eigen::Vector3d& noise, double range, double lsb,
+                             double inv_lsb, bool& saturated) {
   const Eigen::Vector3d xm = r.misalignment * x;
   Eigen::Vector3d y;
   saturated = false;
   for (int i = 0; i < 3; ++i) {
     const double v = xm[i];
-    double out = (1.0 + scale_factor[i]) * v + r.asymmetry[i] * std::abs(v) + r.quadratic[i] * v * v +
-                 bias[i] + noise[i];
+    double out =
+        (1.0 + scale_factor[i]) * v + r.asymmetry[i] * std::abs(v) + r.quadratic[i] * v * v + bias[i] + noise[i];
     if (out > range) {
       out = range;
       saturated = true;
@@ -129,8 +128,8 @@ void ImuModel::init_triad(const InertialTriadSpec& spec, TriadState& state) {
     for (int i = 0; i < 3; ++i) p.next[i] = p.gm[static_cast<std::size_t>(i)].step(rng_);
     p.increment = (p.next - p.base) / static_cast<double>(p.interval);
   };
-  const FlickerTerms flicker = flicker_terms(spec.bias_instability, spec.bias_instability_tau_min_s,
-                                             spec.bias_instability_tau_max_s);
+  const FlickerTerms flicker =
+      flicker_terms(spec.bias_instability, spec.bias_instability_tau_min_s, spec.bias_instability_tau_max_s);
   for (int k = 0; k < flicker.count; ++k) {
     const GaussMarkovTerm& t = flicker.terms[static_cast<std::size_t>(k)];
     add_gm(t.sigma, t.tau_s);
@@ -174,8 +173,8 @@ void ImuModel::advance_slow(TriadState& state) {
     p.count = 0;
     p.base = p.next;
     for (int i = 0; i < 3; ++i) {
-      p.next[i] = p.random_walk ? p.base[i] + p.walk_step_sigma * rng_.normal()
-                                : p.gm[static_cast<std::size_t>(i)].step(rng_);
+      p.next[i] =
+          p.random_walk ? p.base[i] + p.walk_step_sigma * rng_.normal() : p.gm[static_cast<std::size_t>(i)].step(rng_);
     }
     p.increment = (p.next - p.base) / static_cast<double>(p.interval);
   }
@@ -201,11 +200,9 @@ ImuSample ImuModel::measure(const TruthSample& truth) {
   const TriadRealisation& rg = realisation_.gyro;
   const TriadRealisation& ra = realisation_.accel;
 
-  const Eigen::Vector3d gyro_bias = rg.turn_on_bias + gyro_.slow_value.matrix() +
-                                    rg.bias_temp_coeff * temp_rise_c +
+  const Eigen::Vector3d gyro_bias = rg.turn_on_bias + gyro_.slow_value.matrix() + rg.bias_temp_coeff * temp_rise_c +
                                     realisation_.gyro_g_sensitivity * truth.f_b;
-  const Eigen::Vector3d accel_bias =
-      ra.turn_on_bias + accel_.slow_value.matrix() + ra.bias_temp_coeff * temp_rise_c;
+  const Eigen::Vector3d accel_bias = ra.turn_on_bias + accel_.slow_value.matrix() + ra.bias_temp_coeff * temp_rise_c;
   const Eigen::Vector3d gyro_sf = rg.scale_factor + rg.scale_factor_temp_coeff * temp_rise_c;
   const Eigen::Vector3d accel_sf = ra.scale_factor + ra.scale_factor_temp_coeff * temp_rise_c;
   Eigen::Vector3d gyro_noise = Eigen::Vector3d::Zero();

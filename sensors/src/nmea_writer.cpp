@@ -77,7 +77,7 @@ std::string format_gga(const NmeaEpoch& e, const NmeaFormat& f) {
     b += angle_field(e.position.lat_rad, 2, f.minute_decimals, 'N', 'S') + "," +
          angle_field(e.position.lon_rad, 3, f.minute_decimals, 'E', 'W') + "," + std::to_string(e.gga_quality) +
          printf_format(",%02d,%.1f,%.1f,M,%.1f,M,,", used, e.hdop, e.position.h_m - e.geoid_separation_m,
-                e.geoid_separation_m);
+                       e.geoid_separation_m);
   } else {
     b += ",,,,0" + printf_format(",%02d,,,M,,M,,", used);
   }
@@ -116,7 +116,8 @@ std::vector<std::string> format_gsa(const NmeaEpoch& e) {
     if (prns.empty()) continue;
     for (std::size_t first = 0; first < prns.size(); first += 12) {
       std::string b = t + "GSA,A," + std::to_string(fix_type);
-      for (std::size_t k = first; k < first + 12; ++k) b += k < prns.size() ? printf_format(",%02d", prns[k]) : std::string(",");
+      for (std::size_t k = first; k < first + 12; ++k)
+        b += k < prns.size() ? printf_format(",%02d", prns[k]) : std::string(",");
       b += "," + dops + "," + (sys == GnssSystem::gps ? "1" : "3");
       out.push_back(nmea_sentence(b));
     }

@@ -17,12 +17,12 @@ struct Slot {
   double arg_lat_deg;
 };
 constexpr std::array<std::array<Slot, 4>, 6> kBaselineSlots{{
-    {{{272.847, 268.126}, {272.847, 161.786}, {272.847, 11.676}, {272.847, 41.806}}},   // A
-    {{{332.847, 80.956}, {332.847, 173.336}, {332.847, 309.976}, {332.847, 204.376}}},  // B
-    {{{32.847, 111.876}, {32.847, 11.796}, {32.847, 339.666}, {32.847, 241.556}}},      // C
-    {{{92.847, 135.226}, {92.847, 265.446}, {92.847, 35.156}, {92.847, 167.356}}},      // D
-    {{{152.847, 197.046}, {152.847, 302.596}, {152.847, 66.066}, {152.847, 333.686}}},  // E
-    {{{212.847, 238.886}, {212.847, 345.226}, {212.847, 105.206}, {212.847, 135.346}}}, // F
+    {{{272.847, 268.126}, {272.847, 161.786}, {272.847, 11.676}, {272.847, 41.806}}},    // A
+    {{{332.847, 80.956}, {332.847, 173.336}, {332.847, 309.976}, {332.847, 204.376}}},   // B
+    {{{32.847, 111.876}, {32.847, 11.796}, {32.847, 339.666}, {32.847, 241.556}}},       // C
+    {{{92.847, 135.226}, {92.847, 265.446}, {92.847, 35.156}, {92.847, 167.356}}},       // D
+    {{{152.847, 197.046}, {152.847, 302.596}, {152.847, 66.066}, {152.847, 333.686}}},   // E
+    {{{212.847, 238.886}, {212.847, 345.226}, {212.847, 105.206}, {212.847, 135.346}}},  // F
 }};
 
 // Greenwich hour angle at the defined epoch: 18 h 36 min 14.4 s (same table), in degrees.
@@ -77,7 +77,8 @@ std::vector<GpsEphemeris> nominal_gps_constellation(const GpsTime& t, NominalSlo
   const double n_kepler = std::sqrt(kGpsMu / (a * a * a));
   // Secular J2 nodal regression of a circular orbit [rad/s] (about -7.8e-9 rad/s; almanacs
   // broadcast -7.7e-9 to -8.2e-9).
-  const double raan_rate = -1.5 * n_kepler * kJ2 * (kEquatorialRadius_m / a) * (kEquatorialRadius_m / a) * std::cos(incl);
+  const double raan_rate =
+      -1.5 * n_kepler * kJ2 * (kEquatorialRadius_m / a) * (kEquatorialRadius_m / a) * std::cos(incl);
   // Repeat ground track: two revolutions while the Earth turns once relative to the plane.
   const double arg_lat_rate = 2.0 * (kGpsOmegaEDot - raan_rate);
 

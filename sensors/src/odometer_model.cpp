@@ -14,11 +14,10 @@ OdometerModel::OdometerModel(const OdometerConfig& config, double truth_rate_hz,
   validate(config_, "odometer");
   const double ratio = truth_rate_hz / config_.rate_hz;
   const double whole = std::round(ratio);
-  if (!std::isfinite(truth_rate_hz) || truth_rate_hz <= 0.0 || whole < 1.0 ||
-      std::abs(ratio - whole) > 1e-9 * ratio) {
+  if (!std::isfinite(truth_rate_hz) || truth_rate_hz <= 0.0 || whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
     std::ostringstream s;
-    s << "odometer.rate_hz = " << config_.rate_hz << " must divide the truth (IMU) rate "
-      << truth_rate_hz << " Hz a whole number of times";
+    s << "odometer.rate_hz = " << config_.rate_hz << " must divide the truth (IMU) rate " << truth_rate_hz
+      << " Hz a whole number of times";
     throw ConfigError("odometer", s.str());
   }
   samples_per_output_ = static_cast<int>(whole);
@@ -40,8 +39,7 @@ std::optional<OdoSample> OdometerModel::measure(const TruthSample& truth) {
   if (started_ && std::abs(truth.t_s - (last_t_s_ + dt_s_)) > 1e-3 * dt_s_) {
     std::ostringstream s;
     s.precision(12);
-    s << "truth sample " << samples_ << " has t_s = " << truth.t_s << ", expected "
-      << last_t_s_ + dt_s_;
+    s << "truth sample " << samples_ << " has t_s = " << truth.t_s << ", expected " << last_t_s_ + dt_s_;
     throw DataError("odometer", s.str());
   }
   ++samples_;

@@ -25,11 +25,16 @@ void check_range(const std::string& where, const std::string& tag, const char* k
 
 const char* zone_rule_name(ZoneRule rule) noexcept {
   switch (rule) {
-    case ZoneRule::visible: return "visible";
-    case ZoneRule::tunnel: return "tunnel";
-    case ZoneRule::underpass: return "underpass";
-    case ZoneRule::deep_canyon: return "deep_canyon";
-    case ZoneRule::jammer: return "jammer";
+    case ZoneRule::visible:
+      return "visible";
+    case ZoneRule::tunnel:
+      return "tunnel";
+    case ZoneRule::underpass:
+      return "underpass";
+    case ZoneRule::deep_canyon:
+      return "deep_canyon";
+    case ZoneRule::jammer:
+      return "jammer";
   }
   return "visible";
 }
@@ -40,15 +45,16 @@ const std::vector<ZoneRule>& zone_rules() {
   return rules;
 }
 
-OutageSchedule::OutageSchedule(std::vector<Outage> windows, std::vector<OutageZone> zones,
-                               std::uint64_t seed, const std::string& where)
+OutageSchedule::OutageSchedule(std::vector<Outage> windows, std::vector<OutageZone> zones, std::uint64_t seed,
+                               const std::string& where)
     : windows_(std::move(windows)), zones_(std::move(zones)), seed_(seed) {
   for (std::size_t i = 0; i < windows_.size(); ++i) {
     const Outage& w = windows_[i];
     const std::string tag = "outage " + std::to_string(i + 1) + ": ";
     if (w.acts != OutageActs::receiver || w.visible.size() != 1) {
       throw ConfigError(where, tag + "a receiver outage keeps one satellite count (got " +
-                                   std::to_string(w.visible.size()) + (w.acts == OutageActs::receiver ? ")" : ", and it acts on the navigation)"));
+                                   std::to_string(w.visible.size()) +
+                                   (w.acts == OutageActs::receiver ? ")" : ", and it acts on the navigation)"));
     }
     if (!(w.start_s >= 0.0) || !std::isfinite(w.start_s)) {
       throw ConfigError(where, tag + "start_s must be >= 0, got " + std::to_string(w.start_s));
@@ -56,14 +62,16 @@ OutageSchedule::OutageSchedule(std::vector<Outage> windows, std::vector<OutageZo
     if (!(w.duration_s > 0.0) || !std::isfinite(w.duration_s)) {
       throw ConfigError(where, tag + "duration_s must be > 0, got " + std::to_string(w.duration_s));
     }
-    if (w.visible.front() < 0) throw ConfigError(where, tag + "visible must be >= 0, got " + std::to_string(w.visible.front()));
+    if (w.visible.front() < 0)
+      throw ConfigError(where, tag + "visible must be >= 0, got " + std::to_string(w.visible.front()));
   }
   for (OutageZone& z : zones_) {
     const std::string tag = "outage zone '" + z.name + "': ";
     const bool jammer = z.rule == ZoneRule::jammer;
     if (z.edges.empty() && z.polygon_m.size() < 3 && !(jammer && z.position_m)) {
-      throw ConfigError(where, tag + (jammer ? "a jammer needs a 'position', or 'edges' or a 'polygon' of at least 3 points"
-                                             : "needs 'edges' or a 'polygon' of at least 3 points"));
+      throw ConfigError(where,
+                        tag + (jammer ? "a jammer needs a 'position', or 'edges' or a 'polygon' of at least 3 points"
+                                      : "needs 'edges' or a 'polygon' of at least 3 points"));
     }
     if (!z.polygon_m.empty() && z.polygon_m.size() < 3) {
       throw ConfigError(where, tag + "a polygon needs at least 3 points, got " + std::to_string(z.polygon_m.size()));
@@ -95,8 +103,8 @@ OutageSchedule::OutageSchedule(std::vector<Outage> windows, std::vector<OutageZo
           z.position_m = polygon_centroid(z.polygon_m);
         }
         if (!z.position_m->allFinite()) {
-          throw ConfigError(where, tag + "the jammer's position must be finite, got [" + number_text(z.position_m->x()) +
-                                       ", " + number_text(z.position_m->y()) + "]");
+          throw ConfigError(where, tag + "the jammer's position must be finite, got [" +
+                                       number_text(z.position_m->x()) + ", " + number_text(z.position_m->y()) + "]");
         }
         if (z.radius_m) {
           check_range(where, tag, "radius_m", *z.radius_m, 0.0, std::numeric_limits<double>::max(), true);
@@ -126,7 +134,8 @@ OutageEffects OutageSchedule::effects(double t_s, std::string_view edge_id, cons
   };
   for (std::size_t i = 0; i < windows_.size(); ++i) {
     const Outage& w = windows_[i];
-    if (t_s >= w.start_s && t_s < w.start_s + w.duration_s) consider(w.visible.front(), w.selection, static_cast<int>(i));
+    if (t_s >= w.start_s && t_s < w.start_s + w.duration_s)
+      consider(w.visible.front(), w.selection, static_cast<int>(i));
   }
   for (std::size_t i = 0; i < zones_.size(); ++i) {
     if (!covers(i, edge_id, xy_m)) continue;

@@ -62,12 +62,13 @@ void write_rinex3_gps_nav(std::ostream& out, const RinexNav& nav, const RinexNav
     const std::string where = "GPS ephemeris PRN " + std::to_string(e.prn);
     if (e.prn < 1 || e.prn > 99) throw DataError(where, "PRN outside 1..99");
     if (std::abs(e.toc.tow_s - std::round(e.toc.tow_s)) > 1e-6) {
-      throw DataError(where, "toc " + std::to_string(e.toc.tow_s) + " s of week is not a whole second (RINEX 3 epochs are)");
+      throw DataError(where,
+                      "toc " + std::to_string(e.toc.tow_s) + " s of week is not a whole second (RINEX 3 epochs are)");
     }
     const UtcTime c = detail::calendar_from_gps(GpsTime{e.toc.week, std::round(e.toc.tow_s)});
     const auto d = [&](double v) { return fortran_d(v, 19, 12, where); };
-    std::snprintf(buf.data(), buf.size(), "G%02d %04d %02d %02d %02d %02d %02d", e.prn, c.year, c.month, c.day,
-                  c.hour, c.minute, static_cast<int>(std::lround(c.second)));
+    std::snprintf(buf.data(), buf.size(), "G%02d %04d %02d %02d %02d %02d %02d", e.prn, c.year, c.month, c.day, c.hour,
+                  c.minute, static_cast<int>(std::lround(c.second)));
     std::string r = std::string(buf.data()) + d(e.af0_s) + d(e.af1) + d(e.af2_per_s) + "\n";
     const auto orbit = [&](std::initializer_list<double> values) {
       std::string line = "    ";

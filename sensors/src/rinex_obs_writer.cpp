@@ -33,7 +33,8 @@ char system_letter(GnssSystem s) { return s == GnssSystem::galileo ? 'E' : 'G'; 
 
 RinexObsWriter::RinexObsWriter(std::ostream& out, const RinexObsHeader& h) : out_(out), galileo_(h.galileo) {
   if (!(h.interval_s > 0.0) || !std::isfinite(h.interval_s)) {
-    throw ConfigError("RinexObsHeader.interval_s", "must be a positive number of seconds, got " + std::to_string(h.interval_s));
+    throw ConfigError("RinexObsHeader.interval_s",
+                      "must be a positive number of seconds, got " + std::to_string(h.interval_s));
   }
   if (!h.approx_position_ecef_m.allFinite() || !h.antenna_delta_hen_m.allFinite()) {
     throw ConfigError("RinexObsHeader.approx_position_ecef_m", "position and antenna offsets must be finite");
@@ -77,11 +78,11 @@ void RinexObsWriter::write_epoch(const GpsTime& t_rx, const std::vector<RinexObs
     return a.system != b.system ? a.system < b.system : a.prn < b.prn;
   });
   const UtcTime c = rinex_calendar(t_rx);
-  const std::string where = printf_format("RINEX epoch %04d-%02d-%02d %02d:%02d:%010.7f", c.year, c.month, c.day, c.hour,
-                                   c.minute, c.second);
+  const std::string where =
+      printf_format("RINEX epoch %04d-%02d-%02d %02d:%02d:%010.7f", c.year, c.month, c.day, c.hour, c.minute, c.second);
   if (sats.size() > 999) throw DataError(where, std::to_string(sats.size()) + " satellites do not fit the I3 count");
   std::string s = printf_format("> %4d %02d %02d %02d %02d%11.7f  0%3d", c.year, c.month, c.day, c.hour, c.minute,
-                         c.second, static_cast<int>(sats.size())) +
+                                c.second, static_cast<int>(sats.size())) +
                   "\n";
   for (std::size_t k = 0; k < sats.size(); ++k) {
     const RinexObservation& o = sats[k];

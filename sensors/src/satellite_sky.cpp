@@ -50,10 +50,11 @@ std::vector<double> gauss_markov_knots(double sigma, double tau_s, std::size_t c
 std::array<double, 4> default_ion_alpha() { return {0.9313e-08, 0.1490e-07, -0.5960e-07, -0.1192e-06}; }
 std::array<double, 4> default_ion_beta() { return {0.8806e+05, 0.4915e+05, -0.1311e+06, -0.3277e+06}; }
 
-SatelliteSky::SatelliteSky(const GnssConstellation& constellation, const GnssConfig& config,
-                           const GpsTime& start, double duration_s, const Geodetic& region,
-                           RngStream rng)
-    : rate_hz_(config.rate_hz), alpha_(constellation.ion_alpha), beta_(constellation.ion_beta),
+SatelliteSky::SatelliteSky(const GnssConstellation& constellation, const GnssConfig& config, const GpsTime& start,
+                           double duration_s, const Geodetic& region, RngStream rng)
+    : rate_hz_(config.rate_hz),
+      alpha_(constellation.ion_alpha),
+      beta_(constellation.ion_beta),
       day_of_year_(fractional_day_of_year(start)) {
   std::map<int, std::vector<GpsEphemeris>> by_prn;  // healthy records only
   for (const GpsEphemeris& e : constellation.gps) {
@@ -74,8 +75,8 @@ SatelliteSky::SatelliteSky(const GnssConstellation& constellation, const GnssCon
   std::map<int, std::vector<double>> iono_own;
   for (const auto& [prn, list] : by_prn) {
     RngStream own = seeds::satellite(base_seed, prn);
-    sis[prn] = gauss_markov_knots(errors ? config.orbit_clock_sigma_m : 0.0,
-                                  config.orbit_clock_correlation_s, knots, own);
+    sis[prn] =
+        gauss_markov_knots(errors ? config.orbit_clock_sigma_m : 0.0, config.orbit_clock_correlation_s, knots, own);
     iono_own[prn] = gauss_markov_knots(errors ? config.iono_scale_sigma * std::sqrt(1.0 - kIonoCommonShare) : 0.0,
                                        config.iono_scale_correlation_s, knots, own);
   }
@@ -113,8 +114,8 @@ SatelliteSky::SatelliteSky(const GnssConstellation& constellation, const GnssCon
     }
   }
   if (seen.empty()) {
-    throw DataError(constellation.source, "no healthy GPS ephemeris within 4 h of week " +
-                    std::to_string(start.week) + " tow " + std::to_string(start.tow_s) + " s");
+    throw DataError(constellation.source, "no healthy GPS ephemeris within 4 h of week " + std::to_string(start.week) +
+                                              " tow " + std::to_string(start.tow_s) + " s");
   }
 }
 

@@ -65,11 +65,16 @@ const char* label_name(SignalPath path) { return path == SignalPath::los ? "los"
 
 const char* label_name(NotReceivedReason reason) {
   switch (reason) {
-    case NotReceivedReason::below_mask: return "below_mask";
-    case NotReceivedReason::blocked: return "blocked";
-    case NotReceivedReason::weak: return "weak";
-    case NotReceivedReason::no_signal: return "no_signal";
-    case NotReceivedReason::outage: return "outage";
+    case NotReceivedReason::below_mask:
+      return "below_mask";
+    case NotReceivedReason::blocked:
+      return "blocked";
+    case NotReceivedReason::weak:
+      return "weak";
+    case NotReceivedReason::no_signal:
+      return "no_signal";
+    case NotReceivedReason::outage:
+      return "outage";
   }
   return "unknown";
 }
@@ -168,8 +173,8 @@ void GnssFixCsvWriter::write(const GnssEpoch& epoch, const GpsTime& t_gps, const
     }
     cell(line_, f.clock_bias_m);
     cell(line_, f.clock_drift_mps);
-    for (const double v : {f.gdop, f.pdop, f.hdop, f.vdop, f.tdop, f.sigma_east_m, f.sigma_north_m, f.sigma_up_m,
-                           f.sigma_v_mps}) {
+    for (const double v :
+         {f.gdop, f.pdop, f.hdop, f.vdop, f.tdop, f.sigma_east_m, f.sigma_north_m, f.sigma_up_m, f.sigma_v_mps}) {
       cell(line_, v);
     }
     const Eigen::Matrix3d c_enu = rot_ecef_to_enu(truth.position.lat_rad, truth.position.lon_rad);

@@ -123,8 +123,8 @@ FixLog read_fix_log(const std::string& path, const LogReadOptions& options) {
                                   optional_cell(csv, r, "v_up_mps"));
       f.fix.velocity_valid = v_enu.allFinite();
       if (f.fix.velocity_valid) f.fix.v_enu = v_enu;
-      double* targets[] = {&f.fix.pdop, &f.fix.hdop, &f.fix.sigma_east_m, &f.fix.sigma_north_m, &f.fix.sigma_up_m,
-                           &f.fix.sigma_v_mps};
+      double* targets[] = {&f.fix.pdop,          &f.fix.hdop,       &f.fix.sigma_east_m,
+                           &f.fix.sigma_north_m, &f.fix.sigma_up_m, &f.fix.sigma_v_mps};
       for (std::size_t k = 0; k < extra.size(); ++k) {
         if (!has_column(csv, extra[k])) continue;
         const double v = optional_cell(csv, r, extra[k]);
@@ -200,17 +200,17 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
   for (std::size_t r = 0; r < csv.rows();) {
     const double t = base(static_cast<Eigen::Index>(r), 0);
     if (!times.empty() && !(t > times.back())) {
-      throw DataError(row_where(csv, r, "t_s"), "epoch time " + format_number(t) + " s does not follow " +
-                                                    format_number(times.back()) + " s");
+      throw DataError(row_where(csv, r, "t_s"),
+                      "epoch time " + format_number(t) + " s does not follow " + format_number(times.back()) + " s");
     }
     GnssEpoch epoch;
     epoch.t_s = t;
     const GpsTime t_gps{static_cast<int>(base(static_cast<Eigen::Index>(r), 1)), base(static_cast<Eigen::Index>(r), 2)};
     if (r == 0) log.gps_start = t_gps.plus(-t);
     if (std::abs(t_gps.minus(log.gps_start) - t) > 1e-3) {
-      throw DataError(row_where(csv, r, "gps_tow_s"), "GPS time " + format_number(t_gps.tow_s) + " s of week " +
-                                                          std::to_string(t_gps.week) + " does not match t_s = " +
-                                                          format_number(t) + " s on the first row's time base");
+      throw DataError(row_where(csv, r, "gps_tow_s"),
+                      "GPS time " + format_number(t_gps.tow_s) + " s of week " + std::to_string(t_gps.week) +
+                          " does not match t_s = " + format_number(t) + " s on the first row's time base");
     }
     for (; r < csv.rows() && base(static_cast<Eigen::Index>(r), 0) == t; ++r) {
       const std::string label = has_label ? csv.cell(r, csv.column_index("label")) : "los";
@@ -237,10 +237,10 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
           continue;
         }
       } else {
-        const Eigen::MatrixXd s = csv.numeric({"sat_x_m", "sat_y_m", "sat_z_m", "sat_vx_mps", "sat_vy_mps", "sat_vz_mps",
-                                               "sat_clock_m", "sat_clock_drift_mps", "elevation_deg", "azimuth_deg",
-                                               "iono_model_m", "tropo_model_m"},
-                                              {r, r + 1});
+        const Eigen::MatrixXd s =
+            csv.numeric({"sat_x_m", "sat_y_m", "sat_z_m", "sat_vx_mps", "sat_vy_mps", "sat_vz_mps", "sat_clock_m",
+                         "sat_clock_drift_mps", "elevation_deg", "azimuth_deg", "iono_model_m", "tropo_model_m"},
+                        {r, r + 1});
         o.r_sat_ecef = s.block<1, 3>(0, 0).transpose();
         o.v_sat_ecef = s.block<1, 3>(0, 3).transpose();
         o.sat_clock_m = s(0, 6);

@@ -14,17 +14,40 @@ namespace {
 
 // The 13 fields of a record, by their label with blanks removed and lower-cased.
 enum Field : std::size_t {
-  kId, kHealth, kEcc, kToa, kIncl, kRaanRate, kSqrtA, kRaan, kPerigee, kMeanAnom, kAf0, kAf1, kWeek, kFieldCount
+  kId,
+  kHealth,
+  kEcc,
+  kToa,
+  kIncl,
+  kRaanRate,
+  kSqrtA,
+  kRaan,
+  kPerigee,
+  kMeanAnom,
+  kAf0,
+  kAf1,
+  kWeek,
+  kFieldCount
 };
-constexpr std::array<const char*, kFieldCount> kLabels{
-    "id", "health", "eccentricity", "timeofapplicability(s)", "orbitalinclination(rad)",
-    "rateofrightascen(r/s)", "sqrt(a)(m1/2)", "rightascenatweek(rad)", "argumentofperigee(rad)",
-    "meananom(rad)", "af0(s)", "af1(s/s)", "week"};
+constexpr std::array<const char*, kFieldCount> kLabels{"id",
+                                                       "health",
+                                                       "eccentricity",
+                                                       "timeofapplicability(s)",
+                                                       "orbitalinclination(rad)",
+                                                       "rateofrightascen(r/s)",
+                                                       "sqrt(a)(m1/2)",
+                                                       "rightascenatweek(rad)",
+                                                       "argumentofperigee(rad)",
+                                                       "meananom(rad)",
+                                                       "af0(s)",
+                                                       "af1(s/s)",
+                                                       "week"};
 
 std::string squeeze_lower(const std::string& s) {
   std::string out;
   for (const char c : s) {
-    if (std::isspace(static_cast<unsigned char>(c)) == 0) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::isspace(static_cast<unsigned char>(c)) == 0)
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   return out;
 }
@@ -36,7 +59,8 @@ double parse_number(const std::string& text, const std::string& where) {
   char* end = nullptr;
   const double v = std::strtod(begin, &end);
   while (*end == ' ' || *end == '\t') ++end;
-  if (end == begin || *end != '\0' || !std::isfinite(v)) throw DataError(where, "'" + text.substr(first) + "' is not a number");
+  if (end == begin || *end != '\0' || !std::isfinite(v))
+    throw DataError(where, "'" + text.substr(first) + "' is not a number");
   return v;
 }
 
@@ -103,7 +127,8 @@ std::vector<GpsEphemeris> parse_yuma_almanac(std::istream& in, const std::string
       continue;
     }
     const auto colon = line.find(':');
-    if (colon == std::string::npos) throw DataError(where, "expected 'Label: value' or a '****' record banner, got '" + line + "'");
+    if (colon == std::string::npos)
+      throw DataError(where, "expected 'Label: value' or a '****' record banner, got '" + line + "'");
     if (!current) throw DataError(where, "field before the first '******** Week ...' banner: '" + line + "'");
     const std::string label = squeeze_lower(line.substr(0, colon));
     std::size_t f = 0;

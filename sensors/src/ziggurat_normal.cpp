@@ -8,8 +8,8 @@ namespace sumonav::sensors {
 namespace {
 
 constexpr int kLayers = 128;
-constexpr double kR = 3.442619855899;          // start of the tail (Doornik 2005, C = 128)
-constexpr double kV = 9.91256303526217e-3;     // area of each layer
+constexpr double kR = 3.442619855899;       // start of the tail (Doornik 2005, C = 128)
+constexpr double kV = 9.91256303526217e-3;  // area of each layer
 
 detail::ZigguratTables build_tables() {
   detail::ZigguratTables z{};
@@ -27,9 +27,7 @@ detail::ZigguratTables build_tables() {
 }
 
 // Uniform in (0, 1]: never 0, so its logarithm is finite.
-double uniform_open0(RngStream& rng) noexcept {
-  return (static_cast<double>(rng.next_u64() >> 11) + 1.0) * 0x1.0p-53;
-}
+double uniform_open0(RngStream& rng) noexcept { return (static_cast<double>(rng.next_u64() >> 11) + 1.0) * 0x1.0p-53; }
 
 // Marsaglia's tail beyond kR.
 double tail(RngStream& rng, bool negative) noexcept {

@@ -51,7 +51,9 @@ std::vector<const nav::MethodRow*> method_rows(const NavSettings& n, const std::
       known = true;
       on_a_scheme = on_a_scheme || n.runs(row.scheme);
     }
-    if (!known) throw ConfigError(where, "no navigation method '" + id + "' (methods: " + join_ids(nav::MethodRegistry::ids()) + ")");
+    if (!known)
+      throw ConfigError(where,
+                        "no navigation method '" + id + "' (methods: " + join_ids(nav::MethodRegistry::ids()) + ")");
     if (!on_a_scheme) throw ConfigError(where, "method '" + id + "' runs on none of the schemes listed");
   }
   std::vector<const nav::MethodRow*> rows;
@@ -90,7 +92,8 @@ struct NavSession::Variant {
 
 NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outage> outages, std::string vehicle)
     : config_(config), outages_(std::move(outages)), vehicle_(std::move(vehicle)) {
-  std::sort(outages_.begin(), outages_.end(), [](const sensors::Outage& a, const sensors::Outage& b) { return a.start_s < b.start_s; });
+  std::sort(outages_.begin(), outages_.end(),
+            [](const sensors::Outage& a, const sensors::Outage& b) { return a.start_s < b.start_s; });
   for (std::size_t i = 0; i < outages_.size(); ++i) {
     const sensors::Outage& o = outages_[i];
     if (o.visible.empty() || !(o.duration_s > 0.0)) {
@@ -98,7 +101,9 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
                                       format_number(o.duration_s) + " s) and at least one satellite count");
     }
     for (const int k : o.visible) {
-      if (k < 0) throw ConfigError(vehicle_, "the outage at " + format_number(o.start_s) + " s keeps " + std::to_string(k) + " satellites");
+      if (k < 0)
+        throw ConfigError(
+            vehicle_, "the outage at " + format_number(o.start_s) + " s keeps " + std::to_string(k) + " satellites");
     }
     if (i > 0 && o.start_s < outages_[i - 1].start_s + outages_[i - 1].duration_s) {
       throw ConfigError(vehicle_, "the outage at " + format_number(o.start_s) + " s starts before the one at " +
@@ -107,8 +112,9 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
     variants_ = std::max(variants_, static_cast<int>(o.visible.size()));
   }
   if (!(config_.output_rate_hz > 0.0) || !(config_.imu_step_s > 0.0)) {
-    throw ConfigError(vehicle_, "the output rate (" + format_number(config_.output_rate_hz) + " Hz) and the IMU interval (" +
-                                    format_number(config_.imu_step_s) + " s) must be positive");
+    throw ConfigError(vehicle_, "the output rate (" + format_number(config_.output_rate_hz) +
+                                    " Hz) and the IMU interval (" + format_number(config_.imu_step_s) +
+                                    " s) must be positive");
   }
   const std::vector<const nav::MethodRow*> rows = method_rows(config_, vehicle_);
   for (int k = 0; k < variants_; ++k) {
@@ -271,13 +277,12 @@ void NavSession::fuse(const GnssEpoch& e, bool has_observations) {
             });
           }
           for (std::size_t i = static_cast<std::size_t>(keep); i < obs.size(); ++i) {
-            limited.missing.push_back({obs[i].system, obs[i].prn, obs[i].elevation_rad, obs[i].azimuth_rad,
-                                       NotReceivedReason::outage});
+            limited.missing.push_back(
+                {obs[i].system, obs[i].prn, obs[i].elevation_rad, obs[i].azimuth_rad, NotReceivedReason::outage});
           }
           obs.resize(static_cast<std::size_t>(keep));
-          std::sort(obs.begin(), obs.end(), [](const GnssSatObservation& a, const GnssSatObservation& b) {
-            return a.prn < b.prn;
-          });
+          std::sort(obs.begin(), obs.end(),
+                    [](const GnssSatObservation& a, const GnssSatObservation& b) { return a.prn < b.prn; });
         }
         limited.fix = sensors::receiver_fix(obs, seed_ecef, config_.max_pdop);
       } else if (keep < 4) {
@@ -292,8 +297,8 @@ void NavSession::fuse(const GnssEpoch& e, bool has_observations) {
 
 void NavSession::output(double t_s, const TruthSample* truth) {
   const double step = 1.0 / config_.output_rate_hz;
-  const bool track_due = config_.track_rate_hz > 0.0 &&
-                         t_s + 1e-9 >= start_s_ + static_cast<double>(track_index_) / config_.track_rate_hz;
+  const bool track_due =
+      config_.track_rate_hz > 0.0 && t_s + 1e-9 >= start_s_ + static_cast<double>(track_index_) / config_.track_rate_hz;
   if (track_due) {
     track_index_ = static_cast<long long>(std::floor((t_s - start_s_) * config_.track_rate_hz + 1e-6)) + 1;
   }

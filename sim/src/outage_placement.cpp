@@ -114,11 +114,16 @@ Score score(const Candidate& c, const DriveCondition* condition, double spread_t
   if (condition == nullptr) return {true, -std::abs(c.start_s - spread_target_s)};
   const bool moving = 1.0 - c.stop_share >= kMovingShare - kEps;
   switch (*condition) {
-    case DriveCondition::high_speed: return {true, c.mean_speed};
-    case DriveCondition::slow_speed: return {moving, -c.mean_speed};
-    case DriveCondition::turns: return {true, c.mean_abs_yaw};
-    case DriveCondition::straights: return {moving, -c.mean_abs_yaw};
-    case DriveCondition::stops: return {true, c.stop_share};
+    case DriveCondition::high_speed:
+      return {true, c.mean_speed};
+    case DriveCondition::slow_speed:
+      return {moving, -c.mean_speed};
+    case DriveCondition::turns:
+      return {true, c.mean_abs_yaw};
+    case DriveCondition::straights:
+      return {moving, -c.mean_abs_yaw};
+    case DriveCondition::stops:
+      return {true, c.stop_share};
   }
   return {true, 0.0};
 }
@@ -127,11 +132,16 @@ Score score(const Candidate& c, const DriveCondition* condition, double spread_t
 
 const char* drive_condition_name(DriveCondition c) noexcept {
   switch (c) {
-    case DriveCondition::high_speed: return "high_speed";
-    case DriveCondition::slow_speed: return "slow_speed";
-    case DriveCondition::turns: return "turns";
-    case DriveCondition::straights: return "straights";
-    case DriveCondition::stops: return "stops";
+    case DriveCondition::high_speed:
+      return "high_speed";
+    case DriveCondition::slow_speed:
+      return "slow_speed";
+    case DriveCondition::turns:
+      return "turns";
+    case DriveCondition::straights:
+      return "straights";
+    case DriveCondition::stops:
+      return "stops";
   }
   return "unknown";
 }

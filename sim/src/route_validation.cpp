@@ -20,8 +20,7 @@ std::string lower(std::string s) {
 
 bool non_finite_word(const std::string& value) {
   const std::string v = lower(value);
-  return v == "nan" || v == "-nan" || v == "inf" || v == "-inf" || v == "+inf" || v == "infinity" ||
-         v == "-infinity";
+  return v == "nan" || v == "-nan" || v == "inf" || v == "-inf" || v == "+inf" || v == "infinity" || v == "-infinity";
 }
 
 }  // namespace
@@ -77,8 +76,9 @@ void validate_route_file(const std::string& path) {
       const auto [ptr, ec] = std::from_chars(value->data(), value->data() + value->size(), t);
       if (ec != std::errc() || ptr != value->data() + value->size()) continue;  // "triggered", ...
       if (t < last_depart) {
-        throw DataError(where, std::string(tag) + " '" + id.value_or("?") + "' departs at " + *value +
-                                   " s, before '" + last_id + "' listed above it: SUMO needs route files "
+        throw DataError(where, std::string(tag) + " '" + id.value_or("?") + "' departs at " + *value + " s, before '" +
+                                   last_id +
+                                   "' listed above it: SUMO needs route files "
                                    "sorted by departure time and would drop it with only a warning");
       }
       last_depart = t;
@@ -100,8 +100,9 @@ std::vector<std::string> route_files_of_sumocfg(const std::string& sumocfg_path)
     item.erase(item.find_last_not_of(" \t") + 1);
     if (!item.empty()) {
       const std::filesystem::path p(item);
-      out.push_back(p.is_absolute() ? p.string()
-                                    : (std::filesystem::path(sumocfg_path).parent_path() / p).lexically_normal().string());
+      out.push_back(p.is_absolute()
+                        ? p.string()
+                        : (std::filesystem::path(sumocfg_path).parent_path() / p).lexically_normal().string());
     }
     if (comma == std::string::npos) break;
     start = comma + 1;

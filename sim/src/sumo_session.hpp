@@ -65,8 +65,9 @@ class SumoSession {
     config = c;
     last_t = c.begin_s;
     selected.insert(c.only_vehicles.begin(), c.only_vehicles.end());
-    error_log = (std::filesystem::temp_directory_path() /
-                 ("sumonav-" + log_tag + "-" + std::to_string(::getpid()) + ".log")).string();
+    error_log =
+        (std::filesystem::temp_directory_path() / ("sumonav-" + log_tag + "-" + std::to_string(::getpid()) + ".log"))
+            .string();
     remove_logs();
     const std::string net = resolved_net_file(c);
     projection = maps::NetProjection::from_net_file(net, c.origin);
@@ -201,8 +202,7 @@ class SumoSession {
     for (const std::string& id : departed) {
       if (selecting() && !wanted(id)) continue;
       Vehicle::subscribe(id, {libsumo::VAR_POSITION3D, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
-                              libsumo::VAR_ANGLE, libsumo::VAR_SLOPE, libsumo::VAR_ROAD_ID,
-                              libsumo::VAR_LANE_INDEX});
+                              libsumo::VAR_ANGLE, libsumo::VAR_SLOPE, libsumo::VAR_ROAD_ID, libsumo::VAR_LANE_INDEX});
     }
   }
 

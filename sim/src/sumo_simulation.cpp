@@ -59,9 +59,8 @@ std::vector<std::string> sumo_arguments(const SumoConfig& c, const std::string& 
   if (!c.route_files.empty()) a.insert(a.end(), {"--route-files", join(c.route_files)});
   if (!c.additional_files.empty()) a.insert(a.end(), {"--additional-files", join(c.additional_files)});
   a.insert(a.end(), {"--step-length", format_seconds(c.step_s), "--begin", format_seconds(c.begin_s),
-                     "--lanechange.duration", format_seconds(c.lanechange_duration_s), "--seed",
-                     std::to_string(c.seed), "--no-step-log", "true", "--duration-log.disable",
-                     "true"});
+                     "--lanechange.duration", format_seconds(c.lanechange_duration_s), "--seed", std::to_string(c.seed),
+                     "--no-step-log", "true", "--duration-log.disable", "true"});
   if (c.end_s >= 0.0) a.insert(a.end(), {"--end", format_seconds(c.end_s)});
   if (!error_log.empty()) {
     // SUMO's informational messages go to a file beside the error log: only apps/ prints.
@@ -75,8 +74,9 @@ struct SumoSimulation::Impl : detail::SumoSession<libsumo::Simulation, libsumo::
 
 SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_unique<Impl>()) {
   if (g_simulation_alive.exchange(true)) {
-    throw ConfigError("traffic", "a SUMO simulation is already running in this process; libsumo "
-                                 "allows one at a time (replay a recording, or use another process)");
+    throw ConfigError("traffic",
+                      "a SUMO simulation is already running in this process; libsumo "
+                      "allows one at a time (replay a recording, or use another process)");
   }
   try {
     impl_->prepare(config, "sumo");
@@ -105,9 +105,7 @@ SumoSimulation::~SumoSimulation() {
 
 bool SumoSimulation::step(TrafficStep& out) { return impl_->step(out); }
 int SumoSimulation::bare_step() { return impl_->bare_step(); }
-void SumoSimulation::select(std::function<bool(const std::string&)> selector) {
-  impl_->selector = std::move(selector);
-}
+void SumoSimulation::select(std::function<bool(const std::string&)> selector) { impl_->selector = std::move(selector); }
 int SumoSimulation::vehicles_in_network() const { return libsumo::Vehicle::getIDCount(); }
 double SumoSimulation::time_s() const { return libsumo::Simulation::getTime(); }
 Geodetic SumoSimulation::sumo_geo(double x_m, double y_m) const { return impl_->sumo_geo(x_m, y_m); }

@@ -49,8 +49,7 @@ struct SumoTraciSimulation::Impl : detail::SumoSession<libtraci::Simulation, lib
 
 SumoTraciSimulation::SumoTraciSimulation() : impl_(std::make_unique<Impl>()) {}
 
-SumoTraciSimulation::SumoTraciSimulation(const SumoConfig& config, int port, const std::string& host,
-                                         int retries)
+SumoTraciSimulation::SumoTraciSimulation(const SumoConfig& config, int port, const std::string& host, int retries)
     : SumoTraciSimulation() {
   impl_->prepare(config, "traci");
   try {
@@ -101,8 +100,7 @@ bool listening(int port) {
 
 }  // namespace
 
-std::unique_ptr<SumoTraciSimulation> SumoTraciSimulation::launch(const SumoConfig& config,
-                                                                 const std::string& binary) {
+std::unique_ptr<SumoTraciSimulation> SumoTraciSimulation::launch(const SumoConfig& config, const std::string& binary) {
   std::unique_ptr<SumoTraciSimulation> s(new SumoTraciSimulation());
   Impl& m = *s->impl_;
   m.prepare(config, "traci");

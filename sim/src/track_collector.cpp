@@ -8,12 +8,9 @@
 
 namespace sumonav::sim {
 
-bool equipped_by_draw(std::uint64_t seed, const std::string& id) {
-  return seeds::equip(seed, id).uniform() < 0.5;
-}
+bool equipped_by_draw(std::uint64_t seed, const std::string& id) { return seeds::equip(seed, id).uniform() < 0.5; }
 
-TrackCollector::TrackCollector(std::vector<std::string> named, int random, std::uint64_t seed,
-                               Sink sink)
+TrackCollector::TrackCollector(std::vector<std::string> named, int random, std::uint64_t seed, Sink sink)
     : named_(named.begin(), named.end()),
       random_left_(random),
       all_(named.empty() && random == 0),

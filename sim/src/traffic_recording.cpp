@@ -80,8 +80,7 @@ void quantize(VehicleState& state, const maps::NetProjection& projection) {
   state.position = projection.to_geodetic(state.x_m, state.y_m, state.z_m);
 }
 
-TrafficRecorder::TrafficRecorder(const std::string& path, double step_s,
-                                 const maps::NetProjection& projection)
+TrafficRecorder::TrafficRecorder(const std::string& path, double step_s, const maps::NetProjection& projection)
     : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())) {
   check_writable_target(path, "--out");
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
@@ -89,8 +88,7 @@ TrafficRecorder::TrafficRecorder(const std::string& path, double step_s,
   std::string header(kMagic, sizeof kMagic);
   for (int i = 0; i < 4; ++i) header.push_back(static_cast<char>((kVersion >> (8 * i)) & 0xff));
   put_f64(header, step_s);
-  put_string(header, format_number(projection.net_offset().x()) + "," +
-                         format_number(projection.net_offset().y()));
+  put_string(header, format_number(projection.net_offset().x()) + "," + format_number(projection.net_offset().y()));
   put_string(header, projection.proj_parameter());
   const Geodetic& o = projection.plane_origin();
   put_f64(header, o.lat_rad);
@@ -112,9 +110,8 @@ void TrafficRecorder::write_bytes(const std::string& bytes) {
   if (!out_) throw Error("cannot write '" + tmp_ + "' (disk full?)");
 }
 
-std::uint64_t TrafficRecorder::index_of(std::unordered_map<std::string, std::uint64_t>& table,
-                                        const std::string& name, std::uint8_t tag,
-                                        std::string& out) {
+std::uint64_t TrafficRecorder::index_of(std::unordered_map<std::string, std::uint64_t>& table, const std::string& name,
+                                        std::uint8_t tag, std::string& out) {
   const auto it = table.find(name);
   if (it != table.end()) return it->second;
   const std::uint64_t index = table.size();
@@ -287,8 +284,7 @@ bool TrafficReplay::step(TrafficStep& out) {
       for (int k = 0; k < 7; ++k) {
         // Wrapping (unsigned) addition: garbage deltas must not be undefined behaviour.
         auto& value = last[static_cast<std::size_t>(k)];
-        value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) +
-                                          static_cast<std::uint64_t>(m.svarint()));
+        value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) + static_cast<std::uint64_t>(m.svarint()));
         q[k] = value;
       }
       assign(s, q);

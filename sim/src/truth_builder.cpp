@@ -36,8 +36,8 @@ struct TruthTrajectory::Impl {
   bool stationary = false;
   Vector3d fixed_position = Vector3d::Zero();
   Vector3d fixed_direction = Vector3d::UnitY();
-  detail::UniformCubicBSpline path;   // r(s), 3 components
-  detail::UniformCubicBSpline speed;  // v(t) = sigma'(t)
+  detail::UniformCubicBSpline path;                   // r(s), 3 components
+  detail::UniformCubicBSpline speed;                  // v(t) = sigma'(t)
   std::unique_ptr<detail::BSplineIntegral> distance;  // sigma(t)
   std::vector<double> sumo_s;
   std::vector<Vector3d> sumo_p;
@@ -108,12 +108,12 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
       throw DataError(where, "non-finite time in state " + std::to_string(k));
     }
     if (k > 0 && !(std::abs(s.t_s - track.states[k - 1].t_s - step) <= 1e-6)) {
-      throw DataError(where, "states are not equally spaced: step " + std::to_string(step) +
-                                 " s, but state " + std::to_string(k) + " comes after " +
-                                 std::to_string(s.t_s - track.states[k - 1].t_s) + " s");
+      throw DataError(where, "states are not equally spaced: step " + std::to_string(step) + " s, but state " +
+                                 std::to_string(k) + " comes after " + std::to_string(s.t_s - track.states[k - 1].t_s) +
+                                 " s");
     }
-    if (!std::isfinite(s.position.lat_rad) || !std::isfinite(s.position.lon_rad) ||
-        !std::isfinite(s.position.h_m) || !std::isfinite(s.heading_rad)) {
+    if (!std::isfinite(s.position.lat_rad) || !std::isfinite(s.position.lon_rad) || !std::isfinite(s.position.h_m) ||
+        !std::isfinite(s.heading_rad)) {
       throw DataError(where, "non-finite position at t = " + std::to_string(s.t_s) + " s");
     }
   }
@@ -298,9 +298,9 @@ const std::string& TruthTrajectory::vehicle_id() const noexcept { return impl_->
 TruthSample TruthTrajectory::at(double t_s) const {
   const Impl& m = *impl_;
   if (!(t_s >= m.t0 - 1e-9 && t_s <= m.t1 + 1e-9)) {
-    throw DataError("truth for vehicle '" + m.id + "'",
-                    "time " + std::to_string(t_s) + " s is outside the trajectory [" +
-                        std::to_string(m.t0) + ", " + std::to_string(m.t1) + "] s");
+    throw DataError("truth for vehicle '" + m.id + "'", "time " + std::to_string(t_s) +
+                                                            " s is outside the trajectory [" + std::to_string(m.t0) +
+                                                            ", " + std::to_string(m.t1) + "] s");
   }
   double sigma = 0.0, sigma_dot = 0.0, sigma_ddot = 0.0;
   m.motion(t_s, sigma, sigma_dot, sigma_ddot);
@@ -315,9 +315,8 @@ TruthSample TruthTrajectory::at(double t_s) const {
   out.position = e.p;
   const double h = e.p.h_m;
   Matrix3d c_e_n;
-  c_e_n << -e.sin_lon, e.cos_lon, 0.0,
-           -e.sin_lat * e.cos_lon, -e.sin_lat * e.sin_lon, e.cos_lat,
-           e.cos_lat * e.cos_lon, e.cos_lat * e.sin_lon, e.sin_lat;
+  c_e_n << -e.sin_lon, e.cos_lon, 0.0, -e.sin_lat * e.cos_lon, -e.sin_lat * e.sin_lon, e.cos_lat, e.cos_lat * e.cos_lon,
+      e.cos_lat * e.sin_lon, e.sin_lat;
   const Matrix3d c_0_n = c_e_n * m.c_0_e;
   out.v_enu = c_0_n * r_dot;
   const Vector3d w_ie(0.0, earth::kOmegaIe * e.cos_lat, earth::kOmegaIe * e.sin_lat);

@@ -99,17 +99,15 @@ void UniformCubicBSpline::evaluate1(double x, int col, double& f, double& df, do
   d2f *= inv_h * inv_h;
 }
 
-UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::MatrixXd& y, double h,
-                                double lambda, const std::vector<double>& weights,
-                                const std::vector<double>& penalty_scale) {
+UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::MatrixXd& y, double h, double lambda,
+                                const std::vector<double>& weights, const std::vector<double>& penalty_scale) {
   if (x.empty() || static_cast<Eigen::Index>(x.size()) != y.rows()) {
     throw DataError("spline fit", "no points, or point count differs from values");
   }
   const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
   const double lo = *lo_it;
   const double hi = *hi_it;
-  const Eigen::Index intervals =
-      std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil((hi - lo) / h)));
+  const Eigen::Index intervals = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(std::ceil((hi - lo) / h)));
   const Eigen::Index m = intervals + 3;
   const UniformCubicBSpline layout(lo, h, Eigen::MatrixXd::Zero(m, 1));
   std::vector<Eigen::Triplet<double>> entries;
@@ -137,7 +135,8 @@ UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::Matri
   for (Eigen::Index j = 0; j + 2 < m; ++j) {
     const double d[3] = {1.0, -2.0, 1.0};
     const double lj =
-        lambda * (static_cast<std::size_t>(j) < penalty_scale.size() ? penalty_scale[static_cast<std::size_t>(j)] : 1.0);
+        lambda *
+        (static_cast<std::size_t>(j) < penalty_scale.size() ? penalty_scale[static_cast<std::size_t>(j)] : 1.0);
     for (int a = 0; a < 3; ++a) {
       for (int c = 0; c < 3; ++c) entries.emplace_back(j + a, j + c, lj * d[a] * d[c]);
     }
@@ -152,9 +151,7 @@ UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::Matri
   return {lo, h, std::move(coef)};
 }
 
-BSplineIntegral::BSplineIntegral(const UniformCubicBSpline& f, double x_start,
-                                 double value_at_start)
-    : f_(&f) {
+BSplineIntegral::BSplineIntegral(const UniformCubicBSpline& f, double x_start, double value_at_start) : f_(&f) {
   const Eigen::Index m = f.coefficients().rows();
   const Eigen::Index intervals = m - 3;
   at_knot_.assign(static_cast<std::size_t>(intervals + 1), 0.0);

@@ -45,9 +45,8 @@ class UniformCubicBSpline {
 /// lambda > 0 keeps the system regular where no point falls. `weights` (one per point, or
 /// empty for all 1) scale each point's squared residual; `penalty_scale` (one per second
 /// difference, i.e. coefficients - 2, or empty for all 1) scales lambda locally.
-UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::MatrixXd& y, double h,
-                                double lambda, const std::vector<double>& weights = {},
-                                const std::vector<double>& penalty_scale = {});
+UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::MatrixXd& y, double h, double lambda,
+                                const std::vector<double>& weights = {}, const std::vector<double>& penalty_scale = {});
 
 /// The running integral F(x) = F(x_start) + int_{x_start}^{x} f of a one-component spline,
 /// exact (piecewise quartic), with F(x_start) = value_at_start.

@@ -54,7 +54,7 @@ class SkyRecorder {
 }  // namespace
 
 std::vector<sensors::Outage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
-                                       const PipelineConfig& config, const std::string& vehicle) {
+                                             const PipelineConfig& config, const std::string& vehicle) {
   std::vector<sensors::Outage> out;
   std::vector<std::pair<double, double>> taken;
   for (const sensors::Outage& o : config.explicit_outages) {
@@ -71,12 +71,14 @@ std::vector<sensors::Outage> vehicle_outages(const std::vector<DriveProfileSampl
     }
     for (const AutoOutages& spec : config.auto_outages) {
       for (const PlacedOutage& p : place_outages(profile, nav_start_s, spec, taken, vehicle)) {
-        out.push_back({p.start_s, p.duration_s, spec.visible, spec.selection, sensors::OutageActs::navigation, p.placed_by});
+        out.push_back(
+            {p.start_s, p.duration_s, spec.visible, spec.selection, sensors::OutageActs::navigation, p.placed_by});
         taken.emplace_back(p.start_s, p.start_s + p.duration_s);
       }
     }
   }
-  std::sort(out.begin(), out.end(), [](const sensors::Outage& a, const sensors::Outage& b) { return a.start_s < b.start_s; });
+  std::sort(out.begin(), out.end(),
+            [](const sensors::Outage& a, const sensors::Outage& b) { return a.start_s < b.start_s; });
   return out;
 }
 
@@ -114,7 +116,8 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   v.fixes = session.fixes();
   v.gnss_epochs_in_imu_gaps = session.epochs_skipped_in_imu_gaps();
   if (!session.started()) {
-    v.skipped_reason = "vehicle '" + track.vehicle_id + "': no valid fix with the vehicle moving (>= " + format_number(nav.start_speed_mps) +
+    v.skipped_reason = "vehicle '" + track.vehicle_id +
+                       "': no valid fix with the vehicle moving (>= " + format_number(nav.start_speed_mps) +
                        " m/s) outside the outages: the filters never started";
     return run;
   }

@@ -13,16 +13,19 @@ namespace sumonav::sim {
 void synthesize_sensors(const TruthTrajectory& truth, const VehicleTrack& track, const SensorSuite& suite,
                         const SensorSinks& sinks) {
   sensors::ImuModel imu(suite.imu, seeds::imu(suite.seed, suite.run, track.vehicle_id));
-  sensors::OdometerModel odo(suite.odometer, suite.imu.rate_hz, seeds::odometer(suite.seed, suite.run, track.vehicle_id));
+  sensors::OdometerModel odo(suite.odometer, suite.imu.rate_hz,
+                             seeds::odometer(suite.seed, suite.run, track.vehicle_id));
   std::optional<sensors::GnssReceiver> gnss;
   std::size_t epoch = 0;
   std::size_t last_epoch = 0;
   bool has_epochs = false;
   if (suite.sky != nullptr) {
-    gnss.emplace(suite.gnss, *suite.sky, suite.canyon, suite.outages, seeds::gnss_receiver(suite.seed, suite.run, track.vehicle_id));
+    gnss.emplace(suite.gnss, *suite.sky, suite.canyon, suite.outages,
+                 seeds::gnss_receiver(suite.seed, suite.run, track.vehicle_id));
     const double rate = suite.sky->rate_hz();
     const double first = std::ceil(truth.start_s() * rate - 1e-9);
-    const double last = std::min(std::floor(truth.end_s() * rate + 1e-9), static_cast<double>(suite.sky->epochs()) - 1.0);
+    const double last =
+        std::min(std::floor(truth.end_s() * rate + 1e-9), static_cast<double>(suite.sky->epochs()) - 1.0);
     if (first >= 0.0 && last >= first) {
       epoch = static_cast<std::size_t>(first);
       last_epoch = static_cast<std::size_t>(last);

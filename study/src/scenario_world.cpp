@@ -42,11 +42,13 @@ ScenarioWorld::ScenarioWorld(const scenarios::Scenario& s, std::vector<sensors::
     if (!r.missing_height.empty()) {
       building_summary_ += ", " + std::to_string(r.missing_height.size()) + " without a height (default used)";
     }
-    if (!r.zero_area.empty()) building_summary_ += ", " + std::to_string(r.zero_area.size()) + " zero-area footprints dropped";
+    if (!r.zero_area.empty())
+      building_summary_ += ", " + std::to_string(r.zero_area.size()) + " zero-area footprints dropped";
     if (!r.unusable_height.empty()) {
       building_summary_ += ", " + std::to_string(r.unusable_height.size()) + " unusable height values (next rule used)";
     }
-    if (!r.holes_ignored.empty()) building_summary_ += ", " + std::to_string(r.holes_ignored.size()) + " with courtyards ignored";
+    if (!r.holes_ignored.empty())
+      building_summary_ += ", " + std::to_string(r.holes_ignored.size()) + " with courtyards ignored";
     if (!r.self_intersecting.empty()) {
       building_summary_ += ", " + std::to_string(r.self_intersecting.size()) + " self-intersecting kept";
     }
@@ -55,8 +57,7 @@ ScenarioWorld::ScenarioWorld(const scenarios::Scenario& s, std::vector<sensors::
   canyon_ = std::make_unique<sensors::CanyonVisibility>(projection_, buildings_.get());
   outages_ = std::make_unique<sensors::OutageSchedule>(std::move(windows), s.outage_zones, s.seed, s.source);
   sky_ = std::make_unique<sensors::SatelliteSky>(s.gnss.constellation, s.gnss.receiver, s.start_gps, s.duration_s,
-                                                 region_centre(net_file_, projection_),
-                                                 seeds::gnss_space(s.seed));
+                                                 region_centre(net_file_, projection_), seeds::gnss_space(s.seed));
 }
 
 sim::SensorSuite ScenarioWorld::suite(const scenarios::Scenario& s) const {

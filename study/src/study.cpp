@@ -56,9 +56,10 @@ std::string join(const std::vector<std::string>& items) {
 // The study's arguments that change its results: they make its fingerprint.
 std::string study_identity_text(const scenarios::Scenario& s, const StudyOptions& o, const std::string& scenario_text) {
   return std::string(kProgramVersion) + "\n" + scenario_text + "\nseed=" + std::to_string(s.seed) +
-         "\nruns=" + std::to_string(s.monte_carlo.runs) + "\ntraffic_seeds=" +
-         std::to_string(s.monte_carlo.traffic_seeds) + "\nvehicles=" + join(o.vehicles) + "\nreplay=" +
-         o.source.replay + "\ntraci=" + std::to_string(o.source.traci_port) + "\nlaunch=" + o.source.launch;
+         "\nruns=" + std::to_string(s.monte_carlo.runs) +
+         "\ntraffic_seeds=" + std::to_string(s.monte_carlo.traffic_seeds) + "\nvehicles=" + join(o.vehicles) +
+         "\nreplay=" + o.source.replay + "\ntraci=" + std::to_string(o.source.traci_port) +
+         "\nlaunch=" + o.source.launch;
 }
 
 void check_study_options(const scenarios::Scenario& s, const StudyOptions& o) {
@@ -323,7 +324,8 @@ class StudyRun {
           [&](sim::VehicleTrack&& track) {
             if (stop_.load() || failed_.load()) throw Interrupted{};
             if (position >= kMaxPosition) {
-              throw DataError(recording, "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
+              throw DataError(recording,
+                              "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
             }
             std::vector<UnitKey> mine = planner.units_of(track.vehicle_id, position, group_runs, traffic_seed, done_);
             for (std::size_t k = 0; k < mine.size(); ++k) {

@@ -36,8 +36,8 @@ void check_identity(const std::string& partial, const std::string& path, const S
   try {
     j = nlohmann::json::parse(read_file(path));
   } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(path, std::string("damaged study record (") + e.what() + "); remove " + partial +
-                                " to start afresh");
+    throw ConfigError(path,
+                      std::string("damaged study record (") + e.what() + "); remove " + partial + " to start afresh");
   }
   if (j.value("fingerprint", "") == me.fingerprint && j.value("shard_index", -1) == me.shard_index &&
       j.value("shard_count", -1) == me.shard_count) {

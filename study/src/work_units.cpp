@@ -16,7 +16,8 @@ std::vector<UnitKey> UnitPlanner::units_of(const std::string& vehicle, std::int6
   std::vector<UnitKey> mine;
   for (const int r : group_runs) {
     std::string stem;
-    if (nav_files_) stem = (runs_ > 1 ? "r" + std::to_string(r) + "_" : "") + unique_file_name(used_stems_[r], "", vehicle, "");
+    if (nav_files_)
+      stem = (runs_ > 1 ? "r" + std::to_string(r) + "_" : "") + unique_file_name(used_stems_[r], "", vehicle, "");
     const std::int64_t number = position * runs_ + r;
     if (number % shard_.count != shard_.index) continue;
     if (done.count({r, vehicle})) continue;

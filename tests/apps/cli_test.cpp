@@ -83,7 +83,8 @@ TEST_F(Cli, HelpAndUsage) {
 TEST_F(Cli, FitThenPredictRoundTrip) {
   const std::string data = record("rec.csv", 3000);
   const std::string model = path("m.json");
-  CommandResult r = run("pci fit --data " + data + " --input x --output y --memory 4 --degree 2 --refit joint --model " + model);
+  CommandResult r =
+      run("pci fit --data " + data + " --input x --output y --memory 4 --degree 2 --refit joint --model " + model);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("cascades accepted"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(model));
@@ -107,8 +108,8 @@ TEST_F(Cli, FitThenPredictRoundTrip) {
 
 TEST_F(Cli, FitJsonReportListsCandidates) {
   const std::string data = record("rec.csv", 1000);
-  const CommandResult r = run("pci fit --data " + data + " --input x --output y --memory 3 --model " +
-                    path("m.json") + " --json");
+  const CommandResult r =
+      run("pci fit --data " + data + " --input x --output y --memory 3 --model " + path("m.json") + " --json");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"candidates\""), std::string::npos);
   EXPECT_NE(r.output.find("\"vaf_pct\""), std::string::npos);
@@ -154,7 +155,8 @@ TEST_F(Cli, BadInputExitsTwoWithPreciseMessageAndWritesNothing) {
 TEST_F(Cli, PredictRejectsBadModelAndShortRange) {
   const std::string data = record("rec.csv", 300);
   const std::string out = path("p.csv");
-  CommandResult r = run("pci predict --model " + write("bad.json", "{\"format\": 3}") + " --data " + data + " --out " + out);
+  CommandResult r =
+      run("pci predict --model " + write("bad.json", "{\"format\": 3}") + " --data " + data + " --out " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("'format'"), std::string::npos) << r.output;
   const std::string model = path("m.json");
@@ -170,8 +172,8 @@ TEST_F(Cli, DemoWritesCompleteFolder) {
   const CommandResult r = run("demo --samples 3000 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("validation NMSE"), std::string::npos);
-  for (const char* f : {"train.csv", "validation.csv", "model_paper.json", "model_joint.json",
-                        "report_paper.json", "report_joint.json", "validation_predictions.csv"}) {
+  for (const char* f : {"train.csv", "validation.csv", "model_paper.json", "model_joint.json", "report_paper.json",
+                        "report_joint.json", "validation_predictions.csv"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   }
   // An existing non-empty folder is refused, and left as it was.

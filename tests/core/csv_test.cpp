@@ -16,9 +16,8 @@ namespace {
 class CsvTest : public ::testing::Test {
  protected:
   std::string write(const std::string& name, const std::string& content) {
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              ("sumonav_csv_" + std::to_string(::getpid()) + "_" + name))
-                                 .string();
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("sumonav_csv_" + std::to_string(::getpid()) + "_" + name)).string();
     std::ofstream(path) << content;
     paths_.push_back(path);
     return path;

@@ -34,8 +34,7 @@ TEST(PortableLog, WithinTwoUlpOfLibm) {
     const double x = std::exp(rng.uniform(-700.0, 700.0));
     const double ref = std::log(x);
     const double got = portable_log(x);
-    const double ulp = std::nextafter(std::abs(ref), std::numeric_limits<double>::infinity()) -
-                       std::abs(ref);
+    const double ulp = std::nextafter(std::abs(ref), std::numeric_limits<double>::infinity()) - std::abs(ref);
     ASSERT_LE(std::abs(got - ref), 2.0 * ulp + 1e-300) << "x = " << x;
   }
   EXPECT_EQ(portable_log(1.0), 0.0);
@@ -113,9 +112,8 @@ TEST(RngStream, SameKeySameStreamDistinctKeysDiffer) {
   RngStream a = RngStream::derive(42, 1, 3, "imu");
   RngStream b = RngStream::derive(42, 1, 3, "imu");
   for (int i = 0; i < 100; ++i) ASSERT_EQ(a.next_u64(), b.next_u64());
-  const std::vector<RngStream> others = {
-      RngStream::derive(43, 1, 3, "imu"), RngStream::derive(42, 2, 3, "imu"),
-      RngStream::derive(42, 1, 4, "imu"), RngStream::derive(42, 1, 3, "odometer")};
+  const std::vector<RngStream> others = {RngStream::derive(43, 1, 3, "imu"), RngStream::derive(42, 2, 3, "imu"),
+                                         RngStream::derive(42, 1, 4, "imu"), RngStream::derive(42, 1, 3, "odometer")};
   const std::uint64_t first = RngStream::derive(42, 1, 3, "imu").next_u64();
   for (RngStream o : others) EXPECT_NE(o.next_u64(), first);
 }

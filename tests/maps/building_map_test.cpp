@@ -540,7 +540,7 @@ TEST(BuildingPolygons, SmallFileRulesAndReport) {
   EXPECT_EQ(height("by-levels"), 4 * 3.0);
   EXPECT_EQ(height("by-osm-levels"), 2 * 3.0);  // building:levels wins over levels
   EXPECT_EQ(height("no-height"), 9.0);
-  EXPECT_EQ(height("tank"), 7.25);  // kept for its height although not typed a building
+  EXPECT_EQ(height("tank"), 7.25);                      // kept for its height although not typed a building
   EXPECT_EQ(f.buildings[0].footprint_xy_m.size(), 4u);  // closing vertex dropped
   EXPECT_EQ(f.buildings[1].footprint_xy_m.size(), 4u);  // open ring as given
   EXPECT_EQ(f.buildings.back().footprint_xy_m[1], Eigen::Vector2d(10.0, 80.0));  // z ignored
@@ -569,12 +569,14 @@ TEST(BuildingPolygons, ErrorsNameTheLine) {
   w = where_of(head + "    shape=\"0,0 1,0 1,1 nan,2\"/>\n</additional>\n");
   EXPECT_EQ(w.substr(0, w.find(" | ")), "t.xml:3") << w;
   // Unusable heights are reported (building_sources_test.cpp); strict, they are errors.
-  const std::string tall = head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"tall\"/>\n  </poly>\n</additional>\n";
+  const std::string tall =
+      head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"tall\"/>\n  </poly>\n</additional>\n";
   EXPECT_EQ(where_of(tall), "no error");
   w = where_of(tall, true);
   EXPECT_EQ(w.substr(0, w.find(" | ")), "t.xml:4") << w;
   EXPECT_NE(w.find("tall"), std::string::npos) << w;
-  w = where_of(head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"-3\"/>\n  </poly>\n</additional>\n", true);
+  w = where_of(
+      head + "    shape=\"0,0 1,0 1,1\">\n    <param key=\"height\" value=\"-3\"/>\n  </poly>\n</additional>\n", true);
   EXPECT_EQ(w.substr(0, w.find(" | ")), "t.xml:4") << w;
   // Malformed XML.
   w = where_of(head + "    shape=\"0,0 1,0 1,1\">\n</additional>\n");  // </poly> missing

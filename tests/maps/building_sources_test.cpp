@@ -57,8 +57,8 @@ TEST(BuildingHeights, LengthsWithUnitsAndUnparsableValues) {
   EXPECT_DOUBLE_EQ(*parse_height_m("40 ft"), 40 * 0.3048);
   EXPECT_DOUBLE_EQ(*parse_height_m("33'"), 33 * 0.3048);
   EXPECT_DOUBLE_EQ(*parse_height_m("12'6\""), 12 * 0.3048 + 6 * 0.0254);
-  for (const char* bad : {"", " ", "tall", "12,5", "3;4", "12 km", "0", "-3", "0 m", "nan", "inf", "12 m m",
-                          "m", "1e999", "12'x\""}) {
+  for (const char* bad :
+       {"", " ", "tall", "12,5", "3;4", "12 km", "0", "-3", "0 m", "nan", "inf", "12 m m", "m", "1e999", "12'x\""}) {
     EXPECT_FALSE(parse_height_m(bad).has_value()) << bad;
   }
   EXPECT_EQ(parse_levels("4"), 4.0);
@@ -146,9 +146,10 @@ TEST(NeteditPolygons, GeoShapeOutsideTheNetsZoneIsADataErrorAtItsLine) {
   BuildingReadOptions o;
   o.projection = &proj;
   try {
-    parse_building_polygons("<additional>\n  <poly id=\"far\" type=\"building\" geo=\"1\"\n"
-                            "     shape=\"10,50 10.001,50 10.001,50.001\"/>\n</additional>\n",
-                            "far.xml", o);
+    parse_building_polygons(
+        "<additional>\n  <poly id=\"far\" type=\"building\" geo=\"1\"\n"
+        "     shape=\"10,50 10.001,50 10.001,50.001\"/>\n</additional>\n",
+        "far.xml", o);
     ADD_FAILURE() << "no error";
   } catch (const DataError& e) {
     EXPECT_EQ(e.where(), "far.xml:3");
@@ -183,7 +184,7 @@ TEST(GeoJsonBuildings, SampleFileRulesAndReport) {
   std::vector<std::string> ids;
   for (const ExtrudedBuilding& b : f.buildings) ids.push_back(b.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"b-height", "way/202", "b-metres", "feature-3", "b-multi#0", "b-multi#1",
-                                          "b-courtyard", "b-bowtie", "b-tall", "7"}));
+                                           "b-courtyard", "b-bowtie", "b-tall", "7"}));
   EXPECT_EQ(height_of(f, "b-height"), 12.5);
   EXPECT_EQ(height_of(f, "way/202"), 12.0);   // building:levels 4 x 3 m; the feature's own id
   EXPECT_EQ(height_of(f, "b-metres"), 20.0);  // "20 m" wins over 6 levels
@@ -191,8 +192,8 @@ TEST(GeoJsonBuildings, SampleFileRulesAndReport) {
   EXPECT_EQ(height_of(f, "b-multi#0"), 9.0);
   EXPECT_EQ(height_of(f, "b-multi#1"), 9.0);
   EXPECT_DOUBLE_EQ(height_of(f, "b-courtyard"), 40 * 0.3048);
-  EXPECT_EQ(height_of(f, "b-tall"), 6.0);     // "tall" unusable: 2 levels
-  EXPECT_EQ(height_of(f, "7"), 15.0);         // numeric id; null height; "levels": "5"
+  EXPECT_EQ(height_of(f, "b-tall"), 6.0);  // "tall" unusable: 2 levels
+  EXPECT_EQ(height_of(f, "7"), 15.0);      // numeric id; null height; "levels": "5"
   EXPECT_EQ(r.missing_height, std::vector<std::string>{"feature-3"});
   EXPECT_EQ(r.height_from_levels, (std::vector<std::string>{"way/202", "b-tall", "7"}));
   EXPECT_EQ(r.zero_area, std::vector<std::string>{"b-flat"});
@@ -231,7 +232,9 @@ std::string collection(const std::string& features) {
 }
 
 const std::string kSquare = R"([[[-76.4875, 44.2305], [-76.487, 44.2305], [-76.487, 44.2309], [-76.4875, 44.2309]]])";
-const std::string kGood = R"({"type": "Feature", "properties": {"id": "ok", "height": 5}, "geometry": {"type": "Polygon", "coordinates": )" + kSquare + "}}";
+const std::string kGood =
+    R"({"type": "Feature", "properties": {"id": "ok", "height": 5}, "geometry": {"type": "Polygon", "coordinates": )" +
+    kSquare + "}}";
 
 TEST(GeoJsonBuildings, MalformedInputIsADataErrorNamingFileAndFeature) {
   const NetProjection proj = tiny_net_projection();
@@ -242,7 +245,8 @@ TEST(GeoJsonBuildings, MalformedInputIsADataErrorNamingFileAndFeature) {
   const std::string feature_head = R"({"type": "Feature", "properties": {"id": "x"}, "geometry": )";
   const std::vector<Case> cases = {
       {"{\"type\": \"FeatureCollection\",\n \"features\": [\n  {\"type\": \"Feature\",,}]}", "b.geojson:3:"},
-      {"", "b.geojson:1:"}, {"{\"type\": ", "not valid JSON"},
+      {"", "b.geojson:1:"},
+      {"{\"type\": ", "not valid JSON"},
       {R"({"type": "Feature"})", "b.geojson: expected a GeoJSON FeatureCollection"},
       {R"([1, 2])", "expected a GeoJSON FeatureCollection"},
       {R"({"type": "FeatureCollection"})", "needs a \"features\" array"},
@@ -260,10 +264,13 @@ TEST(GeoJsonBuildings, MalformedInputIsADataErrorNamingFileAndFeature) {
       {collection(feature_head + R"({"type": "Polygon", "coordinates": [[-76.48, 44.23]]}})"), "position -76.48"},
       {collection(feature_head + R"({"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1, 1]]]}})"),
        "features[0]: building 'x' position [0,0] cannot be projected into the net: "},
-      {collection(feature_head + R"({"type": "MultiPolygon", "coordinates": [[[[-76.48, 44.23], [-76.47, 44.23], [-76.47, 44.24]]], 5]}})"),
+      {collection(
+           feature_head +
+           R"({"type": "MultiPolygon", "coordinates": [[[[-76.48, 44.23], [-76.47, 44.23], [-76.47, 44.24]]], 5]}})"),
        "polygon must be a non-empty array of rings"},
-      {collection(R"({"type": "Feature", "properties": {"id": "x", "height": true}, "geometry": {"type": "Polygon", "coordinates": )" +
-                  kSquare + "}}"),
+      {collection(
+           R"({"type": "Feature", "properties": {"id": "x", "height": true}, "geometry": {"type": "Polygon", "coordinates": )" +
+           kSquare + "}}"),
        "features[0]: building 'x' \"height\" must be a number or a string, got boolean true"},
       {collection(R"({"type": "Feature", "properties": {"id": ["x"]}, "geometry": null})"),
        "\"id\" must be a string or a number, got array"},

@@ -217,10 +217,8 @@ TEST(CanyonBuildings, FootprintsArePositiveSimpleDisjointLots) {
   const double lot = (80.0 - 2.0 * 2.0) / 3.0;
   for (const Building& b : g.buildings) {
     EXPECT_NEAR(area_m2(b.footprint), lot * lot, 1e-9) << b.id;  // > 0: counter-clockwise
-    EXPECT_FALSE(segments_intersect(b.footprint[0], b.footprint[1], b.footprint[2], b.footprint[3]))
-        << b.id;
-    EXPECT_FALSE(segments_intersect(b.footprint[1], b.footprint[2], b.footprint[3], b.footprint[0]))
-        << b.id;
+    EXPECT_FALSE(segments_intersect(b.footprint[0], b.footprint[1], b.footprint[2], b.footprint[3])) << b.id;
+    EXPECT_FALSE(segments_intersect(b.footprint[1], b.footprint[2], b.footprint[3], b.footprint[0])) << b.id;
     for (std::size_t k = 0; k < 4; ++k) {
       EXPECT_GT(cross(b.footprint[k], b.footprint[(k + 1) % 4], b.footprint[(k + 2) % 4]), 0.0)
           << b.id << " is not convex at vertex " << k + 1;
@@ -287,7 +285,7 @@ TEST(CanyonBuildings, TruncatedHeightsFollowTheTruncatedNormal) {
   const double phi = std::exp(-0.5 * alpha * alpha) / std::sqrt(2.0 * units::kPi);
   const double tail = 0.5 * std::erfc(alpha / std::sqrt(2.0));
   const double lambda = phi / tail;
-  const double mean_t = 5.0 + 5.0 * lambda;                                    // 7.81 m
+  const double mean_t = 5.0 + 5.0 * lambda;                                     // 7.81 m
   const double sd_t = 5.0 * std::sqrt(1.0 + alpha * lambda - lambda * lambda);  // 3.39 m
   EXPECT_NEAR(mean, mean_t, 5.0 * sd_t / std::sqrt(n));
   EXPECT_NEAR(sd, sd_t, 5.0 * 1.2 * sd_t / std::sqrt(2.0 * n));  // skewed: allow 20 % more
@@ -338,12 +336,14 @@ TEST(CanyonAspectRatio, SetsMeanFromStreetWidthAndDefaultSd) {
     return std::string("no error");
   };
   EXPECT_NE(message(0.0, 20.0).find("--aspect-ratio: building height over street width must be in (0, 20], got 0"),
-            std::string::npos) << message(0.0, 20.0);
+            std::string::npos)
+      << message(0.0, 20.0);
   EXPECT_NE(message(-1.0, 20.0).find("--aspect-ratio"), std::string::npos);
   EXPECT_NE(message(21.0, 20.0).find("got 21"), std::string::npos);
   EXPECT_NE(message(std::nan(""), 20.0).find("--aspect-ratio"), std::string::npos);
   EXPECT_NE(message(0.1, 20.0).find("--aspect-ratio: 0.1 x street width 20 m gives a mean height of 2 m"),
-            std::string::npos) << message(0.1, 20.0);
+            std::string::npos)
+      << message(0.1, 20.0);
   EXPECT_NE(message(20.0, 60.0).find("1200 m"), std::string::npos);
   EXPECT_NE(message(1.0, -3.0).find("--street-width"), std::string::npos);
   EXPECT_EQ(message(0.15, 20.0), "no error");  // 3 m: the least mean
@@ -392,7 +392,7 @@ double open_sky_fraction(const CanyonLayout& g) {
   const BuildingMap map(std::move(buildings));
   const double p = g.street_pitch_m;  // 3 x 3 blocks: interior streets at +-p/2, blocks mid at 0, +-p
   const std::vector<Eigen::Vector3d> antennas = {{-0.5 * p, 0.0, 1.5}, {0.5 * p, 0.0, 1.5}, {0.0, -0.5 * p, 1.5},
-                                                 {0.0, 0.5 * p, 1.5},  {-0.5 * p, p, 1.5}, {p, 0.5 * p, 1.5}};
+                                                 {0.0, 0.5 * p, 1.5},  {-0.5 * p, p, 1.5},  {p, 0.5 * p, 1.5}};
   const double u0 = std::sin(units::deg_to_rad(15.0));
   int visible = 0;
   int total = 0;
@@ -492,8 +492,8 @@ TEST(CanyonFilesTest, BuildingsFileHoldsFootprintsInLonLatAndHeights) {
     for (std::size_t v = 0; v < 4; ++v) {
       const std::vector<std::string> ll = split(pts[v], ',');
       ASSERT_EQ(ll.size(), 2u);
-      const Eigen::Vector3d r = frame.to_enu(
-          Geodetic{units::deg_to_rad(std::stod(ll[1])), units::deg_to_rad(std::stod(ll[0])), 0.0});
+      const Eigen::Vector3d r =
+          frame.to_enu(Geodetic{units::deg_to_rad(std::stod(ll[1])), units::deg_to_rad(std::stod(ll[0])), 0.0});
       EXPECT_NEAR(r.x(), g.buildings[k].footprint[v].east_m, 1e-6);
       EXPECT_NEAR(r.y(), g.buildings[k].footprint[v].north_m, 1e-6);
     }

@@ -33,8 +33,8 @@ constexpr const char* kCanyonArgs =
     "--blocks 3x4 --block-size 80 --street-width 20 --height-mean 20 --height-sd 5 --seed 7 "
     "--lanes 2 --vehicles 3 --background 40 --duration 300";
 
-const std::vector<std::string> kOwnFiles = {"canyon.nod.xml", "canyon.edg.xml", "buildings.poly.xml",
-                                            "routes.rou.xml", "canyon.sumocfg"};
+const std::vector<std::string> kOwnFiles = {"canyon.nod.xml", "canyon.edg.xml", "buildings.poly.xml", "routes.rou.xml",
+                                            "canyon.sumocfg"};
 
 class MapGenerate : public ::testing::Test {
  protected:
@@ -103,12 +103,15 @@ TEST_F(MapGenerate, WritesGeoReferencedNetThatSumoRuns) {
 
   // With SUMO's schemas at hand, every file sumonav wrote must validate against them.
   if (fs::exists("/usr/share/sumo/data/xsd/additional_file.xsd")) {
-    const CommandResult v = shell("cd " + out + " && SUMO_HOME=/usr/share/sumo sumo -c canyon.sumocfg "
+    const CommandResult v = shell("cd " + out +
+                                  " && SUMO_HOME=/usr/share/sumo sumo -c canyon.sumocfg "
                                   "--no-step-log --end 10 -X local --xml-validation.routes local");
     EXPECT_EQ(v.code, 0) << v.output;
-    const CommandResult nc = shell("cd " + out + " && SUMO_HOME=/usr/share/sumo netconvert -X local "
+    const CommandResult nc = shell("cd " + out +
+                                   " && SUMO_HOME=/usr/share/sumo netconvert -X local "
                                    "--node-files canyon.nod.xml --edge-files canyon.edg.xml "
-                                   "--proj.utm --output-file " + path("check.net.xml"));
+                                   "--proj.utm --output-file " +
+                                   path("check.net.xml"));
     EXPECT_EQ(nc.code, 0) << nc.output;
   }
 }
@@ -168,7 +171,8 @@ TEST_F(MapGenerate, BadArgumentsExitTwoWithPreciseMessageAndWriteNothing) {
       {"--blocks 3by4 --block-size 80 --street-width 20 " + base, "--blocks: expected NxM"},
       {"--blocks 3x --block-size 80 --street-width 20 " + base, "got '3x'"},
       {"--blocks 0x4 --block-size 80 --street-width 20 " + base, "positive integers"},
-      {"--blocks 3x4 --block-size -5 --street-width 20 " + base, "--block-size: must be a positive length in metres, got -5"},
+      {"--blocks 3x4 --block-size -5 --street-width 20 " + base,
+       "--block-size: must be a positive length in metres, got -5"},
       {"--blocks 3x4 --block-size abc --street-width 20 " + base, "--block-size: expected a number, got 'abc'"},
       {"--blocks 3x4 --block-size 80 --street-width 0 " + base, "--street-width: must be a positive length"},
       {"--blocks 3x4 --block-size 80 --street-width 15 --lanes 2 " + base,
@@ -214,18 +218,16 @@ TEST_F(MapGenerate, FailingNetconvertIsExitOneWithItsMessageAndNoOutput) {
     script << "#!/bin/sh\necho 'Error: projection failed for test' >&2\necho 'Quitting (on error).' >&2\nexit 1\n";
   }
   fs::permissions(path("bin/netconvert"), fs::perms::owner_all);
-  CommandResult r = sumonav("map generate --out " + path("out") + " " + kCanyonArgs,
-                            "PATH=" + path("bin") + ":/usr/bin:/bin");
+  CommandResult r =
+      sumonav("map generate --out " + path("out") + " " + kCanyonArgs, "PATH=" + path("bin") + ":/usr/bin:/bin");
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("netconvert failed (exit code 1): Error: projection failed for test"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("netconvert failed (exit code 1): Error: projection failed for test"), std::string::npos)
       << r.output;
   expect_only({"bin"});
   // No netconvert at all.
   r = sumonav("map generate --out " + path("out") + " " + kCanyonArgs, "PATH=" + path("nowhere"));
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("cannot run 'netconvert': No such file or directory"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("cannot run 'netconvert': No such file or directory"), std::string::npos) << r.output;
   expect_only({"bin"});
 }
 

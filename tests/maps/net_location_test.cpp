@@ -28,8 +28,7 @@ TEST(NetLocation, ParsesEveryAttribute) {
   EXPECT_EQ(loc.orig_boundary_deg[0], -76.487878);
   EXPECT_EQ(loc.orig_boundary_deg[3], 44.233);
   EXPECT_EQ(loc.utm_zone, 18);
-  EXPECT_NO_THROW(check_utm_location(loc, -76.4878774, 44.2294001, -76.4841226, 44.2329999, 1e-6,
-                                     "canyon.net.xml"));
+  EXPECT_NO_THROW(check_utm_location(loc, -76.4878774, 44.2294001, -76.4841226, 44.2329999, 1e-6, "canyon.net.xml"));
 }
 
 TEST(NetLocation, RejectsMissingOrForeignGeoReference) {
@@ -41,24 +40,25 @@ TEST(NetLocation, RejectsMissingOrForeignGeoReference) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([] { parse_net_location("<net>\n</net>\n", "a.net.xml"); })
-                .find("a.net.xml: no <location> element"),
-            std::string::npos);
+  EXPECT_NE(
+      message([] { parse_net_location("<net>\n</net>\n", "a.net.xml"); }).find("a.net.xml: no <location> element"),
+      std::string::npos);
   std::string bad = kNet;
   bad.replace(bad.find("307.12"), 6, "3o7.12");
-  EXPECT_NE(message([&] { parse_net_location(bad, "a.net.xml"); }).find("convBoundary"),
-            std::string::npos);
+  EXPECT_NE(message([&] { parse_net_location(bad, "a.net.xml"); }).find("convBoundary"), std::string::npos);
   std::string plain = kNet;
   plain.replace(plain.find("+proj=utm"), 9, "!");
   const NetLocation none = parse_net_location(plain, "a.net.xml");
   EXPECT_EQ(none.utm_zone, 0);
-  EXPECT_NE(message([&] { check_utm_location(none, -76.487878, 44.2294, -76.484122, 44.233, 1e-6, "a.net.xml"); })
-                .find("is not UTM"),
+  EXPECT_NE(message([&] {
+              check_utm_location(none, -76.487878, 44.2294, -76.484122, 44.233, 1e-6, "a.net.xml");
+            }).find("is not UTM"),
             std::string::npos);
   // Nodes read as metres instead of lon/lat would leave a different origBoundary.
   const NetLocation loc = parse_net_location(kNet, "a.net.xml");
-  EXPECT_NE(message([&] { check_utm_location(loc, -76.49, 44.2294, -76.484122, 44.233, 1e-6, "a.net.xml"); })
-                .find("does not match"),
+  EXPECT_NE(message([&] {
+              check_utm_location(loc, -76.49, 44.2294, -76.484122, 44.233, 1e-6, "a.net.xml");
+            }).find("does not match"),
             std::string::npos);
 }
 

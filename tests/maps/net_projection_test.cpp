@@ -50,15 +50,14 @@ TEST(NetProjection, RejectsUnsupportedAndMissingLocation) {
 
 // Kingston's net: UTM 18N (central meridian 75 W) shifted by netOffset.
 NetProjection kingston() {
-  return NetProjection::from_location("-372597.45,-4897850.27", "+proj=utm +zone=18 +ellps=WGS84",
-                                      "kingston");
+  return NetProjection::from_location("-372597.45,-4897850.27", "+proj=utm +zone=18 +ellps=WGS84", "kingston");
 }
 
 TEST(NetProjection, GridConvergenceAndScaleMatchTransverseMercator) {
   const NetProjection p = kingston();
   const GeographicLib::TransverseMercator& tm = GeographicLib::TransverseMercator::UTM();
-  for (const auto& [x, y] : {std::pair{0.0, 0.0}, std::pair{6400.0, 3100.0},
-                             std::pair{12885.6, 6247.2}, std::pair{-150000.0, 20000.0}}) {
+  for (const auto& [x, y] :
+       {std::pair{0.0, 0.0}, std::pair{6400.0, 3100.0}, std::pair{12885.6, 6247.2}, std::pair{-150000.0, 20000.0}}) {
     double lat = 0.0;
     double lon = 0.0;
     double gamma_deg = 0.0;
@@ -83,8 +82,8 @@ TEST(NetProjection, GridConvergenceIsTheGridBearingOfTrueNorth) {
   const Geodetic g = p.to_geodetic(x, y, 0.0);
   double lat2 = 0.0;
   double lon2 = 0.0;
-  GeographicLib::Geodesic::WGS84().Direct(units::rad_to_deg(g.lat_rad), units::rad_to_deg(g.lon_rad),
-                                          0.0, 1.0, lat2, lon2);
+  GeographicLib::Geodesic::WGS84().Direct(units::rad_to_deg(g.lat_rad), units::rad_to_deg(g.lon_rad), 0.0, 1.0, lat2,
+                                          lon2);
   const Eigen::Vector2d step =
       p.to_net(Geodetic{units::deg_to_rad(lat2), units::deg_to_rad(lon2), 0.0}) - Eigen::Vector2d(x, y);
   const double gamma = p.grid_convergence_rad(x, y);

@@ -59,8 +59,8 @@ class OsmBuildings : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string typemap = sumo_home() + "/data/typemap/osmPolyconvert.typ.xml";
-    const bool have = shell("command -v polyconvert").code == 0 && shell("command -v netconvert").code == 0 &&
-                      fs::exists(typemap);
+    const bool have =
+        shell("command -v polyconvert").code == 0 && shell("command -v netconvert").code == 0 && fs::exists(typemap);
     if (!have) {
       if (tools_required()) {
         FAIL() << "polyconvert/netconvert or " << typemap << " missing and SUMONAV_REQUIRE_SUMO_TOOLS=1";
@@ -85,8 +85,8 @@ class OsmBuildings : public ::testing::Test {
   }
   // polyconvert on tiny.osm with the OSM typemap and `extra` options; returns the file name.
   std::string polyconvert(const std::string& out, const std::string& extra) const {
-    const CommandResult r = run("polyconvert --osm-files tiny.osm --net-file tiny.net.xml --type-file '" +
-                                typemap_ + "' " + extra + " -o " + out);
+    const CommandResult r = run("polyconvert --osm-files tiny.osm --net-file tiny.net.xml --type-file '" + typemap_ +
+                                "' " + extra + " -o " + out);
     EXPECT_EQ(r.code, 0) << r.output;
     return (dir_ / out).string();
   }
@@ -130,11 +130,11 @@ TEST_F(OsmBuildings, AllAttributesKeepsHeightAndLevelsTags) {
   EXPECT_EQ(r.buildings_kept, 5u);
   const auto m = by_id(f);
   ASSERT_EQ(m.size(), 5u);
-  EXPECT_EQ(m.at("201")->height_m, 12.5);   // height=12.5
-  EXPECT_EQ(m.at("202")->height_m, 12.0);   // building:levels=4 x 3 m
-  EXPECT_EQ(m.at("203")->height_m, 10.0);   // documented default
-  EXPECT_EQ(m.at("204")->height_m, 20.0);   // height="20 m" (wins over 6 levels)
-  EXPECT_EQ(m.at("205")->height_m, 9.0);    // height=tall unusable -> 3 levels
+  EXPECT_EQ(m.at("201")->height_m, 12.5);  // height=12.5
+  EXPECT_EQ(m.at("202")->height_m, 12.0);  // building:levels=4 x 3 m
+  EXPECT_EQ(m.at("203")->height_m, 10.0);  // documented default
+  EXPECT_EQ(m.at("204")->height_m, 20.0);  // height="20 m" (wins over 6 levels)
+  EXPECT_EQ(m.at("205")->height_m, 9.0);   // height=tall unusable -> 3 levels
   EXPECT_EQ(r.missing_height, std::vector<std::string>{"203"});
   EXPECT_EQ(r.height_from_levels, (std::vector<std::string>{"202", "205"}));
   ASSERT_EQ(r.unusable_height.size(), 1u);

@@ -108,16 +108,17 @@ TEST_F(RoadShapesBad, MalformedNetsNameTheFileAndLine) {
 
 TEST_F(RoadShapesBad, InternalEdgesAreSkippedAndLanesAfterTheFirstIgnored) {
   const std::string p = (dir_ / "ok.net.xml").string();
-  write_file_atomically(p, "<net>\n"
-                           "  <edge id=\":j_0\" function=\"internal\">\n"
-                           "    <lane id=\":j_0_0\" shape=\"0,0 1,1\"/>\n"
-                           "  </edge>\n"
-                           "  <edge id=\"b\">\n"
-                           "    <lane id=\"b_0\" shape=\"0,0 10,0,2\"/>\n"
-                           "    <lane id=\"b_1\" shape=\"0,3 10,3\"/>\n"
-                           "  </edge>\n"
-                           "  <edge id=\"c\" shape=\"1,1 2,2 3,3\"/>\n"
-                           "</net>\n");
+  write_file_atomically(p,
+                        "<net>\n"
+                        "  <edge id=\":j_0\" function=\"internal\">\n"
+                        "    <lane id=\":j_0_0\" shape=\"0,0 1,1\"/>\n"
+                        "  </edge>\n"
+                        "  <edge id=\"b\">\n"
+                        "    <lane id=\"b_0\" shape=\"0,0 10,0,2\"/>\n"
+                        "    <lane id=\"b_1\" shape=\"0,3 10,3\"/>\n"
+                        "  </edge>\n"
+                        "  <edge id=\"c\" shape=\"1,1 2,2 3,3\"/>\n"
+                        "</net>\n");
   const std::vector<RoadShape> roads = read_road_shapes(p);
   ASSERT_EQ(roads.size(), 2u);
   EXPECT_EQ(roads[0].edge_id, "b");

@@ -100,7 +100,7 @@ TEST_F(RouteEdges, MalformedFilesFailWithTheirLine) {
       EXPECT_NE(std::string(e.what()).find(p + ":"), std::string::npos) << e.what();
     }
   };
-  fails("<routes>\n  <route id=\"r\" edges=\"a b\">\n</routes>\n", "bad.rou.xml:");       // unclosed <route>
+  fails("<routes>\n  <route id=\"r\" edges=\"a b\">\n</routes>\n", "bad.rou.xml:");  // unclosed <route>
   fails("<routes>\n\n  <route id=\"r\"/>\n</routes>\n", ":3: route 'r' has no 'edges'");
   fails("<routes>\n  <route id=\"r\" edges=\"  \"/>\n</routes>\n", ":2: route 'r' has an empty 'edges'");
   fails("<routes>\n  <route edges=\"a\"/>\n</routes>\n", ":2: <route> without an id");

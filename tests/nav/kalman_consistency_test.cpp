@@ -43,8 +43,8 @@ ConsistencyResult run_consistency(int runs, double filter_q_scale) {
   f(0, 1) = 1.0;
   f(2, 2) = -1.0 / tau;
   Mat3 qc = Mat3::Zero();
-  qc(1, 1) = 0.04;                       // white acceleration PSD
-  qc(2, 2) = 2.0 * 1.5 * 1.5 / tau;      // bias sigma 1.5 m
+  qc(1, 1) = 0.04;                   // white acceleration PSD
+  qc(2, 2) = 2.0 * 1.5 * 1.5 / tau;  // bias sigma 1.5 m
   const Discrete<3> truth_model = discretize_van_loan<3>(f, qc, dt);
   const Discrete<3> filter_model = discretize_van_loan<3>(f, qc * filter_q_scale, dt);
   const Mat3 qd_chol = Eigen::LLT<Mat3>(truth_model.qd).matrixL();
@@ -118,10 +118,11 @@ TEST(KalmanConsistency, NeesAndNisInsideChiSquareBoundsOver200Runs) {
     EXPECT_GT(res.nees_sum[i], nees.lo) << "check " << i;
     EXPECT_LT(res.nees_sum[i], nees.hi) << "check " << i;
   }
-  std::printf("[ figures  ] average NEES per run at checks: %.3f %.3f %.3f %.3f %.3f "
-              "(3 dof, 95%% band [%.3f, %.3f])\n",
-              res.nees_sum[0] / runs, res.nees_sum[1] / runs, res.nees_sum[2] / runs,
-              res.nees_sum[3] / runs, res.nees_sum[4] / runs, nees.lo / runs, nees.hi / runs);
+  std::printf(
+      "[ figures  ] average NEES per run at checks: %.3f %.3f %.3f %.3f %.3f "
+      "(3 dof, 95%% band [%.3f, %.3f])\n",
+      res.nees_sum[0] / runs, res.nees_sum[1] / runs, res.nees_sum[2] / runs, res.nees_sum[3] / runs,
+      res.nees_sum[4] / runs, nees.lo / runs, nees.hi / runs);
   // NIS: each epoch's sum over runs ~ chi2(2 runs). 100 epochs tested at 95 %; allow the few
   // expected excursions (binomial(100, 0.05): P(> 12) < 0.003), and check the pooled total.
   const Interval nis = chi2_interval95(2.0 * runs);
@@ -137,10 +138,10 @@ TEST(KalmanConsistency, NeesAndNisInsideChiSquareBoundsOver200Runs) {
   const Interval pooled = chi2_interval95(2.0 * runs * 100.0);
   EXPECT_GT(total, pooled.lo);
   EXPECT_LT(total, pooled.hi);
-  std::printf("[ figures  ] NIS: %d of 100 epochs outside the 95%% band; pooled average "
-              "%.4f per 2 dof (band [%.4f, %.4f])\n",
-              outside, total / (runs * 100.0), pooled.lo / (runs * 100.0),
-              pooled.hi / (runs * 100.0));
+  std::printf(
+      "[ figures  ] NIS: %d of 100 epochs outside the 95%% band; pooled average "
+      "%.4f per 2 dof (band [%.4f, %.4f])\n",
+      outside, total / (runs * 100.0), pooled.lo / (runs * 100.0), pooled.hi / (runs * 100.0));
 }
 
 // Power of the test above: an overconfident filter (Q / 10) and a pessimistic one (Q x 10)

@@ -79,8 +79,10 @@ TEST(KalmanDiscretize, FirstOrderErrorIsQuantified) {
     e_qd[i] = (p.qd - ref.qd).norm() / ref.qd.norm();
     e_qd_trap[i] = (t.qd - ref.qd).norm() / ref.qd.norm();
   }
-  std::printf("[ figures  ] 13-state, dt 0.1 s: relative Frobenius error phi %.3e, qd %.3e, "
-              "qd trapezoidal %.3e\n", e_phi[0], e_qd[0], e_qd_trap[0]);
+  std::printf(
+      "[ figures  ] 13-state, dt 0.1 s: relative Frobenius error phi %.3e, qd %.3e, "
+      "qd trapezoidal %.3e\n",
+      e_phi[0], e_qd[0], e_qd_trap[0]);
   // Relative errors: phi O(dt^2) (ratio 4), qd O(dt) (ratio 2) plain, O(dt^2) (ratio 4) trapezoidal.
   EXPECT_NEAR(e_phi[0] / e_phi[1], 4.0, 0.4);
   EXPECT_NEAR(e_qd[0] / e_qd[1], 2.0, 0.2);

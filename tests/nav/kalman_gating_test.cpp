@@ -84,8 +84,7 @@ TEST(KalmanGating, VectorGateUsesMDegreesOfFreedom) {
   EXPECT_NEAR(acc.nis, 0.99 * 0.99 * bound, 1e-12);
   EXPECT_NEAR(kf.P()(0, 0), 0.5, 1e-15);
   // A gate built for 1 dof on a 2-component update is a configuration error.
-  EXPECT_THROW((void)kf.update<2>(h, Vec2::Zero(), r, GateConfig::chi_square(0.99, 1), "pv"),
-               ConfigError);
+  EXPECT_THROW((void)kf.update<2>(h, Vec2::Zero(), r, GateConfig::chi_square(0.99, 1), "pv"), ConfigError);
   EXPECT_THROW((void)GateConfig::chi_square(1.0, 1), ConfigError);
   EXPECT_THROW((void)GateConfig::chi_square(0.99, 0), ConfigError);
 }

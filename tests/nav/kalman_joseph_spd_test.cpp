@@ -70,9 +70,10 @@ TEST(KalmanJoseph, StaysSpdWhereTheSimpleFormFails) {
       ++joseph_failures;
     }
   }
-  std::printf("[ figures  ] %d near-singular cases (%d excluded): simple form indefinite %d, "
-              "asymmetric %d; Joseph failures %d\n",
-              cases, excluded, simple_indefinite, simple_asymmetric, joseph_failures);
+  std::printf(
+      "[ figures  ] %d near-singular cases (%d excluded): simple form indefinite %d, "
+      "asymmetric %d; Joseph failures %d\n",
+      cases, excluded, simple_indefinite, simple_asymmetric, joseph_failures);
   EXPECT_LE(excluded, cases / 100);
   EXPECT_GE(simple_indefinite, cases / 100);
   EXPECT_GE(simple_asymmetric, cases / 2);

@@ -28,10 +28,8 @@ using test::Vec2;
 // covariance), written as the dual control DARE with A -> A^T, B -> H^T. Independent of the
 // filter code: no gain, no Joseph form, quadratic convergence.
 template <int N, int M>
-Eigen::Matrix<double, N, N> dare_sda(const Eigen::Matrix<double, N, N>& a,
-                                     const Eigen::Matrix<double, M, N>& h,
-                                     const Eigen::Matrix<double, M, M>& r,
-                                     const Eigen::Matrix<double, N, N>& q) {
+Eigen::Matrix<double, N, N> dare_sda(const Eigen::Matrix<double, N, N>& a, const Eigen::Matrix<double, M, N>& h,
+                                     const Eigen::Matrix<double, M, M>& r, const Eigen::Matrix<double, N, N>& q) {
   using Mat = Eigen::Matrix<double, N, N>;
   Mat ak = a.transpose();
   Mat gk = h.transpose() * r.inverse() * h;
@@ -55,8 +53,8 @@ Eigen::Matrix<double, N, N> dare_sda(const Eigen::Matrix<double, N, N>& a,
 
 TEST(KalmanSteadyState, ConstantVelocityTrackerMatchesDareSolution) {
   const double dt = 0.1;
-  const double q = 0.5;    // white-acceleration PSD [m^2/s^3]
-  const double r = 4.0;    // position variance [m^2]
+  const double q = 0.5;  // white-acceleration PSD [m^2/s^3]
+  const double r = 4.0;  // position variance [m^2]
   const Discrete<2> d = discretize_van_loan<2>(double_integrator_f(), double_integrator_qc(q), dt);
   const Row2 h(1.0, 0.0);
   ErrorStateKf<2> kf(Mat2::Identity() * 100.0);
@@ -67,11 +65,11 @@ TEST(KalmanSteadyState, ConstantVelocityTrackerMatchesDareSolution) {
     prior = kf.P();
     (void)kf.update_scalar(h, 0.0, r, gate, "pos");
   }
-  const Mat2 x = dare_sda<2, 1>(double_integrator_phi(dt), h,
-                                Eigen::Matrix<double, 1, 1>::Constant(r),
+  const Mat2 x = dare_sda<2, 1>(double_integrator_phi(dt), h, Eigen::Matrix<double, 1, 1>::Constant(r),
                                 double_integrator_qd(q, dt));
   // The SDA solution solves the DARE itself (residual), and the filter converged to it.
-  const Mat2 s_inv_term = x * h.transpose() * (1.0 / (h * x * h.transpose() + Eigen::Matrix<double, 1, 1>::Constant(r))(0)) * h * x;
+  const Mat2 s_inv_term =
+      x * h.transpose() * (1.0 / (h * x * h.transpose() + Eigen::Matrix<double, 1, 1>::Constant(r))(0)) * h * x;
   const Mat2 phi = double_integrator_phi(dt);
   const Mat2 residual = phi * (x - s_inv_term) * phi.transpose() + double_integrator_qd(q, dt) - x;
   EXPECT_LT(max_abs(residual), 1e-12 * max_abs(x));
@@ -94,8 +92,7 @@ TEST(KalmanSteadyState, AlphaBetaClosedFormPosterior) {
     }
     const double lambda = sa * dt * dt / sv;
     const double alpha =
-        -(lambda * lambda + 8.0 * lambda - (lambda + 4.0) * std::sqrt(lambda * lambda + 8.0 * lambda)) /
-        8.0;
+        -(lambda * lambda + 8.0 * lambda - (lambda + 4.0) * std::sqrt(lambda * lambda + 8.0 * lambda)) / 8.0;
     const double beta = 2.0 * (2.0 - alpha) - 4.0 * std::sqrt(1.0 - alpha);
     const double p11 = alpha * sv * sv;
     const double p12 = beta * sv * sv / dt;

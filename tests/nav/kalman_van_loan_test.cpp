@@ -53,8 +53,8 @@ TEST(KalmanDiscretize, VanLoanMatchesGaussMarkovAndTripleIntegratorClosedForms) 
   for (const double t : {0.1, 1.0}) {
     const Discrete<3> d = discretize_van_loan<3>(f, qc, t);
     Mat3 qd;
-    qd << std::pow(t, 5) / 20, std::pow(t, 4) / 8, std::pow(t, 3) / 6, std::pow(t, 4) / 8,
-        std::pow(t, 3) / 3, t * t / 2, std::pow(t, 3) / 6, t * t / 2, t;
+    qd << std::pow(t, 5) / 20, std::pow(t, 4) / 8, std::pow(t, 3) / 6, std::pow(t, 4) / 8, std::pow(t, 3) / 3,
+        t * t / 2, std::pow(t, 3) / 6, t * t / 2, t;
     qd *= 1.5;
     Mat3 phi;
     phi << 1, t, t * t / 2, 0, 1, t, 0, 0, 1;

@@ -66,10 +66,14 @@ TEST(Lc2dModel, AnalyticJacobianMatchesNumericalJacobianOfRissRates) {
       };
       // Columns: lat, A (truth = nominal + x), odo_speed and gyro_bias (truth = corrected - x).
       const double hl = 1e-6, ha = 1e-6, hv = 1e-4, hw = 1e-6;
-      const Eigen::Vector3d d_lat = (rates(p.lat_rad + hl, az, 17.0, 0.12) - rates(p.lat_rad - hl, az, 17.0, 0.12)) / (2 * hl);
-      const Eigen::Vector3d d_az = (rates(p.lat_rad, az + ha, 17.0, 0.12) - rates(p.lat_rad, az - ha, 17.0, 0.12)) / (2 * ha);
-      const Eigen::Vector3d d_v = -(rates(p.lat_rad, az, 17.0 + hv, 0.12) - rates(p.lat_rad, az, 17.0 - hv, 0.12)) / (2 * hv);
-      const Eigen::Vector3d d_w = -(rates(p.lat_rad, az, 17.0, 0.12 + hw) - rates(p.lat_rad, az, 17.0, 0.12 - hw)) / (2 * hw);
+      const Eigen::Vector3d d_lat =
+          (rates(p.lat_rad + hl, az, 17.0, 0.12) - rates(p.lat_rad - hl, az, 17.0, 0.12)) / (2 * hl);
+      const Eigen::Vector3d d_az =
+          (rates(p.lat_rad, az + ha, 17.0, 0.12) - rates(p.lat_rad, az - ha, 17.0, 0.12)) / (2 * ha);
+      const Eigen::Vector3d d_v =
+          -(rates(p.lat_rad, az, 17.0 + hv, 0.12) - rates(p.lat_rad, az, 17.0 - hv, 0.12)) / (2 * hv);
+      const Eigen::Vector3d d_w =
+          -(rates(p.lat_rad, az, 17.0, 0.12 + hw) - rates(p.lat_rad, az, 17.0, 0.12 - hw)) / (2 * hw);
       const int rows[3] = {S::lat, S::lon, S::azimuth};
       for (int i = 0; i < 3; ++i) {
         const int r = rows[i];
@@ -195,9 +199,10 @@ TEST(Lc2dFilter, NeesInsideChiSquareBoundsWhenErrorsFollowTheFilterModel) {
     if (avg >= lo && avg <= hi) ++inside;
   }
   mean /= counted;
-  std::printf("NEES, %d runs x %d epochs (10..300 s): mean %.3f (6 dof), band [%.3f, %.3f], "
-              "%d of %d epochs inside (%.1f %%)\n",
-              kRuns, counted, mean, lo, hi, inside, counted, 100.0 * inside / counted);
+  std::printf(
+      "NEES, %d runs x %d epochs (10..300 s): mean %.3f (6 dof), band [%.3f, %.3f], "
+      "%d of %d epochs inside (%.1f %%)\n",
+      kRuns, counted, mean, lo, hi, inside, counted, 100.0 * inside / counted);
   for (const std::size_t e : {10u, 30u, 60u, 120u, 200u, 300u}) {
     std::printf("  t = %3zu s: average NEES %.3f\n", e, nees_sum[e] / kRuns);
   }
@@ -272,11 +277,12 @@ const std::vector<Outage>& three_outages() {
 void print(const char* title, std::uint64_t seed, const OutageRms& r) {
   for (std::size_t i = 0; i < r.kf_rms.size(); ++i) {
     const LcPciOutageReport& rep = r.reports[i];
-    std::printf("%s seed %llu outage %zu: KF %.3f m, KF-PCI %.3f m | fitted %d cascades %d samples %d "
-                "target rms %.3g rad VAF %.1f %% fit %.0f us max corr %.3g rad %s\n",
-                title, static_cast<unsigned long long>(seed), i, r.kf_rms[i], r.pci_rms[i], rep.fitted ? 1 : 0,
-                rep.cascades, rep.training_samples, rep.target_rms_rad, rep.fit_vaf_pct, rep.fit_time_us,
-                rep.max_abs_correction_rad, rep.reason.c_str());
+    std::printf(
+        "%s seed %llu outage %zu: KF %.3f m, KF-PCI %.3f m | fitted %d cascades %d samples %d "
+        "target rms %.3g rad VAF %.1f %% fit %.0f us max corr %.3g rad %s\n",
+        title, static_cast<unsigned long long>(seed), i, r.kf_rms[i], r.pci_rms[i], rep.fitted ? 1 : 0, rep.cascades,
+        rep.training_samples, rep.target_rms_rad, rep.fit_vaf_pct, rep.fit_time_us, rep.max_abs_correction_rad,
+        rep.reason.c_str());
   }
 }
 
@@ -301,7 +307,7 @@ TEST(Lc2dKfPci, WithinFivePercentOfKfWhenErrorsFollowTheKfLinearModel) {
 TEST(Lc2dKfPci, CompositeNonlinearGyroErrorReportedHonestly) {
   SensorErrorModel em = model_errors(Lc2dConfig{});
   em.k_temp_radps_per_c = 0.01 * test::kPi / 180.0;  // 0.01 deg/s per degC (ADIS16405 class)
-  em.k_quad_s_per_rad = 0.01;                       // 1 % of w per rad/s, odd-symmetric
+  em.k_quad_s_per_rad = 0.01;                        // 1 % of w per rad/s, odd-symmetric
   em.k_cubic_s2_per_rad2 = 0.05;
   double ss_kf = 0.0, ss_pci = 0.0;
   for (const std::uint64_t seed : {21u, 22u, 23u}) {

@@ -35,8 +35,8 @@ TEST(PciJson, RoundTripIsExact) {
 
 TEST(PciJson, SaveAndLoadThroughFile) {
   const Model m = sample_model(Refit::none);
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("sumonav_model_" + std::to_string(::getpid()) + ".json")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("sumonav_model_" + std::to_string(::getpid()) + ".json")).string();
   save_model(m, path);
   EXPECT_EQ(model_to_json(load_model(path)), model_to_json(m));
   std::filesystem::remove(path);

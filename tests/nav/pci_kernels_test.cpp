@@ -41,8 +41,7 @@ TEST(PciKernels, CorrelateAndConvolveMatchDirectSums) {
 TEST(PciKernels, PolynomialFitRecoversExactPolynomial) {
   const Eigen::Index n = 5000;
   const Eigen::VectorXd u = gaussian(n, 3);
-  const Eigen::VectorXd target =
-      (0.3 - 1.2 * u.array() + 0.5 * u.array().square() + 0.1 * u.array().cube()).matrix();
+  const Eigen::VectorXd target = (0.3 - 1.2 * u.array() + 0.5 * u.array().square() + 0.1 * u.array().cube()).matrix();
   PolyWorkspace ws;
   ws.resize(n, 3);
   Eigen::VectorXd residual;

@@ -81,15 +81,13 @@ TEST(Riss2d, StraightLinesAtConstantSpeed) {
     // each step adds a ~4e-8 rad increment to |lon| ~ 1.3 rad, up to 0.5 ulp = 0.5 nm off.
     EXPECT_LT(e.final_horizontal_m, 1e-4) << "azimuth " << az_deg;
     EXPECT_LT(e.max_azimuth_rad, 1e-9) << "azimuth " << az_deg;
-    RecordProperty("line2d_final_m_az" + std::to_string(static_cast<int>(az_deg)),
-                   sci(e.final_horizontal_m));
+    RecordProperty("line2d_final_m_az" + std::to_string(static_cast<int>(az_deg)), sci(e.final_horizontal_m));
   }
 }
 
 TEST(Riss3d, StraightLinesAtConstantSpeed) {
   for (const double az_deg : {0.0, 90.0, 45.0, 225.0}) {
-    const RunErrors e =
-        run_against_truth(constant_motion(20.0, deg_to_rad(az_deg), 0.0), kKingston, 0.01, 60000, true);
+    const RunErrors e = run_against_truth(constant_motion(20.0, deg_to_rad(az_deg), 0.0), kKingston, 0.01, 60000, true);
     EXPECT_LT(e.final_horizontal_m, 1e-4) << "azimuth " << az_deg;
     EXPECT_LT(e.max_up_m, 1e-6) << "azimuth " << az_deg;
     EXPECT_LT(e.max_azimuth_rad, 1e-9) << "azimuth " << az_deg;
@@ -182,10 +180,8 @@ TEST(Riss3d, RollFromTurnsAndBanks) {
   struct Case {
     double az_rate, roll_deg;
   };
-  for (const Case c : {Case{0.15, 0.0}, Case{-0.15, 0.0}, Case{0.0, 3.0}, Case{-0.12, -5.0},
-                       Case{0.12, 6.0}}) {
-    const Motion m = constant_motion(15.0, deg_to_rad(20.0), c.az_rate, deg_to_rad(2.0),
-                                     deg_to_rad(c.roll_deg));
+  for (const Case c : {Case{0.15, 0.0}, Case{-0.15, 0.0}, Case{0.0, 3.0}, Case{-0.12, -5.0}, Case{0.12, 6.0}}) {
+    const Motion m = constant_motion(15.0, deg_to_rad(20.0), c.az_rate, deg_to_rad(2.0), deg_to_rad(c.roll_deg));
     const RunErrors e = run_against_truth(m, kKingston, 0.01, 6000, true);
     EXPECT_LT(e.max_roll_rad, 1e-9) << c.az_rate << " " << c.roll_deg;
     EXPECT_LT(e.max_pitch_rad, 1e-9) << c.az_rate << " " << c.roll_deg;
@@ -263,8 +259,8 @@ TEST(Riss, StoredRatesEqualThePublicRateFunctions) {
   EXPECT_NEAR(s2.rates.azimuth_rate_radps, r2.azimuth_rate_radps, 1e-15);
   EXPECT_NEAR(s2.rates.lat_rate_radps, r2.lat_rate_radps, 1e-20);
   EXPECT_NEAR(s2.rates.lon_rate_radps, r2.lon_rate_radps, 1e-20);
-  const RissRates r3 = riss3d_rates(s3.position, s3.azimuth_rad, s3.pitch_rad, s3.roll_rad,
-                                    s3.speed_mps, s3.w_z_radps, s3.earth);
+  const RissRates r3 =
+      riss3d_rates(s3.position, s3.azimuth_rad, s3.pitch_rad, s3.roll_rad, s3.speed_mps, s3.w_z_radps, s3.earth);
   EXPECT_NEAR(s3.rates.azimuth_rate_radps, r3.azimuth_rate_radps, 1e-14);
   EXPECT_NEAR(s3.rates.lat_rate_radps, r3.lat_rate_radps, 1e-20);
   EXPECT_NEAR(s3.rates.lon_rate_radps, r3.lon_rate_radps, 1e-20);
@@ -282,14 +278,14 @@ TEST(Riss, ReevaluateRefreshesDerivedFieldsAfterACorrection) {
   u.f_y_mps2 = 0.3;
   u.f_x_mps2 = -0.1;
   Riss3dState s = riss3d_init(kKingston, 0.5, u);
-  s.azimuth_rad = -0.25;          // a filter's correction, deliberately outside [0, 2pi)
-  s.position.lat_rad += 2e-4;     // beyond the LocalEarth limits
+  s.azimuth_rad = -0.25;       // a filter's correction, deliberately outside [0, 2pi)
+  s.position.lat_rad += 2e-4;  // beyond the LocalEarth limits
   const Riss3dState r = riss3d_reevaluate(s);
   EXPECT_NEAR(r.azimuth_rad, 2.0 * kPi - 0.25, 1e-15);
   EXPECT_DOUBLE_EQ(r.earth.lat_ref_rad, s.position.lat_rad);
   EXPECT_NEAR(r.v_enu.x(), 12.0 * std::sin(-0.25) * std::cos(r.pitch_rad), 1e-12);
-  const RissRates expect = riss3d_rates(r.position, r.azimuth_rad, r.pitch_rad, r.roll_rad,
-                                        r.speed_mps, r.w_z_radps, r.earth);
+  const RissRates expect =
+      riss3d_rates(r.position, r.azimuth_rad, r.pitch_rad, r.roll_rad, r.speed_mps, r.w_z_radps, r.earth);
   EXPECT_EQ(r.rates.azimuth_rate_radps, expect.azimuth_rate_radps);
 }
 

@@ -23,26 +23,26 @@ using test::ReceiverTruth;
 // Sensor and clock errors injected into the synthetic streams, in the filter's own model.
 struct InjectedErrors {
   bool enabled = false;
-  Tc3dConfig model;            // GM sigmas/taus, white PSDs, clock PSDs as the filter's
-  double pr_sigma_m = 0.0;     // white pseudorange noise
-  double rate_sigma_mps = 0.0; // white rate noise
-  bool initial_errors = false; // draw initial position/azimuth/clock errors from P0
+  Tc3dConfig model;             // GM sigmas/taus, white PSDs, clock PSDs as the filter's
+  double pr_sigma_m = 0.0;      // white pseudorange noise
+  double rate_sigma_mps = 0.0;  // white rate noise
+  bool initial_errors = false;  // draw initial position/azimuth/clock errors from P0
   // Correlated pseudorange error (KF-PCI study): elevation-dependent GM plus slow sinusoid.
   bool correlated = false;
-  double mp_sigma_m = 1.5;     // GM sigma at zenith, scaled by 1 / sin(el)
+  double mp_sigma_m = 1.5;  // GM sigma at zenith, scaled by 1 / sin(el)
   double mp_tau_s = 60.0;
   double sine_amp_m = 3.0;
   double sine_period_s = 400.0;
 };
 
 struct Stream {
-  std::vector<ImuSample> imu;            // 100 Hz, imu[0] at t = 0
-  std::vector<OdoSample> odo;            // 10 Hz
-  std::vector<test::TruthPoint> truth;   // at every IMU sample
-  std::vector<GnssEpoch> epochs;         // 1 Hz, t = 1, 2, ...
-  std::vector<ReceiverTruth> rx;         // per epoch
+  std::vector<ImuSample> imu;           // 100 Hz, imu[0] at t = 0
+  std::vector<OdoSample> odo;           // 10 Hz
+  std::vector<test::TruthPoint> truth;  // at every IMU sample
+  std::vector<GnssEpoch> epochs;        // 1 Hz, t = 1, 2, ...
+  std::vector<ReceiverTruth> rx;        // per epoch
   // Truth sensor errors at each epoch (for NEES).
-  std::vector<Tc3dVec> sensor_truth;     // gyro, odo scale, accel f, accel x, clock b, clock d
+  std::vector<Tc3dVec> sensor_truth;  // gyro, odo scale, accel f, accel x, clock b, clock d
   NavSolution start;
   double clock_bias0 = 0.0, clock_drift0 = 0.0;
 };
@@ -153,8 +153,7 @@ using EpochEdit = std::function<void(GnssEpoch&, std::size_t)>;
 
 // Drives a filter over a stream; calls `after_epoch(i)` after each GNSS epoch.
 template <typename Filter>
-void drive(Filter& f, const Stream& st, const EpochEdit& edit,
-           const std::function<void(std::size_t)>& after_epoch) {
+void drive(Filter& f, const Stream& st, const EpochEdit& edit, const std::function<void(std::size_t)>& after_epoch) {
   f.initialize(st.start, st.odo.front().speed_mps, st.clock_bias0, st.clock_drift0);
   std::size_t io = 0, ie = 0;
   for (const ImuSample& imu : st.imu) {
@@ -202,8 +201,8 @@ TEST(Tc3d, PerfectSensorsAndPseudorangesStayBelowTenCentimetres) {
     max_err = std::max(max_err, (test::enu_difference_m(f.solution().position, st.rx[i].position)).norm());
     max_clock = std::max(max_clock, std::abs(f.clock_bias_m() - st.rx[i].clock_bias_m));
   });
-  std::printf("perfect: max 3D position error %.3e m, clock %.3e m over %zu epochs\n", max_err,
-              max_clock, st.epochs.size());
+  std::printf("perfect: max 3D position error %.3e m, clock %.3e m over %zu epochs\n", max_err, max_clock,
+              st.epochs.size());
   EXPECT_LT(max_err, 0.1);
   EXPECT_LT(max_clock, 0.1);
 }
@@ -228,13 +227,13 @@ TEST(Tc3d, PseudorangeAndRateJacobiansMatchNumerical) {
       dr(k) = 1.0;
       const double num_pr = (predicted_pseudorange(o, r + dr, 50.0) - predicted_pseudorange(o, r - dr, 50.0)) / 2.0;
       worst_pr = std::max(worst_pr, std::abs(num_pr - j.dpr_dr(k)));
-      const double num_rr = (predicted_pseudorange_rate(o, r + dr, v, 0.3) -
-                             predicted_pseudorange_rate(o, r - dr, v, 0.3)) / 2.0;
+      const double num_rr =
+          (predicted_pseudorange_rate(o, r + dr, v, 0.3) - predicted_pseudorange_rate(o, r - dr, v, 0.3)) / 2.0;
       worst_rate_r = std::max(worst_rate_r, std::abs(num_rr - j.drate_dr(k)));
       Eigen::Vector3d dv = Eigen::Vector3d::Zero();
       dv(k) = 0.1;
-      const double num_rv = (predicted_pseudorange_rate(o, r, v + dv, 0.3) -
-                             predicted_pseudorange_rate(o, r, v - dv, 0.3)) / 0.2;
+      const double num_rv =
+          (predicted_pseudorange_rate(o, r, v + dv, 0.3) - predicted_pseudorange_rate(o, r, v - dv, 0.3)) / 0.2;
       worst_rate_v = std::max(worst_rate_v, std::abs(num_rv - j.drate_dv(k)));
     }
     const double num_c = (predicted_pseudorange(o, r, 51.0) - predicted_pseudorange(o, r, 49.0)) / 2.0;
@@ -244,8 +243,8 @@ TEST(Tc3d, PseudorangeAndRateJacobiansMatchNumerical) {
     const GnssRange g = gnss_range(o.r_sat_ecef, r);
     sagnac = std::max(sagnac, (g.drange_dr + g.los_ecef).norm());
   }
-  std::printf("jacobian worst |num - analytic|: pr/r %.2e, rate/r %.2e, rate/v %.2e, clock %.2e\n",
-              worst_pr, worst_rate_r, worst_rate_v, worst_clock);
+  std::printf("jacobian worst |num - analytic|: pr/r %.2e, rate/r %.2e, rate/v %.2e, clock %.2e\n", worst_pr,
+              worst_rate_r, worst_rate_v, worst_clock);
   std::printf("largest Sagnac term in d pr / d r: %.2e\n", sagnac);
   EXPECT_GT(sagnac, 3e-8);
   EXPECT_LT(worst_pr, 1e-8);
@@ -280,8 +279,7 @@ TEST(Tc3d, TransitionMatrixMatchesNumericalDerivativeOfMechanization) {
       // Azimuth row: absolute, relative to the largest azimuth-rate sensitivity 1/(cp cr).
       const double tol_a = 1e-6 * std::max(std::abs(num(3)), 1.0) + 2e-9;
       if (std::abs(num(3) - fm(S::azimuth, j)) > tol_a) {
-        ADD_FAILURE() << "azimuth row, state " << j << ": numerical " << num(3) << " analytic "
-                      << fm(S::azimuth, j);
+        ADD_FAILURE() << "azimuth row, state " << j << ": numerical " << num(3) << " analytic " << fm(S::azimuth, j);
       }
     }
   }
@@ -317,7 +315,6 @@ TEST(Tc3d, NeesInsideChiSquareBoundsOverSeededRuns) {
         const Tc3dVec e = true_error(f, st, i);
         const Tc3dVec w = f.covariance().ldlt().solve(e);
         nees_sum[k] += e.dot(w);
-
       }
     });
   }
@@ -326,8 +323,7 @@ TEST(Tc3d, NeesInsideChiSquareBoundsOverSeededRuns) {
   const double hi = chi_square_quantile_upper(0.025, dof) / kRuns;
   for (std::size_t k = 0; k < at.size(); ++k) {
     const double avg = nees_sum[k] / kRuns;
-    std::printf("NEES at t = %3zu s: %.2f  (95 %% band [%.2f, %.2f], %d dof)\n", at[k] + 1, avg, lo,
-                hi, S::size);
+    std::printf("NEES at t = %3zu s: %.2f  (95 %% band [%.2f, %.2f], %d dof)\n", at[k] + 1, avg, lo, hi, S::size);
     EXPECT_GT(avg, lo);
     EXPECT_LT(avg, hi);
   }
@@ -353,30 +349,31 @@ OutageResult run_outage(Filter& f, const Stream& st, int n, double t0, double t1
   std::vector<int> keep;
   double sum2 = 0.0, mx = 0.0;
   int count = 0;
-  drive(f, st,
-        [&](GnssEpoch& ep, std::size_t) {
-          if (ep.t_s < t0 || ep.t_s >= t1) return;
-          if (keep.empty()) {
-            GnssEpoch tmp = ep;
-            test::keep_highest(tmp, n);
-            for (const auto& o : tmp.observations) keep.push_back(o.prn);
-            if (keep.empty()) keep.push_back(-1);
-          }
-          std::vector<GnssSatObservation> kept;
-          for (const auto& o : ep.observations) {
-            if (std::find(keep.begin(), keep.end(), o.prn) != keep.end()) kept.push_back(o);
-          }
-          ep.observations = kept;
-        },
-        [&](std::size_t i) {
-          if (sols) sols->push_back(f.solution());
-          const double t = st.epochs[i].t_s;
-          if (t < t0 || t >= t1) return;
-          const double e = horizontal_error(f.solution(), st.rx[i].position);
-          sum2 += e * e;
-          mx = std::max(mx, e);
-          ++count;
-        });
+  drive(
+      f, st,
+      [&](GnssEpoch& ep, std::size_t) {
+        if (ep.t_s < t0 || ep.t_s >= t1) return;
+        if (keep.empty()) {
+          GnssEpoch tmp = ep;
+          test::keep_highest(tmp, n);
+          for (const auto& o : tmp.observations) keep.push_back(o.prn);
+          if (keep.empty()) keep.push_back(-1);
+        }
+        std::vector<GnssSatObservation> kept;
+        for (const auto& o : ep.observations) {
+          if (std::find(keep.begin(), keep.end(), o.prn) != keep.end()) kept.push_back(o);
+        }
+        ep.observations = kept;
+      },
+      [&](std::size_t i) {
+        if (sols) sols->push_back(f.solution());
+        const double t = st.epochs[i].t_s;
+        if (t < t0 || t >= t1) return;
+        const double e = horizontal_error(f.solution(), st.rx[i].position);
+        sum2 += e * e;
+        mx = std::max(mx, e);
+        ++count;
+      });
   return {std::sqrt(sum2 / std::max(count, 1)), mx};
 }
 
@@ -386,8 +383,7 @@ TEST(Tc3d, WorksWithThreeTwoOneSatellitesAndBeatsPredictionOnly) {
   for (int n = 0; n <= 3; ++n) {
     Tc3dFilter f{Tc3dConfig{}};
     r[n] = run_outage(f, st, n, 200.0, 260.0);
-    std::printf("60 s outage with %d satellites: RMS horizontal %.2f m, max %.2f m\n", n, r[n].rms_m,
-                r[n].max_m);
+    std::printf("60 s outage with %d satellites: RMS horizontal %.2f m, max %.2f m\n", n, r[n].rms_m, r[n].max_m);
     EXPECT_TRUE(std::isfinite(r[n].rms_m));
     EXPECT_LT(r[n].max_m, 50.0);
   }
@@ -409,9 +405,8 @@ TEST(Tc3dKfPci, IdenticalToKfWithFourOrMoreAndWithZeroSatellites) {
     bool identical = true;
     for (std::size_t i = 0; i < a.size(); ++i) {
       identical = identical && a[i].position.lat_rad == b[i].position.lat_rad &&
-                  a[i].position.lon_rad == b[i].position.lon_rad &&
-                  a[i].position.h_m == b[i].position.h_m && a[i].azimuth_rad == b[i].azimuth_rad &&
-                  a[i].v_enu == b[i].v_enu;
+                  a[i].position.lon_rad == b[i].position.lon_rad && a[i].position.h_m == b[i].position.h_m &&
+                  a[i].azimuth_rad == b[i].azimuth_rad && a[i].v_enu == b[i].v_enu;
     }
     EXPECT_TRUE(identical) << "satellites kept " << n;
     EXPECT_EQ(pci.stats().corrections, 0);
@@ -439,10 +434,11 @@ TEST(Tc3dKfPci, CorrelatedPseudorangeErrorsDuringPartialOutagesReport) {
     Tc3dKfPci pci(pc);
     const OutageResult a = run_outage(kf, st, n, 360.0, 420.0);
     const OutageResult b = run_outage(pci, st, n, 360.0, 420.0);
-    std::printf("correlated errors, %d satellites, 60 s: KF RMS %.2f m (max %.2f), KF-PCI RMS %.2f m "
-                "(max %.2f); fits %d, failures %d, fit time %.1f ms, corrections %d\n",
-                n, a.rms_m, a.max_m, b.rms_m, b.max_m, pci.stats().fits, pci.stats().fit_failures,
-                1e3 * pci.stats().fit_time_s, pci.stats().corrections);
+    std::printf(
+        "correlated errors, %d satellites, 60 s: KF RMS %.2f m (max %.2f), KF-PCI RMS %.2f m "
+        "(max %.2f); fits %d, failures %d, fit time %.1f ms, corrections %d\n",
+        n, a.rms_m, a.max_m, b.rms_m, b.max_m, pci.stats().fits, pci.stats().fit_failures, 1e3 * pci.stats().fit_time_s,
+        pci.stats().corrections);
     EXPECT_TRUE(std::isfinite(a.rms_m) && std::isfinite(b.rms_m));
     EXPECT_LT(a.max_m, 100.0);
     EXPECT_LT(b.max_m, 100.0);

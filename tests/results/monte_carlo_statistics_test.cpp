@@ -24,8 +24,8 @@ TEST(StudentT, QuantilesMatchTableValues) {
   };
   // R's qt() to 10 significant digits.
   const Case cases[] = {
-      {0.975, 1, 12.706204736}, {0.975, 2, 4.302652730},  {0.975, 3, 3.182446305},   {0.975, 4, 2.776445105},
-      {0.975, 5, 2.570581836},  {0.975, 7, 2.364624252},  {0.975, 8, 2.306004135},   {0.975, 10, 2.228138852},
+      {0.975, 1, 12.706204736}, {0.975, 2, 4.302652730},  {0.975, 3, 3.182446305},    {0.975, 4, 2.776445105},
+      {0.975, 5, 2.570581836},  {0.975, 7, 2.364624252},  {0.975, 8, 2.306004135},    {0.975, 10, 2.228138852},
       {0.975, 20, 2.085963447}, {0.975, 30, 2.042272456}, {0.975, 1000, 1.962339081}, {0.95, 10, 1.812461123},
       {0.995, 10, 3.169272673},
   };
@@ -87,7 +87,7 @@ TEST(StudentT, RejectsBadArguments) {
 TEST(Quantile, Type7InterpolatesBetweenOrderStatistics) {
   const std::vector<double> x = {1, 2, 3, 4};
   EXPECT_DOUBLE_EQ(quantile_type7(x, 0.0), 1.0);
-  EXPECT_DOUBLE_EQ(quantile_type7(x, 0.5), 2.5);   // h = 1.5
+  EXPECT_DOUBLE_EQ(quantile_type7(x, 0.5), 2.5);    // h = 1.5
   EXPECT_DOUBLE_EQ(quantile_type7(x, 0.95), 3.85);  // h = 2.85
   EXPECT_DOUBLE_EQ(quantile_type7(x, 1.0), 4.0);
   EXPECT_DOUBLE_EQ(quantile_type7({7.0}, 0.95), 7.0);

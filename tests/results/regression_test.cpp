@@ -35,7 +35,8 @@ class Regression : public ::testing::Test {
   // The metric of `key` in a list of metrics or a baseline (const or not).
   template <typename Metrics>
   static auto& find_in(Metrics& metrics, const std::string& key) {
-    const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const OutageMetric& m) { return key_text(m.key) == key; });
+    const auto it =
+        std::find_if(metrics.begin(), metrics.end(), [&](const OutageMetric& m) { return key_text(m.key) == key; });
     if (it == metrics.end()) throw std::runtime_error("no metric " + key);
     return *it;
   }
@@ -156,7 +157,8 @@ TEST_F(Regression, BaselineFileReadsBackBitForBit) {
     for (const auto field : {&OutageMetric::rms_2d_m, &OutageMetric::max_2d_m, &OutageMetric::end_2d_m}) {
       const double x = b.metrics[i].*field;
       const double y = back.metrics[i].*field;
-      EXPECT_TRUE(std::isnan(x) ? std::isnan(y) : same_bits(x, y)) << key_text(b.metrics[i].key) << " " << x << " " << y;
+      EXPECT_TRUE(std::isnan(x) ? std::isnan(y) : same_bits(x, y))
+          << key_text(b.metrics[i].key) << " " << x << " " << y;
     }
     EXPECT_EQ(back.metrics[i].samples, b.metrics[i].samples);
   }
@@ -291,7 +293,8 @@ TEST_F(Regression, SamplesAreComparedExactlyAndNullOnlyEqualsNull) {
 TEST_F(Regression, MissingAndExtraKeysFail) {
   const Baseline base = baseline();
   std::vector<OutageMetric> m = metrics();
-  m.erase(std::remove_if(m.begin(), m.end(), [](const OutageMetric& x) { return key_text(x.key) == "0/tc3d/veh1/o2/3sat/kf"; }),
+  m.erase(std::remove_if(m.begin(), m.end(),
+                         [](const OutageMetric& x) { return key_text(x.key) == "0/tc3d/veh1/o2/3sat/kf"; }),
           m.end());
   OutageMetric extra = find_in(m, "0/lc2d/veh1/o1/0sat/kf");
   extra.key.vehicle = "veh9";
@@ -351,55 +354,73 @@ TEST_F(Regression, BadBaselineFilesAreDataErrorsNamingThePathAndField) {
     return data_error([&] { parse_baseline(j.dump(), "b.json"); });
   };
   EXPECT_EQ(with([](nlohmann::json&) {}), "");
-  EXPECT_NE(with([](nlohmann::json& j) { j["format"] = "other"; }).find("b.json: format: expected \"sumonav-baseline\""),
+  EXPECT_NE(
+      with([](nlohmann::json& j) { j["format"] = "other"; }).find("b.json: format: expected \"sumonav-baseline\""),
+      std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["version"] = 3; }).find("b.json: version 3 is not supported"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["version"] = 3; }).find("b.json: version 3 is not supported"), std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["version"] = 1; }).find("b.json: version 1 was written before method ids"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][3].erase("samples"); }).find("b.json: metrics[3].samples: missing"),
+  EXPECT_NE(
+      with([](nlohmann::json& j) { j["metrics"][3].erase("samples"); }).find("b.json: metrics[3].samples: missing"),
+      std::string::npos);
+  EXPECT_NE(
+      with([](nlohmann::json& j) { j["metrics"][0]["samples"] = -1; }).find("metrics[0].samples: must be an integer"),
+      std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][0]["samples"] = 1.5; }).find("metrics[0].samples"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][0]["samples"] = -1; }).find("metrics[0].samples: must be an integer"),
-            std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][0]["samples"] = 1.5; }).find("metrics[0].samples"), std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][1]["rms_2d_m"] = "1"; }).find("metrics[1].rms_2d_m: must be a number or null"),
+  EXPECT_NE(with([](nlohmann::json& j) {
+              j["metrics"][1]["rms_2d_m"] = "1";
+            }).find("metrics[1].rms_2d_m: must be a number or null"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["metrics"][2]["rms"] = 1; }).find("metrics[2]: unknown field 'rms'"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"].push_back(j["metrics"][0]); }).find("listed twice"), std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& j) { j["metrics"].push_back(j["metrics"][0]); }).find("listed twice"),
+            std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0].erase("rms_2d_m"); }).find("averages[0].rms_2d_m: missing"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["kf_rms_2d_m"] = 1; }).find("unknown field 'kf_rms_2d_m'"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["rms_2d_m"]["kf_pci"] = 1; })
-                .find("averages[0].rms_2d_m: 'kf_pci' is not a method id"),
+  EXPECT_NE(with([](nlohmann::json& j) {
+              j["averages"][0]["rms_2d_m"]["kf_pci"] = 1;
+            }).find("averages[0].rms_2d_m: 'kf_pci' is not a method id"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["rms_2d_m"]["kf"] = "1"; })
-                .find("averages[0].rms_2d_m.kf: must be a number or null"),
+  EXPECT_NE(with([](nlohmann::json& j) {
+              j["averages"][0]["rms_2d_m"]["kf"] = "1";
+            }).find("averages[0].rms_2d_m.kf: must be a number or null"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["improvement_pct"].erase("kf-pci"); })
-                .find("averages[0].improvement_pct.kf-pci: missing"),
+  EXPECT_NE(with([](nlohmann::json& j) {
+              j["averages"][0]["improvement_pct"].erase("kf-pci");
+            }).find("averages[0].improvement_pct.kf-pci: missing"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["improvement_pct"]["kf"] = 0; })
-                .find("averages[0].improvement_pct: holds a method that is the baseline"),
+  EXPECT_NE(with([](nlohmann::json& j) {
+              j["averages"][0]["improvement_pct"]["kf"] = 0;
+            }).find("averages[0].improvement_pct: holds a method that is the baseline"),
             std::string::npos);
-  EXPECT_NE(with([](nlohmann::json& j) { j["averages"][0]["improvement_pct"] = 3.5; })
-                .find("averages[0].improvement_pct: must be an object keyed by method id"),
+  EXPECT_NE(with([](nlohmann::json& j) {
+              j["averages"][0]["improvement_pct"] = 3.5;
+            }).find("averages[0].improvement_pct: must be an object keyed by method id"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j["seed"] = -3; }).find("seed: must be an integer >= 0"), std::string::npos);
   EXPECT_NE(with([](nlohmann::json& j) { j.erase("averages"); }).find("averages: missing"), std::string::npos);
-  EXPECT_NE(data_error([] { parse_baseline("{\"format\": ", "b.json"); }).find("b.json: not a JSON file"), std::string::npos);
-  EXPECT_NE(data_error([] { parse_baseline("[1, 2]", "b.json"); }).find("b.json: must be an object"), std::string::npos);
+  EXPECT_NE(data_error([] { parse_baseline("{\"format\": ", "b.json"); }).find("b.json: not a JSON file"),
+            std::string::npos);
+  EXPECT_NE(data_error([] { parse_baseline("[1, 2]", "b.json"); }).find("b.json: must be an object"),
+            std::string::npos);
 }
 
 TEST_F(Regression, MissingFilesAreDataErrorsNamingThePath) {
   const std::string missing = dir_.file("nope.json");
   EXPECT_EQ(data_error([&] { read_baseline(missing); }), missing + ": no such baseline file");
-  EXPECT_EQ(data_error([&] { read_baseline(dir_.path().string()); }), dir_.path().string() + ": is a folder, not a baseline file");
+  EXPECT_EQ(data_error([&] { read_baseline(dir_.path().string()); }),
+            dir_.path().string() + ": is a folder, not a baseline file");
   write_file_atomically(dir_.file("b.json"), baseline_json(baseline()));
   EXPECT_EQ(read_baseline(dir_.file("b.json")).metrics.size(), 20u);
 
-  EXPECT_EQ(data_error([&] { read_outage_metrics(dir_.file("none.sqlite")); }), dir_.file("none.sqlite") + ": no such file");
-  write_file_atomically(dir_.file("text.sqlite"), "not a database, just text that is long enough to have a header....\n");
+  EXPECT_EQ(data_error([&] { read_outage_metrics(dir_.file("none.sqlite")); }),
+            dir_.file("none.sqlite") + ": no such file");
+  write_file_atomically(dir_.file("text.sqlite"),
+                        "not a database, just text that is long enough to have a header....\n");
   EXPECT_NE(data_error([&] { read_outage_metrics(dir_.file("text.sqlite")); }).find(dir_.file("text.sqlite") + ": "),
             std::string::npos);
   // A database without the view (a baseline JSON is not one either).

@@ -39,7 +39,8 @@ std::string browser_command(const std::string& browser, const test::TempDir& dir
   return "timeout 120 " + browser +
          " --headless --no-sandbox --disable-gpu --disable-background-networking --disable-extensions"
          " --disable-sync --no-first-run --no-default-browser-check --mute-audio --hide-scrollbars"
-         " --user-data-dir=" + dir.file("profile") + " --window-size=1200,3000 --virtual-time-budget=10000 " + what;
+         " --user-data-dir=" +
+         dir.file("profile") + " --window-size=1200,3000 --virtual-time-budget=10000 " + what;
 }
 
 class ReportInBrowser : public ::testing::Test {
@@ -69,8 +70,7 @@ TEST_F(ReportInBrowser, ScreenshotIsANonTrivialPng) {
   const std::string page = dir.file("report.html");
   write_report(test::synthetic_results(), page);
   const std::string png = dir.file("report.png");
-  const test::CommandResult r =
-      test::shell(browser_command(browser_, dir, "--screenshot=" + png + " file://" + page));
+  const test::CommandResult r = test::shell(browser_command(browser_, dir, "--screenshot=" + png + " file://" + page));
   ASSERT_TRUE(std::filesystem::exists(png)) << "exit " << r.code << "\n" << r.output;
   EXPECT_GT(std::filesystem::file_size(png), 50u * 1024u) << "a blank page compresses to a few KB";
   std::ifstream in(png, std::ios::binary);

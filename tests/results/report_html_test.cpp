@@ -213,8 +213,7 @@ TEST(ReportHtml, MonteCarloTablesCarryTheStatistics) {
   EXPECT_NE(tc_mc.find("<th scope=\"row\">3 visible sats</th>"), std::string::npos);
   EXPECT_NE(tc_mc.find("<td class=\"num\">50.00</td><td class=\"num\">\u2014</td></tr>"), std::string::npos);
   // 3.125 % lies exactly halfway at two decimals and rounds to even: 3.12.
-  EXPECT_NE(tc_mc.find("<td class=\"num\">3.12</td><td class=\"num\">[-177.70, 23.87]</td></tr>"),
-            std::string::npos);
+  EXPECT_NE(tc_mc.find("<td class=\"num\">3.12</td><td class=\"num\">[-177.70, 23.87]</td></tr>"), std::string::npos);
   EXPECT_EQ(mc.find(">nan<"), std::string::npos);
 }
 
@@ -448,8 +447,8 @@ TEST(ReportHtml, AThirdMethodHasItsColumnsAndCurves) {
 }
 
 TEST(ReportHtml, MethodStylesAreFixedByTheMethodsOrder) {
-  const std::vector<std::string> methods = {"kf-a", "kf", "kf-b", "kf-c", "kf-d", "kf-e", "kf-f", "kf-g", "kf-h",
-                                            "kf-i"};
+  const std::vector<std::string> methods = {"kf-a", "kf",   "kf-b", "kf-c", "kf-d",
+                                            "kf-e", "kf-f", "kf-g", "kf-h", "kf-i"};
   EXPECT_EQ(svg::method_style(methods, "kf").color, "#d62728");  // the baseline is red wherever it is listed
   EXPECT_EQ(svg::method_style(methods, "kf-a").color, "#1f77b4");
   EXPECT_EQ(svg::method_style(methods, "kf-b").color, "#2ca02c");

@@ -100,7 +100,8 @@ INSTANTIATE_TEST_SUITE_P(Shards, ResultsStoreMerge, ::testing::Values(2, 3));
 TEST(ResultsStoreMergeThirdMethod, MergesIntoTheBytesOfASingleProcessRun) {
   const test::TempDir dir("merge-third");
   write_results_sqlite(dir.file("single.sqlite"), test::study_results(true), "sumonav 0.2.0", test::study_keys(0, 1));
-  const MergedStores merged = merge_results_stores(dir.file("merged.sqlite"), make_shards(dir, 2, true), "sumonav 0.2.0");
+  const MergedStores merged =
+      merge_results_stores(dir.file("merged.sqlite"), make_shards(dir, 2, true), "sumonav 0.2.0");
   EXPECT_EQ(test::file_bytes(dir.file("merged.sqlite")), test::file_bytes(dir.file("single.sqlite")));
   test::expect_same_results(merged.results, test::study_results(true));
   EXPECT_EQ(merged.results.methods, (std::vector<std::string>{"kf", "kf-test", "kf-pci"}));
@@ -117,7 +118,9 @@ TEST(ResultsStoreMergeErrors, NamesAShardRunningOtherMethods) {
   }
   const std::string a = make_shard(dir, "a", first, test::study_keys(0, 2));
   const std::string b = make_shard(dir, "b", second, test::study_keys(1, 2), true);
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(dir.file("m.sqlite"), {a, b}, "x"); }),
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(dir.file("m.sqlite"), {a, b}, "x");
+            }),
             b + ": its methods differs from " + a + "'s");
 }
 
@@ -125,9 +128,13 @@ TEST(ResultsStoreMergeErrors, NamesMissingAndDuplicateShards) {
   const test::TempDir dir("merge-missing");
   const std::vector<std::string> shards = make_shards(dir, 3);
   const std::string out = dir.file("merged.sqlite");
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {shards[0], shards[2]}, "sumonav"); }),
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(out, {shards[0], shards[2]}, "sumonav");
+            }),
             out + ": the inputs are not the 3 shards of one study: missing shard(s) 1");
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {shards[1], shards[0], shards[1]}, "sumonav"); }),
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(out, {shards[1], shards[0], shards[1]}, "sumonav");
+            }),
             out + ": the inputs are not the 3 shards of one study: missing shard(s) 2; duplicate shard 1 in " +
                 shards[1] + " " + shards[1]);
   EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {}, "sumonav"); }), out + ": no shard store to merge");
@@ -144,12 +151,20 @@ TEST(ResultsStoreMergeErrors, NamesTheFileOfAnotherStudy) {
   odd_key["scenario_yaml"] = "name: another\n";
   const std::string d = make_shard(dir, "d", {units[1]}, odd_key);
   const std::string out = dir.file("merged.sqlite");
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, b}, "sumonav"); }),
-            b + ": belongs to a different study (fingerprint '0123456789abcdef', not "
-                "'a1b2c3d4e5f60718293a4b5c6d7e8f90' as " + a + ")");
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, c}, "sumonav"); }),
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(out, {a, b}, "sumonav");
+            }),
+            b +
+                ": belongs to a different study (fingerprint '0123456789abcdef', not "
+                "'a1b2c3d4e5f60718293a4b5c6d7e8f90' as " +
+                a + ")");
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(out, {a, c}, "sumonav");
+            }),
             c + ": has shard_count 3, " + a + " has 2");
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, d}, "sumonav"); }),
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(out, {a, d}, "sumonav");
+            }),
             d + ": study key 'scenario_yaml' differs from " + a + "'s");
   EXPECT_FALSE(std::filesystem::exists(out));
 }
@@ -160,7 +175,9 @@ TEST(ResultsStoreMergeErrors, NamesAUnitInTwoShards) {
   const std::string a = make_shard(dir, "a", {units[0], units[2]}, test::study_keys(0, 2));
   const std::string b = make_shard(dir, "b", {units[1], units[2]}, test::study_keys(1, 2));
   const std::string out = dir.file("merged.sqlite");
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {a, b}, "sumonav"); }),
+  EXPECT_EQ(data_error_of([&] {
+              merge_results_stores(out, {a, b}, "sumonav");
+            }),
             b + ": unit (run 0, vehicle 'v,3') is also in " + a);
   EXPECT_FALSE(std::filesystem::exists(out));
 }

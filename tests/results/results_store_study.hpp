@@ -117,8 +117,8 @@ inline results::UnitRecord study_unit(int run, std::size_t vehicle) {
     int id, visible;
     double duration;
   };
-  const std::vector<Row> rows = {{"tc3d", 1, 0, 30}, {"lc2d", 2, 0, 40}, {"tc3d", 1, 3, 30},
-                                 {"lc2d", 1, 0, 30}, {"tc3d", 1, 2, 30}};
+  const std::vector<Row> rows = {
+      {"tc3d", 1, 0, 30}, {"lc2d", 2, 0, 40}, {"tc3d", 1, 3, 30}, {"lc2d", 1, 0, 30}, {"tc3d", 1, 2, 30}};
   for (const Row& row : rows) {
     results::OutageResult o = outage(row.scheme, sv.id, row.id, 100.0 * row.id + run, row.duration, row.visible,
                                      row.id == 1 ? "explicit" : "high_speed", nan, nan);
@@ -177,7 +177,8 @@ inline results::FailedUnit study_failed_traffic() {
 inline results::UnitRecord with_test_method(results::UnitRecord u) {
   for (results::OutageResult& o : u.outages) {
     const results::MethodOutageMetrics& kf = o.methods[0];
-    o.methods.insert(o.methods.begin() + 1, study_metrics("kf-test", kf.rms_2d_m / 3.0, kf.samples, kf.rms_2d_m / 120.0));
+    o.methods.insert(o.methods.begin() + 1,
+                     study_metrics("kf-test", kf.rms_2d_m / 3.0, kf.samples, kf.rms_2d_m / 120.0));
   }
   std::vector<results::Track> tracks;
   for (const results::Track& t : u.tracks) {

@@ -289,8 +289,8 @@ TEST(ResultsStore, ReadsTheSyntheticRunBackWithTracksByVehicle) {
   RunResults expected = r;
   expected.vehicles[0].unit_order = 0;
   expected.vehicles[1].unit_order = 1;
-  expected.tracks = {r.tracks[0], r.tracks[1], r.tracks[2], r.tracks[6], r.tracks[7],
-                     r.tracks[3], r.tracks[4], r.tracks[5]};
+  expected.tracks = {r.tracks[0], r.tracks[1], r.tracks[2], r.tracks[6],
+                     r.tracks[7], r.tracks[3], r.tracks[4], r.tracks[5]};
   test::expect_same_results(back, expected);
 }
 
@@ -307,21 +307,25 @@ TEST(ResultsStore, RejectsResultsOutOfOrder) {
   };
   RunResults vehicles = test::study_results();
   std::swap(vehicles.vehicles[0], vehicles.vehicles[1]);
-  EXPECT_EQ(message(vehicles), "RunResults::vehicles[1]: vehicle 'veh1' of run 0 with unit_order 0 is out of order: "
-                               "vehicles go by (unit_order, run, vehicle)");
+  EXPECT_EQ(message(vehicles),
+            "RunResults::vehicles[1]: vehicle 'veh1' of run 0 with unit_order 0 is out of order: "
+            "vehicles go by (unit_order, run, vehicle)");
   RunResults outages = test::study_results();
   std::swap(outages.outages[0], outages.outages[1]);
-  EXPECT_EQ(message(outages), "RunResults::outages[1]: outage 1 of vehicle 'veh1' of run 0 (lc2d, 0 satellites) is out "
-                              "of order: outages go by scheme order, vehicle order, id and visible_sats descending");
+  EXPECT_EQ(message(outages),
+            "RunResults::outages[1]: outage 1 of vehicle 'veh1' of run 0 (lc2d, 0 satellites) is out "
+            "of order: outages go by scheme order, vehicle order, id and visible_sats descending");
   RunResults stranger = test::study_results();
   stranger.outages[0].vehicle = "nobody";
-  EXPECT_EQ(message(stranger), "RunResults::outages[0]: outage 1 of vehicle 'nobody' of run 0, which is not in "
-                               "RunResults::vehicles");
+  EXPECT_EQ(message(stranger),
+            "RunResults::outages[0]: outage 1 of vehicle 'nobody' of run 0, which is not in "
+            "RunResults::vehicles");
   RunResults failed = test::study_results();
   failed.failed_units[0].vehicle = "veh1";
   failed.failed_units[0].run = 0;
-  EXPECT_EQ(message(failed), "RunResults::failed_units[0]: failed unit vehicle 'veh1' of run 0 is also among the "
-                             "vehicles");
+  EXPECT_EQ(message(failed),
+            "RunResults::failed_units[0]: failed unit vehicle 'veh1' of run 0 is also among the "
+            "vehicles");
   RunResults sky = test::study_results();
   sky.sky_vehicle = "v,3";
   sky.vehicles.erase(sky.vehicles.begin() + 2);

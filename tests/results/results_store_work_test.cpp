@@ -155,11 +155,11 @@ TEST(ResultsStoreWork, RefusesAnotherStudysFile) {
     ResultsStore store = ResultsStore::open(path, test::study_header(), test::study_keys(1, 3));
     store.add_unit(test::study_units()[0]);
   }
-  const std::string other = error_of([&] {
-    ResultsStore::open(path, test::study_header(), test::study_keys(1, 3, "ffff0000aaaa5555bbbb"));
-  });
-  EXPECT_EQ(other, path + ": belongs to a different study (fingerprint a1b2c3d4e5f6... in the file, ffff0000aaaa... "
-                          "given): resume it with the scenario and options that made it, or choose another output");
+  const std::string other =
+      error_of([&] { ResultsStore::open(path, test::study_header(), test::study_keys(1, 3, "ffff0000aaaa5555bbbb")); });
+  EXPECT_EQ(other, path +
+                       ": belongs to a different study (fingerprint a1b2c3d4e5f6... in the file, ffff0000aaaa... "
+                       "given): resume it with the scenario and options that made it, or choose another output");
   EXPECT_THROW(ResultsStore::open(path, test::study_header(), test::study_keys(1, 3, "x")), ConfigError);
   EXPECT_EQ(error_of([&] { ResultsStore::open(path, test::study_header(), test::study_keys(2, 3)); }),
             path + ": holds another shard of the study (shard_index 1 in the file, 2 given)");

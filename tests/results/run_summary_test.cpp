@@ -284,9 +284,10 @@ TEST(RunSummary, MonteCarloStudyKeysAndNumbers) {
   EXPECT_EQ(s.at("runs"), 3);
   EXPECT_EQ(s.at("traffic_seeds"), json({1001, 1002, 1003}));
   ASSERT_EQ(s.at("failed_units").size(), 1u);
-  EXPECT_EQ(s.at("failed_units")[0],
-            json({{"run", 2}, {"vehicle", test::kOddVehicle}, {"traffic_seed", 1003},
-                  {"reason", "sensors threw: <bad \"fix\">, & more"}}));
+  EXPECT_EQ(s.at("failed_units")[0], json({{"run", 2},
+                                           {"vehicle", test::kOddVehicle},
+                                           {"traffic_seed", 1003},
+                                           {"reason", "sensors threw: <bad \"fix\">, & more"}}));
   ASSERT_EQ(s.at("vehicles").size(), 5u);
   EXPECT_EQ(s.at("vehicles")[4].at("run"), 2);
   EXPECT_EQ(s.at("vehicles")[4].at("vehicle"), "veh1");

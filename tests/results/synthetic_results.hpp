@@ -32,7 +32,8 @@ inline results::MethodOutageMetrics unscored() {
 /// Metrics of method `id` with RMS `rms` over `samples` seconds (NaN: unscored), the maximum
 /// and end errors 1.5 and 1.25 times the RMS and a 1 Hz series growing by rms / 40 per second.
 inline results::MethodOutageMetrics method_metrics(const std::string& id, double rms, int samples) {
-  results::MethodOutageMetrics m = std::isnan(rms) ? unscored() : metrics(rms, rms * 1.5, rms * 1.25, samples, rms / 40.0);
+  results::MethodOutageMetrics m =
+      std::isnan(rms) ? unscored() : metrics(rms, rms * 1.5, rms * 1.25, samples, rms / 40.0);
   m.method = id;
   return m;
 }
@@ -53,8 +54,9 @@ inline void remove_method(results::RunResults& r, const std::string& id) {
                                    [&](const results::MethodOutageMetrics& m) { return m.method == id; }),
                     o.methods.end());
   }
-  r.tracks.erase(std::remove_if(r.tracks.begin(), r.tracks.end(), [&](const results::Track& t) { return t.method == id; }),
-                 r.tracks.end());
+  r.tracks.erase(
+      std::remove_if(r.tracks.begin(), r.tracks.end(), [&](const results::Track& t) { return t.method == id; }),
+      r.tracks.end());
 }
 
 inline results::OutageResult outage(const std::string& scheme, const std::string& vehicle, int id, double start,

@@ -29,11 +29,14 @@ class CanyonCli : public ::testing::Test {
     root_ = fs::path(::testing::TempDir()) / ("sumonav_canyon_cli_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
-    write_file_atomically(path("grid.yaml"),
-                          "name: grid-canyon\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 600\n"
-                          "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe]}\n"
-                          "outages:\n  - {zone: tunnel, edges: [e11_12], visible: 0}\n"
-                          "  - {zone: plaza, polygon: [[-20, -20], [120, -20], [120, 120], [-20, 120]], visible: 2}\n");
+    write_file_atomically(
+        path("grid.yaml"),
+        "name: grid-canyon\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 600\n"
+        "traffic:\n  sumocfg: " +
+            kGrid +
+            "\n  equipped: {vehicles: [probe]}\n"
+            "outages:\n  - {zone: tunnel, edges: [e11_12], visible: 0}\n"
+            "  - {zone: plaza, polygon: [[-20, -20], [120, -20], [120, 120], [-20, 120]], visible: 2}\n");
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   static std::string path(const std::string& name) { return (root_ / name).string(); }
@@ -50,7 +53,8 @@ TEST_F(CanyonCli, GridOpenSkyWithZones) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("road with an LC fix"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(path("grid") + "/canyon.html"), std::string::npos) << r.output;
-  for (const char* f : {"canyon.csv", "canyon.json", "canyon.html"}) EXPECT_TRUE(fs::is_regular_file(path("grid/") + f)) << f;
+  for (const char* f : {"canyon.csv", "canyon.json", "canyon.html"})
+    EXPECT_TRUE(fs::is_regular_file(path("grid/") + f)) << f;
   const CsvFile csv = CsvFile::read(path("grid/canyon.csv"));
   ASSERT_GT(csv.rows(), 50u);
   std::size_t tunnel = 0, plaza = 0, open = 0;
@@ -98,8 +102,8 @@ TEST_F(CanyonCli, GridOpenSkyWithZones) {
 }
 
 TEST_F(CanyonCli, SpanAndEdgesAndRoute) {
-  test::CommandResult r = test::sumonav("canyon " + path("grid.yaml") + " --edges e00_01,e01_11 --span 0:120 --out " +
-                                        path("span"));
+  test::CommandResult r =
+      test::sumonav("canyon " + path("grid.yaml") + " --edges e00_01,e01_11 --span 0:120 --out " + path("span"));
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(read_file(path("span/canyon.json")));
   EXPECT_EQ(j["epochs"]["count"], 121);
@@ -139,8 +143,8 @@ TEST_F(CanyonCli, BadInputExitsTwoAndWritesNothing) {
 }
 
 TEST_F(CanyonCli, KingstonDowntownHasFewerFixesThanTheOpenPart) {
-  test::CommandResult r = test::sumonav("canyon " + kKingston + " --route rmc-downtown-loop --span 0:600 --out " +
-                                        path("kingston"));
+  test::CommandResult r =
+      test::sumonav("canyon " + kKingston + " --route rmc-downtown-loop --span 0:600 --out " + path("kingston"));
   ASSERT_EQ(r.code, 0) << r.output;
   std::cout << r.output;
   const CsvFile csv = CsvFile::read(path("kingston/canyon.csv"));
@@ -192,8 +196,11 @@ TEST_F(CanyonCli, ReportRendersInChromium) {
   }
   const test::CommandResult r = test::shell(
       "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking --no-first-run "
-      "--user-data-dir=" + path("chromium-profile") + " --window-size=1200,3000 --virtual-time-budget=10000 "
-      "--dump-dom file://" + out + "/canyon.html");
+      "--user-data-dir=" +
+      path("chromium-profile") +
+      " --window-size=1200,3000 --virtual-time-budget=10000 "
+      "--dump-dom file://" +
+      out + "/canyon.html");
   EXPECT_NE(r.output.find("<title>report-ok</title>"), std::string::npos) << r.output.substr(0, 2000);
 }
 

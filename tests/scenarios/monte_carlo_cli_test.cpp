@@ -27,10 +27,15 @@ namespace fs = std::filesystem;
 const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
 
 std::string scenario(const std::string& name, const std::string& extra) {
-  return "name: " + name + "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 300\n"
-         "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe, probe2]}\n"
-         "outages:\n  - {start_s: 100, duration_s: 30, visible: [3, 0]}\n  - {start_s: 200, duration_s: 40, visible: 3}\n"
-         "nav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-pci]\n" + extra;
+  return "name: " + name +
+         "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 300\n"
+         "traffic:\n  sumocfg: " +
+         kGrid +
+         "\n  equipped: {vehicles: [probe, probe2]}\n"
+         "outages:\n  - {start_s: 100, duration_s: 30, visible: [3, 0]}\n  - {start_s: 200, duration_s: 40, visible: "
+         "3}\n"
+         "nav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-pci]\n" +
+         extra;
 }
 
 // The files a finished study must reproduce bit for bit.
@@ -109,7 +114,8 @@ class MonteCarloCli : public ::testing::Test {
   static const std::vector<std::string>& long_study() {
     static const std::vector<std::string> args = {"--runs", "10", "--traffic-seeds", "2"};
     if (!fs::exists(path("long"))) {
-      const test::CommandResult r = test::sumonav("run " + path("mc.yaml") + " --quiet --runs 10 --traffic-seeds 2 --out " + path("long"));
+      const test::CommandResult r =
+          test::sumonav("run " + path("mc.yaml") + " --quiet --runs 10 --traffic-seeds 2 --out " + path("long"));
       EXPECT_EQ(r.code, 0) << r.output;
     }
     return args;
@@ -215,7 +221,8 @@ TEST_F(MonteCarloCli, KilledStudyResumesToTheSameFiles) {
   std::vector<std::string> args = {"run", path("mc.yaml"), "--quiet", "--out", out};
   for (const std::string& a : long_study()) args.push_back(a);
   const pid_t pid = spawn_sumonav(args, path("killed.log"));
-  const std::string second = out + ".partial/traffic/seed-" + std::to_string(summary_["traffic_seeds"][1].get<long long>()) + ".trec";
+  const std::string second =
+      out + ".partial/traffic/seed-" + std::to_string(summary_["traffic_seeds"][1].get<long long>()) + ".trec";
   ASSERT_TRUE(wait_for_file(pid, second)) << read_file(path("killed.log"));
   ::kill(pid, SIGKILL);
   EXPECT_EQ(wait_exit(pid), 128 + SIGKILL);
@@ -224,7 +231,8 @@ TEST_F(MonteCarloCli, KilledStudyResumesToTheSameFiles) {
   EXPECT_GE(before, 10);
   EXPECT_LT(before, 20) << "the study ended before it was killed; the test proves nothing";
   EXPECT_FALSE(fs::exists(out));
-  const test::CommandResult again = test::sumonav("run " + path("mc.yaml") + " --runs 10 --traffic-seeds 2 --out " + out);
+  const test::CommandResult again =
+      test::sumonav("run " + path("mc.yaml") + " --runs 10 --traffic-seeds 2 --out " + out);
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("resuming"), std::string::npos) << again.output;
   EXPECT_FALSE(fs::exists(out + ".partial"));
@@ -237,7 +245,8 @@ TEST_F(MonteCarloCli, CtrlCStopsCleanlyAndSaysHowToResume) {
   std::vector<std::string> args = {"run", path("mc.yaml"), "--out", out};
   for (const std::string& a : long_study()) args.push_back(a);
   const pid_t pid = spawn_sumonav(args, path("interrupted.log"));
-  const std::string second = out + ".partial/traffic/seed-" + std::to_string(summary_["traffic_seeds"][1].get<long long>()) + ".trec";
+  const std::string second =
+      out + ".partial/traffic/seed-" + std::to_string(summary_["traffic_seeds"][1].get<long long>()) + ".trec";
   ASSERT_TRUE(wait_for_file(pid, second)) << read_file(path("interrupted.log"));
   ::kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130);
@@ -247,7 +256,8 @@ TEST_F(MonteCarloCli, CtrlCStopsCleanlyAndSaysHowToResume) {
   EXPECT_NE(log.find("--out " + out), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_LT(stored_units(db), 20) << "the study ended before it was interrupted";
-  const test::CommandResult again = test::sumonav("run " + path("mc.yaml") + " --quiet --runs 10 --traffic-seeds 2 --out " + out);
+  const test::CommandResult again =
+      test::sumonav("run " + path("mc.yaml") + " --quiet --runs 10 --traffic-seeds 2 --out " + out);
   ASSERT_EQ(again.code, 0) << again.output;
   expect_same_files("long", "interrupted");
 }
@@ -279,8 +289,8 @@ TEST_F(MonteCarloCli, ShardsMergeIntoTheSingleProcessFiles) {
   const nlohmann::json half = nlohmann::json::parse(read_file(path("shard0/summary.json")));
   EXPECT_LT(half["vehicles"].size(), 6u);
   EXPECT_GT(half["vehicles"].size(), 0u);
-  const test::CommandResult m = test::sumonav("merge --quiet --out " + path("merged") + " " + path("shard1") + " " +
-                                              path("shard0"));
+  const test::CommandResult m =
+      test::sumonav("merge --quiet --out " + path("merged") + " " + path("shard1") + " " + path("shard0"));
   ASSERT_EQ(m.code, 0) << m.output;
   expect_same_files("mc", "merged");
   const test::CommandResult missing = test::sumonav("merge --out " + path("merged-bad") + " " + path("shard1"));
@@ -299,8 +309,8 @@ TEST_F(MonteCarloCli, ShardsKeepTheNavigationFilesOfOneProcess) {
                                                 path(std::string("nav-shard") + shard[0]));
     ASSERT_EQ(r.code, 0) << r.output;
   }
-  const test::CommandResult m = test::sumonav("merge --quiet --out " + path("nav-merged") + " " + path("nav-shard0") +
-                                              " " + path("nav-shard1"));
+  const test::CommandResult m =
+      test::sumonav("merge --quiet --out " + path("nav-merged") + " " + path("nav-shard0") + " " + path("nav-shard1"));
   ASSERT_EQ(m.code, 0) << m.output;
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(path("nav-one"))) {
@@ -313,7 +323,8 @@ TEST_F(MonteCarloCli, ShardsKeepTheNavigationFilesOfOneProcess) {
   EXPECT_EQ(names.size(), 32u);
   EXPECT_TRUE(fs::exists(path("nav-one/nav_r1_probe_lc2d_kf_variant0.csv")));
   std::size_t merged = 0;
-  for (const auto& e : fs::directory_iterator(path("nav-merged"))) merged += e.path().filename().string().rfind("nav_", 0) == 0;
+  for (const auto& e : fs::directory_iterator(path("nav-merged")))
+    merged += e.path().filename().string().rfind("nav_", 0) == 0;
   EXPECT_EQ(merged, names.size());
   const test::CommandResult mpi = test::sumonav("run " + path("nav.yaml") + " --quiet --mpi --out " + path("nav-mpi"));
   EXPECT_EQ(mpi.code, 2) << mpi.output;
@@ -329,8 +340,8 @@ TEST_F(MonteCarloCli, TwoMpiRanksOnLoopbackGiveTheSingleProcessFiles) {
   const test::CommandResult r = test::shell(
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp "
       "OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo OMPI_MCA_plm=isolated "
-      "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --oversubscribe -np 2 " + std::string(SUMONAV_BINARY) +
-      " run " + path("mc.yaml") + " --quiet --mpi --out " + path("mpi"));
+      "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --oversubscribe -np 2 " +
+      std::string(SUMONAV_BINARY) + " run " + path("mc.yaml") + " --quiet --mpi --out " + path("mpi"));
   if (r.output.find("built without MPI") != std::string::npos && !require) GTEST_SKIP() << "sumonav-skip: " << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
   expect_same_files("mc", "mpi");
@@ -364,7 +375,8 @@ TEST_F(MonteCarloCli, RecordedAndTraciTrafficGiveTheEmbeddedNumbers) {
 TEST_F(MonteCarloCli, AnotherStudysWorkFolderIsRefused) {
   const std::string out = path("other");
   fs::create_directories(out + ".partial");
-  write_file_atomically(out + ".partial/study.json", R"({"fingerprint": "0123456789abcdef", "shard_index": 0, "shard_count": 1})");
+  write_file_atomically(out + ".partial/study.json",
+                        R"({"fingerprint": "0123456789abcdef", "shard_index": 0, "shard_count": 1})");
   const test::CommandResult r = test::sumonav("run " + path("mc.yaml") + " --quiet --out " + out);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("holds the work of another study"), std::string::npos) << r.output;
@@ -373,8 +385,8 @@ TEST_F(MonteCarloCli, AnotherStudysWorkFolderIsRefused) {
 
 TEST_F(MonteCarloCli, BadOptionsExitTwo) {
   // The last is found by the SUMO worker (a named vehicle never departs): bad input, not a crash.
-  for (const char* bad :
-       {"--shard 2/2", "--shard x", "--runs 0", "--runs 2 --traffic-seeds 3", "--mpi --shard 0/2", "--vehicles nobody"}) {
+  for (const char* bad : {"--shard 2/2", "--shard x", "--runs 0", "--runs 2 --traffic-seeds 3", "--mpi --shard 0/2",
+                          "--vehicles nobody"}) {
     const test::CommandResult r =
         test::sumonav("run " + path("mc.yaml") + " --quiet " + bad + " --out " + path("bad-options"));
     EXPECT_EQ(r.code, 2) << bad << ": " << r.output;

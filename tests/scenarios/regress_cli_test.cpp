@@ -60,10 +60,12 @@ TEST_F(RegressCli, ShippedScenarioMatchesItsShippedBaseline) {
   // The run goes to a temporary folder under TMPDIR, removed afterwards.
   fs::create_directories(path("tmp"));
   const auto t0 = std::chrono::steady_clock::now();
-  const test::CommandResult r = test::sumonav("regress " + kScenario + " --baseline " + kBaseline, "TMPDIR=" + path("tmp"));
+  const test::CommandResult r =
+      test::sumonav("regress " + kScenario + " --baseline " + kBaseline, "TMPDIR=" + path("tmp"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("values within tolerance (rtol 1e-06, atol 1e-06) of " + kBaseline + ": ok"), std::string::npos)
+  EXPECT_NE(r.output.find("values within tolerance (rtol 1e-06, atol 1e-06) of " + kBaseline + ": ok"),
+            std::string::npos)
       << r.output;
   // Only the summary line when everything passes; the run's own output is not shown.
   EXPECT_EQ(r.output.find("DIFFERS"), std::string::npos) << r.output;

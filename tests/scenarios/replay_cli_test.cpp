@@ -28,8 +28,10 @@ class ReplayCli : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_);
     const std::string yaml = (root_ / "s.yaml").string();
-    write_file_atomically(yaml, "name: grid-replay\nseed: 3\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
-                                "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe2]}\n");
+    write_file_atomically(yaml,
+                          "name: grid-replay\nseed: 3\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
+                          "traffic:\n  sumocfg: " +
+                              kGrid + "\n  equipped: {vehicles: [probe2]}\n");
     const test::CommandResult r = test::sumonav("sensors " + yaml + " --with-truth --out " + (root_ / "logs").string());
     ASSERT_EQ(r.code, 0) << r.output;
     const CsvFile truth = CsvFile::read((root_ / "logs" / "truth_probe2.csv").string());
@@ -71,9 +73,9 @@ void expect_scored(const std::string& folder, std::size_t rows, double bound_m) 
 
 TEST_F(ReplayCli, LooselyCoupledFromFixesBothMethodsScoredPerOutage) {
   ASSERT_GT(end_ - start_, 100.0);
-  const test::CommandResult r = test::sumonav(common() + " --gnss-fix " + log("gnss_fix_probe2.csv") +
-                                              " --scheme lc2d --method kf,kf-pci" + outage(40.0, 30.0, 0) +
-                                              " --out " + out("lc"));
+  const test::CommandResult r =
+      test::sumonav(common() + " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d --method kf,kf-pci" +
+                    outage(40.0, 30.0, 0) + " --out " + out("lc"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out("lc") + "/nav_lc2d_kf.csv"));
   EXPECT_TRUE(fs::exists(out("lc") + "/nav_lc2d_kf-pci.csv"));
@@ -90,7 +92,8 @@ TEST_F(ReplayCli, LooselyCoupledFromFixesBothMethodsScoredPerOutage) {
 TEST_F(ReplayCli, FixLogWithoutSatelliteCountIsStillUsed) {
   const CsvFile fix = CsvFile::read(log("gnss_fix_probe2.csv"));
   std::string text;
-  const std::vector<std::string> keep = {"t_s", "valid", "lat_deg", "lon_deg", "h_m", "v_east_mps", "v_north_mps", "v_up_mps"};
+  const std::vector<std::string> keep = {"t_s", "valid",      "lat_deg",     "lon_deg",
+                                         "h_m", "v_east_mps", "v_north_mps", "v_up_mps"};
   for (std::size_t k = 0; k < keep.size(); ++k) text += (k ? "," : "") + keep[k];
   text += "\n";
   for (std::size_t r = 0; r < fix.rows(); ++r) {
@@ -102,9 +105,9 @@ TEST_F(ReplayCli, FixLogWithoutSatelliteCountIsStillUsed) {
     text += "\n";
   }
   write_file_atomically(out("user_fix.csv"), text);
-  const test::CommandResult r = test::sumonav(common() + " --gnss-fix " + out("user_fix.csv") +
-                                              " --scheme lc2d --method kf" + outage(40.0, 30.0, 0) + " --out " +
-                                              out("user"));
+  const test::CommandResult r =
+      test::sumonav(common() + " --gnss-fix " + out("user_fix.csv") + " --scheme lc2d --method kf" +
+                    outage(40.0, 30.0, 0) + " --out " + out("user"));
   ASSERT_EQ(r.code, 0) << r.output;
   expect_scored(out("user"), 1, 50.0);
   const std::string summary = read_file(out("user") + "/summary.json");
@@ -115,17 +118,17 @@ TEST_F(ReplayCli, FixLogWithoutSatelliteCountIsStillUsed) {
 }
 
 TEST_F(ReplayCli, TightlyCoupledFromObservationsWithTheNavigationFile) {
-  const test::CommandResult r = test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --nav " +
-                                              log("gnss.nav") + " --scheme tc3d" + outage(40.0, 30.0, 2) +
-                                              outage(90.0, 20.0, 0) + " --out " + out("tc"));
+  const test::CommandResult r =
+      test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --nav " + log("gnss.nav") +
+                    " --scheme tc3d" + outage(40.0, 30.0, 2) + outage(90.0, 20.0, 0) + " --out " + out("tc"));
   ASSERT_EQ(r.code, 0) << r.output;
   expect_scored(out("tc"), 4, 50.0);
 }
 
 TEST_F(ReplayCli, TightlyCoupledFromTheLogsOwnSatelliteStates) {
-  const test::CommandResult r = test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") +
-                                              " --scheme tc3d --method kf" + outage(40.0, 20.0, 3) + " --out " +
-                                              out("tc-own"));
+  const test::CommandResult r =
+      test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --scheme tc3d --method kf" +
+                    outage(40.0, 20.0, 3) + " --out " + out("tc-own"));
   ASSERT_EQ(r.code, 0) << r.output;
   expect_scored(out("tc-own"), 1, 50.0);
 }

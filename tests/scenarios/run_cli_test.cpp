@@ -40,10 +40,15 @@ gnss:
 )";
 
 std::string scenario(const std::string& name, const std::string& extra, const std::string& schemes = "[lc2d, tc3d]") {
-  return "name: " + name + "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
-         "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe, probe2]}\n"
-         "outages:\n  - {start_s: 150, duration_s: 30, visible: [3, 0]}\n  - {start_s: 300, duration_s: 40, visible: [3, 0]}\n"
-         "nav:\n  schemes: " + schemes + "\n  methods: [kf, kf-pci]\n" + extra;
+  return "name: " + name +
+         "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
+         "traffic:\n  sumocfg: " +
+         kGrid +
+         "\n  equipped: {vehicles: [probe, probe2]}\n"
+         "outages:\n  - {start_s: 150, duration_s: 30, visible: [3, 0]}\n  - {start_s: 300, duration_s: 40, visible: "
+         "[3, 0]}\n"
+         "nav:\n  schemes: " +
+         schemes + "\n  methods: [kf, kf-pci]\n" + extra;
 }
 
 class RunCli : public ::testing::Test {
@@ -66,7 +71,8 @@ fs::path RunCli::root_;
 nlohmann::json RunCli::summary_;
 
 TEST_F(RunCli, WritesEveryOutputFile) {
-  for (const char* f : {"summary.json", "outages.csv", "results.sqlite", "tracks.geojson", "report.html", "scenario.yaml"}) {
+  for (const char* f :
+       {"summary.json", "outages.csv", "results.sqlite", "tracks.geojson", "report.html", "scenario.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(path("run/") + f)) << f;
   }
   // No staging folder is left beside the run.
@@ -136,8 +142,11 @@ TEST_F(RunCli, ReportHoldsEveryFigureAndRendersInChromium) {
   // size, and to report-error on an empty figure or any script error.
   const test::CommandResult r = test::shell(
       "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking --no-first-run "
-      "--user-data-dir=" + path("chromium-profile") + " --window-size=1200,3000 --virtual-time-budget=10000 "
-      "--dump-dom file://" + path("run/report.html"));
+      "--user-data-dir=" +
+      path("chromium-profile") +
+      " --window-size=1200,3000 --virtual-time-budget=10000 "
+      "--dump-dom file://" +
+      path("run/report.html"));
   EXPECT_NE(r.output.find("<title>report-ok</title>"), std::string::npos) << r.output.substr(0, 2000);
 }
 
@@ -165,12 +174,14 @@ TEST_F(RunCli, ZeroNoiseSensorsGiveNearZeroError) {
 }
 
 TEST_F(RunCli, SameSeedSameFilesWhateverTheThreadsAndAnotherSeedOtherNumbers) {
-  const test::CommandResult two = test::sumonav("run " + path("grid.yaml") + " --quiet --threads 2 --out " + path("two"));
+  const test::CommandResult two =
+      test::sumonav("run " + path("grid.yaml") + " --quiet --threads 2 --out " + path("two"));
   ASSERT_EQ(two.code, 0) << two.output;
   for (const char* f : {"summary.json", "outages.csv", "tracks.geojson", "report.html"}) {
     EXPECT_EQ(read_file(path("run/") + f), read_file(path("two/") + f)) << f;
   }
-  const test::CommandResult other = test::sumonav("run " + path("grid.yaml") + " --quiet --seed 8 --out " + path("seed8"));
+  const test::CommandResult other =
+      test::sumonav("run " + path("grid.yaml") + " --quiet --seed 8 --out " + path("seed8"));
   ASSERT_EQ(other.code, 0) << other.output;
   EXPECT_NE(read_file(path("run/outages.csv")), read_file(path("seed8/outages.csv")));
 }
@@ -181,13 +192,16 @@ TEST_F(RunCli, SameSeedSameFilesWhateverTheThreadsAndAnotherSeedOtherNumbers) {
 TEST_F(RunCli, RunEqualsSensorsThenReplayOfItsLogs) {
   write_file_atomically(path("one.yaml"),
                         "name: grid-one\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
-                        "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe]}\n"
-                        "outages:\n  - {start_s: 150, duration_s: 30, visible: 2}\n"
-                        "nav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-pci]\n");
+                        "traffic:\n  sumocfg: " +
+                            kGrid +
+                            "\n  equipped: {vehicles: [probe]}\n"
+                            "outages:\n  - {start_s: 150, duration_s: 30, visible: 2}\n"
+                            "nav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-pci]\n");
   ASSERT_EQ(test::sumonav("run " + path("one.yaml") + " --quiet --out " + path("one")).code, 0);
   write_file_atomically(path("logs.yaml"),
                         "name: grid-one\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
-                        "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe]}\n");
+                        "traffic:\n  sumocfg: " +
+                            kGrid + "\n  equipped: {vehicles: [probe]}\n");
   const test::CommandResult s = test::sumonav("sensors " + path("logs.yaml") + " --with-truth --out " + path("logs"));
   ASSERT_EQ(s.code, 0) << s.output;
   const std::string logs = path("logs/");
@@ -195,9 +209,11 @@ TEST_F(RunCli, RunEqualsSensorsThenReplayOfItsLogs) {
                              "truth_probe.csv --outage 150:30:2 --gnss-obs " + logs + "gnss_obs_probe.csv";
   const nlohmann::json run = nlohmann::json::parse(read_file(path("one/summary.json")));
   for (const char* scheme : {"lc2d", "tc3d"}) {
-    const test::CommandResult r = test::sumonav(common + " --scheme " + scheme + " --out " + path(std::string("replay-") + scheme));
+    const test::CommandResult r =
+        test::sumonav(common + " --scheme " + scheme + " --out " + path(std::string("replay-") + scheme));
     ASSERT_EQ(r.code, 0) << r.output;
-    const nlohmann::json rep = nlohmann::json::parse(read_file(path(std::string("replay-") + scheme + "/summary.json")));
+    const nlohmann::json rep =
+        nlohmann::json::parse(read_file(path(std::string("replay-") + scheme + "/summary.json")));
     ASSERT_EQ(rep["schemes"][scheme]["outages"].size(), 1u);
     const nlohmann::json& a = run["schemes"][scheme]["outages"][0];
     const nlohmann::json& b = rep["schemes"][scheme]["outages"][0];
@@ -215,11 +231,14 @@ TEST_F(RunCli, RunEqualsSensorsThenReplayOfItsLogs) {
 // folder. (The bugs: the nav-file set-up placed the outages outside the pipeline's skip and
 // failed the run; --out refused an empty folder.)
 TEST_F(RunCli, NavFilesWithAVehicleTooShortForItsOutagesAndAnEmptyOutFolder) {
-  write_file_atomically(path("navcsv.yaml"),
-                        "name: grid-navcsv\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
-                        "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe, probe2]}\n"
-                        "outages:\n  - auto: {count: 2, duration_s: 30, min_gap_s: 30, earliest_s: 100, visible: [3, 0]}\n"
-                        "nav:\n  schemes: [lc2d]\n  methods: [kf]\noutputs: {nav_csv: true}\n");
+  write_file_atomically(
+      path("navcsv.yaml"),
+      "name: grid-navcsv\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 420\n"
+      "traffic:\n  sumocfg: " +
+          kGrid +
+          "\n  equipped: {vehicles: [probe, probe2]}\n"
+          "outages:\n  - auto: {count: 2, duration_s: 30, min_gap_s: 30, earliest_s: 100, visible: [3, 0]}\n"
+          "nav:\n  schemes: [lc2d]\n  methods: [kf]\noutputs: {nav_csv: true}\n");
   fs::create_directories(path("empty"));
   const test::CommandResult r = test::sumonav("run " + path("navcsv.yaml") + " --quiet --out " + path("empty"));
   ASSERT_EQ(r.code, 0) << r.output;
@@ -235,7 +254,8 @@ TEST_F(RunCli, NavFilesWithAVehicleTooShortForItsOutagesAndAnEmptyOutFolder) {
 TEST_F(RunCli, ReplayFusesEveryEpochWhenTheImuClockIsOffset) {
   write_file_atomically(path("offset.yaml"),
                         "name: grid-offset\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 300\n"
-                        "traffic:\n  sumocfg: " + kGrid + "\n  equipped: {vehicles: [probe]}\n");
+                        "traffic:\n  sumocfg: " +
+                            kGrid + "\n  equipped: {vehicles: [probe]}\n");
   ASSERT_EQ(test::sumonav("sensors " + path("offset.yaml") + " --with-truth --out " + path("offset")).code, 0);
   const std::vector<std::string> lines = [&] {
     std::vector<std::string> v;
@@ -256,8 +276,8 @@ TEST_F(RunCli, ReplayFusesEveryEpochWhenTheImuClockIsOffset) {
   const std::string logs = path("offset/");
   const test::CommandResult r =
       test::sumonav("replay --imu " + logs + "imu_shifted.csv --odo " + logs + "odo_probe.csv --truth " + logs +
-                    "truth_probe.csv --gnss-fix " + logs + "gnss_fix_probe.csv --scheme lc2d --method kf --outage 150:30:0 --out " +
-                    path("offset-replay"));
+                    "truth_probe.csv --gnss-fix " + logs +
+                    "gnss_fix_probe.csv --scheme lc2d --method kf --outage 150:30:0 --out " + path("offset-replay"));
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json s = nlohmann::json::parse(read_file(path("offset-replay/summary.json")));
   EXPECT_EQ(s["gnss_epochs_skipped_in_imu_gaps"], 0);

@@ -34,13 +34,17 @@ class SensorsCli : public ::testing::Test {
   // A scenario on the grid with `extra` appended (YAML lines).
   std::string scenario(const std::string& extra) const {
     const std::string p = path("s.yaml");
-    write_file_atomically(p, "name: grid-sensors\n"
-                             "seed: 5\n"
-                             "start_time: 2021-06-16T14:00:00Z\n"
-                             "duration_s: 200\n"
-                             "traffic:\n"
-                             "  sumocfg: " + kGrid + "\n"
-                             "  equipped: {vehicles: [probe2]}\n" + extra);
+    write_file_atomically(p,
+                          "name: grid-sensors\n"
+                          "seed: 5\n"
+                          "start_time: 2021-06-16T14:00:00Z\n"
+                          "duration_s: 200\n"
+                          "traffic:\n"
+                          "  sumocfg: " +
+                              kGrid +
+                              "\n"
+                              "  equipped: {vehicles: [probe2]}\n" +
+                              extra);
     return p;
   }
   test::CommandResult sensors(const std::string& yaml, const std::string& out) const {
@@ -74,7 +78,6 @@ TEST_F(SensorsCli, WritesEveryFileWithDocumentedColumnsAndSameSeedSameBytes) {
   EXPECT_NE(manifest.find("\"preset\": \"hg1700\""), std::string::npos) << manifest;
   EXPECT_NE(read_file(path("a") + "/gnss_probe2.obs").find("RINEX VERSION / TYPE"), std::string::npos);
   EXPECT_EQ(read_file(path("a") + "/gnss_probe2.nmea").rfind("$GPGGA", 0), 0u);
-
 }
 
 // RTKLIB's single-point solution from our RINEX files, for a moving vehicle in open sky with
@@ -94,8 +97,8 @@ TEST_F(SensorsCli, RnxToRtkpSolvesOurRinexWithinMetresOfTruth) {
   std::map<long long, Eigen::Vector3d> truth;  // by GPS time of week in ms
   for (std::size_t i = 0; i < fix.rows(); ++i) {
     if (fix.cell(i, fix.column_index("valid")) != "1") continue;
-    const Eigen::MatrixXd row = fix.numeric({"gps_tow_s", "lat_deg", "lon_deg", "h_m", "err_east_m", "err_north_m",
-                                             "err_up_m"}, {i, i + 1});
+    const Eigen::MatrixXd row =
+        fix.numeric({"gps_tow_s", "lat_deg", "lon_deg", "h_m", "err_east_m", "err_north_m", "err_up_m"}, {i, i + 1});
     const Geodetic p{units::deg_to_rad(row(0, 1)), units::deg_to_rad(row(0, 2)), row(0, 3)};
     const Eigen::Matrix3d c = rot_ecef_to_enu(p.lat_rad, p.lon_rad);
     truth[std::llround(row(0, 0) * 1000.0)] = geodetic_to_ecef(p) - c.transpose() * row.block<1, 3>(0, 4).transpose();
@@ -148,9 +151,10 @@ TEST_P(SensorsCliBad, ExitsTwoWithThePreciseMessageAndWritesNothing) {
   const BadScenario& b = GetParam();
   std::string yaml = b.yaml;
   if (yaml.find("BAD_NAV") != std::string::npos) {
-    write_file_atomically(path("bad.rnx"), "     3.04           N: GNSS NAV DATA    G: GPS              RINEX VERSION / TYPE\n"
-                                           "                                                            END OF HEADER\n"
-                                           "G05 2021 04 29 22 00 00 not-a-number\n");
+    write_file_atomically(path("bad.rnx"),
+                          "     3.04           N: GNSS NAV DATA    G: GPS              RINEX VERSION / TYPE\n"
+                          "                                                            END OF HEADER\n"
+                          "G05 2021 04 29 22 00 00 not-a-number\n");
     yaml.replace(yaml.find("BAD_NAV"), 7, path("bad.rnx"));
   }
   const test::CommandResult r = sensors(scenario(yaml), path("out"));

@@ -29,9 +29,13 @@ std::string kingston_sumocfg() {
 std::string base(const std::string& duration = "1000") {
   return "name: study\n"
          "start_time: 2021-06-16T14:00:00Z\n"
-         "duration_s: " + duration + "\n"
+         "duration_s: " +
+         duration +
+         "\n"
          "traffic:\n"
-         "  sumocfg: " + kingston_sumocfg() + "\n"
+         "  sumocfg: " +
+         kingston_sumocfg() +
+         "\n"
          "  equipped: {vehicles: [rmc-downtown-loop]}\n";
 }
 
@@ -129,7 +133,8 @@ TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
   EXPECT_EQ(lc.window_s, 200.0);
   EXPECT_EQ(lc.min_training_s, 30.0);
   EXPECT_EQ(lc.min_speed_mps, 1.5);
-  EXPECT_EQ(lc.inputs, (std::vector<nav::LcPciInput>{nav::LcPciInput::kf_azimuth_correction, nav::LcPciInput::gyro_rate}));
+  EXPECT_EQ(lc.inputs,
+            (std::vector<nav::LcPciInput>{nav::LcPciInput::kf_azimuth_correction, nav::LcPciInput::gyro_rate}));
   EXPECT_EQ(lc.refit, nav::LcPciRefit::periodic);
   EXPECT_EQ(lc.refit_period_s, 45.0);
   EXPECT_EQ(lc.sample_interval_s, 0.5);  // follows gnss.rate_hz
@@ -187,12 +192,12 @@ TEST_F(StudySections, ReadsMonteCarlo) {
 
 TEST_F(StudySections, AdjacentWindowsAndAnAutoSpecThatJustFitsAreAccepted) {
   // [100, 160) then [160, 220): touching, not overlapping.
-  const Scenario s = load_scenario(write(base() +
-                                         "outages:\n"
-                                         "  - {start_s: 160, duration_s: 60, visible: 0}\n"
-                                         "  - {start_s: 100, duration_s: 60, visible: 0}\n"
-                                         // 300 + 4 x 100 + 3 x 100 = 1000 = duration_s
-                                         "  - {auto: {count: 4, duration_s: 100, min_gap_s: 100, earliest_s: 300}}\n"));
+  const Scenario s =
+      load_scenario(write(base() + "outages:\n"
+                                   "  - {start_s: 160, duration_s: 60, visible: 0}\n"
+                                   "  - {start_s: 100, duration_s: 60, visible: 0}\n"
+                                   // 300 + 4 x 100 + 3 x 100 = 1000 = duration_s
+                                   "  - {auto: {count: 4, duration_s: 100, min_gap_s: 100, earliest_s: 300}}\n"));
   ASSERT_EQ(s.outages.size(), 2u);
   EXPECT_EQ(s.outages[0].start_s, 100.0);
   EXPECT_EQ(s.outages[1].start_s, 160.0);
@@ -226,9 +231,8 @@ TEST_F(StudySections, SensorsRefusesStudyVariantsAndAutoOutages) {
   const std::string head = "name: g\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\ntraffic:\n  sumocfg: " + grid +
                            "\n  equipped: {vehicles: [probe2]}\n";
   const std::string out = (dir_ / "out").string();
-  test::CommandResult r =
-      test::sumonav("sensors " + write(head + "outages:\n  - {start_s: 10, duration_s: 20, visible: [2, 0]}\n") +
-                    " --out " + out);
+  test::CommandResult r = test::sumonav(
+      "sensors " + write(head + "outages:\n  - {start_s: 10, duration_s: 20, visible: [2, 0]}\n") + " --out " + out);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("s.yaml"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("sumonav run"), std::string::npos) << r.output;
@@ -240,17 +244,16 @@ TEST_F(StudySections, SensorsRefusesStudyVariantsAndAutoOutages) {
 }
 
 TEST_F(StudySections, ValidatePrintsTheResolvedScenario) {
-  const test::CommandResult r = test::sumonav(
-      "validate " + write(base() +
-                          "outages:\n"
-                          "  - {start_s: 100, duration_s: 60, visible: [3, 0]}\n"
-                          "  - {auto: {count: 2, duration_s: 60, where: [turns]}}\n"
-                          "nav: {schemes: [lc2d, tc3d], methods: [kf, kf-pci]}\n"
-                          "outputs: {nav_csv: true}\n"));
+  const test::CommandResult r =
+      test::sumonav("validate " + write(base() + "outages:\n"
+                                                 "  - {start_s: 100, duration_s: 60, visible: [3, 0]}\n"
+                                                 "  - {auto: {count: 2, duration_s: 60, where: [turns]}}\n"
+                                                 "nav: {schemes: [lc2d, tc3d], methods: [kf, kf-pci]}\n"
+                                                 "outputs: {nav_csv: true}\n"));
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* expected : {"scenario 'study'", "1000 s", "kingston.sumocfg", "rmc-downtown-loop",
-                               "schemes lc2d, tc3d", "methods kf, kf-pci", "1 explicit, 1 auto entry",
-                               "visible [3, 0]", "auto: 2 x 60 s", "turns", "nav csv yes"}) {
+  for (const char* expected :
+       {"scenario 'study'", "1000 s", "kingston.sumocfg", "rmc-downtown-loop", "schemes lc2d, tc3d",
+        "methods kf, kf-pci", "1 explicit, 1 auto entry", "visible [3, 0]", "auto: 2 x 60 s", "turns", "nav csv yes"}) {
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << "\n" << r.output;
   }
 }
@@ -306,7 +309,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"OverlappingOutages",
                     base() + "outages:\n  - {start_s: 100, duration_s: 60, visible: 0}\n"
                              "  - {start_s: 140, duration_s: 60, visible: 0}\n",
-                    "s.yaml:9:5", "the outage window at 140 s overlaps the window at 100 s lasting 60 s (" },
+                    "s.yaml:9:5", "the outage window at 140 s overlaps the window at 100 s lasting 60 s ("},
         BadScenario{"VisibleAboveTheConstellation",
                     base() + "outages:\n  - {start_s: 10, duration_s: 20, visible: [3, 40]}\n", "s.yaml:8:48",
                     "'visible' = 40 is more than the constellation's"},

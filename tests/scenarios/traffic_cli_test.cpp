@@ -94,7 +94,8 @@ TEST_F(TrafficCli, BadInputExitsTwoAndLeavesNothing) {
       {"truth " + bad_cfg + " --vehicles a --out " + path("o"), "missing.net.xml"},
       {"truth " + kGrid + " --vehicles nobody --duration 20 --out " + path("o"), "never appeared"},
       {"truth " + kGrid + " --vehicles probe --rate 0 --out " + path("o"), "--rate"},
-      {"truth " + kGrid + " --vehicles probe --replay " + bad_cfg + " --out " + path("o"), "not a sumonav traffic recording"},
+      {"truth " + kGrid + " --vehicles probe --replay " + bad_cfg + " --out " + path("o"),
+       "not a sumonav traffic recording"},
       {"record " + kGrid + " --out /nonexistent-dir/t.bin", "does not exist"},
       {"truth " + kGrid + " --vehicles probe --replay x.bin --launch sumo --out " + path("o"), "at most one of"},
   };

@@ -32,7 +32,9 @@ std::string base() {
          "start_time: 2021-06-16T14:00:00Z\n"
          "duration_s: 600\n"
          "traffic:\n"
-         "  sumocfg: " + kingston_sumocfg() + "\n"
+         "  sumocfg: " +
+         kingston_sumocfg() +
+         "\n"
          "  equipped: {vehicles: [rmc-downtown-loop]}\n"
          "outages:\n";
 }
@@ -119,8 +121,8 @@ TEST_F(ZoneRulesYaml, ReadsEveryRuleAndKey) {
 
 struct BadZone {
   const char* name;
-  const char* yaml;  // from line 8
-  const char* where; // ":line:column"
+  const char* yaml;   // from line 8
+  const char* where;  // ":line:column"
   const char* message;
 };
 
@@ -132,7 +134,6 @@ TEST_P(BadZones, AreRejectedWithTheirPlace) {
   EXPECT_NE(e.find(std::string("s.yaml") + b.where + ": "), std::string::npos) << e;
   EXPECT_NE(e.find(b.message), std::string::npos) << e;
 }
-
 
 INSTANTIATE_TEST_SUITE_P(
     ZoneRules, BadZones,
@@ -150,12 +151,12 @@ INSTANTIATE_TEST_SUITE_P(
                 ":8:49", "'elevation_above_deg' belongs to rule: underpass"},
         BadZone{"RadiusOfADeck", "  - {zone: z, edges: [-al1], rule: underpass, radius_m: 20}\n", ":8:47",
                 "'radius_m' belongs to rule: jammer"},
-        BadZone{"ElevationTooHigh", "  - {zone: z, edges: [-al1], rule: underpass, elevation_above_deg: 95}\n",
-                ":8:68", "'elevation_above_deg' must be in [0, 90], got 95"},
+        BadZone{"ElevationTooHigh", "  - {zone: z, edges: [-al1], rule: underpass, elevation_above_deg: 95}\n", ":8:68",
+                "'elevation_above_deg' must be in [0, 90], got 95"},
         BadZone{"ElevationNotANumber", "  - {zone: z, edges: [-al1], rule: underpass, elevation_above_deg: high}\n",
                 ":8:68", "'elevation_above_deg' must be a number, got 'high'"},
-        BadZone{"MultipathFactorOne", "  - {zone: z, edges: [-al1], rule: deep_canyon, multipath_factor: 1}\n",
-                ":8:67", "'multipath_factor' must be > 1"},
+        BadZone{"MultipathFactorOne", "  - {zone: z, edges: [-al1], rule: deep_canyon, multipath_factor: 1}\n", ":8:67",
+                "'multipath_factor' must be > 1"},
         BadZone{"MultipathFactorBelowOne", "  - {zone: z, edges: [-al1], rule: deep_canyon, multipath_factor: 0.5}\n",
                 ":8:67", "'multipath_factor' must be in [1, 100], got 0.5"},
         BadZone{"NlosFactorBelowOne", "  - {zone: z, edges: [-al1], rule: deep_canyon, nlos_delay_factor: 0.9}\n",
@@ -176,7 +177,8 @@ INSTANTIATE_TEST_SUITE_P(
                 ":8:74", "'reference_m' must be in [1, 1e+06], got 0"},
         BadZone{"JammerRadiusZero", "  - {zone: z, rule: jammer, position: [0, 0], power_db: 20, radius_m: 0}\n",
                 ":8:71", "'radius_m' must be > 0, got 0"},
-        BadZone{"TunnelWithoutBounds", "  - {zone: z, rule: tunnel}\n", ":8:5", "outage zone 'z' needs 'edges' or 'polygon'"},
+        BadZone{"TunnelWithoutBounds", "  - {zone: z, rule: tunnel}\n", ":8:5",
+                "outage zone 'z' needs 'edges' or 'polygon'"},
         BadZone{"VisibleTooMany", "  - {zone: z, edges: [-al1], rule: tunnel, visible: 99}\n", ":8:53",
                 "'visible' = 99 is more than the constellation's"}),
     [](const ::testing::TestParamInfo<BadZone>& i) { return std::string(i.param.name); });

@@ -56,7 +56,7 @@ TEST(AllanDeviation, OctaveClusters) {
 
 TEST(AllanDeviation, RejectsBadInput) {
   const std::vector<double> y(10, 1.0);
-  EXPECT_THROW(allan_deviation(y, 0.01, 6), DataError);   // needs 12 samples
+  EXPECT_THROW(allan_deviation(y, 0.01, 6), DataError);  // needs 12 samples
   EXPECT_THROW(allan_deviation(y, 0.01, 0), ConfigError);
   EXPECT_THROW(allan_deviation(y, 0.0, 1), ConfigError);
   EXPECT_THROW(allan_deviation(std::vector<double>{}, 0.01, 1), DataError);

@@ -63,11 +63,11 @@ TEST(Atmosphere, NiellMappingMatchesRtklibVectors) {
     if (f.size() < 9 || f[0] != "niell_map") continue;
     UtcTime t;
     std::sscanf(f[1].c_str(), "%d-%d-%d %d:%d:%lf", &t.year, &t.month, &t.day, &t.hour, &t.minute, &t.second);
-    const double day_of_year = static_cast<double>(days_from_civil(t.year, t.month, t.day) -
-                                                   days_from_civil(t.year, 1, 1)) +
-                               1.0 + (t.hour * 3600.0 + t.minute * 60.0 + t.second) / 86400.0;
-    const NiellMapping m = niell_mapping(day_of_year, deg_to_rad(std::stod(f[2])), std::stod(f[4]),
-                                         deg_to_rad(std::stod(f[6])));
+    const double day_of_year =
+        static_cast<double>(days_from_civil(t.year, t.month, t.day) - days_from_civil(t.year, 1, 1)) + 1.0 +
+        (t.hour * 3600.0 + t.minute * 60.0 + t.second) / 86400.0;
+    const NiellMapping m =
+        niell_mapping(day_of_year, deg_to_rad(std::stod(f[2])), std::stod(f[4]), deg_to_rad(std::stod(f[6])));
     const std::size_t semi = f[8].find(';');
     EXPECT_NEAR(m.dry, std::stod(f[8].substr(0, semi)), 1e-12) << line;
     EXPECT_NEAR(m.wet, std::stod(f[8].substr(semi + 1)), 1e-12) << line;

@@ -82,8 +82,8 @@ TEST_F(CanyonSurveyTest, AcrossTheStreetBlockedBelowTheCutOffAndInViewAbove) {
     const SurveyPoint p{"", {0.0, 0.0}};
     for (const double az_deg : {90.0, 270.0, 60.0, 120.0, 230.0, 300.0}) {
       const double cut = rad_to_deg(cutoff_rad(deg_to_rad(az_deg)));
-      const std::vector<SurveySatellite> sats =
-          survey.satellites(p, sky_of(projection_, p.xy_m, {{1, az_deg, cut - 1.0}, {2, az_deg, cut + 1.0}, {3, az_deg, 3.0}}));
+      const std::vector<SurveySatellite> sats = survey.satellites(
+          p, sky_of(projection_, p.xy_m, {{1, az_deg, cut - 1.0}, {2, az_deg, cut + 1.0}, {3, az_deg, 3.0}}));
       ASSERT_EQ(sats.size(), 2u) << "the 3 deg satellite is under the 5 deg mask";
       EXPECT_NEAR(rad_to_deg(sats[0].azimuth_rad), az_deg, 1e-6);
       EXPECT_NEAR(rad_to_deg(sats[0].elevation_rad), cut - 1.0, 1e-6);
@@ -104,7 +104,8 @@ TEST_F(CanyonSurveyTest, AcrossTheStreetBlockedBelowTheCutOffAndInViewAbove) {
   cfg.nlos = NlosMode::reflect;
   const CanyonSurvey survey(projection_, canyon_, cfg, {});
   const SurveyPoint p{"", {0.0, 0.0}};
-  const std::vector<SurveySatellite> sats = survey.satellites(p, sky_of(projection_, p.xy_m, {{1, 90.0, 60.0}, {2, 90.0, 30.0}}));
+  const std::vector<SurveySatellite> sats =
+      survey.satellites(p, sky_of(projection_, p.xy_m, {{1, 90.0, 60.0}, {2, 90.0, 30.0}}));
   EXPECT_EQ(sats[0].signal, SurveySignal::nlos);
   EXPECT_EQ(sats[1].signal, SurveySignal::blocked);
   const SurveyEpoch e = survey.summarize(sats);
@@ -149,7 +150,8 @@ TEST_F(CanyonSurveyTest, ObstructionMaskIsTheAnalyticCutOffAndZeroAlongTheStreet
 TEST_F(CanyonSurveyTest, InsideABuildingEverySatelliteIsBlocked) {
   const CanyonSurvey survey(projection_, canyon_, cfg_, {});
   const SurveyPoint p{"", {25.0, 0.0}};
-  const SurveyEpoch e = survey.epoch(p, sky_of(projection_, p.xy_m, {{1, 0.0, 80.0}, {2, 90.0, 45.0}, {3, 200.0, 20.0}}));
+  const SurveyEpoch e =
+      survey.epoch(p, sky_of(projection_, p.xy_m, {{1, 0.0, 80.0}, {2, 90.0, 45.0}, {3, 200.0, 20.0}}));
   EXPECT_EQ(e.blocked, 3);
   EXPECT_EQ(e.received(), 0);
   EXPECT_FALSE(e.tc_aiding);
@@ -214,11 +216,11 @@ TEST_F(CanyonSurveyTest, ZonesApplyExactlyInsideTheirBounds) {
   tunnel.edges = {"e1"};
   tunnel.visible = 0;
   const CanyonSurvey survey(projection_, open, cfg_, {plaza, tunnel});
-  const std::vector<Direction> dirs{{1, 0.0, 20.0}, {2, 45.0, 70.0}, {3, 90.0, 40.0}, {4, 135.0, 15.0},
+  const std::vector<Direction> dirs{{1, 0.0, 20.0},   {2, 45.0, 70.0},  {3, 90.0, 40.0},  {4, 135.0, 15.0},
                                     {5, 180.0, 55.0}, {6, 225.0, 30.0}, {7, 270.0, 85.0}, {8, 315.0, 10.0}};
   const auto at = [&](const SurveyPoint& p) { return survey.satellites(p, sky_of(projection_, p.xy_m, dirs)); };
   for (const Eigen::Vector2d& xy : {Eigen::Vector2d(100.0 + 1e-6, 150.0), Eigen::Vector2d(150.0, 200.0 - 1e-6),
-                                   Eigen::Vector2d(150.0, 150.0), Eigen::Vector2d(200.0 - 1e-6, 100.0 + 1e-6)}) {
+                                    Eigen::Vector2d(150.0, 150.0), Eigen::Vector2d(200.0 - 1e-6, 100.0 + 1e-6)}) {
     const SurveyPoint p{"e7", xy};
     EXPECT_EQ(survey.zone_at(p), 0);
     const std::vector<SurveySatellite> sats = at(p);
@@ -230,7 +232,7 @@ TEST_F(CanyonSurveyTest, ZonesApplyExactlyInsideTheirBounds) {
     EXPECT_EQ(sats[6].signal, SurveySignal::los);
   }
   for (const Eigen::Vector2d& xy : {Eigen::Vector2d(100.0 - 1e-6, 150.0), Eigen::Vector2d(150.0, 200.0 + 1e-6),
-                                   Eigen::Vector2d(50.0, 50.0), Eigen::Vector2d(200.0 + 1e-6, 150.0)}) {
+                                    Eigen::Vector2d(50.0, 50.0), Eigen::Vector2d(200.0 + 1e-6, 150.0)}) {
     const SurveyPoint p{"e7", xy};
     EXPECT_EQ(survey.zone_at(p), -1);
     const SurveyEpoch e = survey.summarize(at(p));
@@ -271,7 +273,9 @@ TEST_F(CanyonSurveyTest, UnderpassJammerAndTunnelRules) {
   tunnel.edges = {"t1"};
   const CanyonSurvey survey(projection_, open, cfg_, {deck, jam, tunnel});
   const std::vector<Direction> dirs{{1, 0.0, 10.0}, {2, 90.0, 25.0}, {3, 180.0, 35.0}, {4, 270.0, 80.0}};
-  const auto at = [&](const SurveyPoint& p) { return survey.summarize(survey.satellites(p, sky_of(projection_, p.xy_m, dirs))); };
+  const auto at = [&](const SurveyPoint& p) {
+    return survey.summarize(survey.satellites(p, sky_of(projection_, p.xy_m, dirs)));
+  };
   const SurveyEpoch under = at({"e7", {25.0, 25.0}});
   EXPECT_EQ(under.received(), 2);  // 10 and 25 deg; 35 and 80 deg are above the deck
   EXPECT_EQ(under.blocked, 2);
@@ -324,7 +328,8 @@ TEST_F(CanyonSurveyTest, PointAggregatesTheEpochsOfARealSky) {
     }
   }
   // The street sees fewer satellites than the open ground beside it.
-  EXPECT_LT(survey.point({"", {0.0, 0.0}}, sky, epochs).mean_los, survey.point({"", {200.0, 0.0}}, sky, epochs).mean_los);
+  EXPECT_LT(survey.point({"", {0.0, 0.0}}, sky, epochs).mean_los,
+            survey.point({"", {200.0, 0.0}}, sky, epochs).mean_los);
   EXPECT_THROW(survey.point({"", {0.0, 0.0}}, sky, {}), DataError);
   EXPECT_THROW(survey.point({"", {0.0, 0.0}}, sky, {sky.epochs()}), DataError);
 }

@@ -122,8 +122,8 @@ TEST(GnssCanyon, NlosDelayIsInTheTrueErrorAndDropLosesIt) {
       if (o.path != SignalPath::nlos) continue;
       ++nlos;
       EXPECT_GT(o.nlos_delay_m, 0.0);
-      const double noise = dll_sigma_m(o.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips,
-                                       cfg.coherent_integration_s);
+      const double noise =
+          dll_sigma_m(o.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips, cfg.coherent_integration_s);
       EXPECT_NEAR(o.true_error_m, o.nlos_delay_m, 5.0 * noise);
       for (const GnssSatObservation& q : b.observations) {
         EXPECT_NE(q.prn, o.prn);

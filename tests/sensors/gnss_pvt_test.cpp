@@ -24,7 +24,8 @@ TEST(GnssPvt, RecoversReceiverAndClockFromExactPseudoranges) {
   const double clock_m = 12345.678;
   const Eigen::Matrix3d c_n_e = rot_ecef_to_enu(deg_to_rad(44.2312), deg_to_rad(-76.486)).transpose();
   std::vector<CorrectedPseudorange> obs;
-  for (const auto& [az_deg, el_deg] : std::vector<std::pair<double, double>>{{10, 70}, {100, 30}, {200, 45}, {300, 20}, {45, 15}, {250, 80}}) {
+  for (const auto& [az_deg, el_deg] :
+       std::vector<std::pair<double, double>>{{10, 70}, {100, 30}, {200, 45}, {300, 20}, {45, 15}, {250, 80}}) {
     const double az = deg_to_rad(az_deg), el = deg_to_rad(el_deg);
     const Eigen::Vector3d los_enu(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
     // A satellite 21,000 km away along the line of sight at reception; at transmission the
@@ -50,7 +51,8 @@ TEST(GnssPvt, RecoversReceiverAndClockFromExactPseudoranges) {
 // against the surveyed ground truth (../shared/data/gnss).
 TEST(GnssPvt, AndroidLogFixesAreWithinMetresOfGroundTruth) {
   const std::string dir = SUMONAV_GNSS_DATA_DIR;
-  if (!std::filesystem::exists(dir + "/device_gnss.csv")) GTEST_SKIP() << "sumonav-skip: reference data absent: " << dir;
+  if (!std::filesystem::exists(dir + "/device_gnss.csv"))
+    GTEST_SKIP() << "sumonav-skip: reference data absent: " << dir;
   const RinexNav nav = read_rinex_nav(dir + "/brdc1190.21n");
   const CsvFile log = CsvFile::read(dir + "/device_gnss.csv");
   const CsvFile truth = CsvFile::read(dir + "/ground_truth.csv");
@@ -60,16 +62,15 @@ TEST(GnssPvt, AndroidLogFixesAreWithinMetresOfGroundTruth) {
     if (log.cell(row, signal) != "GPS_L1") continue;
     epochs[log.numeric({"utcTimeMillis"}, {row, row + 1})(0, 0)].push_back(row);
   }
-  const Eigen::MatrixXd gt = truth.numeric({"UnixTimeMillis", "LatitudeDegrees", "LongitudeDegrees", "AltitudeMeters"},
-                                           truth.all_rows());
+  const Eigen::MatrixXd gt =
+      truth.numeric({"UnixTimeMillis", "LatitudeDegrees", "LongitudeDegrees", "AltitudeMeters"}, truth.all_rows());
   double worst = 0.0;
   int fixes = 0;
   for (const auto& [millis, rows] : epochs) {
     Eigen::Index g = 0;
     while (g < gt.rows() && gt(g, 0) != millis) ++g;
     ASSERT_LT(g, gt.rows()) << "no ground truth at " << millis;
-    const Eigen::Vector3d r_true =
-        geodetic_to_ecef({deg_to_rad(gt(g, 1)), deg_to_rad(gt(g, 2)), gt(g, 3)});
+    const Eigen::Vector3d r_true = geodetic_to_ecef({deg_to_rad(gt(g, 1)), deg_to_rad(gt(g, 2)), gt(g, 3)});
     std::vector<CorrectedPseudorange> obs;
     std::vector<double> tows;
     for (const std::size_t row : rows) {
@@ -106,8 +107,8 @@ TEST(GnssPvt, AndroidLogFixesAreWithinMetresOfGroundTruth) {
     worst = std::max(worst, error);
     ++fixes;
     std::cout << "[ GNSS     ] epoch " << static_cast<long long>(millis) << ": " << obs.size()
-              << " GPS L1 satellites, PDOP " << fix.pdop << ", error vs ground truth " << error
-              << " m, rms residual " << fix.rms_residual_m << " m\n";
+              << " GPS L1 satellites, PDOP " << fix.pdop << ", error vs ground truth " << error << " m, rms residual "
+              << fix.rms_residual_m << " m\n";
   }
   EXPECT_EQ(fixes, 6);
   EXPECT_LT(worst, 15.0);

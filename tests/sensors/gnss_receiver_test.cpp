@@ -81,11 +81,12 @@ TEST(GnssReceiver, ErrorFreePseudorangeIsRangePlusClocks) {
       worst = std::max(worst, std::abs(o.pseudorange_m - expected));
       EXPECT_EQ(o.true_error_m, 0.0);
       EXPECT_EQ(o.path, SignalPath::los);
-      const Eigen::Vector3d v_rx = rot_ecef_to_enu(truth.position.lat_rad, truth.position.lon_rad).transpose() * truth.v_enu;
+      const Eigen::Vector3d v_rx =
+          rot_ecef_to_enu(truth.position.lat_rad, truth.position.lon_rad).transpose() * truth.v_enu;
       const GpsTime t_tx = sky.epoch(k).t_gps.plus(-tau);
-      const double rate = geometric_range_rate(gps_satellite_position(*eph, t_tx), gps_satellite_velocity(*eph, t_tx),
-                                               r_rx, v_rx) +
-                          ep.true_clock_drift_mps - o.sat_clock_drift_mps;
+      const double rate =
+          geometric_range_rate(gps_satellite_position(*eph, t_tx), gps_satellite_velocity(*eph, t_tx), r_rx, v_rx) +
+          ep.true_clock_drift_mps - o.sat_clock_drift_mps;
       worst_rate = std::max(worst_rate, std::abs(o.pseudorange_rate_mps - rate));
       ++count;
     }
@@ -148,7 +149,8 @@ TEST(GnssReceiver, ThermalNoiseFollowsTheTrackingModel) {
   for (std::size_t k = 0; k < sky.epochs(); ++k) {
     const GnssEpoch ep = rx.observe(k, drive(sky.epoch(k).t_s), "");
     for (const GnssSatObservation& o : ep.observations) {
-      const double s = dll_sigma_m(o.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips, cfg.coherent_integration_s);
+      const double s =
+          dll_sigma_m(o.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips, cfg.coherent_integration_s);
       const double sr = fll_sigma_mps(o.cn0_dbhz, cfg.fll_bandwidth_hz, cfg.coherent_integration_s);
       sum2 += (o.true_error_m / s) * (o.true_error_m / s);
       sum2_rate += (o.true_rate_error_mps / sr) * (o.true_rate_error_mps / sr);

@@ -38,11 +38,11 @@ TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
   int rows = 0;
   for (std::size_t row = 0; row < log.rows(); ++row) {
     if (log.cell(row, signal) != "GPS_L1") continue;
-    const Eigen::MatrixXd m = log.numeric({"Svid", "ReceivedSvTimeNanosSinceGpsEpoch", "SvPositionXEcefMeters",
-                                           "SvPositionYEcefMeters", "SvPositionZEcefMeters", "SvClockBiasMeters",
-                                           "SvVelocityXEcefMetersPerSecond", "SvVelocityYEcefMetersPerSecond",
-                                           "SvVelocityZEcefMetersPerSecond", "SvClockDriftMetersPerSecond"},
-                                          {row, row + 1});
+    const Eigen::MatrixXd m =
+        log.numeric({"Svid", "ReceivedSvTimeNanosSinceGpsEpoch", "SvPositionXEcefMeters", "SvPositionYEcefMeters",
+                     "SvPositionZEcefMeters", "SvClockBiasMeters", "SvVelocityXEcefMetersPerSecond",
+                     "SvVelocityYEcefMetersPerSecond", "SvVelocityZEcefMetersPerSecond", "SvClockDriftMetersPerSecond"},
+                    {row, row + 1});
     const int prn = static_cast<int>(m(0, 0));
     const double t_sv_s = m(0, 1) * 1e-9;
     const double weeks = std::floor(t_sv_s / kSecondsPerWeek);
@@ -58,12 +58,13 @@ TEST(GpsEphemeris, MatchesAndroidLogSatellitePositionsAndClocks) {
     worst_clock = std::max(worst_clock, std::abs(units::kSpeedOfLight * dt_sv - m(0, 5)));
     const Eigen::Vector3d v_sat = gps_satellite_velocity(*eph, t_sv.plus(-dt_sv));
     worst_vel = std::max(worst_vel, (v_sat - Eigen::Vector3d(m(0, 6), m(0, 7), m(0, 8))).norm());
-    worst_drift = std::max(worst_drift, std::abs(units::kSpeedOfLight * gps_clock_drift(*eph, t_sv.plus(-dt_sv)) - m(0, 9)));
+    worst_drift =
+        std::max(worst_drift, std::abs(units::kSpeedOfLight * gps_clock_drift(*eph, t_sv.plus(-dt_sv)) - m(0, 9)));
     ++rows;
   }
-  std::cout << "[ GNSS     ] " << rows << " GPS L1 rows: satellite position within " << worst_pos
-            << " m, clock within " << worst_clock << " m, velocity within " << worst_vel
-            << " m/s, clock drift within " << worst_drift << " m/s\n";
+  std::cout << "[ GNSS     ] " << rows << " GPS L1 rows: satellite position within " << worst_pos << " m, clock within "
+            << worst_clock << " m, velocity within " << worst_vel << " m/s, clock drift within " << worst_drift
+            << " m/s\n";
   EXPECT_GT(rows, 10);
   EXPECT_LT(worst_pos, 0.01);
   EXPECT_LT(worst_clock, 0.01);

@@ -60,8 +60,8 @@ TEST(BiasInstability, GaussMarkovAllanPeakIs0617SigmaAt189Tau) {
   EXPECT_NEAR(gauss_markov_allan_variance(2.0, 1.0, 1e4) / (8.0 / 1e4), 1.0, 2e-4);
   // The series (x < 1) and the closed form agree where they meet, and the series' leading
   // term is the random-walk-like 2 x / 3.
-  EXPECT_NEAR(gauss_markov_allan_variance(1.0, 1.0, 1.0 - 1e-9) / gauss_markov_allan_variance(1.0, 1.0, 1.0),
-              1.0, 1e-8);
+  EXPECT_NEAR(gauss_markov_allan_variance(1.0, 1.0, 1.0 - 1e-9) / gauss_markov_allan_variance(1.0, 1.0, 1.0), 1.0,
+              1e-8);
   EXPECT_NEAR(gauss_markov_allan_variance(1.0, 1.0, 1e-6) / (2e-6 / 3.0), 1.0, 1e-6);
 }
 
@@ -132,8 +132,7 @@ struct StationaryRecord {
   TriadRecord accel;
 };
 
-StationaryRecord record_stationary(const ImuConfig& config, double seconds, double full_seconds,
-                                   std::uint64_t seed) {
+StationaryRecord record_stationary(const ImuConfig& config, double seconds, double full_seconds, std::uint64_t seed) {
   ImuModel imu(config, RngStream::derive(seed, 0, 0, "imu"));
   const auto per_second = static_cast<std::size_t>(config.rate_hz);
   const auto total = static_cast<std::size_t>(seconds) * per_second;
@@ -210,8 +209,8 @@ double floor_tau(const InertialTriadSpec& s) {
   return tau;
 }
 
-void check_triad(const std::string& what, const InertialTriadSpec& spec, const TriadRecord& rec,
-                 double dt_s, double tau_floor) {
+void check_triad(const std::string& what, const InertialTriadSpec& spec, const TriadRecord& rec, double dt_s,
+                 double tau_floor) {
   // White noise at tau = 1 s.
   const auto m1 = static_cast<std::size_t>(std::lround(1.0 / dt_s));
   const double adev1 = triad_adev(rec.full, dt_s, m1);
@@ -297,8 +296,9 @@ TEST(ImuModel, GaussMarkovBiasHasItsCorrelationTime) {
   const double tau_hat = -static_cast<double>(lag) * 0.1 / std::log(r);
   const double phi = std::exp(-0.1 / tau);
   const double phik2 = std::pow(phi, 2.0 * static_cast<double>(lag));
-  const double var_r = ((1.0 + phi * phi) * (1.0 - phik2) / (1.0 - phi * phi) -
-                        2.0 * static_cast<double>(lag) * phik2) / static_cast<double>(n) / 6.0;
+  const double var_r =
+      ((1.0 + phi * phi) * (1.0 - phik2) / (1.0 - phi * phi) - 2.0 * static_cast<double>(lag) * phik2) /
+      static_cast<double>(n) / 6.0;
   const double sd_tau = tau * std::sqrt(var_r) / (std::exp(-1.0) * 1.0);
   EXPECT_NEAR(tau_hat, tau, 4.0 * sd_tau);
   ::testing::Test::RecordProperty("gm_tau_hat_s", std::to_string(tau_hat));
@@ -346,8 +346,8 @@ TEST(ImuModel, ScaleFactorNonlinearityAndMisalignmentAreAppliedAsSpecified) {
     const Eigen::Vector3d xg = g.misalignment * t.w_ib_b;
     const Eigen::Vector3d xa = a.misalignment * t.f_b;
     for (int i = 0; i < 3; ++i) {
-      const double expected_g = (1.0 + g.scale_factor[i]) * xg[i] + g.asymmetry[i] * std::abs(xg[i]) +
-                                g.quadratic[i] * xg[i] * xg[i];
+      const double expected_g =
+          (1.0 + g.scale_factor[i]) * xg[i] + g.asymmetry[i] * std::abs(xg[i]) + g.quadratic[i] * xg[i] * xg[i];
       EXPECT_NEAR(s.w_ib_b[i], expected_g, 1e-15) << k << " " << i;
       EXPECT_NEAR(s.f_b[i], (1.0 + a.scale_factor[i]) * xa[i], 1e-14) << k << " " << i;
     }

@@ -55,8 +55,8 @@ NmeaEpoch classic_epoch() {
   const double speed = 22.4 * 1852.0 / 3600.0;
   e.v_enu = Eigen::Vector3d(speed * std::sin(deg_to_rad(84.4)), speed * std::cos(deg_to_rad(84.4)), 0.1);
   for (int prn = 1; prn <= 9; ++prn) {
-    e.satellites.push_back({GnssSystem::gps, prn * 3, deg_to_rad(5.0 + 9.0 * prn), deg_to_rad(40.0 * prn - 0.6),
-                            30.0 + prn, prn != 9});
+    e.satellites.push_back(
+        {GnssSystem::gps, prn * 3, deg_to_rad(5.0 + 9.0 * prn), deg_to_rad(40.0 * prn - 0.6), 30.0 + prn, prn != 9});
   }
   e.satellites.push_back({GnssSystem::gps, 31, deg_to_rad(-2.0), 0.0, 0.0, false});  // below the horizon
   return e;

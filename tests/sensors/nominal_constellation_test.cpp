@@ -104,8 +104,8 @@ TEST(NominalConstellation, ReproducesSlotTableAtDefinedEpoch) {
 // Positions do not depend on which toe the ephemerides were built for, at any date; the
 // ground track repeats after one node-relative day.
 TEST(NominalConstellation, ValidAtAnyDateAndIndependentOfToe) {
-  for (const UtcTime utc : {UtcTime{1995, 2, 1, 0, 30, 0.0}, UtcTime{2021, 4, 29, 23, 10, 0.0},
-                            UtcTime{2044, 12, 31, 22, 0, 0.0}}) {
+  for (const UtcTime utc :
+       {UtcTime{1995, 2, 1, 0, 30, 0.0}, UtcTime{2021, 4, 29, 23, 10, 0.0}, UtcTime{2044, 12, 31, 22, 0, 0.0}}) {
     const GpsTime t = gps_from_utc(utc);
     const auto a = nominal_gps_constellation(t);
     const auto b = nominal_gps_constellation(t.plus(7200.0));
@@ -152,8 +152,8 @@ TEST(NominalConstellation, VisibilityAtKingston) {
     }
     const double mean = sum / epochs;
     std::cout << (slots == NominalSlots::baseline24 ? "baseline 24" : "24 + 6 spares")
-              << ": satellites above 10 deg at Kingston over a day: min " << min_count << ", mean " << mean
-              << ", max " << max_count << "\n";
+              << ": satellites above 10 deg at Kingston over a day: min " << min_count << ", mean " << mean << ", max "
+              << max_count << "\n";
     EXPECT_GE(min_count, slots == NominalSlots::baseline24 ? 4 : 6);
     if (slots == NominalSlots::baseline24_and_spares) {
       EXPECT_GE(mean, 8.0);

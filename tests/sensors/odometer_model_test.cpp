@@ -54,9 +54,8 @@ TEST(OdometerModel, SpeedIsQuantisedToOnePulsePerInterval) {
   double sum = 0.0;
   for (const OdoSample& o : s) {
     const double pulses = o.speed_mps / res;
-    EXPECT_NEAR(pulses, std::round(pulses), 1e-9);           // whole pulses
-    EXPECT_TRUE(std::round(pulses) == std::floor(v / res) || std::round(pulses) == std::ceil(v / res))
-        << o.speed_mps;
+    EXPECT_NEAR(pulses, std::round(pulses), 1e-9);  // whole pulses
+    EXPECT_TRUE(std::round(pulses) == std::floor(v / res) || std::round(pulses) == std::ceil(v / res)) << o.speed_mps;
     sum += o.speed_mps;
   }
   // Counting loses at most one pulse over the whole run.
@@ -119,7 +118,8 @@ TEST(OdometerModel, ScaleFactorErrorShowsInTheDistance) {
   c.scale_factor_sigma = 0.01;
   OdometerModel odo(c, kTruthHz, RngStream(4));
   std::vector<OdoTrueError> e;
-  const std::vector<OdoSample> s = run(odo, 200.0, [](double) { return 20.0; }, &e);
+  const std::vector<OdoSample> s = run(
+      odo, 200.0, [](double) { return 20.0; }, &e);
   double measured = 0.0;
   for (const OdoSample& o : s) measured += o.speed_mps * 0.1;
   const double sf = e.front().scale_factor;

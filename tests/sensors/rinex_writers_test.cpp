@@ -45,9 +45,10 @@ TEST(RinexObsWriter, HeaderHasTheRequiredRecordsInColumns) {
     while (!labels.back().empty() && labels.back().back() == ' ') labels.back().pop_back();
   }
   const std::vector<std::string> expected{
-      "RINEX VERSION / TYPE", "PGM / RUN BY / DATE", "MARKER NAME", "MARKER TYPE", "OBSERVER / AGENCY",
-      "REC # / TYPE / VERS", "ANT # / TYPE", "APPROX POSITION XYZ", "ANTENNA: DELTA H/E/N", "SYS / # / OBS TYPES",
-      "SIGNAL STRENGTH UNIT", "INTERVAL", "TIME OF FIRST OBS", "SYS / PHASE SHIFT", "LEAP SECONDS", "END OF HEADER"};
+      "RINEX VERSION / TYPE", "PGM / RUN BY / DATE", "MARKER NAME",          "MARKER TYPE",
+      "OBSERVER / AGENCY",    "REC # / TYPE / VERS", "ANT # / TYPE",         "APPROX POSITION XYZ",
+      "ANTENNA: DELTA H/E/N", "SYS / # / OBS TYPES", "SIGNAL STRENGTH UNIT", "INTERVAL",
+      "TIME OF FIRST OBS",    "SYS / PHASE SHIFT",   "LEAP SECONDS",         "END OF HEADER"};
   EXPECT_EQ(labels, expected);
   EXPECT_EQ(lines[0].substr(0, 9), "     3.04");
   EXPECT_EQ(lines[0][20], 'O');
@@ -61,8 +62,8 @@ TEST(RinexObsWriter, EpochRecordLayout) {
   std::ostringstream out;
   RinexObsWriter w(out, test_header());
   const std::size_t header_size = out.str().size();
-  w.write_epoch(gps_from_calendar({2021, 4, 29, 22, 35, 26.5}),
-                {{GnssSystem::gps, 12, 23456789.1234, 1234.5678, 45.25}, {GnssSystem::gps, 5, 21000000.0, -3210.9876, 38.0}});
+  w.write_epoch(gps_from_calendar({2021, 4, 29, 22, 35, 26.5}), {{GnssSystem::gps, 12, 23456789.1234, 1234.5678, 45.25},
+                                                                 {GnssSystem::gps, 5, 21000000.0, -3210.9876, 38.0}});
   const auto lines = lines_of(out.str().substr(header_size));
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], "> 2021 04 29 22 35 26.5000000  0  2");
@@ -96,13 +97,28 @@ void expect_same(const GpsEphemeris& a, const GpsEphemeris& b) {
   EXPECT_EQ(a.toc.week, b.toc.week);
   EXPECT_EQ(a.toc.tow_s, b.toc.tow_s);
   EXPECT_EQ(a.toe.week, b.toe.week);
-  const std::pair<double, double> fields[] = {
-      {a.toe.tow_s, b.toe.tow_s}, {a.af0_s, b.af0_s}, {a.af1, b.af1}, {a.af2_per_s, b.af2_per_s},
-      {a.iode, b.iode}, {a.crs_m, b.crs_m}, {a.crc_m, b.crc_m}, {a.cus_rad, b.cus_rad}, {a.cuc_rad, b.cuc_rad},
-      {a.cis_rad, b.cis_rad}, {a.cic_rad, b.cic_rad}, {a.delta_n_radps, b.delta_n_radps}, {a.m0_rad, b.m0_rad},
-      {a.e, b.e}, {a.sqrt_a, b.sqrt_a}, {a.omega0_rad, b.omega0_rad}, {a.i0_rad, b.i0_rad},
-      {a.omega_rad, b.omega_rad}, {a.omega_dot_radps, b.omega_dot_radps}, {a.idot_radps, b.idot_radps},
-      {a.tgd_s, b.tgd_s}, {a.health, b.health}};
+  const std::pair<double, double> fields[] = {{a.toe.tow_s, b.toe.tow_s},
+                                              {a.af0_s, b.af0_s},
+                                              {a.af1, b.af1},
+                                              {a.af2_per_s, b.af2_per_s},
+                                              {a.iode, b.iode},
+                                              {a.crs_m, b.crs_m},
+                                              {a.crc_m, b.crc_m},
+                                              {a.cus_rad, b.cus_rad},
+                                              {a.cuc_rad, b.cuc_rad},
+                                              {a.cis_rad, b.cis_rad},
+                                              {a.cic_rad, b.cic_rad},
+                                              {a.delta_n_radps, b.delta_n_radps},
+                                              {a.m0_rad, b.m0_rad},
+                                              {a.e, b.e},
+                                              {a.sqrt_a, b.sqrt_a},
+                                              {a.omega0_rad, b.omega0_rad},
+                                              {a.i0_rad, b.i0_rad},
+                                              {a.omega_rad, b.omega_rad},
+                                              {a.omega_dot_radps, b.omega_dot_radps},
+                                              {a.idot_radps, b.idot_radps},
+                                              {a.tgd_s, b.tgd_s},
+                                              {a.health, b.health}};
   for (std::size_t k = 0; k < std::size(fields); ++k) {
     EXPECT_TRUE(near_rel(fields[k].first, fields[k].second))
         << "PRN " << a.prn << " field " << k << ": " << fields[k].first << " vs " << fields[k].second;

@@ -119,8 +119,8 @@ RunResult run_rtklib(const RinexNav& nav, const Geodetic& site, const GpsTime& s
                                         "out-timeform       =tow\n";
   const std::string command = "rnx2rtkp -k '" + (dir / "single.conf").string() + "' -p 0 -e -sys G -m " +
                               std::to_string(kMask_deg - 1.0) + " -o '" + (dir / "out.pos").string() + "' '" +
-                              (dir / "rover.obs").string() + "' '" +
-                              (dir / "rover.nav").string() + "' > '" + (dir / "rnx2rtkp.log").string() + "' 2>&1";
+                              (dir / "rover.obs").string() + "' '" + (dir / "rover.nav").string() + "' > '" +
+                              (dir / "rnx2rtkp.log").string() + "' 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream pos(dir / "out.pos");
   for (std::string line; std::getline(pos, line);) {
@@ -147,12 +147,13 @@ const Geodetic kKingston{units::deg_to_rad(44.23), units::deg_to_rad(-76.49), 10
 TEST(RtklibRoundTrip, BroadcastEphemeridesFromBrdc) {
   const std::string nav_path = kData + "/brdc1190.21n";
   if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << kData;
-  if (!have_rnx2rtkp()) GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
+  if (!have_rnx2rtkp())
+    GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   const RinexNav nav = read_rinex_nav(nav_path);
   const GpsTime start = gps_from_calendar({2021, 4, 29, 22, 10, 0.0});
   const RunResult r = run_rtklib(nav, kKingston, start, 60, "brdc");
-  std::cout << "rnx2rtkp single point from our RINEX (brdc1190.21n orbits): " << r.epochs << " epochs, >= "
-            << r.min_satellites << " satellites, worst 3D error " << 1e3 * r.worst_error_m << " mm\n";
+  std::cout << "rnx2rtkp single point from our RINEX (brdc1190.21n orbits): " << r.epochs
+            << " epochs, >= " << r.min_satellites << " satellites, worst 3D error " << 1e3 * r.worst_error_m << " mm\n";
   EXPECT_EQ(r.epochs, 60);
   EXPECT_GE(r.min_satellites, 5);
   EXPECT_LT(r.worst_error_m, 3.0);  // the bound
@@ -160,7 +161,8 @@ TEST(RtklibRoundTrip, BroadcastEphemeridesFromBrdc) {
 }
 
 TEST(RtklibRoundTrip, NominalConstellationWrittenAsNavFile) {
-  if (!have_rnx2rtkp()) GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
+  if (!have_rnx2rtkp())
+    GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   const GpsTime start = gps_from_utc({2024, 6, 16, 14, 0, 0.0});
   RinexNav nav;
   nav.gps = nominal_gps_constellation(start);
@@ -170,8 +172,8 @@ TEST(RtklibRoundTrip, NominalConstellationWrittenAsNavFile) {
   nav.ion_alpha = {1.1176e-08, 7.4506e-09, -5.9605e-08, -5.9605e-08};
   nav.ion_beta = {9.0112e+04, 1.6384e+04, -1.9661e+05, -6.5536e+04};
   const RunResult r = run_rtklib(nav, kKingston, GpsTime{start.week, std::round(start.tow_s)}, 60, "nominal");
-  std::cout << "rnx2rtkp single point from our RINEX (nominal constellation): " << r.epochs << " epochs, >= "
-            << r.min_satellites << " satellites, worst 3D error " << 1e3 * r.worst_error_m << " mm\n";
+  std::cout << "rnx2rtkp single point from our RINEX (nominal constellation): " << r.epochs
+            << " epochs, >= " << r.min_satellites << " satellites, worst 3D error " << 1e3 * r.worst_error_m << " mm\n";
   EXPECT_EQ(r.epochs, 60);
   EXPECT_GE(r.min_satellites, 6);
   EXPECT_LT(r.worst_error_m, 3.0);  // the bound

@@ -143,8 +143,9 @@ TEST_F(LogReader, FixLogKeepsInvalidRowsWithEmptyCells) {
   EXPECT_EQ(log.fixes[0].fix.pdop, 1.8);
   EXPECT_FALSE(log.fixes[1].fix.valid);
   EXPECT_EQ(log.fixes[1].fix.satellites_used, 3);
-  const std::string bad = write("bad.csv", "t_s,valid,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n"
-                                           "1,1,44,-76,90,0,0,0\n2,1,,-76,90,0,0,0\n");
+  const std::string bad = write("bad.csv",
+                                "t_s,valid,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n"
+                                "1,1,44,-76,90,0,0,0\n2,1,,-76,90,0,0,0\n");
   const std::string msg = error_of([&] { read_fix_log(bad); });
   EXPECT_NE(msg.find("column 'lat_deg'"), std::string::npos) << msg;
 }

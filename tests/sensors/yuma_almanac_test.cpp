@@ -159,8 +159,9 @@ TEST(YumaAlmanac, AgreesWithTheEphemerisItWasMadeFrom) {
   double worst_at_toe_m = 0.0;
   for (std::size_t k = 0; k < alm.size(); ++k) {
     EXPECT_EQ(alm[k].toe.week, sources[k]->toe.week);
-    worst_at_toe_m = std::max(worst_at_toe_m, (gps_satellite_position(alm[k], alm[k].toe) -
-                                               gps_satellite_position(*sources[k], sources[k]->toe)).norm());
+    worst_at_toe_m = std::max(
+        worst_at_toe_m,
+        (gps_satellite_position(alm[k], alm[k].toe) - gps_satellite_position(*sources[k], sources[k]->toe)).norm());
     for (double dt = -3 * 3600.0; dt <= 3 * 3600.0; dt += 600.0) {
       const GpsTime t = sources[k]->toe.plus(dt);
       worst_m = std::max(worst_m, (gps_satellite_position(alm[k], t) - gps_satellite_position(*sources[k], t)).norm());

@@ -576,17 +576,18 @@ TEST(ZoneRules, JammerLowersCn0ByTheFormula) {
         ASSERT_EQ(got.count(o.prn), 1u) << "d = " << d << " PRN " << o.prn;
         const GnssSatObservation& q = got.at(o.prn);
         EXPECT_NEAR(o.cn0_dbhz - q.cn0_dbhz, drop, 1e-6) << "d = " << d;  // projection round trip
-        const double s0 = dll_sigma_m(o.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips,
-                                      cfg.coherent_integration_s);
-        const double s1 = dll_sigma_m(q.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips,
-                                      cfg.coherent_integration_s);
+        const double s0 =
+            dll_sigma_m(o.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips, cfg.coherent_integration_s);
+        const double s1 =
+            dll_sigma_m(q.cn0_dbhz, cfg.dll_bandwidth_hz, cfg.correlator_spacing_chips, cfg.coherent_integration_s);
         if (drop > 0.5) {
           EXPECT_GT(s1, s0);
         }
         EXPECT_NEAR(q.true_error_m / s1, o.true_error_m / s0, 1e-9) << "d = " << d;  // the same unit draw
         const double f0 = fll_sigma_mps(o.cn0_dbhz, cfg.fll_bandwidth_hz, cfg.coherent_integration_s);
         const double f1 = fll_sigma_mps(q.cn0_dbhz, cfg.fll_bandwidth_hz, cfg.coherent_integration_s);
-        EXPECT_NEAR(q.sigma_rate_mps * q.sigma_rate_mps - o.sigma_rate_mps * o.sigma_rate_mps, f1 * f1 - f0 * f0, 1e-12);
+        EXPECT_NEAR(q.sigma_rate_mps * q.sigma_rate_mps - o.sigma_rate_mps * o.sigma_rate_mps, f1 * f1 - f0 * f0,
+                    1e-12);
         EXPECT_NEAR(q.sigma_m * q.sigma_m - o.sigma_m * o.sigma_m, s1 * s1 - s0 * s0, 1e-9);
       }
       for (const GnssSatMissing& m : a.missing) {

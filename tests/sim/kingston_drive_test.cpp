@@ -41,8 +41,8 @@ TEST(KingstonDrives, TruthIsSelfConsistentAndSmoothOnEveryTestRoute) {
     std::cout << "[ KINGSTON ] " << id << ": " << duration << " s; strapdown error after 600 s " << error_m
               << " m; max speed " << e.max_speed_mps << " m/s, lateral " << e.max_lateral_accel_mps2
               << " m/s^2, longitudinal " << e.max_longitudinal_accel_mps2 << " m/s^2, yaw rate "
-              << units::rad_to_deg(e.max_yaw_rate_radps) << " deg/s, path deviation "
-              << e.max_path_deviation_m << " m\n";
+              << units::rad_to_deg(e.max_yaw_rate_radps) << " deg/s, path deviation " << e.max_path_deviation_m
+              << " m\n";
     RecordProperty(id + "_strapdown_error_m", std::to_string(error_m));
     EXPECT_GT(duration, 2000.0) << id;
     EXPECT_LT(duration, 3000.0) << id;

@@ -84,9 +84,8 @@ TEST(OutagePlacement, EachConditionLandsOnItsStretchAtTheEarliestStart) {
 }
 
 TEST(OutagePlacement, CyclesThroughWhereAndSortsByStart) {
-  const std::vector<PlacedOutage> o =
-      place_outages(study_drive(), 0.0, spec(5, {C::stops, C::high_speed, C::straights, C::turns, C::slow_speed}), {},
-                    "v");
+  const std::vector<PlacedOutage> o = place_outages(
+      study_drive(), 0.0, spec(5, {C::stops, C::high_speed, C::straights, C::turns, C::slow_speed}), {}, "v");
   ASSERT_EQ(o.size(), 5u);
   const double starts[] = {600.0, 1000.0, 1500.0, 2000.0, 2400.0};
   const char* by[] = {"slow_speed", "high_speed", "turns", "stops", "straights"};
@@ -97,8 +96,7 @@ TEST(OutagePlacement, CyclesThroughWhereAndSortsByStart) {
 }
 
 TEST(OutagePlacement, KeepsTheMinimumGapBetweenOutages) {
-  const std::vector<PlacedOutage> o =
-      place_outages(study_drive(), 0.0, spec(3, {C::high_speed}, 60.0, 60.0), {}, "v");
+  const std::vector<PlacedOutage> o = place_outages(study_drive(), 0.0, spec(3, {C::high_speed}, 60.0, 60.0), {}, "v");
   ASSERT_EQ(o.size(), 3u);
   // The fast stretch holds three 60 s windows 60 s apart: 1000, 1120, 1240.
   EXPECT_EQ(o[0].start_s, 1000.0);
@@ -126,8 +124,7 @@ TEST(OutagePlacement, AvoidsTheExplicitOutagesWithTheGap) {
   EXPECT_EQ(o[0].start_s, 1160.0);
   // A stop fully covered by an explicit outage cannot be used: the best partly stopped window
   // that keeps the gap is taken instead.
-  const std::vector<PlacedOutage> s =
-      place_outages(study_drive(), 0.0, spec(1, {C::stops}), {{1900.0, 2200.0}}, "v");
+  const std::vector<PlacedOutage> s = place_outages(study_drive(), 0.0, spec(1, {C::stops}), {{1900.0, 2200.0}}, "v");
   ASSERT_EQ(s.size(), 1u);
   EXPECT_TRUE(s[0].start_s + 60.0 + 60.0 <= 1900.0 || s[0].start_s >= 2200.0 + 60.0) << s[0].start_s;
 }

@@ -33,9 +33,7 @@ inline Eigen::Matrix3d c_b_n_of(const TruthSample& s) {
   return c;
 }
 
-inline StrapdownState initial_state(const TruthSample& s) {
-  return {c_b_n_of(s), s.v_enu, s.position};
-}
+inline StrapdownState initial_state(const TruthSample& s) { return {c_b_n_of(s), s.v_enu, s.position}; }
 
 inline Eigen::Vector3d position_rates(const Eigen::Vector3d& v, const Geodetic& p) {
   const double rm = earth::r_meridian(p.lat_rad) + p.h_m;
@@ -44,8 +42,7 @@ inline Eigen::Vector3d position_rates(const Eigen::Vector3d& v, const Geodetic& 
 }
 
 /// Advances `x` from sample a to sample b.
-inline StrapdownState strapdown_step(const StrapdownState& x, const TruthSample& a,
-                                     const TruthSample& b) {
+inline StrapdownState strapdown_step(const StrapdownState& x, const TruthSample& a, const TruthSample& b) {
   const double dt = b.t_s - a.t_s;
   const Eigen::Vector3d phi = 0.5 * (a.w_ib_b + b.w_ib_b) * dt + a.w_ib_b.cross(b.w_ib_b) * (dt * dt / 12.0);
   const auto w_in = [](const StrapdownState& s) {

@@ -153,8 +153,7 @@ TEST(RouteValidation, NonFiniteValuesAndUnsortedDeparturesAreCaughtBeforeSumo) {
   c.route_files = {unsorted};
   EXPECT_THROW(SumoSimulation sim(c), DataError);
   EXPECT_NO_THROW(validate_route_file(kGridDir + "/grid.rou.xml"));
-  EXPECT_EQ(route_files_of_sumocfg(kGridDir + "/grid.sumocfg"),
-            std::vector<std::string>{kGridDir + "/grid.rou.xml"});
+  EXPECT_EQ(route_files_of_sumocfg(kGridDir + "/grid.sumocfg"), std::vector<std::string>{kGridDir + "/grid.rou.xml"});
 }
 
 }  // namespace

@@ -47,7 +47,8 @@ TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {
   }
   EXPECT_FALSE(replay.step(s));
   const auto bytes = fs::file_size(path);
-  RecordProperty("bytes_per_vehicle_step", std::to_string(static_cast<double>(bytes) / static_cast<double>(vehicle_steps)));
+  RecordProperty("bytes_per_vehicle_step",
+                 std::to_string(static_cast<double>(bytes) / static_cast<double>(vehicle_steps)));
   EXPECT_LT(static_cast<double>(bytes) / static_cast<double>(vehicle_steps), 20.0);
   fs::remove(path);
 }
@@ -108,7 +109,7 @@ TEST(TrafficRecording, DamagedFilesAreDataErrors) {
   data.replace(data.size() - 3, 1, std::string("\x80\x80\x80\x80\x80\x80\x80\x80\x04", 9));
   write_file_atomically(path, data);
   TrafficReplay huge(path);
-  EXPECT_THROW(while (huge.step(s)) {}, DataError);
+  EXPECT_THROW(while (huge.step(s)){}, DataError);
   fs::remove(path);
   EXPECT_THROW(TrafficReplay r2(path), DataError);
 }

@@ -43,8 +43,8 @@ TEST(TruthBuilder, CircleHasRadiusVOverOmegaAndCentripetalForce) {
   for (double t = 20.0; t <= 100.0; t += 7.3) {
     const TruthSample s = truth.at(t);
     const Eigen::Matrix3d cbn = c_b_n(s);
-    const Eigen::Vector3d w_in = earth::w_ie_enu(s.position.lat_rad) +
-                                 earth::w_en_enu(s.v_enu, s.position.lat_rad, s.position.h_m);
+    const Eigen::Vector3d w_in =
+        earth::w_ie_enu(s.position.lat_rad) + earth::w_en_enu(s.v_enu, s.position.lat_rad, s.position.h_m);
     const Eigen::Vector3d w_nb_b = s.w_ib_b - cbn.transpose() * w_in;
     EXPECT_NEAR(s.forward_speed_mps, v, 1e-3 * v) << t;
     EXPECT_NEAR(w_nb_b.z(), -v / r, 0.01 * v / r) << t;  // clockwise: negative about up
@@ -130,12 +130,10 @@ TEST(TruthBuilder, CityDriveIsSelfConsistentSmoothAndStillWhenWaiting) {
       ASSERT_EQ(s.v_enu.norm(), 0.0);
     }
   }
-  std::cout << "[ TRUTH    ] grid probe 600 s: strapdown position error " << error_m
-            << " m; max speed " << e.max_speed_mps << " m/s, lateral accel "
-            << e.max_lateral_accel_mps2 << " m/s^2, longitudinal accel " << e.max_longitudinal_accel_mps2
-            << " m/s^2, yaw rate " << units::rad_to_deg(e.max_yaw_rate_radps)
-            << " deg/s, path deviation " << e.max_path_deviation_m << " m; " << waiting
-            << " samples waiting\n";
+  std::cout << "[ TRUTH    ] grid probe 600 s: strapdown position error " << error_m << " m; max speed "
+            << e.max_speed_mps << " m/s, lateral accel " << e.max_lateral_accel_mps2 << " m/s^2, longitudinal accel "
+            << e.max_longitudinal_accel_mps2 << " m/s^2, yaw rate " << units::rad_to_deg(e.max_yaw_rate_radps)
+            << " deg/s, path deviation " << e.max_path_deviation_m << " m; " << waiting << " samples waiting\n";
   RecordProperty("strapdown_error_m", std::to_string(error_m));
   EXPECT_LT(error_m, 0.5);
   EXPECT_LT(e.max_lateral_accel_mps2, 8.0);

@@ -41,7 +41,9 @@ class DeadReckoning final : public nav::NavMethod {
 
 void register_test_method() {
   if (nav::MethodRegistry::find(nav::Scheme::lc2d, "kf-dr") != nullptr) return;
-  nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-dr", "test only: the LC KF without GNSS after its start",
+  nav::MethodRegistry::add({nav::Scheme::lc2d,
+                            "kf-dr",
+                            "test only: the LC KF without GNSS after its start",
                             [](const nav::MethodSettings& s) { return std::make_unique<DeadReckoning>(s.lc2d_filter); },
                             "",
                             {}});

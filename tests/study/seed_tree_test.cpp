@@ -58,8 +58,8 @@ TEST(SeedTree, EveryStreamIsListedOnceAndDrawsItsOwnNumbers) {
   std::set<std::uint64_t> first_draws;
   for (const std::uint64_t run : {0u, 1u}) {
     for (const char* vehicle : {"probe", "probe2"}) {
-      for (RngStream r : {seeds::imu(7, run, vehicle), seeds::odometer(7, run, vehicle),
-                          seeds::gnss_receiver(7, run, vehicle)}) {
+      for (RngStream r :
+           {seeds::imu(7, run, vehicle), seeds::odometer(7, run, vehicle), seeds::gnss_receiver(7, run, vehicle)}) {
         EXPECT_TRUE(first_draws.insert(r.next_u64()).second);
       }
       EXPECT_TRUE(first_draws.insert(seeds::outage_selection(7, run, vehicle)).second);

@@ -212,8 +212,8 @@ TEST(WorkUnits, ShardsPartitionTheUnitsAndAgreeOnFileStems) {
     UnitPlanner planner(mc.runs, ShardChoice{shard, 3}, true, stems);
     for (int g = 0; g < 2; ++g) {
       for (std::size_t p = 0; p < vehicles.size(); ++p) {
-        for (const UnitKey& k :
-             planner.units_of(vehicles[p], static_cast<std::int64_t>(p), runs_of_traffic(mc, g), static_cast<unsigned>(100 + g), {})) {
+        for (const UnitKey& k : planner.units_of(vehicles[p], static_cast<std::int64_t>(p), runs_of_traffic(mc, g),
+                                                 static_cast<unsigned>(100 + g), {})) {
           EXPECT_EQ(k.order, unit_order(k.run, static_cast<std::int64_t>(p)));
           EXPECT_EQ((static_cast<std::int64_t>(p) * mc.runs + k.run) % 3, shard);
           EXPECT_TRUE(seen.emplace(std::make_pair(k.run, k.order), k.stem).second) << "unit in two shards";

@@ -18,13 +18,12 @@ void validate(const FitConfig& c) {
           "maximum lag R must be in 0..100000, got " + std::to_string(c.max_lag));
   require(c.degree >= 1 && c.degree <= 12, "degree",
           "polynomial degree D must be in 1..12 (higher degrees are numerically meaningless "
-          "on unit-mean-square data), got " + std::to_string(c.degree));
+          "on unit-mean-square data), got " +
+              std::to_string(c.degree));
   require(c.max_order >= 1 && c.max_order <= 3, "max_order",
           "cross-correlation order must be 1, 2 or 3, got " + std::to_string(c.max_order));
-  require(c.max_cascades >= 1, "max_cascades",
-          "must be >= 1, got " + std::to_string(c.max_cascades));
-  require(c.max_candidates >= 1, "max_candidates",
-          "must be >= 1, got " + std::to_string(c.max_candidates));
+  require(c.max_cascades >= 1, "max_cascades", "must be >= 1, got " + std::to_string(c.max_cascades));
+  require(c.max_candidates >= 1, "max_candidates", "must be >= 1, got " + std::to_string(c.max_candidates));
   require(c.max_consecutive_rejections >= 1, "max_consecutive_rejections",
           "must be >= 1, got " + std::to_string(c.max_consecutive_rejections));
   require(std::isfinite(c.min_nmse) && c.min_nmse >= 0.0 && c.min_nmse < 1.0, "min_nmse",
@@ -35,9 +34,7 @@ void validate(const FitConfig& c) {
           "must be in (0, 1), got " + std::to_string(c.alpha));
 }
 
-std::string to_string(LinearElement v) {
-  return v == LinearElement::per_input ? "per-input" : "all-inputs";
-}
+std::string to_string(LinearElement v) { return v == LinearElement::per_input ? "per-input" : "all-inputs"; }
 std::string to_string(Acceptance v) { return v == Acceptance::paper ? "paper" : "chi-square"; }
 std::string to_string(Refit v) { return v == Refit::none ? "none" : "joint"; }
 

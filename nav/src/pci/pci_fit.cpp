@@ -14,10 +14,14 @@ namespace sumonav::pci {
 
 std::string to_string(StopReason r) {
   switch (r) {
-    case StopReason::max_cascades: return "max-cascades";
-    case StopReason::max_candidates: return "max-candidates";
-    case StopReason::mse_small: return "mse-small";
-    case StopReason::no_improvement: return "no-improvement";
+    case StopReason::max_cascades:
+      return "max-cascades";
+    case StopReason::max_candidates:
+      return "max-candidates";
+    case StopReason::mse_small:
+      return "mse-small";
+    case StopReason::no_improvement:
+      return "no-improvement";
   }
   return "unknown";
 }
@@ -32,26 +36,24 @@ std::vector<std::string> input_names_of(const Record& record) {
     for (Index p = 0; p < record.x.cols(); ++p) names.push_back("x" + std::to_string(p));
   }
   if (names.size() != static_cast<std::size_t>(record.x.cols())) {
-    throw DataError("pci record", std::to_string(names.size()) + " input names for " +
-                                      std::to_string(record.x.cols()) + " input columns");
+    throw DataError("pci record", std::to_string(names.size()) + " input names for " + std::to_string(record.x.cols()) +
+                                      " input columns");
   }
   return names;
 }
 
-void check_record(const Record& record, const std::vector<std::string>& names,
-                  const FitConfig& config) {
+void check_record(const Record& record, const std::vector<std::string>& names, const FitConfig& config) {
   const Index rows = record.x.rows();
   if (record.x.cols() < 1) throw DataError("pci record", "record has no input column");
   if (record.y.size() != rows) {
-    throw DataError("pci record", "input has " + std::to_string(rows) + " rows, output has " +
-                                      std::to_string(record.y.size()));
+    throw DataError("pci record",
+                    "input has " + std::to_string(rows) + " rows, output has " + std::to_string(record.y.size()));
   }
   const Index r = config.max_lag;
   if (rows < r + 1 || rows - r < 2) {
-    throw DataError("pci record",
-                    "too few rows for the maximum lag: " + std::to_string(rows) +
-                        " rows, R = " + std::to_string(r) + " needs at least " +
-                        std::to_string(r + 2) + " (T - R + 1 >= 2 usable samples)");
+    throw DataError("pci record", "too few rows for the maximum lag: " + std::to_string(rows) +
+                                      " rows, R = " + std::to_string(r) + " needs at least " + std::to_string(r + 2) +
+                                      " (T - R + 1 >= 2 usable samples)");
   }
   const Index t_minus_r = rows - 1 - r;
   if (config.degree > t_minus_r) {
@@ -62,8 +64,7 @@ void check_record(const Record& record, const std::vector<std::string>& names,
   for (Index p = 0; p < record.x.cols(); ++p) {
     for (Index n = 0; n < rows; ++n) {
       if (!std::isfinite(record.x(n, p))) {
-        throw DataError("pci record row " + std::to_string(n) + " input '" +
-                            names[static_cast<std::size_t>(p)] + "'",
+        throw DataError("pci record row " + std::to_string(n) + " input '" + names[static_cast<std::size_t>(p)] + "'",
                         "value is not finite");
       }
     }
@@ -78,10 +79,10 @@ void check_record(const Record& record, const std::vector<std::string>& names,
 
 // Candidate evaluation state, allocated once per fit.
 struct Workspace {
-  Eigen::MatrixXd g;   // (R + 1) x channels
-  Eigen::VectorXd w;   // N, weighted residual for the correlation slice
-  Eigen::VectorXd u;   // N, linear element output
-  Eigen::VectorXd r;   // N, residual after the candidate's polynomial
+  Eigen::MatrixXd g;  // (R + 1) x channels
+  Eigen::VectorXd w;  // N, weighted residual for the correlation slice
+  Eigen::VectorXd u;  // N, linear element output
+  Eigen::VectorXd r;  // N, residual after the candidate's polynomial
   detail::PolyWorkspace poly;
 };
 
@@ -100,8 +101,7 @@ class Fitter {
     ws_.u.resize(n_);
     ws_.r.resize(n_);
     ws_.poly.resize(n_, config.degree);
-    const int element_channels =
-        config.linear_element == LinearElement::per_input ? 1 : channels_;
+    const int element_channels = config.linear_element == LinearElement::per_input ? 1 : channels_;
     if (config.acceptance == Acceptance::paper) {
       threshold_ = config.paper_factor;
     } else {
@@ -192,8 +192,8 @@ class Fitter {
     const double ms_y = y_used.squaredNorm() / static_cast<double>(n_);
     if (!(ms_y > 0.0) || !std::isfinite(ms_y)) {
       throw DataError("pci record output '" + record.output_name + "'",
-                      "output is identically zero over rows " + std::to_string(r_) + ".." +
-                          std::to_string(rows - 1) + ": there is nothing to identify");
+                      "output is identically zero over rows " + std::to_string(r_) + ".." + std::to_string(rows - 1) +
+                          ": there is nothing to identify");
     }
     y_scale_ = std::sqrt(ms_y);
     m.output_scale = y_scale_;
@@ -229,9 +229,7 @@ class Fitter {
     const auto pick_channel = [&] {
       return static_cast<int>(rng_.uniform_index(static_cast<std::uint64_t>(channels_)));
     };
-    const auto pick_lag = [&] {
-      return static_cast<int>(rng_.uniform_index(static_cast<std::uint64_t>(r_ + 1)));
-    };
+    const auto pick_lag = [&] { return static_cast<int>(rng_.uniform_index(static_cast<std::uint64_t>(r_ + 1))); };
     const bool per_input = config_.linear_element == LinearElement::per_input;
     o.order = 2 + static_cast<int>(rng_.uniform_index(static_cast<std::uint64_t>(config_.max_order - 1)));
     o.channel = per_input ? pick_channel() : -1;
@@ -249,8 +247,7 @@ class Fitter {
   // Builds the candidate's impulse response (eqs. 4-6) and linear output (eq. 8), normalises
   // both to unit mean square and fits the polynomial (eqs. 9-10). Returns false when the
   // linear output vanishes (no usable candidate).
-  bool evaluate(const CandidateOrigin& o, double ms_resid, double& normalization,
-                detail::PolyFit& poly) {
+  bool evaluate(const CandidateOrigin& o, double ms_resid, double& normalization, detail::PolyFit& poly) {
     ws_.w = resid_;
     if (o.order >= 2) ws_.w.array() *= xs_.col(o.channel_a1).segment(r_ - o.lag_a1, n_).array();
     if (o.order >= 3) ws_.w.array() *= xs_.col(o.channel_a2).segment(r_ - o.lag_a2, n_).array();
@@ -327,9 +324,9 @@ class Fitter {
   double y_scale_ = 1.0;
   double threshold_ = 0.0;
   double initial_ms_ = 0.0;  // residual mean square before any cascade (output variance)
-  Eigen::MatrixXd xs_;      // standardised inputs, all rows
-  Eigen::VectorXd ys_;      // standardised output, rows R .. T
-  Eigen::VectorXd resid_;   // current residual, rows R .. T
+  Eigen::MatrixXd xs_;       // standardised inputs, all rows
+  Eigen::VectorXd ys_;       // standardised output, rows R .. T
+  Eigen::VectorXd resid_;    // current residual, rows R .. T
   std::deque<int> first_order_queue_;
   Workspace ws_;
   detail::JointBasis joint_;

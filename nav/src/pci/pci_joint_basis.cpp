@@ -2,8 +2,7 @@
 
 namespace sumonav::pci::detail {
 
-void JointBasis::add(const Eigen::VectorXd& raw, int cascade, int degree,
-                     Eigen::VectorXd& residual) {
+void JointBasis::add(const Eigen::VectorXd& raw, int cascade, int degree, Eigen::VectorXd& residual) {
   // Relative size below which the new direction is numerically in the span already.
   constexpr double kDropRatio = 1e-8;
   const std::size_t m = q_.size();

@@ -50,14 +50,12 @@ class Reader {
     if (!std::isfinite(d)) fail(path + key, "must be finite");
     return d;
   }
-  int integer(const json& obj, const std::string& key, const std::string& path, int lo,
-              int hi) const {
+  int integer(const json& obj, const std::string& key, const std::string& path, int lo, int hi) const {
     const json& v = member(obj, key, path);
     if (!v.is_number_integer()) fail(path + key, "must be an integer");
     const auto i = v.get<long long>();
     if (i < lo || i > hi) {
-      fail(path + key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                           std::to_string(i));
+      fail(path + key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + std::to_string(i));
     }
     return static_cast<int>(i);
   }
@@ -114,14 +112,11 @@ std::string model_to_json(const Model& model) {
                         {"impulse_response", ir},
                         {"poly", std::vector<double>(c.poly.begin(), c.poly.end())}});
   }
-  const json doc = {{"format", kFormat},
-                    {"version", kVersion},
-                    {"max_lag", model.max_lag},
-                    {"degree", model.degree},
-                    {"inputs", inputs},
-                    {"output", {{"name", model.output_name}, {"scale", model.output_scale}}},
-                    {"constant", model.constant},
-                    {"cascades", cascades}};
+  const json doc = {
+      {"format", kFormat},          {"version", kVersion},
+      {"max_lag", model.max_lag},   {"degree", model.degree},
+      {"inputs", inputs},           {"output", {{"name", model.output_name}, {"scale", model.output_scale}}},
+      {"constant", model.constant}, {"cascades", cascades}};
   return doc.dump(2) + "\n";
 }
 
@@ -187,25 +182,20 @@ Model model_from_json(const std::string& text, const std::string& source) {
       const std::string& name = m.inputs[static_cast<std::size_t>(p)].name;
       const bool used = c.origin.channel < 0 || c.origin.channel == p;
       if (!used) continue;
-      c.impulse_response.col(p) =
-          rd.vector(rd.member(ir, name, path + "impulse_response."),
-                    static_cast<std::size_t>(m.max_lag + 1), path + "impulse_response." + name);
+      c.impulse_response.col(p) = rd.vector(rd.member(ir, name, path + "impulse_response."),
+                                            static_cast<std::size_t>(m.max_lag + 1), path + "impulse_response." + name);
     }
-    c.poly = rd.vector(rd.member(cj, "poly", path), static_cast<std::size_t>(m.degree + 1),
-                       path + "poly");
+    c.poly = rd.vector(rd.member(cj, "poly", path), static_cast<std::size_t>(m.degree + 1), path + "poly");
     m.cascades.push_back(std::move(c));
   }
   return m;
 }
 
-void save_model(const Model& model, const std::string& path) {
-  write_file_atomically(path, model_to_json(model));
-}
+void save_model(const Model& model, const std::string& path) { write_file_atomically(path, model_to_json(model)); }
 
 Model load_model(const std::string& path) { return model_from_json(read_file(path), path); }
 
-std::string report_to_json(const FitReport& report, const FitConfig& config,
-                           bool with_candidates) {
+std::string report_to_json(const FitReport& report, const FitConfig& config, bool with_candidates) {
   json j = {{"candidates_tried", report.candidates_tried},
             {"cascades_accepted", report.cascades_accepted},
             {"stop_reason", to_string(report.stop_reason)},
@@ -231,12 +221,8 @@ std::string report_to_json(const FitReport& report, const FitConfig& config,
   if (with_candidates) {
     json cands = json::array();
     for (const CandidateRecord& c : report.candidates) {
-      json cj = {{"index", c.index},
-                 {"order", c.origin.order},
-                 {"channel", c.origin.channel},
-                 {"reduction", c.reduction},
-                 {"threshold", c.threshold},
-                 {"accepted", c.accepted}};
+      json cj = {{"index", c.index},         {"order", c.origin.order},  {"channel", c.origin.channel},
+                 {"reduction", c.reduction}, {"threshold", c.threshold}, {"accepted", c.accepted}};
       if (c.origin.order >= 2) cj["lag_a1"] = c.origin.lag_a1;
       if (c.origin.order >= 3) cj["lag_a2"] = c.origin.lag_a2;
       cands.push_back(cj);

@@ -71,8 +71,8 @@ void PolyWorkspace::resize(Eigen::Index n, int degree) {
   basis.resize(degree + 1, degree + 1);
 }
 
-PolyFit fit_polynomial(const Eigen::VectorXd& u, const Eigen::VectorXd& target, int degree,
-                       PolyWorkspace& ws, Eigen::VectorXd& residual) {
+PolyFit fit_polynomial(const Eigen::VectorXd& u, const Eigen::VectorXd& target, int degree, PolyWorkspace& ws,
+                       Eigen::VectorXd& residual) {
   // A new orthogonal component smaller than this fraction of the vector it came from is
   // treated as zero (rank deficiency), as in rank-revealing Gram-Schmidt.
   constexpr double kDropRatio = 1e-12;

@@ -20,8 +20,8 @@ void convolve_add(const double* g, const double* x, int max_lag, Eigen::Index n,
 /// system, never forms its normal equations. Degrees whose orthogonal component vanishes (u
 /// takes too few distinct values) get coefficient 0.
 struct PolyFit {
-  Eigen::VectorXd mono;   ///< a_0 .. a_D, monomial coefficients in u
-  int degree_used = 0;    ///< highest degree with a non-degenerate orthogonal polynomial
+  Eigen::VectorXd mono;  ///< a_0 .. a_D, monomial coefficients in u
+  int degree_used = 0;   ///< highest degree with a non-degenerate orthogonal polynomial
 };
 
 /// Workspace reused across candidates so the fit allocates nothing per candidate.
@@ -33,7 +33,7 @@ struct PolyWorkspace {
 };
 
 /// Fits the polynomial; on return `residual` holds target - poly(u).
-PolyFit fit_polynomial(const Eigen::VectorXd& u, const Eigen::VectorXd& target, int degree,
-                       PolyWorkspace& ws, Eigen::VectorXd& residual);
+PolyFit fit_polynomial(const Eigen::VectorXd& u, const Eigen::VectorXd& target, int degree, PolyWorkspace& ws,
+                       Eigen::VectorXd& residual);
 
 }  // namespace sumonav::pci::detail

@@ -32,15 +32,14 @@ double evaluate_standardized(const Model& model, const double* const* newest) {
 Eigen::VectorXd predict(const Model& model, const Eigen::MatrixXd& x) {
   const int channels = model.input_count();
   if (x.cols() != channels) {
-    throw DataError("pci predict", "model has " + std::to_string(channels) +
-                                       " inputs, record has " + std::to_string(x.cols()) + " columns");
+    throw DataError("pci predict", "model has " + std::to_string(channels) + " inputs, record has " +
+                                       std::to_string(x.cols()) + " columns");
   }
   const Eigen::Index rows = x.rows();
   const Eigen::Index r = model.max_lag;
   if (rows < r + 1) {
-    throw DataError("pci predict", "record has " + std::to_string(rows) +
-                                       " rows; the model's maximum lag R = " + std::to_string(r) +
-                                       " needs at least " + std::to_string(r + 1));
+    throw DataError("pci predict", "record has " + std::to_string(rows) + " rows; the model's maximum lag R = " +
+                                       std::to_string(r) + " needs at least " + std::to_string(r + 1));
   }
   Eigen::MatrixXd xs(rows, channels);
   for (int p = 0; p < channels; ++p) {
@@ -48,8 +47,7 @@ Eigen::VectorXd predict(const Model& model, const Eigen::MatrixXd& x) {
     for (Eigen::Index n = 0; n < rows; ++n) {
       const double v = x(n, p);
       if (!std::isfinite(v)) {
-        throw DataError("pci predict row " + std::to_string(n) + " input '" + s.name + "'",
-                        "value is not finite");
+        throw DataError("pci predict row " + std::to_string(n) + " input '" + s.name + "'", "value is not finite");
       }
       xs(n, p) = (v - s.offset) / s.scale;
     }
@@ -78,8 +76,8 @@ void StreamingPredictor::reset() noexcept {
 std::optional<double> StreamingPredictor::push(const Eigen::Ref<const Eigen::VectorXd>& x_n) {
   const int channels = model_.input_count();
   if (x_n.size() != channels) {
-    throw DataError("pci streaming predict", "expected " + std::to_string(channels) +
-                                                 " inputs, got " + std::to_string(x_n.size()));
+    throw DataError("pci streaming predict",
+                    "expected " + std::to_string(channels) + " inputs, got " + std::to_string(x_n.size()));
   }
   // Each sample is written at pos and pos + length, so the newest R + 1 samples always sit
   // contiguously ending at pos + length.

@@ -44,8 +44,7 @@ Eigen::MatrixXd make_input(Eigen::Index rows, int channels, InputKind kind, RngS
 std::vector<double> damped_fir(int length, double gain, double decay, double period) {
   std::vector<double> h(static_cast<std::size_t>(length));
   for (int j = 0; j < length; ++j) {
-    h[static_cast<std::size_t>(j)] =
-        gain * std::exp(-j / decay) * std::cos(2.0 * units::kPi * j / period);
+    h[static_cast<std::size_t>(j)] = gain * std::exp(-j / decay) * std::cos(2.0 * units::kPi * j / period);
   }
   return h;
 }

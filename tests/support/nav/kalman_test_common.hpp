@@ -16,9 +16,9 @@ namespace kf_test {
 inline int eigen_assert_failures = 0;
 inline std::size_t new_calls = 0;
 }  // namespace kf_test
-#define eigen_assert(x)                                   \
-  do {                                                    \
-    if (!(x)) ++::kf_test::eigen_assert_failures;         \
+#define eigen_assert(x)                           \
+  do {                                            \
+    if (!(x)) ++::kf_test::eigen_assert_failures; \
   } while (false)
 #define EIGEN_RUNTIME_NO_MALLOC
 
@@ -39,8 +39,7 @@ inline Mat2 double_integrator_f() { return (Mat2() << 0.0, 1.0, 0.0, 0.0).finish
 inline Mat2 double_integrator_qc(double q) { return (Mat2() << 0.0, 0.0, 0.0, q).finished(); }
 inline Mat2 double_integrator_phi(double dt) { return (Mat2() << 1.0, dt, 0.0, 1.0).finished(); }
 inline Mat2 double_integrator_qd(double q, double dt) {
-  return (Mat2() << q * dt * dt * dt / 3.0, q * dt * dt / 2.0, q * dt * dt / 2.0, q * dt)
-      .finished();
+  return (Mat2() << q * dt * dt * dt / 3.0, q * dt * dt / 2.0, q * dt * dt / 2.0, q * dt).finished();
 }
 
 using Mat13 = Eigen::Matrix<double, 13, 13>;
@@ -53,8 +52,8 @@ inline void model13(Mat13& f, Mat13& qc) {
   for (int i = 0; i < 13; ++i) {
     for (int j = 0; j < 13; ++j) f(i, j) = 0.05 * rng.normal();
   }
-  for (int i = 0; i < 3; ++i) f(i, i + 3) = 1.0;                 // position <- velocity
-  for (int i = 7; i < 13; ++i) f(i, i) = -1.0 / (2.0 + i);       // Gauss-Markov states
+  for (int i = 0; i < 3; ++i) f(i, i + 3) = 1.0;            // position <- velocity
+  for (int i = 7; i < 13; ++i) f(i, i) = -1.0 / (2.0 + i);  // Gauss-Markov states
   Eigen::Matrix<double, 13, 13> g;
   for (int i = 0; i < 13; ++i) {
     for (int j = 0; j < 13; ++j) g(i, j) = 0.1 * rng.normal();

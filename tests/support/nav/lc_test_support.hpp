@@ -24,8 +24,7 @@ namespace sumonav::nav::test {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-inline Motion figure_eight_of_squares(double straight_s = 30.0, double turn_s = 10.0,
-                                      double azimuth0_rad = 0.3) {
+inline Motion figure_eight_of_squares(double straight_s = 30.0, double turn_s = 10.0, double azimuth0_rad = 0.3) {
   const double period = straight_s + turn_s;
   auto sign = [](long k) { return ((k / 4) % 2 == 0) ? -1.0 : 1.0; };  // -1: left (A decreases)
   Motion m;
@@ -87,11 +86,11 @@ struct SensorErrorModel {
 /// GNSS every `gnss_every` points, plus the true sensor errors for NEES.
 struct SensorStream {
   std::vector<ImuSample> imu;
-  std::vector<double> gyro_bias;   // true GM bias at each IMU sample
-  std::vector<double> odo_error;   // true integrated odometer speed error s(t) at each IMU sample
-  std::vector<double> odo_accel;   // true odometer acceleration error a(t)
-  std::vector<OdoSample> odo;      // at IMU index i * odo_every
-  std::vector<GnssFix> gnss;       // at IMU index i * gnss_every
+  std::vector<double> gyro_bias;  // true GM bias at each IMU sample
+  std::vector<double> odo_error;  // true integrated odometer speed error s(t) at each IMU sample
+  std::vector<double> odo_accel;  // true odometer acceleration error a(t)
+  std::vector<OdoSample> odo;     // at IMU index i * odo_every
+  std::vector<GnssFix> gnss;      // at IMU index i * gnss_every
   NavSolution start;
   double start_speed = 0.0;
 };
@@ -100,8 +99,8 @@ inline double temperature_c(double t) {
   return 15.0 * (1.0 - std::exp(-t / 400.0)) + 2.0 * std::sin(2.0 * kPi * t / 900.0);
 }
 
-inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::uint64_t seed,
-                                int odo_every = 10, int gnss_every = 100) {
+inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::uint64_t seed, int odo_every = 10,
+                                int gnss_every = 100) {
   RngStream rng(seed);
   const double dt = d.dt_s;
   SensorStream s;
@@ -135,8 +134,7 @@ inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::
     imu.f_b = p.f_b;
     if (e.enabled) {
       const double w = p.w_ib_b.z();
-      imu.w_ib_b.z() += b + sg * rng.normal() +
-                        e.k_temp_radps_per_c * (temperature_c(p.t_s) - temperature_c(0.0)) +
+      imu.w_ib_b.z() += b + sg * rng.normal() + e.k_temp_radps_per_c * (temperature_c(p.t_s) - temperature_c(0.0)) +
                         e.k_quad_s_per_rad * w * std::abs(w) + e.k_cubic_s2_per_rad2 * w * w * w;
     }
     s.imu[k] = imu;
@@ -173,8 +171,8 @@ inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::
   s.start.azimuth_rad = p0.azimuth_rad;
   if (e.enabled) {
     const double lat = p0.position.lat_rad;
-    s.start.position.lon_rad += e.init_pos_sigma * rng.normal() /
-                                ((earth::r_normal(lat) + p0.position.h_m) * std::cos(lat));
+    s.start.position.lon_rad +=
+        e.init_pos_sigma * rng.normal() / ((earth::r_normal(lat) + p0.position.h_m) * std::cos(lat));
     s.start.position.lat_rad += e.init_pos_sigma * rng.normal() / (earth::r_meridian(lat) + p0.position.h_m);
     s.start.azimuth_rad += e.init_azimuth_sigma * rng.normal();
   }

@@ -9,8 +9,7 @@
 
 namespace sumonav::pci::test {
 
-inline Record make_record(const LnSystem& system, Eigen::Index rows, int channels, InputKind kind,
-                          RngStream& rng) {
+inline Record make_record(const LnSystem& system, Eigen::Index rows, int channels, InputKind kind, RngStream& rng) {
   Record r;
   r.x = make_input(rows, channels, kind, rng);
   r.y = system.simulate(r.x);

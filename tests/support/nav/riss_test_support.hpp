@@ -32,8 +32,8 @@ struct Motion {
   std::function<double(double)> roll_dot = [](double) { return 0.0; };
 };
 
-inline Motion constant_motion(double speed_mps, double azimuth0_rad, double azimuth_rate_radps,
-                              double pitch_rad = 0.0, double roll_rad = 0.0) {
+inline Motion constant_motion(double speed_mps, double azimuth0_rad, double azimuth_rate_radps, double pitch_rad = 0.0,
+                              double roll_rad = 0.0) {
   Motion m;
   m.speed = [=](double) { return speed_mps; };
   m.azimuth = [=](double t) { return azimuth0_rad + azimuth_rate_radps * t; };
@@ -70,8 +70,7 @@ struct TruthPoint {
 class TruthGenerator {
  public:
   TruthGenerator(Motion m, const Geodetic& start, double dt_s, int substeps = 4)
-      : m_(std::move(m)), start_(start.lat_rad, start.lon_rad, start.h_m), dt_s_(dt_s),
-        substeps_(substeps) {}
+      : m_(std::move(m)), start_(start.lat_rad, start.lon_rad, start.h_m), dt_s_(dt_s), substeps_(substeps) {}
 
   TruthPoint current() const { return point(t_s(), start_ + dy_); }
   double t_s() const { return static_cast<double>(k_) * dt_s_; }
@@ -103,8 +102,8 @@ class TruthGenerator {
   Eigen::Vector3d rate(double t, const Eigen::Vector3d& dy) const {
     const Eigen::Vector3d y = start_ + dy;
     const Eigen::Vector3d v = v_enu_at(t);
-    return {v.y() / (earth::r_meridian(y.x()) + y.z()),
-            v.x() / ((earth::r_normal(y.x()) + y.z()) * std::cos(y.x())), v.z()};
+    return {v.y() / (earth::r_meridian(y.x()) + y.z()), v.x() / ((earth::r_normal(y.x()) + y.z()) * std::cos(y.x())),
+            v.z()};
   }
 
   TruthPoint point(double t, const Eigen::Vector3d& y) const {
@@ -121,8 +120,7 @@ class TruthGenerator {
     const Eigen::Matrix3d rx = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
     const Eigen::Matrix3d ry = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()).toRotationMatrix();
     const Eigen::Vector3d w_nb_b = ry.transpose() * rx.transpose() * Eigen::Vector3d(0.0, 0.0, -a_dot) +
-                                   ry.transpose() * Eigen::Vector3d(p_dot, 0.0, 0.0) +
-                                   Eigen::Vector3d(0.0, r_dot, 0.0);
+                                   ry.transpose() * Eigen::Vector3d(p_dot, 0.0, 0.0) + Eigen::Vector3d(0.0, r_dot, 0.0);
     p.v_enu = v * c.col(1);
     const Eigen::Vector3d w_ie = earth::w_ie_enu(y.x());
     const Eigen::Vector3d w_en = earth::w_en_enu(p.v_enu, y.x(), y.z());
@@ -160,9 +158,7 @@ inline Eigen::Vector3d enu_difference_m(const Geodetic& a, const Geodetic& b) {
 }
 
 /// Smallest signed difference of two angles [rad].
-inline double angle_difference(double a, double b) {
-  return std::remainder(a - b, 2.0 * 3.14159265358979323846);
-}
+inline double angle_difference(double a, double b) { return std::remainder(a - b, 2.0 * 3.14159265358979323846); }
 
 struct RunErrors {
   double final_horizontal_m = 0.0;
@@ -176,8 +172,7 @@ struct RunErrors {
 };
 
 /// Runs the 2D (is_3d false) or 3D mechanization against the truth for `steps` samples.
-inline RunErrors run_against_truth(const Motion& m, const Geodetic& start, double dt_s, long steps,
-                                   bool is_3d) {
+inline RunErrors run_against_truth(const Motion& m, const Geodetic& start, double dt_s, long steps, bool is_3d) {
   TruthGenerator truth(m, start, dt_s);
   TruthPoint tp = truth.current();
   Riss2dState s2 = riss2d_init(start, tp.azimuth_rad, tp.input);

@@ -52,7 +52,7 @@ inline Motion rounded_rectangle(double leg_s = 40.0, double turn_s = 10.0) {
       a += w_peak * 0.5 * turn_s * (s - std::sin(2.0 * kPiTc * s) / (2.0 * kPiTc));
     }
     return std::remainder(a, 2.0 * kPiTc) < 0.0 ? std::remainder(a, 2.0 * kPiTc) + 2.0 * kPiTc
-                                                  : std::remainder(a, 2.0 * kPiTc);
+                                                : std::remainder(a, 2.0 * kPiTc);
   };
   m.pitch = [](double t) { return 0.03 * std::sin(2.0 * kPiTc * t / 240.0); };
   m.pitch_dot = [](double t) { return 0.03 * 2.0 * kPiTc / 240.0 * std::cos(2.0 * kPiTc * t / 240.0); };
@@ -144,9 +144,7 @@ inline GnssEpoch exact_epoch(const Constellation& c, double t, const ReceiverTru
 /// Keeps the `n` highest-elevation satellites of the epoch.
 inline void keep_highest(GnssEpoch& ep, int n) {
   std::sort(ep.observations.begin(), ep.observations.end(),
-            [](const GnssSatObservation& a, const GnssSatObservation& b) {
-              return a.elevation_rad > b.elevation_rad;
-            });
+            [](const GnssSatObservation& a, const GnssSatObservation& b) { return a.elevation_rad > b.elevation_rad; });
   if (static_cast<int>(ep.observations.size()) > n) {
     ep.observations.resize(static_cast<std::size_t>(n));
   }

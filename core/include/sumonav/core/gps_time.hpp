@@ -12,10 +12,10 @@ namespace sumonav {
 /// UTC calendar time; second may carry a fraction.
 struct UtcTime {
   int year = 1980;
-  int month = 1;   ///< 1..12
-  int day = 6;     ///< 1..31
-  int hour = 0;    ///< 0..23
-  int minute = 0;  ///< 0..59
+  int month = 1;        ///< 1..12
+  int day = 6;          ///< 1..31
+  int hour = 0;         ///< 0..23
+  int minute = 0;       ///< 0..59
   double second = 0.0;  ///< [0, 60)
 };
 

@@ -42,7 +42,7 @@ enum class StreamLevel {
 struct StreamName {
   std::string_view component;  ///< the name hashed into the key
   StreamLevel level;
-  std::string_view owner;      ///< the code that draws from it
+  std::string_view owner;  ///< the code that draws from it
 };
 
 /// Every stream a run or a command draws from.
@@ -87,7 +87,8 @@ inline RngStream gnss_receiver(std::uint64_t study_seed, std::uint64_t run, std:
   return RngStream::derive(study_seed, run, vehicle_key(vehicle_id), "gnss");
 }
 /// The seed of the satellite ranking for OutageSelection::random of one vehicle in one run.
-inline std::uint64_t outage_selection(std::uint64_t study_seed, std::uint64_t run, std::string_view vehicle_id) noexcept {
+inline std::uint64_t outage_selection(std::uint64_t study_seed, std::uint64_t run,
+                                      std::string_view vehicle_id) noexcept {
   return RngStream::derive(study_seed, run, vehicle_key(vehicle_id), "outage-selection").next_u64();
 }
 /// The rank of satellite `prn` under outage source `source` (a window or zone index), from

@@ -18,14 +18,14 @@ namespace sumonav {
 struct VehicleState {
   double t_s = 0.0;
   std::string vehicle_id;
-  double x_m = 0.0;              ///< network x (east-ish) [m]
-  double y_m = 0.0;              ///< network y (north-ish) [m]
-  double z_m = 0.0;              ///< network z [m]
-  Geodetic position;             ///< from the network's projection
-  double speed_mps = 0.0;        ///< along the lane [m/s]
-  double accel_mps2 = 0.0;       ///< along the lane [m/s^2]
-  double heading_rad = 0.0;      ///< clockwise from north [rad]
-  double slope_rad = 0.0;        ///< road slope, positive uphill [rad]
+  double x_m = 0.0;          ///< network x (east-ish) [m]
+  double y_m = 0.0;          ///< network y (north-ish) [m]
+  double z_m = 0.0;          ///< network z [m]
+  Geodetic position;         ///< from the network's projection
+  double speed_mps = 0.0;    ///< along the lane [m/s]
+  double accel_mps2 = 0.0;   ///< along the lane [m/s^2]
+  double heading_rad = 0.0;  ///< clockwise from north [rad]
+  double slope_rad = 0.0;    ///< road slope, positive uphill [rad]
   std::string edge_id;
   int lane_index = 0;
 };
@@ -34,14 +34,14 @@ struct VehicleState {
 /// its positions).
 struct TruthSample {
   double t_s = 0.0;
-  Geodetic position;                                   ///< WGS84
-  Eigen::Vector3d v_enu = Eigen::Vector3d::Zero();     ///< [m/s]
+  Geodetic position;                                ///< WGS84
+  Eigen::Vector3d v_enu = Eigen::Vector3d::Zero();  ///< [m/s]
   double roll_rad = 0.0;
   double pitch_rad = 0.0;
-  double azimuth_rad = 0.0;                            ///< clockwise from north, [0, 2pi)
-  Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();    ///< inertial angular rate, body [rad/s]
-  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();       ///< specific force, body [m/s^2]
-  double forward_speed_mps = 0.0;                      ///< along body y [m/s]
+  double azimuth_rad = 0.0;                          ///< clockwise from north, [0, 2pi)
+  Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();  ///< inertial angular rate, body [rad/s]
+  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();     ///< specific force, body [m/s^2]
+  double forward_speed_mps = 0.0;                    ///< along body y [m/s]
 };
 
 /// One IMU output: angular rate and specific force in the body frame.
@@ -62,8 +62,8 @@ enum class GnssSystem : std::uint8_t { gps, galileo };
 
 /// How a satellite's signal reaches the antenna.
 enum class SignalPath : std::uint8_t {
-  los,      ///< direct line of sight
-  nlos,     ///< only a facade reflection is received (extra path delay)
+  los,   ///< direct line of sight
+  nlos,  ///< only a facade reflection is received (extra path delay)
 };
 
 /// Why a satellite above the horizon gives no measurement at an epoch.
@@ -88,14 +88,14 @@ struct GnssSatObservation {
   double azimuth_rad = 0.0;                              ///< clockwise from north
   Eigen::Vector3d r_sat_ecef = Eigen::Vector3d::Zero();  ///< at transmit time, ECEF of that time [m]
   Eigen::Vector3d v_sat_ecef = Eigen::Vector3d::Zero();  ///< [m/s]
-  double sat_clock_m = 0.0;        ///< broadcast satellite clock correction c*dt_sv (L1) [m]
-  double sat_clock_drift_mps = 0.0;  ///< its rate [m/s]
-  double iono_model_m = 0.0;       ///< broadcast (Klobuchar) delay the receiver applies [m]
-  double tropo_model_m = 0.0;      ///< troposphere model delay the receiver applies [m]
-  double sigma_m = 1.0;            ///< the receiver's own 1-sigma estimate of the code error [m]
-  double sigma_rate_mps = 0.1;     ///< and of the rate error [m/s]
+  double sat_clock_m = 0.0;                              ///< broadcast satellite clock correction c*dt_sv (L1) [m]
+  double sat_clock_drift_mps = 0.0;                      ///< its rate [m/s]
+  double iono_model_m = 0.0;                             ///< broadcast (Klobuchar) delay the receiver applies [m]
+  double tropo_model_m = 0.0;                            ///< troposphere model delay the receiver applies [m]
+  double sigma_m = 1.0;                                  ///< the receiver's own 1-sigma estimate of the code error [m]
+  double sigma_rate_mps = 0.1;                           ///< and of the rate error [m/s]
   SignalPath path = SignalPath::los;
-  double nlos_delay_m = 0.0;       ///< extra path length of the reflection (0 for LOS) [m]
+  double nlos_delay_m = 0.0;  ///< extra path length of the reflection (0 for LOS) [m]
   /// pseudorange - (true geometric range + c*dt_rx - sat_clock_m + iono_model_m +
   /// tropo_model_m): everything a receiver that knows its clock cannot model [m].
   double true_error_m = 0.0;
@@ -126,10 +126,10 @@ struct GnssFix {
   double hdop = 0.0;
   double vdop = 0.0;
   double tdop = 0.0;
-  double sigma_east_m = 0.0;    ///< accuracy estimates from the weights and the geometry
+  double sigma_east_m = 0.0;  ///< accuracy estimates from the weights and the geometry
   double sigma_north_m = 0.0;
   double sigma_up_m = 0.0;
-  double sigma_v_mps = 0.0;     ///< horizontal velocity, per axis
+  double sigma_v_mps = 0.0;  ///< horizontal velocity, per axis
   double rms_residual_m = 0.0;
   int satellites_used = 0;  ///< 0 for a valid fix: not known (a log without the count)
 };
@@ -140,7 +140,7 @@ struct GnssEpoch {
   std::vector<GnssSatObservation> observations;  ///< received satellites (LOS or NLOS)
   std::vector<GnssSatMissing> missing;           ///< satellites above the horizon not received
   GnssFix fix;
-  double true_clock_bias_m = 0.0;   ///< c * receiver clock bias [m]
+  double true_clock_bias_m = 0.0;  ///< c * receiver clock bias [m]
   double true_clock_drift_mps = 0.0;
 };
 

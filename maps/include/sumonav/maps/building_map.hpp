@@ -63,22 +63,22 @@ struct Blockage {
   std::size_t building = 0;  ///< index into BuildingMap::buildings()
   /// Index into BuildingMap::facade(); kNoIndex when the antenna is inside `building`.
   std::size_t facade = 0;
-  double distance_m = 0.0;   ///< along the (3D) ray from its start to the wall [m]
+  double distance_m = 0.0;                                ///< along the (3D) ray from its start to the wall [m]
   Eigen::Vector3d point_xyz_m = Eigen::Vector3d::Zero();  ///< where the ray meets the wall
 };
 inline constexpr std::size_t kNoIndex = static_cast<std::size_t>(-1);
 
 /// A single specular reflection off a vertical facade (image method, far-field satellite).
 struct Reflection {
-  std::size_t building = 0;  ///< index into BuildingMap::buildings()
-  std::size_t edge = 0;      ///< footprint edge of that building (vertex edge -> edge+1)
-  std::size_t facade = 0;    ///< index into BuildingMap::facade()
+  std::size_t building = 0;                               ///< index into BuildingMap::buildings()
+  std::size_t edge = 0;                                   ///< footprint edge of that building (vertex edge -> edge+1)
+  std::size_t facade = 0;                                 ///< index into BuildingMap::facade()
   Eigen::Vector3d point_xyz_m = Eigen::Vector3d::Zero();  ///< reflection point P on the wall
   /// Unit vector from the antenna toward P: the reflected signal arrives from there,
   /// d' = d - 2 (d.n) n.
   Eigen::Vector3d arrival_dir = Eigen::Vector3d::Zero();
   Eigen::Vector2d normal_xy = Eigen::Vector2d::Zero();  ///< the wall's outward unit normal n
-  double incidence_angle_rad = 0.0;  ///< acos(d.n): 0 at normal incidence, pi/2 grazing
+  double incidence_angle_rad = 0.0;                     ///< acos(d.n): 0 at normal incidence, pi/2 grazing
   /// Reflected minus direct path length [m]: 2 D (d.n), D = distance antenna -> wall plane.
   double extra_delay_m = 0.0;
   double distance_m = 0.0;  ///< |P - antenna| [m]
@@ -92,8 +92,7 @@ class BuildingMap {
   /// than 3 distinct vertices, a non-finite coordinate, an area below 1e-6 m^2, or a height
   /// that is not finite and > 0. (The file reader drops and reports zero-area footprints
   /// before they get here.) Throws ConfigError when cell_size_m is not finite and > 0.
-  explicit BuildingMap(std::vector<ExtrudedBuilding> buildings,
-                       const BuildingMapConfig& config = {});
+  explicit BuildingMap(std::vector<ExtrudedBuilding> buildings, const BuildingMapConfig& config = {});
 
   /// The buildings, with footprints as stored: the closing vertex removed.
   const std::vector<ExtrudedBuilding>& buildings() const noexcept { return buildings_; }
@@ -121,8 +120,7 @@ class BuildingMap {
   /// The first obstruction along that ray, or nullopt when the line of sight is clear.
   /// At or below the horizon the blocker is the Earth: building = facade = kNoIndex,
   /// distance 0.
-  std::optional<Blockage> first_blockage(const Eigen::Vector3d& antenna_xyz_m,
-                                         const Eigen::Vector3d& dir) const;
+  std::optional<Blockage> first_blockage(const Eigen::Vector3d& antenna_xyz_m, const Eigen::Vector3d& dir) const;
 
   /// The single facade reflection by which a plane wave from direction `dir` reaches the
   /// antenna, or nullopt. A facade with outward normal n qualifies when the antenna is in
@@ -134,8 +132,7 @@ class BuildingMap {
   /// track), ties to the lower facade index. The direct path is not looked at: call this for
   /// blocked satellites (or for multipath on visible ones). nullopt when the antenna is
   /// inside a building or dir is at or below the horizon.
-  std::optional<Reflection> reflection(const Eigen::Vector3d& antenna_xyz_m,
-                                       const Eigen::Vector3d& dir,
+  std::optional<Reflection> reflection(const Eigen::Vector3d& antenna_xyz_m, const Eigen::Vector3d& dir,
                                        double max_distance_m = kDefaultReflectionRange_m) const;
 
  private:
@@ -146,8 +143,7 @@ class BuildingMap {
   };
   /// Whether a facade other than `skip` is crossed below its roof at s in (s_begin, s_end].
   /// With `first` set, finds the nearest such crossing and writes it there.
-  bool ray_blocked(const Ray& ray, double s_begin, double s_end, std::size_t skip,
-                   Blockage* first) const;
+  bool ray_blocked(const Ray& ray, double s_begin, double s_end, std::size_t skip, Blockage* first) const;
   /// Horizontal distance beyond which the ray is above every roof (may be <= 0).
   double horizon_s(const Ray& ray) const;
   /// Throws DataError when the antenna position or the direction is not finite.

@@ -39,8 +39,8 @@ namespace sumonav::maps {
 class NetProjection;
 
 struct BuildingReadOptions {
-  double level_height_m = 3.0;    ///< storey height for "levels" params [m]
-  double default_height_m = 10.0; ///< height of a building without height or levels [m]
+  double level_height_m = 3.0;     ///< storey height for "levels" params [m]
+  double default_height_m = 10.0;  ///< height of a building without height or levels [m]
   /// Needed for geo="1" shapes (lon,lat) and for GeoJSON; must outlive the call.
   const NetProjection* projection = nullptr;
   /// When true, a height or levels value that cannot be used is a DataError instead of a
@@ -58,10 +58,10 @@ struct UnusableHeight {
 
 /// What the reader found, for the caller to show or act on (nothing is printed).
 struct BuildingLoadReport {
-  std::string source;                      ///< file name (or the label given)
-  std::size_t polys_read = 0;              ///< <poly> elements, or GeoJSON features, in the file
-  std::size_t buildings_kept = 0;          ///< buildings returned
-  std::size_t skipped_not_building = 0;    ///< polys neither typed building nor with a height
+  std::string source;                           ///< file name (or the label given)
+  std::size_t polys_read = 0;                   ///< <poly> elements, or GeoJSON features, in the file
+  std::size_t buildings_kept = 0;               ///< buildings returned
+  std::size_t skipped_not_building = 0;         ///< polys neither typed building nor with a height
   std::vector<std::string> height_from_levels;  ///< ids whose height came from levels
   std::vector<std::string> missing_height;      ///< ids given default_height_m
   std::vector<std::string> zero_area;           ///< ids dropped: zero-area footprint

@@ -44,22 +44,22 @@ inline constexpr const char* kSumoConfigFile = "canyon.sumocfg";
 
 /// Everything that defines a canyon. Defaults are those of `sumonav map generate`.
 struct CanyonConfig {
-  int blocks_east = 3;             ///< N of --blocks NxM: blocks along east
-  int blocks_north = 3;            ///< M of --blocks NxM: blocks along north
-  double block_size_m = 80.0;      ///< B, built square of a block, face to face
-  double street_width_m = 20.0;    ///< W, building face to building face across a street
-  double height_mean_m = 20.0;     ///< mean of the (untruncated) normal height distribution
-  double height_sd_m = 5.0;        ///< its standard deviation; 0 gives equal heights
-  std::uint64_t seed = 1;          ///< buildings and demand streams derive from it
+  int blocks_east = 3;           ///< N of --blocks NxM: blocks along east
+  int blocks_north = 3;          ///< M of --blocks NxM: blocks along north
+  double block_size_m = 80.0;    ///< B, built square of a block, face to face
+  double street_width_m = 20.0;  ///< W, building face to building face across a street
+  double height_mean_m = 20.0;   ///< mean of the (untruncated) normal height distribution
+  double height_sd_m = 5.0;      ///< its standard deviation; 0 gives equal heights
+  std::uint64_t seed = 1;        ///< buildings and demand streams derive from it
   Geodetic origin{units::deg_to_rad(kKingstonLat_deg), units::deg_to_rad(kKingstonLon_deg),
-                  0.0};            ///< centre of the grid (lat/lon rad; height ignored)
-  int lanes_per_direction = 1;     ///< lanes of each direction of every street
+                  0.0};         ///< centre of the grid (lat/lon rad; height ignored)
+  int lanes_per_direction = 1;  ///< lanes of each direction of every street
   double speed_limit_mps = 50.0 / 3.6;
-  int equipped_vehicles = 4;       ///< test vehicles that sumonav equips with sensors
-  int background_vehicles = 50;    ///< other traffic
-  double duration_s = 600.0;       ///< scenario length: departures lie in [0, duration]
-  double lot_target_m = 25.0;      ///< wanted lot side; a block side holds round((B+g)/(L+g)) lots
-  double lot_gap_m = 2.0;          ///< g, gap between neighbouring lots of one block
+  int equipped_vehicles = 4;     ///< test vehicles that sumonav equips with sensors
+  int background_vehicles = 50;  ///< other traffic
+  double duration_s = 600.0;     ///< scenario length: departures lie in [0, duration]
+  double lot_target_m = 25.0;    ///< wanted lot side; a block side holds round((B+g)/(L+g)) lots
+  double lot_gap_m = 2.0;        ///< g, gap between neighbouring lots of one block
 };
 
 /// Throws ConfigError naming the `sumonav map generate` option of the offending field (the
@@ -67,7 +67,7 @@ struct CanyonConfig {
 void validate(const CanyonConfig& config);
 
 inline constexpr double kAspectSdFraction = 0.2;  ///< default height sd per mean with R given
-inline constexpr double kMaxAspectRatio = 20.0;    ///< largest accepted H / W
+inline constexpr double kMaxAspectRatio = 20.0;   ///< largest accepted H / W
 
 /// Sets the heights from a canyon aspect ratio R = H / W (building height over the street
 /// width already in `config`, face to face): height_mean_m = R x street_width_m, and

@@ -11,10 +11,10 @@ namespace sumonav::maps {
 struct NetLocation {
   double net_offset_x_m = 0.0;
   double net_offset_y_m = 0.0;
-  std::array<double, 4> conv_boundary_m{};     ///< xmin, ymin, xmax, ymax in net coordinates
-  std::array<double, 4> orig_boundary_deg{};   ///< lon_min, lat_min, lon_max, lat_max
-  std::string proj_parameter;                  ///< e.g. "+proj=utm +zone=18 +ellps=WGS84 ..."
-  int utm_zone = 0;                            ///< 0 when the projection is not UTM
+  std::array<double, 4> conv_boundary_m{};    ///< xmin, ymin, xmax, ymax in net coordinates
+  std::array<double, 4> orig_boundary_deg{};  ///< lon_min, lat_min, lon_max, lat_max
+  std::string proj_parameter;                 ///< e.g. "+proj=utm +zone=18 +ellps=WGS84 ..."
+  int utm_zone = 0;                           ///< 0 when the projection is not UTM
 };
 
 /// Parses the first <location .../> of a net file's text. Throws DataError naming `where` when
@@ -25,8 +25,7 @@ NetLocation parse_net_location(const std::string& net_xml, const std::string& wh
 /// with a zone) and its origBoundary equals [lon_min, lon_max] x [lat_min, lat_max] [deg]
 /// within `tolerance_deg` (SUMO writes origBoundary with 6 decimals), i.e. netconvert read the
 /// node coordinates as lon/lat.
-void check_utm_location(const NetLocation& location, double lon_min_deg, double lat_min_deg,
-                        double lon_max_deg, double lat_max_deg, double tolerance_deg,
-                        const std::string& where);
+void check_utm_location(const NetLocation& location, double lon_min_deg, double lat_min_deg, double lon_max_deg,
+                        double lat_max_deg, double tolerance_deg, const std::string& where);
 
 }  // namespace sumonav::maps

@@ -17,11 +17,9 @@ class NetProjection {
   /// Reads the <location> element of a .net.xml file. Throws DataError naming the file when
   /// it has none or its projection is not supported. `origin` places an unprojected ("!")
   /// network; without it such a network is an error.
-  static NetProjection from_net_file(const std::string& net_path,
-                                     const std::optional<Geodetic>& origin = std::nullopt);
+  static NetProjection from_net_file(const std::string& net_path, const std::optional<Geodetic>& origin = std::nullopt);
   /// From the attribute values themselves (netOffset "x,y", projParameter).
-  static NetProjection from_location(const std::string& net_offset, const std::string& proj,
-                                     const std::string& source,
+  static NetProjection from_location(const std::string& net_offset, const std::string& proj, const std::string& source,
                                      const std::optional<Geodetic>& origin = std::nullopt);
 
   /// WGS84 position of network point (x, y) with height z [m] (z taken as ellipsoidal height).
@@ -61,7 +59,6 @@ std::string net_file_of_sumocfg(const std::string& sumocfg_path);
 
 /// Value of attribute `name` in the first element `<tag ...>` of an XML text, or nullopt.
 /// A deliberately small reader for the few flat elements sumonav needs from SUMO files.
-std::optional<std::string> xml_attribute(const std::string& text, const std::string& tag,
-                                         const std::string& name);
+std::optional<std::string> xml_attribute(const std::string& text, const std::string& tag, const std::string& name);
 
 }  // namespace sumonav::maps

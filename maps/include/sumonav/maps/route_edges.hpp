@@ -17,7 +17,7 @@ struct NamedRoute {
   std::string id;
   std::vector<std::string> edges;  ///< in driving order, at least one
   std::string file;
-  std::size_t line = 0;            ///< of the element that named it
+  std::size_t line = 0;  ///< of the element that named it
 };
 
 /// Every named route, vehicle and flow with edges in `route_files`, in file order. A vehicle

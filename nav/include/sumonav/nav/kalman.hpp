@@ -69,8 +69,8 @@ struct GateConfig {
       throw ConfigError("gate.probability", "must be in (0, 1), got " + std::to_string(probability));
     }
     if (dof < 1 || dof > kMaxUpdateDof) {
-      throw ConfigError("gate.dof", "must be in [1, " + std::to_string(kMaxUpdateDof) + "], got " +
-                                        std::to_string(dof));
+      throw ConfigError("gate.dof",
+                        "must be in [1, " + std::to_string(kMaxUpdateDof) + "], got " + std::to_string(dof));
     }
     GateConfig g;
     g.threshold = chi_square_quantile_upper(1.0 - probability, static_cast<double>(dof));
@@ -94,16 +94,16 @@ struct GateConfig {
 /// the per-component residual and the diagonal of S; nis is over all M dof. Entries at
 /// i >= dof are zero.
 struct UpdateRecord {
-  std::string_view tag;  ///< measurement name; must have static storage (a string literal)
-  int index = -1;        ///< sub-identifier chosen by the owner (e.g. PRN), -1 if none
-  double t_s = 0.0;      ///< filter time at the update [s] (see ErrorStateKf::set_time)
-  int dof = 0;           ///< number of measurement components M
+  std::string_view tag;                            ///< measurement name; must have static storage (a string literal)
+  int index = -1;                                  ///< sub-identifier chosen by the owner (e.g. PRN), -1 if none
+  double t_s = 0.0;                                ///< filter time at the update [s] (see ErrorStateKf::set_time)
+  int dof = 0;                                     ///< number of measurement components M
   std::array<double, kMaxUpdateDof> innovation{};  ///< nu = innovation - H x [measurement unit]
   std::array<double, kMaxUpdateDof> variance{};    ///< diag(S), S = H P H^T + R [unit^2]
-  double nis = 0.0;        ///< nu^T S^-1 nu [-]
-  double threshold = 0.0;  ///< gate threshold used [-]; +inf when the gate was disabled
-  double test_ratio = 0.0; ///< nis / threshold (> 1 means rejected); 0 when disabled
-  bool fused = false;      ///< true: state and covariance were updated; false: rejected
+  double nis = 0.0;                                ///< nu^T S^-1 nu [-]
+  double threshold = 0.0;                          ///< gate threshold used [-]; +inf when the gate was disabled
+  double test_ratio = 0.0;                         ///< nis / threshold (> 1 means rejected); 0 when disabled
+  bool fused = false;                              ///< true: state and covariance were updated; false: rejected
 };
 static_assert(std::is_trivially_copyable_v<UpdateRecord>, "records are copied into rings");
 
@@ -141,9 +141,7 @@ class UpdateRecordRing final : public UpdateSink {
   static constexpr std::size_t capacity() noexcept { return Capacity; }
   bool empty() const noexcept { return size_ == 0; }
   /// i-th oldest record held, i < size().
-  const UpdateRecord& operator[](std::size_t i) const noexcept {
-    return buffer_[(first_ + i) % Capacity];
-  }
+  const UpdateRecord& operator[](std::size_t i) const noexcept { return buffer_[(first_ + i) % Capacity]; }
   const UpdateRecord& back() const noexcept { return (*this)[size_ - 1]; }
   /// Removes and returns the oldest record; size() must be > 0.
   UpdateRecord pop_front() noexcept {
@@ -178,8 +176,7 @@ struct Discrete {
 namespace detail {
 
 template <typename Derived>
-void require_finite(const Eigen::MatrixBase<Derived>& m, std::string_view what,
-                    std::string_view where) {
+void require_finite(const Eigen::MatrixBase<Derived>& m, std::string_view what, std::string_view where) {
   for (Eigen::Index j = 0; j < m.cols(); ++j) {
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       if (!std::isfinite(m(i, j))) {
@@ -214,8 +211,7 @@ void symmetrize(Eigen::Matrix<double, N, N>& p) noexcept {
 }
 
 template <int N>
-void check_inputs(const Eigen::Matrix<double, N, N>& f, const Eigen::Matrix<double, N, N>& qc,
-                  double dt) {
+void check_inputs(const Eigen::Matrix<double, N, N>& f, const Eigen::Matrix<double, N, N>& qc, double dt) {
   require_finite(f, "F", "discretize");
   require_finite(qc, "G Q G^T", "discretize");
   if (!(std::isfinite(dt) && dt > 0.0)) {
@@ -229,9 +225,8 @@ void check_inputs(const Eigen::Matrix<double, N, N>& f, const Eigen::Matrix<doub
 /// both). With `trapezoidal`, qd = (phi Qc phi^T + Qc) dt / 2 instead (local error O(dt^3)).
 /// docs/kalman.md quantifies both against Van Loan.
 template <int N>
-Discrete<N> discretize_first_order(const Eigen::Matrix<double, N, N>& f,
-                                   const Eigen::Matrix<double, N, N>& qc, double dt,
-                                   bool trapezoidal) {
+Discrete<N> discretize_first_order(const Eigen::Matrix<double, N, N>& f, const Eigen::Matrix<double, N, N>& qc,
+                                   double dt, bool trapezoidal) {
   detail::check_inputs<N>(f, qc, dt);
   using Mat = Eigen::Matrix<double, N, N>;
   Discrete<N> d;
@@ -322,8 +317,8 @@ class ErrorStateKf {
 
   /// Scalar measurement update. `innovation` = z - h(nominal); `r` > 0 its noise variance.
   /// Fused unless the gate rejects it; a rejected update leaves x and P bit-identical.
-  UpdateRecord update_scalar(const Row& h, double innovation, double r, const GateConfig& gate,
-                             std::string_view tag, int index = -1) {
+  UpdateRecord update_scalar(const Row& h, double innovation, double r, const GateConfig& gate, std::string_view tag,
+                             int index = -1) {
     detail::require_finite(h, "h", tag);
     detail::require_finite(innovation, "innovation", tag);
     detail::require_finite(r, "r", tag);
@@ -333,8 +328,7 @@ class ErrorStateKf {
     const Vec ph = p_ * h.transpose();  // P h^T
     const double s = h.dot(ph) + r;
     if (!(s > 0.0) || !std::isfinite(s)) {
-      throw FilterError(std::string(tag) + ": innovation variance S = " + std::to_string(s) +
-                        " is not positive");
+      throw FilterError(std::string(tag) + ": innovation variance S = " + std::to_string(s) + " is not positive");
     }
     const double nu = innovation - h.dot(x_);
     UpdateRecord rec = make_record(tag, index, 1, gate);
@@ -364,10 +358,9 @@ class ErrorStateKf {
   /// Vector update of M components (1 <= M <= kMaxUpdateDof): S = H P H^T + R (Cholesky),
   /// K = P H^T S^-1, NIS = nu^T S^-1 nu over M dof; one record with per-component values.
   template <int M>
-  UpdateRecord update(const Eigen::Matrix<double, M, N>& h,
-                      const Eigen::Matrix<double, M, 1>& innovation,
-                      const Eigen::Matrix<double, M, M>& r, const GateConfig& gate,
-                      std::string_view tag, int index = -1) {
+  UpdateRecord update(const Eigen::Matrix<double, M, N>& h, const Eigen::Matrix<double, M, 1>& innovation,
+                      const Eigen::Matrix<double, M, M>& r, const GateConfig& gate, std::string_view tag,
+                      int index = -1) {
     static_assert(M >= 1 && M <= kMaxUpdateDof, "measurement size out of range");
     using MatM = Eigen::Matrix<double, M, M>;
     using MatMN = Eigen::Matrix<double, M, N>;
@@ -378,8 +371,8 @@ class ErrorStateKf {
     check_gate_dof(gate, M, tag);
     for (int i = 0; i < M; ++i) {
       if (!(r(i, i) > 0.0)) {
-        throw DataError(std::string(tag), "R(" + std::to_string(i) + ", " + std::to_string(i) +
-                                              ") must be > 0, got " + std::to_string(r(i, i)));
+        throw DataError(std::string(tag), "R(" + std::to_string(i) + ", " + std::to_string(i) + ") must be > 0, got " +
+                                              std::to_string(r(i, i)));
       }
     }
 
@@ -434,8 +427,7 @@ class ErrorStateKf {
       if (!(d > 0.0) || !std::isfinite(d)) {
         std::ostringstream os;
         os.precision(17);
-        os << "covariance lost positive definiteness after " << where << ": P(" << i << ", " << i
-           << ") = " << d;
+        os << "covariance lost positive definiteness after " << where << ": P(" << i << ", " << i << ") = " << d;
         throw FilterError(os.str());
       }
     }
@@ -444,8 +436,7 @@ class ErrorStateKf {
         if (!std::isfinite(p(i, j))) {
           std::ostringstream os;
           os.precision(17);
-          os << "covariance not finite after " << where << ": P(" << i << ", " << j
-             << ") = " << p(i, j);
+          os << "covariance not finite after " << where << ": P(" << i << ", " << j << ") = " << p(i, j);
           throw FilterError(os.str());
         }
       }
@@ -458,14 +449,12 @@ class ErrorStateKf {
 
   static void check_gate_dof(const GateConfig& gate, int m, std::string_view tag) {
     if (gate.dof != 0 && gate.dof != m) {
-      throw ConfigError(std::string(tag), "gate built for " + std::to_string(gate.dof) +
-                                              " dof used on a " + std::to_string(m) +
-                                              "-component update");
+      throw ConfigError(std::string(tag), "gate built for " + std::to_string(gate.dof) + " dof used on a " +
+                                              std::to_string(m) + "-component update");
     }
   }
 
-  UpdateRecord make_record(std::string_view tag, int index, int dof,
-                           const GateConfig& gate) const noexcept {
+  UpdateRecord make_record(std::string_view tag, int index, int dof, const GateConfig& gate) const noexcept {
     UpdateRecord rec;
     rec.tag = tag;
     rec.index = index;

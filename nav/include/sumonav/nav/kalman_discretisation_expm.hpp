@@ -24,8 +24,8 @@ namespace sumonav::nav {
 /// roundoff in exact arithmetic on the scaled matrix). Fixed-size, allocation-free.
 /// `qc` = G Q G^T [state unit^2 / s]; dt > 0 [s]. Throws DataError for non-finite input.
 template <int N>
-Discrete<N> discretize_van_loan(const Eigen::Matrix<double, N, N>& f,
-                                const Eigen::Matrix<double, N, N>& qc, double dt) {
+Discrete<N> discretize_van_loan(const Eigen::Matrix<double, N, N>& f, const Eigen::Matrix<double, N, N>& qc,
+                                double dt) {
   detail::check_inputs<N>(f, qc, dt);
   Eigen::Matrix<double, 2 * N, 2 * N> c;
   c.template topLeftCorner<N, N>() = -f * dt;
@@ -55,8 +55,8 @@ struct TaylorDiscrete : Discrete<N> {
 };
 
 template <int N>
-TaylorDiscrete<N> discretize_taylor(const Eigen::Matrix<double, N, N>& f,
-                                    const Eigen::Matrix<double, N, N>& qc, double dt, int order) {
+TaylorDiscrete<N> discretize_taylor(const Eigen::Matrix<double, N, N>& f, const Eigen::Matrix<double, N, N>& qc,
+                                    double dt, int order) {
   detail::check_inputs<N>(f, qc, dt);
   if (order < 1 || order > 20) {
     throw ConfigError("discretize_taylor", "order must be in [1, 20], got " + std::to_string(order));
@@ -88,9 +88,7 @@ TaylorDiscrete<N> discretize_taylor(const Eigen::Matrix<double, N, N>& f,
   for (int k = 2; k <= order + 1; ++k) fact *= static_cast<double>(k);
   const double inf = std::numeric_limits<double>::infinity();
   d.phi_error_bound = a < kd + 2.0 ? std::pow(a, kd + 1.0) / fact / (1.0 - a / (kd + 2.0)) : inf;
-  d.qd_error_bound = b < kd + 2.0
-                         ? qc.norm() * dt * std::pow(b, kd) / fact / (1.0 - b / (kd + 2.0))
-                         : inf;
+  d.qd_error_bound = b < kd + 2.0 ? qc.norm() * dt * std::pow(b, kd) / fact / (1.0 - b / (kd + 2.0)) : inf;
   return d;
 }
 

@@ -37,13 +37,12 @@ struct Lc2dStates {
   static constexpr int gyro_bias = 5;  ///< vertical gyro bias error [rad/s]
   static constexpr int size = 6;
 };
-static_assert(Lc2dStates::lat == 0 && Lc2dStates::gyro_bias + 1 == Lc2dStates::size,
-              "state table must be contiguous");
+static_assert(Lc2dStates::lat == 0 && Lc2dStates::gyro_bias + 1 == Lc2dStates::size, "state table must be contiguous");
 
 /// White-noise inputs of the continuous error model, in this order (columns of G).
 struct Lc2dNoises {
-  static constexpr int gyro_white = 0;   ///< gyro white noise [rad/s], PSD gyro_arw^2
-  static constexpr int odo_white = 1;    ///< odometer speed white noise [m/s], PSD sigma^2 T_odo
+  static constexpr int gyro_white = 0;       ///< gyro white noise [rad/s], PSD gyro_arw^2
+  static constexpr int odo_white = 1;        ///< odometer speed white noise [m/s], PSD sigma^2 T_odo
   static constexpr int odo_accel_drive = 2;  ///< drives the odo_accel Gauss-Markov process
   static constexpr int gyro_bias_drive = 3;  ///< drives the gyro_bias Gauss-Markov process
   static constexpr int size = 4;
@@ -56,30 +55,30 @@ using Lc2dMat = Eigen::Matrix<double, Lc2dStates::size, Lc2dStates::size>;
 /// odometer (48 ticks/rev, 0.31 m, 10 Hz) and a single-frequency code receiver.
 struct Lc2dConfig {
   // --- gyro (vertical axis) ---
-  double gyro_arw_radpsqrts = 5.8e-4;  ///< angle random walk [rad/sqrt(s)] (ADIS16405: 2 deg/sqrt(h))
-  double gyro_bias_gm_sigma_radps = 3.5e-4;  ///< steady-state sigma of the bias GM [rad/s] (0.02 deg/s)
-  double gyro_bias_gm_tau_s = 600.0;         ///< its correlation time [s]
+  double gyro_arw_radpsqrts = 5.8e-4;             ///< angle random walk [rad/sqrt(s)] (ADIS16405: 2 deg/sqrt(h))
+  double gyro_bias_gm_sigma_radps = 3.5e-4;       ///< steady-state sigma of the bias GM [rad/s] (0.02 deg/s)
+  double gyro_bias_gm_tau_s = 600.0;              ///< its correlation time [s]
   double gyro_bias_initial_sigma_radps = 8.7e-3;  ///< initial bias uncertainty [rad/s] (0.5 deg/s turn-on)
   // --- odometer ---
-  double odo_speed_noise_mps = 0.1;     ///< white noise of one speed sample [m/s] (tick quantisation)
-  double odo_period_s = 0.1;            ///< nominal sample interval [s]; PSD = noise^2 * period
-  double odo_accel_gm_sigma_mps2 = 0.005;  ///< steady-state sigma of the accel-error GM [m/s^2]
-  double odo_accel_gm_tau_s = 10.0;        ///< its correlation time [s]
+  double odo_speed_noise_mps = 0.1;          ///< white noise of one speed sample [m/s] (tick quantisation)
+  double odo_period_s = 0.1;                 ///< nominal sample interval [s]; PSD = noise^2 * period
+  double odo_accel_gm_sigma_mps2 = 0.005;    ///< steady-state sigma of the accel-error GM [m/s^2]
+  double odo_accel_gm_tau_s = 10.0;          ///< its correlation time [s]
   double odo_speed_initial_sigma_mps = 0.2;  ///< initial speed-error uncertainty [m/s]
   /// Speed at IMU times between odometer samples: false = hold the last sample, true = extrapolate
   /// the line through the last two samples (removes the hold lag, O(a T); amplifies the white
   /// noise ~1.6x in RMS, which the noise model does not include; docs/lc2d.md).
   bool odo_extrapolate = false;
   // --- initial navigation uncertainty ---
-  double initial_position_sigma_m = 3.0;     ///< per horizontal axis [m]
-  double initial_azimuth_sigma_rad = 0.05;   ///< [rad]
+  double initial_position_sigma_m = 3.0;    ///< per horizontal axis [m]
+  double initial_azimuth_sigma_rad = 0.05;  ///< [rad]
   // --- GNSS measurement noise (receiver sigmas used when present, floored) ---
-  double gnss_position_sigma_floor_m = 1.0;   ///< floor on the fix's sigma_east/north [m]
-  double gnss_position_sigma_default_m = 3.0; ///< used when the fix reports none (0) [m]
+  double gnss_position_sigma_floor_m = 1.0;      ///< floor on the fix's sigma_east/north [m]
+  double gnss_position_sigma_default_m = 3.0;    ///< used when the fix reports none (0) [m]
   double gnss_velocity_sigma_floor_mps = 0.05;   ///< floor on the fix's sigma_v [m/s]
   double gnss_velocity_sigma_default_mps = 0.1;  ///< used when the fix reports none [m/s]
-  int min_satellites = 4;      ///< fewer => outage epoch, prediction only
-  double gate_probability = 0.9999;  ///< chi-square gate (2 dof each for position, velocity)
+  int min_satellites = 4;                        ///< fewer => outage epoch, prediction only
+  double gate_probability = 0.9999;              ///< chi-square gate (2 dof each for position, velocity)
   /// After this many consecutive GNSS epochs whose position the gate rejected, the filter
   /// resets position (and azimuth, moving) to the fix and their covariance to the initial
   /// sigmas: a filter whose covariance underestimates its error after an outage would
@@ -101,7 +100,7 @@ struct Lc2dErrorModel {
   Eigen::Matrix<double, Lc2dStates::size, Lc2dNoises::size> g =
       Eigen::Matrix<double, Lc2dStates::size, Lc2dNoises::size>::Zero();
   Eigen::Matrix<double, Lc2dNoises::size, 1> q = Eigen::Matrix<double, Lc2dNoises::size, 1>::Zero();  ///< PSDs
-  Lc2dMat qc = Lc2dMat::Zero();  ///< G diag(q) G^T
+  Lc2dMat qc = Lc2dMat::Zero();                                                                       ///< G diag(q) G^T
 };
 
 /// F, G, Q of the LC 2D error model (docs/lc2d.md, "Error model").
@@ -109,18 +108,18 @@ Lc2dErrorModel lc2d_error_model(const Riss2dState& nominal, const Lc2dConfig& co
 
 /// The sensor-error part of the nominal state (the estimates the filter feeds back).
 struct Lc2dSensorEstimates {
-  double odo_speed_error_mps = 0.0;  ///< subtracted from the odometer speed
-  double odo_accel_error_mps2 = 0.0; ///< d/dt of the speed error estimate (GM mean)
-  double gyro_bias_radps = 0.0;      ///< subtracted from the gyro
+  double odo_speed_error_mps = 0.0;   ///< subtracted from the odometer speed
+  double odo_accel_error_mps2 = 0.0;  ///< d/dt of the speed error estimate (GM mean)
+  double gyro_bias_radps = 0.0;       ///< subtracted from the gyro
 };
 
 /// What one GNSS epoch did.
 struct Lc2dGnssResult {
-  bool outage = false;          ///< fix invalid or too few satellites: prediction only
+  bool outage = false;  ///< fix invalid or too few satellites: prediction only
   bool position_fused = false;
   bool velocity_fused = false;
   double azimuth_correction_rad = 0.0;  ///< x_A fed back at this epoch (0 if none)
-  bool reset = false;           ///< the filter reset to this fix (see Lc2dConfig::reset_after_rejections)
+  bool reset = false;                   ///< the filter reset to this fix (see Lc2dConfig::reset_after_rejections)
 };
 
 class Lc2dFilter {
@@ -182,13 +181,13 @@ class Lc2dFilter {
   RecordRing records_;
   Riss2dState nominal_;
   Lc2dSensorEstimates sensors_;
-  double odo_speed_raw_mps_ = 0.0;   // odometer speed at the current time (held or extrapolated)
+  double odo_speed_raw_mps_ = 0.0;  // odometer speed at the current time (held or extrapolated)
   double odo_t_s_ = 0.0, odo_v_ = 0.0, odo_prev_t_s_ = 0.0, odo_prev_v_ = 0.0;
   int odo_count_ = 0;
-  double gyro_raw_radps_ = 0.0;      // last gyro sample
+  double gyro_raw_radps_ = 0.0;  // last gyro sample
   bool initialized_ = false;
   bool imu_seen_ = false;
-  double t_cov_s_ = 0.0;             // time P refers to
+  double t_cov_s_ = 0.0;                // time P refers to
   Lc2dMat f_at_cov_ = Lc2dMat::Zero();  // F at t_cov
   Lc2dMat qc_at_cov_ = Lc2dMat::Zero();
   double cov_interval_s_ = 0.1;

@@ -41,8 +41,8 @@ enum class LcPciInput {
   /// sum of the azimuth corrections fed back plus the integral of the gyro-bias estimate [rad].
   /// The paper's "KF azimuth-error prediction" in closed-loop form (docs/lc2d.md).
   kf_azimuth_correction,
-  gyro_rate,          ///< corrected vertical gyro at the epoch [rad/s]
-  forward_speed,      ///< corrected odometer speed at the epoch [m/s]
+  gyro_rate,      ///< corrected vertical gyro at the epoch [rad/s]
+  forward_speed,  ///< corrected odometer speed at the epoch [m/s]
   /// Time since the current outage began [s]; 0 while GNSS is available, so alone or with
   /// other constant channels the fit rejects it (constant channel, reported per outage).
   time_since_outage,
@@ -69,12 +69,12 @@ struct PciAidingConfig {
     return f;
   }();
   std::vector<LcPciInput> inputs{LcPciInput::kf_azimuth_correction};
-  double window_s = 300.0;          ///< sliding training window [s]
-  double sample_interval_s = 1.0;   ///< nominal GNSS interval [s]; sizes the ring buffer
-  double min_speed_mps = 3.0;       ///< GNSS azimuth used only above this horizontal speed
-  double min_training_s = 60.0;     ///< fewer training samples (x interval) => no model
+  double window_s = 300.0;         ///< sliding training window [s]
+  double sample_interval_s = 1.0;  ///< nominal GNSS interval [s]; sizes the ring buffer
+  double min_speed_mps = 3.0;      ///< GNSS azimuth used only above this horizontal speed
+  double min_training_s = 60.0;    ///< fewer training samples (x interval) => no model
   LcPciRefit refit = LcPciRefit::at_outage_start;
-  double refit_period_s = 60.0;     ///< for LcPciRefit::periodic [s]
+  double refit_period_s = 60.0;  ///< for LcPciRefit::periodic [s]
 };
 
 /// Throws ConfigError naming the field.
@@ -84,8 +84,8 @@ void validate(const PciAidingConfig& config);
 struct LcPciOutageReport {
   double start_s = 0.0;
   double end_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN while it lasts
-  bool fitted = false;           ///< a model was available and used
-  std::string reason;            ///< why not (empty when fitted)
+  bool fitted = false;                                      ///< a model was available and used
+  std::string reason;                                       ///< why not (empty when fitted)
   int cascades = 0;
   int training_samples = 0;      ///< samples in the record fitted
   double training_span_s = 0.0;  ///< time covered by them
@@ -138,13 +138,13 @@ class Lc2dKfPci {
   Lc2dFilter kf_;
   int channels_ = 0;
   std::size_t capacity_ = 0;
-  std::size_t head_ = 0;   // next write slot
+  std::size_t head_ = 0;  // next write slot
   std::size_t count_ = 0;
   std::vector<double> ring_t_;
   std::vector<double> ring_y_;
-  std::vector<double> ring_x_;   // capacity_ x channels_, row-major
+  std::vector<double> ring_x_;  // capacity_ x channels_, row-major
   std::optional<pci::Model> model_;
-  LcPciOutageReport last_fit_;   // statistics of the fit behind model_
+  LcPciOutageReport last_fit_;  // statistics of the fit behind model_
   double last_fit_t_s_ = -std::numeric_limits<double>::infinity();
   std::unique_ptr<pci::StreamingPredictor> predictor_;
   bool in_outage_ = false;

@@ -49,7 +49,7 @@ struct RissInput {
 /// 17 ns each. Within the refresh limits the linear model is exact to < 1e-9 relative for
 /// the radii and < 1e-8 m/s^2 for gravity (docs/riss.md).
 struct LocalEarth {
-  static constexpr double kMaxLatOffsetRad = 1e-4;  ///< refresh beyond this |lat - lat_ref| (~640 m)
+  static constexpr double kMaxLatOffsetRad = 1e-4;    ///< refresh beyond this |lat - lat_ref| (~640 m)
   static constexpr double kMaxHeightOffsetM = 100.0;  ///< refresh beyond this |h - h_ref|
 
   double lat_ref_rad = 0.0;
@@ -72,15 +72,12 @@ struct LocalEarth {
   double r_meridian(double lat_rad) const noexcept {
     return r_meridian_m + dr_meridian_dlat_m * (lat_rad - lat_ref_rad);
   }
-  double r_normal(double lat_rad) const noexcept {
-    return r_normal_m + dr_normal_dlat_m * (lat_rad - lat_ref_rad);
-  }
+  double r_normal(double lat_rad) const noexcept { return r_normal_m + dr_normal_dlat_m * (lat_rad - lat_ref_rad); }
   double gravity(double lat_rad, double h_m) const noexcept {
     return g_mps2 + dg_dlat_mps2 * (lat_rad - lat_ref_rad) + dg_dh_ps2 * (h_m - h_ref_m);
   }
   double gravity_north(double lat_rad, double h_m) const noexcept {
-    return g_north_mps2 + dg_north_dlat_mps2 * (lat_rad - lat_ref_rad) +
-           dg_north_dh_ps2 * (h_m - h_ref_m);
+    return g_north_mps2 + dg_north_dlat_mps2 * (lat_rad - lat_ref_rad) + dg_north_dh_ps2 * (h_m - h_ref_m);
   }
   /// True when (lat_rad, h_m) is within the refresh limits of the reference.
   bool near(double lat_rad, double h_m) const noexcept;
@@ -108,12 +105,12 @@ struct RissRates {
 /// After changing a primary field (a filter correction), call riss2d_reevaluate().
 struct Riss2dState {
   double t_s = 0.0;
-  Geodetic position;              ///< height held constant by the 2D mechanization
-  double azimuth_rad = 0.0;       ///< clockwise from north, [0, 2pi)
-  double speed_mps = 0.0;         ///< odometer speed at t_s [m/s]
-  double w_z_radps = 0.0;         ///< vertical gyro at t_s [rad/s]
-  RissRates rates;                ///< derivatives at t_s (h_rate 0)
-  LocalEarth earth;               ///< radii about a point near position
+  Geodetic position;         ///< height held constant by the 2D mechanization
+  double azimuth_rad = 0.0;  ///< clockwise from north, [0, 2pi)
+  double speed_mps = 0.0;    ///< odometer speed at t_s [m/s]
+  double w_z_radps = 0.0;    ///< vertical gyro at t_s [rad/s]
+  RissRates rates;           ///< derivatives at t_s (h_rate 0)
+  LocalEarth earth;          ///< radii about a point near position
 };
 
 /// ENU velocity of a 2D state: v (sin A, cos A, 0) [m/s].
@@ -122,8 +119,8 @@ Eigen::Vector3d velocity_enu(const Riss2dState& s);
 /// 2D RISS rates (seed eq. 12, position rates of eq. 17 with pitch 0):
 ///   dA/dt   = -(w_z - w_ie sin(lat) - v_e tan(lat) / (r_normal + h)),  v_e = v sin A
 ///   dlat/dt = v cos A / (r_meridian + h),  dlon/dt = v sin A / ((r_normal + h) cos lat).
-RissRates riss2d_rates(const Geodetic& position, double azimuth_rad, double speed_mps,
-                       double w_z_radps, const LocalEarth& earth);
+RissRates riss2d_rates(const Geodetic& position, double azimuth_rad, double speed_mps, double w_z_radps,
+                       const LocalEarth& earth);
 
 /// Initial 2D state at a known position and azimuth; speed and w_z from the sample u
 /// (t_s = u.t_s). Throws DataError for non-finite values or |lat| >= 89.9 deg.
@@ -156,9 +153,9 @@ struct Riss3dState {
   Eigen::Vector3d v_enu = Eigen::Vector3d::Zero();  ///< v (sinA cosp, cosA cosp, sinp) [m/s]
   double roll_rad = 0.0;
   double pitch_rad = 0.0;
-  double azimuth_rad = 0.0;       ///< clockwise from north, [0, 2pi)
-  double speed_mps = 0.0;         ///< odometer speed at t_s [m/s]
-  double w_z_radps = 0.0;         ///< vertical gyro at t_s [rad/s]
+  double azimuth_rad = 0.0;  ///< clockwise from north, [0, 2pi)
+  double speed_mps = 0.0;    ///< odometer speed at t_s [m/s]
+  double w_z_radps = 0.0;    ///< vertical gyro at t_s [rad/s]
   RissRates rates;
   LocalEarth earth;
 };
@@ -180,8 +177,7 @@ struct RissTilt {
   double pitch_rad = 0.0;
   double roll_rad = 0.0;
 };
-RissTilt riss3d_tilt(const RissInput& u, double g_mps2, double g_north_mps2, double lat_rad,
-                     double azimuth_rad);
+RissTilt riss3d_tilt(const RissInput& u, double g_mps2, double g_north_mps2, double lat_rad, double azimuth_rad);
 
 /// 3D RISS rates (seed eqs. 15-17):
 ///   v_enu = v (sinA cosp, cosA cosp, sinp)
@@ -190,9 +186,8 @@ RissTilt riss3d_tilt(const RissInput& u, double g_mps2, double g_north_mps2, dou
 ///   seed eq. 15, and it is exact for any constant pitch (the 3D-RISS model has no pitch-rate
 ///   gyro, so a changing pitch on a banked road adds -(dp/dt) sin r / (cos p cos r)).
 ///   dlat/dt = v_n / (r_meridian + h), dlon/dt = v_e / ((r_normal + h) cos lat), dh/dt = v_u.
-RissRates riss3d_rates(const Geodetic& position, double azimuth_rad, double pitch_rad,
-                       double roll_rad, double speed_mps, double w_z_radps,
-                       const LocalEarth& earth);
+RissRates riss3d_rates(const Geodetic& position, double azimuth_rad, double pitch_rad, double roll_rad,
+                       double speed_mps, double w_z_radps, const LocalEarth& earth);
 
 /// Initial 3D state at a known position and azimuth; pitch and roll from the sample's
 /// accelerometers (riss3d_tilt), speed and w_z from the sample, t_s = u.t_s.
@@ -235,9 +230,7 @@ class OdometerDifferentiator {
   /// LS slope over the last min(samples, window) samples [m/s^2]; 0 before ready().
   double acceleration_mps2() const noexcept { return accel_mps2_; }
   /// The fitted line evaluated at t_s (smoothed speed; extrapolates beyond the newest sample).
-  double speed_mps(double t_s) const noexcept {
-    return mean_speed_mps_ + accel_mps2_ * (t_s - mean_t_s_);
-  }
+  double speed_mps(double t_s) const noexcept { return mean_speed_mps_ + accel_mps2_ * (t_s - mean_t_s_); }
   /// Newest sample time minus the window's mean time [s]: the lag of acceleration_mps2().
   double delay_s() const noexcept { return last_t_s_ - mean_t_s_; }
   int window() const noexcept { return window_; }
@@ -245,8 +238,8 @@ class OdometerDifferentiator {
 
  private:
   int window_;
-  int count_ = 0;      // samples seen (saturates at window_)
-  int head_ = 0;       // index of the next slot to write
+  int count_ = 0;  // samples seen (saturates at window_)
+  int head_ = 0;   // index of the next slot to write
   std::array<double, kMaxWindow> t_s_{};
   std::array<double, kMaxWindow> v_mps_{};
   double last_t_s_ = 0.0;

@@ -62,14 +62,14 @@ using Tc3dVelJac = Eigen::Matrix<double, 3, Tc3dStates::size>;
 struct Tc3dConfig {
   // Gyro (vertical axis).
   double gyro_bias_sigma_radps = 30.0 * 4.84813681109536e-6;  ///< GM steady-state sigma (30 deg/h)
-  double gyro_bias_tau_s = 600.0;                              ///< GM correlation time [s]
+  double gyro_bias_tau_s = 600.0;                             ///< GM correlation time [s]
   /// angle random walk, sqrt of the white-rate PSD [rad/s/sqrt(Hz)] (0.3 deg/sqrt(h) = 8.7e-5)
   double gyro_arw_radps_sqrthz = 0.3 * 0.017453292519943295 / 60.0;
   // Odometer.
-  double odo_scale_sigma = 0.01;        ///< GM steady-state sigma of the scale error [-]
-  double odo_scale_tau_s = 3600.0;      ///< GM correlation time [s]
-  double odo_speed_psd_m2ps = 1e-4;     ///< white speed noise PSD [m^2/s^2 / Hz] (0.03 m/s at 10 Hz)
-  int odo_diff_window = 3;              ///< OdometerDifferentiator window [samples]
+  double odo_scale_sigma = 0.01;     ///< GM steady-state sigma of the scale error [-]
+  double odo_scale_tau_s = 3600.0;   ///< GM correlation time [s]
+  double odo_speed_psd_m2ps = 1e-4;  ///< white speed noise PSD [m^2/s^2 / Hz] (0.03 m/s at 10 Hz)
+  int odo_diff_window = 3;           ///< OdometerDifferentiator window [samples]
   // Accelerometers (forward y, transversal x).
   double accel_bias_f_sigma_mps2 = 2e-2;  ///< GM sigma, forward (2 mg)
   double accel_bias_f_tau_s = 600.0;      ///< [s]
@@ -77,13 +77,13 @@ struct Tc3dConfig {
   double accel_bias_x_tau_s = 600.0;      ///< [s]
   double accel_vrw_mps2_sqrthz = 1e-3;    ///< white specific-force PSD sqrt [m/s^2/sqrt(Hz)]
   // Receiver clock (two-state model; h0 / h-2 style white PSDs of the random walks).
-  double clock_bias_psd_m2ps = 0.1;    ///< white frequency noise, q_b = c^2 h0 / 2 [m^2/s]
-  double clock_drift_psd_m2ps3 = 0.01; ///< random-walk frequency, q_d = c^2 2 pi^2 h-2 [m^2/s^3]
+  double clock_bias_psd_m2ps = 0.1;     ///< white frequency noise, q_b = c^2 h0 / 2 [m^2/s]
+  double clock_drift_psd_m2ps3 = 0.01;  ///< random-walk frequency, q_d = c^2 2 pi^2 h-2 [m^2/s^3]
   // Measurements.
-  double pseudorange_sigma_floor_m = 0.5;  ///< r = max(obs.sigma_m, floor)^2
-  double rate_sigma_floor_mps = 0.05;      ///< r = max(obs.sigma_rate_mps, floor)^2
-  bool use_rate = true;                    ///< fuse pseudorange rates
-  double gate_probability = 0.999;         ///< chi-square(1) gate; 1.0 disables it
+  double pseudorange_sigma_floor_m = 0.5;                   ///< r = max(obs.sigma_m, floor)^2
+  double rate_sigma_floor_mps = 0.05;                       ///< r = max(obs.sigma_rate_mps, floor)^2
+  bool use_rate = true;                                     ///< fuse pseudorange rates
+  double gate_probability = 0.999;                          ///< chi-square(1) gate; 1.0 disables it
   double elevation_mask_rad = 10.0 * 0.017453292519943295;  ///< satellites below are not used
   // Initial uncertainty (1 sigma).
   double init_pos_sigma_m = 5.0;
@@ -121,15 +121,14 @@ void validate(const Tc3dConfig& config);
 struct GnssRange {
   double range_m = 0.0;
   double tau_s = 0.0;
-  Eigen::Vector3d los_ecef = Eigen::Vector3d::Zero();    ///< unit, receiver to rotated satellite
-  Eigen::Vector3d r_sat_rot = Eigen::Vector3d::Zero();   ///< R3(w_e tau) r_sat [m]
-  Eigen::Vector3d drange_dr = Eigen::Vector3d::Zero();   ///< d range / d r_rx (ECEF) [-]
+  Eigen::Vector3d los_ecef = Eigen::Vector3d::Zero();   ///< unit, receiver to rotated satellite
+  Eigen::Vector3d r_sat_rot = Eigen::Vector3d::Zero();  ///< R3(w_e tau) r_sat [m]
+  Eigen::Vector3d drange_dr = Eigen::Vector3d::Zero();  ///< d range / d r_rx (ECEF) [-]
 };
 GnssRange gnss_range(const Eigen::Vector3d& r_sat_ecef, const Eigen::Vector3d& r_rx_ecef);
 
 /// Predicted pseudorange: range + clock_bias - sat_clock + iono_model + tropo_model [m].
-double predicted_pseudorange(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
-                             double clock_bias_m);
+double predicted_pseudorange(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef, double clock_bias_m);
 /// Predicted rate: los . (R3(w_e tau) v_sat - v_rx) + clock_drift - sat_clock_drift [m/s];
 /// v_rx_ecef is the receiver velocity relative to the Earth, in ECEF.
 double predicted_pseudorange_rate(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
@@ -154,12 +153,12 @@ GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const Eigen::Vector3
 /// What the error model needs of the nominal state at one instant: the mechanization state
 /// and the corrected sensor values it was computed from.
 struct Tc3dLinearization {
-  Riss3dState riss;              ///< nominal mechanization state
-  double speed_raw_mps = 0.0;    ///< odometer speed before the scale correction [m/s]
-  double accel_raw_mps2 = 0.0;   ///< odometer acceleration before the scale correction
-  double accel_mps2 = 0.0;       ///< odometer acceleration after the scale correction
-  double f_x_mps2 = 0.0;         ///< corrected transversal specific force
-  double f_y_mps2 = 0.0;         ///< corrected forward specific force
+  Riss3dState riss;             ///< nominal mechanization state
+  double speed_raw_mps = 0.0;   ///< odometer speed before the scale correction [m/s]
+  double accel_raw_mps2 = 0.0;  ///< odometer acceleration before the scale correction
+  double accel_mps2 = 0.0;      ///< odometer acceleration after the scale correction
+  double f_x_mps2 = 0.0;        ///< corrected transversal specific force
+  double f_y_mps2 = 0.0;        ///< corrected forward specific force
 };
 
 /// d v_enu / d x (3 x size): v_enu error as a function of the error state.
@@ -182,11 +181,11 @@ Eigen::Vector4d tc3d_true_rates(const Tc3dLinearization& lin, const Tc3dVec& x);
 /// What one GNSS epoch did (for KF-PCI and the tests).
 struct Tc3dEpochSummary {
   double t_s = 0.0;
-  int usable = 0;          ///< satellites that passed the usability checks
-  int pr_fused = 0;        ///< pseudorange updates fused
-  int rate_fused = 0;      ///< rate updates fused
-  int rejected = 0;        ///< updates rejected by the gate
-  bool reset = false;      ///< the filter restarted from the epoch's fix
+  int usable = 0;      ///< satellites that passed the usability checks
+  int pr_fused = 0;    ///< pseudorange updates fused
+  int rate_fused = 0;  ///< rate updates fused
+  int rejected = 0;    ///< updates rejected by the gate
+  bool reset = false;  ///< the filter restarted from the epoch's fix
 };
 
 class Tc3dFilter {
@@ -200,8 +199,7 @@ class Tc3dFilter {
   /// Sets the start: position and azimuth from `start`, odometer speed `speed` until the
   /// first odometer sample, receiver clock bias [m] and drift [m/s]. The mechanization is
   /// initialised at the first IMU sample with t_s >= start.t_s (pitch and roll from it).
-  void initialize(const NavSolution& start, double speed, double clock_bias_m,
-                  double clock_drift_mps);
+  void initialize(const NavSolution& start, double speed, double clock_bias_m, double clock_drift_mps);
 
   /// Mechanization step (and, at the covariance rate, a KF predict). Samples before
   /// initialize() or at non-increasing times throw DataError.
@@ -267,7 +265,7 @@ class Tc3dFilter {
   void reset_to(const GnssFix& fix);
   double last_imu_dt_s_ = 0.01;
   double pending_dt_s_ = 0.0;  // mechanization time not yet covered by a covariance predict
-  RissInput raw_;  // last raw sensor sample (odometer speed/acceleration before correction)
+  RissInput raw_;              // last raw sensor sample (odometer speed/acceleration before correction)
   RissInput corrected(const RissInput& raw) const noexcept;
   bool aided_ = false;
 };

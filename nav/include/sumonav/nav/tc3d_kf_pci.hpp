@@ -26,16 +26,16 @@ namespace sumonav::nav {
 /// shows the KF-predicted pseudorange entering the identification); the default here uses
 /// quantities that stay known during the outage: the satellite's elevation and the time.
 enum Tc3dPciInput : unsigned {
-  kPciInputElevation = 1u,     ///< satellite elevation [rad]
-  kPciInputTime = 2u,          ///< epoch time [s]
-  kPciInputPredictedRange = 4u ///< KF-predicted pseudorange [m] (closest to the seed's Fig. 12)
+  kPciInputElevation = 1u,      ///< satellite elevation [rad]
+  kPciInputTime = 2u,           ///< epoch time [s]
+  kPciInputPredictedRange = 4u  ///< KF-predicted pseudorange [m] (closest to the seed's Fig. 12)
 };
 
 struct Tc3dKfPciConfig {
   Tc3dConfig filter;
-  double window_s = 300.0;     ///< training window per PRN [s]
-  double gap_reset_s = 5.0;    ///< a PRN's window restarts after a gap longer than this [s]
-  int min_samples = 60;        ///< fewer samples in the window: no model for that PRN
+  double window_s = 300.0;   ///< training window per PRN [s]
+  double gap_reset_s = 5.0;  ///< a PRN's window restarts after a gap longer than this [s]
+  int min_samples = 60;      ///< fewer samples in the window: no model for that PRN
   unsigned inputs = kPciInputElevation | kPciInputTime;
   double max_abs_correction_m = 50.0;  ///< a prediction beyond this is not applied (recorded)
   pci::FitConfig fit = default_fit();
@@ -54,20 +54,19 @@ struct Tc3dKfPciConfig {
 
 /// What KF-PCI did (for reports and tests).
 struct Tc3dKfPciStats {
-  int fits = 0;                ///< models fitted
-  int fit_failures = 0;        ///< windows the fit rejected (DataError) or too short
-  double fit_time_s = 0.0;     ///< total wall time spent fitting [s]
-  double max_fit_time_s = 0.0; ///< longest single outage-start refit (all PRNs) [s]
-  int corrections = 0;         ///< pseudoranges corrected
-  int corrections_skipped = 0; ///< predictions above max_abs_correction_m or outside the training range
+  int fits = 0;                 ///< models fitted
+  int fit_failures = 0;         ///< windows the fit rejected (DataError) or too short
+  double fit_time_s = 0.0;      ///< total wall time spent fitting [s]
+  double max_fit_time_s = 0.0;  ///< longest single outage-start refit (all PRNs) [s]
+  int corrections = 0;          ///< pseudoranges corrected
+  int corrections_skipped = 0;  ///< predictions above max_abs_correction_m or outside the training range
 };
 
 class Tc3dKfPci {
  public:
   explicit Tc3dKfPci(const Tc3dKfPciConfig& config);
 
-  void initialize(const NavSolution& start, double speed, double clock_bias_m,
-                  double clock_drift_mps) {
+  void initialize(const NavSolution& start, double speed, double clock_bias_m, double clock_drift_mps) {
     kf_.initialize(start, speed, clock_bias_m, clock_drift_mps);
     tracks_.clear();
     in_partial_ = false;

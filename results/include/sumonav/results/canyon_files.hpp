@@ -15,13 +15,13 @@ namespace sumonav::results {
 /// One road point of canyon.csv: satellites averaged over the surveyed epochs.
 struct CanyonPointRow {
   std::string edge;
-  double x_m = 0.0, y_m = 0.0;          ///< network x/y [m]
+  double x_m = 0.0, y_m = 0.0;  ///< network x/y [m]
   double lat_deg = 0.0, lon_deg = 0.0;
   double los = 0.0, nlos = 0.0, blocked = 0.0, outage = 0.0, received = 0.0;
-  double pdop = 0.0;                    ///< median over epochs with one; NaN (an empty cell) when none
+  double pdop = 0.0;  ///< median over epochs with one; NaN (an empty cell) when none
   double lc_fix_pct = 0.0, tc_aiding_pct = 0.0;
   bool inside_building = false;
-  std::string zone;                     ///< the outage zone in force, empty for none
+  std::string zone;  ///< the outage zone in force, empty for none
 };
 
 /// canyon.csv: the header, then one line per row; edge and zone names quoted as RFC 4180 asks.
@@ -42,7 +42,7 @@ struct CanyonSummary {
   double step_m = 0.0;
   std::size_t epochs = 0;
   double first_t_s = 0.0, last_t_s = 0.0;
-  std::string epoch_note;  ///< how a long span was thinned, empty when it was not
+  std::string epoch_note;    ///< how a long span was thinned, empty when it was not
   nlohmann::json receiver;   ///< the receiver settings the survey used
   nlohmann::json buildings;  ///< the scenario world's building report
   std::size_t points = 0, edges = 0;

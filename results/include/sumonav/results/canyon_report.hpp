@@ -27,9 +27,9 @@ struct CanyonMapPoint {
 /// An outage zone: a polygon (outlined) and/or the lines of its edges (highlighted).
 struct CanyonZoneShape {
   std::string name;
-  std::string effect;               ///< what it does, e.g. "2 satellites", "tunnel", "jammer 40 dB"
-  LatLonLine polygon;               ///< empty for an edge zone (a jammer without one: its radius)
-  std::vector<LatLonLine> edges;    ///< centre lines of its edges
+  std::string effect;             ///< what it does, e.g. "2 satellites", "tunnel", "jammer 40 dB"
+  LatLonLine polygon;             ///< empty for an edge zone (a jammer without one: its radius)
+  std::vector<LatLonLine> edges;  ///< centre lines of its edges
 };
 
 /// One satellite position on a sky plot.
@@ -59,13 +59,13 @@ struct CanyonEdgeRow {
 };
 
 struct CanyonReport {
-  std::string title;                                  ///< scenario name
+  std::string title;                                       ///< scenario name
   std::vector<std::pair<std::string, std::string>> facts;  ///< summary table rows (label, value)
-  std::vector<LatLonLine> roads;                      ///< every road's centre line (light)
-  std::vector<LatLonLine> buildings;                  ///< footprints (light grey)
+  std::vector<LatLonLine> roads;                           ///< every road's centre line (light)
+  std::vector<LatLonLine> buildings;                       ///< footprints (light grey)
   std::vector<CanyonMapPoint> points;
   std::vector<CanyonZoneShape> zones;
-  std::vector<CanyonSkyPlot> skies;                   ///< at most 4 are drawn
+  std::vector<CanyonSkyPlot> skies;  ///< at most 4 are drawn
   std::vector<CanyonEdgeRow> worst_edges;
 };
 

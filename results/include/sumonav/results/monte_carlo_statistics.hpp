@@ -91,16 +91,16 @@ PairedImprovement paired_improvement(const std::vector<double>& kf_m, const std:
 
 /// One method's statistics over a group's scored outages.
 struct MethodStatistics {
-  std::string method;          ///< its id
-  SampleStatistics rms_2d_m;   ///< of the per-outage RMS 2D errors
+  std::string method;         ///< its id
+  SampleStatistics rms_2d_m;  ///< of the per-outage RMS 2D errors
   /// Over kBaselineMethod; n 0 and NaN for the baseline itself and when the baseline did not run.
   PairedImprovement improvement;
 };
 
 /// The statistics of one group of outages.
 struct MonteCarloGroup {
-  int outages = 0;         ///< outages in the group
-  int outages_scored = 0;  ///< of which scored: the sample behind every number below
+  int outages = 0;                        ///< outages in the group
+  int outages_scored = 0;                 ///< of which scored: the sample behind every number below
   std::vector<MethodStatistics> methods;  ///< one per method run, in RunResults::methods order
 
   /// The statistics of method `id`, or nullptr when it did not run.
@@ -155,9 +155,9 @@ MonteCarloStatistics monte_carlo_statistics(const SchemeStatistics& stats, const
 /// finite value there. Slots run to the longest series; a slot without any value is NaN
 /// with count 0.
 struct DriftProfile {
-  std::vector<int> count;       ///< outages with a value at slot k
-  std::vector<double> mean_m;   ///< their mean [m] (summed in the order given)
-  std::vector<double> p95_m;    ///< their quantile_type7(0.95) [m]
+  std::vector<int> count;      ///< outages with a value at slot k
+  std::vector<double> mean_m;  ///< their mean [m] (summed in the order given)
+  std::vector<double> p95_m;   ///< their quantile_type7(0.95) [m]
 };
 
 /// The drift profile of method `id` over the scored outages among `outages`. Empty when `id`

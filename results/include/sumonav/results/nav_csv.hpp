@@ -16,13 +16,13 @@ namespace sumonav::results {
 
 /// One output instant of one filter.
 struct NavRow {
-  std::string_view scheme;   ///< "lc2d" / "tc3d"
-  std::string_view method;   ///< the method id
-  int visible_variant = 0;   ///< index of the satellite-count variant
-  int variants = 1;          ///< how many variants the session runs
+  std::string_view scheme;  ///< "lc2d" / "tc3d"
+  std::string_view method;  ///< the method id
+  int visible_variant = 0;  ///< index of the satellite-count variant
+  int variants = 1;         ///< how many variants the session runs
   const NavSolution* solution = nullptr;
-  int outage = 0;            ///< 1-based outage id, 0 outside
-  double err_2d_m = 0.0;     ///< NaN without truth [m]
+  int outage = 0;         ///< 1-based outage id, 0 outside
+  double err_2d_m = 0.0;  ///< NaN without truth [m]
 };
 
 /// The header line of a navigation file (with its newline).

@@ -59,8 +59,8 @@ struct MethodAverage {
 
 /// The averages of a group of outages.
 struct GroupAverage {
-  int outages = 0;         ///< outages in the group
-  int outages_scored = 0;  ///< of which scored (the count behind every mean)
+  int outages = 0;                     ///< outages in the group
+  int outages_scored = 0;              ///< of which scored (the count behind every mean)
   std::vector<MethodAverage> methods;  ///< one per method run, in RunResults::methods order
 
   /// The average of method `id`, or nullptr when it did not run.
@@ -87,8 +87,8 @@ struct DurationGroup {
 /// scheme_statistics() and live as long as it does.
 struct SchemeStatistics {
   std::string scheme;
-  std::vector<const OutageResult*> outages;      ///< in RunResults::outages order
-  GroupAverage average;                          ///< over all of the scheme's outages
+  std::vector<const OutageResult*> outages;       ///< in RunResults::outages order
+  GroupAverage average;                           ///< over all of the scheme's outages
   std::vector<VisibleSatsGroup> by_visible_sats;  ///< descending satellite count
   std::vector<DurationGroup> by_duration_s;       ///< ascending duration
 };

@@ -32,12 +32,12 @@ namespace sumonav::results {
 
 /// What identifies one method's errors over one outage: a row of the outage_metrics view.
 struct MetricKey {
-  int run = 0;               ///< Monte Carlo run (0 for a single run)
-  std::string scheme;        ///< "lc2d" or "tc3d"
+  int run = 0;         ///< Monte Carlo run (0 for a single run)
+  std::string scheme;  ///< "lc2d" or "tc3d"
   std::string vehicle;
-  int outage = 0;            ///< 1-based id in the vehicle's outage list
+  int outage = 0;  ///< 1-based id in the vehicle's outage list
   int visible_sats = 0;
-  std::string method;        ///< the method's id ("kf", "kf-pci", ...)
+  std::string method;  ///< the method's id ("kf", "kf-pci", ...)
 };
 
 /// The compared values of one key. NaN stands for "no value" (SQL NULL, JSON null).
@@ -46,7 +46,7 @@ struct OutageMetric {
   double rms_2d_m = std::nan("");
   double max_2d_m = std::nan("");
   double end_2d_m = std::nan("");
-  long long samples = 0;     ///< output instants inside the outage (compared exactly)
+  long long samples = 0;  ///< output instants inside the outage (compared exactly)
 };
 
 /// A scheme's averages over its outages, as summary.json computes them (outage_statistics.hpp:
@@ -63,9 +63,9 @@ struct SchemeAverages {
 
 /// The content of a baseline file.
 struct Baseline {
-  std::string scenario;            ///< the scenario's name
-  std::uint64_t seed = 0;          ///< the study seed the run used
-  std::string created_by;          ///< the writing program and version, e.g. "sumonav 0.1.0"
+  std::string scenario;                  ///< the scenario's name
+  std::uint64_t seed = 0;                ///< the study seed the run used
+  std::string created_by;                ///< the writing program and version, e.g. "sumonav 0.1.0"
   std::vector<OutageMetric> metrics;     ///< sorted (see the file comment)
   std::vector<SchemeAverages> averages;  ///< sorted by scheme
 };
@@ -140,10 +140,10 @@ struct Comparison {
   /// values in the order rms_2d_m, max_2d_m, end_2d_m, samples; then the averages by scheme:
   /// its counts, then each method's (by id) rms_2d_m and improvement_pct.
   std::vector<ComparisonRow> rows;
-  std::size_t compared = 0;  ///< values present on both sides
-  std::size_t differing = 0; ///< of which outside tolerance
-  std::size_t missing = 0;   ///< keys only in the baseline (metric keys, scheme and method averages)
-  std::size_t extra = 0;     ///< keys only in the current run
+  std::size_t compared = 0;   ///< values present on both sides
+  std::size_t differing = 0;  ///< of which outside tolerance
+  std::size_t missing = 0;    ///< keys only in the baseline (metric keys, scheme and method averages)
+  std::size_t extra = 0;      ///< keys only in the current run
   /// True when every value is within tolerance and no key is missing or extra.
   bool passed() const noexcept { return differing == 0 && missing == 0 && extra == 0; }
 };

@@ -104,8 +104,8 @@ struct UnitRecord {
   /// The caller's sort key of the unit within the study (sumonav uses
   /// run * 2^20 + the vehicle's position in its traffic): fixes the order read() returns.
   std::int64_t unit_order = 0;
-  std::uint64_t traffic_seed = 0;  ///< the SUMO seed of the traffic the vehicle drove in
-  VehicleResult vehicle;           ///< vehicle.run must equal run
+  std::uint64_t traffic_seed = 0;     ///< the SUMO seed of the traffic the vehicle drove in
+  VehicleResult vehicle;              ///< vehicle.run must equal run
   std::vector<OutageResult> outages;  ///< every one of this unit (run and vehicle must match)
   /// This vehicle's tracks and sky: stored for any run, but read() returns run 0's only
   /// (sumonav gives them for run 0 only).

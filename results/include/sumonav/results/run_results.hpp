@@ -32,14 +32,14 @@ struct MethodOutageMetrics {
 
 /// One scored outage of one vehicle under one scheme and satellite count.
 struct OutageResult {
-  int run = 0;               ///< Monte Carlo run (0 for a single run)
-  int id = 0;                ///< 1-based position of the outage in the vehicle's list
+  int run = 0;  ///< Monte Carlo run (0 for a single run)
+  int id = 0;   ///< 1-based position of the outage in the vehicle's list
   std::string vehicle;
-  std::string scheme;        ///< "lc2d" or "tc3d"
-  double start_s = 0.0;      ///< scenario time [s]
-  double duration_s = 0.0;   ///< [s]
-  int visible_sats = 0;      ///< satellites the outage kept
-  std::string placed_by;     ///< "explicit", or the condition that placed it ("high_speed", ...)
+  std::string scheme;                    ///< "lc2d" or "tc3d"
+  double start_s = 0.0;                  ///< scenario time [s]
+  double duration_s = 0.0;               ///< [s]
+  int visible_sats = 0;                  ///< satellites the outage kept
+  std::string placed_by;                 ///< "explicit", or the condition that placed it ("high_speed", ...)
   double mean_speed_mps = std::nan("");  ///< the truth's mean horizontal speed inside the outage
   /// One entry per method the run scored, in RunResults::methods order.
   std::vector<MethodOutageMetrics> methods;
@@ -63,8 +63,8 @@ struct TrackPoint {
 
 struct Track {
   std::string vehicle;
-  std::string scheme;   ///< "" for the truth
-  std::string method;   ///< "truth" or the method's id
+  std::string scheme;     ///< "" for the truth
+  std::string method;     ///< "truth" or the method's id
   int visible_sats = -1;  ///< the satellite-count variant the track comes from; -1 for the truth
   std::vector<TrackPoint> points;
 };
@@ -72,7 +72,7 @@ struct Track {
 /// One satellite's path across one vehicle's sky, for the sky plot.
 struct SkyPoint {
   double t_s = 0.0;
-  double azimuth_deg = 0.0;    ///< clockwise from north
+  double azimuth_deg = 0.0;  ///< clockwise from north
   double elevation_deg = 0.0;
   /// "los", "nlos", "blocked", "below_mask", "weak", "no_signal" or "outage"
   std::string label;
@@ -90,18 +90,18 @@ struct RoadLine {
 
 /// Per vehicle: how its drive and its navigation went outside the outages.
 struct VehicleResult {
-  int run = 0;               ///< Monte Carlo run (0 for a single run)
+  int run = 0;  ///< Monte Carlo run (0 for a single run)
   /// The study's sort key of this work unit (run * 2^20 + position in its traffic), kept by
   /// results.sqlite so that shard files merge in study order; -1: not known (by position).
   std::int64_t unit_order = -1;
   std::string vehicle;
-  double start_s = 0.0;      ///< first truth instant [s]
-  double end_s = 0.0;        ///< last truth instant [s]
+  double start_s = 0.0;               ///< first truth instant [s]
+  double end_s = 0.0;                 ///< last truth instant [s]
   double nav_start_s = std::nan("");  ///< the filters' start (first moving fix), NaN if none
   long long gnss_epochs = 0;
-  long long fixes = 0;       ///< receiver fixes (before study outages)
+  long long fixes = 0;                    ///< receiver fixes (before study outages)
   long long gnss_epochs_in_imu_gaps = 0;  ///< epochs not fused: they fell into a gap of the IMU stream
-  double distance_m = 0.0;   ///< truth path length
+  double distance_m = 0.0;                ///< truth path length
   /// "" when the vehicle ran; otherwise why it was not scored (e.g. "no valid fix while moving").
   std::string skipped_reason;
 };
@@ -111,17 +111,17 @@ struct VehicleResult {
 struct FailedUnit {
   int run = 0;
   std::int64_t unit_order = -1;  ///< as VehicleResult::unit_order
-  std::string vehicle;          ///< "" when the whole traffic of the run failed
+  std::string vehicle;           ///< "" when the whole traffic of the run failed
   std::uint64_t traffic_seed = 0;
   std::string reason;
 };
 
 /// Everything the writers need from one run (or one Monte Carlo study of `runs` runs).
 struct RunResults {
-  std::string scenario;      ///< its name
+  std::string scenario;  ///< its name
   std::string scenario_file;
   std::uint64_t seed = 0;
-  std::string start_utc;     ///< ISO 8601
+  std::string start_utc;  ///< ISO 8601
   int gps_week = 0;
   double gps_tow_s = 0.0;
   double duration_s = 0.0;
@@ -130,15 +130,15 @@ struct RunResults {
   /// The ids of the methods run, in the study's order ("kf", "kf-pci", ...). Every other
   /// method's improvement is measured against kBaselineMethod, when it ran.
   std::vector<std::string> methods;
-  int runs = 1;                       ///< Monte Carlo runs (1: a single run)
+  int runs = 1;                              ///< Monte Carlo runs (1: a single run)
   std::vector<std::uint64_t> traffic_seeds;  ///< SUMO seeds used, in run order of first use
   /// Ordered by (run, vehicle order).
   std::vector<VehicleResult> vehicles;
   /// Every outage result, ordered by (scheme, run, vehicle order, id, visible_sats descending).
   std::vector<OutageResult> outages;
   std::vector<FailedUnit> failed_units;
-  std::vector<Track> tracks;   ///< run 0's only
-  std::string sky_vehicle;   ///< whose sky is drawn
+  std::vector<Track> tracks;  ///< run 0's only
+  std::string sky_vehicle;    ///< whose sky is drawn
   std::vector<SkyTrack> sky;
   std::vector<RoadLine> roads;
 };

@@ -53,13 +53,13 @@ using NavSettings = sim::NavSettings;
 
 /// What a run writes besides summary.json and outages.csv.
 struct OutputSettings {
-  std::string dir;            ///< default run folder's parent (resolved), empty: results/runs
-  bool report = true;         ///< report.html
-  bool sqlite = true;         ///< results.sqlite
-  bool tracks = true;         ///< tracks.geojson (and the report's map)
-  double track_rate_hz = 1.0; ///< [Hz]
-  bool nav_csv = false;       ///< nav_[r<run>_]<vehicle>_<scheme>_<method>[_variant<k>].csv at the output rate
-  bool paper_tables = false;  ///< the report sets the seed paper's Tables 2 and 3 beside ours
+  std::string dir;             ///< default run folder's parent (resolved), empty: results/runs
+  bool report = true;          ///< report.html
+  bool sqlite = true;          ///< results.sqlite
+  bool tracks = true;          ///< tracks.geojson (and the report's map)
+  double track_rate_hz = 1.0;  ///< [Hz]
+  bool nav_csv = false;        ///< nav_[r<run>_]<vehicle>_<scheme>_<method>[_variant<k>].csv at the output rate
+  bool paper_tables = false;   ///< the report sets the seed paper's Tables 2 and 3 beside ours
 };
 
 /// A Monte Carlo study: `runs` runs over the equipped vehicles, run r with its own sensor and
@@ -72,20 +72,20 @@ struct MonteCarloSettings {
 };
 
 struct Scenario {
-  std::string source;            ///< the YAML file it came from
+  std::string source;  ///< the YAML file it came from
   std::string name;
   std::uint64_t seed = 42;
   UtcTime start_utc;
-  GpsTime start_gps;             ///< start_utc in GPS time
-  double duration_s = 0.0;       ///< simulated time after which the run stops [s]
-  sim::SumoConfig traffic;       ///< input files resolved against the scenario's folder
+  GpsTime start_gps;        ///< start_utc in GPS time
+  double duration_s = 0.0;  ///< simulated time after which the run stops [s]
+  sim::SumoConfig traffic;  ///< input files resolved against the scenario's folder
   Equipped equipped;
-  std::string buildings;         ///< SUMO polygon file (resolved), or empty
+  std::string buildings;  ///< SUMO polygon file (resolved), or empty
   sim::TruthConfig truth;
   SensorSettings sensors;
   GnssSettings gnss;
-  std::vector<sensors::Outage> outages;        ///< explicit study outages, by start time
-  std::vector<AutoOutages> auto_outages;   ///< auto-placed study outages
+  std::vector<sensors::Outage> outages;           ///< explicit study outages, by start time
+  std::vector<AutoOutages> auto_outages;          ///< auto-placed study outages
   std::vector<sensors::OutageZone> outage_zones;  ///< where the receiver loses satellites
   NavSettings nav;
   OutputSettings outputs;

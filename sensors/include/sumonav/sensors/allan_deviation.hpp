@@ -12,10 +12,10 @@
 namespace sumonav::sensors {
 
 struct AllanPoint {
-  double tau_s = 0.0;           ///< cluster time m * dt [s]
-  std::size_t cluster = 0;      ///< m, samples per cluster
-  double deviation = 0.0;       ///< overlapping Allan deviation [u]
-  std::size_t terms = 0;        ///< number of overlapping second differences, N - 2m + 1
+  double tau_s = 0.0;       ///< cluster time m * dt [s]
+  std::size_t cluster = 0;  ///< m, samples per cluster
+  double deviation = 0.0;   ///< overlapping Allan deviation [u]
+  std::size_t terms = 0;    ///< number of overlapping second differences, N - 2m + 1
 };
 
 /// Cluster sizes 1, 2, 4, ... up to the largest power of two m with 2m <= n_samples (and

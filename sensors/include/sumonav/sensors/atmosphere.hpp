@@ -10,9 +10,8 @@ namespace sumonav::sensors {
 /// L1 ionospheric delay [m] of the Klobuchar model for a receiver at geodetic latitude and
 /// longitude [rad] seeing a satellite at azimuth and elevation [rad], at GPS time of week
 /// [s]. alpha, beta: the broadcast coefficients (s, s/semicircle^k). 0 below the horizon.
-double klobuchar_delay_l1_m(const std::array<double, 4>& alpha, const std::array<double, 4>& beta,
-                            double lat_rad, double lon_rad, double azimuth_rad, double elevation_rad,
-                            double gps_tow_s);
+double klobuchar_delay_l1_m(const std::array<double, 4>& alpha, const std::array<double, 4>& beta, double lat_rad,
+                            double lon_rad, double azimuth_rad, double elevation_rad, double gps_tow_s);
 
 /// Tropospheric delay [m], Saastamoinen (1972) with the standard atmosphere of RTKLIB's
 /// tropmodel: P = 1013.25 (1 - 2.2557e-5 h)^5.2568 hPa, T = 15 - 6.5e-3 h + 273.16 K, water

@@ -15,8 +15,8 @@
 namespace sumonav::sensors {
 
 struct GaussMarkovTerm {
-  double sigma = 0.0;   ///< stationary standard deviation [u]
-  double tau_s = 0.0;   ///< correlation time [s]
+  double sigma = 0.0;  ///< stationary standard deviation [u]
+  double tau_s = 0.0;  ///< correlation time [s]
 };
 
 /// At most this many terms (bands up to 1e5 wide, which validate() enforces, need 7).

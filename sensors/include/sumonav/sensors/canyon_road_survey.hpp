@@ -24,16 +24,16 @@ struct RoadSample {
 
 /// Length-weighted sums over one edge's points (or over every point), and the shares they give.
 struct RoadShare {
-  std::string edge_id;        ///< empty for the whole survey
-  double length_m = 0.0;      ///< road length [m]
-  double lc_fix_m = 0.0;      ///< road length with an LC fix, epochs weighted equally [m]
-  double tc_aiding_m = 0.0;   ///< road length with TC aiding [m]
-  double received_m = 0.0;    ///< satellites received x road length [m]
+  std::string edge_id;       ///< empty for the whole survey
+  double length_m = 0.0;     ///< road length [m]
+  double lc_fix_m = 0.0;     ///< road length with an LC fix, epochs weighted equally [m]
+  double tc_aiding_m = 0.0;  ///< road length with TC aiding [m]
+  double received_m = 0.0;   ///< satellites received x road length [m]
   int points = 0;
 
   void add(const RoadSample& x);
   double mean_received() const noexcept { return received_m / length_m; }
-  double lc_fix_share() const noexcept { return lc_fix_m / length_m; }      ///< 0..1
+  double lc_fix_share() const noexcept { return lc_fix_m / length_m; }        ///< 0..1
   double tc_aiding_share() const noexcept { return tc_aiding_m / length_m; }  ///< 0..1
   double lc_fix_pct() const noexcept { return 100.0 * lc_fix_m / length_m; }
   double tc_aiding_pct() const noexcept { return 100.0 * tc_aiding_m / length_m; }

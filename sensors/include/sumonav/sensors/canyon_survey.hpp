@@ -78,7 +78,7 @@ struct PointSurvey {
   double median_pdop = 0.0;         ///< over the epochs with a finite PDOP; NaN when none has one
   int min_received = 0;
   bool inside_building = false;
-  int zone = -1;                    ///< index of the zone in force, -1 for none
+  int zone = -1;  ///< index of the zone in force, -1 for none
 };
 
 /// The highest elevation [rad] at which a building blocks the direct path, per azimuth.

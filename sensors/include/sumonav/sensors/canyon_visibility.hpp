@@ -15,9 +15,9 @@ namespace sumonav::sensors {
 
 /// The antenna at one epoch, in the network frame.
 struct CanyonAntenna {
-  Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();  ///< network x/y [m]
-  Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero(); ///< with z = height above ground [m]
-  double convergence_rad = 0.0;                    ///< grid north minus true north
+  Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();   ///< network x/y [m]
+  Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();  ///< with z = height above ground [m]
+  double convergence_rad = 0.0;                     ///< grid north minus true north
   bool inside_building = false;
 };
 

@@ -15,15 +15,15 @@ namespace sumonav::sensors {
 /// One overridable field of a config struct `Config`.
 template <class Config>
 struct ConfigField {
-  std::string key;         ///< dotted key as written in a scenario, e.g. "gyro.arw_deg_rt_h"
-  std::string unit;        ///< user unit, e.g. "deg/sqrt(h)"; "1" for a plain number
-  double to_si = 1.0;      ///< SI value = user value * to_si
-  double min_user = 0.0;   ///< smallest accepted user value (inclusive)
-  double max_user = 0.0;   ///< largest accepted user value (inclusive)
-  bool integer = false;    ///< the user value must be a whole number
+  std::string key;                              ///< dotted key as written in a scenario, e.g. "gyro.arw_deg_rt_h"
+  std::string unit;                             ///< user unit, e.g. "deg/sqrt(h)"; "1" for a plain number
+  double to_si = 1.0;                           ///< SI value = user value * to_si
+  double min_user = 0.0;                        ///< smallest accepted user value (inclusive)
+  double max_user = 0.0;                        ///< largest accepted user value (inclusive)
+  bool integer = false;                         ///< the user value must be a whole number
   std::function<double(const Config&)> get_si;  ///< reads the field, in SI
   std::function<void(Config&, double)> set_si;  ///< writes the field, in SI
-  std::string doc;         ///< one line: what the field is physically
+  std::string doc;                              ///< one line: what the field is physically
 };
 
 /// A table row for the double that `ref` reaches in a Config (`ref` is any callable
@@ -51,8 +51,7 @@ ConfigField<Config> make_field(std::string key, std::string unit, double to_si, 
 /// number where required, and inside [min_user, max_user]. Throws ConfigError(where, ...)
 /// naming the key, the value and the accepted range.
 template <class Config>
-void set_user_value(const ConfigField<Config>& field, Config& config, double user_value,
-                    const std::string& where);
+void set_user_value(const ConfigField<Config>& field, Config& config, double user_value, const std::string& where);
 
 /// The field's current value in user units (for manifests and error messages).
 template <class Config>
@@ -62,8 +61,7 @@ double get_user_value(const ConfigField<Config>& field, const Config& config) {
 
 /// The field with this key, or nullptr when no field has it.
 template <class Config>
-const ConfigField<Config>* find_field(const std::vector<ConfigField<Config>>& fields,
-                                      const std::string& key) {
+const ConfigField<Config>* find_field(const std::vector<ConfigField<Config>>& fields, const std::string& key) {
   for (const ConfigField<Config>& f : fields) {
     if (f.key == key) return &f;
   }
@@ -71,14 +69,12 @@ const ConfigField<Config>* find_field(const std::vector<ConfigField<Config>>& fi
 }
 
 /// Throws ConfigError unless `user_value` is acceptable for `field` (see set_user_value).
-void check_user_value(const std::string& key, const std::string& unit, double min_user,
-                      double max_user, bool integer, double user_value, const std::string& where);
+void check_user_value(const std::string& key, const std::string& unit, double min_user, double max_user, bool integer,
+                      double user_value, const std::string& where);
 
 template <class Config>
-void set_user_value(const ConfigField<Config>& field, Config& config, double user_value,
-                    const std::string& where) {
-  check_user_value(field.key, field.unit, field.min_user, field.max_user, field.integer,
-                   user_value, where);
+void set_user_value(const ConfigField<Config>& field, Config& config, double user_value, const std::string& where) {
+  check_user_value(field.key, field.unit, field.min_user, field.max_user, field.integer, user_value, where);
   field.set_si(config, user_value * field.to_si);
 }
 

@@ -17,16 +17,16 @@ enum class NlosMode {
 };
 
 struct GnssConfig {
-  double rate_hz = 1.0;                            ///< epochs per second, 0 < rate <= 10
-  double mask_rad = units::deg_to_rad(10.0);       ///< elevation mask, 0..90 deg
-  double antenna_height_m = 1.5;                   ///< above the road / ground [m]
+  double rate_hz = 1.0;                       ///< epochs per second, 0 < rate <= 10
+  double mask_rad = units::deg_to_rad(10.0);  ///< elevation mask, 0..90 deg
+  double antenna_height_m = 1.5;              ///< above the road / ground [m]
 
   // Signal strength: C/N0 = cn0_zenith - (cn0_zenith - cn0_horizon) (1 - sin el)^2 for LOS
   // (antenna gain pattern), minus the reflection loss for NLOS, plus white noise.
   double cn0_zenith_dbhz = 48.0;
   double cn0_horizon_dbhz = 34.0;
-  double cn0_noise_db = 1.0;                       ///< 1-sigma of the C/N0 estimate
-  double tracking_threshold_dbhz = 25.0;           ///< below: the satellite is not tracked
+  double cn0_noise_db = 1.0;              ///< 1-sigma of the C/N0 estimate
+  double tracking_threshold_dbhz = 25.0;  ///< below: the satellite is not tracked
 
   // Thermal noise of the tracking loops (Kaplan & Hegarty, ch. 5): early-minus-late DLL and
   // first-order FLL jitter at the epoch's C/N0.
@@ -41,31 +41,31 @@ struct GnssConfig {
   double mp_sigma_horizon_m = 2.5;
   double mp_elevation_scale_rad = units::deg_to_rad(15.0);
   double mp_correlation_s = 10.0;
-  double mp_rate_sigma_mps = 0.05;                 ///< its effect on the rate (fading) [m/s]
+  double mp_rate_sigma_mps = 0.05;  ///< its effect on the rate (fading) [m/s]
 
   // NLOS reflections.
   NlosMode nlos = NlosMode::reflect;
-  double reflection_loss_db = 8.0;                 ///< C/N0 loss of one facade bounce
-  double max_reflection_distance_m = 150.0;        ///< farthest facade considered [m]
+  double reflection_loss_db = 8.0;           ///< C/N0 loss of one facade bounce
+  double max_reflection_distance_m = 150.0;  ///< farthest facade considered [m]
 
   // Residual errors after the broadcast models, common to every receiver.
-  double orbit_clock_sigma_m = 0.6;                ///< signal-in-space range error per satellite [m]
+  double orbit_clock_sigma_m = 0.6;  ///< signal-in-space range error per satellite [m]
   double orbit_clock_correlation_s = 1800.0;
-  double iono_scale_sigma = 0.5;                   ///< true ionosphere = Klobuchar (1 + scale)
+  double iono_scale_sigma = 0.5;  ///< true ionosphere = Klobuchar (1 + scale)
   double iono_scale_correlation_s = 1800.0;
-  double tropo_zenith_residual_m = 0.05;           ///< wet zenith delay the model misses [m]
+  double tropo_zenith_residual_m = 0.05;  ///< wet zenith delay the model misses [m]
 
   // Receiver clock: two-state oscillator with Allan-variance coefficients h0 [s] and h_-2
   // [1/s] (TCXO, Brown & Hwang Table 9.1), and the spread of its initial bias and drift.
   double clock_h0 = 2e-19;
   double clock_h_minus2 = 2e-20;
   double clock_bias_initial_sigma_s = 1e-4;
-  double clock_drift_initial_sigma = 1e-7;         ///< [s/s]
+  double clock_drift_initial_sigma = 1e-7;  ///< [s/s]
 
   /// A fix whose PDOP exceeds this is not output (receivers' PDOP mask; u-blox's default).
   double max_pdop = 25.0;
 
-  bool errors_enabled = true;                      ///< false: every error term above is zero
+  bool errors_enabled = true;  ///< false: every error term above is zero
 };
 
 /// The numeric fields a scenario's `gnss` section may set, with user units (deg, ppm, ...),

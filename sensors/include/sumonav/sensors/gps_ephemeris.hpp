@@ -13,30 +13,30 @@ namespace sumonav::sensors {
 /// One broadcast ephemeris (RINEX navigation record), SI units: s, m, rad, rad/s.
 struct GpsEphemeris {
   int prn = 0;
-  GpsTime toc;            ///< clock reference time
-  double af0_s = 0.0;     ///< clock bias [s]
-  double af1 = 0.0;       ///< clock drift [s/s]
-  double af2_per_s = 0.0; ///< clock drift rate [1/s]
+  GpsTime toc;             ///< clock reference time
+  double af0_s = 0.0;      ///< clock bias [s]
+  double af1 = 0.0;        ///< clock drift [s/s]
+  double af2_per_s = 0.0;  ///< clock drift rate [1/s]
   double iode = 0.0;
   double crs_m = 0.0, crc_m = 0.0;
   double cus_rad = 0.0, cuc_rad = 0.0, cis_rad = 0.0, cic_rad = 0.0;
   double delta_n_radps = 0.0;
   double m0_rad = 0.0;
   double e = 0.0;
-  double sqrt_a = 0.0;    ///< [sqrt(m)]
-  GpsTime toe;            ///< ephemeris reference time
+  double sqrt_a = 0.0;  ///< [sqrt(m)]
+  GpsTime toe;          ///< ephemeris reference time
   double omega0_rad = 0.0;
   double i0_rad = 0.0;
   double omega_rad = 0.0;
   double omega_dot_radps = 0.0;
   double idot_radps = 0.0;
-  double tgd_s = 0.0;     ///< group delay differential L1-L2 [s]
+  double tgd_s = 0.0;  ///< group delay differential L1-L2 [s]
   double health = 0.0;
 };
 
 /// IS-GPS-200 constants.
-inline constexpr double kGpsMu = 3.986005e14;             ///< [m^3/s^2]
-inline constexpr double kGpsOmegaEDot = 7.2921151467e-5;  ///< [rad/s]
+inline constexpr double kGpsMu = 3.986005e14;                ///< [m^3/s^2]
+inline constexpr double kGpsOmegaEDot = 7.2921151467e-5;     ///< [rad/s]
 inline constexpr double kGpsRelativityF = -4.442807633e-10;  ///< [s/sqrt(m)]
 
 /// Satellite position [m] at GPS time t, in the ECEF frame of time t (Table 20-IV).

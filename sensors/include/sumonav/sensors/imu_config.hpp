@@ -13,47 +13,47 @@ namespace sumonav::sensors {
 
 /// Error budget of one sensor triad (three gyros or three accelerometers), per axis.
 struct InertialTriadSpec {
-  double range = 1e9;                        ///< output saturates at +-range [u], > 0
-  double turn_on_bias_sigma = 0.0;           ///< run-to-run bias, drawn once [u]
+  double range = 1e9;               ///< output saturates at +-range [u], > 0
+  double turn_on_bias_sigma = 0.0;  ///< run-to-run bias, drawn once [u]
   /// In-run bias instability: the flat floor of the Allan deviation of this term, as
   /// datasheets quote it (the minimum of the Allan curve, = 0.664 B of a flicker process of
   /// coefficient B) [u]. Synthesised as a sum of Gauss-Markov processes whose Allan deviation
   /// stays within +-3 % of this value for cluster times in [tau_min_s, tau_max_s].
   double bias_instability = 0.0;
-  double bias_instability_tau_min_s = 10.0;  ///< lower end of the flat Allan floor [s]
+  double bias_instability_tau_min_s = 10.0;    ///< lower end of the flat Allan floor [s]
   double bias_instability_tau_max_s = 1000.0;  ///< upper end of the flat Allan floor [s]
   /// An extra first-order Gauss-Markov bias (what a KF bias state models): stationary sigma
   /// [u] and correlation time [s]. 0 sigma = off.
   double bias_gm_sigma = 0.0;
   double bias_gm_tau_s = 3600.0;
-  double white_noise_density = 0.0;   ///< ARW (gyro) / VRW (accel) [u/sqrt(Hz)] = [u sqrt(s)]
-  double rate_random_walk = 0.0;      ///< bias random walk K [u/sqrt(s)]; ADEV = K sqrt(tau/3)
-  double scale_factor_sigma = 0.0;    ///< linear scale-factor error, drawn once [1]
+  double white_noise_density = 0.0;  ///< ARW (gyro) / VRW (accel) [u/sqrt(Hz)] = [u sqrt(s)]
+  double rate_random_walk = 0.0;     ///< bias random walk K [u/sqrt(s)]; ADEV = K sqrt(tau/3)
+  double scale_factor_sigma = 0.0;   ///< linear scale-factor error, drawn once [1]
   /// Quadratic nonlinearity, drawn once: the error it adds at a full-scale input, as a
   /// fraction of full scale [1]; the term is (sigma-drawn q / range) x^2.
   double nonlinearity_quadratic_sigma = 0.0;
   /// Scale-factor asymmetry, drawn once [1]: the scale factor is s + a for x > 0 and s - a
   /// for x < 0 (the term a |x|).
   double scale_factor_asymmetry_sigma = 0.0;
-  double misalignment_sigma = 0.0;    ///< each off-diagonal sensing-axis angle, drawn once [rad]
-  double bias_temp_coeff_sigma = 0.0;           ///< bias per kelvin from switch-on [u/K]
-  double scale_factor_temp_coeff_sigma = 0.0;   ///< scale factor per kelvin [1/K]
-  double quantisation = 0.0;          ///< output LSB [u]; 0 = continuous output
+  double misalignment_sigma = 0.0;             ///< each off-diagonal sensing-axis angle, drawn once [rad]
+  double bias_temp_coeff_sigma = 0.0;          ///< bias per kelvin from switch-on [u/K]
+  double scale_factor_temp_coeff_sigma = 0.0;  ///< scale factor per kelvin [1/K]
+  double quantisation = 0.0;                   ///< output LSB [u]; 0 = continuous output
 };
 
 /// Sensor temperature during warm-up: T(t) = T_final + (T_start - T_final) exp(-t / tau), t
 /// from the first sample. Temperature-dependent terms act through T(t) - T_start, so at switch-on
 /// the bias is the turn-on bias.
 struct TemperatureProfile {
-  double start_c = 20.0;          ///< at switch-on [degC]
-  double final_c = 20.0;          ///< settled [degC]
-  double warmup_tau_s = 600.0;    ///< warm-up time constant [s], > 0
+  double start_c = 20.0;        ///< at switch-on [degC]
+  double final_c = 20.0;        ///< settled [degC]
+  double warmup_tau_s = 600.0;  ///< warm-up time constant [s], > 0
 };
 
 struct ImuConfig {
-  double rate_hz = 100.0;         ///< output rate [Hz]; truth must arrive at this rate
-  InertialTriadSpec gyro;         ///< u = rad/s
-  InertialTriadSpec accel;        ///< u = m/s^2
+  double rate_hz = 100.0;   ///< output rate [Hz]; truth must arrive at this rate
+  InertialTriadSpec gyro;   ///< u = rad/s
+  InertialTriadSpec accel;  ///< u = m/s^2
   /// Gyro bias per unit specific force ("g-sensitivity"), each element of the 3x3 matrix drawn
   /// once [(rad/s) / (m/s^2)].
   double gyro_g_sensitivity_sigma = 0.0;

@@ -27,12 +27,12 @@ namespace sumonav::sensors {
 
 /// One unit's constants, drawn from the config's sigmas at construction (u: rad/s or m/s^2).
 struct TriadRealisation {
-  Eigen::Vector3d turn_on_bias = Eigen::Vector3d::Zero();        ///< b_on [u]
-  Eigen::Vector3d scale_factor = Eigen::Vector3d::Zero();        ///< s [1]
-  Eigen::Vector3d asymmetry = Eigen::Vector3d::Zero();           ///< a [1]
-  Eigen::Vector3d quadratic = Eigen::Vector3d::Zero();           ///< q [1/u]
-  Eigen::Matrix3d misalignment = Eigen::Matrix3d::Identity();    ///< M = I + off-diagonal angles
-  Eigen::Vector3d bias_temp_coeff = Eigen::Vector3d::Zero();     ///< k_b [u/K]
+  Eigen::Vector3d turn_on_bias = Eigen::Vector3d::Zero();             ///< b_on [u]
+  Eigen::Vector3d scale_factor = Eigen::Vector3d::Zero();             ///< s [1]
+  Eigen::Vector3d asymmetry = Eigen::Vector3d::Zero();                ///< a [1]
+  Eigen::Vector3d quadratic = Eigen::Vector3d::Zero();                ///< q [1/u]
+  Eigen::Matrix3d misalignment = Eigen::Matrix3d::Identity();         ///< M = I + off-diagonal angles
+  Eigen::Vector3d bias_temp_coeff = Eigen::Vector3d::Zero();          ///< k_b [u/K]
   Eigen::Vector3d scale_factor_temp_coeff = Eigen::Vector3d::Zero();  ///< k_s [1/K]
 };
 
@@ -45,17 +45,17 @@ struct ImuRealisation {
 /// The true error of the last output: what a filter would have to estimate.
 struct ImuTrueError {
   double t_s = 0.0;
-  Eigen::Vector3d w_ib_b_error = Eigen::Vector3d::Zero();   ///< measured - truth [rad/s]
-  Eigen::Vector3d f_b_error = Eigen::Vector3d::Zero();      ///< measured - truth [m/s^2]
+  Eigen::Vector3d w_ib_b_error = Eigen::Vector3d::Zero();  ///< measured - truth [rad/s]
+  Eigen::Vector3d f_b_error = Eigen::Vector3d::Zero();     ///< measured - truth [m/s^2]
   /// Additive gyro bias now: turn-on + in-run (flicker, GM, random walk) + temperature +
   /// g-sensitivity [rad/s]. The rest of the error is scale factor, nonlinearity, misalignment,
   /// white noise, saturation and quantisation.
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
-  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();     ///< same, without g-sensitivity [m/s^2]
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();          ///< same, without g-sensitivity [m/s^2]
   Eigen::Vector3d gyro_scale_factor = Eigen::Vector3d::Zero();   ///< s + k_s dT now [1]
   Eigen::Vector3d accel_scale_factor = Eigen::Vector3d::Zero();  ///< [1]
-  double temperature_c = 0.0;                               ///< sensor temperature now [degC]
-  bool gyro_saturated = false;                              ///< some gyro axis hit its range
+  double temperature_c = 0.0;                                    ///< sensor temperature now [degC]
+  bool gyro_saturated = false;                                   ///< some gyro axis hit its range
   bool accel_saturated = false;
 };
 
@@ -81,11 +81,11 @@ class ImuModel {
   // linearly interpolated in between, so that processes with long correlation times cost a
   // random draw per axis every `interval` samples instead of every sample.
   struct SlowProcess {
-    std::array<GaussMarkov, 3> gm{};     // used when !random_walk
+    std::array<GaussMarkov, 3> gm{};  // used when !random_walk
     bool random_walk = false;
-    double walk_step_sigma = 0.0;        // random walk: sigma of one coarse step [u]
-    int interval = 1;                    // coarse step, in samples
-    int count = 0;                       // samples since the last coarse point
+    double walk_step_sigma = 0.0;                       // random walk: sigma of one coarse step [u]
+    int interval = 1;                                   // coarse step, in samples
+    int count = 0;                                      // samples since the last coarse point
     Eigen::Array3d base = Eigen::Array3d::Zero();       // value at the last coarse point [u]
     Eigen::Array3d next = Eigen::Array3d::Zero();       // value at the next coarse point
     Eigen::Array3d increment = Eigen::Array3d::Zero();  // per sample
@@ -100,9 +100,9 @@ class ImuModel {
     // per sample and recomputed from the processes whenever one reaches a coarse point.
     Eigen::Array3d slow_value = Eigen::Array3d::Zero();
     Eigen::Array3d slow_increment = Eigen::Array3d::Zero();
-    int countdown = 0;                   // samples until the next coarse point of any process
-    int span = 0;                        // samples between the last two such events
-    double white_sigma = 0.0;            // per sample [u]
+    int countdown = 0;         // samples until the next coarse point of any process
+    int span = 0;              // samples between the last two such events
+    double white_sigma = 0.0;  // per sample [u]
     double range = 0.0;
     double lsb = 0.0;
     double inv_lsb = 0.0;
@@ -118,9 +118,9 @@ class ImuModel {
   TriadState gyro_;
   TriadState accel_;
   double dt_s_ = 0.0;
-  double temp_delta_c_ = 0.0;     // T_final - T_start
-  double temp_decay_ = 0.0;       // exp(-dt / tau) per sample
-  double temp_remaining_ = 1.0;   // exp(-t / tau)
+  double temp_delta_c_ = 0.0;    // T_final - T_start
+  double temp_decay_ = 0.0;      // exp(-dt / tau) per sample
+  double temp_remaining_ = 1.0;  // exp(-t / tau)
   bool started_ = false;
   double last_t_s_ = 0.0;
   std::uint64_t samples_ = 0;

@@ -34,10 +34,10 @@ struct NmeaSatellite {
 struct NmeaEpoch {
   GpsTime t_gps;
   bool fix_valid = false;
-  bool fix_3d = true;             ///< GSA mode 3 (3D) or 2 (2D) when valid
-  int gga_quality = 1;            ///< GGA fix quality when valid (1 GPS SPS, 2 DGPS, ...)
-  Geodetic position;              ///< WGS84
-  double geoid_separation_m = 0;  ///< geoid above ellipsoid [m]; 0 without a geoid model
+  bool fix_3d = true;                               ///< GSA mode 3 (3D) or 2 (2D) when valid
+  int gga_quality = 1;                              ///< GGA fix quality when valid (1 GPS SPS, 2 DGPS, ...)
+  Geodetic position;                                ///< WGS84
+  double geoid_separation_m = 0;                    ///< geoid above ellipsoid [m]; 0 without a geoid model
   Eigen::Vector3d v_enu = Eigen::Vector3d::Zero();  ///< [m/s]
   double pdop = 0.0, hdop = 0.0, vdop = 0.0;
   std::vector<NmeaSatellite> satellites;

@@ -9,9 +9,9 @@
 namespace sumonav::sensors {
 
 struct OdometerConfig {
-  double rate_hz = 10.0;              ///< output rate [Hz]; the truth rate must be a multiple
-  int ticks_per_rev = 48;             ///< encoder pulses per wheel revolution, >= 1
-  double wheel_radius_m = 0.31;       ///< nominal radius the odometer converts pulses with [m]
+  double rate_hz = 10.0;         ///< output rate [Hz]; the truth rate must be a multiple
+  int ticks_per_rev = 48;        ///< encoder pulses per wheel revolution, >= 1
+  double wheel_radius_m = 0.31;  ///< nominal radius the odometer converts pulses with [m]
   /// Run-to-run speed scale-factor error (effective rolling radius vs nominal), drawn once [1].
   double scale_factor_sigma = 0.005;
   /// Slow scale-factor drift (tyre pressure, temperature, load): first-order Gauss-Markov

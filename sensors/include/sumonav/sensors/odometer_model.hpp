@@ -18,12 +18,12 @@ namespace sumonav::sensors {
 /// The true error of the last output.
 struct OdoTrueError {
   double t_s = 0.0;
-  double true_speed_mps = 0.0;    ///< true distance over the interval / interval [m/s]
-  double speed_error_mps = 0.0;   ///< measured - true_speed_mps [m/s]
-  double scale_factor = 0.0;      ///< run-to-run + drift, during the interval [1]
-  double slip_speed_mps = 0.0;    ///< slip's share of the wheel's speed over the interval [m/s]
-  double noise_speed_mps = 0.0;   ///< white noise added this interval [m/s]
-  std::int64_t pulses = 0;        ///< pulses counted this interval (signed: reversing < 0)
+  double true_speed_mps = 0.0;   ///< true distance over the interval / interval [m/s]
+  double speed_error_mps = 0.0;  ///< measured - true_speed_mps [m/s]
+  double scale_factor = 0.0;     ///< run-to-run + drift, during the interval [1]
+  double slip_speed_mps = 0.0;   ///< slip's share of the wheel's speed over the interval [m/s]
+  double noise_speed_mps = 0.0;  ///< white noise added this interval [m/s]
+  std::int64_t pulses = 0;       ///< pulses counted this interval (signed: reversing < 0)
 };
 
 class OdometerModel {
@@ -47,14 +47,14 @@ class OdometerModel {
  private:
   OdometerConfig config_;
   RngStream rng_;
-  double dt_s_ = 0.0;                  // truth step
+  double dt_s_ = 0.0;  // truth step
   int samples_per_output_ = 1;
-  double metres_per_pulse_ = 0.0;      // nominal 2 pi r / ticks
-  double scale_factor_on_ = 0.0;       // run-to-run
+  double metres_per_pulse_ = 0.0;  // nominal 2 pi r / ticks
+  double scale_factor_on_ = 0.0;   // run-to-run
   GaussMarkov drift_;
-  double phase_pulses_ = 0.0;          // encoder position within the current pulse, [0, 1)
-  double interval_true_m_ = 0.0;       // true distance since the last output
-  double interval_wheel_m_ = 0.0;      // wheel's rolled distance (with slip) since the last output
+  double phase_pulses_ = 0.0;      // encoder position within the current pulse, [0, 1)
+  double interval_true_m_ = 0.0;   // true distance since the last output
+  double interval_wheel_m_ = 0.0;  // wheel's rolled distance (with slip) since the last output
   int count_ = 0;
   bool started_ = false;
   double last_t_s_ = 0.0;

@@ -89,8 +89,8 @@ struct OutageZone {
   /// Jammer position, network x/y [m]; when absent, the polygon's area centroid (the
   /// schedule fills it in; a jammer without a polygon needs it).
   std::optional<Eigen::Vector2d> position_m;
-  double power_db = 0.0;      ///< J/S at reference_m [dB], 0..150
-  double reference_m = 100.0; ///< distance of power_db, 1..1e6 [m]
+  double power_db = 0.0;       ///< J/S at reference_m [dB], 0..150
+  double reference_m = 100.0;  ///< distance of power_db, 1..1e6 [m]
   /// Farthest horizontal distance the jammer acts at [m], > 0; when absent, the distance
   /// where its drop reaches 0, reference_m 10^(power_db / 20) (the schedule fills it in).
   std::optional<double> radius_m;

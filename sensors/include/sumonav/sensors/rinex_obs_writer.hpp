@@ -24,33 +24,33 @@ inline constexpr double kGpsL1Frequency_hz = 1575.42e6;
 /// `date` is the file-creation date text of PGM / RUN BY / DATE ("yyyymmdd hhmmss UTC"),
 /// left to the caller so that the same inputs give identical files.
 struct RinexObsHeader {
-  std::string program = "sumonav";           ///< A20
-  std::string run_by;                        ///< A20
-  std::string date;                          ///< A20
-  std::string marker_name = "SUMONAV";       ///< A60
-  std::string marker_type = "NON_GEODETIC";  ///< A20
-  std::string observer = "sumonav";          ///< A20
-  std::string agency;                        ///< A40
-  std::string receiver_number = "0";         ///< A20
+  std::string program = "sumonav";                  ///< A20
+  std::string run_by;                               ///< A20
+  std::string date;                                 ///< A20
+  std::string marker_name = "SUMONAV";              ///< A60
+  std::string marker_type = "NON_GEODETIC";         ///< A20
+  std::string observer = "sumonav";                 ///< A20
+  std::string agency;                               ///< A40
+  std::string receiver_number = "0";                ///< A20
   std::string receiver_type = "SUMONAV SIMULATED";  ///< A20
-  std::string receiver_version = "1";        ///< A20
-  std::string antenna_number = "0";          ///< A20
-  std::string antenna_type = "UNKNOWN";      ///< A20
+  std::string receiver_version = "1";               ///< A20
+  std::string antenna_number = "0";                 ///< A20
+  std::string antenna_type = "UNKNOWN";             ///< A20
   Eigen::Vector3d approx_position_ecef_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d antenna_delta_hen_m = Eigen::Vector3d::Zero();  ///< height, east, north [m]
-  double interval_s = 1.0;                   ///< nominal epoch spacing [s], > 0
-  GpsTime time_of_first_obs;                 ///< GPS time scale
-  bool galileo = false;                      ///< list E observation types as well as G
-  int leap_seconds = -1;                     ///< GPS - UTC [s]; < 0: LEAP SECONDS omitted
+  double interval_s = 1.0;                                        ///< nominal epoch spacing [s], > 0
+  GpsTime time_of_first_obs;                                      ///< GPS time scale
+  bool galileo = false;                                           ///< list E observation types as well as G
+  int leap_seconds = -1;                                          ///< GPS - UTC [s]; < 0: LEAP SECONDS omitted
 };
 
 /// One satellite's observations at one epoch.
 struct RinexObservation {
   GnssSystem system = GnssSystem::gps;
-  int prn = 0;              ///< 1..99
-  double c1c_m = 0.0;       ///< pseudorange [m]
-  double d1c_hz = 0.0;      ///< Doppler [Hz], positive for an approaching satellite
-  double s1c_dbhz = 0.0;    ///< C/N0 [dB-Hz]
+  int prn = 0;            ///< 1..99
+  double c1c_m = 0.0;     ///< pseudorange [m]
+  double d1c_hz = 0.0;    ///< Doppler [Hz], positive for an approaching satellite
+  double s1c_dbhz = 0.0;  ///< C/N0 [dB-Hz]
 };
 
 class RinexObsWriter {

@@ -41,16 +41,16 @@ struct SatelliteState {
   Eigen::Vector3d r_ecef = Eigen::Vector3d::Zero();  ///< broadcast position, ECEF of t_ref [m]
   Eigen::Vector3d v_ecef = Eigen::Vector3d::Zero();  ///< [m/s]
   Eigen::Vector3d a_ecef = Eigen::Vector3d::Zero();  ///< [m/s^2]
-  double clock_s = 0.0;        ///< dt_sv for L1 at t_ref (relativistic term and TGD in) [s]
-  double clock_drift = 0.0;    ///< [s/s]
-  double sis_error_m = 0.0;    ///< true minus broadcast range (orbit and clock) [m]
-  double iono_scale = 0.0;     ///< true ionosphere = Klobuchar max(0, 1 + iono_scale)
+  double clock_s = 0.0;                              ///< dt_sv for L1 at t_ref (relativistic term and TGD in) [s]
+  double clock_drift = 0.0;                          ///< [s/s]
+  double sis_error_m = 0.0;                          ///< true minus broadcast range (orbit and clock) [m]
+  double iono_scale = 0.0;                           ///< true ionosphere = Klobuchar max(0, 1 + iono_scale)
 };
 
 /// The satellites at one epoch. Receive time t = t_ref + kReferenceLead_s.
 struct SkyEpoch {
-  double t_s = 0.0;            ///< scenario time of reception [s]
-  GpsTime t_gps;               ///< the same in GPS time
+  double t_s = 0.0;                        ///< scenario time of reception [s]
+  GpsTime t_gps;                           ///< the same in GPS time
   std::vector<SatelliteState> satellites;  ///< ascending (system, prn)
 };
 
@@ -65,8 +65,8 @@ class SatelliteSky {
   /// region a few hundred km across sees no other). A satellite without an ephemeris
   /// within 4 h of an epoch is left out of that epoch, as a receiver would leave it. Throws
   /// DataError when no satellite has an ephemeris for the scenario's time span.
-  SatelliteSky(const GnssConstellation& constellation, const GnssConfig& config,
-               const GpsTime& start, double duration_s, const Geodetic& region, RngStream rng);
+  SatelliteSky(const GnssConstellation& constellation, const GnssConfig& config, const GpsTime& start,
+               double duration_s, const Geodetic& region, RngStream rng);
 
   std::size_t epochs() const noexcept { return epochs_.size(); }
   const SkyEpoch& epoch(std::size_t k) const { return epochs_.at(k); }

@@ -51,7 +51,7 @@ struct ObsLog {
   double step_s = 0.0;
   std::vector<std::string> warnings;
   std::size_t rows_skipped = 0;  ///< rows of other systems or without a pseudorange
-  GpsTime gps_start;              ///< GPS time of t_s = 0 (from the first row)
+  GpsTime gps_start;             ///< GPS time of t_s = 0 (from the first row)
 };
 
 /// The truth of one vehicle (truth_<id>.csv of `sumonav truth`): positions and velocities.

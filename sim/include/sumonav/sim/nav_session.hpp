@@ -36,8 +36,8 @@ struct NavSettings {
   /// registry order.
   std::vector<std::string> methods{"kf", "kf-pci"};
   nav::MethodSettings filters;
-  double output_rate_hz = 10.0;     ///< scored instants and nav_*.csv rows [Hz]
-  double start_speed_mps = 3.0;     ///< the filters start at the first fix this fast [m/s]
+  double output_rate_hz = 10.0;  ///< scored instants and nav_*.csv rows [Hz]
+  double start_speed_mps = 3.0;  ///< the filters start at the first fix this fast [m/s]
 
   bool runs(nav::Scheme s) const noexcept;
   bool runs(std::string_view method) const noexcept;
@@ -53,9 +53,9 @@ std::vector<std::string> method_ids(const NavSettings& n, const std::string& whe
 
 /// A session's settings: the scenario's, and what the feeding path knows of its streams.
 struct NavSessionConfig : NavSettings {
-  double imu_step_s = 0.01;         ///< nominal IMU interval; epochs inside larger gaps are skipped [s]
-  double max_pdop = 25.0;           ///< the receiver's PDOP mask for the recomputed fixes
-  double track_rate_hz = 0.0;       ///< 0: no tracks kept [Hz]
+  double imu_step_s = 0.01;    ///< nominal IMU interval; epochs inside larger gaps are skipped [s]
+  double max_pdop = 25.0;      ///< the receiver's PDOP mask for the recomputed fixes
+  double track_rate_hz = 0.0;  ///< 0: no tracks kept [Hz]
   /// Ranks satellites for OutageSelection::random; derive it per vehicle and run (the
   /// pipeline does) so that vehicles and runs do not drop the same satellites.
   std::uint64_t seed = 0;

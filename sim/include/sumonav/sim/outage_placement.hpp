@@ -22,9 +22,9 @@ const char* drive_condition_name(DriveCondition c) noexcept;
 /// before `earliest_s` after the vehicle's navigation starts (the PCI training window).
 struct AutoOutages {
   int count = 0;
-  double duration_s = 120.0;  ///< [s]
-  double min_gap_s = 60.0;    ///< between the end of one and the start of the next [s]
-  double earliest_s = 300.0;  ///< after the navigation start [s]
+  double duration_s = 120.0;          ///< [s]
+  double min_gap_s = 60.0;            ///< between the end of one and the start of the next [s]
+  double earliest_s = 300.0;          ///< after the navigation start [s]
   std::vector<DriveCondition> where;  ///< empty: spread evenly over the drive
   /// Satellites kept; several run the navigation once per count (see sensors::Outage).
   std::vector<int> visible{0};
@@ -61,8 +61,7 @@ struct PlacedOutage {
 /// spread evenly. The result is sorted by start time. Throws DataError naming the vehicle
 /// (`where`) and how many outages fit when the drive cannot hold them all.
 std::vector<PlacedOutage> place_outages(const std::vector<DriveProfileSample>& profile, double nav_start_s,
-                                        const AutoOutages& spec,
-                                        const std::vector<std::pair<double, double>>& taken,
+                                        const AutoOutages& spec, const std::vector<std::pair<double, double>>& taken,
                                         const std::string& where);
 
 }  // namespace sumonav::sim

@@ -22,19 +22,19 @@ enum class StateExtraction {
 };
 
 struct SumoConfig {
-  std::string sumocfg;                        ///< a .sumocfg, or else the files below
+  std::string sumocfg;  ///< a .sumocfg, or else the files below
   std::string net_file;
   std::vector<std::string> route_files;
   std::vector<std::string> additional_files;
-  double step_s = 0.1;                        ///< SUMO step length [s]
+  double step_s = 0.1;  ///< SUMO step length [s]
   double begin_s = 0.0;
-  double end_s = -1.0;                        ///< < 0: run until no vehicle is left
+  double end_s = -1.0;  ///< < 0: run until no vehicle is left
   /// Lateral lane changes take this long [s] (SUMO --lanechange.duration); 0 makes vehicles
   /// jump a lane width in one step, which no real vehicle does.
   double lanechange_duration_s = 3.0;
-  std::uint64_t seed = 42;                    ///< SUMO's own random seed
-  std::vector<std::string> extra_args;        ///< passed to SUMO unchanged
-  std::optional<Geodetic> origin;             ///< places an unprojected network
+  std::uint64_t seed = 42;              ///< SUMO's own random seed
+  std::vector<std::string> extra_args;  ///< passed to SUMO unchanged
+  std::optional<Geodetic> origin;       ///< places an unprojected network
   StateExtraction extraction = StateExtraction::getters;
   /// When not empty, only these vehicles' states are read (all are still simulated).
   std::vector<std::string> only_vehicles;

@@ -18,14 +18,12 @@ class SumoTraciSimulation final : public TrafficSource {
   /// the same network (for its projection) and the extraction settings; its demand files are
   /// validated. Tries `retries` more times, a second apart (libtraci reports each try on
   /// stdout). Throws DataError when no SUMO answers.
-  SumoTraciSimulation(const SumoConfig& config, int port, const std::string& host = "localhost",
-                      int retries = 10);
+  SumoTraciSimulation(const SumoConfig& config, int port, const std::string& host = "localhost", int retries = 10);
   /// Starts `binary` ("sumo" or "sumo-gui", from PATH) directly (no shell) with
   /// sumo_arguments(config) and --remote-port on a free loopback port, waits for it to listen
   /// (at most 30 s; a SUMO that exits on bad input is reported at once with its message) and
   /// connects to it. The SUMO process ends with this object.
-  static std::unique_ptr<SumoTraciSimulation> launch(const SumoConfig& config,
-                                                     const std::string& binary = "sumo");
+  static std::unique_ptr<SumoTraciSimulation> launch(const SumoConfig& config, const std::string& binary = "sumo");
   ~SumoTraciSimulation() override;
   SumoTraciSimulation(const SumoTraciSimulation&) = delete;
   SumoTraciSimulation& operator=(const SumoTraciSimulation&) = delete;

@@ -40,8 +40,8 @@ class TrafficRecorder {
     std::int64_t q[7];
   };
   void write_bytes(const std::string& bytes);
-  std::uint64_t index_of(std::unordered_map<std::string, std::uint64_t>& table,
-                         const std::string& name, std::uint8_t tag, std::string& out);
+  std::uint64_t index_of(std::unordered_map<std::string, std::uint64_t>& table, const std::string& name,
+                         std::uint8_t tag, std::string& out);
   std::string path_;
   std::string tmp_;
   std::ofstream out_;

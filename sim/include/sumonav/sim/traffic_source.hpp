@@ -12,10 +12,10 @@ namespace sumonav::sim {
 
 /// Everything one traffic step produced.
 struct TrafficStep {
-  double t_s = 0.0;                       ///< simulation time after the step [s]
-  std::vector<VehicleState> vehicles;     ///< every vehicle (or every selected one) in the net
-  std::vector<std::string> departed;      ///< vehicles that entered during the step
-  std::vector<std::string> arrived;       ///< vehicles that left during the step
+  double t_s = 0.0;                    ///< simulation time after the step [s]
+  std::vector<VehicleState> vehicles;  ///< every vehicle (or every selected one) in the net
+  std::vector<std::string> departed;   ///< vehicles that entered during the step
+  std::vector<std::string> arrived;    ///< vehicles that left during the step
 };
 
 class TrafficSource {

@@ -28,9 +28,9 @@
 namespace sumonav::sim {
 
 struct TruthConfig {
-  double rate_hz = 100.0;          ///< output rate of sample_all() [Hz]
-  double speed_knot_s = 0.5;       ///< knot spacing of the speed spline [s]
-  double path_knot_m = 2.0;        ///< knot spacing of the path spline [m]
+  double rate_hz = 100.0;     ///< output rate of sample_all() [Hz]
+  double speed_knot_s = 0.5;  ///< knot spacing of the speed spline [s]
+  double path_knot_m = 2.0;   ///< knot spacing of the path spline [m]
   /// P-spline penalty weight per second difference of the path coefficients: 20 rounds the
   /// corners of SUMO's junction polylines to turns a car can drive (docs/truth.md) while
   /// staying within about 2 m of SUMO's positions on the Kingston drives.
@@ -38,7 +38,7 @@ struct TruthConfig {
   /// Above this speed the path penalty grows as (v / smoothing_speed)^2, since lateral
   /// acceleration is v^2 times curvature [m/s].
   double smoothing_speed_mps = 6.0;
-  double height_offset_m = 0.0;    ///< added to SUMO z to give ellipsoidal height [m]
+  double height_offset_m = 0.0;  ///< added to SUMO z to give ellipsoidal height [m]
 };
 
 /// Consecutive SUMO states of one vehicle (equal steps).

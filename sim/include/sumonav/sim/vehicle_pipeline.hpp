@@ -20,9 +20,9 @@ namespace sumonav::sim {
 struct PipelineConfig {
   NavSessionConfig nav;
   std::vector<sensors::Outage> explicit_outages;  ///< scenario times, for every vehicle
-  std::vector<AutoOutages> auto_outages;    ///< placed on each vehicle's own drive
-  bool keep_sky = false;                    ///< record the satellites' paths for the sky plot
-  double sky_interval_s = 30.0;             ///< between sky-plot samples [s]
+  std::vector<AutoOutages> auto_outages;          ///< placed on each vehicle's own drive
+  bool keep_sky = false;                          ///< record the satellites' paths for the sky plot
+  double sky_interval_s = 30.0;                   ///< between sky-plot samples [s]
   /// Optional: every output instant of every filter (nav_*.csv).
   std::function<void(const NavRow&)> rows;
 };
@@ -46,6 +46,6 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
 /// its drive profile (drive_profile of its truth), sorted by start. Throws DataError (from
 /// place_outages) when they do not fit.
 std::vector<sensors::Outage> vehicle_outages(const std::vector<DriveProfileSample>& profile, double truth_start_s,
-                                       const PipelineConfig& config, const std::string& vehicle);
+                                             const PipelineConfig& config, const std::string& vehicle);
 
 }  // namespace sumonav::sim

@@ -20,12 +20,12 @@
 namespace sumonav::study {
 
 struct StudyOptions {
-  std::string input;                  ///< the scenario file
-  std::string out;                    ///< the run folder to create
+  std::string input;  ///< the scenario file
+  std::string out;    ///< the run folder to create
   int threads = 1;
   std::vector<std::string> vehicles;  ///< replaces the scenario's equipped set when not empty
   SourceChoice source;
-  int shard_index = 0;                ///< this process runs the units u with u mod shard_count == shard_index
+  int shard_index = 0;  ///< this process runs the units u with u mod shard_count == shard_index
   int shard_count = 1;
 };
 

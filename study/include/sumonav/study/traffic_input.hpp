@@ -16,9 +16,9 @@ namespace sumonav::study {
 
 struct TrafficInput {
   sim::SumoConfig sumo;
-  scenarios::Equipped equipped;   ///< empty: every vehicle
+  scenarios::Equipped equipped;  ///< empty: every vehicle
   sim::TruthConfig truth;
-  std::uint64_t seed = 42;        ///< the study seed: it decides the randomly equipped vehicles
+  std::uint64_t seed = 42;  ///< the study seed: it decides the randomly equipped vehicles
   std::string name;
 };
 

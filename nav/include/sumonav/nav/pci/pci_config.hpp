@@ -37,19 +37,19 @@ enum class Refit : std::uint8_t {
 
 /// Everything PCI needs besides the record. Defaults are the ones documented in docs/pci.md.
 struct FitConfig {
-  int max_lag = 20;        ///< R [samples]; linear elements see x(n) .. x(n - R), memory R + 1
-  int degree = 3;          ///< D, polynomial degree of each static nonlinearity, 1..12
-  int max_order = 2;       ///< highest cross-correlation order for impulse responses, 1..3
-  int max_cascades = 20;   ///< stop 1: cascades accepted
-  int max_candidates = 200;  ///< stop 2: candidates tried, accepted or rejected
-  double min_nmse = 1e-12;   ///< stop 3: residual mean square / output variance
+  int max_lag = 20;                      ///< R [samples]; linear elements see x(n) .. x(n - R), memory R + 1
+  int degree = 3;                        ///< D, polynomial degree of each static nonlinearity, 1..12
+  int max_order = 2;                     ///< highest cross-correlation order for impulse responses, 1..3
+  int max_cascades = 20;                 ///< stop 1: cascades accepted
+  int max_candidates = 200;              ///< stop 2: candidates tried, accepted or rejected
+  double min_nmse = 1e-12;               ///< stop 3: residual mean square / output variance
   int max_consecutive_rejections = 100;  ///< stop 4: no candidate reduces the MSE significantly
   Acceptance acceptance = Acceptance::chi_square;
   double paper_factor = 4.0;  ///< factor of eq. 11 under Acceptance::paper
   double alpha = 0.05;        ///< family-wise false-acceptance level under chi_square
   LinearElement linear_element = LinearElement::per_input;
   Refit refit = Refit::none;
-  std::uint64_t seed = 1;     ///< drives the random lags A, A1, A2, channels and signs
+  std::uint64_t seed = 1;  ///< drives the random lags A, A1, A2, channels and signs
 };
 
 /// Throws ConfigError naming the offending field and value.

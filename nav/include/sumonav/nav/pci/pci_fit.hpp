@@ -12,9 +12,9 @@ namespace sumonav::pci {
 
 /// An input/output record: x(n) with one column per input channel and y(n), n = 0 .. T.
 struct Record {
-  Eigen::MatrixXd x;                    ///< (T + 1) x channels
-  Eigen::VectorXd y;                    ///< T + 1
-  std::vector<std::string> input_names; ///< one per column of x (defaults x0, x1, ...)
+  Eigen::MatrixXd x;                     ///< (T + 1) x channels
+  Eigen::VectorXd y;                     ///< T + 1
+  std::vector<std::string> input_names;  ///< one per column of x (defaults x0, x1, ...)
   std::string output_name = "y";
 };
 
@@ -29,10 +29,10 @@ std::string to_string(StopReason r);
 
 /// One candidate cascade as it was tested.
 struct CandidateRecord {
-  int index = 0;            ///< 0-based over the whole fit
+  int index = 0;  ///< 0-based over the whole fit
   CandidateOrigin origin;
-  double reduction = 0.0;   ///< (T - R + 1) mean(z^2) / mean(y_{k-1}^2), the test statistic
-  double threshold = 0.0;   ///< what it had to exceed
+  double reduction = 0.0;  ///< (T - R + 1) mean(z^2) / mean(y_{k-1}^2), the test statistic
+  double threshold = 0.0;  ///< what it had to exceed
   bool accepted = false;
 };
 
@@ -41,13 +41,13 @@ struct FitReport {
   int candidates_tried = 0;
   int cascades_accepted = 0;
   StopReason stop_reason = StopReason::max_candidates;
-  int samples_used = 0;         ///< T - R + 1: rows R .. T enter the averages
-  double output_ms = 0.0;       ///< mean(y^2) over rows R .. T, output units squared
-  double output_variance = 0.0; ///< variance of y over rows R .. T
+  int samples_used = 0;          ///< T - R + 1: rows R .. T enter the averages
+  double output_ms = 0.0;        ///< mean(y^2) over rows R .. T, output units squared
+  double output_variance = 0.0;  ///< variance of y over rows R .. T
   /// Residual mean square [output^2]: mse[0] after removing the output mean (the model
   /// constant), i.e. the output variance; mse[k] after the k-th accepted cascade.
   std::vector<double> mse;
-  double vaf_pct = 0.0;         ///< 100 (1 - var(residual) / var(y)) on the training rows
+  double vaf_pct = 0.0;  ///< 100 (1 - var(residual) / var(y)) on the training rows
   std::vector<CandidateRecord> candidates;
 };
 

@@ -17,14 +17,14 @@ namespace sumonav::pci {
 
 /// How a candidate's impulse response was built (seed eqs. 4-6), kept for the report.
 struct CandidateOrigin {
-  int order = 1;            ///< cross-correlation order 1, 2 or 3
-  int channel = -1;         ///< input channel filtered; -1: all channels (LinearElement::all_inputs)
-  int lag_a1 = -1;          ///< A or A1 (order >= 2), else -1
-  int lag_a2 = -1;          ///< A2 (order 3), else -1
-  int channel_a1 = -1;      ///< channel of the A1 slice (order >= 2)
-  int channel_a2 = -1;      ///< channel of the A2 slice (order 3)
-  int sign_a1 = 0;          ///< +1 / -1 sign of the c delta term at A1
-  int sign_a2 = 0;          ///< +1 / -1 sign of the c delta term at A2
+  int order = 1;        ///< cross-correlation order 1, 2 or 3
+  int channel = -1;     ///< input channel filtered; -1: all channels (LinearElement::all_inputs)
+  int lag_a1 = -1;      ///< A or A1 (order >= 2), else -1
+  int lag_a2 = -1;      ///< A2 (order 3), else -1
+  int channel_a1 = -1;  ///< channel of the A1 slice (order >= 2)
+  int channel_a2 = -1;  ///< channel of the A2 slice (order 3)
+  int sign_a1 = 0;      ///< +1 / -1 sign of the c delta term at A1
+  int sign_a2 = 0;      ///< +1 / -1 sign of the c delta term at A2
 };
 
 /// One LN cascade: a dynamic linear element followed by a static polynomial.
@@ -48,13 +48,13 @@ struct ChannelScaling {
 
 /// A fitted parallel-cascade model.
 struct Model {
-  int max_lag = 0;                      ///< R [samples]
-  int degree = 0;                       ///< D
-  std::vector<ChannelScaling> inputs;   ///< one per input channel, in record order
+  int max_lag = 0;                     ///< R [samples]
+  int degree = 0;                      ///< D
+  std::vector<ChannelScaling> inputs;  ///< one per input channel, in record order
   std::string output_name;
   double output_scale = 1.0;
-  double constant = 0.0;                ///< standardised-output constant: the output mean,
-                                        ///< or its joint least-squares value (Refit::joint)
+  double constant = 0.0;  ///< standardised-output constant: the output mean,
+                          ///< or its joint least-squares value (Refit::joint)
   std::vector<Cascade> cascades;
 
   int input_count() const noexcept { return static_cast<int>(inputs.size()); }
@@ -81,10 +81,10 @@ class StreamingPredictor {
 
  private:
   Model model_;
-  int length_ = 0;           // R + 1
-  int pos_ = 0;              // next write position in [0, length_)
-  int seen_ = 0;             // samples seen, saturating at length_
-  Eigen::MatrixXd window_;   // 2 * length_ rows: each sample written twice, contiguous history
+  int length_ = 0;                     // R + 1
+  int pos_ = 0;                        // next write position in [0, length_)
+  int seen_ = 0;                       // samples seen, saturating at length_
+  Eigen::MatrixXd window_;             // 2 * length_ rows: each sample written twice, contiguous history
   std::vector<const double*> newest_;  // per channel, the newest sample in window_
 };
 
