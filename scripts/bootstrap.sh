@@ -21,6 +21,8 @@ packages=(
   openmpi-bin libopenmpi-dev
   # bench/end_to_end.sh measures CPU time and peak memory with GNU time (/usr/bin/time -v)
   time
+  # the code's layout (.clang-format), checked by the test clang_format
+  clang-format
 )
 
 missing=()

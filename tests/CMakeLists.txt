@@ -64,3 +64,7 @@ add_test(NAME install_consumer
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.sh" "${PROJECT_BINARY_DIR}"
     "${PROJECT_SOURCE_DIR}" "${CMAKE_CXX_COMPILER}" "${CMAKE_GENERATOR}" "${CMAKE_INSTALL_LIBDIR}")
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+
+# The layout of every C++ source follows .clang-format (clang-format from the bootstrap).
+add_test(NAME clang_format COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(clang_format PROPERTIES SKIP_RETURN_CODE 77)
