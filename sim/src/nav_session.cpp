@@ -43,24 +43,25 @@ bool NavSettings::runs(std::string_view method) const noexcept {
 }
 
 std::vector<const nav::MethodRow*> method_rows(const NavSettings& n, const std::string& where) {
+  const std::vector<std::string> ids = nav::MethodRegistry::ids();
   for (const std::string& id : n.methods) {
-    bool known = false;
-    bool on_a_scheme = false;
-    for (const nav::MethodRow& row : nav::MethodRegistry::rows()) {
-      if (row.id != id) continue;
-      known = true;
-      on_a_scheme = on_a_scheme || n.runs(row.scheme);
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
+      throw ConfigError(where, "no navigation method '" + id + "' (methods: " + join_ids(ids) + ")");
     }
-    if (!known)
-      throw ConfigError(where,
-                        "no navigation method '" + id + "' (methods: " + join_ids(nav::MethodRegistry::ids()) + ")");
-    if (!on_a_scheme) throw ConfigError(where, "method '" + id + "' runs on none of the schemes listed");
   }
+  // Every method on every scheme, each scheme's methods in the registry's id order: the
+  // results compare methods within a scheme and list them once for the run.
   std::vector<const nav::MethodRow*> rows;
   for (const nav::Scheme scheme : {nav::Scheme::lc2d, nav::Scheme::tc3d}) {
     if (!n.runs(scheme)) continue;
-    for (const nav::MethodRow& row : nav::MethodRegistry::rows()) {
-      if (row.scheme == scheme && n.runs(std::string_view(row.id))) rows.push_back(&row);
+    for (const std::string& id : ids) {
+      if (!n.runs(std::string_view(id))) continue;
+      const nav::MethodRow* row = nav::MethodRegistry::find(scheme, id);
+      if (row == nullptr) {
+        throw ConfigError(where, "method '" + id + "' has no " + std::string(nav::scheme_id(scheme)) +
+                                     " implementation; list only schemes every listed method runs on");
+      }
+      rows.push_back(row);
     }
   }
   if (rows.empty()) throw ConfigError(where, "no scheme or no method to run");
@@ -123,11 +124,15 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
     // A method that reads another's filter (MethodRow::reads_from) is made once that one is:
     // the hosts first, then every method in registry order.
     std::vector<std::unique_ptr<nav::NavMethod>> made(rows.size());
+    // The hosts' addresses, which stay put when the hosts move into their filters below (a
+    // reader may come after its host in registry order).
+    std::vector<const nav::NavMethod*> hosts(rows.size(), nullptr);
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const bool is_host = std::any_of(rows.begin(), rows.end(), [&](const nav::MethodRow* o) {
         return o->scheme == rows[r]->scheme && o->reads_from == rows[r]->id;
       });
       if (is_host) made[r] = rows[r]->make(config_.filters);
+      hosts[r] = made[r].get();
     }
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const nav::MethodRow& row = *rows[r];
@@ -138,7 +143,7 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
         const auto host = std::find_if(rows.begin(), rows.end(), [&](const nav::MethodRow* o) {
           return o->scheme == row.scheme && o->id == row.reads_from;
         });
-        f.m = host != rows.end() ? row.view(*made[static_cast<std::size_t>(host - rows.begin())])
+        f.m = host != rows.end() ? row.view(*hosts[static_cast<std::size_t>(host - rows.begin())])
                                  : row.make(config_.filters);
       } else {
         f.m = std::move(made[r]);

@@ -39,7 +39,30 @@ class DeadReckoning final : public nav::NavMethod {
   nav::Lc2dFilter f_;
 };
 
+// A reader of another method's filter (MethodRow::view): it reports its host's solution.
+class Mirror final : public nav::NavMethod {
+ public:
+  explicit Mirror(const nav::NavMethod& host) : host_(host) {}
+  void start(const NavSolution&, double, const GnssFix&) override {}
+  void imu(const ImuSample&) override {}
+  void odometer(const OdoSample&) override {}
+  void gnss(const GnssEpoch&) override {}
+  NavSolution solution() const override { return host_.solution(); }
+
+ private:
+  const nav::NavMethod& host_;
+};
+
 void register_test_method() {
+  if (nav::MethodRegistry::find(nav::Scheme::lc2d, "kf-pci-mirror") == nullptr) {
+    // Registered after its host, kf-pci: the session must keep the host's address while it
+    // moves the host into place (a reader before its host is the built-in kf's case).
+    nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-pci-mirror", "test only: kf-pci's solution, read from it",
+                              [](const nav::MethodSettings&) -> std::unique_ptr<nav::NavMethod> {
+                                throw ConfigError("kf-pci-mirror", "runs only beside kf-pci");
+                              },
+                              "kf-pci", [](const nav::NavMethod& host) { return std::make_unique<Mirror>(host); }});
+  }
   if (nav::MethodRegistry::find(nav::Scheme::lc2d, "kf-dr") != nullptr) return;
   nav::MethodRegistry::add({nav::Scheme::lc2d,
                             "kf-dr",
@@ -101,6 +124,30 @@ TEST_F(MethodTable, ARegisteredMethodRunsAndReachesEveryOutputUnderItsId) {
   // The KF ran on the same sensor streams: its numbers are those of a study without kf-dr.
   const StudyOutcome without = run("without", "kf");
   EXPECT_EQ(without.summary["schemes"]["lc2d"]["outages"][0]["kf"], outage["kf"]);
+}
+
+TEST_F(MethodTable, AReaderRegisteredAfterItsHostReadsItsSolution) {
+  const StudyOutcome r = run("mirror", "kf-pci, kf-pci-mirror");
+  const nlohmann::json& outage = r.summary["schemes"]["lc2d"]["outages"][0];
+  ASSERT_TRUE(outage.contains("kf-pci-mirror")) << outage.dump();
+  EXPECT_GT(outage["kf-pci"]["samples"].get<int>(), 0);
+  EXPECT_EQ(outage["kf-pci-mirror"], outage["kf-pci"]);
+}
+
+// kf-dr has no tc3d implementation: with both schemes listed the scenario is refused, rather
+// than leaving the tc3d outages without the method's numbers (and so unscored).
+TEST_F(MethodTable, AMethodAListedSchemeDoesNotHaveIsRefused) {
+  const std::string path = (dir_ / "both.yaml").string();
+  std::ofstream(path) << "name: both\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
+                         "traffic:\n  sumocfg: "
+                      << kGrid
+                      << "\n  equipped: {vehicles: [probe]}\nnav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-dr]\n";
+  try {
+    (void)scenarios::load_scenario(path);
+    ADD_FAILURE() << "the scenario was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("method 'kf-dr' has no tc3d implementation"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(MethodTable, MethodsRunInRegistryOrderWhateverTheScenariosOrder) {

@@ -43,9 +43,10 @@ struct NavSettings {
   bool runs(std::string_view method) const noexcept;
 };
 
-/// The (scheme, method) rows `n` runs, schemes in lc2d, tc3d order and methods in registry
-/// order. Throws ConfigError naming `where` for an unknown method id, a method that none of the
-/// listed schemes has, or nothing to run.
+/// The (scheme, method) rows `n` runs: every listed method on every listed scheme, schemes in
+/// lc2d, tc3d order and each scheme's methods in MethodRegistry::ids() order. Throws ConfigError
+/// naming `where` for an unknown method id, a method a listed scheme does not have, or nothing
+/// to run.
 std::vector<const nav::MethodRow*> method_rows(const NavSettings& n, const std::string& where);
 
 /// The method ids `n` runs, in registry order (the order of RunResults::methods).
