@@ -126,10 +126,15 @@ class StudyRun {
     build_world();
     open_store();
     start_pool();
+    bool interrupted_recording = false;
     for (int g = 0; g < s_.monte_carlo.traffic_seeds && !stop_.load() && !failed_.load(); ++g) {
-      if (!run_traffic_seed(g)) break;
+      if (!run_traffic_seed(g)) {
+        // A recorder may report an interruption it saw before `stop` was set.
+        interrupted_recording = true;
+        break;
+      }
     }
-    if (stop_.load()) return interrupted();
+    if (stop_.load() || interrupted_recording) return interrupted();
     pool_->finish();
     pool_.reset();
     outcome_.units_stored = stored_;
@@ -432,7 +437,9 @@ StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, cons
     if (fresh) remove_quietly(partial);
     throw;
   } catch (const DataError&) {
-    if (fresh) remove_quietly(partial);
+    // Unusable data found before any unit was stored is bad input too; after, the stored units
+    // are kept for the user to see (and to resume once the data is fixed).
+    if (fresh && stored == 0) remove_quietly(partial);
     throw;
   } catch (const std::exception&) {
     // A runtime failure (disk full, ...) keeps the stored units for the resume.

@@ -122,7 +122,8 @@ TEST_F(CommonRandomNumbers, AddingKfPciLeavesTheKfResultsBitForBit) {
       EXPECT_EQ(a[i]["kf"], b[i]["kf"]) << scheme << " outage " << i;
       EXPECT_FALSE(a[i].contains("kf-pci")) << scheme;
       ASSERT_TRUE(b[i].contains("kf-pci")) << scheme;
-      EXPECT_FALSE(b[i]["kf-pci"].is_null()) << scheme;
+      EXPECT_GT(b[i]["kf-pci"]["samples"].get<int>(), 0) << scheme;
+      EXPECT_TRUE(b[i]["kf-pci"]["rms_2d_m"].is_number()) << scheme;
     }
   }
 }

@@ -177,12 +177,13 @@ TEST_F(StudyTest, AnInterruptedStudyKeepsItsUnitsAndResumesToTheSameFiles) {
   const std::atomic<bool> never{false};
   const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
 
-  // Stopped during the second traffic's recording: the first traffic's unit is stored.
+  // Stopped during the second traffic's recording, once the first traffic's unit is stored (it
+  // drives on the pool meanwhile; a unit still queued at the stop is dropped).
   const StudyOptions o = options(path, "resumed");
   std::atomic<bool> stop{false};
   StudyHooks hooks;
-  hooks.progress = [&](double position_s, std::size_t) {
-    if (position_s > 2.0 * s.duration_s + 10.0) stop.store(true);
+  hooks.progress = [&](double position_s, std::size_t stored) {
+    if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
   };
   const StudyOutcome first = run_study(s, o, hooks, stop);
   ASSERT_TRUE(first.interrupted);
