@@ -43,22 +43,19 @@ OutageSpec parse_outage(const std::string& text) {
   while (at <= text.size()) {
     const std::size_t colon = std::min(text.find(':', at), text.size());
     const std::string piece = text.substr(at, colon - at);
-    char* end = nullptr;
-    const double v = std::strtod(piece.c_str(), &end);
-    if (piece.empty() || end != piece.c_str() + piece.size() || !std::isfinite(v)) {
-      throw ConfigError(where, "expected START:DURATION[:VISIBLE] in seconds, got '" + piece + "'");
-    }
-    parts.push_back(v);
+    const std::optional<double> v = parse_finite_number(piece);
+    if (!v) throw ConfigError(where, "expected START:DURATION[:VISIBLE] in seconds, got '" + piece + "'");
+    parts.push_back(*v);
     at = colon + 1;
   }
   if (parts.size() < 2 || parts.size() > 3) throw ConfigError(where, "expected START:DURATION[:VISIBLE]");
-  OutageSpec o{parts[0], parts[1], parts.size() == 3 ? static_cast<int>(parts[2]) : 0};
-  if (o.start_s < 0.0) throw ConfigError(where, "START must be >= 0 s");
-  if (!(o.duration_s > 0.0)) throw ConfigError(where, "DURATION must be > 0 s");
+  if (parts[0] < 0.0) throw ConfigError(where, "START must be >= 0 s");
+  if (!(parts[1] > 0.0)) throw ConfigError(where, "DURATION must be > 0 s");
+  // Checked before the conversion: a double out of int's range does not convert.
   if (parts.size() == 3 && (parts[2] < 0.0 || parts[2] != std::floor(parts[2]) || parts[2] > 99.0)) {
     throw ConfigError(where, "VISIBLE must be a whole number of satellites in 0..99");
   }
-  return o;
+  return OutageSpec{parts[0], parts[1], parts.size() == 3 ? static_cast<int>(parts[2]) : 0};
 }
 
 // The truth at t_s, linear between the log's samples (nullopt outside it).

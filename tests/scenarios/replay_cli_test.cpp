@@ -152,6 +152,10 @@ TEST_F(ReplayCli, BadInputExitsTwoAndWritesNothing) {
        "windows overlap"},
       {common() + " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d --outage 100:30:4",
        "does nothing to a fix log"},
+      // Beyond int's range: refused, not converted (that conversion is undefined behaviour).
+      {common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --scheme tc3d --outage 100:30:1e300",
+       "VISIBLE must be a whole number of satellites in 0..99"},
+      {common() + " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d --outage 0x10:30", "--outage 0x10:30"},
   };
   for (const Case& c : cases) {
     const test::CommandResult r = test::sumonav(c.args + " --out " + out("bad"));

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
@@ -83,7 +84,28 @@ TEST_F(LogReader, TruthWriterOutputReadsBack) {
     w.write(s);
     in.push_back(s);
   }
-  EXPECT_EQ(out.str().substr(0, out.str().find('\n')), kTruthCsvHeader);
+  // Every column in its place (the reader takes only position, velocity and attitude).
+  const auto deg = [](double rad) { return format_number(units::rad_to_deg(rad)); };
+  std::ostringstream one;
+  TruthCsvWriter one_writer(one);
+  TruthSample exact;
+  exact.t_s = 1.5;
+  exact.position = {units::deg_to_rad(45.0), units::deg_to_rad(-90.0), 80.25};
+  exact.v_enu = Eigen::Vector3d(1.0, 2.0, 3.0);
+  exact.roll_rad = units::deg_to_rad(4.0);
+  exact.pitch_rad = units::deg_to_rad(5.0);
+  exact.azimuth_rad = units::deg_to_rad(6.0);
+  exact.w_ib_b = Eigen::Vector3d(0.125, 0.25, 0.5);
+  exact.f_b = Eigen::Vector3d(-1.0, -2.0, 9.75);
+  exact.forward_speed_mps = 7.5;
+  one_writer.write(exact);
+  EXPECT_EQ(one.str(),
+            "t_s,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,azimuth_deg,"
+            "w_ib_x_radps,w_ib_y_radps,w_ib_z_radps,f_x_mps2,f_y_mps2,f_z_mps2,forward_speed_mps\n"
+            "1.5," +
+                deg(exact.position.lat_rad) + "," + deg(exact.position.lon_rad) + ",80.25,1,2,3," +
+                deg(exact.roll_rad) + "," + deg(exact.pitch_rad) + "," + deg(exact.azimuth_rad) +
+                ",0.125,0.25,0.5,-1,-2,9.75,7.5\n");
   const TruthLog log = read_truth_log(write("truth.csv", out.str()));
   ASSERT_EQ(log.samples.size(), in.size());
   EXPECT_NEAR(log.step_s, 0.1, 1e-12);
