@@ -39,14 +39,24 @@ TEST(CanyonJson, CarriesTheSurveyAndItsLists) {
   s.worst_edges.push_back({"e1", 100.0, 4, 5.5, 50.0, 75.0});
   s.zones.push_back({"tunnel", "visible", 0, 2});
   s.zones.push_back({"jam", "jammer", std::nullopt, 0});
-  const nlohmann::json j = canyon_json(s);
-  EXPECT_EQ(j["epochs"]["count"], 3);
-  EXPECT_FALSE(j["epochs"].contains("note"));
-  EXPECT_EQ(j["worst_edges"][0]["edge"], "e1");
-  EXPECT_EQ(j["worst_edges"][0]["tc_aiding_pct"], 75.0);
-  EXPECT_EQ(j["zones"][0]["visible"], 0);
-  EXPECT_TRUE(j["zones"][1]["visible"].is_null());
-  EXPECT_EQ(j["lc_fix_share"], 0.5);
+  s.scenario_file = "street.yaml";
+  s.receiver = {{"mask_deg", 5.0}};
+  s.buildings = {{"count", 2}};
+  s.road_length_m = 100.0;
+  s.tc_aiding_share = 0.75;
+  s.mean_received = 5.5;
+  const nlohmann::json expected = nlohmann::json::parse(R"({
+    "scenario": "street", "scenario_file": "street.yaml", "sampled": "every edge", "step_m": 25.0,
+    "epochs": {"count": 3, "first_t_s": 0.0, "last_t_s": 2.0},
+    "receiver": {"mask_deg": 5.0}, "buildings": {"count": 2},
+    "points": 4, "edges": 2, "road_length_m": 100.0,
+    "lc_fix_share": 0.5, "tc_aiding_share": 0.75, "mean_received": 5.5,
+    "worst_edges": [{"edge": "e1", "length_m": 100.0, "points": 4, "mean_received": 5.5, "lc_fix_pct": 50.0,
+                     "tc_aiding_pct": 75.0}],
+    "zones": [{"name": "tunnel", "rule": "visible", "visible": 0, "points": 2},
+              {"name": "jam", "rule": "jammer", "visible": null, "points": 0}],
+    "geometry_only": "C/N0 and the tracking threshold are not modelled; study windows are not applied"})");
+  EXPECT_EQ(canyon_json(s), expected) << canyon_json(s).dump(2);
   s.epoch_note = "thinned";
   EXPECT_EQ(canyon_json(s)["epochs"]["note"], "thinned");
 }

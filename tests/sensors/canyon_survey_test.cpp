@@ -13,6 +13,7 @@
 #include "sumonav/core/units.hpp"
 #include "sumonav/maps/building_map.hpp"
 #include "sumonav/maps/net_projection.hpp"
+#include "sumonav/sensors/canyon_road_survey.hpp"
 #include "sumonav/sensors/canyon_survey.hpp"
 #include "sumonav/sensors/nominal_constellation.hpp"
 
@@ -332,6 +333,57 @@ TEST_F(CanyonSurveyTest, PointAggregatesTheEpochsOfARealSky) {
             survey.point({"", {200.0, 0.0}}, sky, epochs).mean_los);
   EXPECT_THROW(survey.point({"", {0.0, 0.0}}, sky, {}), DataError);
   EXPECT_THROW(survey.point({"", {0.0, 0.0}}, sky, {sky.epochs()}), DataError);
+}
+
+// Along roads: the street (200 m, 8 points of 25 m) and open ground east of the buildings
+// (100 m, 4 points), surveyed over a real sky; every share is the length-weighted mean of the
+// points' own surveys, computed here from CanyonSurvey::point.
+TEST_F(CanyonSurveyTest, RoadsAreSurveyedPointByPointAndWeightedByLength) {
+  const GpsTime start = gps_from_utc(UtcTime{2021, 6, 16, 14, 0, 0.0});
+  GnssConstellation c;
+  c.gps = nominal_gps_constellation(start);
+  c.ion_alpha = default_ion_alpha();
+  c.ion_beta = default_ion_beta();
+  const SatelliteSky sky(c, cfg_, start, 300.0, kOrigin, RngStream(1));
+  const CanyonSurvey survey(projection_, canyon_, cfg_, {});
+  const std::vector<std::size_t> epochs = {0, 100, 200};
+  const maps::RoadShape street{"street", {{0.0, -100.0}, {0.0, 100.0}}};
+  const maps::RoadShape open{"open", {{150.0, 0.0}, {250.0, 0.0}}};
+  const RoadSurvey r = survey_roads(survey, projection_, sky, epochs, {&open, &street}, 25.0, "test");
+  ASSERT_EQ(r.samples.size(), 12u);
+  ASSERT_EQ(r.edges.size(), 2u);
+  EXPECT_EQ(r.edges[0].edge_id, "open");  // in the order given
+  EXPECT_EQ(r.edges[1].edge_id, "street");
+  double length = 0.0, lc = 0.0, received = 0.0;
+  double street_lc = 0.0;
+  for (const RoadSample& x : r.samples) {
+    const PointSurvey p = survey.point(x.point, sky, epochs);
+    EXPECT_EQ(x.survey.lc_fix_fraction, p.lc_fix_fraction);
+    EXPECT_DOUBLE_EQ(x.length_m, 25.0);
+    const Geodetic g = projection_.to_geodetic(x.point.xy_m.x(), x.point.xy_m.y(), 0.0);
+    EXPECT_EQ(x.geo.lat_rad, g.lat_rad);
+    length += 25.0;
+    lc += 25.0 * p.lc_fix_fraction;
+    received += 25.0 * p.mean_received;
+    if (x.point.edge_id == "street") street_lc += 25.0 * p.lc_fix_fraction;
+  }
+  EXPECT_DOUBLE_EQ(r.total.length_m, 300.0);
+  EXPECT_EQ(r.total.points, 12);
+  EXPECT_NEAR(r.total.lc_fix_share(), lc / length, 1e-15);
+  EXPECT_NEAR(r.total.mean_received(), received / length, 1e-12);
+  EXPECT_EQ(r.edges[1].points, 8);
+  EXPECT_NEAR(r.edges[1].lc_fix_share(), street_lc / 200.0, 1e-15);
+  EXPECT_DOUBLE_EQ(r.edges[0].lc_fix_share(), 1.0);  // open ground: a fix at every epoch
+  EXPECT_LT(r.edges[1].mean_received(), r.edges[0].mean_received());
+  // Roads of no length leave nothing to sample.
+  const maps::RoadShape dot{"dot", {{5.0, 5.0}, {5.0, 5.0}}};
+  try {
+    (void)survey_roads(survey, projection_, sky, epochs, {&dot}, 25.0, "edges dot");
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("edges dot"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no road length to sample"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
