@@ -1,5 +1,7 @@
 #include "sumonav/nav/method_registry.hpp"
 
+#include <iterator>
+
 #include "sumonav/core/errors.hpp"
 
 namespace sumonav::nav {
@@ -92,14 +94,18 @@ std::vector<MethodRow> built_in_rows() {
   return rows;
 }
 
-std::vector<MethodRow>& registry() {
-  static std::vector<MethodRow> rows = built_in_rows();
+// A deque: sessions keep pointers to rows, and push_back leaves the others where they are.
+std::deque<MethodRow>& registry() {
+  static std::deque<MethodRow> rows = [] {
+    std::vector<MethodRow> built_in = built_in_rows();
+    return std::deque<MethodRow>(std::make_move_iterator(built_in.begin()), std::make_move_iterator(built_in.end()));
+  }();
   return rows;
 }
 
 }  // namespace
 
-const std::vector<MethodRow>& MethodRegistry::rows() { return registry(); }
+const std::deque<MethodRow>& MethodRegistry::rows() { return registry(); }
 
 const MethodRow* MethodRegistry::find(Scheme scheme, std::string_view id) {
   for (const MethodRow& r : registry()) {

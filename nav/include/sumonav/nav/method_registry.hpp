@@ -9,6 +9,7 @@
 // Methods run in registry order, whatever order a scenario lists them in, so that outputs do
 // not depend on how a list was written.
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -68,8 +69,9 @@ struct MethodRow {
 
 class MethodRegistry {
  public:
-  /// Every row, built-in ones first, in the order methods run.
-  static const std::vector<MethodRow>& rows();
+  /// Every row, built-in ones first, in the order methods run. Rows never move: a pointer
+  /// from find() stays valid when rows are added.
+  static const std::deque<MethodRow>& rows();
   /// The row of (scheme, id), or nullptr.
   static const MethodRow* find(Scheme scheme, std::string_view id);
   /// The distinct method ids over all schemes, in registry order.
