@@ -7,9 +7,9 @@
 
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "grid_study.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/nav/lc2d_filter.hpp"
@@ -22,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+using test::grid_scenario;
 
 // The LC KF started like every method, then left to dead-reckon: no GNSS is fused after the
 // start, so its error grows from the start instead of from each outage's start.
@@ -72,35 +72,23 @@ void register_test_method() {
                             {}});
 }
 
-class MethodTable : public ::testing::Test {
+class MethodTable : public test::ScratchFolderTest {
  protected:
   void SetUp() override {
     register_test_method();
-    dir_ = fs::temp_directory_path() / ("sumonav-method-table-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchFolderTest::SetUp();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   StudyOutcome run(const std::string& name, const std::string& methods) const {
-    const std::string path = (dir_ / (name + ".yaml")).string();
-    std::ofstream(path) << "name: " << name
-                        << "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
-                           "traffic:\n  sumocfg: "
-                        << kGrid
-                        << "\n  equipped: {vehicles: [probe]}\n"
-                           "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n"
-                           "nav:\n  schemes: [lc2d]\n  methods: ["
-                        << methods << "]\noutputs: {tracks: true, report: true}\n";
+    const std::string path =
+        write(name + ".yaml", grid_scenario(name, "nav:\n  schemes: [lc2d]\n  methods: [" + methods +
+                                                      "]\noutputs: {tracks: true, report: true}\n"));
     StudyOptions o;
     o.input = path;
     o.out = (dir_ / name).string();
     const std::atomic<bool> stop{false};
     return run_study(scenarios::load_scenario(path), o, {}, stop);
   }
-
-  fs::path dir_;
 };
 
 TEST_F(MethodTable, ARegisteredMethodRunsAndReachesEveryOutputUnderItsId) {
@@ -137,11 +125,8 @@ TEST_F(MethodTable, AReaderRegisteredAfterItsHostReadsItsSolution) {
 // kf-dr has no tc3d implementation: with both schemes listed the scenario is refused, rather
 // than leaving the tc3d outages without the method's numbers (and so unscored).
 TEST_F(MethodTable, AMethodAListedSchemeDoesNotHaveIsRefused) {
-  const std::string path = (dir_ / "both.yaml").string();
-  std::ofstream(path) << "name: both\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
-                         "traffic:\n  sumocfg: "
-                      << kGrid
-                      << "\n  equipped: {vehicles: [probe]}\nnav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-dr]\n";
+  const std::string path =
+      write("both.yaml", grid_scenario("both", "nav:\n  schemes: [lc2d, tc3d]\n  methods: [kf, kf-dr]\n", false));
   try {
     (void)scenarios::load_scenario(path);
     ADD_FAILURE() << "the scenario was accepted";

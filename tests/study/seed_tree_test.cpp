@@ -6,12 +6,12 @@
 
 #include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "grid_study.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/seed_tree.hpp"
 #include "sumonav/scenarios/scenario.hpp"
@@ -26,7 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+using test::grid_scenario;
 
 // The tree is the only place a library derives a stream: a derivation elsewhere would be a
 // stream the tree does not list (tests and benchmarks make their own).
@@ -74,33 +74,14 @@ TEST(SeedTree, EveryStreamIsListedOnceAndDrawsItsOwnNumbers) {
   EXPECT_EQ(seeds::imu(7, 0, "probe").next_u64(), RngStream::derive(7, 0, hash_name("probe"), "imu").next_u64());
 }
 
-class CommonRandomNumbers : public ::testing::Test {
+class CommonRandomNumbers : public test::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sumonav-crn-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write_scenario(const std::string& name, const std::string& methods, const std::string& odometer) const {
-    const std::string path = (dir_ / (name + ".yaml")).string();
-    std::ofstream(path) << "name: " << name
-                        << "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
-                           "traffic:\n  sumocfg: "
-                        << kGrid
-                        << "\n  equipped: {vehicles: [probe]}\n"
-                           "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n"
-                           "sensors:\n  odometer: {"
-                        << odometer
-                        << "}\n"
-                           "nav:\n  schemes: [lc2d, tc3d]\n  methods: ["
-                        << methods << "]\noutputs: {report: false, tracks: false}\n";
-    return path;
+    return write(name + ".yaml", grid_scenario(name, "sensors:\n  odometer: {" + odometer +
+                                                         "}\n"
+                                                         "nav:\n  schemes: [lc2d, tc3d]\n  methods: [" +
+                                                         methods + "]\noutputs: {report: false, tracks: false}\n"));
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CommonRandomNumbers, AddingKfPciLeavesTheKfResultsBitForBit) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "grid_study.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/scenarios/scenario.hpp"
@@ -24,30 +25,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+using test::grid_scenario;
 
-class StudyTest : public ::testing::Test {
+class StudyTest : public test::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sumonav-study-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A 200 s study of the grid's probe vehicle: one outage, LC with KF and KF-PCI.
   std::string write_scenario(const std::string& extra = "") const {
-    const std::string path = (dir_ / "study.yaml").string();
-    std::ofstream(path) << "name: study-test\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
-                           "traffic:\n  sumocfg: "
-                        << kGrid
-                        << "\n  equipped: {vehicles: [probe]}\n"
-                           "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n"
-                           "nav:\n  schemes: [lc2d]\n  methods: [kf, kf-pci]\n"
-                           "outputs: {report: false, tracks: false}\n"
-                        << extra;
-    return path;
+    return write("study.yaml", grid_scenario("study-test",
+                                             "nav:\n  schemes: [lc2d]\n  methods: [kf, kf-pci]\n"
+                                             "outputs: {report: false, tracks: false}\n" +
+                                                 extra));
   }
 
   StudyOptions options(const std::string& scenario, const std::string& out_name) const {
@@ -56,8 +43,6 @@ class StudyTest : public ::testing::Test {
     o.out = (dir_ / out_name).string();
     return o;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(StudyTest, EmbeddedSumoPublishesACompleteRunFolderAndRemovesTheWorkFiles) {
