@@ -14,6 +14,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "error_message.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/results/results_store.hpp"
@@ -335,16 +336,7 @@ TEST(RegressionTolerance, NegativeOrNonFiniteIsAConfigError) {
   EXPECT_NO_THROW(compare_baselines(b, b, Tolerance{0.0, 0.0}));
 }
 
-// The message of a DataError thrown by `f`, or "" when it throws nothing.
-template <typename F>
-std::string data_error(F f) {
-  try {
-    f();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::data_error;
 
 TEST_F(Regression, BadBaselineFilesAreDataErrorsNamingThePathAndField) {
   const nlohmann::json good = nlohmann::json::parse(baseline_json(baseline()));

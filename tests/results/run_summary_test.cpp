@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "error_message.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/results/run_summary.hpp"
 #include "synthetic_results.hpp"
@@ -172,16 +173,7 @@ TEST(RunSummary, SchemeWithoutOutagesIsListedEmpty) {
   EXPECT_TRUE(tc.at("improvement_pct").at("kf-pci").is_null());
 }
 
-// The message of the DataError `f` throws ("" when it throws none).
-template <typename F>
-std::string data_error(F f) {
-  try {
-    f();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::data_error;
 
 TEST(RunSummary, BadOrRepeatedMethodIdsAreDataErrorsNamingThem) {
   for (const char* bad : {"kf_pci", "KF", "kf-", "-kf", "kf--pci", "kf pci", "", "truth", "vehicle", "outages"}) {
