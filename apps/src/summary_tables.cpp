@@ -22,30 +22,32 @@ std::string interval(const nlohmann::json& stats) {
   return " [" + num(stats["ci95"][0]) + ", " + num(stats["ci95"][1]) + "]";
 }
 
-std::string label(const std::string& id) { return results::method_label(id); }
+using results::method_label;
 
-std::string baseline() { return label(std::string(results::kBaselineMethod)); }
+std::string baseline() { return method_label(results::kBaselineMethod); }
 
 // "  KF 1.23 m  KF-PCI 1.20 m  KF-PCI vs KF 2.44 %": each method's mean, then each
 // improvement over the baseline.
 std::string means_and_gains(const nlohmann::json& methods, const nlohmann::json& average, const nlohmann::json& gains) {
   std::string line;
-  for (const auto& m : methods)
-    line +=
-        "  " + label(m.get<std::string>()) + " " + num(average.value(m.get<std::string>(), nlohmann::json())) + " m";
+  for (const auto& m : methods) {
+    const std::string id = m.get<std::string>();
+    line += "  " + method_label(id) + " " + num(average.value(id, nlohmann::json())) + " m";
+  }
   if (!gains.is_object()) return line;
-  for (const auto& [id, g] : gains.items()) line += "  " + label(id) + " vs " + baseline() + " " + num(g) + " %";
+  for (const auto& [id, g] : gains.items()) line += "  " + method_label(id) + " vs " + baseline() + " " + num(g) + " %";
   return line;
 }
 
 std::string intervals(const nlohmann::json& methods, const nlohmann::json& mc) {
   std::string line;
   for (const auto& m : methods) {
-    line += "  " + label(m.get<std::string>()) + interval(mc.value(m.get<std::string>(), nlohmann::json())) + " m";
+    const std::string id = m.get<std::string>();
+    line += "  " + method_label(id) + interval(mc.value(id, nlohmann::json())) + " m";
   }
   // A named copy: items() of the temporary value() returns would outlive it.
   const nlohmann::json gains = mc.value("improvement_pct", nlohmann::json::object());
-  for (const auto& [id, g] : gains.items()) line += "  " + label(id) + " vs " + baseline() + interval(g) + " %";
+  for (const auto& [id, g] : gains.items()) line += "  " + method_label(id) + " vs " + baseline() + interval(g) + " %";
   return line;
 }
 
