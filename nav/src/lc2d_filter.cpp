@@ -395,6 +395,7 @@ void Lc2dFilter::reset_to(const GnssFix& fix) {
   position_rejections_ = 0;
   UpdateRecord rec;
   rec.tag = "lc2d_reset";
+  rec.reset = true;
   rec.t_s = nominal_.t_s;
   rec.fused = true;
   records_.on_update(rec);

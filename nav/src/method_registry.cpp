@@ -1,7 +1,10 @@
 #include "sumonav/nav/method_registry.hpp"
 
+#include <cstdint>
 #include <iterator>
+#include <string>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 
 namespace sumonav::nav {
@@ -10,12 +13,21 @@ std::string_view scheme_id(Scheme s) noexcept { return s == Scheme::lc2d ? "lc2d
 
 namespace {
 
-// The sessions keep no update records (the per-outage scores are what a study keeps); the
-// filters' rings are drained at every epoch.
+// A filter's ring holds the records of one epoch: it is emptied before the filter takes the
+// next (every update a filter makes is a GNSS one; the rings hold an epoch's worth).
 Lc2dFilter::RecordRing& records_of(Lc2dFilter& f) { return f.records(); }
 Lc2dFilter::RecordRing& records_of(Lc2dKfPci& f) { return f.kf().records(); }
 Tc3dFilter::RecordRing& records_of(Tc3dFilter& f) { return f.records(); }
 Tc3dFilter::RecordRing& records_of(Tc3dKfPci& f) { return f.filter().records(); }
+const Lc2dFilter::RecordRing& records_of(const Lc2dFilter& f) { return f.records(); }
+const Lc2dFilter::RecordRing& records_of(const Lc2dKfPci& f) { return f.kf().records(); }
+const Tc3dFilter::RecordRing& records_of(const Tc3dFilter& f) { return f.records(); }
+const Tc3dFilter::RecordRing& records_of(const Tc3dKfPci& f) { return f.filter().records(); }
+
+template <class Ring>
+void hand_over(const Ring& ring, UpdateSink& into) {
+  for (std::size_t i = 0; i < ring.size(); ++i) into.on_update(ring[i]);
+}
 
 // One filter behind the NavMethod interface; kTight: it takes observations (TC), else fixes.
 template <class Filter, bool kTight>
@@ -33,14 +45,21 @@ class FilterMethod final : public NavMethod {
   void imu(const ImuSample& m) override { f_.on_imu(m); }
   void odometer(const OdoSample& m) override { f_.on_odometer(m); }
   void gnss(const GnssEpoch& e) override {
+    records_of(f_).clear();
+    const std::uint64_t lost = records_of(f_).overwritten();
     if constexpr (kTight) {
       f_.on_gnss(e);
     } else {
       f_.on_gnss_fix(e.t_s, e.fix);
     }
-    records_of(f_).clear();
+    // Counts that silently miss records would misreport the filter's consistency.
+    if (records_of(f_).overwritten() != lost) {
+      throw FilterError("epoch at " + format_number(e.t_s) + " s: more update records than the filter's ring holds (" +
+                        std::to_string(records_of(f_).capacity()) + ") in one epoch");
+    }
   }
   NavSolution solution() const override { return f_.solution(); }
+  void updates(UpdateSink& into) const override { hand_over(records_of(f_), into); }
   const Filter& filter() const noexcept { return f_; }
 
  private:
@@ -62,6 +81,7 @@ class LcKfView final : public NavMethod {
   void odometer(const OdoSample&) override {}
   void gnss(const GnssEpoch&) override {}
   NavSolution solution() const override { return host_.filter().kf_solution(); }
+  void updates(UpdateSink& into) const override { host_.updates(into); }
 
  private:
   const LcKfPci& host_;

@@ -451,6 +451,7 @@ void Tc3dFilter::reset_to(const GnssFix& fix) {
   rejected_epochs_ = 0;
   UpdateRecord rec;
   rec.tag = "tc3d_reset";
+  rec.reset = true;
   rec.t_s = riss_.t_s;
   rec.fused = true;
   records_.on_update(rec);

@@ -60,6 +60,12 @@ std::string scheme_section(const RunResults& run, const SchemeStatistics& stats,
   if (stats.by_duration_s.size() > 1) {
     s += "<h3>Averages by outage duration</h3>\n" + report::duration_table(js, methods);
   }
+  s += "<h3>Filter updates</h3>\n<p class=\"note\">The Kalman filters' GNSS measurement updates on the way into each "
+       "outage (since the previous one ended) and inside it, added up over the outages: fused, rejected by the "
+       "innovation gate, resets after repeated rejections, and the normalised innovation squared of the fused updates "
+       "per degree of freedom (about 1 when the filter's covariance matches its errors, above 1 when it is "
+       "overconfident).</p>\n" +
+       report::updates_table(js, methods);
   if (options.paper_tables && stats.scheme == "lc2d") s += "<h3>Against the paper</h3>\n" + report::paper_table2(js);
   if (options.paper_tables && stats.scheme == "tc3d") s += "<h3>Against the paper</h3>\n" + report::paper_table3(js);
 

@@ -242,6 +242,26 @@ std::string duration_table(const json& scheme_summary, const std::vector<std::st
   return s;
 }
 
+std::string updates_table(const json& scheme_summary, const std::vector<std::string>& methods) {
+  std::string s = "<table class=\"data updates\">";
+  s += grouped_header({"Method"}, {{"Before the outages", {"Fused", "Rejected", "Resets", "NIS / dof"}},
+                                   {"During the outages", {"Fused", "Rejected", "Resets", "NIS / dof"}}});
+  s += "<tbody>";
+  const json& updates = scheme_summary.at("updates");
+  for (const std::string& id : methods) {
+    if (!updates.contains(id)) continue;
+    s += "<tr>" + td_text(method_label(id));
+    for (const char* phase : {"before", "during"}) {
+      const json& c = updates.at(id).at(phase);
+      s += td(std::to_string(c.at("fused").get<int>())) + td(std::to_string(c.at("rejected").get<int>())) +
+           td(std::to_string(c.at("resets").get<int>())) + td(html::cell(number(c, "nis_per_dof"), 2));
+    }
+    s += "</tr>";
+  }
+  s += "</tbody></table>\n";
+  return s;
+}
+
 namespace {
 
 // "[lo, hi]" of a two-element ci95 array, or an em dash when either end is null.

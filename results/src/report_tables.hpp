@@ -39,6 +39,10 @@ std::string visible_sats_table(const nlohmann::json& scheme_summary, const std::
 /// The averages per outage duration.
 std::string duration_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
 
+/// The filters' GNSS updates before and during the scheme's outages, added up per method
+/// (the scheme's `updates`): fused, rejected, resets and NIS per degree of freedom.
+std::string updates_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
+
 /// The paper's Table 2 (lc2d, eight 120 s outages) beside this run's first eight lc2d outages.
 std::string paper_table2(const nlohmann::json& lc2d_summary);
 

@@ -83,6 +83,16 @@ CREATE TABLE metrics (
   max_2d_m REAL,
   end_2d_m REAL,
   samples INTEGER NOT NULL,
+  before_fused INTEGER NOT NULL,
+  before_rejected INTEGER NOT NULL,
+  before_resets INTEGER NOT NULL,
+  before_nis_sum REAL,
+  before_nis_dof INTEGER NOT NULL,
+  during_fused INTEGER NOT NULL,
+  during_rejected INTEGER NOT NULL,
+  during_resets INTEGER NOT NULL,
+  during_nis_sum REAL,
+  during_nis_dof INTEGER NOT NULL,
   PRIMARY KEY (outage_row, method)
 );
 CREATE TABLE error_series (
@@ -112,7 +122,11 @@ CREATE TABLE sky (
 );
 CREATE VIEW outage_metrics AS
   SELECT o.run, o.scheme, o.vehicle, o.outage, o.start_s, o.duration_s, o.visible_sats, o.placed_by,
-         o.mean_speed_mps, m.method, m.rms_2d_m, m.max_2d_m, m.end_2d_m, m.samples
+         o.mean_speed_mps, m.method, m.rms_2d_m, m.max_2d_m, m.end_2d_m, m.samples,
+         m.before_fused, m.before_rejected, m.before_resets,
+         CASE WHEN m.before_nis_dof > 0 THEN m.before_nis_sum / m.before_nis_dof END AS before_nis_per_dof,
+         m.during_fused, m.during_rejected, m.during_resets,
+         CASE WHEN m.during_nis_dof > 0 THEN m.during_nis_sum / m.during_nis_dof END AS during_nis_per_dof
   FROM outages o JOIN metrics m ON m.outage_row = o.id;
 )sql";
 
@@ -228,9 +242,9 @@ std::vector<SkyPoint> decode_sky(const std::string& text, const std::string& whe
   return out;
 }
 
-int to_int(long long v, const std::string& where, const char* column) {
+int to_int(long long v, const std::string& where, const std::string& column) {
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
-    throw DataError(where, std::string(column) + " " + std::to_string(v) + " does not fit an int");
+    throw DataError(where, column + " " + std::to_string(v) + " does not fit an int");
   }
   return static_cast<int>(v);
 }
@@ -451,8 +465,9 @@ RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
               "INSERT INTO outages (run, scheme, vehicle, outage, start_s, duration_s, visible_sats, placed_by, "
               "mean_speed_mps) VALUES (?,?,?,?,?,?,?,?,?)"),
       metric_(db,
-              "INSERT INTO metrics (outage_row, run, method, rms_2d_m, max_2d_m, end_2d_m, samples) "
-              "VALUES (?,?,?,?,?,?,?)"),
+              "INSERT INTO metrics (outage_row, run, method, rms_2d_m, max_2d_m, end_2d_m, samples, before_fused, "
+              "before_rejected, before_resets, before_nis_sum, before_nis_dof, during_fused, during_rejected, "
+              "during_resets, during_nis_sum, during_nis_dof) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
       series_(db, "INSERT INTO error_series (outage_row, method, error_1hz_m) VALUES (?,?,?)"),
       track_(db, "INSERT INTO tracks (run, vehicle, scheme, method, visible_sats, points) VALUES (?,?,?,?,?,?)"),
       sky_(db, "INSERT INTO sky (run, vehicle, prn, points) VALUES (?,?,?,?)") {}
@@ -506,7 +521,11 @@ void RowWriter::outage(const OutageResult& o) {
     const MethodOutageMetrics* mm = o.metrics(id);
     const MethodOutageMetrics& v = mm != nullptr ? *mm : none;
     metric_.integer(row).integer(o.run).text(id).real(v.rms_2d_m).real(v.max_2d_m).real(v.end_2d_m);
-    metric_.integer(v.samples).run();
+    metric_.integer(v.samples);
+    for (const UpdateCounts* c : {&v.updates_before, &v.updates_during}) {
+      metric_.integer(c->fused).integer(c->rejected).integer(c->resets).real(c->nis_sum).integer(c->nis_dof);
+    }
+    metric_.run();
     series_.integer(row).text(id).blob(encode_series(v.error_1hz_m)).run();
   }
 }
@@ -528,7 +547,9 @@ void load_description(Database& db, Contents& c) {
   const std::string& shown = db.shown();
   const long long version = pragma_value(db, "PRAGMA user_version");
   if (version != kResultsSchemaVersion) {
-    if (version == 1) throw DataError(shown, "written by an older sumonav (schema 1); re-run the study");
+    if (version >= 1 && version < kResultsSchemaVersion) {
+      throw DataError(shown, "written by an older sumonav (schema " + std::to_string(version) + "); re-run the study");
+    }
     if (version > kResultsSchemaVersion) {
       throw DataError(shown, "written by a newer sumonav (schema " + std::to_string(version) + ")");
     }
@@ -695,8 +716,9 @@ Contents load_in_transaction(Database& db, bool with_units) {
   };
   {
     Statement st(db,
-                 "SELECT outage_row, method, rms_2d_m, max_2d_m, end_2d_m, samples FROM metrics "
-                 "ORDER BY outage_row, method");
+                 "SELECT outage_row, method, rms_2d_m, max_2d_m, end_2d_m, samples, before_fused, before_rejected, "
+                 "before_resets, before_nis_sum, before_nis_dof, during_fused, during_rejected, during_resets, "
+                 "during_nis_sum, during_nis_dof FROM metrics ORDER BY outage_row, method");
     while (st.next()) {
       const std::string where = where_row(db, "metrics", st.integer_at(0));
       MethodOutageMetrics m;
@@ -705,6 +727,15 @@ Contents load_in_transaction(Database& db, bool with_units) {
       m.max_2d_m = st.real_at(3);
       m.end_2d_m = st.real_at(4);
       m.samples = to_int(st.integer_at(5), where, "samples");
+      int col = 6;
+      for (UpdateCounts* counts : {&m.updates_before, &m.updates_during}) {
+        const std::string phase = counts == &m.updates_before ? "before_" : "during_";
+        counts->fused = to_int(st.integer_at(col++), where, phase + "fused");
+        counts->rejected = to_int(st.integer_at(col++), where, phase + "rejected");
+        counts->resets = to_int(st.integer_at(col++), where, phase + "resets");
+        counts->nis_sum = st.real_at(col++);
+        counts->nis_dof = to_int(st.integer_at(col++), where, phase + "nis_dof");
+      }
       insert_in_study_order(outage_at(st.integer_at(0), where), std::move(m), c.header.methods, where);
     }
   }

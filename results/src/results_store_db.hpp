@@ -1,6 +1,6 @@
 #pragma once
 // Internal to results_store*.cpp: the SQLite connection and statements with errors naming the
-// file, the schema-2 text, the row writers shared by the work store and the whole-file writer,
+// file, the schema-3 text, the row writers shared by the work store and the whole-file writer,
 // and the reader that loads a file into units (ordered by unit_order) and rebuilds RunResults.
 
 #include <sqlite3.h>
@@ -81,7 +81,7 @@ class Statement {
   int index_ = 0;
 };
 
-/// The schema-2 tables, views and the two PRAGMAs of a fresh file.
+/// The schema-3 tables, views and the two PRAGMAs of a fresh file.
 void create_schema(Database& db);
 
 /// A seed's 64 bits as the signed integer SQLite stores, and back.
@@ -154,7 +154,7 @@ class RowWriter {
   Statement sky_;
 };
 
-/// Loads a schema-2 file (its description and study keys only unless `with_units`).
+/// Loads a schema-3 file (its description and study keys only unless `with_units`).
 /// DataError naming `db.shown()` for another schema or an inconsistent content.
 Contents load(Database& db, bool with_units = true);
 

@@ -14,14 +14,49 @@ using nlohmann::json;
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+json counts_json(const UpdateCounts& c) {
+  return {{"fused", c.fused},
+          {"rejected", c.rejected},
+          {"resets", c.resets},
+          {"nis_per_dof", number_or_null(c.nis_per_dof())}};
+}
+
+json updates_json(const UpdateCounts& before, const UpdateCounts& during) {
+  return {{"before", counts_json(before)}, {"during", counts_json(during)}};
+}
+
 json metrics_json(const MethodOutageMetrics* m) {
   if (m == nullptr) {
-    return {{"rms_2d_m", nullptr}, {"max_2d_m", nullptr}, {"end_2d_m", nullptr}, {"samples", 0}};
+    return {{"rms_2d_m", nullptr},
+            {"max_2d_m", nullptr},
+            {"end_2d_m", nullptr},
+            {"samples", 0},
+            {"updates", updates_json({}, {})}};
   }
   return {{"rms_2d_m", number_or_null(m->rms_2d_m)},
           {"max_2d_m", number_or_null(m->max_2d_m)},
           {"end_2d_m", number_or_null(m->end_2d_m)},
-          {"samples", m->samples}};
+          {"samples", m->samples},
+          {"updates", updates_json(m->updates_before, m->updates_during)}};
+}
+
+// Every outage's update counts added up per method (all runs, every satellite count).
+json scheme_updates_json(const SchemeStatistics& s, const std::vector<std::string>& methods) {
+  json j = json::object();
+  for (const std::string& id : methods) {
+    UpdateCounts before;
+    UpdateCounts during;
+    bool ran = false;
+    for (const OutageResult* o : s.outages) {
+      const MethodOutageMetrics* m = o->metrics(id);
+      if (m == nullptr) continue;
+      ran = true;
+      before += m->updates_before;
+      during += m->updates_during;
+    }
+    if (ran) j[id] = updates_json(before, during);
+  }
+  return j;
 }
 
 json average_json(const GroupAverage& a) {
@@ -130,6 +165,7 @@ json scheme_json(const SchemeStatistics& s, const MonteCarloStatistics& mc, cons
   return {{"outages", std::move(outages)},
           {"average", average_json(s.average)},
           {"improvement_pct", improvement_json(s.average)},
+          {"updates", scheme_updates_json(s, methods)},
           {"by_visible_sats", std::move(by_sats)},
           {"by_duration_s", std::move(by_duration)},
           {"monte_carlo", monte_carlo_json(mc)}};
@@ -162,10 +198,16 @@ std::string csv_text(const std::string& s) {
 
 std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
 
+std::string csv_counts(const UpdateCounts& c) {
+  return std::to_string(c.fused) + ',' + std::to_string(c.rejected) + ',' + std::to_string(c.resets) + ',' +
+         csv_number(c.nis_per_dof());
+}
+
 std::string csv_metrics(const MethodOutageMetrics* m) {
-  if (m == nullptr) return ",,,0";
-  return csv_number(m->rms_2d_m) + ',' + csv_number(m->max_2d_m) + ',' + csv_number(m->end_2d_m) + ',' +
-         std::to_string(m->samples);
+  const MethodOutageMetrics none;
+  const MethodOutageMetrics& v = m != nullptr ? *m : none;
+  return csv_number(v.rms_2d_m) + ',' + csv_number(v.max_2d_m) + ',' + csv_number(v.end_2d_m) + ',' +
+         std::to_string(v.samples) + ',' + csv_counts(v.updates_before) + ',' + csv_counts(v.updates_during);
 }
 
 }  // namespace
@@ -205,7 +247,8 @@ std::string outages_csv(const RunResults& run) {
   check_run_numbers(run);
   std::string csv =
       "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
-      "samples\n";
+      "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
+      "during_resets,during_nis_per_dof\n";
   for (const OutageResult& o : run.outages) {
     const std::string head = std::to_string(o.run) + ',' + csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' +
                              std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +

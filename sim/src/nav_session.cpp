@@ -32,6 +32,26 @@ results::TrackPoint track_point(double t_s, const Geodetic& g, int outage) {
   return {t_s, units::rad_to_deg(g.lat_rad), units::rad_to_deg(g.lon_rad), outage};
 }
 
+// Counts update records into one interval's tally.
+class UpdateTally final : public nav::UpdateSink {
+ public:
+  explicit UpdateTally(results::UpdateCounts& counts) : counts_(counts) {}
+  void on_update(const nav::UpdateRecord& r) noexcept override {
+    if (r.reset) {
+      ++counts_.resets;
+    } else if (!r.fused) {
+      ++counts_.rejected;
+    } else {
+      ++counts_.fused;
+      counts_.nis_sum += r.nis;
+      counts_.nis_dof += r.dof;
+    }
+  }
+
+ private:
+  results::UpdateCounts& counts_;
+};
+
 }  // namespace
 
 bool NavSettings::runs(nav::Scheme s) const noexcept {
@@ -259,6 +279,7 @@ void NavSession::fuse(const GnssEpoch& e, bool has_observations) {
   if (outage < 0) {
     for (auto& v : variant_states_) {
       for (Filter& f : v->filters) f.m->gnss(all);
+      count_updates(*v, e.t_s);
     }
     return;
   }
@@ -297,6 +318,22 @@ void NavSession::fuse(const GnssEpoch& e, bool has_observations) {
       previous_visible = keep;
     }
     for (Filter& f : v->filters) f.m->gnss(limited);
+    count_updates(*v, e.t_s);
+  }
+}
+
+void NavSession::count_updates(Variant& v, double t_s) {
+  // An epoch inside an outage counts for it; one between outages, for the next one; one after
+  // the last outage, for none.
+  const int inside = outage_at(t_s);
+  const auto next =
+      std::find_if(outages_.begin(), outages_.end(), [t_s](const sensors::Outage& o) { return o.start_s > t_s; });
+  const auto i = inside >= 0 ? static_cast<std::size_t>(inside) : static_cast<std::size_t>(next - outages_.begin());
+  if (i == outages_.size()) return;
+  for (Filter& f : v.filters) {
+    results::MethodOutageMetrics& sc = f.scores[i];
+    UpdateTally tally(inside >= 0 ? sc.updates_during : sc.updates_before);
+    f.m->updates(tally);
   }
 }
 

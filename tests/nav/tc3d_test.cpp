@@ -9,6 +9,7 @@
 #include "sumonav/core/chi_square.hpp"
 #include "sumonav/core/earth.hpp"
 #include "sumonav/core/rng.hpp"
+#include "sumonav/nav/method_registry.hpp"
 #include "sumonav/nav/tc3d_filter.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
 #include "tc_test_support.hpp"
@@ -445,6 +446,63 @@ TEST(Tc3dKfPci, CorrelatedPseudorangeErrorsDuringPartialOutagesReport) {
     EXPECT_EQ(pci.stats().fits + pci.stats().fit_failures, n);
     EXPECT_GT(pci.stats().corrections, 0);
   }
+}
+
+// Counts the records a method hands over.
+class RecordCount final : public UpdateSink {
+ public:
+  void on_update(const UpdateRecord& r) noexcept override {
+    ++records;
+    if (r.fused) ++fused;
+  }
+  int records = 0;
+  int fused = 0;
+};
+
+TEST(Tc3dMethod, HandsOverEachEpochsRecordsAndRefusesToLoseAny) {
+  const Stream st = make_stream(20.0, InjectedErrors{}, 3);
+  const MethodRow* row = MethodRegistry::find(Scheme::tc3d, "kf");
+  ASSERT_NE(row, nullptr);
+  const std::unique_ptr<NavMethod> m = row->make(MethodSettings{});
+  GnssFix fix;
+  fix.clock_bias_m = st.clock_bias0;
+  fix.clock_drift_mps = st.clock_drift0;
+  m->start(st.start, st.odo.front().speed_mps, fix);
+  RecordCount none;
+  m->updates(none);
+  EXPECT_EQ(none.records, 0);  // nothing before the first epoch
+  std::size_t io = 0, ie = 0;
+  for (const ImuSample& imu : st.imu) {
+    while (io < st.odo.size() && st.odo[io].t_s <= imu.t_s) m->odometer(st.odo[io++]);
+    m->imu(imu);
+    if (ie >= st.epochs.size() || std::abs(st.epochs[ie].t_s - imu.t_s) >= 1e-9) continue;
+    GnssEpoch ep = st.epochs[ie++];
+    const double mask_rad = Tc3dConfig{}.elevation_mask_rad;
+    std::erase_if(ep.observations, [&](const GnssSatObservation& o) { return o.elevation_rad < mask_rad; });
+    ASSERT_GE(ep.observations.size(), 4u);
+    if (ie < 10) {
+      m->gnss(ep);
+      // The latest epoch's records only: a pseudorange and a rate per satellite above the
+      // mask, all fused with exact observations.
+      RecordCount c;
+      m->updates(c);
+      EXPECT_EQ(c.records, 2 * static_cast<int>(ep.observations.size())) << ie;
+      EXPECT_EQ(c.fused, c.records) << ie;
+      continue;
+    }
+    // 72 satellites (copies of the real ones under new PRNs): 144 records, more than the
+    // ring holds. Counts that silently lost some would misreport the filter.
+    std::vector<GnssSatObservation> copies;
+    while (copies.size() < 72) {
+      GnssSatObservation c = ep.observations[copies.size() % ep.observations.size()];
+      c.prn = 100 + static_cast<int>(copies.size());
+      copies.push_back(c);
+    }
+    ep.observations = copies;
+    EXPECT_THROW(m->gnss(ep), FilterError);
+    break;
+  }
+  EXPECT_EQ(ie, 10u);
 }
 
 TEST(Tc3d, RejectsBadInput) {

@@ -88,6 +88,27 @@ TEST(ReportHtml, TablesCarryTheNumbers) {
   EXPECT_NE(page.find(">\u2014<"), std::string::npos);
 }
 
+TEST(ReportHtml, FilterUpdatesTablePerScheme) {
+  RunResults r = test::synthetic_results();
+  results::UpdateCounts c;
+  c.fused = 123;
+  c.rejected = 4;
+  c.resets = 1;
+  c.nis_sum = 307.5;  // over 246 dof: 1.25
+  c.nis_dof = 246;
+  test::method(r.outages[0], "kf").updates_before = c;
+  const std::string page = report(r);
+  const std::size_t table = page.find("<table class=\"data updates\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string row = page.substr(table, page.find("</table>", table) - table);
+  EXPECT_NE(row.find("<td>KF</td><td class=\"num\">123</td><td class=\"num\">4</td><td class=\"num\">1</td>"
+                     "<td class=\"num\">1.25</td><td class=\"num\">0</td>"),
+            std::string::npos)
+      << row;
+  EXPECT_NE(row.find("<td>KF-PCI</td><td class=\"num\">0</td>"), std::string::npos) << row;
+  EXPECT_EQ(test::check_html(page), "");
+}
+
 TEST(ReportHtml, EveryFigureWithContent) {
   const std::string page = report(test::synthetic_results());
   for (const char* id : {"fig-map-lc2d", "fig-error-lc2d", "fig-bars-lc2d", "fig-sats-lc2d", "fig-cdf-lc2d",

@@ -82,6 +82,10 @@ inline results::MethodOutageMetrics study_metrics(const std::string& method, dou
   m.end_2d_m = std::isnan(rms) ? rms : rms * 1.25;
   m.samples = samples;
   for (int i = 0; i < samples; ++i) m.error_1hz_m.push_back(i == 2 ? std::nan("") : slope * i + 1e-13 * i);
+  // Update counts derived from the numbers, distinct per outage and method; a NIS sum that
+  // needs all 17 digits.
+  m.updates_before = {samples + 7, samples % 5, samples % 2, 0.1 * samples + 1e-13, 2 * (samples + 7)};
+  m.updates_during = {samples / 3, 1, 0, std::isnan(rms) ? 0.0 : rms / 3.0, samples / 3};
   return m;
 }
 
@@ -243,6 +247,8 @@ inline void expect_same_metrics(const results::MethodOutageMetrics& a, const res
   SUMONAV_EXPECT_SAME_NUMBER(a.max_2d_m, b.max_2d_m);
   SUMONAV_EXPECT_SAME_NUMBER(a.end_2d_m, b.end_2d_m);
   EXPECT_EQ(a.samples, b.samples);
+  EXPECT_EQ(a.updates_before, b.updates_before);
+  EXPECT_EQ(a.updates_during, b.updates_during);
   ASSERT_EQ(a.error_1hz_m.size(), b.error_1hz_m.size());
   for (std::size_t i = 0; i < a.error_1hz_m.size(); ++i) {
     // Blobs keep every bit, NaN included.

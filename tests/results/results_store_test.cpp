@@ -255,6 +255,18 @@ TEST(ResultsStore, RoundTripsEveryField) {
   EXPECT_EQ(db.text("SELECT status FROM units WHERE run = 2 AND vehicle = 'a<b&\"c\"'"), "failed");
   EXPECT_EQ(db.integer("SELECT COUNT(*) FROM pragma_foreign_key_check"), 0);
   EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
+  // The update counts, and their NIS per dof in the view (NULL without a fused update).
+  const OutageResult& o = study.outages[0];
+  const results::MethodOutageMetrics& m = o.methods[0];
+  const std::string first = "run = " + std::to_string(o.run) + " AND scheme = '" + o.scheme + "' AND vehicle = '" +
+                            o.vehicle + "' AND outage = " + std::to_string(o.id) +
+                            " AND visible_sats = " + std::to_string(o.visible_sats) + " AND method = '" + m.method +
+                            "'";
+  ASSERT_GT(m.updates_before.nis_dof, 0);
+  EXPECT_EQ(db.integer("SELECT before_fused FROM outage_metrics WHERE " + first), m.updates_before.fused);
+  EXPECT_EQ(db.number("SELECT before_nis_per_dof FROM outage_metrics WHERE " + first), m.updates_before.nis_per_dof());
+  EXPECT_EQ(db.integer("SELECT COUNT(*) FROM outage_metrics WHERE during_nis_per_dof IS NULL"),
+            db.integer("SELECT COUNT(*) FROM metrics WHERE during_nis_dof = 0"));
 }
 
 TEST(ResultsStore, SameResultsGiveTheSameBytes) {

@@ -14,6 +14,21 @@ namespace {
 
 using nlohmann::json;
 
+json no_updates() {
+  const json none = {{"fused", 0}, {"rejected", 0}, {"resets", 0}, {"nis_per_dof", nullptr}};
+  return {{"before", none}, {"during", none}};
+}
+
+UpdateCounts counts(int fused, int rejected, int resets, double nis_sum, int nis_dof) {
+  UpdateCounts c;
+  c.fused = fused;
+  c.rejected = rejected;
+  c.resets = resets;
+  c.nis_sum = nis_sum;
+  c.nis_dof = nis_dof;
+  return c;
+}
+
 TEST(RunSummary, DescribesTheRun) {
   const json s = summarize(test::synthetic_results());
   EXPECT_EQ(s.at("scenario"), "synthetic <test> & co");
@@ -71,7 +86,9 @@ TEST(RunSummary, OutageEntries) {
   EXPECT_EQ(first.at("visible_sats"), 0);
   EXPECT_EQ(first.at("placed_by"), "explicit");
   EXPECT_EQ(first.at("mean_speed_mps"), 11.0);
-  EXPECT_EQ(first.at("kf"), json({{"rms_2d_m", 20.0}, {"max_2d_m", 30.0}, {"end_2d_m", 25.0}, {"samples", 120}}));
+  EXPECT_EQ(
+      first.at("kf"),
+      json({{"rms_2d_m", 20.0}, {"max_2d_m", 30.0}, {"end_2d_m", 25.0}, {"samples", 120}, {"updates", no_updates()}}));
   EXPECT_EQ(first.at("kf-pci").at("rms_2d_m"), 10.0);
   EXPECT_FALSE(first.at("kf").contains("error_1hz_m"));
 
@@ -84,6 +101,35 @@ TEST(RunSummary, OutageEntries) {
   EXPECT_TRUE(odd.at("kf").at("end_2d_m").is_null());
   EXPECT_EQ(odd.at("kf").at("samples"), 0);
   EXPECT_EQ(odd.at("kf-pci").at("rms_2d_m"), 8.0);
+}
+
+TEST(RunSummary, UpdateCountsPerOutageAndAddedUpPerScheme) {
+  RunResults r = test::synthetic_results();
+  // LC: 2-dof updates; 100 fused with NIS 300 in all before outage 1, 3 rejected, 1 reset.
+  test::method(r.outages[0], "kf").updates_before = counts(100, 3, 1, 300.0, 200);
+  test::method(r.outages[1], "kf").updates_before = counts(50, 1, 0, 50.0, 100);
+  // TC, a partial outage: 1-dof updates inside it.
+  test::method(r.outages[5], "kf-pci").updates_during = counts(40, 2, 0, 30.0, 40);
+  const json s = summarize(r);
+  const json& lc = s.at("schemes").at("lc2d");
+  const json& before = lc.at("outages")[0].at("kf").at("updates").at("before");
+  EXPECT_EQ(before, json({{"fused", 100}, {"rejected", 3}, {"resets", 1}, {"nis_per_dof", 1.5}}));
+  EXPECT_EQ(lc.at("outages")[0].at("kf").at("updates").at("during").at("nis_per_dof"), nullptr);
+  // Added up over the scheme's outages: (300 + 50) / (200 + 100).
+  const json& sum = lc.at("updates").at("kf").at("before");
+  EXPECT_EQ(sum.at("fused"), 150);
+  EXPECT_EQ(sum.at("rejected"), 4);
+  EXPECT_EQ(sum.at("resets"), 1);
+  EXPECT_DOUBLE_EQ(sum.at("nis_per_dof").get<double>(), 350.0 / 300.0);
+  EXPECT_EQ(lc.at("updates").at("kf-pci"), no_updates());
+  const json& tc = s.at("schemes").at("tc3d");
+  EXPECT_EQ(tc.at("updates").at("kf-pci").at("during"),
+            json({{"fused", 40}, {"rejected", 2}, {"resets", 0}, {"nis_per_dof", 0.75}}));
+  EXPECT_EQ(tc.at("outages")[1].at("kf-pci").at("updates").at("during").at("fused"), 40);
+
+  const std::string csv = outages_csv(r);
+  EXPECT_NE(csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120,100,3,1,1.5,0,0,0,\n"), std::string::npos)
+      << csv;
 }
 
 TEST(RunSummary, NoOneHertzSeriesInTheSummary) {
@@ -351,8 +397,9 @@ TEST(RunSummary, AThirdMethodHasItsKeysEverywhere) {
   const json s = summarize(test::synthetic_three_method_results());
   EXPECT_EQ(s.at("methods"), json({"kf", "kf-pci", "kf-test"}));
   const json& lc = s.at("schemes").at("lc2d");
-  EXPECT_EQ(lc.at("outages")[0].at("kf-test"),
-            json({{"rms_2d_m", 5.0}, {"max_2d_m", 7.5}, {"end_2d_m", 6.25}, {"samples", 120}}));
+  EXPECT_EQ(
+      lc.at("outages")[0].at("kf-test"),
+      json({{"rms_2d_m", 5.0}, {"max_2d_m", 7.5}, {"end_2d_m", 6.25}, {"samples", 120}, {"updates", no_updates()}}));
   EXPECT_EQ(lc.at("average").at("outages_scored"), 3);
   EXPECT_DOUBLE_EQ(lc.at("average").at("kf").get<double>(), 62.0 / 3.0);  // unchanged by the third
   EXPECT_DOUBLE_EQ(lc.at("average").at("kf-test").get<double>(), 17.0 / 3.0);
@@ -388,6 +435,9 @@ TEST(RunSummary, RejectsRunNumbersOutsideTheStudy) {
   EXPECT_THROW(outages_csv(late), DataError);
 }
 
+// The update columns of a metrics row without any update record.
+const std::string kNoUpdates = ",0,0,0,,0,0,0,";
+
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -402,15 +452,16 @@ TEST(OutagesCsv, OneRowPerOutageAndMethod) {
   ASSERT_EQ(rows.size(), 1u + 10u * 2u);
   EXPECT_EQ(rows[0],
             "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
-            "samples");
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
-  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120");
-  EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120");
+            "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
+            "during_resets,during_nis_per_dof");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120" + kNoUpdates);
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
+  EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120" + kNoUpdates);
   // A quote in the vehicle id is doubled inside a quoted cell; NaN statistics are empty cells.
-  EXPECT_EQ(rows[5], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0");
-  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-pci,8,12,10,60");
-  EXPECT_EQ(rows[9], "0,tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60");
-  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf-pci,8,12,10,60");
+  EXPECT_EQ(rows[5], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0" + kNoUpdates);
+  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-pci,8,12,10,60" + kNoUpdates);
+  EXPECT_EQ(rows[9], "0,tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60" + kNoUpdates);
+  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf-pci,8,12,10,60" + kNoUpdates);
 }
 
 TEST(OutagesCsv, OnlyTheMethodsRun) {
@@ -418,7 +469,7 @@ TEST(OutagesCsv, OnlyTheMethodsRun) {
   test::remove_method(r, "kf");
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 11u);
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
 }
 
 TEST(OutagesCsv, AThirdMethodHasItsRowsInTheMethodsOrder) {
@@ -427,22 +478,22 @@ TEST(OutagesCsv, AThirdMethodHasItsRowsInTheMethodsOrder) {
   r.outages[9].methods.pop_back();
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 1u + 10u * 3u);
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120");
-  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120");
-  EXPECT_EQ(rows[3], "0,lc2d,veh1,1,100,120,0,explicit,kf-test,5,7.5,6.25,120");
-  EXPECT_EQ(rows[9], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-test,4,6,5,60");
-  EXPECT_EQ(rows[30], "0,tc3d,veh1,2,400,60,2,high_speed,kf-test,,,,0");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120" + kNoUpdates);
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
+  EXPECT_EQ(rows[3], "0,lc2d,veh1,1,100,120,0,explicit,kf-test,5,7.5,6.25,120" + kNoUpdates);
+  EXPECT_EQ(rows[9], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-test,4,6,5,60" + kNoUpdates);
+  EXPECT_EQ(rows[30], "0,tc3d,veh1,2,400,60,2,high_speed,kf-test,,,,0" + kNoUpdates);
 }
 
 TEST(OutagesCsv, EveryRowCarriesItsRun) {
   const std::vector<std::string> rows = lines(outages_csv(test::synthetic_monte_carlo_results()));
   ASSERT_EQ(rows.size(), 1u + 14u * 2u);
   EXPECT_EQ(rows[0].substr(0, 4), "run,");
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,60,0,explicit,kf,10,15,12.5,60");
-  EXPECT_EQ(rows[9], "1,lc2d,veh1,1,100,60,0,explicit,kf,14,21,17.5,60");
-  EXPECT_EQ(rows[13], "1,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,explicit,kf,,,,0");
-  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf-pci,20,30,25,120");
-  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf-pci,16,24,20,60");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,60,0,explicit,kf,10,15,12.5,60" + kNoUpdates);
+  EXPECT_EQ(rows[9], "1,lc2d,veh1,1,100,60,0,explicit,kf,14,21,17.5,60" + kNoUpdates);
+  EXPECT_EQ(rows[13], "1,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,explicit,kf,,,,0" + kNoUpdates);
+  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf-pci,20,30,25,120" + kNoUpdates);
+  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf-pci,16,24,20,60" + kNoUpdates);
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const char run = rows[i][0];
     EXPECT_TRUE(run == '0' || run == '1' || run == '2') << rows[i];

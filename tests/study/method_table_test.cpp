@@ -48,6 +48,7 @@ class Mirror final : public nav::NavMethod {
   void odometer(const OdoSample&) override {}
   void gnss(const GnssEpoch&) override {}
   NavSolution solution() const override { return host_.solution(); }
+  void updates(nav::UpdateSink& into) const override { host_.updates(into); }
 
  private:
   const nav::NavMethod& host_;

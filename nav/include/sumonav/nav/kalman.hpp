@@ -104,6 +104,7 @@ struct UpdateRecord {
   double threshold = 0.0;                          ///< gate threshold used [-]; +inf when the gate was disabled
   double test_ratio = 0.0;                         ///< nis / threshold (> 1 means rejected); 0 when disabled
   bool fused = false;                              ///< true: state and covariance were updated; false: rejected
+  bool reset = false;  ///< a restart of the filter's covariance from a fix (dof 0), not a measurement update
 };
 static_assert(std::is_trivially_copyable_v<UpdateRecord>, "records are copied into rings");
 

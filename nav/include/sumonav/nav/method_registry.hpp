@@ -18,6 +18,7 @@
 
 #include "sumonav/core/method_id.hpp"
 #include "sumonav/core/types.hpp"
+#include "sumonav/nav/kalman.hpp"
 #include "sumonav/nav/lc2d_kf_pci.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
 
@@ -51,6 +52,11 @@ class NavMethod {
   /// observations.
   virtual void gnss(const GnssEpoch& e) = 0;
   virtual NavSolution solution() const = 0;
+  /// Hands `into` the Kalman update records (fused, rejected, resets) of the latest gnss()
+  /// call, oldest first. A method reading another's filter (MethodRow::view) hands that
+  /// filter's, so the session reads them once every method has had the epoch. The default:
+  /// none (a method without measurement updates).
+  virtual void updates(UpdateSink& into) const { static_cast<void>(into); }
 };
 
 /// One registry row.

@@ -13,7 +13,7 @@
 //    (write_results_sqlite(path, store.read(), created_by, store.study())) and merging the
 //    files of the same study's shards (merge_results_stores) give the same bytes.
 //
-// Schema (PRAGMA user_version = 2, PRAGMA application_id = kResultsApplicationId). NULL stands
+// Schema (PRAGMA user_version = 3, PRAGMA application_id = kResultsApplicationId). NULL stands
 // for "no value" (NaN in RunResults; infinities are stored as NULL too and read back as NaN).
 // 64-bit unsigned seeds are stored as the signed integer with the same 64 bits (a seed >= 2^63
 // reads back negative in SQL; cast it to unsigned). Foreign keys are declared (and enforced by
@@ -53,7 +53,10 @@
 //     outage_row INTEGER REFERENCES outages(id), run INTEGER,
 //     method TEXT (the method's id, one of runs.methods: 'kf', 'kf-pci', ...), rms_2d_m REAL,
 //     max_2d_m REAL, end_2d_m REAL,
-//     samples INTEGER (0, with NULL errors, when the method has no instant in the outage);
+//     samples INTEGER (0, with NULL errors, when the method has no instant in the outage),
+//     before_fused, before_rejected, before_resets INTEGER, before_nis_sum REAL,
+//     before_nis_dof INTEGER, and the same five during_ columns   MethodOutageMetrics::
+//                           updates_before / updates_during (UpdateCounts);
 //     every method of runs.methods has a row for every outage
 //   error_series   one row per metrics row, PRIMARY KEY(outage_row, method) -> metrics
 //     outage_row INTEGER, method TEXT,
@@ -69,7 +72,9 @@
 //     run INTEGER, vehicle TEXT, prn INTEGER,
 //     points TEXT           JSON [[t_s, azimuth_deg, elevation_deg, label], ...]; numbers in
 //                           shortest round-trip form, null for NaN; label as in SkyPoint
-//   outage_metrics   a view joining outages and metrics (one row per outage and method)
+//   outage_metrics   a view joining outages and metrics (one row per outage and method); it
+//                    gives before_nis_per_dof and during_nis_per_dof (NULL without a fused
+//                    update) instead of the sums
 //
 // Roads (RunResults::roads) are not stored: they come from the scenario's network.
 
@@ -86,7 +91,7 @@
 namespace sumonav::results {
 
 /// The schema version written to PRAGMA user_version.
-inline constexpr int kResultsSchemaVersion = 2;
+inline constexpr int kResultsSchemaVersion = 3;
 /// PRAGMA application_id of every file written here ("SNAV" in ASCII).
 inline constexpr int kResultsApplicationId = 0x534E4156;
 
@@ -137,7 +142,7 @@ class ResultsStore {
   /// traffic_seeds: list them all, the same in every shard, for shard files to merge; with
   /// none, read() lists the units' in order of first use); its vehicles, outages, failed
   /// units, tracks, sky and roads are ignored. `study` is stored in
-  /// the study table when the file is created. An existing file must be a schema-2 store
+  /// the study table when the file is created. An existing file must be a schema-3 store
   /// whose study key "fingerprint" equals study["fingerprint"] (and, when both carry them,
   /// whose shard_index and shard_count equal the given ones), else ConfigError naming the
   /// file and both values; its stored header and study are kept. Throws DataError for an
@@ -219,10 +224,10 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
 /// The same with an empty study table.
 void write_results_sqlite(const std::string& path, const RunResults& run, const std::string& created_by);
 
-/// Reads a schema-2 file (a finished results.sqlite or a work store) back, ordered as
+/// Reads a schema-3 file (a finished results.sqlite or a work store) back, ordered as
 /// ResultsStore::read() describes; runs.traffic_seeds when set, else the units' seeds in order
 /// of first use. Throws DataError naming the path for a file of another schema version
-/// ("written by an older sumonav (schema 1); re-run the study") or inconsistent content (a
+/// ("written by an older sumonav (schema 2); re-run the study") or inconsistent content (a
 /// method that is not a method id, such as the 'kf_pci' of files written before method ids,
 /// or metrics of a method runs.methods does not list), and Error with SQLite's message when
 /// it cannot be read.

@@ -19,6 +19,31 @@ inline constexpr std::string_view kBaselineMethod = "kf";
 /// One method's horizontal error over one outage. The statistics cover the output instants
 /// inside [start, start + duration); with no instant (the run or the truth did not cover the
 /// outage) `samples` is 0 and the statistics are NaN (written as null).
+/// What a method's Kalman filter did with the GNSS measurements over one interval: its update
+/// records (nav's UpdateRecord), counted. The normalised innovation squared (NIS) is summed
+/// over the fused updates only (the gate's rejections are counted, not averaged in): per
+/// degree of freedom it is about 1 for a filter whose covariance matches its errors, above 1
+/// for an overconfident one.
+struct UpdateCounts {
+  int fused = 0;         ///< measurement updates applied (a vector update counts once)
+  int rejected = 0;      ///< updates the innovation gate refused
+  int resets = 0;        ///< restarts from a fix after repeated rejections
+  double nis_sum = 0.0;  ///< sum of NIS over the fused updates [-]
+  int nis_dof = 0;       ///< sum of their measurement dimensions
+
+  /// nis_sum / nis_dof; NaN without a fused update.
+  double nis_per_dof() const noexcept { return nis_dof > 0 ? nis_sum / nis_dof : std::nan(""); }
+  UpdateCounts& operator+=(const UpdateCounts& o) noexcept {
+    fused += o.fused;
+    rejected += o.rejected;
+    resets += o.resets;
+    nis_sum += o.nis_sum;
+    nis_dof += o.nis_dof;
+    return *this;
+  }
+  bool operator==(const UpdateCounts&) const = default;
+};
+
 struct MethodOutageMetrics {
   std::string method;  ///< the method's id ("kf", "kf-pci", ...: nav's method registry)
   double rms_2d_m = std::nan("");
@@ -28,6 +53,11 @@ struct MethodOutageMetrics {
   /// The 2D error at whole seconds into the outage (0, 1, 2, ... s; at most one value per
   /// second, the first output instant at or after it), for the error-vs-time figures [m].
   std::vector<double> error_1hz_m;
+  /// The filter's GNSS updates on the way into the outage (from the end of the previous outage,
+  /// or the filters' start, to this outage's start) and inside it (partial outages keep
+  /// satellites; a complete one has none).
+  UpdateCounts updates_before;
+  UpdateCounts updates_during;
 };
 
 /// One scored outage of one vehicle under one scheme and satellite count.

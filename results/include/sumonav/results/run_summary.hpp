@@ -13,8 +13,10 @@ namespace sumonav::results {
 
 /// The content of summary.json: run description (with `runs`, `traffic_seeds` and
 /// `failed_units`), vehicles, and per scheme the outages with, under each method's id,
-/// {rms_2d_m, max_2d_m, end_2d_m, samples}, the scheme's `average` (the mean RMS under each
-/// method's id), `improvement_pct` (under the id of each method other than kBaselineMethod),
+/// {rms_2d_m, max_2d_m, end_2d_m, samples, updates}, the scheme's `average` (the mean RMS under
+/// each method's id), `improvement_pct` (under the id of each method other than kBaselineMethod),
+/// `updates` (per method, the filter's GNSS updates `before` and `during` its outages, added up
+/// over all of them: {fused, rejected, resets, nis_per_dof}; UpdateCounts),
 /// `by_visible_sats` and `by_duration_s` (averages over the outages scored by every method run;
 /// see outage_statistics.hpp), and its `monte_carlo` statistics over all runs and vehicles
 /// (monte_carlo_statistics.hpp; docs/monte-carlo.md lists the keys). Vehicles and outages carry
@@ -24,9 +26,11 @@ namespace sumonav::results {
 nlohmann::json summarize(const RunResults& run);
 
 /// The content of outages.csv: the header
-/// `run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples`
+/// `run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples,`
+/// `before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,during_resets,during_nis_per_dof`
 /// and one row per outage and method run (in RunResults::methods order, `method` holding its
-/// id), in RunResults::outages order; `run` is the Monte Carlo run (0 for a single run). Numbers are the shortest text that reads
+/// id), in RunResults::outages order; `run` is the Monte Carlo run (0 for a single run); the
+/// before_/during_ cells are MethodOutageMetrics::updates_before/_during. Numbers are the shortest text that reads
 /// back exactly (at most 17 significant digits); NaN (or an infinite value) gives an empty
 /// cell. A text cell containing a comma, a quote or a line break is quoted as in RFC 4180.
 /// Throws DataError like summarize().

@@ -114,6 +114,9 @@ class NavSession {
   void start(const GnssEpoch& e);
   void fuse(const GnssEpoch& e, bool has_observations);
   void output(double t_s, const TruthSample* truth);
+  /// Adds the update records of the epoch at t_s, which every filter of `v` has just had, to
+  /// the outage the epoch leads into or falls in.
+  void count_updates(Variant& v, double t_s);
 
   NavSessionConfig config_;
   std::vector<sensors::Outage> outages_;
