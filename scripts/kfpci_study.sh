@@ -12,7 +12,7 @@ rm -rf "$out"
 mkdir -p "$out"
 "$bin" sensors scenarios/kingston-kfpci-study.yaml --with-truth --out "$out/logs" > /dev/null
 average() {  # outages.csv -> "KF x KF-PCI y"
-  awk -F, 'NR > 1 { s[$5] += $6; n[$5]++ } END { printf "KF %.2f m  KF-PCI %.2f m\n", s["kf"] / n["kf"], s["kf-pci"] / n["kf-pci"] }' "$1"
+  awk -F, 'NR > 1 && $10 != "" { s[$9] += $10; n[$9]++ } END { printf "KF %.2f m  KF-PCI %.2f m\n", s["kf"] / n["kf"], s["kf-pci"] / n["kf-pci"] }' "$1"
 }
 for v in rmc-downtown-loop highway-run west-end-arterials; do
   o=()

@@ -23,8 +23,11 @@
 #include "sumonav/results/run_summary.hpp"
 #include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/gnss_fix.hpp"
+#include "sumonav/sensors/imu_config.hpp"
+#include "sumonav/sensors/odometer_config.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
 #include "sumonav/sensors/sensor_log_reader.hpp"
+#include "sumonav/sim/filter_tuning.hpp"
 #include "sumonav/sim/nav_session.hpp"
 
 namespace sumonav::cli {
@@ -92,6 +95,7 @@ struct ReplayOptions {
   std::vector<std::string> methods;
   double rate_hz = 10.0;
   std::vector<OutageSpec> outages;
+  std::string imu_preset = "adi-mems";  ///< the filters' tuning follows this IMU (sim/filter_tuning.hpp)
 };
 
 // The logs, read and checked.
@@ -119,6 +123,8 @@ void add_replay_options(cxxopts::Options& o) {
     ("outage", "START:DURATION[:VISIBLE] [s]: keep only VISIBLE satellites (default 0); repeatable",
      cxxopts::value<std::vector<std::string>>())
     ("rate", "output rate [Hz]", cxxopts::value<std::string>()->default_value("10"))
+    ("imu-preset", "IMU preset the filters are tuned for (" + joined_ids(sensors::imu_preset_names()) + ")",
+     cxxopts::value<std::string>()->default_value("adi-mems"))
     ("out", "output folder (must not exist, or be empty)", cxxopts::value<std::string>())
     ("h,help", "show this help");
   // clang-format on
@@ -163,6 +169,11 @@ ReplayOptions replay_options(const cxxopts::ParseResult& a, const std::string& c
   if (a.count("gnss-fix") == a.count("gnss-obs")) throw UsageError(cmd, "give one of --gnss-fix and --gnss-obs");
   if (r.scheme == "tc3d" && !a.count("gnss-obs")) throw UsageError(cmd, "--scheme tc3d needs --gnss-obs");
   r.rate_hz = double_in_range(a, "rate", 0.1, 1000.0);
+  r.imu_preset = a["imu-preset"].as<std::string>();
+  const std::vector<std::string> presets = sensors::imu_preset_names();
+  if (std::find(presets.begin(), presets.end(), r.imu_preset) == presets.end()) {
+    throw UsageError(cmd, "--imu-preset: no preset '" + r.imu_preset + "' (presets: " + joined_ids(presets) + ")");
+  }
   if (a.count("outage")) {
     for (const std::string& s : a["outage"].as<std::vector<std::string>>()) r.outages.push_back(parse_outage(s));
   }
@@ -312,6 +323,10 @@ int run_replay(const std::vector<std::string>& args) {
   config.output_rate_hz = r.rate_hz;
   config.imu_step_s = in.imu.step_s;
   config.max_pdop = sensors::GnssConfig{}.max_pdop;
+  // The tuning `sumonav run` derives for a scenario with this preset and the default odometer.
+  const sensors::ImuConfig imu = sensors::imu_preset(r.imu_preset);
+  config.filters.lc2d_filter = sim::lc2d_tuning(imu, sensors::OdometerConfig{});
+  config.filters.tc3d.filter = sim::tc3d_tuning(imu, sensors::OdometerConfig{});
   std::vector<sensors::Outage> nav_outages;
   for (const OutageSpec& w : r.outages) nav_outages.push_back({w.start_s, w.duration_s, {w.visible}});
   sim::NavSession session(config, nav_outages, r.imu_path);

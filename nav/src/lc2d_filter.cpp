@@ -51,7 +51,14 @@ Discrete<S::size> discretize_interval(const Lc2dMat& f0, const Lc2dMat& qc0, con
   return d;
 }
 
+// The random-constant state's variance when the model has none (GyroBiasModel::gauss_markov).
+constexpr double kInertSigmaRadps = 1e-9;
+
 }  // namespace
+
+const char* gyro_bias_model_name(GyroBiasModel m) noexcept {
+  return m == GyroBiasModel::constant_plus_gm ? "constant_plus_gm" : "gauss_markov";
+}
 
 void validate(const Lc2dConfig& c) {
   require_positive(c.gyro_arw_radpsqrts, "gyro_arw_radpsqrts");
@@ -122,16 +129,17 @@ Lc2dErrorModel lc2d_error_model(const Riss2dState& s, const Lc2dConfig& c) {
   e.f(S::azimuth, S::azimuth) = da_da;
   e.f(S::azimuth, S::odo_speed) = -da_dv;
   e.f(S::azimuth, S::gyro_bias) = 1.0;
+  e.f(S::azimuth, S::gyro_bias_gm) = 1.0;
   e.f(S::odo_speed, S::odo_accel) = 1.0;
   e.f(S::odo_accel, S::odo_accel) = -1.0 / c.odo_accel_gm_tau_s;
-  e.f(S::gyro_bias, S::gyro_bias) = -1.0 / c.gyro_bias_gm_tau_s;
+  e.f(S::gyro_bias_gm, S::gyro_bias_gm) = -1.0 / c.gyro_bias_gm_tau_s;
 
   e.g(S::azimuth, W::gyro_white) = 1.0;
   e.g(S::lat, W::odo_white) = -dlat_dv;
   e.g(S::lon, W::odo_white) = -dlon_dv;
   e.g(S::azimuth, W::odo_white) = -da_dv;
   e.g(S::odo_accel, W::odo_accel_drive) = 1.0;
-  e.g(S::gyro_bias, W::gyro_bias_drive) = 1.0;
+  e.g(S::gyro_bias_gm, W::gyro_bias_drive) = 1.0;
 
   e.q(W::gyro_white) = c.gyro_arw_radpsqrts * c.gyro_arw_radpsqrts;
   e.q(W::odo_white) = c.odo_speed_noise_mps * c.odo_speed_noise_mps * c.odo_period_s;
@@ -173,7 +181,9 @@ void Lc2dFilter::initialize(const NavSolution& start, double speed_mps) {
   sigma(S::odo_speed) = config_.odo_speed_initial_sigma_mps;
   sigma(S::azimuth) = config_.initial_azimuth_sigma_rad;
   sigma(S::odo_accel) = config_.odo_accel_gm_sigma_mps2;
-  sigma(S::gyro_bias) = config_.gyro_bias_initial_sigma_radps;
+  const bool constant = config_.gyro_bias_model == GyroBiasModel::constant_plus_gm;
+  sigma(S::gyro_bias) = constant ? config_.gyro_bias_initial_sigma_radps : kInertSigmaRadps;
+  sigma(S::gyro_bias_gm) = constant ? config_.gyro_bias_gm_sigma_radps : config_.gyro_bias_initial_sigma_radps;
   const Lc2dMat p0 = sigma.cwiseProduct(sigma).asDiagonal();
   kf_.reset(p0, start.t_s);
   records_.clear();
@@ -191,7 +201,7 @@ void Lc2dFilter::initialize(const NavSolution& start, double speed_mps) {
 Riss2dState Lc2dFilter::corrected(const Riss2dState& s) const {
   Riss2dState out = s;
   out.speed_mps = odo_speed_raw_mps_ - sensors_.odo_speed_error_mps;
-  out.w_z_radps = gyro_raw_radps_ - sensors_.gyro_bias_radps;
+  out.w_z_radps = gyro_raw_radps_ - sensors_.gyro_bias_total_radps();
   return riss2d_reevaluate(out);
 }
 
@@ -224,13 +234,14 @@ void Lc2dFilter::on_imu(const ImuSample& imu) {
     throw DataError(kWhere,
                     "IMU time must increase: " + std::to_string(imu.t_s) + " after " + std::to_string(nominal_.t_s));
   }
-  // Sensor-error estimates follow their conditional mean (Gauss-Markov decay).
-  const double bias0 = sensors_.gyro_bias_radps;
+  // Sensor-error estimates follow their conditional mean: the Gauss-Markov parts decay, the
+  // random constant is held.
+  const double bias0 = sensors_.gyro_bias_total_radps();
   const double ea = std::exp(-dt / config_.odo_accel_gm_tau_s);
   sensors_.odo_speed_error_mps += sensors_.odo_accel_error_mps2 * config_.odo_accel_gm_tau_s * (1.0 - ea);
   sensors_.odo_accel_error_mps2 *= ea;
-  sensors_.gyro_bias_radps *= std::exp(-dt / config_.gyro_bias_gm_tau_s);
-  azimuth_correction_sum_ += 0.5 * (bias0 + sensors_.gyro_bias_radps) * dt;
+  sensors_.gyro_bias_gm_radps *= std::exp(-dt / config_.gyro_bias_gm_tau_s);
+  azimuth_correction_sum_ += 0.5 * (bias0 + sensors_.gyro_bias_total_radps()) * dt;
 
   gyro_raw_radps_ = imu.w_ib_b.z();
   if (config_.odo_extrapolate && odo_count_ >= 2 && odo_t_s_ > odo_prev_t_s_) {
@@ -238,7 +249,7 @@ void Lc2dFilter::on_imu(const ImuSample& imu) {
   }
   RissInput u;
   u.t_s = imu.t_s;
-  u.w_z_radps = gyro_raw_radps_ - sensors_.gyro_bias_radps;
+  u.w_z_radps = gyro_raw_radps_ - sensors_.gyro_bias_total_radps();
   u.odo_speed_mps = odo_speed_raw_mps_ - sensors_.odo_speed_error_mps;
   nominal_ = riss2d_step(nominal_, u, dt);
   nominal_.t_s = imu.t_s;  // exact time stamps (no accumulated rounding of dt)
@@ -278,6 +289,7 @@ void Lc2dFilter::feed_back() {
   sensors_.odo_speed_error_mps += x(S::odo_speed);
   sensors_.odo_accel_error_mps2 += x(S::odo_accel);
   sensors_.gyro_bias_radps += x(S::gyro_bias);
+  sensors_.gyro_bias_gm_radps += x(S::gyro_bias_gm);
   azimuth_correction_sum_ += x(S::azimuth);
   nominal_ = corrected(nominal_);
   const Lc2dErrorModel e = lc2d_error_model(nominal_, config_);

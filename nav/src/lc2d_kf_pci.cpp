@@ -152,6 +152,8 @@ std::string Lc2dKfPci::fit_window(double t_s, LcPciOutageReport& report) {
   }
   input_lo_ = rec.x.colwise().minCoeff().transpose();
   input_hi_ = rec.x.colwise().maxCoeff().transpose();
+  target_max_abs_rad_ = rec.y.cwiseAbs().maxCoeff();
+  report.training_max_abs_rad = target_max_abs_rad_;
   for (const LcPciInput in : pci_config_.inputs) rec.input_names.push_back(to_string(in));
   rec.output_name = "residual_azimuth_error_rad";
   report.training_span_s = ring_t_[(first + n - 1) % capacity_] - ring_t_[first];
@@ -223,15 +225,23 @@ void Lc2dKfPci::outage_epoch(double) {
     input_buffer_(c) = v;
   }
   if (clamped) ++rep.inputs_clamped;
-  const std::optional<double> y = predictor_->push(input_buffer_);
-  if (!y) return;
+  const std::optional<double> prediction = predictor_->push(input_buffer_);
+  if (!prediction) return;
+  // The output guard (as the TC KF-PCI's): a prediction beyond every target the model saw is
+  // an extrapolation, not applied; the KF azimuth stands at this epoch.
+  double y = *prediction;
+  if (!std::isfinite(y) || std::abs(y) > target_max_abs_rad_) {
+    ++rep.corrections_guarded;
+    y = 0.0;
+  } else {
+    ++rep.predictions;
+    rep.max_abs_correction_rad = std::max(rep.max_abs_correction_rad, std::abs(y));
+  }
   // Corrected azimuth = KF azimuth - predicted residual error; the PCI mechanization carries
   // the same gyro, so only the change of the prediction is applied.
-  pci_state_.azimuth_rad = kf_.nominal().azimuth_rad - *y;
+  pci_state_.azimuth_rad = kf_.nominal().azimuth_rad - y;
   pci_state_ = riss2d_reevaluate(pci_state_);
-  current_correction_ = *y;
-  ++rep.predictions;
-  rep.max_abs_correction_rad = std::max(rep.max_abs_correction_rad, std::abs(*y));
+  current_correction_ = y;
 }
 
 Lc2dGnssResult Lc2dKfPci::on_gnss_fix(double t_s, const GnssFix& fix) {

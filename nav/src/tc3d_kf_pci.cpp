@@ -69,6 +69,8 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
       rec.y(i) = s.residual_m;
     }
     tr.training_max_abs_m = rec.y.cwiseAbs().maxCoeff();
+    tr.input_lo = rec.x.colwise().minCoeff().transpose();
+    tr.input_hi = rec.x.colwise().maxCoeff().transpose();
     try {
       pci::FitConfig fc = config_.fit;
       fc.seed = config_.fit.seed + static_cast<std::uint64_t>(o.prn);
@@ -128,7 +130,12 @@ Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
     if (it == tracks_.end() || !it->second.predictor) continue;
     Track& tr = it->second;
     const double pred = kf_.predicted_pseudorange(o);
-    const std::optional<double> y = tr.predictor->push(inputs_of(epoch.t_s, o.elevation_rad, pred));
+    // Inputs held inside the range the model was fitted on (as the LC KF-PCI does): epoch
+    // time always leaves it during an outage.
+    const Eigen::VectorXd raw = inputs_of(epoch.t_s, o.elevation_rad, pred);
+    const Eigen::VectorXd x = raw.cwiseMax(tr.input_lo).cwiseMin(tr.input_hi);
+    if (x != raw) ++stats_.inputs_clamped;
+    const std::optional<double> y = tr.predictor->push(x);
     tr.last_correction.reset();
     if (!y || !std::isfinite(*y)) continue;
     // A prediction outside the residuals the model was trained on is an extrapolation of a

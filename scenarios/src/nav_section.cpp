@@ -1,5 +1,6 @@
-// The `nav` section: schemes, methods, output rate, start speed and the two KF-PCI
-// configurations (`pci` for the LC 2D filter, `tc3d_pci` for the TC 3D filter).
+// The `nav` section: schemes, methods, output rate, start speed, the two filters' settings
+// over the tuning derived from the sensors (`lc2d`, `tc3d`; sim/filter_tuning.hpp) and the two
+// KF-PCI configurations (`pci` for the LC 2D filter, `tc3d_pci` for the TC 3D filter).
 
 #include <algorithm>
 #include <string>
@@ -8,9 +9,11 @@
 #include "study_sections.hpp"
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
+#include "config_fields_yaml.hpp"
 #include "sumonav/nav/lc2d_kf_pci.hpp"
 #include "sumonav/nav/method_registry.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
+#include "sumonav/sim/filter_tuning.hpp"
 #include "sumonav/sim/nav_session.hpp"
 
 namespace sumonav::scenarios::detail {
@@ -158,8 +161,24 @@ void load_tc_pci(const YamlReader& rd, const YAML::Node& node, nav::Tc3dKfPciCon
 
 }  // namespace
 
+// nav.lc2d: the LC filter's fields (sim/filter_tuning.hpp), and its gyro bias model by name.
+void load_lc_filter(const YamlReader& rd, const YAML::Node& node, nav::Lc2dConfig& c) {
+  apply_fields(rd, node, "nav.lc2d", sim::lc2d_filter_fields(), {"gyro_bias_model"}, c);
+  if (const YAML::Node v = node["gyro_bias_model"]) {
+    const std::string name = rd.text(v, "gyro_bias_model");
+    if (name == "constant_plus_gm") {
+      c.gyro_bias_model = nav::GyroBiasModel::constant_plus_gm;
+    } else if (name == "gauss_markov") {
+      c.gyro_bias_model = nav::GyroBiasModel::gauss_markov;
+    } else {
+      rd.unknown_key(v, name, "the gyro bias models", {"constant_plus_gm", "gauss_markov"});
+    }
+  }
+}
+
 void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
-  rd.expect_keys(node, "nav", {"schemes", "methods", "output_rate_hz", "start_speed_mps", "pci", "tc3d_pci"});
+  rd.expect_keys(node, "nav",
+                 {"schemes", "methods", "output_rate_hz", "start_speed_mps", "lc2d", "tc3d", "pci", "tc3d_pci"});
   NavSettings& n = s.nav;
   if (const YAML::Node v = node["schemes"]) {
     n.schemes.clear();
@@ -185,14 +204,26 @@ void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
     }
   }
   if (const YAML::Node v = node["start_speed_mps"]) n.start_speed_mps = rd.number(v, "start_speed_mps", 0.0, 50.0);
+  if (const YAML::Node v = node["lc2d"]) load_lc_filter(rd, v, n.filters.lc2d_filter);
+  if (const YAML::Node v = node["tc3d"])
+    apply_fields(rd, v, "nav.tc3d", sim::tc3d_filter_fields(), {}, n.filters.tc3d.filter);
   if (const YAML::Node v = node["pci"]) load_lc_pci(rd, v, n.filters.lc2d_pci);
   if (const YAML::Node v = node["tc3d_pci"]) load_tc_pci(rd, v, n.filters.tc3d);
   // The filters' own checks (cross-field ones included), at the section they concern.
   try {
     nav::validate(n.filters.lc2d_filter);
+  } catch (const ConfigError& e) {
+    rethrow_at(rd, node["lc2d"] ? node["lc2d"] : node, "nav.lc2d", e);
+  }
+  try {
     nav::validate(n.filters.lc2d_pci);
   } catch (const ConfigError& e) {
     rethrow_at(rd, node["pci"] ? node["pci"] : node, "nav.pci", e);
+  }
+  try {
+    nav::validate(n.filters.tc3d.filter);
+  } catch (const ConfigError& e) {
+    rethrow_at(rd, node["tc3d"] ? node["tc3d"] : node, "nav.tc3d", e);
   }
   try {
     const nav::Tc3dKfPci probe(n.filters.tc3d);  // its constructor is the TC KF-PCI's validation

@@ -4,6 +4,7 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/sim/filter_tuning.hpp"
 #include "sensor_sections.hpp"
 #include "study_sections.hpp"
 #include "yaml_reader.hpp"
@@ -138,6 +139,9 @@ Scenario load_scenario(const std::string& path) {
   if (doc["outages"]) detail::load_outages(rd, doc["outages"], s);
   // The LC PCI's ring buffer holds window_s of GNSS epochs.
   s.nav.filters.lc2d_pci.sample_interval_s = 1.0 / s.gnss.receiver.rate_hz;
+  // The filters' process models follow the sensors configured (nav.lc2d / nav.tc3d override).
+  s.nav.filters.lc2d_filter = sim::lc2d_tuning(s.sensors.imu, s.sensors.odometer);
+  s.nav.filters.tc3d.filter = sim::tc3d_tuning(s.sensors.imu, s.sensors.odometer);
   if (doc["nav"]) {
     detail::load_nav(rd, doc["nav"], s);
   } else if (s.nav.output_rate_hz > s.sensors.imu.rate_hz) {

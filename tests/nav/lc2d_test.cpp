@@ -31,11 +31,15 @@ const Drive& drive_900s() {
   return d;
 }
 
-/// The filter's own stochastic model, from its configuration.
+/// The filter's own stochastic model, from its configuration: a random-constant bias plus a
+/// stationary Gauss-Markov one, or (GyroBiasModel::gauss_markov) one Gauss-Markov bias
+/// starting at the initial sigma.
 SensorErrorModel model_errors(const Lc2dConfig& c) {
   SensorErrorModel e;
   e.enabled = true;
-  e.gyro_bias_sigma0 = c.gyro_bias_initial_sigma_radps;
+  const bool constant = c.gyro_bias_model == GyroBiasModel::constant_plus_gm;
+  e.gyro_bias_const_sigma = constant ? c.gyro_bias_initial_sigma_radps : 0.0;
+  e.gyro_bias_sigma0 = constant ? c.gyro_bias_gm_sigma_radps : c.gyro_bias_initial_sigma_radps;
   e.gyro_bias_gm_sigma = c.gyro_bias_gm_sigma_radps;
   e.gyro_bias_tau_s = c.gyro_bias_gm_tau_s;
   e.gyro_arw = c.gyro_arw_radpsqrts;
@@ -82,11 +86,18 @@ TEST(Lc2dModel, AnalyticJacobianMatchesNumericalJacobianOfRissRates) {
         EXPECT_NEAR(m.f(r, S::azimuth), d_az(i), 1e-5 * std::abs(d_az(i)) + abs_tol) << r;
         EXPECT_NEAR(m.f(r, S::odo_speed), d_v(i), 1e-5 * std::abs(d_v(i)) + abs_tol) << r;
         EXPECT_NEAR(m.f(r, S::gyro_bias), d_w(i), 1e-9) << r;
+        // Both bias parts enter the gyro the same way.
+        EXPECT_EQ(m.f(r, S::gyro_bias_gm), m.f(r, S::gyro_bias)) << r;
         EXPECT_EQ(m.f(r, S::lon), 0.0);
       }
       EXPECT_EQ(m.f(S::odo_speed, S::odo_accel), 1.0);
       EXPECT_DOUBLE_EQ(m.f(S::odo_accel, S::odo_accel), -1.0 / cfg.odo_accel_gm_tau_s);
-      EXPECT_DOUBLE_EQ(m.f(S::gyro_bias, S::gyro_bias), -1.0 / cfg.gyro_bias_gm_tau_s);
+      // The random constant has no dynamics and no noise; the Gauss-Markov part decays.
+      EXPECT_EQ(m.f.row(S::gyro_bias).norm(), 0.0);
+      EXPECT_EQ(m.qc(S::gyro_bias, S::gyro_bias), 0.0);
+      EXPECT_DOUBLE_EQ(m.f(S::gyro_bias_gm, S::gyro_bias_gm), -1.0 / cfg.gyro_bias_gm_tau_s);
+      EXPECT_DOUBLE_EQ(m.qc(S::gyro_bias_gm, S::gyro_bias_gm),
+                       2.0 * cfg.gyro_bias_gm_sigma_radps * cfg.gyro_bias_gm_sigma_radps / cfg.gyro_bias_gm_tau_s);
     }
   }
 }
@@ -160,9 +171,25 @@ TEST(Lc2dFilter, PerfectSensors120sOutageStaysBelowOneMetre) {
   EXPECT_LT(worst, 1.0);
 }
 
-TEST(Lc2dFilter, NeesInsideChiSquareBoundsWhenErrorsFollowTheFilterModel) {
-  const Lc2dConfig cfg;
+/// The LC filter of the seed's era: one decaying Gauss-Markov gyro bias (0.02 deg/s, 600 s)
+/// starting at the turn-on sigma.
+Lc2dConfig decaying_bias_config() {
+  Lc2dConfig c;
+  c.gyro_bias_model = GyroBiasModel::gauss_markov;
+  c.gyro_bias_gm_sigma_radps = 3.5e-4;
+  c.gyro_bias_gm_tau_s = 600.0;
+  c.gyro_bias_initial_sigma_radps = 8.7e-3;
+  return c;
+}
+
+class Lc2dNees : public ::testing::TestWithParam<GyroBiasModel> {};
+
+TEST_P(Lc2dNees, InsideChiSquareBoundsWhenErrorsFollowTheFilterModel) {
+  const bool constant = GetParam() == GyroBiasModel::constant_plus_gm;
+  const Lc2dConfig cfg = constant ? Lc2dConfig{} : decaying_bias_config();
   const SensorErrorModel em = model_errors(cfg);
+  // The decaying model's random-constant state is inert (no error, no variance): left out.
+  const int dof_per_run = constant ? S::size : S::size - 1;
   static const Drive d = test::make_drive(300.0);
   constexpr int kRuns = 50;
   const std::size_t epochs = d.points.size() / kGnssEvery;
@@ -181,13 +208,26 @@ TEST(Lc2dFilter, NeesInsideChiSquareBoundsWhenErrorsFollowTheFilterModel) {
       x(S::odo_speed) = s.odo_error[k] - se.odo_speed_error_mps;
       x(S::azimuth) = test::angle_difference(tp.azimuth_rad, nom.azimuth_rad);
       x(S::odo_accel) = s.odo_accel[k] - se.odo_accel_error_mps2;
-      x(S::gyro_bias) = s.gyro_bias[k] - se.gyro_bias_radps;
+      x(S::gyro_bias) = s.gyro_bias_const - se.gyro_bias_radps;
+      x(S::gyro_bias_gm) = s.gyro_bias[k] - se.gyro_bias_gm_radps;
       const Lc2dMat p = f.covariance_now();
-      const double nees = x.dot(p.ldlt().solve(x));
+      double nees = 0.0;
+      if (constant) {
+        nees = x.dot(p.ldlt().solve(x));
+      } else {
+        Eigen::Matrix<double, S::size - 1, 1> xr;
+        xr << x.head<S::gyro_bias>(), x(S::gyro_bias_gm);
+        Eigen::Matrix<double, S::size - 1, S::size - 1> pr;
+        const int keep[S::size - 1] = {S::lat, S::lon, S::odo_speed, S::azimuth, S::odo_accel, S::gyro_bias_gm};
+        for (int i = 0; i < S::size - 1; ++i) {
+          for (int j = 0; j < S::size - 1; ++j) pr(i, j) = p(keep[i], keep[j]);
+        }
+        nees = xr.dot(pr.ldlt().solve(xr));
+      }
       nees_sum[k / kGnssEvery] += nees;
     });
   }
-  const double dof = static_cast<double>(kRuns * S::size);
+  const double dof = static_cast<double>(kRuns * dof_per_run);
   const double lo = chi_square_quantile_upper(0.975, dof) / kRuns;
   const double hi = chi_square_quantile_upper(0.025, dof) / kRuns;
   int inside = 0, counted = 0;
@@ -200,9 +240,10 @@ TEST(Lc2dFilter, NeesInsideChiSquareBoundsWhenErrorsFollowTheFilterModel) {
   }
   mean /= counted;
   std::printf(
-      "NEES, %d runs x %d epochs (10..300 s): mean %.3f (6 dof), band [%.3f, %.3f], "
+      "NEES (%s), %d runs x %d epochs (10..300 s): mean %.3f (%d dof), band [%.3f, %.3f], "
       "%d of %d epochs inside (%.1f %%)\n",
-      kRuns, counted, mean, lo, hi, inside, counted, 100.0 * inside / counted);
+      gyro_bias_model_name(GetParam()), kRuns, counted, mean, dof_per_run, lo, hi, inside, counted,
+      100.0 * inside / counted);
   for (const std::size_t e : {10u, 30u, 60u, 120u, 200u, 300u}) {
     std::printf("  t = %3zu s: average NEES %.3f\n", e, nees_sum[e] / kRuns);
   }
@@ -210,6 +251,12 @@ TEST(Lc2dFilter, NeesInsideChiSquareBoundsWhenErrorsFollowTheFilterModel) {
   EXPECT_LE(mean, hi);
   EXPECT_GE(static_cast<double>(inside) / counted, 0.85);
 }
+
+INSTANTIATE_TEST_SUITE_P(BiasModels, Lc2dNees,
+                         ::testing::Values(GyroBiasModel::constant_plus_gm, GyroBiasModel::gauss_markov),
+                         [](const ::testing::TestParamInfo<GyroBiasModel>& i) {
+                           return std::string(gyro_bias_model_name(i.param));
+                         });
 
 TEST(Lc2dKfPci, IdenticalToKfWithoutOutageBitForBit) {
   const Lc2dConfig cfg;
@@ -279,10 +326,10 @@ void print(const char* title, std::uint64_t seed, const OutageRms& r) {
     const LcPciOutageReport& rep = r.reports[i];
     std::printf(
         "%s seed %llu outage %zu: KF %.3f m, KF-PCI %.3f m | fitted %d cascades %d samples %d "
-        "target rms %.3g rad VAF %.1f %% fit %.0f us max corr %.3g rad %s\n",
+        "target rms %.3g rad VAF %.1f %% fit %.0f us max corr %.3g rad (target max %.3g, %d guarded) %s\n",
         title, static_cast<unsigned long long>(seed), i, r.kf_rms[i], r.pci_rms[i], rep.fitted ? 1 : 0, rep.cascades,
         rep.training_samples, rep.target_rms_rad, rep.fit_vaf_pct, rep.fit_time_us, rep.max_abs_correction_rad,
-        rep.reason.c_str());
+        rep.training_max_abs_rad, rep.corrections_guarded, rep.reason.c_str());
   }
 }
 
@@ -319,8 +366,10 @@ TEST(Lc2dKfPci, CompositeNonlinearGyroErrorReportedHonestly) {
     // high-speed outages of the Kingston study 70 % worse than the KF.)
     int clamped = 0;
     for (const LcPciOutageReport& rep : r.reports) {
-      EXPECT_LE(rep.inputs_clamped, rep.predictions);
+      EXPECT_LE(rep.inputs_clamped, rep.predictions + rep.corrections_guarded);
       clamped += rep.inputs_clamped;
+      // The output guard: no correction applied beyond the largest training target.
+      EXPECT_LE(rep.max_abs_correction_rad, rep.training_max_abs_rad);
     }
     EXPECT_GT(clamped, 0);
     for (std::size_t i = 0; i < r.kf_rms.size(); ++i) {
@@ -333,6 +382,36 @@ TEST(Lc2dKfPci, CompositeNonlinearGyroErrorReportedHonestly) {
   }
   std::printf("composite nonlinear gyro error, 9 outages of 120 s: RMS KF %.3f m, KF-PCI %.3f m\n",
               std::sqrt(ss_kf / 9.0), std::sqrt(ss_pci / 9.0));
+}
+
+TEST(Lc2dKfPci, OutputGuardWithholdsCorrectionsBeyondTheTrainingTargets) {
+  // An over-fitting model (degree 9, memory 20, three inputs, every candidate accepted) on
+  // the composite gyro error: its outputs leave the range of the targets it was fitted on at
+  // some outage epochs. None of those is applied, and each is counted.
+  SensorErrorModel em = model_errors(Lc2dConfig{});
+  em.k_temp_radps_per_c = 0.01 * test::kPi / 180.0;
+  em.k_quad_s_per_rad = 0.01;
+  em.k_cubic_s2_per_rad2 = 0.05;
+  PciAidingConfig pc;
+  pc.fit.degree = 9;
+  pc.fit.max_lag = 20;
+  pc.fit.acceptance = pci::Acceptance::paper;
+  pc.fit.paper_factor = 1e-6;
+  pc.fit.refit = pci::Refit::joint;
+  pc.inputs = {LcPciInput::kf_azimuth_correction, LcPciInput::gyro_rate, LcPciInput::forward_speed};
+  int guarded = 0, predictions = 0;
+  for (const std::uint64_t seed : {21u, 22u, 23u}) {
+    const OutageRms r = run_outages(em, seed, three_outages(), pc);
+    print("over-fitted", seed, r);
+    for (const LcPciOutageReport& rep : r.reports) {
+      EXPECT_LE(rep.max_abs_correction_rad, rep.training_max_abs_rad);
+      guarded += rep.corrections_guarded;
+      predictions += rep.predictions;
+    }
+  }
+  std::printf("over-fitted model: %d corrections applied, %d guarded\n", predictions, guarded);
+  EXPECT_GT(guarded, 0);
+  EXPECT_GT(predictions, 0);
 }
 
 TEST(Lc2dFilter, RejectsBadInputAndConfig) {

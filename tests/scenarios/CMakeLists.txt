@@ -28,3 +28,8 @@ target_compile_definitions(monte_carlo_tests PRIVATE SUMONAV_SIM_DATA_DIR="${PRO
 sumonav_test(regress_cli_tests SOURCES regress_cli_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json)
 add_dependencies(regress_cli_tests sumonav)
 target_compile_definitions(regress_cli_tests PRIVATE SUMONAV_REPO_DIR="${PROJECT_SOURCE_DIR}")
+
+# The paper scenarios as 3-run Monte Carlo studies: the filters' acceptance figures.
+sumonav_test(paper_acceptance_tests SOURCES paper_acceptance_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json)
+add_dependencies(paper_acceptance_tests sumonav)
+target_compile_definitions(paper_acceptance_tests PRIVATE SUMONAV_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

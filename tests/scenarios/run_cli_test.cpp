@@ -164,8 +164,10 @@ TEST_F(RunCli, ZeroNoiseSensorsGiveNearZeroError) {
     for (const nlohmann::json& o : s["schemes"][scheme]["outages"]) {
       if (o["vehicle"] == "probe2") continue;
       // What remains is the filters' own modelling: the held 10 Hz odometer speed lags the
-      // stop-and-go grid drive (LC, ~1 m over 40 s; docs/lc2d.md), the TC clock and geometry.
-      const double bound_m = std::string(scheme) == "lc2d" ? 1.5 : 1.0;
+      // stop-and-go grid drive (LC, ~1 m over 40 s; docs/lc2d.md), the TC clock and geometry
+      // (with an error-free IMU the tuning derived from it leaves almost no process noise, and
+      // the TC filter follows the kept satellites' pseudoranges: ~1 m in the partial outages).
+      const double bound_m = 1.5;
       for (const char* m : {"kf", "kf-pci"}) {
         EXPECT_LT(o[m]["rms_2d_m"].get<double>(), bound_m) << scheme << " " << m << " " << o.dump();
       }

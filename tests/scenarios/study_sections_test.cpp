@@ -11,7 +11,9 @@
 #include "run_command.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/units.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/sim/filter_tuning.hpp"
 
 namespace sumonav::scenarios {
 namespace {
@@ -179,6 +181,39 @@ TEST_F(StudySections, DefaultsWithoutTheSections) {
   EXPECT_EQ(one.nav.methods, (std::vector<std::string>{"kf"}));
   EXPECT_EQ(s.monte_carlo.runs, 1);
   EXPECT_EQ(s.monte_carlo.traffic_seeds, 1);
+}
+
+TEST_F(StudySections, FilterTuningFollowsTheSensorsAndNavOverridesSingleKeys) {
+  // No nav section: the filters' terms come from the IMU and odometer configured.
+  const Scenario adi = load_scenario(write(base()));
+  EXPECT_EQ(adi.nav.filters.lc2d_filter.gyro_bias_initial_sigma_radps,
+            sim::lc2d_tuning(adi.sensors.imu, adi.sensors.odometer).gyro_bias_initial_sigma_radps);
+  const Scenario hg = load_scenario(write(base() + "sensors: {imu: {preset: hg1700}}\n"));
+  EXPECT_LT(hg.nav.filters.lc2d_filter.gyro_bias_initial_sigma_radps,
+            0.01 * adi.nav.filters.lc2d_filter.gyro_bias_initial_sigma_radps);
+  EXPECT_EQ(hg.nav.filters.tc3d.filter.gyro_arw_radps_sqrthz,
+            sim::tc3d_tuning(hg.sensors.imu, hg.sensors.odometer).gyro_arw_radps_sqrthz);
+  // Overrides, in user units, over that tuning; the rest stays derived.
+  const Scenario o = load_scenario(
+      write(base() + "nav:\n  lc2d:\n    gyro_bias_model: gauss_markov\n    gyro: {bias_gm_sigma_deg_h: 72, "
+                     "bias_gm_tau_s: 600}\n  tc3d: {gnss: {elevation_mask_deg: 15}, odometer: {diff_window: 5}}\n"));
+  const nav::Lc2dConfig& lc = o.nav.filters.lc2d_filter;
+  EXPECT_EQ(lc.gyro_bias_model, nav::GyroBiasModel::gauss_markov);
+  EXPECT_NEAR(lc.gyro_bias_gm_sigma_radps, 72.0 * units::kDegToRad / 3600.0, 1e-15);
+  EXPECT_EQ(lc.gyro_bias_gm_tau_s, 600.0);
+  EXPECT_EQ(lc.gyro_arw_radpsqrts, adi.nav.filters.lc2d_filter.gyro_arw_radpsqrts);
+  EXPECT_NEAR(o.nav.filters.tc3d.filter.elevation_mask_rad, 15.0 * units::kDegToRad, 1e-15);
+  EXPECT_EQ(o.nav.filters.tc3d.filter.odo_diff_window, 5);
+  // Bad keys and values name the place and the key.
+  const std::string model = error_of(base() + "nav:\n  lc2d: {gyro_bias_model: decaying}\n");
+  EXPECT_NE(model.find("s.yaml:8:27"), std::string::npos) << model;
+  EXPECT_NE(model.find("unknown key 'decaying' in the gyro bias models"), std::string::npos) << model;
+  const std::string key = error_of(base() + "nav:\n  lc2d: {gyro: {arw_deg_rt: 1}}\n");
+  EXPECT_NE(key.find("did you mean 'gyro.arw_deg_rt_h'"), std::string::npos) << key;
+  const std::string range = error_of(base() + "nav:\n  tc3d: {gnss: {elevation_mask_deg: 95}}\n");
+  EXPECT_NE(range.find("gnss.elevation_mask_deg"), std::string::npos) << range;
+  const std::string integer = error_of(base() + "nav:\n  lc2d: {reset: {after_rejections: 2.5}}\n");
+  EXPECT_NE(integer.find("reset.after_rejections"), std::string::npos) << integer;
 }
 
 TEST_F(StudySections, ReadsMonteCarlo) {

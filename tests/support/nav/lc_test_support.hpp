@@ -71,6 +71,7 @@ inline Drive make_drive(double duration_s, double dt_s = 0.01) {
 struct SensorErrorModel {
   bool enabled = false;
   double gyro_bias_sigma0 = 0.0, gyro_bias_gm_sigma = 0.0, gyro_bias_tau_s = 600.0, gyro_arw = 0.0;
+  double gyro_bias_const_sigma = 0.0;  // a random-constant bias besides the GM one (own stream)
   double odo_speed_sigma0 = 0.0, odo_accel_sigma = 0.0, odo_accel_tau_s = 10.0, odo_white = 0.0;
   double gnss_pos_sigma = 0.0, gnss_vel_sigma = 0.0;
   double init_pos_sigma = 0.0, init_azimuth_sigma = 0.0;
@@ -87,6 +88,7 @@ struct SensorErrorModel {
 struct SensorStream {
   std::vector<ImuSample> imu;
   std::vector<double> gyro_bias;  // true GM bias at each IMU sample
+  double gyro_bias_const = 0.0;   // true random-constant bias
   std::vector<double> odo_error;  // true integrated odometer speed error s(t) at each IMU sample
   std::vector<double> odo_accel;  // true odometer acceleration error a(t)
   std::vector<OdoSample> odo;     // at IMU index i * odo_every
@@ -110,6 +112,7 @@ inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::
   s.odo_error.resize(n);
   s.odo_accel.resize(n);
   double b = e.enabled ? e.gyro_bias_sigma0 * rng.normal() : 0.0;
+  if (e.enabled) s.gyro_bias_const = e.gyro_bias_const_sigma * RngStream(seed ^ 0x5bd1e995u).normal();
   double a = e.enabled ? e.odo_accel_sigma * rng.normal() : 0.0;
   double sp = e.enabled ? e.odo_speed_sigma0 * rng.normal() : 0.0;
   const double fb = std::exp(-dt / e.gyro_bias_tau_s);
@@ -134,7 +137,8 @@ inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::
     imu.f_b = p.f_b;
     if (e.enabled) {
       const double w = p.w_ib_b.z();
-      imu.w_ib_b.z() += b + sg * rng.normal() + e.k_temp_radps_per_c * (temperature_c(p.t_s) - temperature_c(0.0)) +
+      imu.w_ib_b.z() += s.gyro_bias_const + b + sg * rng.normal() +
+                        e.k_temp_radps_per_c * (temperature_c(p.t_s) - temperature_c(0.0)) +
                         e.k_quad_s_per_rad * w * std::abs(w) + e.k_cubic_s2_per_rad2 * w * w * w;
     }
     s.imu[k] = imu;

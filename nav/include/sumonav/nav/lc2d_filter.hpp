@@ -6,7 +6,12 @@
 // gyro with the bias estimate removed and the odometer speed (held from its last sample)
 // with the speed-error estimate removed, plus the sensor-error estimates themselves.
 // Error state (truth = nominal + x, closed loop, fed back after every GNSS epoch):
-//   lat [rad], lon [rad], odo_speed [m/s], azimuth [rad], odo_accel [m/s^2], gyro_bias [rad/s]
+//   lat [rad], lon [rad], odo_speed [m/s], azimuth [rad], odo_accel [m/s^2], gyro_bias [rad/s],
+//   gyro_bias_gm [rad/s]
+// The gyro bias is a random constant (turn-on bias, the constant part of g-sensitivity) plus
+// a first-order Gauss-Markov part (in-run instability, warm-up drift): the constant part's
+// estimate is held between updates, the Gauss-Markov part's follows its conditional mean.
+// GyroBiasModel::gauss_markov keeps the older single decaying bias for model-mismatch studies.
 // The horizontal velocity of 2D RISS is not integrated: it is v (sin A, cos A), so its
 // error is a function of the speed and azimuth errors, dv_e = -sinA x_s + v cosA x_A (and
 // dv_n likewise); carrying dv_e, dv_n as states besides those would make P singular (see
@@ -29,38 +34,57 @@ namespace sumonav::nav {
 
 /// Error-state index table of the LC 2D filter.
 struct Lc2dStates {
-  static constexpr int lat = 0;        ///< latitude error [rad]
-  static constexpr int lon = 1;        ///< longitude error [rad]
-  static constexpr int odo_speed = 2;  ///< odometer speed error (measured - true, less estimate) [m/s]
-  static constexpr int azimuth = 3;    ///< azimuth error [rad]
-  static constexpr int odo_accel = 4;  ///< odometer-derived acceleration error (d/dt of odo_speed) [m/s^2]
-  static constexpr int gyro_bias = 5;  ///< vertical gyro bias error [rad/s]
-  static constexpr int size = 6;
+  static constexpr int lat = 0;           ///< latitude error [rad]
+  static constexpr int lon = 1;           ///< longitude error [rad]
+  static constexpr int odo_speed = 2;     ///< odometer speed error (measured - true, less estimate) [m/s]
+  static constexpr int azimuth = 3;       ///< azimuth error [rad]
+  static constexpr int odo_accel = 4;     ///< odometer-derived acceleration error (d/dt of odo_speed) [m/s^2]
+  static constexpr int gyro_bias = 5;     ///< vertical gyro bias error, random-constant part [rad/s]
+  static constexpr int gyro_bias_gm = 6;  ///< vertical gyro bias error, Gauss-Markov part [rad/s]
+  static constexpr int size = 7;
 };
-static_assert(Lc2dStates::lat == 0 && Lc2dStates::gyro_bias + 1 == Lc2dStates::size, "state table must be contiguous");
+static_assert(Lc2dStates::lat == 0 && Lc2dStates::gyro_bias_gm + 1 == Lc2dStates::size,
+              "state table must be contiguous");
 
 /// White-noise inputs of the continuous error model, in this order (columns of G).
 struct Lc2dNoises {
   static constexpr int gyro_white = 0;       ///< gyro white noise [rad/s], PSD gyro_arw^2
   static constexpr int odo_white = 1;        ///< odometer speed white noise [m/s], PSD sigma^2 T_odo
   static constexpr int odo_accel_drive = 2;  ///< drives the odo_accel Gauss-Markov process
-  static constexpr int gyro_bias_drive = 3;  ///< drives the gyro_bias Gauss-Markov process
+  static constexpr int gyro_bias_drive = 3;  ///< drives the gyro_bias_gm Gauss-Markov process
   static constexpr int size = 4;
 };
 
 using Lc2dVec = Eigen::Matrix<double, Lc2dStates::size, 1>;
 using Lc2dMat = Eigen::Matrix<double, Lc2dStates::size, Lc2dStates::size>;
 
-/// All tuning of the LC 2D filter. Defaults suit the `adi-mems` IMU preset, the default
-/// odometer (48 ticks/rev, 0.31 m, 10 Hz) and a single-frequency code receiver.
+/// How the filter models the vertical gyro's bias.
+enum class GyroBiasModel {
+  /// A random constant (P0 = gyro_bias_initial_sigma^2, no process noise, estimate held) plus
+  /// a Gauss-Markov part (gyro_bias_gm_sigma, gyro_bias_gm_tau_s; estimate decays): the
+  /// structure of the simulated MEMS gyro's bias.
+  constant_plus_gm,
+  /// One Gauss-Markov bias starting at gyro_bias_initial_sigma whose estimate decays with
+  /// gyro_bias_gm_tau_s: a mismatch for a turn-on bias that is constant (the random-constant
+  /// state is then inert: P0 = (1e-9 rad/s)^2, no noise).
+  gauss_markov,
+};
+
+/// "constant_plus_gm" / "gauss_markov".
+const char* gyro_bias_model_name(GyroBiasModel m) noexcept;
+
+/// All tuning of the LC 2D filter. Defaults are the tuning derived from the `adi-mems` IMU
+/// preset, the default odometer (48 ticks/rev, 0.31 m, 10 Hz) and a single-frequency code
+/// receiver (sim/filter_tuning.hpp derives them from any scenario's sensors; docs/kalman.md).
 struct Lc2dConfig {
   // --- gyro (vertical axis) ---
-  double gyro_arw_radpsqrts = 5.8e-4;             ///< angle random walk [rad/sqrt(s)] (ADIS16405: 2 deg/sqrt(h))
-  double gyro_bias_gm_sigma_radps = 3.5e-4;       ///< steady-state sigma of the bias GM [rad/s] (0.02 deg/s)
-  double gyro_bias_gm_tau_s = 600.0;              ///< its correlation time [s]
-  double gyro_bias_initial_sigma_radps = 8.7e-3;  ///< initial bias uncertainty [rad/s] (0.5 deg/s turn-on)
+  GyroBiasModel gyro_bias_model = GyroBiasModel::constant_plus_gm;
+  double gyro_arw_radpsqrts = 5.82e-4;             ///< angle random walk [rad/sqrt(s)] (2 deg/sqrt(h) + quantisation)
+  double gyro_bias_gm_sigma_radps = 2.63e-3;       ///< steady-state sigma of the bias GM part [rad/s]
+  double gyro_bias_gm_tau_s = 892.5;               ///< its correlation time [s]
+  double gyro_bias_initial_sigma_radps = 8.77e-3;  ///< random-constant bias uncertainty [rad/s] (turn-on, g-sens.)
   // --- odometer ---
-  double odo_speed_noise_mps = 0.1;          ///< white noise of one speed sample [m/s] (tick quantisation)
+  double odo_speed_noise_mps = 0.1176;       ///< white noise of one speed sample [m/s] (tick quantisation)
   double odo_period_s = 0.1;                 ///< nominal sample interval [s]; PSD = noise^2 * period
   double odo_accel_gm_sigma_mps2 = 0.005;    ///< steady-state sigma of the accel-error GM [m/s^2]
   double odo_accel_gm_tau_s = 10.0;          ///< its correlation time [s]
@@ -110,7 +134,10 @@ Lc2dErrorModel lc2d_error_model(const Riss2dState& nominal, const Lc2dConfig& co
 struct Lc2dSensorEstimates {
   double odo_speed_error_mps = 0.0;   ///< subtracted from the odometer speed
   double odo_accel_error_mps2 = 0.0;  ///< d/dt of the speed error estimate (GM mean)
-  double gyro_bias_radps = 0.0;       ///< subtracted from the gyro
+  double gyro_bias_radps = 0.0;       ///< random-constant part, held between updates [rad/s]
+  double gyro_bias_gm_radps = 0.0;    ///< Gauss-Markov part (its conditional mean) [rad/s]
+  /// What is subtracted from the gyro [rad/s].
+  double gyro_bias_total_radps() const noexcept { return gyro_bias_radps + gyro_bias_gm_radps; }
 };
 
 /// What one GNSS epoch did.

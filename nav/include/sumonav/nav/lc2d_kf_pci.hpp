@@ -98,6 +98,11 @@ struct LcPciOutageReport {
   /// range's edge: a polynomial cascade has no support beyond the inputs it was fitted on
   /// (the accumulated azimuth correction drifts out of its range during every outage).
   int inputs_clamped = 0;
+  /// Outage epochs whose prediction exceeded the largest |residual azimuth error| of the
+  /// record the model was fitted on: not applied (the KF azimuth is used at that epoch), as
+  /// a polynomial's output has no support beyond its training targets.
+  int corrections_guarded = 0;
+  double training_max_abs_rad = 0.0;  ///< that largest |target| [rad]
 };
 
 class Lc2dKfPci {
@@ -155,6 +160,7 @@ class Lc2dKfPci {
   Eigen::VectorXd input_buffer_;
   Eigen::VectorXd input_lo_;  // per channel, the fitted record's range
   Eigen::VectorXd input_hi_;
+  double target_max_abs_rad_ = 0.0;  // the fitted record's largest |target|
   std::vector<LcPciOutageReport> reports_;
 };
 

@@ -56,26 +56,26 @@ using Tc3dMat = Eigen::Matrix<double, Tc3dStates::size, Tc3dStates::size>;
 using Tc3dRow = Eigen::Matrix<double, 1, Tc3dStates::size>;
 using Tc3dVelJac = Eigen::Matrix<double, 3, Tc3dStates::size>;
 
-/// Every noise and Gauss-Markov parameter, SI units. Defaults suit an ADI-MEMS-class IMU
-/// (gyro bias instability ~ 10-30 deg/h, ARW ~ 0.3 deg/sqrt(h), accelerometer bias ~ 1-3 mg),
-/// a wheel odometer with a scale error of ~1 % and a TCXO receiver clock.
+/// Every noise and Gauss-Markov parameter, SI units. Defaults are the tuning derived from the
+/// `adi-mems` preset and the default odometer (sim/filter_tuning.hpp; docs/kalman.md) and a
+/// TCXO receiver clock.
 struct Tc3dConfig {
   // Gyro (vertical axis).
-  double gyro_bias_sigma_radps = 30.0 * 4.84813681109536e-6;  ///< GM steady-state sigma (30 deg/h)
-  double gyro_bias_tau_s = 600.0;                             ///< GM correlation time [s]
+  double gyro_bias_sigma_radps = 2.63e-3;  ///< GM steady-state sigma (instability, warm-up, manoeuvres)
+  double gyro_bias_tau_s = 892.5;          ///< GM correlation time [s]
   /// angle random walk, sqrt of the white-rate PSD [rad/s/sqrt(Hz)] (0.3 deg/sqrt(h) = 8.7e-5)
-  double gyro_arw_radps_sqrthz = 0.3 * 0.017453292519943295 / 60.0;
+  double gyro_arw_radps_sqrthz = 5.82e-4;
   // Odometer.
-  double odo_scale_sigma = 0.01;     ///< GM steady-state sigma of the scale error [-]
-  double odo_scale_tau_s = 3600.0;   ///< GM correlation time [s]
-  double odo_speed_psd_m2ps = 1e-4;  ///< white speed noise PSD [m^2/s^2 / Hz] (0.03 m/s at 10 Hz)
-  int odo_diff_window = 3;           ///< OdometerDifferentiator window [samples]
+  double odo_scale_sigma = 0.0051;       ///< GM steady-state sigma of the scale error [-]
+  double odo_scale_tau_s = 3600.0;       ///< GM correlation time [s]
+  double odo_speed_psd_m2ps = 1.382e-3;  ///< white speed noise PSD [m^2/s^2 / Hz] (0.118 m/s at 10 Hz)
+  int odo_diff_window = 3;               ///< OdometerDifferentiator window [samples]
   // Accelerometers (forward y, transversal x).
-  double accel_bias_f_sigma_mps2 = 2e-2;  ///< GM sigma, forward (2 mg)
-  double accel_bias_f_tau_s = 600.0;      ///< [s]
-  double accel_bias_x_sigma_mps2 = 2e-2;  ///< GM sigma, transversal (2 mg)
-  double accel_bias_x_tau_s = 600.0;      ///< [s]
-  double accel_vrw_mps2_sqrthz = 1e-3;    ///< white specific-force PSD sqrt [m/s^2/sqrt(Hz)]
+  double accel_bias_f_sigma_mps2 = 4.42e-2;  ///< GM sigma, forward (4.5 mg: instability, warm-up)
+  double accel_bias_f_tau_s = 896.9;         ///< [s]
+  double accel_bias_x_sigma_mps2 = 4.42e-2;  ///< GM sigma, transversal
+  double accel_bias_x_tau_s = 896.9;         ///< [s]
+  double accel_vrw_mps2_sqrthz = 3.46e-3;    ///< white specific-force PSD sqrt [m/s^2/sqrt(Hz)]
   // Receiver clock (two-state model; h0 / h-2 style white PSDs of the random walks).
   double clock_bias_psd_m2ps = 0.1;     ///< white frequency noise, q_b = c^2 h0 / 2 [m^2/s]
   double clock_drift_psd_m2ps3 = 0.01;  ///< random-walk frequency, q_d = c^2 2 pi^2 h-2 [m^2/s^3]
@@ -91,14 +91,14 @@ struct Tc3dConfig {
   double init_azimuth_sigma_rad = 0.02;
   double init_clock_bias_sigma_m = 30.0;
   double init_clock_drift_sigma_mps = 1.0;
-  /// Initial (turn-on) sensor-bias uncertainty; the in-run GM sigmas above are much smaller
-  /// for MEMS (adi-mems: 0.5 deg/s and 6 mg turn-on, 0.007 deg/s and 0.2 mg in-run).
-  double init_gyro_bias_sigma_radps = 0.5 * 0.017453292519943295;
+  /// Initial (turn-on) sensor-bias uncertainty: the random constants (gyro: turn-on and the
+  /// constant part of g-sensitivity), which the in-run Gauss-Markov sigmas above do not contain.
+  double init_gyro_bias_sigma_radps = 8.77e-3;
   double init_accel_bias_sigma_mps2 = 6e-3 * 9.80665;
   /// White error of the odometer speed that the velocity (hence every rate) carries: the
   /// pulse quantisation of the default odometer, (2 pi 0.31 m / 48) / 0.1 s / sqrt(12), and
   /// its noise [m/s]. Added to each rate update's variance.
-  double odo_speed_white_sigma_mps = 0.12;
+  double odo_speed_white_sigma_mps = 0.1176;
   /// After this many consecutive epochs with >= 4 usable satellites and more than half of
   /// their pseudoranges rejected, restart position, azimuth (moving) and clock from the epoch's receiver fix
   /// (GnssEpoch::fix) with the initial sigmas; 0 disables it.

@@ -40,10 +40,14 @@ struct Tc3dKfPciConfig {
   double max_abs_correction_m = 50.0;  ///< a prediction beyond this is not applied (recorded)
   pci::FitConfig fit = default_fit();
 
+  /// Linear and memoryless by default: elevation and epoch time both move monotonically over
+  /// the training window, so a cubic with memory extrapolates at every outage epoch (measured
+  /// on paper-tc3d: cubic, memory 5: corrections uncorrelated with the satellites' true errors;
+  /// docs/tc3d.md).
   static pci::FitConfig default_fit() {
     pci::FitConfig f;
-    f.max_lag = 4;
-    f.degree = 3;
+    f.max_lag = 0;
+    f.degree = 1;
     f.max_order = 2;
     f.max_cascades = 8;
     f.max_candidates = 60;
@@ -60,6 +64,7 @@ struct Tc3dKfPciStats {
   double max_fit_time_s = 0.0;  ///< longest single outage-start refit (all PRNs) [s]
   int corrections = 0;          ///< pseudoranges corrected
   int corrections_skipped = 0;  ///< predictions above max_abs_correction_m or outside the training range
+  int inputs_clamped = 0;       ///< corrections whose inputs were held at the edge of their training range
 };
 
 class Tc3dKfPci {
@@ -95,7 +100,8 @@ class Tc3dKfPci {
     std::deque<Sample> window;
     std::unique_ptr<pci::StreamingPredictor> predictor;
     std::optional<double> last_correction;
-    double training_max_abs_m = 0.0;  // largest |residual| in the window fitted
+    double training_max_abs_m = 0.0;     // largest |residual| in the window fitted
+    Eigen::VectorXd input_lo, input_hi;  // per channel, the range of the window fitted
   };
   Eigen::VectorXd inputs_of(double t_s, double elevation_rad, double predicted_m) const;
   int channels() const noexcept;
