@@ -29,7 +29,10 @@ constexpr FitKey kFitKeys[] = {{"memory", "max_lag"},
                                {"order", "max_order"},
                                {"max_cascades", "max_cascades"},
                                {"max_candidates", "max_candidates"},
-                               {"max_rejections", "max_consecutive_rejections"}};
+                               {"max_rejections", "max_consecutive_rejections"},
+                               {"acceptance", "acceptance"},
+                               {"paper_factor", "paper_factor"},
+                               {"alpha", "alpha"}};
 
 std::string replace_all(std::string text, const std::string& from, const std::string& to) {
   for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
@@ -67,6 +70,16 @@ bool fit_key(const YamlReader& rd, const std::string& key, const YAML::Node& val
     f.max_candidates = static_cast<int>(rd.integer(value, key, 1, 10000000));
   } else if (key == "max_rejections") {
     f.max_consecutive_rejections = static_cast<int>(rd.integer(value, key, 1, 10000000));
+  } else if (key == "acceptance") {
+    // The cascade acceptance test: the seed's eq. 11 as printed, or its chi-square form.
+    const std::string name = rd.text(value, key);
+    if (name != "chi-square" && name != "paper")
+      rd.unknown_key(value, name, "the PCI acceptance tests", {"chi-square", "paper"});
+    f.acceptance = pci::parse_acceptance(name, rd.where(value));
+  } else if (key == "paper_factor") {
+    f.paper_factor = rd.number(value, key, 1e-6, 1e6);
+  } else if (key == "alpha") {
+    f.alpha = rd.number(value, key, 1e-12, 0.5);
   } else {
     return false;
   }

@@ -85,8 +85,9 @@ TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
       "  start_speed_mps: 2.5\n"
       "  pci: {memory: 7, degree: 2, order: 3, max_cascades: 5, max_candidates: 50, max_rejections: 9,\n"
       "        window_s: 200, min_training_s: 30, min_speed_mps: 1.5, inputs: [kf_azimuth_correction, gyro_rate],\n"
-      "        refit: periodic, refit_period_s: 45}\n"
+      "        refit: periodic, refit_period_s: 45, acceptance: paper, paper_factor: 6}\n"
       "  tc3d_pci: {memory: 3, degree: 2, order: 1, max_cascades: 4, max_candidates: 40, max_rejections: 11,\n"
+      "             acceptance: chi-square, alpha: 0.01,\n"
       "             window_s: 250, min_samples: 20, gap_reset_s: 3, inputs: [elevation, predicted_range],\n"
       "             max_abs_correction_m: 25}\n"
       "outputs: {dir: out/runs, report: false, sqlite: no, tracks: true, track_rate_hz: 0.5, nav_csv: true}\n"));
@@ -139,6 +140,8 @@ TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
             (std::vector<nav::LcPciInput>{nav::LcPciInput::kf_azimuth_correction, nav::LcPciInput::gyro_rate}));
   EXPECT_EQ(lc.refit, nav::LcPciRefit::periodic);
   EXPECT_EQ(lc.refit_period_s, 45.0);
+  EXPECT_EQ(lc.fit.acceptance, pci::Acceptance::paper);
+  EXPECT_EQ(lc.fit.paper_factor, 6.0);
   EXPECT_EQ(lc.sample_interval_s, 0.5);  // follows gnss.rate_hz
   const nav::Tc3dKfPciConfig& tc = s.nav.filters.tc3d;
   EXPECT_EQ(tc.fit.max_lag, 3);
@@ -147,6 +150,8 @@ TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
   EXPECT_EQ(tc.fit.max_cascades, 4);
   EXPECT_EQ(tc.fit.max_candidates, 40);
   EXPECT_EQ(tc.fit.max_consecutive_rejections, 11);
+  EXPECT_EQ(tc.fit.acceptance, pci::Acceptance::chi_square);
+  EXPECT_EQ(tc.fit.alpha, 0.01);
   EXPECT_EQ(tc.window_s, 250.0);
   EXPECT_EQ(tc.min_samples, 20);
   EXPECT_EQ(tc.gap_reset_s, 3.0);
@@ -253,6 +258,8 @@ TEST_F(StudySections, NavValidateErrorsComeBackAtTheScenarioKey) {
   EXPECT_NE(dup.find("lists 'kf' twice"), std::string::npos) << dup;
   const std::string input = error_of(base() + "nav:\n  pci: {inputs: [gyro_rat]}\n");
   EXPECT_NE(input.find("did you mean 'gyro_rate'"), std::string::npos) << input;
+  const std::string acceptance = error_of(base() + "nav:\n  tc3d_pci: {acceptance: chi_square}\n");
+  EXPECT_NE(acceptance.find("did you mean 'chi-square'"), std::string::npos) << acceptance;
   const std::string refit = error_of(base() + "nav:\n  pci: {refit: sometimes}\n");
   EXPECT_NE(refit.find("unknown key 'sometimes' in nav.pci.refit"), std::string::npos) << refit;
   const std::string empty = error_of(base() + "nav:\n  schemes: []\n");
