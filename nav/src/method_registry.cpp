@@ -1,5 +1,6 @@
 #include "sumonav/nav/method_registry.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 #include <string>
@@ -23,6 +24,31 @@ const Lc2dFilter::RecordRing& records_of(const Lc2dFilter& f) { return f.records
 const Lc2dFilter::RecordRing& records_of(const Lc2dKfPci& f) { return f.kf().records(); }
 const Tc3dFilter::RecordRing& records_of(const Tc3dFilter& f) { return f.records(); }
 const Tc3dFilter::RecordRing& records_of(const Tc3dKfPci& f) { return f.filter().records(); }
+
+std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dFilter&) { return std::nullopt; }
+std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Tc3dFilter&) { return std::nullopt; }
+std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Tc3dKfPci& f) { return f.outage_diagnostics(); }
+std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
+  std::vector<PciOutageDiagnostics> out;
+  for (const LcPciOutageReport& r : f.outage_reports()) {
+    PciOutageDiagnostics d;
+    d.start_s = r.start_s;
+    d.models_attempted = 1;
+    d.models_fitted = r.fitted ? 1 : 0;
+    d.cascades = r.cascades;
+    d.training_samples = r.training_samples;
+    d.training_span_s = r.training_span_s;
+    d.target_rms = r.target_rms_rad;
+    d.target_max_abs = r.training_max_abs_rad;
+    d.vaf_pct = r.fitted ? r.fit_vaf_pct : std::nan("");  // a failed fit may leave its VAF
+    d.inputs_clamped = r.inputs_clamped;
+    d.corrections_applied = r.predictions;
+    d.corrections_guarded = r.corrections_guarded;
+    d.max_abs_correction = r.max_abs_correction_rad;
+    out.push_back(d);
+  }
+  return out;
+}
 
 template <class Ring>
 void hand_over(const Ring& ring, UpdateSink& into) {
@@ -60,6 +86,7 @@ class FilterMethod final : public NavMethod {
   }
   NavSolution solution() const override { return f_.solution(); }
   void updates(UpdateSink& into) const override { hand_over(records_of(f_), into); }
+  std::optional<std::vector<PciOutageDiagnostics>> pci_outages() const override { return pci_of(f_); }
   const Filter& filter() const noexcept { return f_; }
 
  private:

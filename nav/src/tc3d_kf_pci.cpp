@@ -49,8 +49,13 @@ std::optional<double> Tc3dKfPci::last_correction(int prn) const {
 void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
   const auto t0 = std::chrono::steady_clock::now();
   const int lag = config_.fit.max_lag;
+  PciOutageDiagnostics diag;
+  diag.start_s = epoch.t_s;
+  double target_ss = 0.0;
+  double vaf_sum = 0.0;
   for (const GnssSatObservation& o : epoch.observations) {
     if (!kf_.usable(o)) continue;
+    ++diag.models_attempted;
     auto it = tracks_.find(o.prn);
     if (it == tracks_.end()) continue;
     Track& tr = it->second;
@@ -81,10 +86,22 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
         (void)tr.predictor->push(rec.x.row(i).transpose());
       }
       ++stats_.fits;
+      ++diag.models_fitted;
+      diag.cascades += fr.report.cascades_accepted;
+      diag.training_samples += static_cast<int>(n);
+      diag.training_span_s = std::max(diag.training_span_s, tr.window.back().t_s - tr.window.front().t_s);
+      target_ss += rec.y.squaredNorm();
+      diag.target_max_abs = std::max(diag.target_max_abs, tr.training_max_abs_m);
+      vaf_sum += fr.report.vaf_pct;
     } catch (const DataError&) {
       ++stats_.fit_failures;
     }
   }
+  if (diag.models_fitted > 0) {
+    diag.target_rms = std::sqrt(target_ss / diag.training_samples);
+    diag.vaf_pct = vaf_sum / diag.models_fitted;
+  }
+  outages_.push_back(diag);
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stats_.fit_time_s += dt;
   stats_.max_fit_time_s = std::max(stats_.max_fit_time_s, dt);
@@ -134,7 +151,11 @@ Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
     // time always leaves it during an outage.
     const Eigen::VectorXd raw = inputs_of(epoch.t_s, o.elevation_rad, pred);
     const Eigen::VectorXd x = raw.cwiseMax(tr.input_lo).cwiseMin(tr.input_hi);
-    if (x != raw) ++stats_.inputs_clamped;
+    PciOutageDiagnostics& diag = outages_.back();
+    if (x != raw) {
+      ++stats_.inputs_clamped;
+      ++diag.inputs_clamped;
+    }
     const std::optional<double> y = tr.predictor->push(x);
     tr.last_correction.reset();
     if (!y || !std::isfinite(*y)) continue;
@@ -142,11 +163,14 @@ Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
     // polynomial model: not applied (counted), the raw pseudorange goes to the KF.
     if (std::abs(*y) > config_.max_abs_correction_m || std::abs(*y) > tr.training_max_abs_m) {
       ++stats_.corrections_skipped;
+      ++diag.corrections_guarded;
       continue;
     }
     o.pseudorange_m -= *y;
     tr.last_correction = *y;
     ++stats_.corrections;
+    ++diag.corrections_applied;
+    diag.max_abs_correction = std::max(diag.max_abs_correction, std::abs(*y));
   }
   return kf_.on_gnss(corrected);
 }

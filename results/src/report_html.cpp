@@ -66,6 +66,13 @@ std::string scheme_section(const RunResults& run, const SchemeStatistics& stats,
        "per degree of freedom (about 1 when the filter's covariance matches its errors, above 1 when it is "
        "overconfident).</p>\n" +
        report::updates_table(js, methods);
+  const std::string pci = report::pci_table(js, methods, stats.scheme == "lc2d" ? "rad" : "m");
+  if (!pci.empty()) {
+    s += "<h3>PCI per outage</h3>\n<p class=\"note\">What each KF-PCI method's PCI did in the outage: the models "
+         "fitted at its start (LC: one azimuth model; TC: one per satellite kept) and their training records, and the "
+         "corrections applied or withheld by the output guard (larger than every training target).</p>\n" +
+         pci;
+  }
   if (options.paper_tables && stats.scheme == "lc2d") s += "<h3>Against the paper</h3>\n" + report::paper_table2(js);
   if (options.paper_tables && stats.scheme == "tc3d") s += "<h3>Against the paper</h3>\n" + report::paper_table3(js);
 

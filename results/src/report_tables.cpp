@@ -225,6 +225,38 @@ std::string outage_table(const json& scheme_summary, const std::vector<std::stri
   return s;
 }
 
+std::string pci_table(const json& scheme_summary, const std::vector<std::string>& methods, const std::string& unit) {
+  std::string rows;
+  std::size_t number_in_table = 0;
+  for (const json& o : scheme_summary.at("outages")) {
+    ++number_in_table;
+    for (const std::string& id : methods) {
+      if (!o.contains(id) || !o.at(id).contains("pci")) continue;
+      const json& p = o.at(id).at("pci");
+      const auto count = [&](const char* key) { return td(std::to_string(p.at(key).get<int>())); };
+      rows += "<tr>" + td(std::to_string(number_in_table)) + td_text(o.at("vehicle").get<std::string>()) +
+              td(sats(o.at("visible_sats").get<int>())) + td_text(method_label(id)) +
+              td(std::to_string(p.at("models_fitted").get<int>()) + " / " +
+                 std::to_string(p.at("models_attempted").get<int>())) +
+              count("cascades") + count("training_samples") + td(html::cell(number(p, "training_span_s"), 0)) +
+              td(html::cell(number(p, "target_rms"), 4)) + td(html::cell(number(p, "vaf_pct"), 1)) +
+              count("inputs_clamped") + count("corrections_applied") + count("corrections_guarded") +
+              td(html::cell(number(p, "max_abs_correction"), 4)) + "</tr>";
+    }
+  }
+  if (rows.empty()) return "";
+  std::string s = "<table class=\"data pci\"><thead><tr>";
+  for (const std::string& h :
+       {std::string("No."), std::string("Vehicle"), std::string("Visible sats"), std::string("Method"),
+        std::string("Models fitted"), std::string("Cascades"), std::string("Training samples"),
+        std::string("Training span (s)"), "Target RMS (" + unit + ")", std::string("VAF (%)"),
+        std::string("Inputs clamped"), std::string("Corrections"), std::string("Guarded"),
+        "Largest correction (" + unit + ")"}) {
+    s += th(h);
+  }
+  return s + "</tr></thead><tbody>" + rows + "</tbody></table>\n";
+}
+
 std::string visible_sats_table(const json& scheme_summary, const std::vector<std::string>& methods) {
   std::string s = "<table class=\"data by-sats\">";
   s += method_header({"The Number of Visible Satellites", "Outage Dur. (s)", "Outages", "Scored"},

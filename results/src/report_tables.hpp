@@ -33,6 +33,13 @@ std::string monte_carlo_table(const nlohmann::json& monte_carlo, const std::vect
 /// The averages of each run (`monte_carlo.by_run`).
 std::string monte_carlo_runs_table(const nlohmann::json& monte_carlo, const std::vector<std::string>& methods);
 
+/// What each KF-PCI method's PCI did per outage (the `pci` objects of the scheme's outages):
+/// models fitted of those attempted, cascades, training record, target RMS, VAF, clamped
+/// inputs, corrections applied and guarded, the largest correction; `unit` is the target's
+/// ("rad", "m"). "" when no outage has any.
+std::string pci_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods,
+                      const std::string& unit);
+
 /// The averages per number of visible satellites in the layout of the paper's Table 3.
 std::string visible_sats_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
 

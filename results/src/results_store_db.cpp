@@ -102,6 +102,23 @@ CREATE TABLE error_series (
   PRIMARY KEY (outage_row, method),
   FOREIGN KEY (outage_row, method) REFERENCES metrics (outage_row, method)
 );
+CREATE TABLE pci_outages (
+  outage_row INTEGER NOT NULL,
+  method TEXT NOT NULL,
+  models_attempted INTEGER NOT NULL,
+  models_fitted INTEGER NOT NULL,
+  cascades INTEGER NOT NULL,
+  training_samples INTEGER NOT NULL,
+  training_span_s REAL,
+  target_rms REAL,
+  vaf_pct REAL,
+  inputs_clamped INTEGER NOT NULL,
+  corrections_applied INTEGER NOT NULL,
+  corrections_guarded INTEGER NOT NULL,
+  max_abs_correction REAL,
+  PRIMARY KEY (outage_row, method),
+  FOREIGN KEY (outage_row, method) REFERENCES metrics (outage_row, method)
+);
 CREATE TABLE tracks (
   id INTEGER PRIMARY KEY,
   run INTEGER NOT NULL,
@@ -469,6 +486,10 @@ RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
               "before_rejected, before_resets, before_nis_sum, before_nis_dof, during_fused, during_rejected, "
               "during_resets, during_nis_sum, during_nis_dof) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
       series_(db, "INSERT INTO error_series (outage_row, method, error_1hz_m) VALUES (?,?,?)"),
+      pci_(db,
+           "INSERT INTO pci_outages (outage_row, method, models_attempted, models_fitted, cascades, "
+           "training_samples, training_span_s, target_rms, vaf_pct, inputs_clamped, corrections_applied, "
+           "corrections_guarded, max_abs_correction) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)"),
       track_(db, "INSERT INTO tracks (run, vehicle, scheme, method, visible_sats, points) VALUES (?,?,?,?,?,?)"),
       sky_(db, "INSERT INTO sky (run, vehicle, prn, points) VALUES (?,?,?,?)") {}
 
@@ -527,6 +548,13 @@ void RowWriter::outage(const OutageResult& o) {
     }
     metric_.run();
     series_.integer(row).text(id).blob(encode_series(v.error_1hz_m)).run();
+    if (v.pci) {
+      const PciOutageMetrics& p = *v.pci;
+      pci_.integer(row).text(id).integer(p.models_attempted).integer(p.models_fitted).integer(p.cascades);
+      pci_.integer(p.training_samples).real(p.training_span_s).real(p.target_rms).real(p.vaf_pct);
+      pci_.integer(p.inputs_clamped).integer(p.corrections_applied).integer(p.corrections_guarded);
+      pci_.real(p.max_abs_correction).run();
+    }
   }
 }
 
@@ -749,6 +777,33 @@ Contents load_in_transaction(Database& db, bool with_units) {
                                   [&](const MethodOutageMetrics& x) { return x.method == method; });
       if (m == o.methods.end()) throw DataError(where, "error series of method '" + method + "' without a metrics row");
       m->error_1hz_m = decode_series(st.blob_at(2), where);
+    }
+  }
+  {
+    Statement st(db,
+                 "SELECT outage_row, method, models_attempted, models_fitted, cascades, training_samples, "
+                 "training_span_s, target_rms, vaf_pct, inputs_clamped, corrections_applied, corrections_guarded, "
+                 "max_abs_correction FROM pci_outages ORDER BY outage_row, method");
+    while (st.next()) {
+      const std::string where = where_row(db, "pci_outages", st.integer_at(0));
+      const std::string method = st.text_at(1);
+      OutageResult& o = outage_at(st.integer_at(0), where);
+      const auto m = std::find_if(o.methods.begin(), o.methods.end(),
+                                  [&](const MethodOutageMetrics& x) { return x.method == method; });
+      if (m == o.methods.end()) throw DataError(where, "PCI row of method '" + method + "' without a metrics row");
+      PciOutageMetrics p;
+      p.models_attempted = to_int(st.integer_at(2), where, "models_attempted");
+      p.models_fitted = to_int(st.integer_at(3), where, "models_fitted");
+      p.cascades = to_int(st.integer_at(4), where, "cascades");
+      p.training_samples = to_int(st.integer_at(5), where, "training_samples");
+      p.training_span_s = st.real_at(6);
+      p.target_rms = st.real_at(7);
+      p.vaf_pct = st.real_at(8);
+      p.inputs_clamped = to_int(st.integer_at(9), where, "inputs_clamped");
+      p.corrections_applied = to_int(st.integer_at(10), where, "corrections_applied");
+      p.corrections_guarded = to_int(st.integer_at(11), where, "corrections_guarded");
+      p.max_abs_correction = st.real_at(12);
+      m->pci = p;
     }
   }
   {

@@ -150,6 +150,7 @@ class RowWriter {
   Statement outage_;
   Statement metric_;
   Statement series_;
+  Statement pci_;
   Statement track_;
   Statement sky_;
 };

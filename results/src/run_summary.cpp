@@ -25,6 +25,20 @@ json updates_json(const UpdateCounts& before, const UpdateCounts& during) {
   return {{"before", counts_json(before)}, {"during", counts_json(during)}};
 }
 
+json pci_json(const PciOutageMetrics& p) {
+  return {{"models_attempted", p.models_attempted},
+          {"models_fitted", p.models_fitted},
+          {"cascades", p.cascades},
+          {"training_samples", p.training_samples},
+          {"training_span_s", number_or_null(p.training_span_s)},
+          {"target_rms", number_or_null(p.target_rms)},
+          {"vaf_pct", number_or_null(p.vaf_pct)},
+          {"inputs_clamped", p.inputs_clamped},
+          {"corrections_applied", p.corrections_applied},
+          {"corrections_guarded", p.corrections_guarded},
+          {"max_abs_correction", number_or_null(p.max_abs_correction)}};
+}
+
 json metrics_json(const MethodOutageMetrics* m) {
   if (m == nullptr) {
     return {{"rms_2d_m", nullptr},
@@ -33,11 +47,13 @@ json metrics_json(const MethodOutageMetrics* m) {
             {"samples", 0},
             {"updates", updates_json({}, {})}};
   }
-  return {{"rms_2d_m", number_or_null(m->rms_2d_m)},
-          {"max_2d_m", number_or_null(m->max_2d_m)},
-          {"end_2d_m", number_or_null(m->end_2d_m)},
-          {"samples", m->samples},
-          {"updates", updates_json(m->updates_before, m->updates_during)}};
+  json j = {{"rms_2d_m", number_or_null(m->rms_2d_m)},
+            {"max_2d_m", number_or_null(m->max_2d_m)},
+            {"end_2d_m", number_or_null(m->end_2d_m)},
+            {"samples", m->samples},
+            {"updates", updates_json(m->updates_before, m->updates_during)}};
+  if (m->pci) j["pci"] = pci_json(*m->pci);
+  return j;
 }
 
 // Every outage's update counts added up per method (all runs, every satellite count).
@@ -203,11 +219,22 @@ std::string csv_counts(const UpdateCounts& c) {
          csv_number(c.nis_per_dof());
 }
 
+// Eleven cells; empty for a method without PCI.
+std::string csv_pci(const std::optional<PciOutageMetrics>& p) {
+  if (!p) return ",,,,,,,,,,";
+  return std::to_string(p->models_attempted) + ',' + std::to_string(p->models_fitted) + ',' +
+         std::to_string(p->cascades) + ',' + std::to_string(p->training_samples) + ',' +
+         csv_number(p->training_span_s) + ',' + csv_number(p->target_rms) + ',' + csv_number(p->vaf_pct) + ',' +
+         std::to_string(p->inputs_clamped) + ',' + std::to_string(p->corrections_applied) + ',' +
+         std::to_string(p->corrections_guarded) + ',' + csv_number(p->max_abs_correction);
+}
+
 std::string csv_metrics(const MethodOutageMetrics* m) {
   const MethodOutageMetrics none;
   const MethodOutageMetrics& v = m != nullptr ? *m : none;
   return csv_number(v.rms_2d_m) + ',' + csv_number(v.max_2d_m) + ',' + csv_number(v.end_2d_m) + ',' +
-         std::to_string(v.samples) + ',' + csv_counts(v.updates_before) + ',' + csv_counts(v.updates_during);
+         std::to_string(v.samples) + ',' + csv_counts(v.updates_before) + ',' + csv_counts(v.updates_during) + ',' +
+         csv_pci(v.pci);
 }
 
 }  // namespace
@@ -248,7 +275,9 @@ std::string outages_csv(const RunResults& run) {
   std::string csv =
       "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
       "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
-      "during_resets,during_nis_per_dof\n";
+      "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,pci_training_samples,"
+      "pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,pci_corrections_applied,"
+      "pci_corrections_guarded,pci_max_abs_correction\n";
   for (const OutageResult& o : run.outages) {
     const std::string head = std::to_string(o.run) + ',' + csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' +
                              std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +

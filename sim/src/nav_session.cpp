@@ -52,6 +52,29 @@ class UpdateTally final : public nav::UpdateSink {
   results::UpdateCounts& counts_;
 };
 
+// A PCI method's diagnostics of the outage it saw begin inside `o` (none: it did not act).
+std::optional<results::PciOutageMetrics> pci_in(const nav::NavMethod& m, const sensors::Outage& o) {
+  const std::optional<std::vector<nav::PciOutageDiagnostics>> all = m.pci_outages();
+  if (!all) return std::nullopt;
+  results::PciOutageMetrics p;
+  for (const nav::PciOutageDiagnostics& d : *all) {
+    if (d.start_s < o.start_s || d.start_s >= o.start_s + o.duration_s) continue;
+    p.models_attempted = d.models_attempted;
+    p.models_fitted = d.models_fitted;
+    p.cascades = d.cascades;
+    p.training_samples = d.training_samples;
+    p.training_span_s = d.training_span_s;
+    p.target_rms = d.target_rms;
+    p.vaf_pct = d.vaf_pct;
+    p.inputs_clamped = d.inputs_clamped;
+    p.corrections_applied = d.corrections_applied;
+    p.corrections_guarded = d.corrections_guarded;
+    p.max_abs_correction = d.max_abs_correction;
+    break;
+  }
+  return p;
+}
+
 }  // namespace
 
 bool NavSettings::runs(nav::Scheme s) const noexcept {
@@ -390,7 +413,9 @@ std::vector<results::OutageResult> NavSession::outage_results() const {
         if (std::find(seen.begin(), seen.end(), vis) != seen.end()) continue;
         results::OutageResult r;
         for (const Filter& f : v->filters) {
-          if (f.scheme == scheme) r.methods.push_back(f.scores[i]);
+          if (f.scheme != scheme) continue;
+          r.methods.push_back(f.scores[i]);
+          r.methods.back().pci = pci_in(*f.m, outages_[i]);
         }
         if (r.methods.empty()) break;
         seen.push_back(vis);

@@ -109,6 +109,34 @@ TEST(ReportHtml, FilterUpdatesTablePerScheme) {
   EXPECT_EQ(test::check_html(page), "");
 }
 
+TEST(ReportHtml, PciPerOutageTableOnlyWithPciDiagnostics) {
+  EXPECT_EQ(report(test::synthetic_results()).find("PCI per outage"), std::string::npos);
+  RunResults r = test::synthetic_results();
+  results::PciOutageMetrics p;
+  p.models_attempted = 3;
+  p.models_fitted = 2;
+  p.cascades = 4;
+  p.training_samples = 590;
+  p.training_span_s = 299.0;
+  p.target_rms = 0.5;
+  p.vaf_pct = 7.5;
+  p.inputs_clamped = 58;
+  p.corrections_applied = 110;
+  p.corrections_guarded = 10;
+  p.max_abs_correction = 1.125;
+  test::method(r.outages[4], "kf-pci").pci = p;
+  const std::string page = report(r);
+  const std::size_t table = page.find("<table class=\"data pci\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string t = page.substr(table, page.find("</table>", table) - table);
+  EXPECT_NE(t.find("Target RMS (m)"), std::string::npos) << t;
+  EXPECT_NE(t.find("<td>KF-PCI</td><td class=\"num\">2 / 3</td><td class=\"num\">4</td><td class=\"num\">590</td>"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find(">1.1250<"), std::string::npos) << t;
+  EXPECT_EQ(test::check_html(page), "");
+}
+
 TEST(ReportHtml, EveryFigureWithContent) {
   const std::string page = report(test::synthetic_results());
   for (const char* id : {"fig-map-lc2d", "fig-error-lc2d", "fig-bars-lc2d", "fig-sats-lc2d", "fig-cdf-lc2d",

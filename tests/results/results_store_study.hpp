@@ -86,6 +86,22 @@ inline results::MethodOutageMetrics study_metrics(const std::string& method, dou
   // needs all 17 digits.
   m.updates_before = {samples + 7, samples % 5, samples % 2, 0.1 * samples + 1e-13, 2 * (samples + 7)};
   m.updates_during = {samples / 3, 1, 0, std::isnan(rms) ? 0.0 : rms / 3.0, samples / 3};
+  if (method == "kf-pci") {
+    // PCI diagnostics for the PCI method only; NaN statistics when it fitted nothing.
+    results::PciOutageMetrics p;
+    p.models_attempted = 3;
+    p.models_fitted = samples % 4;
+    p.cascades = samples % 7;
+    p.training_samples = 10 * samples;
+    p.training_span_s = 0.5 * samples + 1e-13;
+    p.target_rms = p.models_fitted > 0 ? slope / 3.0 : std::nan("");
+    p.vaf_pct = p.models_fitted > 0 ? 0.1 * samples : std::nan("");
+    p.inputs_clamped = samples / 2;
+    p.corrections_applied = samples;
+    p.corrections_guarded = samples % 3;
+    p.max_abs_correction = 0.01 * samples;
+    m.pci = p;
+  }
   return m;
 }
 
@@ -249,6 +265,22 @@ inline void expect_same_metrics(const results::MethodOutageMetrics& a, const res
   EXPECT_EQ(a.samples, b.samples);
   EXPECT_EQ(a.updates_before, b.updates_before);
   EXPECT_EQ(a.updates_during, b.updates_during);
+  ASSERT_EQ(a.pci.has_value(), b.pci.has_value());
+  if (a.pci) {
+    const results::PciOutageMetrics& p = *a.pci;
+    const results::PciOutageMetrics& q = *b.pci;
+    EXPECT_EQ(p.models_attempted, q.models_attempted);
+    EXPECT_EQ(p.models_fitted, q.models_fitted);
+    EXPECT_EQ(p.cascades, q.cascades);
+    EXPECT_EQ(p.training_samples, q.training_samples);
+    SUMONAV_EXPECT_SAME_NUMBER(p.training_span_s, q.training_span_s);
+    SUMONAV_EXPECT_SAME_NUMBER(p.target_rms, q.target_rms);
+    SUMONAV_EXPECT_SAME_NUMBER(p.vaf_pct, q.vaf_pct);
+    EXPECT_EQ(p.inputs_clamped, q.inputs_clamped);
+    EXPECT_EQ(p.corrections_applied, q.corrections_applied);
+    EXPECT_EQ(p.corrections_guarded, q.corrections_guarded);
+    SUMONAV_EXPECT_SAME_NUMBER(p.max_abs_correction, q.max_abs_correction);
+  }
   ASSERT_EQ(a.error_1hz_m.size(), b.error_1hz_m.size());
   for (std::size_t i = 0; i < a.error_1hz_m.size(); ++i) {
     // Blobs keep every bit, NaN included.

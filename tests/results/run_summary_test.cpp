@@ -128,7 +128,43 @@ TEST(RunSummary, UpdateCountsPerOutageAndAddedUpPerScheme) {
   EXPECT_EQ(tc.at("outages")[1].at("kf-pci").at("updates").at("during").at("fused"), 40);
 
   const std::string csv = outages_csv(r);
-  EXPECT_NE(csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120,100,3,1,1.5,0,0,0,\n"), std::string::npos)
+  EXPECT_NE(
+      csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120,100,3,1,1.5,0,0,0," + std::string(11, ',') + "\n"),
+      std::string::npos)
+      << csv;
+}
+
+TEST(RunSummary, PciDiagnosticsOfAPciMethodOnly) {
+  RunResults r = test::synthetic_results();
+  PciOutageMetrics p;
+  p.models_attempted = 3;
+  p.models_fitted = 2;
+  p.cascades = 5;
+  p.training_samples = 600;
+  p.training_span_s = 299.0;
+  p.target_rms = 0.75;
+  p.vaf_pct = 12.5;
+  p.inputs_clamped = 40;
+  p.corrections_applied = 100;
+  p.corrections_guarded = 20;
+  p.max_abs_correction = 1.25;
+  test::method(r.outages[4], "kf-pci").pci = p;  // the first tc3d outage
+  const json s = summarize(r);
+  const json& o = s.at("schemes").at("tc3d").at("outages")[0];
+  EXPECT_FALSE(o.at("kf").contains("pci"));
+  EXPECT_EQ(o.at("kf-pci").at("pci"), json({{"models_attempted", 3},
+                                            {"models_fitted", 2},
+                                            {"cascades", 5},
+                                            {"training_samples", 600},
+                                            {"training_span_s", 299.0},
+                                            {"target_rms", 0.75},
+                                            {"vaf_pct", 12.5},
+                                            {"inputs_clamped", 40},
+                                            {"corrections_applied", 100},
+                                            {"corrections_guarded", 20},
+                                            {"max_abs_correction", 1.25}}));
+  const std::string csv = outages_csv(r);
+  EXPECT_NE(csv.find(",kf-pci,4,6,5,60,0,0,0,,0,0,0,,3,2,5,600,299,0.75,12.5,40,100,20,1.25\n"), std::string::npos)
       << csv;
 }
 
@@ -435,8 +471,9 @@ TEST(RunSummary, RejectsRunNumbersOutsideTheStudy) {
   EXPECT_THROW(outages_csv(late), DataError);
 }
 
-// The update columns of a metrics row without any update record.
-const std::string kNoUpdates = ",0,0,0,,0,0,0,";
+// The update columns of a metrics row without any update record, then the PCI columns of a
+// method without PCI (eleven empty cells).
+const std::string kNoUpdates = ",0,0,0,,0,0,0," + std::string(11, ',');
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -453,7 +490,9 @@ TEST(OutagesCsv, OneRowPerOutageAndMethod) {
   EXPECT_EQ(rows[0],
             "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
             "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
-            "during_resets,during_nis_per_dof");
+            "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,"
+            "pci_training_samples,pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,"
+            "pci_corrections_applied,pci_corrections_guarded,pci_max_abs_correction");
   EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120" + kNoUpdates);
   EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
   EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120" + kNoUpdates);

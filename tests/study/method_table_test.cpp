@@ -49,6 +49,7 @@ class Mirror final : public nav::NavMethod {
   void gnss(const GnssEpoch&) override {}
   NavSolution solution() const override { return host_.solution(); }
   void updates(nav::UpdateSink& into) const override { host_.updates(into); }
+  std::optional<std::vector<nav::PciOutageDiagnostics>> pci_outages() const override { return host_.pci_outages(); }
 
  private:
   const nav::NavMethod& host_;

@@ -1,8 +1,9 @@
-// The Kalman filters' update records, counted per outage (results::UpdateCounts) in a study of
-// the test grid's probe: one outage at 100 s for 30 s, complete (0 satellites) and partial (2
-// kept), under both schemes. The counts are checked against the epochs that fell into each
-// interval: one GNSS epoch per second, an LC epoch giving a position and a velocity update,
-// a TC epoch a pseudorange and a rate update per satellite.
+// The Kalman filters' update records counted per outage (results::UpdateCounts), and the
+// KF-PCI methods' PCI diagnostics per outage, in a study of the test grid's probe: one outage
+// at 100 s for 30 s, complete (0 satellites) and partial (2 kept), under both schemes. The
+// counts are checked against the epochs that fell into each interval: one GNSS epoch per
+// second, an LC epoch giving a position and a velocity update, a TC epoch a pseudorange and a
+// rate update per satellite.
 
 #include <gtest/gtest.h>
 
@@ -83,6 +84,29 @@ TEST_F(UpdateCountsTest, EachOutageCountsTheUpdatesThatLedIntoItAndThoseInsideIt
   EXPECT_EQ(lc_sum.at("nis_per_dof"), before.at("nis_per_dof"));
   const json& tc_sum = s.at("schemes").at("tc3d").at("updates").at("kf").at("during");
   EXPECT_EQ(updates(tc_sum), 2 * 2 * 30);
+}
+
+// What the PCI did, per outage, reaches the summary for the PCI methods only.
+TEST_F(UpdateCountsTest, PciDiagnosticsOfEachKfPciOutage) {
+  const json s = run_summary();
+  const json& lc = s.at("schemes").at("lc2d").at("outages")[0];
+  EXPECT_FALSE(lc.at("kf").contains("pci"));
+  const json& lp = lc.at("kf-pci").at("pci");
+  EXPECT_EQ(lp.at("models_attempted"), 1);
+  // The 1 Hz epochs since the start went into the window (fewer below 3 m/s).
+  EXPECT_GT(lp.at("training_samples").get<int>(), 0);
+  EXPECT_LE(lp.at("training_samples").get<int>(), 100);
+  if (lp.at("models_fitted") == 1) {
+    EXPECT_EQ(lp.at("corrections_applied").get<int>() + lp.at("corrections_guarded").get<int>(), 30);
+  }
+  const json& tc = s.at("schemes").at("tc3d").at("outages");
+  const json& partial = tc[0].at("kf-pci").at("pci");
+  EXPECT_EQ(partial.at("models_attempted"), 2);  // the two satellites kept
+  EXPECT_LE(partial.at("corrections_applied").get<int>() + partial.at("corrections_guarded").get<int>(),
+            2 * 30 * partial.at("models_fitted").get<int>());
+  // No satellite kept: the TC PCI does not act.
+  EXPECT_EQ(tc[1].at("kf-pci").at("pci").at("models_attempted"), 0);
+  EXPECT_FALSE(tc[1].at("kf").contains("pci"));
 }
 
 }  // namespace

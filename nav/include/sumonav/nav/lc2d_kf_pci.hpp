@@ -89,10 +89,12 @@ struct LcPciOutageReport {
   int cascades = 0;
   int training_samples = 0;      ///< samples in the record fitted
   double training_span_s = 0.0;  ///< time covered by them
-  double target_rms_rad = 0.0;   ///< RMS of the residual azimuth error in the record
-  double fit_vaf_pct = 0.0;      ///< PCI variance accounted for on the record
-  double fit_time_us = 0.0;      ///< wall time of pci::fit (not part of the navigation output)
-  int predictions = 0;           ///< outage epochs with a PCI correction
+  double target_rms_rad =
+      std::numeric_limits<double>::quiet_NaN();  ///< RMS of the residual azimuth error in the record (NaN: none built)
+  double fit_vaf_pct =
+      std::numeric_limits<double>::quiet_NaN();  ///< PCI variance accounted for on the record (NaN: no fit)
+  double fit_time_us = 0.0;                      ///< wall time of pci::fit (not part of the navigation output)
+  int predictions = 0;                           ///< outage epochs with a PCI correction
   double max_abs_correction_rad = 0.0;
   /// Outage epochs at which an input lay outside its training range and was held at the
   /// range's edge: a polynomial cascade has no support beyond the inputs it was fitted on

@@ -12,6 +12,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "sumonav/core/types.hpp"
 #include "sumonav/nav/kalman.hpp"
 #include "sumonav/nav/lc2d_kf_pci.hpp"
+#include "sumonav/nav/pci_outage_diagnostics.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
 
 namespace sumonav::nav {
@@ -57,6 +59,9 @@ class NavMethod {
   /// filter's, so the session reads them once every method has had the epoch. The default:
   /// none (a method without measurement updates).
   virtual void updates(UpdateSink& into) const { static_cast<void>(into); }
+  /// What the method's PCI did in each outage it saw since start(), oldest first; nullopt
+  /// for a method without PCI (the default).
+  virtual std::optional<std::vector<PciOutageDiagnostics>> pci_outages() const { return std::nullopt; }
 };
 
 /// One registry row.

@@ -15,8 +15,10 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "sumonav/nav/pci/pci_config.hpp"
+#include "sumonav/nav/pci_outage_diagnostics.hpp"
 #include "sumonav/nav/pci/pci_model.hpp"
 #include "sumonav/nav/tc3d_filter.hpp"
 
@@ -75,6 +77,7 @@ class Tc3dKfPci {
     kf_.initialize(start, speed, clock_bias_m, clock_drift_mps);
     tracks_.clear();
     in_partial_ = false;
+    outages_.clear();
   }
   void on_imu(const ImuSample& imu) { kf_.on_imu(imu); }
   void on_odometer(const OdoSample& odo) { kf_.on_odometer(odo); }
@@ -88,6 +91,8 @@ class Tc3dKfPci {
   std::size_t window_size(int prn) const;
   /// Correction applied to a PRN at the last partial-outage epoch [m] (nullopt if none).
   std::optional<double> last_correction(int prn) const;
+  /// One entry per partial outage (1-3 usable satellites) begun since initialize(), in metres.
+  const std::vector<PciOutageDiagnostics>& outage_diagnostics() const noexcept { return outages_; }
 
  private:
   struct Sample {
@@ -112,6 +117,7 @@ class Tc3dKfPci {
   std::map<int, Track> tracks_;
   bool in_partial_ = false;
   Tc3dKfPciStats stats_;
+  std::vector<PciOutageDiagnostics> outages_;
 };
 
 }  // namespace sumonav::nav

@@ -62,6 +62,11 @@
 //     outage_row INTEGER, method TEXT,
 //     error_1hz_m BLOB      MethodOutageMetrics::error_1hz_m: 8 bytes per second, IEEE 754
 //                           binary64 little-endian (NaN kept bit for bit); empty for none
+//   pci_outages   one row per metrics row of a method with PCI (MethodOutageMetrics::pci),
+//              PRIMARY KEY(outage_row, method) -> metrics
+//     models_attempted, models_fitted, cascades, training_samples INTEGER, training_span_s,
+//     target_rms, vaf_pct REAL, inputs_clamped, corrections_applied, corrections_guarded
+//     INTEGER, max_abs_correction REAL   (results::PciOutageMetrics)
 //   tracks     one row per Track, in the order given (RunResults carries run 0's only)
 //     id INTEGER PRIMARY KEY, run INTEGER, vehicle TEXT, scheme TEXT ('' for the truth),
 //     method TEXT ('truth' or the method's id), visible_sats INTEGER (-1 for the truth),

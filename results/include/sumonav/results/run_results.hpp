@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -44,6 +45,23 @@ struct UpdateCounts {
   bool operator==(const UpdateCounts&) const = default;
 };
 
+/// What a KF-PCI method's PCI did in one outage (nav::PciOutageDiagnostics). The target's
+/// unit is the scheme's: radians of azimuth (lc2d), metres of pseudorange (tc3d).
+struct PciOutageMetrics {
+  int models_attempted = 0;  ///< 0: the PCI did not act in this outage (tc3d: no satellite kept)
+  int models_fitted = 0;
+  int cascades = 0;                  ///< accepted, summed over the models
+  int training_samples = 0;          ///< summed over the models
+  double training_span_s = 0.0;      ///< the longest record's span [s]
+  double target_rms = std::nan("");  ///< [rad | m]
+  double vaf_pct = std::nan("");     ///< on the training records, mean over the models [%]
+  int inputs_clamped = 0;            ///< predictions with inputs held at their training range's edge
+  int corrections_applied = 0;
+  int corrections_guarded = 0;      ///< withheld: beyond the largest training target
+  double max_abs_correction = 0.0;  ///< [rad | m]
+  bool operator==(const PciOutageMetrics&) const = default;
+};
+
 struct MethodOutageMetrics {
   std::string method;  ///< the method's id ("kf", "kf-pci", ...: nav's method registry)
   double rms_2d_m = std::nan("");
@@ -58,6 +76,8 @@ struct MethodOutageMetrics {
   /// satellites; a complete one has none).
   UpdateCounts updates_before;
   UpdateCounts updates_during;
+  /// Set for a method with PCI (KF-PCI), unset for the others.
+  std::optional<PciOutageMetrics> pci;
 };
 
 /// One scored outage of one vehicle under one scheme and satellite count.

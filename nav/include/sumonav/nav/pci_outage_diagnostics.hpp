@@ -1,0 +1,26 @@
+#pragma once
+// What a KF-PCI method's PCI did in one outage, in one shape for both schemes, so that a study
+// can report it beside the outage's errors. Units follow the scheme's target: radians of
+// azimuth for the loosely coupled KF-PCI, metres of pseudorange for the tightly coupled one.
+
+#include <cmath>
+
+namespace sumonav::nav {
+
+struct PciOutageDiagnostics {
+  double start_s = 0.0;              ///< when the PCI saw the outage begin [s]
+  int models_attempted = 0;          ///< LC: 1; TC: the satellites remaining at the outage start
+  int models_fitted = 0;             ///< of those, models fitted and used
+  int cascades = 0;                  ///< cascades accepted, summed over the fitted models
+  int training_samples = 0;          ///< samples of the records fitted, summed
+  double training_span_s = 0.0;      ///< the longest record's time span [s]
+  double target_rms = std::nan("");  ///< RMS of every fitted record's targets [rad | m]
+  double target_max_abs = 0.0;       ///< their largest magnitude [rad | m]
+  double vaf_pct = std::nan("");     ///< variance accounted for on the training records, mean over models [%]
+  int inputs_clamped = 0;            ///< predictions whose inputs were held at their training range's edge
+  int corrections_applied = 0;       ///< predictions applied
+  int corrections_guarded = 0;       ///< predictions withheld by the output guard
+  double max_abs_correction = 0.0;   ///< largest correction applied [rad | m]
+};
+
+}  // namespace sumonav::nav
