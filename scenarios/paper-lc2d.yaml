@@ -32,7 +32,7 @@ outages:
       visible: 0
 nav:
   schemes: [lc2d]
-  methods: [kf, kf-pci]
+  methods: [kf, kf-pci, kf-oracle]   # kf-oracle: the ceiling of KF-PCI (reads the truth)
   output_rate_hz: 10
 outputs:
   paper_tables: true   # the seed paper's Tables 2 and 3 beside ours in the report

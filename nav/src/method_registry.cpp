@@ -20,13 +20,19 @@ Lc2dFilter::RecordRing& records_of(Lc2dFilter& f) { return f.records(); }
 Lc2dFilter::RecordRing& records_of(Lc2dKfPci& f) { return f.kf().records(); }
 Tc3dFilter::RecordRing& records_of(Tc3dFilter& f) { return f.records(); }
 Tc3dFilter::RecordRing& records_of(Tc3dKfPci& f) { return f.filter().records(); }
+Lc2dFilter::RecordRing& records_of(Lc2dKfOracle& f) { return f.kf().records(); }
+Tc3dFilter::RecordRing& records_of(Tc3dKfOracle& f) { return f.filter().records(); }
+const Lc2dFilter::RecordRing& records_of(const Lc2dKfOracle& f) { return f.kf().records(); }
+const Tc3dFilter::RecordRing& records_of(const Tc3dKfOracle& f) { return f.filter().records(); }
 const Lc2dFilter::RecordRing& records_of(const Lc2dFilter& f) { return f.records(); }
 const Lc2dFilter::RecordRing& records_of(const Lc2dKfPci& f) { return f.kf().records(); }
 const Tc3dFilter::RecordRing& records_of(const Tc3dFilter& f) { return f.records(); }
 const Tc3dFilter::RecordRing& records_of(const Tc3dKfPci& f) { return f.filter().records(); }
 
-std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dFilter&) { return std::nullopt; }
-std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Tc3dFilter&) { return std::nullopt; }
+template <class Filter>
+std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Filter&) {
+  return std::nullopt;
+}
 std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Tc3dKfPci& f) { return f.outage_diagnostics(); }
 std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
   std::vector<PciOutageDiagnostics> out;
@@ -49,6 +55,11 @@ std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
   }
   return out;
 }
+
+// Only the oracles read the truth (the TC one reads its labels off the observations).
+template <class Filter>
+void truth_to(Filter&, const TruthSample&) {}
+void truth_to(Lc2dKfOracle& f, const TruthSample& t) { f.on_truth(t.t_s, t.azimuth_rad); }
 
 template <class Ring>
 void hand_over(const Ring& ring, UpdateSink& into) {
@@ -87,6 +98,7 @@ class FilterMethod final : public NavMethod {
   NavSolution solution() const override { return f_.solution(); }
   void updates(UpdateSink& into) const override { hand_over(records_of(f_), into); }
   std::optional<std::vector<PciOutageDiagnostics>> pci_outages() const override { return pci_of(f_); }
+  void truth(const TruthSample& t) override { truth_to(f_, t); }
   const Filter& filter() const noexcept { return f_; }
 
  private:
@@ -97,6 +109,8 @@ using LcKf = FilterMethod<Lc2dFilter, false>;
 using LcKfPci = FilterMethod<Lc2dKfPci, false>;
 using TcKf = FilterMethod<Tc3dFilter, true>;
 using TcKfPci = FilterMethod<Tc3dKfPci, true>;
+using LcOracle = FilterMethod<Lc2dKfOracle, false>;
+using TcOracle = FilterMethod<Tc3dKfOracle, true>;
 
 // The LC KF when LC KF-PCI runs too: Lc2dKfPci runs that very filter (its KF solution is the
 // KF's, bit for bit), so the KF reads it; the KF-PCI method, fed by the session, drives both.
@@ -138,6 +152,20 @@ std::vector<MethodRow> built_in_rows() {
                   [](const MethodSettings& s) { return std::make_unique<TcKfPci>(s.tc3d); },
                   "",
                   {}});
+  rows.push_back({Scheme::lc2d,
+                  "kf-oracle",
+                  "oracle: the LC KF-PCI's ceiling, its outage mechanization held at the true azimuth",
+                  [](const MethodSettings& s) { return std::make_unique<LcOracle>(s.lc2d_filter); },
+                  "",
+                  {},
+                  true});
+  rows.push_back({Scheme::tc3d,
+                  "kf-oracle",
+                  "oracle: the TC KF-PCI's ceiling, the kept pseudoranges corrected by their true errors",
+                  [](const MethodSettings& s) { return std::make_unique<TcOracle>(s.tc3d.filter); },
+                  "",
+                  {},
+                  true});
   return rows;
 }
 
@@ -178,6 +206,11 @@ void MethodRegistry::add(MethodRow row) {
   if (find(row.scheme, row.id) != nullptr) throw ConfigError(where, "is registered already");
   if (!row.reads_from.empty() && (find(row.scheme, row.reads_from) == nullptr || !row.view)) {
     throw ConfigError(where, "reads from '" + row.reads_from + "', which is not registered, or has no view");
+  }
+  // The truth reaches only methods whose name says they are oracles.
+  if (row.oracle != (row.id.find("oracle") != std::string::npos)) {
+    throw ConfigError(where, row.oracle ? "is an oracle: its id must contain 'oracle'"
+                                        : "is not an oracle: its id must not contain 'oracle'");
   }
   registry().push_back(std::move(row));
 }

@@ -36,6 +36,7 @@ svg text.panel-title { fill: #222; font-size: 11px; font-weight: 600; }
 svg text.marker { font-size: 10px; font-weight: 700; fill: #222; }
 svg text.prn { font-size: 9px; fill: #444; }
 .note { font-size: 0.85em; color: #444; }
+.defect { color: #a00; border-left: 4px solid #a00; padding-left: 0.5em; }
 )css";
 
 std::string scheme_title(const std::string& scheme) {
@@ -44,12 +45,37 @@ std::string scheme_title(const std::string& scheme) {
   return scheme;
 }
 
+// KF-PCI cannot beat a perfect model of what it predicts (its oracle, kf-oracle): a gain above
+// the oracle's, over the scheme or a satellite-count group, is a defect in KF-PCI or in the
+// oracle, and said so. "" when none is, or either did not run.
+std::string ceiling_check(const nlohmann::json& js, const std::vector<std::string>& methods) {
+  const auto ran = [&](const char* id) { return std::find(methods.begin(), methods.end(), id) != methods.end(); };
+  if (!ran("kf-pci") || !ran("kf-oracle")) return "";
+  const auto above = [](const nlohmann::json& pct) {
+    const nlohmann::json& p = pct.contains("kf-pci") ? pct.at("kf-pci") : nlohmann::json();
+    const nlohmann::json& o = pct.contains("kf-oracle") ? pct.at("kf-oracle") : nlohmann::json();
+    return p.is_number() && o.is_number() && p.get<double>() > o.get<double>() + 1e-9;
+  };
+  std::string where;
+  if (above(js.at("improvement_pct"))) where += "all outages";
+  for (const nlohmann::json& g : js.at("by_visible_sats")) {
+    if (above(g.at("improvement_pct"))) {
+      where += (where.empty() ? "" : ", ") + std::to_string(g.at("visible_sats").get<int>()) + " satellites";
+    }
+  }
+  if (where.empty()) return "";
+  return "<p class=\"defect\"><strong>Defect:</strong> KF-PCI gains more than its ceiling (KF-ORACLE, a perfect "
+         "model of what KF-PCI predicts) over " +
+         html::escape(where) + ". Look for a bug in one of the two before reading these figures.</p>\n";
+}
+
 std::string scheme_section(const RunResults& run, const SchemeStatistics& stats, const nlohmann::json& summary,
                            const std::vector<std::string>& methods, const ReportOptions& options) {
   const nlohmann::json& js = summary.at("schemes").at(stats.scheme);
   std::string s = "<section class=\"scheme\" id=\"scheme-" + html::id_token(stats.scheme) + "\"><h2>" +
                   html::escape(scheme_title(stats.scheme)) + "</h2>\n";
   if (stats.outages.empty()) return s + "<p>No outage was scored under this scheme.</p></section>\n";
+  s += ceiling_check(js, methods);
 
   if (stats.scheme == "tc3d" || stats.by_visible_sats.size() > 1) {
     s += "<h3>RMS horizontal position error by number of visible satellites (layout of the paper's Table 3)</h3>\n";

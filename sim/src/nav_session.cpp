@@ -123,6 +123,7 @@ std::vector<std::string> method_ids(const NavSettings& n, const std::string& whe
 struct NavSession::Filter {
   std::string scheme;
   std::string method;
+  bool oracle = false;  // given the truth
   std::unique_ptr<nav::NavMethod> m;
   std::vector<results::MethodOutageMetrics> scores;  // per outage
   std::vector<double> sum2;
@@ -182,6 +183,7 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
       Filter f;
       f.scheme = std::string(nav::scheme_id(row.scheme));
       f.method = row.id;
+      f.oracle = row.oracle;
       if (!made[r]) {
         const auto host = std::find_if(rows.begin(), rows.end(), [&](const nav::MethodRow* o) {
           return o->scheme == row.scheme && o->id == row.reads_from;
@@ -235,7 +237,10 @@ void NavSession::on_gnss(const GnssEpoch& e, bool has_observations) { pending_.e
 void NavSession::on_imu(const ImuSample& m, const TruthSample* truth) {
   if (started_) {
     for (auto& v : variant_states_) {
-      for (Filter& f : v->filters) f.m->imu(m);
+      for (Filter& f : v->filters) {
+        if (f.oracle && truth != nullptr) f.m->truth(*truth);
+        f.m->imu(m);
+      }
     }
   }
   const double previous_imu_t_s = last_imu_t_s_;

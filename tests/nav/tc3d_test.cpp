@@ -10,6 +10,7 @@
 #include "sumonav/core/chi_square.hpp"
 #include "sumonav/core/earth.hpp"
 #include "sumonav/core/rng.hpp"
+#include "sumonav/nav/kf_oracles.hpp"
 #include "sumonav/nav/method_registry.hpp"
 #include "sumonav/nav/tc3d_filter.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
@@ -126,13 +127,19 @@ Stream make_stream(double duration_s, const InjectedErrors& err, std::uint64_t s
       for (GnssSatObservation& o : ep.observations) {
         o.sigma_m = std::max(err.pr_sigma_m, 0.1);
         o.sigma_rate_mps = std::max(err.rate_sigma_mps, 0.01);
-        o.pseudorange_m += err.pr_sigma_m * rng.normal();
+        // The labels a receiver simulation gives every observation (what the oracle reads).
+        const double pr_error = err.pr_sigma_m * rng.normal();
+        o.pseudorange_m += pr_error;
+        o.true_error_m = pr_error;
         o.pseudorange_rate_mps += err.rate_sigma_mps * rng.normal();
         if (err.correlated) {
           double& g = mp[static_cast<std::size_t>(o.prn)];
           g = gm_step(g, err.mp_sigma_m, err.mp_tau_s, 1.0, rng);
-          o.pseudorange_m += g / std::sin(o.elevation_rad) +
-                             err.sine_amp_m * std::sin(2.0 * test::kPiTc * tp.t_s / err.sine_period_s + 0.9 * o.prn);
+          const double correlated =
+              g / std::sin(o.elevation_rad) +
+              err.sine_amp_m * std::sin(2.0 * test::kPiTc * tp.t_s / err.sine_period_s + 0.9 * o.prn);
+          o.pseudorange_m += correlated;
+          o.true_error_m += correlated;
         }
       }
       st.epochs.push_back(ep);
@@ -469,6 +476,50 @@ TEST(Tc3dKfPci, CorrelatedPseudorangeErrorsDuringPartialOutagesReport) {
     EXPECT_LT(b.max_m, 100.0);
     EXPECT_EQ(pci.stats().fits + pci.stats().fit_failures, n);
     EXPECT_GT(pci.stats().corrections, 0);
+  }
+}
+
+// The TC oracle (the ceiling of KF-PCI): the KF bit for bit outside partial outages, and with
+// each kept pseudorange corrected by its labelled error, better than the KF inside them.
+TEST(Tc3dKfOracle, KfOutsidePartialOutagesAndBelowItInside) {
+  InjectedErrors err = realistic();
+  err.pr_sigma_m = 0.5;
+  err.correlated = true;
+  const Stream st = make_stream(425.0, err, 11);
+  {
+    Tc3dFilter kf{Tc3dConfig{}};
+    Tc3dKfOracle oracle{Tc3dConfig{}};
+    std::vector<NavSolution> a, b;
+    run_outage(kf, st, 0, 360.0, 420.0, &a);
+    run_outage(oracle, st, 0, 360.0, 420.0, &b);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].position.lat_rad, b[i].position.lat_rad) << i;
+      ASSERT_EQ(a[i].position.lon_rad, b[i].position.lon_rad) << i;
+    }
+  }
+  // White pseudorange noise: the corrected pseudoranges are exact, and the oracle does better.
+  InjectedErrors white = realistic();
+  white.pr_sigma_m = 2.0;
+  const Stream ws = make_stream(425.0, white, 11);
+  for (int n = 3; n >= 1; --n) {
+    Tc3dFilter kf{Tc3dConfig{}};
+    Tc3dKfOracle oracle{Tc3dConfig{}};
+    const OutageResult a = run_outage(kf, ws, n, 360.0, 420.0);
+    const OutageResult b = run_outage(oracle, ws, n, 360.0, 420.0);
+    std::printf("white 2 m errors, %d satellites, 60 s: KF RMS %.2f m, oracle RMS %.2f m\n", n, a.rms_m, b.rms_m);
+    EXPECT_LT(b.rms_m, a.rms_m) << n << " satellites";
+  }
+  // Correlated errors: the KF's clock and position at the outage start carry the errors
+  // of before, and the corrected pseudoranges of the kept satellites disagree with them by
+  // those; reported, not bounded (docs/tc3d.md, "Ceilings").
+  for (int n = 3; n >= 1; --n) {
+    Tc3dFilter kf{Tc3dConfig{}};
+    Tc3dKfOracle oracle{Tc3dConfig{}};
+    const OutageResult a = run_outage(kf, st, n, 360.0, 420.0);
+    const OutageResult b = run_outage(oracle, st, n, 360.0, 420.0);
+    std::printf("correlated errors, %d satellites, 60 s: KF RMS %.2f m, oracle RMS %.2f m\n", n, a.rms_m, b.rms_m);
+    EXPECT_TRUE(std::isfinite(b.rms_m));
   }
 }
 

@@ -137,6 +137,26 @@ TEST(ReportHtml, PciPerOutageTableOnlyWithPciDiagnostics) {
   EXPECT_EQ(test::check_html(page), "");
 }
 
+// KF-PCI above its ceiling (kf-oracle) is a defect the report names; below it, nothing.
+TEST(ReportHtml, KfPciAboveItsOracleIsFlaggedAsADefect) {
+  const auto with_oracle = [](double factor_of_kf_pci) {
+    RunResults r = test::synthetic_results();
+    r.methods.push_back("kf-oracle");
+    for (results::OutageResult& o : r.outages) {
+      const results::MethodOutageMetrics& pci = test::method(o, "kf-pci");
+      o.methods.push_back(test::method_metrics("kf-oracle", pci.rms_2d_m * factor_of_kf_pci, pci.samples));
+    }
+    return report(r);
+  };
+  const std::string above = with_oracle(2.0);  // the oracle twice KF-PCI's error
+  EXPECT_NE(above.find("<p class=\"defect\"><strong>Defect:</strong> KF-PCI gains more than its ceiling"),
+            std::string::npos);
+  EXPECT_NE(above.find("over all outages, 3 satellites, 2 satellites"), std::string::npos);
+  EXPECT_EQ(test::check_html(above), "");
+  EXPECT_EQ(with_oracle(0.5).find("class=\"defect\""), std::string::npos);
+  EXPECT_EQ(report(test::synthetic_results()).find("class=\"defect\""), std::string::npos);
+}
+
 TEST(ReportHtml, EveryFigureWithContent) {
   const std::string page = report(test::synthetic_results());
   for (const char* id : {"fig-map-lc2d", "fig-error-lc2d", "fig-bars-lc2d", "fig-sats-lc2d", "fig-cdf-lc2d",

@@ -3,7 +3,7 @@
 // with its bias model derived from the sensors stays within 15 m on average (83.6 m with the
 // older decaying bias), LC KF-PCI is no worse than KF by more than 5 % (its output guard), and
 // the TC KF-PCI with 3 satellites is no worse than KF by more than 5 % (its linear, memoryless
-// default). Each study takes 10-20 s here.
+// default), and each KF-PCI stays below its ceiling (kf-oracle). Each study takes 10-20 s here.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -36,6 +36,10 @@ TEST(PaperAcceptance, LcKfWithTheDerivedBiasModelAndGuardedKfPci) {
   ASSERT_EQ(mc["kf"]["n"], 24);  // 3 runs x 8 outages
   EXPECT_LE(mc["kf"]["mean"].get<double>(), 15.0);
   EXPECT_GE(mc["improvement_pct"]["kf-pci"]["value"].get<double>(), -5.0);
+  // The ceiling: the outage mechanization held at the true azimuth (65 % [57, 72] over 10 runs).
+  EXPECT_GE(mc["improvement_pct"]["kf-oracle"]["value"].get<double>(), 40.0);
+  EXPECT_GT(mc["improvement_pct"]["kf-oracle"]["value"].get<double>(),
+            mc["improvement_pct"]["kf-pci"]["value"].get<double>());
 }
 
 TEST(PaperAcceptance, TcKfPciWithThreeSatellitesNoWorseThanKf) {
@@ -45,6 +49,11 @@ TEST(PaperAcceptance, TcKfPciWithThreeSatellitesNoWorseThanKf) {
     if (g["visible_sats"] != 3) continue;
     seen = true;
     EXPECT_GE(g["improvement_pct"]["kf-pci"]["value"].get<double>(), -5.0) << g.dump();
+    // Below its ceiling: the kept pseudoranges corrected by their true errors (25 % over 10 runs).
+    EXPECT_GE(g["improvement_pct"]["kf-oracle"]["value"].get<double>(), 10.0) << g.dump();
+    EXPECT_GT(g["improvement_pct"]["kf-oracle"]["value"].get<double>(),
+              g["improvement_pct"]["kf-pci"]["value"].get<double>())
+        << g.dump();
   }
   EXPECT_TRUE(seen);
 }

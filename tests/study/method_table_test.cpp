@@ -34,6 +34,9 @@ class DeadReckoning final : public nav::NavMethod {
   void odometer(const OdoSample& m) override { f_.on_odometer(m); }
   void gnss(const GnssEpoch&) override {}
   NavSolution solution() const override { return f_.solution(); }
+  // Not an oracle: the session must never hand it the truth.
+  void truth(const TruthSample&) override { ++truth_calls; }
+  static inline std::atomic<int> truth_calls{0};
 
  private:
   nav::Lc2dFilter f_;
@@ -114,6 +117,19 @@ TEST_F(MethodTable, ARegisteredMethodRunsAndReachesEveryOutputUnderItsId) {
   // The KF ran on the same sensor streams: its numbers are those of a study without kf-dr.
   const StudyOutcome without = run("without", "kf");
   EXPECT_EQ(without.summary["schemes"]["lc2d"]["outages"][0]["kf"], outage["kf"]);
+}
+
+TEST_F(MethodTable, TheTruthReachesOnlyOraclesAndOnlyOraclesSayOracle) {
+  DeadReckoning::truth_calls = 0;
+  const StudyOutcome r = run("oracle", "kf, kf-dr, kf-oracle");
+  const nlohmann::json& outage = r.summary["schemes"]["lc2d"]["outages"][0];
+  ASSERT_TRUE(outage.contains("kf-oracle")) << outage.dump();
+  EXPECT_GT(outage["kf-oracle"]["samples"].get<int>(), 0);
+  EXPECT_EQ(DeadReckoning::truth_calls, 0);
+  const auto make = [](const nav::MethodSettings& s) { return std::make_unique<DeadReckoning>(s.lc2d_filter); };
+  EXPECT_THROW(nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-oracle-like", "", make, "", {}, false}), ConfigError);
+  EXPECT_THROW(nav::MethodRegistry::add({nav::Scheme::lc2d, "kf-cheat", "", make, "", {}, true}), ConfigError);
+  EXPECT_EQ(nav::MethodRegistry::find(nav::Scheme::lc2d, "kf-cheat"), nullptr);
 }
 
 TEST_F(MethodTable, AReaderRegisteredAfterItsHostReadsItsSolution) {

@@ -20,6 +20,7 @@
 #include "sumonav/core/method_id.hpp"
 #include "sumonav/core/types.hpp"
 #include "sumonav/nav/kalman.hpp"
+#include "sumonav/nav/kf_oracles.hpp"
 #include "sumonav/nav/lc2d_kf_pci.hpp"
 #include "sumonav/nav/pci_outage_diagnostics.hpp"
 #include "sumonav/nav/tc3d_kf_pci.hpp"
@@ -59,6 +60,9 @@ class NavMethod {
   /// filter's, so the session reads them once every method has had the epoch. The default:
   /// none (a method without measurement updates).
   virtual void updates(UpdateSink& into) const { static_cast<void>(into); }
+  /// The truth at the time of the IMU sample that follows. Only oracle methods
+  /// (MethodRow::oracle) are given it; the default ignores it.
+  virtual void truth(const TruthSample& t) { static_cast<void>(t); }
   /// What the method's PCI did in each outage it saw since start(), oldest first; nullopt
   /// for a method without PCI (the default).
   virtual std::optional<std::vector<PciOutageDiagnostics>> pci_outages() const { return std::nullopt; }
@@ -76,6 +80,10 @@ struct MethodRow {
   /// of a second copy of the filter.
   std::string reads_from;
   std::function<std::unique_ptr<NavMethod>(const NavMethod& host)> view;
+  /// An oracle reads the truth (NavMethod::truth and the observations' true-error labels): a
+  /// ceiling, not a method a receiver could run. Its id, and only an oracle's, contains
+  /// "oracle".
+  bool oracle = false;
 };
 
 class MethodRegistry {
@@ -88,8 +96,9 @@ class MethodRegistry {
   /// The distinct method ids over all schemes, in registry order.
   static std::vector<std::string> ids();
   /// Adds a row. Not thread-safe: call it before any session starts. Throws ConfigError for a
-  /// malformed id, a row without a factory, a (scheme, id) already registered, or a
-  /// `reads_from` that names no registered row of the scheme.
+  /// malformed id, a row without a factory, a (scheme, id) already registered, a
+  /// `reads_from` that names no registered row of the scheme, or an id that says "oracle"
+  /// while the row is not one (or the reverse).
   static void add(MethodRow row);
 };
 

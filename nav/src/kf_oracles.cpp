@@ -1,0 +1,69 @@
+// The KF-PCI schemes' ceilings (kf_oracles.hpp).
+
+#include "sumonav/nav/kf_oracles.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "sumonav/core/csv.hpp"
+#include "sumonav/core/errors.hpp"
+
+namespace sumonav::nav {
+
+void Lc2dKfOracle::initialize(const NavSolution& start, double speed_mps) {
+  kf_.initialize(start, speed_mps);
+  in_outage_ = false;
+  truth_.reset();
+}
+
+void Lc2dKfOracle::on_imu(const ImuSample& imu) {
+  kf_.on_imu(imu);
+  if (in_outage_ && kf_.nominal().t_s > outage_state_.t_s) {
+    // The same mechanization as KF-PCI's: the KF's corrected sensors, its own azimuth.
+    RissInput u;
+    u.t_s = kf_.nominal().t_s;
+    u.w_z_radps = kf_.corrected_gyro_radps();
+    u.odo_speed_mps = kf_.corrected_speed_mps();
+    outage_state_ = riss2d_step(outage_state_, u, u.t_s - outage_state_.t_s);
+    outage_state_.t_s = u.t_s;
+  }
+}
+
+Lc2dGnssResult Lc2dKfOracle::on_gnss_fix(double t_s, const GnssFix& fix) {
+  const Lc2dGnssResult r = kf_.on_gnss_fix(t_s, fix);
+  if (!r.outage) {
+    in_outage_ = false;
+    return r;
+  }
+  if (!in_outage_) {
+    in_outage_ = true;
+    outage_state_ = kf_.nominal();
+  }
+  if (!truth_ || std::abs(truth_->t_s - t_s) > 0.02) {
+    throw DataError("kf-oracle (lc2d)", "no truth at the outage epoch " + format_number(t_s) +
+                                            " s: an oracle runs only where the truth is known");
+  }
+  outage_state_.azimuth_rad = truth_->azimuth_rad;
+  outage_state_ = riss2d_reevaluate(outage_state_);
+  return r;
+}
+
+NavSolution Lc2dKfOracle::solution() const {
+  if (!in_outage_) return kf_.solution();
+  NavSolution s = to_nav_solution(outage_state_);
+  s.gnss_aided = false;
+  return s;
+}
+
+Tc3dEpochSummary Tc3dKfOracle::on_gnss(const GnssEpoch& epoch) {
+  int usable = 0;
+  for (const GnssSatObservation& o : epoch.observations) {
+    if (kf_.usable(o)) ++usable;
+  }
+  if (usable == 0 || usable >= 4) return kf_.on_gnss(epoch);
+  GnssEpoch corrected = epoch;
+  for (GnssSatObservation& o : corrected.observations) o.pseudorange_m -= o.true_error_m;
+  return kf_.on_gnss(corrected);
+}
+
+}  // namespace sumonav::nav
