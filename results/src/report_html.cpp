@@ -81,6 +81,10 @@ std::string scheme_section(const RunResults& run, const SchemeStatistics& stats,
     s += "<h3>RMS horizontal position error by number of visible satellites (layout of the paper's Table 3)</h3>\n";
     s += report::visible_sats_table(js, methods);
   }
+  if (stats.scheme == "tc3d") {
+    const std::string budget = report::error_budget_table(js, methods);
+    if (!budget.empty()) s += "<h3>Error budget by number of visible satellites</h3>\n" + budget;
+  }
   s += "<h3>Per-outage 2D position errors (layout of the paper's Table 2)</h3>\n";
   s += report::outage_table(js, methods, run.runs > 1);
   if (stats.by_duration_s.size() > 1) {

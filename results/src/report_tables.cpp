@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -255,6 +257,64 @@ std::string pci_table(const json& scheme_summary, const std::vector<std::string>
     s += th(h);
   }
   return s + "</tr></thead><tbody>" + rows + "</tbody></table>\n";
+}
+
+std::string error_budget_table(const json& scheme_summary, const std::vector<std::string>& methods) {
+  const auto ran = [&](const char* id) { return std::find(methods.begin(), methods.end(), id) != methods.end(); };
+  if (!ran("kf")) return "";
+  const json& outages = scheme_summary.at("outages");
+  // The same outage without any satellite: its KF error is the dead-reckoning bracket.
+  const auto dead_reckoning = [&](const json& o) {
+    for (const json& z : outages) {
+      if (z.at("visible_sats") == 0 && z.at("run") == o.at("run") && z.at("vehicle") == o.at("vehicle") &&
+          z.at("id") == o.at("id")) {
+        return number(z.at("kf"), "rms_2d_m");
+      }
+    }
+    return std::nan("");
+  };
+  struct Sums {
+    double start = 0.0, kf = 0.0, pci = 0.0, oracle = 0.0, dr = 0.0;
+    int n = 0, n_pci = 0, n_oracle = 0, n_dr = 0;
+  };
+  std::map<int, Sums, std::greater<>> groups;
+  for (const json& o : outages) {
+    const double start = number(o.at("kf"), "start_2d_m");
+    const double kf = number(o.at("kf"), "rms_2d_m");
+    if (!std::isfinite(kf) || !std::isfinite(start)) continue;
+    Sums& g = groups[o.at("visible_sats").get<int>()];
+    g.start += start;
+    g.kf += kf;
+    ++g.n;
+    const auto add = [&](const char* id, double& sum, int& n) {
+      const double v = o.contains(id) ? number(o.at(id), "rms_2d_m") : std::nan("");
+      if (std::isfinite(v)) {
+        sum += v;
+        ++n;
+      }
+    };
+    add("kf-pci", g.pci, g.n_pci);
+    add("kf-oracle", g.oracle, g.n_oracle);
+    const double dr = dead_reckoning(o);
+    if (std::isfinite(dr)) {
+      g.dr += dr;
+      ++g.n_dr;
+    }
+  }
+  if (groups.empty()) return "";
+  const auto mean = [](double sum, int n) { return n > 0 ? sum / n : std::nan(""); };
+  std::string s = "<table class=\"data budget\"><thead><tr>";
+  for (const char* h : {"Visible sats", "Outages", "KF error at the outage start (m)", "KF RMS (m)", "KF-PCI RMS (m)",
+                        "Ceiling: KF-ORACLE RMS (m)", "Dead reckoning: KF RMS with 0 satellites (m)"}) {
+    s += th(h);
+  }
+  s += "</tr></thead><tbody>";
+  for (const auto& [sats_kept, g] : groups) {
+    s += "<tr>" + td(sats(sats_kept)) + td(std::to_string(g.n)) + td(html::cell(mean(g.start, g.n), 2)) +
+         td(html::cell(mean(g.kf, g.n), 2)) + td(html::cell(mean(g.pci, g.n_pci), 2)) +
+         td(html::cell(mean(g.oracle, g.n_oracle), 2)) + td(html::cell(mean(g.dr, g.n_dr), 2)) + "</tr>";
+  }
+  return s + "</tbody></table>\n";
 }
 
 std::string visible_sats_table(const json& scheme_summary, const std::vector<std::string>& methods) {

@@ -40,6 +40,12 @@ std::string monte_carlo_runs_table(const nlohmann::json& monte_carlo, const std:
 std::string pci_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods,
                       const std::string& unit);
 
+/// The error budget per number of satellites kept (means over the outages the KF scored):
+/// the KF's error at the outage start (what no model of the outage can remove), its RMS, the
+/// KF-PCI's and the ceiling's (kf-oracle) RMS, and the dead-reckoning bracket (the KF over the
+/// same outages with 0 satellites). "" without the KF.
+std::string error_budget_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
+
 /// The averages per number of visible satellites in the layout of the paper's Table 3.
 std::string visible_sats_table(const nlohmann::json& scheme_summary, const std::vector<std::string>& methods);
 

@@ -82,6 +82,7 @@ CREATE TABLE metrics (
   rms_2d_m REAL,
   max_2d_m REAL,
   end_2d_m REAL,
+  start_2d_m REAL,
   samples INTEGER NOT NULL,
   before_fused INTEGER NOT NULL,
   before_rejected INTEGER NOT NULL,
@@ -139,7 +140,7 @@ CREATE TABLE sky (
 );
 CREATE VIEW outage_metrics AS
   SELECT o.run, o.scheme, o.vehicle, o.outage, o.start_s, o.duration_s, o.visible_sats, o.placed_by,
-         o.mean_speed_mps, m.method, m.rms_2d_m, m.max_2d_m, m.end_2d_m, m.samples,
+         o.mean_speed_mps, m.method, m.rms_2d_m, m.max_2d_m, m.end_2d_m, m.start_2d_m, m.samples,
          m.before_fused, m.before_rejected, m.before_resets,
          CASE WHEN m.before_nis_dof > 0 THEN m.before_nis_sum / m.before_nis_dof END AS before_nis_per_dof,
          m.during_fused, m.during_rejected, m.during_resets,
@@ -482,9 +483,10 @@ RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
               "INSERT INTO outages (run, scheme, vehicle, outage, start_s, duration_s, visible_sats, placed_by, "
               "mean_speed_mps) VALUES (?,?,?,?,?,?,?,?,?)"),
       metric_(db,
-              "INSERT INTO metrics (outage_row, run, method, rms_2d_m, max_2d_m, end_2d_m, samples, before_fused, "
+              "INSERT INTO metrics (outage_row, run, method, rms_2d_m, max_2d_m, end_2d_m, start_2d_m, samples, "
+              "before_fused, "
               "before_rejected, before_resets, before_nis_sum, before_nis_dof, during_fused, during_rejected, "
-              "during_resets, during_nis_sum, during_nis_dof) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
+              "during_resets, during_nis_sum, during_nis_dof) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
       series_(db, "INSERT INTO error_series (outage_row, method, error_1hz_m) VALUES (?,?,?)"),
       pci_(db,
            "INSERT INTO pci_outages (outage_row, method, models_attempted, models_fitted, cascades, "
@@ -541,7 +543,7 @@ void RowWriter::outage(const OutageResult& o) {
   for (const std::string& id : methods_) {
     const MethodOutageMetrics* mm = o.metrics(id);
     const MethodOutageMetrics& v = mm != nullptr ? *mm : none;
-    metric_.integer(row).integer(o.run).text(id).real(v.rms_2d_m).real(v.max_2d_m).real(v.end_2d_m);
+    metric_.integer(row).integer(o.run).text(id).real(v.rms_2d_m).real(v.max_2d_m).real(v.end_2d_m).real(v.start_2d_m);
     metric_.integer(v.samples);
     for (const UpdateCounts* c : {&v.updates_before, &v.updates_during}) {
       metric_.integer(c->fused).integer(c->rejected).integer(c->resets).real(c->nis_sum).integer(c->nis_dof);
@@ -744,7 +746,8 @@ Contents load_in_transaction(Database& db, bool with_units) {
   };
   {
     Statement st(db,
-                 "SELECT outage_row, method, rms_2d_m, max_2d_m, end_2d_m, samples, before_fused, before_rejected, "
+                 "SELECT outage_row, method, rms_2d_m, max_2d_m, end_2d_m, start_2d_m, samples, before_fused, "
+                 "before_rejected, "
                  "before_resets, before_nis_sum, before_nis_dof, during_fused, during_rejected, during_resets, "
                  "during_nis_sum, during_nis_dof FROM metrics ORDER BY outage_row, method");
     while (st.next()) {
@@ -754,8 +757,9 @@ Contents load_in_transaction(Database& db, bool with_units) {
       m.rms_2d_m = st.real_at(2);
       m.max_2d_m = st.real_at(3);
       m.end_2d_m = st.real_at(4);
-      m.samples = to_int(st.integer_at(5), where, "samples");
-      int col = 6;
+      m.start_2d_m = st.real_at(5);
+      m.samples = to_int(st.integer_at(6), where, "samples");
+      int col = 7;
       for (UpdateCounts* counts : {&m.updates_before, &m.updates_during}) {
         const std::string phase = counts == &m.updates_before ? "before_" : "during_";
         counts->fused = to_int(st.integer_at(col++), where, phase + "fused");

@@ -41,15 +41,13 @@ json pci_json(const PciOutageMetrics& p) {
 
 json metrics_json(const MethodOutageMetrics* m) {
   if (m == nullptr) {
-    return {{"rms_2d_m", nullptr},
-            {"max_2d_m", nullptr},
-            {"end_2d_m", nullptr},
-            {"samples", 0},
-            {"updates", updates_json({}, {})}};
+    return {{"rms_2d_m", nullptr},   {"max_2d_m", nullptr}, {"end_2d_m", nullptr},
+            {"start_2d_m", nullptr}, {"samples", 0},        {"updates", updates_json({}, {})}};
   }
   json j = {{"rms_2d_m", number_or_null(m->rms_2d_m)},
             {"max_2d_m", number_or_null(m->max_2d_m)},
             {"end_2d_m", number_or_null(m->end_2d_m)},
+            {"start_2d_m", number_or_null(m->start_2d_m)},
             {"samples", m->samples},
             {"updates", updates_json(m->updates_before, m->updates_during)}};
   if (m->pci) j["pci"] = pci_json(*m->pci);
@@ -233,8 +231,8 @@ std::string csv_metrics(const MethodOutageMetrics* m) {
   const MethodOutageMetrics none;
   const MethodOutageMetrics& v = m != nullptr ? *m : none;
   return csv_number(v.rms_2d_m) + ',' + csv_number(v.max_2d_m) + ',' + csv_number(v.end_2d_m) + ',' +
-         std::to_string(v.samples) + ',' + csv_counts(v.updates_before) + ',' + csv_counts(v.updates_during) + ',' +
-         csv_pci(v.pci);
+         csv_number(v.start_2d_m) + ',' + std::to_string(v.samples) + ',' + csv_counts(v.updates_before) + ',' +
+         csv_counts(v.updates_during) + ',' + csv_pci(v.pci);
 }
 
 }  // namespace
@@ -274,6 +272,7 @@ std::string outages_csv(const RunResults& run) {
   check_run_numbers(run);
   std::string csv =
       "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
+      "start_2d_m,"
       "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
       "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,pci_training_samples,"
       "pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,pci_corrections_applied,"

@@ -395,6 +395,7 @@ void NavSession::output(double t_s, const TruthSample* truth) {
         f.sum2[i] += err * err;
         sc.max_2d_m = sc.samples == 0 ? err : std::max(sc.max_2d_m, err);
         sc.end_2d_m = err;
+        if (sc.samples == 0) sc.start_2d_m = err;
         ++sc.samples;
         sc.rms_2d_m = std::sqrt(f.sum2[i] / sc.samples);
         // Slot k holds the error at the first scored instant at or after k s into the outage;
@@ -433,7 +434,9 @@ std::vector<results::OutageResult> NavSession::outage_results() const {
         r.placed_by = outages_[i].placed_by;
         const auto expected = static_cast<int>(std::floor(outages_[i].duration_s * config_.output_rate_hz + 1e-6));
         for (results::MethodOutageMetrics& m : r.methods) {
-          if (m.samples > 0 && m.samples + 1 < expected) m.rms_2d_m = m.max_2d_m = m.end_2d_m = std::nan("");
+          if (m.samples > 0 && m.samples + 1 < expected) {
+            m.rms_2d_m = m.max_2d_m = m.end_2d_m = m.start_2d_m = std::nan("");
+          }
         }
         if (speed_n_[i] > 0) r.mean_speed_mps = speed_sum_[i] / speed_n_[i];
         out.push_back(std::move(r));

@@ -137,6 +137,20 @@ TEST(ReportHtml, PciPerOutageTableOnlyWithPciDiagnostics) {
   EXPECT_EQ(test::check_html(page), "");
 }
 
+// The TC error budget: per satellite count, the KF's error at the start, the RMS of KF,
+// KF-PCI and the 0-satellite variant of the same outages (synthetic_results: tc3d veh1 #1
+// with 3, 2, 0 satellites; #2 with 3, 2).
+TEST(ReportHtml, TcErrorBudgetBySatellitesKept) {
+  const std::string page = report(test::synthetic_results());
+  const std::size_t table = page.find("<table class=\"data budget\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string t = page.substr(table, page.find("</table>", table) - table);
+  EXPECT_NE(t.find("Dead reckoning: KF RMS with 0 satellites (m)"), std::string::npos) << t;
+  EXPECT_NE(t.find("<tr><td class=\"num\">0</td>"), std::string::npos) << t;
+  EXPECT_NE(t.find("<td class=\"num\">0.00</td>"), std::string::npos) << t;  // the series start at 0 m
+  EXPECT_EQ(test::check_html(page), "");
+}
+
 // KF-PCI above its ceiling (kf-oracle) is a defect the report names; below it, nothing.
 TEST(ReportHtml, KfPciAboveItsOracleIsFlaggedAsADefect) {
   const auto with_oracle = [](double factor_of_kf_pci) {

@@ -80,6 +80,7 @@ inline results::MethodOutageMetrics study_metrics(const std::string& method, dou
   m.rms_2d_m = rms;
   m.max_2d_m = std::isnan(rms) ? rms : rms * 1.5;
   m.end_2d_m = std::isnan(rms) ? rms : rms * 1.25;
+  m.start_2d_m = std::isnan(rms) ? rms : rms * 0.125 + 1e-13;
   m.samples = samples;
   for (int i = 0; i < samples; ++i) m.error_1hz_m.push_back(i == 2 ? std::nan("") : slope * i + 1e-13 * i);
   // Update counts derived from the numbers, distinct per outage and method; a NIS sum that
@@ -262,6 +263,7 @@ inline void expect_same_metrics(const results::MethodOutageMetrics& a, const res
   SUMONAV_EXPECT_SAME_NUMBER(a.rms_2d_m, b.rms_2d_m);
   SUMONAV_EXPECT_SAME_NUMBER(a.max_2d_m, b.max_2d_m);
   SUMONAV_EXPECT_SAME_NUMBER(a.end_2d_m, b.end_2d_m);
+  SUMONAV_EXPECT_SAME_NUMBER(a.start_2d_m, b.start_2d_m);
   EXPECT_EQ(a.samples, b.samples);
   EXPECT_EQ(a.updates_before, b.updates_before);
   EXPECT_EQ(a.updates_during, b.updates_during);

@@ -86,9 +86,12 @@ TEST(RunSummary, OutageEntries) {
   EXPECT_EQ(first.at("visible_sats"), 0);
   EXPECT_EQ(first.at("placed_by"), "explicit");
   EXPECT_EQ(first.at("mean_speed_mps"), 11.0);
-  EXPECT_EQ(
-      first.at("kf"),
-      json({{"rms_2d_m", 20.0}, {"max_2d_m", 30.0}, {"end_2d_m", 25.0}, {"samples", 120}, {"updates", no_updates()}}));
+  EXPECT_EQ(first.at("kf"), json({{"rms_2d_m", 20.0},
+                                  {"max_2d_m", 30.0},
+                                  {"end_2d_m", 25.0},
+                                  {"start_2d_m", 0.0},
+                                  {"samples", 120},
+                                  {"updates", no_updates()}}));
   EXPECT_EQ(first.at("kf-pci").at("rms_2d_m"), 10.0);
   EXPECT_FALSE(first.at("kf").contains("error_1hz_m"));
 
@@ -129,7 +132,7 @@ TEST(RunSummary, UpdateCountsPerOutageAndAddedUpPerScheme) {
 
   const std::string csv = outages_csv(r);
   EXPECT_NE(
-      csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120,100,3,1,1.5,0,0,0," + std::string(11, ',') + "\n"),
+      csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,0,120,100,3,1,1.5,0,0,0," + std::string(11, ',') + "\n"),
       std::string::npos)
       << csv;
 }
@@ -164,7 +167,7 @@ TEST(RunSummary, PciDiagnosticsOfAPciMethodOnly) {
                                             {"corrections_guarded", 20},
                                             {"max_abs_correction", 1.25}}));
   const std::string csv = outages_csv(r);
-  EXPECT_NE(csv.find(",kf-pci,4,6,5,60,0,0,0,,0,0,0,,3,2,5,600,299,0.75,12.5,40,100,20,1.25\n"), std::string::npos)
+  EXPECT_NE(csv.find(",kf-pci,4,6,5,0,60,0,0,0,,0,0,0,,3,2,5,600,299,0.75,12.5,40,100,20,1.25\n"), std::string::npos)
       << csv;
 }
 
@@ -433,9 +436,12 @@ TEST(RunSummary, AThirdMethodHasItsKeysEverywhere) {
   const json s = summarize(test::synthetic_three_method_results());
   EXPECT_EQ(s.at("methods"), json({"kf", "kf-pci", "kf-test"}));
   const json& lc = s.at("schemes").at("lc2d");
-  EXPECT_EQ(
-      lc.at("outages")[0].at("kf-test"),
-      json({{"rms_2d_m", 5.0}, {"max_2d_m", 7.5}, {"end_2d_m", 6.25}, {"samples", 120}, {"updates", no_updates()}}));
+  EXPECT_EQ(lc.at("outages")[0].at("kf-test"), json({{"rms_2d_m", 5.0},
+                                                     {"max_2d_m", 7.5},
+                                                     {"end_2d_m", 6.25},
+                                                     {"start_2d_m", 0.0},
+                                                     {"samples", 120},
+                                                     {"updates", no_updates()}}));
   EXPECT_EQ(lc.at("average").at("outages_scored"), 3);
   EXPECT_DOUBLE_EQ(lc.at("average").at("kf").get<double>(), 62.0 / 3.0);  // unchanged by the third
   EXPECT_DOUBLE_EQ(lc.at("average").at("kf-test").get<double>(), 17.0 / 3.0);
@@ -487,20 +493,21 @@ TEST(OutagesCsv, OneRowPerOutageAndMethod) {
   test::method(r.outages[1], "kf").max_2d_m = 0.1 + 0.2;  // needs all 17 significant digits
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 1u + 10u * 2u);
-  EXPECT_EQ(rows[0],
-            "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
-            "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
-            "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,"
-            "pci_training_samples,pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,"
-            "pci_corrections_applied,pci_corrections_guarded,pci_max_abs_correction");
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120" + kNoUpdates);
-  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
-  EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,120" + kNoUpdates);
+  EXPECT_EQ(
+      rows[0],
+      "run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,"
+      "start_2d_m,samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
+      "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,"
+      "pci_training_samples,pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,"
+      "pci_corrections_applied,pci_corrections_guarded,pci_max_abs_correction");
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,0,120" + kNoUpdates);
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,0,120" + kNoUpdates);
+  EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,0,120" + kNoUpdates);
   // A quote in the vehicle id is doubled inside a quoted cell; NaN statistics are empty cells.
-  EXPECT_EQ(rows[5], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,0" + kNoUpdates);
-  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-pci,8,12,10,60" + kNoUpdates);
-  EXPECT_EQ(rows[9], "0,tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,60" + kNoUpdates);
-  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf-pci,8,12,10,60" + kNoUpdates);
+  EXPECT_EQ(rows[5], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf,,,,,0" + kNoUpdates);
+  EXPECT_EQ(rows[6], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-pci,8,12,10,0,60" + kNoUpdates);
+  EXPECT_EQ(rows[9], "0,tc3d,veh1,1,100,60,3,explicit,kf,7,10.5,8.75,0,60" + kNoUpdates);
+  EXPECT_EQ(rows[20], "0,tc3d,veh1,2,400,60,2,high_speed,kf-pci,8,12,10,0,60" + kNoUpdates);
 }
 
 TEST(OutagesCsv, OnlyTheMethodsRun) {
@@ -508,7 +515,7 @@ TEST(OutagesCsv, OnlyTheMethodsRun) {
   test::remove_method(r, "kf");
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 11u);
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,0,120" + kNoUpdates);
 }
 
 TEST(OutagesCsv, AThirdMethodHasItsRowsInTheMethodsOrder) {
@@ -517,22 +524,22 @@ TEST(OutagesCsv, AThirdMethodHasItsRowsInTheMethodsOrder) {
   r.outages[9].methods.pop_back();
   const std::vector<std::string> rows = lines(outages_csv(r));
   ASSERT_EQ(rows.size(), 1u + 10u * 3u);
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,120" + kNoUpdates);
-  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,120" + kNoUpdates);
-  EXPECT_EQ(rows[3], "0,lc2d,veh1,1,100,120,0,explicit,kf-test,5,7.5,6.25,120" + kNoUpdates);
-  EXPECT_EQ(rows[9], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-test,4,6,5,60" + kNoUpdates);
-  EXPECT_EQ(rows[30], "0,tc3d,veh1,2,400,60,2,high_speed,kf-test,,,,0" + kNoUpdates);
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,0,120" + kNoUpdates);
+  EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,0,120" + kNoUpdates);
+  EXPECT_EQ(rows[3], "0,lc2d,veh1,1,100,120,0,explicit,kf-test,5,7.5,6.25,0,120" + kNoUpdates);
+  EXPECT_EQ(rows[9], "0,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,turns,kf-test,4,6,5,0,60" + kNoUpdates);
+  EXPECT_EQ(rows[30], "0,tc3d,veh1,2,400,60,2,high_speed,kf-test,,,,,0" + kNoUpdates);
 }
 
 TEST(OutagesCsv, EveryRowCarriesItsRun) {
   const std::vector<std::string> rows = lines(outages_csv(test::synthetic_monte_carlo_results()));
   ASSERT_EQ(rows.size(), 1u + 14u * 2u);
   EXPECT_EQ(rows[0].substr(0, 4), "run,");
-  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,60,0,explicit,kf,10,15,12.5,60" + kNoUpdates);
-  EXPECT_EQ(rows[9], "1,lc2d,veh1,1,100,60,0,explicit,kf,14,21,17.5,60" + kNoUpdates);
-  EXPECT_EQ(rows[13], "1,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,explicit,kf,,,,0" + kNoUpdates);
-  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf-pci,20,30,25,120" + kNoUpdates);
-  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf-pci,16,24,20,60" + kNoUpdates);
+  EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,60,0,explicit,kf,10,15,12.5,0,60" + kNoUpdates);
+  EXPECT_EQ(rows[9], "1,lc2d,veh1,1,100,60,0,explicit,kf,14,21,17.5,0,60" + kNoUpdates);
+  EXPECT_EQ(rows[13], "1,lc2d,\"a<b&\"\"c\"\"\",1,200,60,0,explicit,kf,,,,,0" + kNoUpdates);
+  EXPECT_EQ(rows[20], "2,lc2d,veh1,2,400,120,0,high_speed,kf-pci,20,30,25,0,120" + kNoUpdates);
+  EXPECT_EQ(rows[28], "1,tc3d,veh1,1,100,60,0,explicit,kf-pci,16,24,20,0,60" + kNoUpdates);
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const char run = rows[i][0];
     EXPECT_TRUE(run == '0' || run == '1' || run == '2') << rows[i];

@@ -21,6 +21,7 @@ inline results::MethodOutageMetrics metrics(double rms, double max, double end, 
   m.end_2d_m = end;
   m.samples = samples;
   for (int i = 0; i < samples; ++i) m.error_1hz_m.push_back(slope * i);
+  if (samples > 0) m.start_2d_m = m.error_1hz_m.front();  // the error at 0 s into the outage
   return m;
 }
 

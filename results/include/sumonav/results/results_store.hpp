@@ -52,7 +52,7 @@
 //   metrics    one row per outage and method run, PRIMARY KEY(outage_row, method)
 //     outage_row INTEGER REFERENCES outages(id), run INTEGER,
 //     method TEXT (the method's id, one of runs.methods: 'kf', 'kf-pci', ...), rms_2d_m REAL,
-//     max_2d_m REAL, end_2d_m REAL,
+//     max_2d_m REAL, end_2d_m REAL, start_2d_m REAL,
 //     samples INTEGER (0, with NULL errors, when the method has no instant in the outage),
 //     before_fused, before_rejected, before_resets INTEGER, before_nis_sum REAL,
 //     before_nis_dof INTEGER, and the same five during_ columns   MethodOutageMetrics::

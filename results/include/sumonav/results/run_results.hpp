@@ -66,7 +66,8 @@ struct MethodOutageMetrics {
   std::string method;  ///< the method's id ("kf", "kf-pci", ...: nav's method registry)
   double rms_2d_m = std::nan("");
   double max_2d_m = std::nan("");
-  double end_2d_m = std::nan("");  ///< at the last output instant inside the outage
+  double end_2d_m = std::nan("");    ///< at the last output instant inside the outage
+  double start_2d_m = std::nan("");  ///< at the first output instant inside it: the error the method brought in
   int samples = 0;
   /// The 2D error at whole seconds into the outage (0, 1, 2, ... s; at most one value per
   /// second, the first output instant at or after it), for the error-vs-time figures [m].

@@ -13,7 +13,7 @@ namespace sumonav::results {
 
 /// The content of summary.json: run description (with `runs`, `traffic_seeds` and
 /// `failed_units`), vehicles, and per scheme the outages with, under each method's id,
-/// {rms_2d_m, max_2d_m, end_2d_m, samples, updates}, the scheme's `average` (the mean RMS under
+/// {rms_2d_m, max_2d_m, end_2d_m, start_2d_m, samples, updates[, pci]}, the scheme's `average` (the mean RMS under
 /// each method's id), `improvement_pct` (under the id of each method other than kBaselineMethod),
 /// `updates` (per method, the filter's GNSS updates `before` and `during` its outages, added up
 /// over all of them: {fused, rejected, resets, nis_per_dof}; UpdateCounts),
@@ -26,8 +26,9 @@ namespace sumonav::results {
 nlohmann::json summarize(const RunResults& run);
 
 /// The content of outages.csv: the header
-/// `run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,samples,`
-/// `before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,during_resets,during_nis_per_dof`
+/// `run,scheme,vehicle,outage,start_s,duration_s,visible_sats,placed_by,method,rms_2d_m,max_2d_m,end_2d_m,start_2d_m,samples,`
+/// `before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,during_resets,during_nis_per_dof,`
+/// then eleven `pci_` columns (MethodOutageMetrics::pci; empty cells for a method without PCI)
 /// and one row per outage and method run (in RunResults::methods order, `method` holding its
 /// id), in RunResults::outages order; `run` is the Monte Carlo run (0 for a single run); the
 /// before_/during_ cells are MethodOutageMetrics::updates_before/_during. Numbers are the shortest text that reads
