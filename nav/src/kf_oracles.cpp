@@ -18,15 +18,8 @@ void Lc2dKfOracle::initialize(const NavSolution& start, double speed_mps) {
 
 void Lc2dKfOracle::on_imu(const ImuSample& imu) {
   kf_.on_imu(imu);
-  if (in_outage_ && kf_.nominal().t_s > outage_state_.t_s) {
-    // The same mechanization as KF-PCI's: the KF's corrected sensors, its own azimuth.
-    RissInput u;
-    u.t_s = kf_.nominal().t_s;
-    u.w_z_radps = kf_.corrected_gyro_radps();
-    u.odo_speed_mps = kf_.corrected_speed_mps();
-    outage_state_ = riss2d_step(outage_state_, u, u.t_s - outage_state_.t_s);
-    outage_state_.t_s = u.t_s;
-  }
+  // The same mechanization as KF-PCI's: the KF's corrected sensors, its own azimuth.
+  if (in_outage_) outage_state_ = follow_kf_sensors(outage_state_, kf_);
 }
 
 Lc2dGnssResult Lc2dKfOracle::on_gnss_fix(double t_s, const GnssFix& fix) {

@@ -413,6 +413,17 @@ void Lc2dFilter::reset_to(const GnssFix& fix) {
   records_.on_update(rec);
 }
 
+Riss2dState follow_kf_sensors(const Riss2dState& s, const Lc2dFilter& kf) {
+  if (!(kf.nominal().t_s > s.t_s)) return s;
+  RissInput u;
+  u.t_s = kf.nominal().t_s;
+  u.w_z_radps = kf.corrected_gyro_radps();
+  u.odo_speed_mps = kf.corrected_speed_mps();
+  Riss2dState out = riss2d_step(s, u, u.t_s - s.t_s);
+  out.t_s = u.t_s;
+  return out;
+}
+
 NavSolution Lc2dFilter::solution() const {
   NavSolution s = to_nav_solution(nominal_);
   s.gnss_aided = last_fused_t_s_ == nominal_.t_s;

@@ -85,14 +85,7 @@ void Lc2dKfPci::on_odometer(const OdoSample& odo) { kf_.on_odometer(odo); }
 
 void Lc2dKfPci::on_imu(const ImuSample& imu) {
   kf_.on_imu(imu);
-  if (pci_active_ && kf_.nominal().t_s > pci_state_.t_s) {
-    RissInput u;
-    u.t_s = kf_.nominal().t_s;
-    u.w_z_radps = kf_.corrected_gyro_radps();
-    u.odo_speed_mps = kf_.corrected_speed_mps();
-    pci_state_ = riss2d_step(pci_state_, u, u.t_s - pci_state_.t_s);
-    pci_state_.t_s = u.t_s;
-  }
+  if (pci_active_) pci_state_ = follow_kf_sensors(pci_state_, kf_);
 }
 
 void Lc2dKfPci::inputs_now(double* out) const {

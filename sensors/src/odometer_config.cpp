@@ -23,16 +23,9 @@ std::vector<OdometerField> build_fields() {
   std::vector<OdometerField> out;
   out.push_back(field(
       "rate_hz", "Hz", 1.0, 0.01, 1000.0, [](OdometerConfig& c) -> double& { return c.rate_hz; }, "output rate"));
-  OdometerField ticks;
-  ticks.key = "ticks_per_rev";
-  ticks.unit = "1";
-  ticks.min_user = 1.0;
-  ticks.max_user = 1e6;
-  ticks.integer = true;
-  ticks.get_si = [](const OdometerConfig& c) { return static_cast<double>(c.ticks_per_rev); };
-  ticks.set_si = [](OdometerConfig& c, double v) { c.ticks_per_rev = static_cast<int>(v); };
-  ticks.doc = "encoder pulses per wheel revolution";
-  out.push_back(ticks);
+  out.push_back(make_int_field<OdometerConfig>(
+      "ticks_per_rev", 1.0, 1e6, [](OdometerConfig& c) -> int& { return c.ticks_per_rev; },
+      "encoder pulses per wheel revolution"));
   out.push_back(field(
       "wheel_radius_m", "m", 1.0, 0.01, 10.0, [](OdometerConfig& c) -> double& { return c.wheel_radius_m; },
       "nominal wheel radius used to convert pulses"));

@@ -24,19 +24,7 @@ sensors::ConfigField<Config> field(const char* key, const char* unit, double to_
 
 template <class Config, class Ref>
 sensors::ConfigField<Config> int_field(const char* key, double lo, double hi, Ref ref, const char* doc) {
-  sensors::ConfigField<Config> f;
-  f.key = key;
-  f.unit = "1";
-  f.min_user = lo;
-  f.max_user = hi;
-  f.integer = true;
-  f.get_si = [ref](const Config& c) {
-    Config copy = c;
-    return static_cast<double>(ref(copy));
-  };
-  f.set_si = [ref](Config& c, double v) { ref(c) = static_cast<int>(v); };
-  f.doc = doc;
-  return f;
+  return sensors::make_int_field<Config>(key, lo, hi, ref, doc);
 }
 
 using L = nav::Lc2dConfig;

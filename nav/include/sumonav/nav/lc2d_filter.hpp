@@ -117,6 +117,12 @@ struct Lc2dConfig {
 /// Throws ConfigError naming the field for a non-finite or non-positive parameter.
 void validate(const Lc2dConfig& config);
 
+class Lc2dFilter;
+
+/// A second 2D mechanization (KF-PCI's and the oracle's outage state) stepped to the KF's
+/// current time with the KF's corrected gyro and speed; unchanged when already there.
+Riss2dState follow_kf_sensors(const Riss2dState& s, const Lc2dFilter& kf);
+
 /// Continuous linearised error model dx/dt = F x + G w at a nominal state (the state's own
 /// speed and w_z are the corrected sensor values).
 struct Lc2dErrorModel {

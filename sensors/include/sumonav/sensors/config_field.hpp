@@ -47,6 +47,25 @@ ConfigField<Config> make_field(std::string key, std::string unit, double to_si, 
   return f;
 }
 
+/// A table row for the int that `ref` reaches in a Config (a plain count: unit "1", whole
+/// numbers only).
+template <class Config, class Ref>
+ConfigField<Config> make_int_field(std::string key, double min_user, double max_user, Ref ref, std::string doc) {
+  ConfigField<Config> f;
+  f.key = std::move(key);
+  f.unit = "1";
+  f.min_user = min_user;
+  f.max_user = max_user;
+  f.integer = true;
+  f.get_si = [ref](const Config& c) {
+    Config copy = c;
+    return static_cast<double>(ref(copy));
+  };
+  f.set_si = [ref](Config& c, double v) { ref(c) = static_cast<int>(v); };
+  f.doc = std::move(doc);
+  return f;
+}
+
 /// Sets `field` of `config` from a user-unit value, after checking that it is finite, a whole
 /// number where required, and inside [min_user, max_user]. Throws ConfigError(where, ...)
 /// naming the key, the value and the accepted range.
