@@ -156,6 +156,8 @@ TEST_F(ReplayCli, BadInputExitsTwoAndWritesNothing) {
       {common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --scheme tc3d --outage 100:30:1e300",
        "VISIBLE must be a whole number of satellites in 0..99"},
       {common() + " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d --outage 0x10:30", "--outage 0x10:30"},
+      {common() + " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d --imu-preset adis",
+       "--imu-preset: no preset 'adis' (presets: adi-mems, hg1700, imu-cpt, consumer)"},
   };
   for (const Case& c : cases) {
     const test::CommandResult r = test::sumonav(c.args + " --out " + out("bad"));
