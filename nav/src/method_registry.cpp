@@ -45,7 +45,6 @@ std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
     d.training_samples = r.training_samples;
     d.training_span_s = r.training_span_s;
     d.target_rms = r.target_rms_rad;
-    d.target_max_abs = r.training_max_abs_rad;
     d.vaf_pct = r.fitted ? r.fit_vaf_pct : std::nan("");  // a failed fit may leave its VAF
     d.inputs_clamped = r.inputs_clamped;
     d.corrections_applied = r.predictions;

@@ -91,7 +91,6 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
       diag.training_samples += static_cast<int>(n);
       diag.training_span_s = std::max(diag.training_span_s, tr.window.back().t_s - tr.window.front().t_s);
       target_ss += rec.y.squaredNorm();
-      diag.target_max_abs = std::max(diag.target_max_abs, tr.training_max_abs_m);
       vaf_sum += fr.report.vaf_pct;
     } catch (const DataError&) {
       ++stats_.fit_failures;

@@ -6,6 +6,8 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "html_text.hpp"
@@ -263,15 +265,19 @@ std::string error_budget_table(const json& scheme_summary, const std::vector<std
   const auto ran = [&](const char* id) { return std::find(methods.begin(), methods.end(), id) != methods.end(); };
   if (!ran("kf")) return "";
   const json& outages = scheme_summary.at("outages");
-  // The same outage without any satellite: its KF error is the dead-reckoning bracket.
+  // The same outage without any satellite: its KF error is the dead-reckoning bracket. Looked
+  // up by (run, vehicle, outage id), once per outage: a fleet study has thousands.
+  using OutageKey = std::tuple<int, std::string, int>;
+  const auto key_of = [](const json& o) {
+    return OutageKey{o.at("run").get<int>(), o.at("vehicle").get<std::string>(), o.at("id").get<int>()};
+  };
+  std::map<OutageKey, double> without_satellites;
+  for (const json& z : outages) {
+    if (z.at("visible_sats") == 0) without_satellites[key_of(z)] = number(z.at("kf"), "rms_2d_m");
+  }
   const auto dead_reckoning = [&](const json& o) {
-    for (const json& z : outages) {
-      if (z.at("visible_sats") == 0 && z.at("run") == o.at("run") && z.at("vehicle") == o.at("vehicle") &&
-          z.at("id") == o.at("id")) {
-        return number(z.at("kf"), "rms_2d_m");
-      }
-    }
-    return std::nan("");
+    const auto it = without_satellites.find(key_of(o));
+    return it != without_satellites.end() ? it->second : std::nan("");
   };
   struct Sums {
     double start = 0.0, kf = 0.0, pci = 0.0, oracle = 0.0, dr = 0.0;

@@ -744,6 +744,16 @@ Contents load_in_transaction(Database& db, bool with_units) {
     if (it == outage_of.end()) throw DataError(where, "outage_row " + std::to_string(row) + " has no outages row");
     return c.units[it->second.first].outages[it->second.second];
   };
+  // The metrics of `method` in the outage of `row`, which a per-method table's row belongs to.
+  const auto metrics_at = [&](long long row, const std::string& method, const std::string& where,
+                              const char* what) -> MethodOutageMetrics& {
+    OutageResult& o = outage_at(row, where);
+    const auto m = std::find_if(o.methods.begin(), o.methods.end(),
+                                [&](const MethodOutageMetrics& x) { return x.method == method; });
+    if (m == o.methods.end())
+      throw DataError(where, std::string(what) + " of method '" + method + "' without a metrics row");
+    return *m;
+  };
   {
     Statement st(db,
                  "SELECT outage_row, method, rms_2d_m, max_2d_m, end_2d_m, start_2d_m, samples, before_fused, "
@@ -775,12 +785,8 @@ Contents load_in_transaction(Database& db, bool with_units) {
     Statement st(db, "SELECT outage_row, method, error_1hz_m FROM error_series ORDER BY outage_row, method");
     while (st.next()) {
       const std::string where = where_row(db, "error_series", st.integer_at(0));
-      const std::string method = st.text_at(1);
-      OutageResult& o = outage_at(st.integer_at(0), where);
-      const auto m = std::find_if(o.methods.begin(), o.methods.end(),
-                                  [&](const MethodOutageMetrics& x) { return x.method == method; });
-      if (m == o.methods.end()) throw DataError(where, "error series of method '" + method + "' without a metrics row");
-      m->error_1hz_m = decode_series(st.blob_at(2), where);
+      metrics_at(st.integer_at(0), st.text_at(1), where, "error series").error_1hz_m =
+          decode_series(st.blob_at(2), where);
     }
   }
   {
@@ -790,11 +796,7 @@ Contents load_in_transaction(Database& db, bool with_units) {
                  "max_abs_correction FROM pci_outages ORDER BY outage_row, method");
     while (st.next()) {
       const std::string where = where_row(db, "pci_outages", st.integer_at(0));
-      const std::string method = st.text_at(1);
-      OutageResult& o = outage_at(st.integer_at(0), where);
-      const auto m = std::find_if(o.methods.begin(), o.methods.end(),
-                                  [&](const MethodOutageMetrics& x) { return x.method == method; });
-      if (m == o.methods.end()) throw DataError(where, "PCI row of method '" + method + "' without a metrics row");
+      MethodOutageMetrics& m = metrics_at(st.integer_at(0), st.text_at(1), where, "PCI row");
       PciOutageMetrics p;
       p.models_attempted = to_int(st.integer_at(2), where, "models_attempted");
       p.models_fitted = to_int(st.integer_at(3), where, "models_fitted");
@@ -807,7 +809,7 @@ Contents load_in_transaction(Database& db, bool with_units) {
       p.corrections_applied = to_int(st.integer_at(10), where, "corrections_applied");
       p.corrections_guarded = to_int(st.integer_at(11), where, "corrections_guarded");
       p.max_abs_correction = st.real_at(12);
-      m->pci = p;
+      m.pci = p;
     }
   }
   {

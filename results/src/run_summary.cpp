@@ -198,18 +198,6 @@ json vehicle_json(const VehicleResult& v) {
           {"skipped_reason", v.skipped_reason}};
 }
 
-// RFC 4180: quote a cell only when it would otherwise split or break the row.
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-  return out;
-}
-
 std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
 
 std::string csv_counts(const UpdateCounts& c) {
@@ -278,9 +266,9 @@ std::string outages_csv(const RunResults& run) {
       "pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,pci_corrections_applied,"
       "pci_corrections_guarded,pci_max_abs_correction\n";
   for (const OutageResult& o : run.outages) {
-    const std::string head = std::to_string(o.run) + ',' + csv_text(o.scheme) + ',' + csv_text(o.vehicle) + ',' +
+    const std::string head = std::to_string(o.run) + ',' + csv_quoted(o.scheme) + ',' + csv_quoted(o.vehicle) + ',' +
                              std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +
-                             std::to_string(o.visible_sats) + ',' + csv_text(o.placed_by) + ',';
+                             std::to_string(o.visible_sats) + ',' + csv_quoted(o.placed_by) + ',';
     for (const std::string& id : methods) csv += head + id + ',' + csv_metrics(o.metrics(id)) + '\n';
   }
   return csv;

@@ -56,6 +56,15 @@ std::string replace_all(std::string text, const std::string& from, const std::st
   rd.fail(at, "'" + section_name + "." + field + "' " + message);
 }
 
+// One name out of `known`, as its index; an unknown one fails naming `what` and the closest.
+std::size_t one_of(const YamlReader& rd, const YAML::Node& node, const std::string& key, const std::string& what,
+                   const std::vector<std::string>& known) {
+  const std::string name = rd.text(node, key);
+  const auto it = std::find(known.begin(), known.end(), name);
+  if (it == known.end()) rd.unknown_key(node, name, what, known);
+  return static_cast<std::size_t>(it - known.begin());
+}
+
 // Reads a pci::FitConfig key if `key` is one; false otherwise.
 bool fit_key(const YamlReader& rd, const std::string& key, const YAML::Node& value, pci::FitConfig& f) {
   if (key == "memory") {
@@ -72,10 +81,9 @@ bool fit_key(const YamlReader& rd, const std::string& key, const YAML::Node& val
     f.max_consecutive_rejections = static_cast<int>(rd.integer(value, key, 1, 10000000));
   } else if (key == "acceptance") {
     // The cascade acceptance test: the seed's eq. 11 as printed, or its chi-square form.
-    const std::string name = rd.text(value, key);
-    if (name != "chi-square" && name != "paper")
-      rd.unknown_key(value, name, "the PCI acceptance tests", {"chi-square", "paper"});
-    f.acceptance = pci::parse_acceptance(name, rd.where(value));
+    const std::vector<pci::Acceptance> tests = {pci::Acceptance::chi_square, pci::Acceptance::paper};
+    f.acceptance =
+        tests[one_of(rd, value, key, "the PCI acceptance tests", {to_string(tests[0]), to_string(tests[1])})];
   } else if (key == "paper_factor") {
     f.paper_factor = rd.number(value, key, 1e-6, 1e6);
   } else if (key == "alpha") {
@@ -127,14 +135,9 @@ void load_lc_pci(const YamlReader& rd, const YAML::Node& node, nav::PciAidingCon
     } else if (key == "refit_period_s") {
       c.refit_period_s = rd.number(v, key, 1.0, 86400.0);
     } else if (key == "refit") {
-      const std::string r = rd.text(v, key);
-      if (r == "at_outage_start") {
-        c.refit = nav::LcPciRefit::at_outage_start;
-      } else if (r == "periodic") {
-        c.refit = nav::LcPciRefit::periodic;
-      } else {
-        rd.unknown_key(v, r, "nav.pci.refit", {"at_outage_start", "periodic"});
-      }
+      c.refit = one_of(rd, v, key, "nav.pci.refit", {"at_outage_start", "periodic"}) == 0
+                    ? nav::LcPciRefit::at_outage_start
+                    : nav::LcPciRefit::periodic;
     } else if (key == "inputs") {
       const std::vector<nav::LcPciInput> all = {nav::LcPciInput::kf_azimuth_correction, nav::LcPciInput::gyro_rate,
                                                 nav::LcPciInput::forward_speed, nav::LcPciInput::time_since_outage};
@@ -178,14 +181,10 @@ void load_tc_pci(const YamlReader& rd, const YAML::Node& node, nav::Tc3dKfPciCon
 void load_lc_filter(const YamlReader& rd, const YAML::Node& node, nav::Lc2dConfig& c) {
   apply_fields(rd, node, "nav.lc2d", sim::lc2d_filter_fields(), {"gyro_bias_model"}, c);
   if (const YAML::Node v = node["gyro_bias_model"]) {
-    const std::string name = rd.text(v, "gyro_bias_model");
-    if (name == "constant_plus_gm") {
-      c.gyro_bias_model = nav::GyroBiasModel::constant_plus_gm;
-    } else if (name == "gauss_markov") {
-      c.gyro_bias_model = nav::GyroBiasModel::gauss_markov;
-    } else {
-      rd.unknown_key(v, name, "the gyro bias models", {"constant_plus_gm", "gauss_markov"});
-    }
+    const std::vector<nav::GyroBiasModel> models = {nav::GyroBiasModel::constant_plus_gm,
+                                                    nav::GyroBiasModel::gauss_markov};
+    c.gyro_bias_model = models[one_of(rd, v, "gyro_bias_model", "the gyro bias models",
+                                      {nav::gyro_bias_model_name(models[0]), nav::gyro_bias_model_name(models[1])})];
   }
 }
 

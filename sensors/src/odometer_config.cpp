@@ -23,8 +23,8 @@ std::vector<OdometerField> build_fields() {
   std::vector<OdometerField> out;
   out.push_back(field(
       "rate_hz", "Hz", 1.0, 0.01, 1000.0, [](OdometerConfig& c) -> double& { return c.rate_hz; }, "output rate"));
-  out.push_back(make_int_field<OdometerConfig>(
-      "ticks_per_rev", 1.0, 1e6, [](OdometerConfig& c) -> int& { return c.ticks_per_rev; },
+  out.push_back(make_field<OdometerConfig>(
+      "ticks_per_rev", "1", 1.0, 1.0, 1e6, [](OdometerConfig& c) -> int& { return c.ticks_per_rev; },
       "encoder pulses per wheel revolution"));
   out.push_back(field(
       "wheel_radius_m", "m", 1.0, 0.01, 10.0, [](OdometerConfig& c) -> double& { return c.wheel_radius_m; },

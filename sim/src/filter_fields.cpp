@@ -24,7 +24,7 @@ sensors::ConfigField<Config> field(const char* key, const char* unit, double to_
 
 template <class Config, class Ref>
 sensors::ConfigField<Config> int_field(const char* key, double lo, double hi, Ref ref, const char* doc) {
-  return sensors::make_int_field<Config>(key, lo, hi, ref, doc);
+  return sensors::make_field<Config>(key, "1", 1.0, lo, hi, ref, doc);
 }
 
 using L = nav::Lc2dConfig;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "sumonav/core/chi_square.hpp"
@@ -498,29 +499,27 @@ TEST(Tc3dKfOracle, KfOutsidePartialOutagesAndBelowItInside) {
       ASSERT_EQ(a[i].position.lon_rad, b[i].position.lon_rad) << i;
     }
   }
+  // KF and oracle over the 60 s outage keeping n satellites, printed.
+  const auto kf_and_oracle = [](const Stream& stream, int n, const char* errors) {
+    Tc3dFilter kf{Tc3dConfig{}};
+    Tc3dKfOracle oracle{Tc3dConfig{}};
+    const OutageResult a = run_outage(kf, stream, n, 360.0, 420.0);
+    const OutageResult b = run_outage(oracle, stream, n, 360.0, 420.0);
+    std::printf("%s, %d satellites, 60 s: KF RMS %.2f m, oracle RMS %.2f m\n", errors, n, a.rms_m, b.rms_m);
+    return std::pair<OutageResult, OutageResult>{a, b};
+  };
   // White pseudorange noise: the corrected pseudoranges are exact, and the oracle does better.
   InjectedErrors white = realistic();
   white.pr_sigma_m = 2.0;
   const Stream ws = make_stream(425.0, white, 11);
   for (int n = 3; n >= 1; --n) {
-    Tc3dFilter kf{Tc3dConfig{}};
-    Tc3dKfOracle oracle{Tc3dConfig{}};
-    const OutageResult a = run_outage(kf, ws, n, 360.0, 420.0);
-    const OutageResult b = run_outage(oracle, ws, n, 360.0, 420.0);
-    std::printf("white 2 m errors, %d satellites, 60 s: KF RMS %.2f m, oracle RMS %.2f m\n", n, a.rms_m, b.rms_m);
-    EXPECT_LT(b.rms_m, a.rms_m) << n << " satellites";
+    const auto [kf, oracle] = kf_and_oracle(ws, n, "white 2 m errors");
+    EXPECT_LT(oracle.rms_m, kf.rms_m) << n << " satellites";
   }
   // Correlated errors: the KF's clock and position at the outage start carry the errors
   // of before, and the corrected pseudoranges of the kept satellites disagree with them by
-  // those; reported, not bounded (docs/tc3d.md, "Ceilings").
-  for (int n = 3; n >= 1; --n) {
-    Tc3dFilter kf{Tc3dConfig{}};
-    Tc3dKfOracle oracle{Tc3dConfig{}};
-    const OutageResult a = run_outage(kf, st, n, 360.0, 420.0);
-    const OutageResult b = run_outage(oracle, st, n, 360.0, 420.0);
-    std::printf("correlated errors, %d satellites, 60 s: KF RMS %.2f m, oracle RMS %.2f m\n", n, a.rms_m, b.rms_m);
-    EXPECT_TRUE(std::isfinite(b.rms_m));
-  }
+  // those; reported, not bounded (docs/tc3d.md, "Ceiling").
+  for (int n = 3; n >= 1; --n) EXPECT_TRUE(std::isfinite(kf_and_oracle(st, n, "correlated errors").second.rms_m));
 }
 
 // Counts the records a method hands over.

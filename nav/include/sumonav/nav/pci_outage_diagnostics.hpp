@@ -15,7 +15,6 @@ struct PciOutageDiagnostics {
   int training_samples = 0;          ///< samples of the records fitted, summed
   double training_span_s = 0.0;      ///< the longest record's time span [s]
   double target_rms = std::nan("");  ///< RMS of every fitted record's targets [rad | m]
-  double target_max_abs = 0.0;       ///< their largest magnitude [rad | m]
   double vaf_pct = std::nan("");     ///< variance accounted for on the training records, mean over models [%]
   int inputs_clamped = 0;            ///< predictions whose inputs were held at their training range's edge
   int corrections_applied = 0;       ///< predictions applied

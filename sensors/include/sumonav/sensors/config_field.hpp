@@ -6,6 +6,8 @@
 
 #include <functional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "sumonav/core/errors.hpp"
@@ -26,42 +28,27 @@ struct ConfigField {
   std::string doc;                              ///< one line: what the field is physically
 };
 
-/// A table row for the double that `ref` reaches in a Config (`ref` is any callable
-/// double&(Config&), e.g. a captureless lambda returning c.gyro.range). Reading goes through a
-/// copy, so the getter never needs a mutable config.
+/// A table row for the number that `ref` reaches in a Config (`ref` is any callable
+/// double&(Config&) or int&(Config&), e.g. a captureless lambda returning c.gyro.range). An int
+/// field takes whole numbers only. Reading goes through a copy, so the getter never needs a
+/// mutable config.
 template <class Config, class Ref>
 ConfigField<Config> make_field(std::string key, std::string unit, double to_si, double min_user, double max_user,
                                Ref ref, std::string doc) {
+  using Value = std::remove_cvref_t<decltype(ref(std::declval<Config&>()))>;
+  static_assert(std::is_same_v<Value, double> || std::is_same_v<Value, int>, "a field is a double or an int");
   ConfigField<Config> f;
   f.key = std::move(key);
   f.unit = std::move(unit);
   f.to_si = to_si;
   f.min_user = min_user;
   f.max_user = max_user;
+  f.integer = std::is_same_v<Value, int>;
   f.get_si = [ref](const Config& c) {
     Config copy = c;
     return static_cast<double>(ref(copy));
   };
-  f.set_si = [ref](Config& c, double v) { ref(c) = v; };
-  f.doc = std::move(doc);
-  return f;
-}
-
-/// A table row for the int that `ref` reaches in a Config (a plain count: unit "1", whole
-/// numbers only).
-template <class Config, class Ref>
-ConfigField<Config> make_int_field(std::string key, double min_user, double max_user, Ref ref, std::string doc) {
-  ConfigField<Config> f;
-  f.key = std::move(key);
-  f.unit = "1";
-  f.min_user = min_user;
-  f.max_user = max_user;
-  f.integer = true;
-  f.get_si = [ref](const Config& c) {
-    Config copy = c;
-    return static_cast<double>(ref(copy));
-  };
-  f.set_si = [ref](Config& c, double v) { ref(c) = static_cast<int>(v); };
+  f.set_si = [ref](Config& c, double v) { ref(c) = static_cast<Value>(v); };
   f.doc = std::move(doc);
   return f;
 }
