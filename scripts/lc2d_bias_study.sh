@@ -61,12 +61,16 @@ PY
 report() {  # summary.json -> one line
   python3 - "$1" <<'PY'
 import json, sys
-mc = json.load(open(sys.argv[1]))["schemes"]["lc2d"]["monte_carlo"]
+lc = json.load(open(sys.argv[1]))["schemes"]["lc2d"]
+mc = lc["monte_carlo"]
 kf, pci, imp = mc["kf"], mc["kf-pci"], mc["improvement_pct"]["kf-pci"]
 f = lambda v: "-" if v is None else "%.2f" % v
-print("KF %s m [%s, %s]  KF-PCI %s m [%s, %s]  KF-PCI vs KF %s %% [%s, %s]  (%d outages)" % (
+# What the output guard did: KF-PCI corrections withheld and applied, over every outage.
+guarded = sum(o["kf-pci"]["pci"]["corrections_guarded"] for o in lc["outages"])
+applied = sum(o["kf-pci"]["pci"]["corrections_applied"] for o in lc["outages"])
+print("KF %s m [%s, %s]  KF-PCI %s m [%s, %s]  KF-PCI vs KF %s %% [%s, %s]  (%d outages; %d corrections guarded, %d applied)" % (
     f(kf["mean"]), f(kf["ci95"][0]), f(kf["ci95"][1]), f(pci["mean"]), f(pci["ci95"][0]), f(pci["ci95"][1]),
-    f(imp["value"]), f(imp["ci95"][0]), f(imp["ci95"][1]), kf["n"]))
+    f(imp["value"]), f(imp["ci95"][0]), f(imp["ci95"][1]), kf["n"], guarded, applied))
 PY
 }
 
