@@ -10,5 +10,6 @@ sumonav_module(results
     src/svg_sky.cpp
     src/report_tables.cpp src/report_html.cpp src/canyon_report.cpp src/canyon_files.cpp
     src/regression.cpp src/nav_csv.cpp src/run_folder_files.cpp
+    src/ablation_statistics.cpp src/ablation_report.cpp
   DEPS sumonav::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS SQLite::SQLite3)

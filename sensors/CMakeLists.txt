@@ -8,5 +8,5 @@ sumonav_module(sensors
     src/rinex_nav_writer.cpp src/nmea_writer.cpp
     src/canyon_survey.cpp src/canyon_road_survey.cpp
     src/config_field.cpp src/imu_config.cpp src/bias_instability.cpp src/imu_model.cpp
-    src/odometer_config.cpp src/odometer_model.cpp src/allan_deviation.cpp src/ziggurat_normal.cpp
+    src/odometer_config.cpp src/odometer_model.cpp src/error_sources.cpp src/allan_deviation.cpp src/ziggurat_normal.cpp
   DEPS sumonav::core sumonav::maps)

@@ -206,11 +206,21 @@ void print_interrupted(const study::StudyOutcome& outcome, const std::string& ag
 
 void print_outcome(const scenarios::Scenario& s, const study::StudyOutcome& outcome) {
   const nlohmann::json& summary = outcome.summary;
-  print_summary_tables(summary);
+  const bool ablation = summary.contains("ablation");
+  if (ablation) {
+    print_ablation_tables(summary);
+  } else {
+    print_summary_tables(summary);
+  }
   if (outcome.units_resumed > 0) {
     std::cout << "resumed: " << outcome.units_resumed << " work units came from the earlier session\n";
   }
-  std::cout << summary["vehicles"].size() << " drives in " << outcome.final_path << "\n";
+  if (ablation) {
+    std::cout << summary["groups"].size() << " groups, " << outcome.units_stored << " drives in all, in "
+              << outcome.final_path << "\n";
+  } else {
+    std::cout << summary["vehicles"].size() << " drives in " << outcome.final_path << "\n";
+  }
   if (s.outputs.report)
     std::cout << "report: " << (std::filesystem::path(outcome.final_path) / "report.html").string() << "\n";
 }

@@ -1,5 +1,6 @@
 #include "summary_tables.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -73,6 +74,31 @@ void print_summary_tables(const nlohmann::json& summary) {
   }
   const nlohmann::json failed = summary.value("failed_units", nlohmann::json::array());
   if (!failed.empty()) std::printf("%zu work units failed (summary.json: failed_units)\n", failed.size());
+}
+
+void print_ablation_tables(const nlohmann::json& summary) {
+  const nlohmann::json methods = summary.value("methods", nlohmann::json::array());
+  for (const nlohmann::json& slice : summary["ablation"]) {
+    const nlohmann::json& sats = slice["visible_sats"];
+    std::printf("%s, %s: mean RMS 2D error [95 %% interval]\n", slice["scheme"].get<std::string>().c_str(),
+                sats.is_null() ? "every outage" : (std::to_string(sats.get<int>()) + " satellites kept").c_str());
+    for (const nlohmann::json& row : slice["rows"]) {
+      std::string line = "  " + row["group"].get<std::string>();
+      line.resize(std::max<std::size_t>(line.size(), 28), ' ');
+      for (const auto& m : methods) {
+        const std::string id = m.get<std::string>();
+        const nlohmann::json& st = row["rms_2d_m"][id];
+        line += "  " + method_label(id) + " " + num(st["mean"]) + interval(st) + " m";
+      }
+      for (const auto& m : methods) {
+        const std::string id = m.get<std::string>();
+        if (!row["improvement_pct"].contains(id)) continue;
+        const nlohmann::json& g = row["improvement_pct"][id];
+        line += "  " + method_label(id) + " vs " + baseline() + " " + num(g["value"]) + interval(g) + " %";
+      }
+      std::printf("%s\n", line.c_str());
+    }
+  }
 }
 
 }  // namespace sumonav::cli

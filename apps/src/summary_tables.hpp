@@ -9,4 +9,8 @@ namespace sumonav::cli {
 /// Monte Carlo runs, the 95 % confidence intervals).
 void print_summary_tables(const nlohmann::json& summary);
 
+/// The console table of an ablation's summary.json: per slice and group, every method's mean
+/// error with its 95 % interval and the KF-PCI-style gains over the KF.
+void print_ablation_tables(const nlohmann::json& summary);
+
 }  // namespace sumonav::cli

@@ -39,4 +39,7 @@ std::string shorten(std::string_view text, std::size_t max_bytes);
 /// canyon.html.
 extern const char* const kFigureCheckScript;
 
+/// The style sheet of report.html, shared by the pages that look like it (the ablation's).
+extern const char* const kReportStyle;
+
 }  // namespace sumonav::results::html

@@ -10,9 +10,7 @@
 
 namespace sumonav::results {
 
-namespace {
-
-constexpr const char* kStyle = R"css(
+const char* const html::kReportStyle = R"css(
 body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif; margin: 1.5em auto;
        max-width: 1100px; padding: 0 1em; color: #222; line-height: 1.4; }
 h1 { font-size: 1.6em; margin-bottom: 0.3em; }
@@ -38,6 +36,8 @@ svg text.prn { font-size: 9px; fill: #444; }
 .note { font-size: 0.85em; color: #444; }
 .defect { color: #a00; border-left: 4px solid #a00; padding-left: 0.5em; }
 )css";
+
+namespace {
 
 std::string scheme_title(const std::string& scheme) {
   if (scheme == "lc2d") return "lc2d: loosely coupled 2D RISS/GNSS";
@@ -178,7 +178,7 @@ std::string report_html(const RunResults& run, const nlohmann::json& summary, co
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
   page += "<meta name=\"generator\" content=\"sumonav\"/>\n";
   page += "<title>sumonav report: " + html::escape(run.scenario) + "</title>\n";
-  page += "<style>" + std::string(kStyle) + "</style>\n";
+  page += "<style>" + std::string(html::kReportStyle) + "</style>\n";
   page += "<script>" + std::string(html::kFigureCheckScript) + "</script>\n";
   page += "</head>\n<body>\n" + body +
           "<footer class=\"note\">Written by sumonav. Errors are horizontal (2D) position errors "

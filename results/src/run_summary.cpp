@@ -90,28 +90,13 @@ json improvement_json(const GroupAverage& a) {
 
 json interval_json(double lo, double hi) { return json::array({number_or_null(lo), number_or_null(hi)}); }
 
-json sample_json(const SampleStatistics& s) {
-  return {{"n", s.n},
-          {"mean", number_or_null(s.mean)},
-          {"median", number_or_null(s.median)},
-          {"p95", number_or_null(s.p95)},
-          {"sd", number_or_null(s.sd)},
-          {"ci95", interval_json(s.ci95_lo, s.ci95_hi)}};
-}
-
-json paired_json(const PairedImprovement& p) {
-  return {{"value", number_or_null(p.value_pct)},
-          {"se", number_or_null(p.se_pct)},
-          {"ci95", interval_json(p.ci95_lo, p.ci95_hi)}};
-}
-
 // The members shared by the whole-scheme object and every group of `monte_carlo`.
 json mc_group_json(const MonteCarloGroup& g) {
   json j = {{"outages", g.outages}, {"outages_scored", g.outages_scored}};
   json improvement = json::object();
   for (const MethodStatistics& m : g.methods) {
-    j[m.method] = sample_json(m.rms_2d_m);
-    if (m.method != kBaselineMethod) improvement[m.method] = paired_json(m.improvement);
+    j[m.method] = sample_statistics_json(m.rms_2d_m);
+    if (m.method != kBaselineMethod) improvement[m.method] = paired_improvement_json(m.improvement);
   }
   j["improvement_pct"] = std::move(improvement);
   return j;
@@ -224,6 +209,21 @@ std::string csv_metrics(const MethodOutageMetrics* m) {
 }
 
 }  // namespace
+
+nlohmann::json sample_statistics_json(const SampleStatistics& s) {
+  return {{"n", s.n},
+          {"mean", number_or_null(s.mean)},
+          {"median", number_or_null(s.median)},
+          {"p95", number_or_null(s.p95)},
+          {"sd", number_or_null(s.sd)},
+          {"ci95", interval_json(s.ci95_lo, s.ci95_hi)}};
+}
+
+nlohmann::json paired_improvement_json(const PairedImprovement& p) {
+  return {{"value", number_or_null(p.value_pct)},
+          {"se", number_or_null(p.se_pct)},
+          {"ci95", interval_json(p.ci95_lo, p.ci95_hi)}};
+}
 
 nlohmann::json summarize(const RunResults& run) {
   const std::vector<std::string> methods = methods_run(run);

@@ -112,7 +112,7 @@ Scenario load_scenario(const std::string& path) {
   if (!doc.IsMap()) throw ConfigError(path, "a scenario must be a YAML mapping (key: value lines)");
   rd.expect_keys(doc, "the scenario",
                  {"name", "seed", "start_time", "duration_s", "traffic", "buildings", "truth", "sensors", "gnss",
-                  "outages", "nav", "outputs", "monte_carlo"});
+                  "outages", "nav", "outputs", "monte_carlo", "study"});
   Scenario s;
   s.source = path;
   const auto required = [&](const char* key) {
@@ -157,6 +157,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (doc["outputs"]) detail::load_outputs(rd, doc["outputs"], s);
   if (doc["monte_carlo"]) detail::load_monte_carlo(rd, doc["monte_carlo"], s);
+  if (doc["study"]) detail::load_study(rd, doc["study"], s);
   return s;
 }
 

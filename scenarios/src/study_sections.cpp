@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -169,6 +170,32 @@ void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s)
       rd.fail(node["traffic_seeds"], "traffic_seeds (" + std::to_string(m.traffic_seeds) + ") cannot exceed runs (" +
                                          std::to_string(m.runs) + ")");
     }
+  }
+}
+
+void load_study(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
+  rd.expect_keys(node, "study", {"ablation"});
+  const YAML::Node a = node["ablation"];
+  if (!a) return;
+  std::vector<std::string> known;
+  std::string listed;
+  for (const sensors::ErrorSource e : sensors::error_sources()) {
+    known.emplace_back(sensors::error_source_name(e));
+    listed += (listed.empty() ? "" : ", ") + known.back();
+  }
+  if (!a.IsSequence() || a.size() < 2) {
+    rd.fail(a,
+            "'ablation' must list at least two error sources, e.g. [turn_on, bias_instability, arw]; known: " + listed);
+  }
+  std::vector<sensors::ErrorSource>& out = s.study.ablation;
+  for (const auto& item : a) {
+    const std::string name = rd.text(item, "ablation");
+    const std::optional<sensors::ErrorSource> e = sensors::error_source_named(name);
+    if (!e) rd.unknown_key(item, name, "the error sources", known);
+    if (std::find(out.begin(), out.end(), *e) != out.end()) {
+      rd.fail(item, "'ablation' lists '" + name + "' twice");
+    }
+    out.push_back(*e);
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The scenario's study sections (internal to the loader): the `outages` list (explicit study
 // windows, auto-placed outages, and the receiver's zones through sensor_sections.hpp), `nav`,
-// `outputs` and `monte_carlo`.
+// `outputs`, `monte_carlo` and `study`.
 
 #include <yaml-cpp/yaml.h>
 
@@ -18,5 +18,7 @@ void load_outages(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_outputs(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 void load_monte_carlo(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+/// The `study` section (the ablation's sources).
+void load_study(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 
 }  // namespace sumonav::scenarios::detail

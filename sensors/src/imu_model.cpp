@@ -104,8 +104,32 @@ ImuModel::ImuModel(const ImuConfig& config, RngStream rng) : config_(config), rn
       realisation_.gyro_g_sensitivity(i, j) = config_.gyro_g_sensitivity_sigma * rng_.normal();
     }
   }
+  // Switched-off sources were drawn all the same (the stream stays the one of all sources on);
+  // they are removed from what acts.
+  const ImuErrorSwitches& on = config_.errors;
+  for (TriadRealisation* r : {&realisation_.gyro, &realisation_.accel}) {
+    if (!on.turn_on) r->turn_on_bias.setZero();
+    if (!on.scale_factor) {
+      r->scale_factor.setZero();
+      r->asymmetry.setZero();
+      r->quadratic.setZero();
+    }
+    if (!on.misalignment) r->misalignment.setIdentity();
+    if (!on.temperature) {
+      r->bias_temp_coeff.setZero();
+      r->scale_factor_temp_coeff.setZero();
+    }
+  }
+  if (!on.g_sensitivity) realisation_.gyro_g_sensitivity.setZero();
+  slow_gain_ = on.bias_instability ? 1.0 : 0.0;
   init_triad(config_.gyro, gyro_);
   init_triad(config_.accel, accel_);
+  if (!on.quantisation) {
+    for (TriadState* t : {&gyro_, &accel_}) {
+      t->lsb = 0.0;
+      t->inv_lsb = 0.0;
+    }
+  }
   temp_delta_c_ = config_.temperature.final_c - config_.temperature.start_c;
   temp_decay_ = std::exp(-dt_s_ / config_.temperature.warmup_tau_s);
 }
@@ -200,15 +224,19 @@ ImuSample ImuModel::measure(const TruthSample& truth) {
   const TriadRealisation& rg = realisation_.gyro;
   const TriadRealisation& ra = realisation_.accel;
 
-  const Eigen::Vector3d gyro_bias = rg.turn_on_bias + gyro_.slow_value.matrix() + rg.bias_temp_coeff * temp_rise_c +
-                                    realisation_.gyro_g_sensitivity * truth.f_b;
-  const Eigen::Vector3d accel_bias = ra.turn_on_bias + accel_.slow_value.matrix() + ra.bias_temp_coeff * temp_rise_c;
+  // slow_gain_ is 1 or 0: a product by 1 is exact, so all sources on give the unswitched sums.
+  const Eigen::Vector3d gyro_bias = rg.turn_on_bias + slow_gain_ * gyro_.slow_value.matrix() +
+                                    rg.bias_temp_coeff * temp_rise_c + realisation_.gyro_g_sensitivity * truth.f_b;
+  const Eigen::Vector3d accel_bias =
+      ra.turn_on_bias + slow_gain_ * accel_.slow_value.matrix() + ra.bias_temp_coeff * temp_rise_c;
   const Eigen::Vector3d gyro_sf = rg.scale_factor + rg.scale_factor_temp_coeff * temp_rise_c;
   const Eigen::Vector3d accel_sf = ra.scale_factor + ra.scale_factor_temp_coeff * temp_rise_c;
   Eigen::Vector3d gyro_noise = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_noise = Eigen::Vector3d::Zero();
   if (gyro_.white_sigma > 0.0) gyro_noise = white3(rng_, gyro_.white_sigma);
   if (accel_.white_sigma > 0.0) accel_noise = white3(rng_, accel_.white_sigma);
+  if (!config_.errors.arw) gyro_noise.setZero();
+  if (!config_.errors.vrw) accel_noise.setZero();
 
   ImuSample out;
   out.t_s = truth.t_s;

@@ -55,7 +55,7 @@ std::optional<OdoSample> OdometerModel::measure(const TruthSample& truth) {
   const double step_m = mean_speed * dt_s_;
   double slip = 0.0;
   const double excess = std::abs(accel_mps2) - config_.slip_accel_threshold_mps2;
-  if (excess > 0.0 && mean_speed != 0.0) {
+  if (config_.errors_enabled && excess > 0.0 && mean_speed != 0.0) {
     // Driving: the wheel spins faster than the ground passes; braking: slower.
     const double magnitude = std::min(config_.slip_max, config_.slip_per_mps2 * excess);
     slip = accel_mps2 * mean_speed > 0.0 ? magnitude : -magnitude;
@@ -67,10 +67,11 @@ std::optional<OdoSample> OdometerModel::measure(const TruthSample& truth) {
   if (++count_ < samples_per_output_) return std::nullopt;
 
   const double interval_s = static_cast<double>(samples_per_output_) * dt_s_;
-  const double scale_factor = scale_factor_on_ + drift_.value();
+  const double scale_factor = config_.errors_enabled ? scale_factor_on_ + drift_.value() : 0.0;
   double noise_m = 0.0;
   if (interval_wheel_m_ != 0.0 && config_.noise_sigma_mps > 0.0) {
     noise_m = config_.noise_sigma_mps * interval_s * rng_.normal();
+    if (!config_.errors_enabled) noise_m = 0.0;
   }
   phase_pulses_ += (interval_wheel_m_ * (1.0 + scale_factor) + noise_m) / metres_per_pulse_;
   const double pulses = std::floor(phase_pulses_);

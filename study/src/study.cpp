@@ -16,6 +16,8 @@
 #include "sumonav/results/run_folder_files.hpp"
 #include "sumonav/sim/drive_pool.hpp"
 #include "sumonav/sim/vehicle_pipeline.hpp"
+#include "study_identity.hpp"
+#include "sumonav/study/ablation_study.hpp"
 #include "sumonav/study/scenario_world.hpp"
 #include "sumonav/study/study_pipeline.hpp"
 #include "sumonav/study/work_folder.hpp"
@@ -25,7 +27,28 @@ namespace sumonav::study {
 
 namespace fs = std::filesystem;
 
-double progress_span_s(const scenarios::Scenario& s) { return s.duration_s * s.monte_carlo.traffic_seeds * 2.0; }
+double progress_span_s(const scenarios::Scenario& s) {
+  const double groups = s.study.ablation.empty() ? 1.0 : static_cast<double>(ablation_groups(s.study.ablation).size());
+  return s.duration_s * s.monte_carlo.traffic_seeds * 2.0 * groups;
+}
+
+namespace {
+
+std::string comma_joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& i : items) out += (out.empty() ? "" : ",") + i;
+  return out;
+}
+
+}  // namespace
+
+std::string study_identity_text(const scenarios::Scenario& s, const StudyOptions& o, const std::string& scenario_text) {
+  return std::string(kProgramVersion) + "\n" + scenario_text + "\nseed=" + std::to_string(s.seed) +
+         "\nruns=" + std::to_string(s.monte_carlo.runs) +
+         "\ntraffic_seeds=" + std::to_string(s.monte_carlo.traffic_seeds) + "\nvehicles=" + comma_joined(o.vehicles) +
+         "\nreplay=" + o.source.replay + "\ntraci=" + std::to_string(o.source.traci_port) +
+         "\nlaunch=" + o.source.launch + (o.variant.empty() ? "" : "\nvariant=" + o.variant);
+}
 
 namespace {
 
@@ -47,21 +70,6 @@ class FlagOnThrow {
   int exceptions_;
 };
 
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& i : items) out += (out.empty() ? "" : ",") + i;
-  return out;
-}
-
-// The study's arguments that change its results: they make its fingerprint.
-std::string study_identity_text(const scenarios::Scenario& s, const StudyOptions& o, const std::string& scenario_text) {
-  return std::string(kProgramVersion) + "\n" + scenario_text + "\nseed=" + std::to_string(s.seed) +
-         "\nruns=" + std::to_string(s.monte_carlo.runs) +
-         "\ntraffic_seeds=" + std::to_string(s.monte_carlo.traffic_seeds) + "\nvehicles=" + join(o.vehicles) +
-         "\nreplay=" + o.source.replay + "\ntraci=" + std::to_string(o.source.traci_port) +
-         "\nlaunch=" + o.source.launch;
-}
-
 void check_study_options(const scenarios::Scenario& s, const StudyOptions& o) {
   const int groups = s.monte_carlo.traffic_seeds;
   const bool external_traffic = !o.source.replay.empty() || o.source.traci_port > 0;
@@ -70,6 +78,11 @@ void check_study_options(const scenarios::Scenario& s, const StudyOptions& o) {
                       std::to_string(groups) +
                           " traffic seeds need SUMO to run here; --replay and "
                           "--traci-port give one traffic");
+  }
+  if (o.shard_count > 1 && !s.study.ablation.empty()) {
+    throw ConfigError(s.source + ": study.ablation",
+                      "an ablation runs its groups in one process: --shard and --mpi cannot split it (run it "
+                      "with --threads instead)");
   }
   if (o.shard_count > 1 && !s.outputs.sqlite) {
     throw ConfigError(s.source + ": outputs.sqlite",
@@ -250,7 +263,8 @@ class StudyRun {
   // interruption).
   bool run_traffic_seed(int g) {
     const std::uint64_t traffic_seed = s_.traffic.seed + static_cast<std::uint64_t>(g);
-    const fs::path traffic_dir = fs::path(outcome_.partial) / "traffic";
+    const fs::path traffic_dir =
+        o_.shared_traffic.empty() ? fs::path(outcome_.partial) / "traffic" : fs::path(o_.shared_traffic);
     const std::string failed_marker = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".failed")).string();
     if (fs::exists(failed_marker)) return true;
     TrafficInput in_g = in_;
@@ -426,6 +440,10 @@ class StudyRun {
 
 StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks,
                        const std::atomic<bool>& stop) {
+  if (!s.study.ablation.empty()) {
+    check_study_options(s, o);
+    return run_ablation_study(s, o, hooks, stop);
+  }
   const std::string partial = partial_folder(o.out);
   const bool fresh = !fs::exists(partial);
   std::size_t stored = 0;

@@ -4,6 +4,9 @@
 // older decaying bias), LC KF-PCI is no worse than KF by more than 5 % (its output guard), and
 // the TC KF-PCI with 3 satellites is no worse than KF by more than 5 % (its linear, memoryless
 // default), and each KF-PCI stays below its ceiling (kf-oracle). Each study takes 10-20 s here.
+// The error-source ablation of paper-lc2d with the older decaying bias model (10 runs, as the
+// figures it reproduces; about 40 s) brings back what each source alone did to that filter, and
+// KF-PCI's output guard holds in the groups where the unguarded KF-PCI lost 140-155 %.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,6 +14,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "run_command.hpp"
 #include "sumonav/core/file_io.hpp"
@@ -20,11 +25,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json study(const std::string& scenario) {
-  const fs::path out = fs::path(::testing::TempDir()) / ("sumonav_paper_" + scenario + std::to_string(::getpid()));
+nlohmann::json study(const std::string& scenario, int runs = 3) {
+  const fs::path out = fs::path(::testing::TempDir()) /
+                       ("sumonav_paper_" + fs::path(scenario).filename().string() + std::to_string(::getpid()));
   fs::remove_all(out);
-  const test::CommandResult r = test::sumonav("run " + std::string(SUMONAV_SCENARIOS_DIR) + "/" + scenario +
-                                              ".yaml --runs 3 --threads 2 --quiet --out " + out.string());
+  const std::string file =
+      fs::path(scenario).is_absolute() ? scenario : std::string(SUMONAV_SCENARIOS_DIR) + "/" + scenario + ".yaml";
+  const test::CommandResult r =
+      test::sumonav("run " + file + " --runs " + std::to_string(runs) + " --threads 2 --quiet --out " + out.string());
   EXPECT_EQ(r.code, 0) << r.output;
   nlohmann::json s = nlohmann::json::parse(read_file((out / "summary.json").string()));
   fs::remove_all(out);
@@ -56,6 +64,62 @@ TEST(PaperAcceptance, TcKfPciWithThreeSatellitesNoWorseThanKf) {
         << g.dump();
   }
   EXPECT_TRUE(seen);
+}
+
+// paper-lc2d with the LC filter of before the sensor-derived tuning (the decaying bias and its
+// tuning, as scripts/ablation_study.sh sets it) and every error source ablated.
+std::string decaying_ablation_scenario() {
+  const fs::path dir = fs::path(SUMONAV_SCENARIOS_DIR);
+  std::string text = read_file((dir / "paper-lc2d.yaml").string());
+  for (std::size_t at = text.find("../maps/"); at != std::string::npos; at = text.find("../maps/", at)) {
+    const std::string maps = (dir.parent_path() / "maps").string() + "/";
+    text.replace(at, 8, maps);
+    at += maps.size();
+  }
+  const std::string rate = "  output_rate_hz: 10\n";
+  const std::size_t at = text.find(rate);
+  EXPECT_NE(at, std::string::npos);
+  text.insert(at + rate.size(),
+              "  lc2d:\n    gyro_bias_model: gauss_markov\n"
+              "    gyro: {bias_gm_sigma_deg_h: 72.19, bias_gm_tau_s: 600, bias_initial_sigma_deg_h: 1794.5, "
+              "arw_deg_rt_h: 1.9939}\n    odometer: {speed_noise_mps: 0.1}\n");
+  text +=
+      "\nstudy:\n  ablation: [turn_on, bias_instability, arw, vrw, temperature, g_sensitivity, scale_factor, "
+      "misalignment, quantisation, odometer, gnss]\n";
+  const std::string path =
+      (fs::path(::testing::TempDir()) / ("sumonav_ablation_" + std::to_string(::getpid()) + ".yaml")).string();
+  write_file_atomically(path, text);
+  return path;
+}
+
+TEST(PaperAcceptance, AblationWithTheDecayingBiasReproducesEachSourceAlone) {
+  const std::string scenario = decaying_ablation_scenario();
+  const nlohmann::json s = study(scenario, 10);
+  fs::remove(scenario);
+  ASSERT_TRUE(s.contains("ablation")) << s.dump().substr(0, 400);
+  const nlohmann::json& slice = s["ablation"][0];
+  const auto row = [&](const std::string& group) {
+    for (const nlohmann::json& r : slice["rows"]) {
+      if (r["group"] == group) return r;
+    }
+    ADD_FAILURE() << "no group " << group;
+    return nlohmann::json();
+  };
+  const auto kf = [&](const std::string& group) { return row(group)["rms_2d_m"]["kf"]["mean"].get<double>(); };
+  // The means an earlier study measured with this filter, each source alone (10 runs).
+  for (const auto& [group, mean_m] : std::vector<std::pair<std::string, double>>{{"only-turn_on", 75.6},
+                                                                                 {"only-temperature", 13.9},
+                                                                                 {"only-bias_instability", 7.2},
+                                                                                 {"only-g_sensitivity", 6.0},
+                                                                                 {"only-arw", 5.2}}) {
+    EXPECT_NEAR(kf(group), mean_m, 0.25 * mean_m) << group;
+    // Every source alone adds to the error-free vehicle's error.
+    EXPECT_GT(kf(group), kf("none")) << group;
+  }
+  // The output guard: where the unguarded KF-PCI lost 140 % (turn-on) and 155 % (g-sensitivity).
+  for (const char* group : {"only-turn_on", "only-g_sensitivity", "all"}) {
+    EXPECT_GE(row(group)["improvement_pct"]["kf-pci"]["value"].get<double>(), -5.0) << group;
+  }
 }
 
 }  // namespace

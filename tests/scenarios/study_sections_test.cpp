@@ -230,6 +230,24 @@ TEST_F(StudySections, ReadsMonteCarlo) {
   EXPECT_EQ(runs_only.monte_carlo.traffic_seeds, 1);
 }
 
+TEST_F(StudySections, ReadsTheAblationAndNamesWhatIsWrongWithIt) {
+  const Scenario s = load_scenario(write(base() + "study:\n  ablation: [turn_on, gnss, odometer]\n"));
+  EXPECT_EQ(s.study.ablation,
+            (std::vector<sensors::ErrorSource>{sensors::ErrorSource::turn_on, sensors::ErrorSource::gnss,
+                                               sensors::ErrorSource::odometer}));
+  EXPECT_TRUE(load_scenario(write(base())).study.ablation.empty());
+  const std::string unknown = error_of(base() + "study:\n  ablation: [turn_on, turn-on]\n");
+  EXPECT_NE(unknown.find("s.yaml:8:23"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("did you mean 'turn_on'"), std::string::npos) << unknown;
+  const std::string twice = error_of(base() + "study:\n  ablation: [arw, vrw, arw]\n");
+  EXPECT_NE(twice.find("lists 'arw' twice"), std::string::npos) << twice;
+  const std::string one = error_of(base() + "study:\n  ablation: [arw]\n");
+  EXPECT_NE(one.find("at least two error sources"), std::string::npos) << one;
+  EXPECT_NE(one.find("bias_instability, arw, vrw"), std::string::npos) << one;  // the known names
+  const std::string key = error_of(base() + "study:\n  ablations: [arw, vrw]\n");
+  EXPECT_NE(key.find("did you mean 'ablation'"), std::string::npos) << key;
+}
+
 TEST_F(StudySections, AdjacentWindowsAndAnAutoSpecThatJustFitsAreAccepted) {
   // [100, 160) then [160, 220): touching, not overlapping.
   const Scenario s =

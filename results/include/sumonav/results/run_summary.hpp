@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sumonav/results/monte_carlo_statistics.hpp"
 #include "sumonav/results/run_results.hpp"
 
 namespace sumonav::results {
@@ -36,5 +37,11 @@ nlohmann::json summarize(const RunResults& run);
 /// cell. A text cell containing a comma, a quote or a line break is quoted as in RFC 4180.
 /// Throws DataError like summarize().
 std::string outages_csv(const RunResults& run);
+
+/// A sample's statistics as summary.json writes them: {n, mean, median, p95, sd, ci95: [lo, hi]}.
+nlohmann::json sample_statistics_json(const SampleStatistics& s);
+
+/// A paired improvement as summary.json writes it: {value, se, ci95: [lo, hi]} [%].
+nlohmann::json paired_improvement_json(const PairedImprovement& p);
 
 }  // namespace sumonav::results

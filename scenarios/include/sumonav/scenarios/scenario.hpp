@@ -17,6 +17,7 @@
 #include "sumonav/sim/nav_session.hpp"
 #include "sumonav/sim/outage_placement.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
+#include "sumonav/sensors/error_sources.hpp"
 #include "sumonav/sim/truth_builder.hpp"
 
 namespace sumonav::scenarios {
@@ -71,6 +72,13 @@ struct MonteCarloSettings {
   int traffic_seeds = 1;  ///< 1 <= traffic_seeds <= runs
 };
 
+/// A study mode beyond runs x vehicles (docs/monte-carlo.md, "Error-source ablation").
+struct StudySettings {
+  /// The sensor error sources an ablation compares, at least two and distinct; empty: no
+  /// ablation. The study then runs "all", "none", each source alone and all but each.
+  std::vector<sensors::ErrorSource> ablation;
+};
+
 struct Scenario {
   std::string source;  ///< the YAML file it came from
   std::string name;
@@ -90,6 +98,7 @@ struct Scenario {
   NavSettings nav;
   OutputSettings outputs;
   MonteCarloSettings monte_carlo;
+  StudySettings study;
 };
 
 /// Reads and validates a scenario file. Every problem is a ConfigError whose location is

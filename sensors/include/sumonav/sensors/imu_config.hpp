@@ -50,6 +50,23 @@ struct TemperatureProfile {
   double warmup_tau_s = 600.0;  ///< warm-up time constant [s], > 0
 };
 
+/// Which of the error sources reach the output; all by default. A source switched off still
+/// draws every number it would draw, so switching one off never changes the values of another
+/// (the error-source ablation's common random numbers, docs/monte-carlo.md).
+struct ImuErrorSwitches {
+  bool turn_on = true;           ///< the turn-on biases of both triads
+  bool bias_instability = true;  ///< the in-run biases: flicker floor, extra Gauss-Markov, rate random walk
+  bool arw = true;               ///< the gyros' white noise
+  bool vrw = true;               ///< the accelerometers' white noise
+  bool temperature = true;       ///< bias and scale factor over the warm-up (both triads)
+  bool g_sensitivity = true;     ///< the gyros' g-sensitivity
+  bool scale_factor = true;      ///< linear scale factor, asymmetry, quadratic nonlinearity (both triads)
+  bool misalignment = true;      ///< the sensing axes' misalignment (both triads)
+  bool quantisation = true;      ///< off: continuous output (the range still clamps)
+
+  bool operator==(const ImuErrorSwitches&) const = default;
+};
+
 struct ImuConfig {
   double rate_hz = 100.0;   ///< output rate [Hz]; truth must arrive at this rate
   InertialTriadSpec gyro;   ///< u = rad/s
@@ -58,6 +75,7 @@ struct ImuConfig {
   /// once [(rad/s) / (m/s^2)].
   double gyro_g_sensitivity_sigma = 0.0;
   TemperatureProfile temperature;
+  ImuErrorSwitches errors;
 };
 
 /// The named presets (docs/sensors.md): "adi-mems", "hg1700", "imu-cpt", "consumer".

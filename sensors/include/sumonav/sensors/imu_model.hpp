@@ -9,8 +9,8 @@
 //   output = quantise(clamp(y, +-range))
 //
 // with dT = T(t) - T_start along the warm-up profile and n_i white noise of density N (sample
-// sigma N / sqrt(dt)). One call per truth sample, at exactly the configured rate; no heap
-// allocation per sample.
+// sigma N / sqrt(dt)). ImuConfig::errors switches sources off after their draws. One call
+// per truth sample, at exactly the configured rate; no heap allocation per sample.
 
 #include <Eigen/Core>
 #include <array>
@@ -72,7 +72,8 @@ class ImuModel {
 
   /// True error of the last measure() output.
   const ImuTrueError& last_error() const noexcept { return error_; }
-  /// The unit's drawn constants.
+  /// The unit's constants as they act: drawn, then those of switched-off sources zeroed
+  /// (misalignment: the identity).
   const ImuRealisation& realisation() const noexcept { return realisation_; }
   const ImuConfig& config() const noexcept { return config_; }
 
@@ -118,6 +119,7 @@ class ImuModel {
   TriadState gyro_;
   TriadState accel_;
   double dt_s_ = 0.0;
+  double slow_gain_ = 1.0;       // 1, or 0 with the in-run biases switched off
   double temp_delta_c_ = 0.0;    // T_final - T_start
   double temp_decay_ = 0.0;      // exp(-dt / tau) per sample
   double temp_remaining_ = 1.0;  // exp(-t / tau)

@@ -28,6 +28,10 @@ struct OdometerConfig {
   double slip_per_mps2 = 0.02;
   /// ... up to this fraction [1] (1 = a locked or freely spinning wheel).
   double slip_max = 0.3;
+  /// false: no scale factor (run-to-run or drift), white noise or slip reach the output, which
+  /// keeps only the pulse count's quantisation (how the sensor measures). Every number is
+  /// drawn either way, so the switch leaves the stream of draws unchanged.
+  bool errors_enabled = true;
 };
 
 /// Throws ConfigError(where, ...) naming the first out-of-range field and its value.

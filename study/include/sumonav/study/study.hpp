@@ -27,6 +27,12 @@ struct StudyOptions {
   SourceChoice source;
   int shard_index = 0;  ///< this process runs the units u with u mod shard_count == shard_index
   int shard_count = 1;
+  /// Where the traffic recordings live when several studies share them (an ablation's
+  /// groups); empty: the work folder's traffic/.
+  std::string shared_traffic;
+  /// What sets this study apart from others of the same scenario and options (an ablation
+  /// group: "ablation group only-turn_on"); part of its fingerprint.
+  std::string variant;
 };
 
 /// One traffic seed's SUMO run to record (embedded SUMO over the scenario at `scenario_path`).
@@ -62,7 +68,8 @@ struct StudyHooks {
   std::function<void(const std::string&)> warning;
 };
 
-/// The span of the progress positions: every traffic seed is recorded, then replayed.
+/// The span of the progress positions: every traffic seed is recorded, then replayed (by
+/// every group of an ablation).
 double progress_span_s(const scenarios::Scenario& s);
 
 struct StudyOutcome {
@@ -75,7 +82,7 @@ struct StudyOutcome {
 };
 
 /// Runs (or resumes) the study of `s` (seed and monte_carlo already overridden by the command
-/// line). Returns with interrupted = true, the work store intact, when `stop` was raised.
+/// line); with study.ablation set, the error-source ablation of ablation_study.hpp. Returns with interrupted = true, the work store intact, when `stop` was raised.
 /// Throws ConfigError for bad input (the partial folder of another study, an unwritable
 /// folder), DataError / Error otherwise; a new study that fails on bad input leaves nothing.
 StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks,

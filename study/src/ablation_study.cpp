@@ -1,0 +1,161 @@
+#include "sumonav/study/ablation_study.hpp"
+
+#include <filesystem>
+#include <memory>
+
+#include "study_identity.hpp"
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
+#include "sumonav/core/version.hpp"
+#include "sumonav/results/results_store.hpp"
+#include "sumonav/study/work_folder.hpp"
+
+namespace sumonav::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string source_list(const std::vector<sensors::ErrorSource>& sources) {
+  std::string s;
+  for (const sensors::ErrorSource e : sources) s += (s.empty() ? "" : ",") + std::string(sensors::error_source_name(e));
+  return s;
+}
+
+sensors::SensorConfigs configs_of(scenarios::Scenario& s) {
+  return {&s.sensors.imu, &s.sensors.odometer, &s.gnss.receiver};
+}
+
+// A listed source the scenario itself switches off would make "all" and "without-x" the same.
+void check_sources_on(const scenarios::Scenario& s) {
+  scenarios::Scenario copy = s;
+  for (const sensors::ErrorSource e : s.study.ablation) {
+    if (!sensors::error_source_on(e, configs_of(copy))) {
+      throw ConfigError(s.source + ": study.ablation",
+                        "lists '" + std::string(sensors::error_source_name(e)) +
+                            "', which the scenario switches off already (gnss.errors: false): every group would "
+                            "lack it");
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<results::AblationGroup> ablation_groups(const std::vector<sensors::ErrorSource>& sources) {
+  if (sources.size() < 2) {
+    throw ConfigError("study.ablation",
+                      "an ablation needs at least two error sources, not " + std::to_string(sources.size()));
+  }
+  std::vector<std::string> names;
+  for (const sensors::ErrorSource e : sources) names.emplace_back(sensors::error_source_name(e));
+  std::vector<results::AblationGroup> g;
+  g.push_back({"all", "all", "", names, ""});
+  g.push_back({"none", "none", "", {}, ""});
+  for (const std::string& n : names) g.push_back({"only-" + n, "only", n, {n}, ""});
+  if (names.size() > 2) {
+    for (const std::string& n : names) {
+      std::vector<std::string> on;
+      for (const std::string& m : names) {
+        if (m != n) on.push_back(m);
+      }
+      g.push_back({"without-" + n, "without", n, on, ""});
+    }
+  }
+  for (results::AblationGroup& x : g) x.folder = "groups/" + x.name;
+  return g;
+}
+
+scenarios::Scenario group_scenario(const scenarios::Scenario& s, const results::AblationGroup& group) {
+  scenarios::Scenario g = s;
+  for (const sensors::ErrorSource e : s.study.ablation) {
+    const std::string name(sensors::error_source_name(e));
+    bool on = false;
+    for (const std::string& x : group.on) on = on || x == name;
+    if (!on) sensors::set_error_source(e, false, configs_of(g));
+  }
+  g.study.ablation.clear();
+  g.outputs.sqlite = true;
+  return g;
+}
+
+StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks,
+                                const std::atomic<bool>& stop) {
+  check_sources_on(s);
+  const std::vector<results::AblationGroup> groups = ablation_groups(s.study.ablation);
+  StudyOutcome outcome;
+  outcome.partial = partial_folder(o.out);
+  const bool fresh = !fs::exists(outcome.partial);
+  std::size_t stored_before = 0;
+  try {
+    const std::string scenario_text = read_file(o.input);
+    StudyOptions top = o;
+    top.variant = "ablation of " + source_list(s.study.ablation);
+    claim_work_folder(outcome.partial, {fingerprint_of(study_identity_text(s, top, scenario_text)), 0, 1});
+    write_file_atomically((fs::path(outcome.partial) / "scenario.yaml").string(), scenario_text);
+    fs::create_directories(fs::path(outcome.partial) / "groups");
+
+    scenarios::Scenario one = s;
+    one.study.ablation.clear();
+    const double span_s = progress_span_s(one);
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const results::AblationGroup& group = groups[k];
+      const fs::path final_dir = fs::path(outcome.partial) / group.folder;
+      if (fs::is_regular_file(final_dir / "results.sqlite")) continue;  // finished in an earlier session
+      if (hooks.info) {
+        hooks.info("ablation group " + std::to_string(k + 1) + " of " + std::to_string(groups.size()) + ": " +
+                   group.name);
+      }
+      StudyOptions go = o;
+      go.out = final_dir.string();
+      go.shared_traffic = (fs::path(outcome.partial) / "traffic").string();
+      go.variant = "ablation group " + group.name;
+      StudyHooks gh = hooks;
+      if (hooks.progress) {
+        gh.progress = [&hooks, k, span_s, &stored_before](double position_s, std::size_t units) {
+          hooks.progress(span_s * static_cast<double>(k) + position_s, stored_before + units);
+        };
+      }
+      if (hooks.warning) gh.warning = [&hooks, &group](const std::string& w) { hooks.warning(group.name + ": " + w); };
+      const StudyOutcome r = run_study(group_scenario(s, group), go, gh, stop);
+      outcome.units_resumed += r.units_resumed;
+      if (r.interrupted) {
+        outcome.interrupted = true;
+        outcome.units_stored = stored_before + r.units_stored;
+        return outcome;
+      }
+      stored_before += r.units_stored;
+    }
+
+    std::vector<results::StoredResults> stored;
+    std::vector<const results::RunResults*> results;
+    stored.reserve(groups.size());
+    outcome.units_stored = 0;
+    for (const results::AblationGroup& group : groups) {
+      stored.push_back(
+          results::read_results_sqlite((fs::path(outcome.partial) / group.folder / "results.sqlite").string()));
+      results.push_back(&stored.back().results);
+      outcome.units_stored += stored.back().results.vehicles.size() + stored.back().results.failed_units.size();
+    }
+    std::vector<std::string> names;
+    for (const sensors::ErrorSource e : s.study.ablation) names.emplace_back(sensors::error_source_name(e));
+    const results::AblationTable table = results::ablation_table(names, groups, results);
+    outcome.summary = results::ablation_summary(table, *results.front(), kProgramVersion);
+    write_file_atomically((fs::path(outcome.partial) / "summary.json").string(), outcome.summary.dump(2) + "\n");
+    if (s.outputs.report) {
+      write_file_atomically((fs::path(outcome.partial) / "report.html").string(),
+                            results::ablation_report_html(table, *results.front(), true));
+    }
+    publish_run_folder(outcome.partial, o.out);
+    outcome.final_path = o.out;
+    return outcome;
+  } catch (const ConfigError&) {
+    if (fresh) remove_quietly(outcome.partial);
+    throw;
+  } catch (const std::exception&) {
+    // Groups already finished are kept for the resume.
+    if (fresh && stored_before == 0) remove_quietly(outcome.partial);
+    throw;
+  }
+}
+
+}  // namespace sumonav::study
