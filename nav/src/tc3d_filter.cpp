@@ -83,6 +83,9 @@ void validate(const Tc3dConfig& c) {
   require_positive(c.odo_scale_sigma, "odo_scale_sigma");
   require_positive(c.odo_scale_tau_s, "odo_scale_tau_s");
   require_non_negative(c.odo_speed_psd_m2ps, "odo_speed_psd_m2ps");
+  if (c.pitch_window < 2 || c.pitch_window > OdometerDifferentiator::kMaxWindow) {
+    throw ConfigError("tc3d.pitch_window", "must be in [2, 32], got " + std::to_string(c.pitch_window));
+  }
   if (c.odo_diff_window < 2 || c.odo_diff_window > OdometerDifferentiator::kMaxWindow) {
     throw ConfigError("tc3d.odo_diff_window", "must be in [2, 32], got " + std::to_string(c.odo_diff_window));
   }
@@ -110,6 +113,7 @@ void validate(const Tc3dConfig& c) {
   require_non_negative(c.init_gyro_bias_sigma_radps, "init_gyro_bias_sigma_radps");
   require_non_negative(c.init_accel_bias_sigma_mps2, "init_accel_bias_sigma_mps2");
   require_non_negative(c.odo_speed_white_sigma_mps, "odo_speed_white_sigma_mps");
+  require_positive(c.odo_period_s, "odo_period_s");
   if (c.reset_after_rejections < 0) {
     throw ConfigError("tc3d.reset_after_rejections",
                       "must be >= 0 (0: never reset), got " + std::to_string(c.reset_after_rejections));
@@ -238,7 +242,7 @@ Tc3dMat initial_covariance(const Tc3dConfig& c) {
 }  // namespace
 
 Tc3dFilter::Tc3dFilter(const Tc3dConfig& config)
-    : config_(config), kf_(Tc3dMat::Identity()), odo_diff_(config.odo_diff_window) {
+    : config_(config), kf_(Tc3dMat::Identity()), odo_diff_(config.odo_diff_window), pitch_diff_(config.pitch_window) {
   validate(config_);
   gate_ = config_.gate_probability < 1.0 ? GateConfig::chi_square(config_.gate_probability, 1) : GateConfig::disabled();
   kf_.set_sink(&records_);
@@ -255,6 +259,9 @@ void Tc3dFilter::initialize(const NavSolution& start, double speed, double clock
   clock_drift_mps_ = clock_drift_mps;
   gyro_bias_ = odo_scale_ = accel_bias_f_ = accel_bias_x_ = 0.0;
   odo_diff_.reset();
+  pitch_diff_.reset();
+  f_y_intervals_ = f_y_head_ = f_y_samples_ = 0;
+  f_y_window_mean_ = f_y_sum_ = 0.0;
   have_odo_ = false;
   started_ = true;
   riss_ready_ = false;
@@ -276,6 +283,17 @@ RissInput Tc3dFilter::corrected(const RissInput& raw) const noexcept {
 
 void Tc3dFilter::on_odometer(const OdoSample& odo) {
   odo_diff_.push(odo.t_s, odo.speed_mps);
+  pitch_diff_.push(odo.t_s, odo.speed_mps);
+  if (f_y_samples_ > 0) {
+    f_y_interval_mean_[static_cast<std::size_t>(f_y_head_)] = f_y_sum_ / f_y_samples_;
+    f_y_head_ = (f_y_head_ + 1) % (config_.pitch_window - 1);
+    f_y_intervals_ = std::min(f_y_intervals_ + 1, config_.pitch_window - 1);
+    double sum = 0.0;
+    for (int i = 0; i < f_y_intervals_; ++i) sum += f_y_interval_mean_[static_cast<std::size_t>(i)];
+    f_y_window_mean_ = sum / f_y_intervals_;
+    f_y_sum_ = 0.0;
+    f_y_samples_ = 0;
+  }
   have_odo_ = true;
   last_odo_speed_ = odo.speed_mps;
 }
@@ -290,10 +308,14 @@ void Tc3dFilter::on_imu(const ImuSample& imu) {
   raw.t_s = imu.t_s;
   raw.w_z_radps = imu.w_ib_b.z();
   raw.f_x_mps2 = imu.f_b.x();
-  raw.f_y_mps2 = imu.f_b.y();
+  f_y_sum_ += imu.f_b.y();
+  ++f_y_samples_;
+  // The pitch's two inputs at the middle of the same span (pitch_window): their white noise
+  // averaged down, and no bias from an acceleration that changes within the span.
+  raw.f_y_mps2 = pitch_diff_.ready() && f_y_intervals_ > 0 ? f_y_window_mean_ : imu.f_b.y();
   if (odo_diff_.ready()) {
     raw.odo_speed_mps = odo_diff_.speed_mps(imu.t_s);
-    raw.odo_accel_mps2 = odo_diff_.acceleration_mps2();
+    raw.odo_accel_mps2 = pitch_diff_.acceleration_mps2();
   } else {
     raw.odo_speed_mps = have_odo_ ? last_odo_speed_ : speed_start_;
     raw.odo_accel_mps2 = 0.0;
@@ -358,6 +380,17 @@ double Tc3dFilter::predicted_pseudorange(const GnssSatObservation& obs) const {
   return nav::predicted_pseudorange(obs, r_ecef(), clock_bias_m_);
 }
 
+Eigen::Vector3d Tc3dFilter::pitch_noise_velocity_mps() const {
+  const double n = static_cast<double>(config_.pitch_window);
+  const double sigma_a =
+      config_.odo_speed_white_sigma_mps * std::sqrt(12.0 / (n * (n * n - 1.0))) / config_.odo_period_s;
+  const double g = riss_.earth.gravity(riss_.position.lat_rad, riss_.position.h_m);
+  const Direction d = direction(riss_.azimuth_rad, riss_.pitch_rad);
+  // d pitch = -n_a / (g cos p); d v_enu = v du/dp d pitch (the same path as the forward
+  // specific-force noise in tc3d_qc_matrix).
+  return (riss_.speed_mps * sigma_a / (g * std::cos(riss_.pitch_rad))) * d.du_dp;
+}
+
 Tc3dEpochSummary Tc3dFilter::on_gnss(const GnssEpoch& epoch) {
   Tc3dEpochSummary sum;
   sum.t_s = epoch.t_s;
@@ -378,6 +411,7 @@ Tc3dEpochSummary Tc3dFilter::on_gnss(const GnssEpoch& epoch) {
   const Eigen::Vector3d v = v_ecef();
   const Eigen::Matrix3d c_n_e = rot_ecef_to_enu(riss_.position.lat_rad, riss_.position.lon_rad).transpose();
   const Tc3dVelJac jv = tc3d_velocity_jacobian(linearization());
+  const Eigen::Vector3d dv_pitch = pitch_noise_velocity_mps();
   for (const GnssSatObservation& o : epoch.observations) {
     if (!usable(o)) continue;
     const GnssJacobians j = gnss_jacobians(o, r, v);
@@ -398,8 +432,8 @@ Tc3dEpochSummary Tc3dFilter::on_gnss(const GnssEpoch& epoch) {
     const Eigen::Matrix<double, 1, 3> dv_enu = (c_n_e.transpose() * j.drate_dv).transpose();
     hr += dv_enu * jv;
     hr(S::clock_drift) += j.drate_ddrift;
-    const double sr =
-        std::hypot(std::max(o.sigma_rate_mps, config_.rate_sigma_floor_mps), config_.odo_speed_white_sigma_mps);
+    const double sr = std::hypot(std::max(o.sigma_rate_mps, config_.rate_sigma_floor_mps),
+                                 config_.odo_speed_white_sigma_mps, (dv_enu * dv_pitch)(0));
     const double innov_r = o.pseudorange_rate_mps - predicted_pseudorange_rate(o, r, v, clock_drift_mps_);
     const UpdateRecord rr = kf_.update_scalar(hr, innov_r, sr * sr, gate_, "tc3d_rate", o.prn);
     if (rr.fused) {

@@ -143,6 +143,9 @@ std::vector<Tc3dFilterField> tc3d_fields() {
   f.push_back(int_field<T>(
       "odometer.diff_window", 2, 32, [](T& c) -> int& { return c.odo_diff_window; },
       "samples of the speed differentiator"));
+  f.push_back(int_field<T>(
+      "odometer.pitch_window", 2, 32, [](T& c) -> int& { return c.pitch_window; },
+      "odometer samples over which the pitch's specific force and acceleration are taken"));
   f.push_back(field<T>(
       "clock.bias_psd_m2ps", "m^2/s", 1.0, 1e-12, 1e6, [](T& c) -> double& { return c.clock_bias_psd_m2ps; },
       "receiver clock white frequency noise"));

@@ -59,6 +59,18 @@ double odometer_white_mps(const sensors::OdometerConfig& o) {
   return std::sqrt(step_mps * step_mps / 12.0 + o.noise_sigma_mps * o.noise_sigma_mps);
 }
 
+// The TC pitch's window: the shortest whose least-squares speed slope noise,
+// white sqrt(12 / (N (N^2 - 1))) / T, is within the forward accelerometer's Gauss-Markov sigma,
+// the error the model carries there (docs/tc3d.md; tests/sim/composite_nees_tc_test.cpp: with
+// the default odometer a window of 3 was overconfident by a factor 13).
+int pitch_window(double white_mps, double period_s, double accel_sigma_mps2) {
+  for (int n = 3; n < nav::OdometerDifferentiator::kMaxWindow; ++n) {
+    const double nd = static_cast<double>(n);
+    if (white_mps * std::sqrt(12.0 / (nd * (nd * nd - 1.0))) / period_s <= accel_sigma_mps2) return n;
+  }
+  return nav::OdometerDifferentiator::kMaxWindow;
+}
+
 double turn_on_gyro(const sensors::ImuConfig& imu) {
   const double g = imu.gyro_g_sensitivity_sigma * kStandardGravity;
   return std::hypot(imu.gyro.turn_on_bias_sigma, g);
@@ -96,6 +108,8 @@ nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::Odomet
   const double white = std::max(odometer_white_mps(odo), kMinSpeedMps);
   c.odo_speed_white_sigma_mps = white;
   c.odo_speed_psd_m2ps = white * white / odo.rate_hz;
+  c.odo_period_s = 1.0 / odo.rate_hz;
+  c.pitch_window = pitch_window(white, c.odo_period_s, c.accel_bias_f_sigma_mps2);
   c.odo_scale_sigma = std::max(std::hypot(odo.scale_factor_sigma, odo.scale_factor_drift_sigma), kMinScale);
   return c;
 }

@@ -63,6 +63,24 @@ TEST(FilterTuning, AccelerometersAndOdometerScaleForTheTightFilter) {
   EXPECT_NEAR(c.odo_scale_sigma, std::hypot(0.005, 0.001), 1e-15);
   EXPECT_NEAR(c.odo_speed_psd_m2ps, c.odo_speed_white_sigma_mps * c.odo_speed_white_sigma_mps * 0.1, 1e-15);
   EXPECT_EQ(c.gyro_bias_sigma_radps, lc2d_tuning(imu, sensors::OdometerConfig{}).gyro_bias_gm_sigma_radps);
+  // The pitch window: the shortest whose speed-slope noise is within the accelerometer's GM
+  // sigma. Default odometer: 0.1176 m/s white at 10 Hz; 20 samples give 0.0456 m/s^2, above
+  // the 0.0442 m/s^2 of adi-mems, 21 give 0.0424.
+  const auto slope_noise = [&](int n) {
+    return c.odo_speed_white_sigma_mps * std::sqrt(12.0 / (n * (n * n - 1.0))) / c.odo_period_s;
+  };
+  EXPECT_EQ(c.pitch_window, 21);
+  EXPECT_GT(slope_noise(20), c.accel_bias_f_sigma_mps2);
+  EXPECT_LE(slope_noise(21), c.accel_bias_f_sigma_mps2);
+  EXPECT_EQ(c.odo_period_s, 0.1);
+  // A fine encoder needs no more than the shortest window; a coarse one gets the longest.
+  sensors::OdometerConfig fine;
+  fine.ticks_per_rev = 100000;
+  fine.noise_sigma_mps = 0.0;
+  EXPECT_EQ(tc3d_tuning(imu, fine).pitch_window, 3);
+  sensors::OdometerConfig coarse;
+  coarse.ticks_per_rev = 4;
+  EXPECT_EQ(tc3d_tuning(imu, coarse).pitch_window, 32);
 }
 
 TEST(FilterTuning, ErrorFreeSensorsGiveValidFilters) {

@@ -17,6 +17,7 @@
 // metres (delta lat = x_n / (M + h), delta lon = x_e / ((N + h) cos lat)).
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <limits>
 
@@ -69,7 +70,13 @@ struct Tc3dConfig {
   double odo_scale_sigma = 0.0051;       ///< GM steady-state sigma of the scale error [-]
   double odo_scale_tau_s = 3600.0;       ///< GM correlation time [s]
   double odo_speed_psd_m2ps = 1.382e-3;  ///< white speed noise PSD [m^2/s^2 / Hz] (0.118 m/s at 10 Hz)
-  int odo_diff_window = 3;               ///< OdometerDifferentiator window [samples]
+  int odo_diff_window = 3;               ///< OdometerDifferentiator window of the speed [samples]
+  /// The pitch's window [odometer samples, 2..32]: the pitch is taken from the forward specific
+  /// force averaged over the last pitch_window odometer samples' span less the least-squares
+  /// slope of their speeds, both estimates at that span's middle, so the window delays the
+  /// pitch (half the span) without biasing it when the acceleration changes. The default is
+  /// the tuning rule's for adi-mems and the default odometer (sim/filter_tuning.hpp).
+  int pitch_window = 21;
   // Accelerometers (forward y, transversal x).
   double accel_bias_f_sigma_mps2 = 4.42e-2;  ///< GM sigma, forward (4.5 mg: instability, warm-up)
   double accel_bias_f_tau_s = 896.9;         ///< [s]
@@ -99,6 +106,11 @@ struct Tc3dConfig {
   /// pulse quantisation of the default odometer, (2 pi 0.31 m / 48) / 0.1 s / sqrt(12), and
   /// its noise [m/s]. Added to each rate update's variance.
   double odo_speed_white_sigma_mps = 0.1176;
+  /// The odometer's sample interval [s]. With pitch_window it gives the noise of the
+  /// differentiated speed, odo_speed_white_sigma_mps sqrt(12 / (N (N^2 - 1))) / T: it reaches
+  /// the pitch (forward specific force less that acceleration) and through it the velocity
+  /// every rate is predicted from, so its share is added to each rate update's variance.
+  double odo_period_s = 0.1;
   /// After this many consecutive epochs with >= 4 usable satellites and more than half of
   /// their pseudoranges rejected, restart position, azimuth (moving) and clock from the epoch's receiver fix
   /// (GnssEpoch::fix) with the initial sigmas; 0 disables it.
@@ -237,6 +249,9 @@ class Tc3dFilter {
   const RecordRing& records() const noexcept { return records_; }
 
  private:
+  // The velocity error [m/s, ENU] one sigma of the differentiated odometer speed's noise causes
+  // through the pitch (Tc3dConfig::odo_period_s).
+  Eigen::Vector3d pitch_noise_velocity_mps() const;
   void propagate_covariance(double dt_s);
   void apply_feedback();
   Eigen::Vector3d r_ecef() const;
@@ -247,6 +262,15 @@ class Tc3dFilter {
   RecordRing records_;
   GateConfig gate_;
   OdometerDifferentiator odo_diff_;
+  // The pitch's inputs over the last pitch_window odometer samples: the slope of their speeds
+  // and the forward specific force averaged over each interval between them.
+  OdometerDifferentiator pitch_diff_;
+  std::array<double, OdometerDifferentiator::kMaxWindow> f_y_interval_mean_{};
+  int f_y_intervals_ = 0;  // filled slots (at most pitch_window - 1)
+  int f_y_head_ = 0;       // next slot to write
+  double f_y_window_mean_ = 0.0;
+  double f_y_sum_ = 0.0;  // the current interval's samples
+  int f_y_samples_ = 0;
   Riss3dState riss_;
   bool started_ = false;
   bool riss_ready_ = false;

@@ -15,7 +15,9 @@
 //   white noise      ARW^2 + quantisation^2 / (12 f_imu)
 // Odometer: white speed noise = (2 pi r f_odo / ticks)^2 / 12 + noise^2 per sample, at the
 // odometer rate; the TC filter's scale error sigma^2 = scale^2 + drift^2 (its correlation time
-// stays Tc3dConfig's: the run-to-run part is constant).
+// stays Tc3dConfig's: the run-to-run part is constant); the TC pitch window N, the shortest
+// (3..32) whose speed slope noise white sqrt(12 / (N (N^2 - 1))) / T_odo is within the forward
+// accelerometer's Gauss-Markov sigma.
 // Accelerometers (TC, forward and transversal) follow the gyro's rules with their own terms.
 
 #include "sumonav/nav/lc2d_filter.hpp"
