@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The TC KF-PCI's defaults and the filter tuning, on scenarios/paper-tc3d.yaml as a Monte Carlo
-# study: the scenario as shipped (sensor-derived tuning, PCI linear and memoryless, inputs
-# clamped), the same with the earlier PCI default (memory 4, degree 3), and the same with the
-# earlier filter tuning as well (the TC filter's defaults before the sensor-derived tuning).
+# study: the scenario as shipped (sensor-derived tuning with its 21-sample pitch window, PCI
+# linear and memoryless, inputs clamped), the same with the earlier 3-sample pitch window, the
+# same with the earlier PCI default (memory 4, degree 3), and the earlier PCI default with the
+# earlier filter tuning and pitch window (the TC filter's defaults before the sensor-derived
+# tuning).
 # Prints per number of satellites kept the mean per-outage RMS of KF, KF-PCI and the ceiling
 # kf-oracle with their 95 % confidence intervals and the paired improvements with theirs
 # (summary.json, monte_carlo). docs/tc3d.md quotes its output. Needs a build and python3.
@@ -17,12 +19,13 @@ rm -rf "$out"
 mkdir -p "$out/scenarios"
 
 earlier_pci="  tc3d_pci: {memory: 4, degree: 3}"
+short_pitch="  tc3d: {odometer: {pitch_window: 3}}"
 # Tc3dConfig's defaults before the sensor-derived tuning.
 earlier_filter="  tc3d:
     gyro: {bias_gm_sigma_deg_h: 30, bias_gm_tau_s: 600, arw_deg_rt_h: 0.3, bias_initial_sigma_deg_h: 1800}
     accel: {bias_forward_gm_sigma_mg: 2.0394, bias_forward_gm_tau_s: 600, bias_transversal_gm_sigma_mg: 2.0394,
             bias_transversal_gm_tau_s: 600, vrw_mps_rt_h: 0.06}
-    odometer: {scale_sigma: 0.01, speed_psd_m2ps: 0.0001, speed_white_sigma_mps: 0.12}"
+    odometer: {scale_sigma: 0.01, speed_psd_m2ps: 0.0001, speed_white_sigma_mps: 0.12, pitch_window: 3}"
 
 variant() {  # NAME EXTRA-NAV-LINES -> path of the variant of paper-tc3d.yaml
   local name="$1" extra="$2" file="$out/scenarios/$1.yaml"
@@ -59,7 +62,7 @@ for g in mc["by_visible_sats"]:
 PY
 }
 
-for spec in "shipped|" "earlier-pci|$earlier_pci" "earlier-pci-and-filter|$earlier_pci
+for spec in "shipped|" "pitch-window-3|$short_pitch" "earlier-pci|$earlier_pci" "earlier-pci-and-filter|$earlier_pci
 $earlier_filter"; do
   name="tc3d-pci-${spec%%|*}"
   file="$(variant "$name" "${spec#*|}")"

@@ -417,11 +417,13 @@ std::array<double, 4> partial_outage_means(const InjectedErrors& e) {
   return mean_rms;
 }
 
-TEST(Tc3d, PartialOutagesBeatPredictionOnlyExceptOneSatelliteWithOdometerNoise) {
+// The odometer's white speed noise reaches the pitch through the speed slope and every rate
+// update through the velocity. With the pitch's 3-sample window one satellite did worse than
+// none (8.30 against 7.98 m over these seeds: the noise on the pitch, which the model does not
+// carry); over the pitch window the tuning rule picks (21 samples) every kept satellite helps,
+// with the odometer's noise and without it.
+TEST(Tc3d, PartialOutagesBeatPredictionOnlyWithAndWithoutOdometerNoise) {
   const std::array<double, 4> with = partial_outage_means(realistic());
-  // The odometer's white speed noise reaches the pitch (through the speed differentiator) and
-  // every rate update (through the velocity), which the 10-state model does not carry (Model
-  // limits in docs/tc3d.md). Without it, in truth and filter alike:
   InjectedErrors quiet = realistic();
   quiet.model.odo_speed_psd_m2ps = 1e-8;
   quiet.model.odo_speed_white_sigma_mps = 1e-4;
@@ -430,10 +432,10 @@ TEST(Tc3d, PartialOutagesBeatPredictionOnlyExceptOneSatelliteWithOdometerNoise) 
     std::printf("60 s outage, %d satellites, mean RMS over 20 seeds: %.2f m with odometer noise, %.2f m without\n", n,
                 with[static_cast<std::size_t>(n)], without[static_cast<std::size_t>(n)]);
   }
-  for (std::size_t n = 1; n <= 3; ++n) EXPECT_LT(without[n], without[0]) << n << " satellites, no odometer noise";
-  // With it, one satellite does worse than none (8.30 against 7.98 m: the defect docs/tc3d.md
-  // reports); two and three do better.
-  for (std::size_t n = 2; n <= 3; ++n) EXPECT_LT(with[n], with[0]) << n << " satellites";
+  for (std::size_t n = 1; n <= 3; ++n) {
+    EXPECT_LT(without[n], without[0]) << n << " satellites, no odometer noise";
+    EXPECT_LT(with[n], with[0]) << n << " satellites";
+  }
 }
 
 TEST(Tc3dKfPci, IdenticalToKfWithFourOrMoreAndWithZeroSatellites) {

@@ -57,7 +57,7 @@ TEST(PaperAcceptance, TcKfPciWithThreeSatellitesNoWorseThanKf) {
     if (g["visible_sats"] != 3) continue;
     seen = true;
     EXPECT_GE(g["improvement_pct"]["kf-pci"]["value"].get<double>(), -5.0) << g.dump();
-    // Below its ceiling: the kept pseudoranges corrected by their true errors (25 % over 10 runs).
+    // Below its ceiling: the kept pseudoranges corrected by their true errors (34 % over 10 runs).
     EXPECT_GE(g["improvement_pct"]["kf-oracle"]["value"].get<double>(), 10.0) << g.dump();
     EXPECT_GT(g["improvement_pct"]["kf-oracle"]["value"].get<double>(),
               g["improvement_pct"]["kf-pci"]["value"].get<double>())
