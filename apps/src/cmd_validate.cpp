@@ -9,6 +9,7 @@
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/gps_time.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/ablation_study.hpp"
 
 namespace sumonav::cli {
 namespace {
@@ -79,6 +80,12 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
       << yes_no(o.report) << ", sqlite " << yes_no(o.sqlite) << ", tracks " << yes_no(o.tracks);
   if (o.tracks) out << " at " << format_number(o.track_rate_hz) << " Hz";
   out << ", nav csv " << yes_no(o.nav_csv) << "\n";
+  if (!s.study.ablation.empty()) {
+    std::vector<std::string> names;
+    for (const sensors::ErrorSource e : s.study.ablation) names.emplace_back(sensors::error_source_name(e));
+    out << "  study:     error-source ablation of " << joined(names) << " ("
+        << study::ablation_groups(s.study.ablation).size() << " groups, each a study of the runs above)\n";
+  }
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ std::string slice_title(const AblationSlice& s) {
 std::string on_text(const AblationGroup& g, std::size_t sources) {
   if (g.on.empty()) return "none";
   if (g.on.size() == sources) return "all";
+  if (g.kind == "without") return "all but " + g.source;
   std::string s;
   for (const std::string& x : g.on) s += (s.empty() ? "" : ", ") + x;
   return s;

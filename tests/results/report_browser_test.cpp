@@ -13,6 +13,7 @@
 
 #include "run_command.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/results/ablation.hpp"
 #include "sumonav/results/report_html.hpp"
 #include "sumonav/results/run_summary.hpp"
 #include "synthetic_results.hpp"
@@ -83,6 +84,23 @@ TEST_F(ReportInBrowser, PageCheckReportsOk) {
   const test::TempDir dir("report-dom");
   const std::string page = dir.file("report.html");
   write_report(test::synthetic_results(), page);
+  const test::CommandResult r = test::shell(browser_command(browser_, dir, "--dump-dom file://" + page));
+  EXPECT_EQ(title_of(r.output), "report-ok") << "exit " << r.code << "\n" << r.output.substr(0, 2000);
+}
+
+// The error-source ablation's page (results/ablation.hpp) carries the same check.
+TEST_F(ReportInBrowser, AblationPageCheckReportsOk) {
+  const test::TempDir dir("ablation-dom");
+  RunResults none = test::synthetic_results();
+  for (OutageResult& o : none.outages) test::method(o, "kf").rms_2d_m *= 0.5;
+  const RunResults all = test::synthetic_results();
+  const std::vector<AblationGroup> groups = {{"all", "all", "", {"a", "b"}, "groups/all"},
+                                             {"none", "none", "", {}, "groups/none"},
+                                             {"only-a", "only", "a", {"a"}, "groups/only-a"},
+                                             {"only-b", "only", "b", {"b"}, "groups/only-b"}};
+  const AblationTable t = ablation_table({"a", "b"}, groups, {&all, &none, &all, &none});
+  const std::string page = dir.file("report.html");
+  write_file_atomically(page, ablation_report_html(t, all, true));
   const test::CommandResult r = test::shell(browser_command(browser_, dir, "--dump-dom file://" + page));
   EXPECT_EQ(title_of(r.output), "report-ok") << "exit " << r.code << "\n" << r.output.substr(0, 2000);
 }

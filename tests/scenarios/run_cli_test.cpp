@@ -177,6 +177,32 @@ TEST_F(RunCli, ZeroNoiseSensorsGiveNearZeroError) {
   }
 }
 
+// The error-source ablation through the CLI: its table on stdout, the groups' run folders, the
+// ablation's own summary; sharding it is bad input.
+TEST_F(RunCli, AnAblationPrintsItsTableAndWritesEveryGroup) {
+  write_file_atomically(
+      path("ablation.yaml"),
+      scenario("grid-ablation", "outputs: {tracks: false}\nstudy: {ablation: [turn_on, arw]}\n", "[lc2d]"));
+  const test::CommandResult r = test::sumonav("run " + path("ablation.yaml") + " --quiet --out " + path("ablation"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("lc2d, every outage: mean RMS 2D error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("only-turn_on"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("4 groups"), std::string::npos) << r.output;
+  for (const char* g : {"all", "none", "only-turn_on", "only-arw"}) {
+    EXPECT_TRUE(fs::is_regular_file(path("ablation/groups/") + g + "/report.html")) << g;
+  }
+  EXPECT_TRUE(fs::is_regular_file(path("ablation/report.html")));
+  const nlohmann::json s = nlohmann::json::parse(read_file(path("ablation/summary.json")));
+  EXPECT_EQ(s["study"], "ablation");
+  EXPECT_EQ(s["ablation"][0]["rows"].size(), 4u);
+  const test::CommandResult sharded =
+      test::sumonav("run " + path("ablation.yaml") + " --quiet --shard 0/2 --out " + path("ablation-shard"));
+  EXPECT_EQ(sharded.code, 2) << sharded.output;
+  EXPECT_NE(sharded.output.find("study.ablation"), std::string::npos) << sharded.output;
+  EXPECT_FALSE(fs::exists(path("ablation-shard")));
+  EXPECT_FALSE(fs::exists(path("ablation-shard.partial")));
+}
+
 TEST_F(RunCli, SameSeedSameFilesWhateverTheThreadsAndAnotherSeedOtherNumbers) {
   const test::CommandResult two =
       test::sumonav("run " + path("grid.yaml") + " --quiet --threads 2 --out " + path("two"));
