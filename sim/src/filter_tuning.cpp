@@ -62,7 +62,7 @@ double odometer_white_mps(const sensors::OdometerConfig& o) {
 // The TC pitch's window: the shortest whose least-squares speed slope noise,
 // white sqrt(12 / (N (N^2 - 1))) / T, is within the forward accelerometer's Gauss-Markov sigma,
 // the error the model carries there (docs/tc3d.md; tests/sim/composite_nees_tc_test.cpp: with
-// the default odometer a window of 3 was overconfident by a factor 13).
+// the default odometer a window of 3 was overconfident by a factor 14).
 int pitch_window(double white_mps, double period_s, double accel_sigma_mps2) {
   for (int n = 3; n < nav::OdometerDifferentiator::kMaxWindow; ++n) {
     const double nd = static_cast<double>(n);

@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "riss_test_support.hpp"
+#include "sumonav/core/earth.hpp"
+#include "sumonav/core/rng.hpp"
 #include "sumonav/core/types.hpp"
 #include "sumonav/sensors/imu_model.hpp"
 
@@ -37,6 +39,29 @@ inline double effective_bias(const sensors::ImuModel& imu, const TruthSample& tr
   const double v = xm[axis];
   const double bias = gyro ? e.gyro_bias[axis] : e.accel_bias[axis];
   return (v - x[axis]) + sf * v + r.asymmetry[axis] * std::abs(v) + r.quadratic[axis] * v * v + bias;
+}
+
+/// Metres per radian of latitude and of longitude at `p`.
+struct LocalScale {
+  double m_lat = 0.0;
+  double n_lon = 0.0;
+};
+inline LocalScale local_scale(const Geodetic& p) {
+  return {earth::r_meridian(p.lat_rad) + p.h_m, (earth::r_normal(p.lat_rad) + p.h_m) * std::cos(p.lat_rad)};
+}
+
+/// The filter's start: the truth at `p0` with horizontal position and azimuth errors drawn at
+/// the filter's initial sigmas (north, east, then azimuth from `rng`).
+inline NavSolution perturbed_start(const nav::test::TruthPoint& p0, double position_sigma_m, double azimuth_sigma_rad,
+                                   RngStream& rng) {
+  const LocalScale k = local_scale(p0.position);
+  NavSolution start;
+  start.t_s = p0.t_s;
+  start.position = p0.position;
+  start.position.lat_rad += position_sigma_m * rng.normal() / k.m_lat;
+  start.position.lon_rad += position_sigma_m * rng.normal() / k.n_lon;
+  start.azimuth_rad = p0.azimuth_rad + azimuth_sigma_rad * rng.normal();
+  return start;
 }
 
 struct NeesAverage {

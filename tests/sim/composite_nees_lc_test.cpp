@@ -40,15 +40,9 @@ TEST(CompositeNees, LcWithinAFactorTwoOfItsDimension) {
                                RngStream::derive(2024, static_cast<std::uint64_t>(run), 0, "odo"));
     RngStream rng = RngStream::derive(2024, static_cast<std::uint64_t>(run), 0, "gnss");
     const nav::test::TruthPoint& p0 = d.points.front();
-    NavSolution start;
-    start.t_s = p0.t_s;
-    start.position = p0.position;
-    const double lat = p0.position.lat_rad;
-    const double m_lat = earth::r_meridian(lat) + p0.position.h_m;
-    const double n_lon = (earth::r_normal(lat) + p0.position.h_m) * std::cos(lat);
-    start.position.lat_rad += cfg.initial_position_sigma_m * rng.normal() / m_lat;
-    start.position.lon_rad += cfg.initial_position_sigma_m * rng.normal() / n_lon;
-    start.azimuth_rad = p0.azimuth_rad + cfg.initial_azimuth_sigma_rad * rng.normal();
+    const NavSolution start =
+        test::perturbed_start(p0, cfg.initial_position_sigma_m, cfg.initial_azimuth_sigma_rad, rng);
+    const test::LocalScale scale = test::local_scale(p0.position);
     nav::Lc2dFilter f{cfg};
     f.initialize(start, p0.input.odo_speed_mps);
     for (std::size_t k = 0; k < d.points.size(); ++k) {
@@ -64,8 +58,8 @@ TEST(CompositeNees, LcWithinAFactorTwoOfItsDimension) {
       fix.velocity_valid = true;
       fix.satellites_used = 8;
       fix.position = p.position;
-      fix.position.lat_rad += kFixSigmaM * rng.normal() / m_lat;
-      fix.position.lon_rad += kFixSigmaM * rng.normal() / n_lon;
+      fix.position.lat_rad += kFixSigmaM * rng.normal() / scale.m_lat;
+      fix.position.lon_rad += kFixSigmaM * rng.normal() / scale.n_lon;
       fix.v_enu = p.v_enu + Eigen::Vector3d(kFixSigmaVMps * rng.normal(), kFixSigmaVMps * rng.normal(), 0.0);
       fix.sigma_east_m = fix.sigma_north_m = kFixSigmaM;
       fix.sigma_v_mps = kFixSigmaVMps;

@@ -47,16 +47,8 @@ test::NeesAverage tc_nees(const nav::Tc3dConfig& cfg, std::array<double, S::size
     nav::test::TruthGenerator tg(nav::test::rounded_rectangle(), nav::test::kingston(), test::kImuDt);
     const nav::test::TruthPoint p0 = tg.current();
     double cb = 120.0, cd = 0.8;
-    NavSolution start;
-    start.t_s = p0.t_s;
-    start.position = p0.position;
-    const double lat = p0.position.lat_rad;
-    const double m_lat = earth::r_meridian(lat) + p0.position.h_m;
-    const double n_lon = (earth::r_normal(lat) + p0.position.h_m) * std::cos(lat);
-    start.position.lat_rad += cfg.init_pos_sigma_m * rng.normal() / m_lat;
-    start.position.lon_rad += cfg.init_pos_sigma_m * rng.normal() / n_lon;
+    NavSolution start = test::perturbed_start(p0, cfg.init_pos_sigma_m, cfg.init_azimuth_sigma_rad, rng);
     start.position.h_m += cfg.init_up_sigma_m * rng.normal();
-    start.azimuth_rad = p0.azimuth_rad + cfg.init_azimuth_sigma_rad * rng.normal();
     nav::Tc3dFilter f{cfg};
     f.initialize(start, p0.input.odo_speed_mps, cb + cfg.init_clock_bias_sigma_m * rng.normal(),
                  cd + cfg.init_clock_drift_sigma_mps * rng.normal());
