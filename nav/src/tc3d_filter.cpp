@@ -286,8 +286,8 @@ void Tc3dFilter::on_odometer(const OdoSample& odo) {
   pitch_diff_.push(odo.t_s, odo.speed_mps);
   if (f_y_samples_ > 0) {
     f_y_interval_mean_[static_cast<std::size_t>(f_y_head_)] = f_y_sum_ / f_y_samples_;
-    f_y_head_ = (f_y_head_ + 1) % (config_.pitch_window - 1);
-    f_y_intervals_ = std::min(f_y_intervals_ + 1, config_.pitch_window - 1);
+    f_y_head_ = (f_y_head_ + 1) % config_.pitch_window;
+    f_y_intervals_ = std::min(f_y_intervals_ + 1, config_.pitch_window);
     double sum = 0.0;
     for (int i = 0; i < f_y_intervals_; ++i) sum += f_y_interval_mean_[static_cast<std::size_t>(i)];
     f_y_window_mean_ = sum / f_y_intervals_;
@@ -310,8 +310,10 @@ void Tc3dFilter::on_imu(const ImuSample& imu) {
   raw.f_x_mps2 = imu.f_b.x();
   f_y_sum_ += imu.f_b.y();
   ++f_y_samples_;
-  // The pitch's two inputs at the middle of the same span (pitch_window): their white noise
-  // averaged down, and no bias from an acceleration that changes within the span.
+  // The pitch's two inputs over the same span: an odometer speed is the mean over the interval
+  // before it (pulses counted), so the last pitch_window speeds cover pitch_window intervals,
+  // and f_y is averaged over the same ones. Their white noise is averaged down, and an
+  // acceleration that changes within the span biases neither.
   raw.f_y_mps2 = pitch_diff_.ready() && f_y_intervals_ > 0 ? f_y_window_mean_ : imu.f_b.y();
   if (odo_diff_.ready()) {
     raw.odo_speed_mps = odo_diff_.speed_mps(imu.t_s);

@@ -138,8 +138,9 @@ std::string slice_figure(const AblationTable& t, const AblationSlice& slice) {
 
 }  // namespace
 
-std::string ablation_report_html(const AblationTable& t, const RunResults& any_group, bool group_reports) {
-  std::string body = "<h1>Error-source ablation: " + html::escape(any_group.scenario) + "</h1>\n";
+std::string ablation_report_html(const AblationTable& t, const std::string& scenario, const RunResults& any_group,
+                                 bool group_reports) {
+  std::string body = "<h1>Error-source ablation: " + html::escape(scenario) + "</h1>\n";
   std::string sources;
   for (const std::string& x : t.sources) sources += (sources.empty() ? "" : ", ") + x;
   body += "<p>Every group is the same study (" + std::to_string(any_group.runs) + " run" +
@@ -178,7 +179,7 @@ std::string ablation_report_html(const AblationTable& t, const RunResults& any_g
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
   page += "<meta name=\"generator\" content=\"sumonav\"/>\n";
-  page += "<title>sumonav ablation: " + html::escape(any_group.scenario) + "</title>\n";
+  page += "<title>sumonav ablation: " + html::escape(scenario) + "</title>\n";
   page += "<style>" + std::string(html::kReportStyle) + "</style>\n";
   page += "<script>" + std::string(html::kFigureCheckScript) + "</script>\n";
   page += "</head>\n<body>\n" + body +

@@ -125,7 +125,8 @@ AblationTable ablation_table(const std::vector<std::string>& sources, const std:
   return t;
 }
 
-nlohmann::json ablation_summary(const AblationTable& table, const RunResults& any_group, const std::string& program) {
+nlohmann::json ablation_summary(const AblationTable& table, const std::string& scenario, const RunResults& any_group,
+                                const std::string& program) {
   json groups = json::array();
   for (const AblationGroup& g : table.groups) {
     groups.push_back({{"name", g.name},
@@ -166,7 +167,7 @@ nlohmann::json ablation_summary(const AblationTable& table, const RunResults& an
   }
   return {{"study", "ablation"},
           {"created_by", program},
-          {"scenario", any_group.scenario},
+          {"scenario", scenario},
           {"scenario_file", any_group.scenario_file},
           {"seed", any_group.seed},
           {"runs", any_group.runs},

@@ -69,9 +69,11 @@ std::optional<OdoSample> OdometerModel::measure(const TruthSample& truth) {
   const double interval_s = static_cast<double>(samples_per_output_) * dt_s_;
   const double scale_factor = config_.errors_enabled ? scale_factor_on_ + drift_.value() : 0.0;
   double noise_m = 0.0;
-  if (interval_wheel_m_ != 0.0 && config_.noise_sigma_mps > 0.0) {
+  // Drawn whenever the vehicle moved, so that slip (which can stop the wheel) and the errors'
+  // switch never change which numbers are drawn; added only while the wheel turned.
+  if (interval_true_m_ != 0.0 && config_.noise_sigma_mps > 0.0) {
     noise_m = config_.noise_sigma_mps * interval_s * rng_.normal();
-    if (!config_.errors_enabled) noise_m = 0.0;
+    if (interval_wheel_m_ == 0.0 || !config_.errors_enabled) noise_m = 0.0;
   }
   phase_pulses_ += (interval_wheel_m_ * (1.0 + scale_factor) + noise_m) / metres_per_pulse_;
   const double pulses = std::floor(phase_pulses_);

@@ -33,8 +33,9 @@ void check_sources_on(const scenarios::Scenario& s) {
     if (!sensors::error_source_on(e, configs_of(copy))) {
       throw ConfigError(s.source + ": study.ablation",
                         "lists '" + std::string(sensors::error_source_name(e)) +
-                            "', which the scenario switches off already (gnss.errors: false): every group would "
-                            "lack it");
+                            "', which the scenario switches off already" +
+                            (e == sensors::ErrorSource::gnss ? std::string(" (gnss.errors: false)") : std::string()) +
+                            ": every group would lack it");
     }
   }
 }
@@ -75,6 +76,7 @@ scenarios::Scenario group_scenario(const scenarios::Scenario& s, const results::
   }
   g.study.ablation.clear();
   g.outputs.sqlite = true;
+  g.name = s.name + " [" + group.name + "]";  // what the group's summary, report and store say
   return g;
 }
 
@@ -84,23 +86,36 @@ StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions
   const std::vector<results::AblationGroup> groups = ablation_groups(s.study.ablation);
   StudyOutcome outcome;
   outcome.partial = partial_folder(o.out);
+  const fs::path groups_dir = fs::path(outcome.partial) / "groups";
   const bool fresh = !fs::exists(outcome.partial);
-  std::size_t stored_before = 0;
+  // A new ablation that fails before any group stored a unit leaves nothing (bad input); once
+  // one has, its work stays for the resume, as a plain study's does.
+  const auto nothing_stored = [&groups_dir] {
+    std::error_code ec;
+    return !fs::exists(groups_dir, ec) || fs::is_empty(groups_dir, ec);
+  };
   try {
     const std::string scenario_text = read_file(o.input);
     StudyOptions top = o;
     top.variant = "ablation of " + source_list(s.study.ablation);
     claim_work_folder(outcome.partial, {fingerprint_of(study_identity_text(s, top, scenario_text)), 0, 1});
     write_file_atomically((fs::path(outcome.partial) / "scenario.yaml").string(), scenario_text);
-    fs::create_directories(fs::path(outcome.partial) / "groups");
+    fs::create_directories(groups_dir);
 
     scenarios::Scenario one = s;
     one.study.ablation.clear();
     const double span_s = progress_span_s(one);
+    std::size_t stored = 0;  // units of the groups done so far, this session's and earlier ones
     for (std::size_t k = 0; k < groups.size(); ++k) {
       const results::AblationGroup& group = groups[k];
       const fs::path final_dir = fs::path(outcome.partial) / group.folder;
-      if (fs::is_regular_file(final_dir / "results.sqlite")) continue;  // finished in an earlier session
+      if (fs::is_regular_file(final_dir / "results.sqlite")) {  // finished in an earlier session
+        const results::RunResults done = results::read_results_sqlite((final_dir / "results.sqlite").string()).results;
+        const std::size_t units = done.vehicles.size() + done.failed_units.size();
+        stored += units;
+        outcome.units_resumed += units;
+        continue;
+      }
       if (hooks.info) {
         hooks.info("ablation group " + std::to_string(k + 1) + " of " + std::to_string(groups.size()) + ": " +
                    group.name);
@@ -111,8 +126,8 @@ StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions
       go.variant = "ablation group " + group.name;
       StudyHooks gh = hooks;
       if (hooks.progress) {
-        gh.progress = [&hooks, k, span_s, &stored_before](double position_s, std::size_t units) {
-          hooks.progress(span_s * static_cast<double>(k) + position_s, stored_before + units);
+        gh.progress = [&hooks, k, span_s, &stored](double position_s, std::size_t units) {
+          hooks.progress(span_s * static_cast<double>(k) + position_s, stored + units);
         };
       }
       if (hooks.warning) gh.warning = [&hooks, &group](const std::string& w) { hooks.warning(group.name + ": " + w); };
@@ -120,40 +135,35 @@ StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions
       outcome.units_resumed += r.units_resumed;
       if (r.interrupted) {
         outcome.interrupted = true;
-        outcome.units_stored = stored_before + r.units_stored;
+        outcome.units_stored = stored + r.units_stored;
         return outcome;
       }
-      stored_before += r.units_stored;
+      stored += r.units_stored;
     }
 
-    std::vector<results::StoredResults> stored;
+    std::vector<results::StoredResults> read;
     std::vector<const results::RunResults*> results;
-    stored.reserve(groups.size());
-    outcome.units_stored = 0;
+    read.reserve(groups.size());
     for (const results::AblationGroup& group : groups) {
-      stored.push_back(
+      read.push_back(
           results::read_results_sqlite((fs::path(outcome.partial) / group.folder / "results.sqlite").string()));
-      results.push_back(&stored.back().results);
-      outcome.units_stored += stored.back().results.vehicles.size() + stored.back().results.failed_units.size();
+      results.push_back(&read.back().results);
     }
+    outcome.units_stored = stored;
     std::vector<std::string> names;
     for (const sensors::ErrorSource e : s.study.ablation) names.emplace_back(sensors::error_source_name(e));
     const results::AblationTable table = results::ablation_table(names, groups, results);
-    outcome.summary = results::ablation_summary(table, *results.front(), kProgramVersion);
+    outcome.summary = results::ablation_summary(table, s.name, *results.front(), kProgramVersion);
     write_file_atomically((fs::path(outcome.partial) / "summary.json").string(), outcome.summary.dump(2) + "\n");
     if (s.outputs.report) {
       write_file_atomically((fs::path(outcome.partial) / "report.html").string(),
-                            results::ablation_report_html(table, *results.front(), true));
+                            results::ablation_report_html(table, s.name, *results.front(), true));
     }
     publish_run_folder(outcome.partial, o.out);
     outcome.final_path = o.out;
     return outcome;
-  } catch (const ConfigError&) {
-    if (fresh) remove_quietly(outcome.partial);
-    throw;
   } catch (const std::exception&) {
-    // Groups already finished are kept for the resume.
-    if (fresh && stored_before == 0) remove_quietly(outcome.partial);
+    if (fresh && nothing_stored()) remove_quietly(outcome.partial);
     throw;
   }
 }

@@ -266,7 +266,15 @@ class StudyRun {
     const fs::path traffic_dir =
         o_.shared_traffic.empty() ? fs::path(outcome_.partial) / "traffic" : fs::path(o_.shared_traffic);
     const std::string failed_marker = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".failed")).string();
-    if (fs::exists(failed_marker)) return true;
+    if (fs::exists(failed_marker)) {
+      // Failed in an earlier session or, with shared traffic, in another study (an ablation's
+      // earlier group): this store gets its failed units too (once).
+      const std::string reason = trimmed_reason(read_file(failed_marker));
+      if (record_failed_units(g, traffic_seed, reason)) {
+        warning("traffic seed " + std::to_string(traffic_seed) + " failed: " + reason);
+      }
+      return true;
+    }
     TrafficInput in_g = in_;
     in_g.sumo.seed = traffic_seed;
     std::string recording = o_.source.replay;
@@ -312,6 +320,14 @@ class StudyRun {
   // Kept for the resume: a failed traffic is not run again (it would fail again).
   void record_failed_traffic(int g, std::uint64_t traffic_seed, const std::string& marker, const std::string& reason) {
     write_file_atomically(marker, reason + "\n");
+    record_failed_units(g, traffic_seed, reason);
+    warning("traffic seed " + std::to_string(traffic_seed) + " failed: " + reason);
+  }
+
+  // The failed units of traffic g's runs that this shard owns and has not stored yet; true
+  // when there were any.
+  bool record_failed_units(int g, std::uint64_t traffic_seed, const std::string& reason) {
+    bool added = false;
     {
       const std::lock_guard<std::mutex> lock(store_mutex_);
       for (const int r : runs_of_traffic(s_.monte_carlo, g)) {
@@ -323,10 +339,17 @@ class StudyRun {
         f.traffic_seed = traffic_seed;
         f.reason = reason;
         store_->add_failed(f, f.unit_order);
+        done_.insert({r, std::string()});
         ++stored_;
+        added = true;
       }
     }
-    warning("traffic seed " + std::to_string(traffic_seed) + " failed: " + reason);
+    return added;
+  }
+
+  static std::string trimmed_reason(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    return text;
   }
 
   // Every equipped track of the recording becomes one work unit per run of this traffic that

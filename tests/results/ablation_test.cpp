@@ -86,7 +86,7 @@ TEST(AblationTable, RefusesGroupsThatRanOtherMethodsOrMissingResults) {
 TEST(AblationReport, SummaryKeysAndThePageWithItsFigures) {
   const RunResults all = with_kf(1.0, 0.0), none = with_kf(0.5, 0.0), a = with_kf(1.0, 1.0), b = with_kf(1.0, 0.0);
   const AblationTable t = ablation_table({"a", "b"}, groups(), {&all, &none, &a, &b});
-  const nlohmann::json s = ablation_summary(t, all, "sumonav test");
+  const nlohmann::json s = ablation_summary(t, all.scenario, all, "sumonav test");
   EXPECT_EQ(s["study"], "ablation");
   EXPECT_EQ(s["sources"], nlohmann::json::array({"a", "b"}));
   EXPECT_EQ(s["groups"][2]["source"], "a");
@@ -100,7 +100,7 @@ TEST(AblationReport, SummaryKeysAndThePageWithItsFigures) {
   EXPECT_TRUE(s["ablation"][0]["visible_sats"].is_null());
   EXPECT_EQ(s["ablation"][2]["visible_sats"], 3);
 
-  const std::string html = ablation_report_html(t, all, true);
+  const std::string html = ablation_report_html(t, all.scenario, all, true);
   for (const char* id : {"fig-ablation-lc2d-all", "fig-ablation-tc3d-all", "fig-ablation-tc3d-3"}) {
     EXPECT_NE(html.find(std::string("<figure id=\"") + id + "\""), std::string::npos) << id;
   }
@@ -109,7 +109,7 @@ TEST(AblationReport, SummaryKeysAndThePageWithItsFigures) {
   EXPECT_EQ(html.find("synthetic <test>"), std::string::npos);
   EXPECT_NE(html.find("11.33 ["), std::string::npos);  // the effect of a, with its interval
   EXPECT_EQ(html.find("<a href"), html.find("<a href=\"groups/all/report.html\">"));
-  EXPECT_EQ(ablation_report_html(t, all, false).find("<a href"), std::string::npos);
+  EXPECT_EQ(ablation_report_html(t, all.scenario, all, false).find("<a href"), std::string::npos);
 }
 
 }  // namespace

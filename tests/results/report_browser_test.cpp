@@ -100,7 +100,7 @@ TEST_F(ReportInBrowser, AblationPageCheckReportsOk) {
                                              {"only-b", "only", "b", {"b"}, "groups/only-b"}};
   const AblationTable t = ablation_table({"a", "b"}, groups, {&all, &none, &all, &none});
   const std::string page = dir.file("report.html");
-  write_file_atomically(page, ablation_report_html(t, all, true));
+  write_file_atomically(page, ablation_report_html(t, all.scenario, all, true));
   const test::CommandResult r = test::shell(browser_command(browser_, dir, "--dump-dom file://" + page));
   EXPECT_EQ(title_of(r.output), "report-ok") << "exit " << r.code << "\n" << r.output.substr(0, 2000);
 }

@@ -60,12 +60,12 @@ TEST(AblationGroups, AGroupSwitchesOffOnlyTheAblatedSourcesItLacks) {
 
 class AblationStudyTest : public test::ScratchFolderTest {
  protected:
-  std::string write_scenario(const std::string& study) const {
+  std::string write_scenario(const std::string& study,
+                             const std::string& monte_carlo = "monte_carlo: {runs: 3}\n") const {
     return write("ablation.yaml", test::grid_scenario("ablation-test",
                                                       "nav:\n  schemes: [lc2d]\n  methods: [kf, kf-pci]\n"
-                                                      "outputs: {report: false, tracks: false}\n"
-                                                      "monte_carlo: {runs: 3}\n" +
-                                                          study));
+                                                      "outputs: {report: false, tracks: false}\n" +
+                                                          monte_carlo + study));
   }
   StudyOptions options(const std::string& scenario, const std::string& out_name) const {
     StudyOptions o;
@@ -178,6 +178,40 @@ TEST_F(AblationStudyTest, AnInterruptedAblationResumesToTheSameTable) {
   EXPECT_EQ(second.summary["ablation"], whole.summary["ablation"]);
   EXPECT_EQ(second.units_stored, 4u * 3u);
   EXPECT_EQ(calls, 2);  // once per ablation: the resumed one found its recording
+}
+
+// A traffic seed that fails is recorded once, in the shared traffic folder: every group, not
+// only the first, must still record the failed units of its runs.
+TEST_F(AblationStudyTest, AFailedTrafficIsAFailedUnitInEveryGroup) {
+  const std::string path =
+      write_scenario("study: {ablation: [turn_on, arw]}\n", "monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  int calls = 0;
+  StudyHooks hooks = counting_recorder(calls);
+  const auto record = hooks.record_traffic;
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>& stop,
+                             const std::function<void(double)>& on_time) {
+    if (q.traffic_seed == s.traffic.seed + 1) return RecordingOutcome{false, false, "SUMO was killed by signal 9"};
+    return record(q, stop, on_time);
+  };
+  std::vector<std::string> warnings;
+  hooks.warning = [&](const std::string& w) { warnings.push_back(w); };
+  const std::atomic<bool> stop{false};
+  const StudyOptions o = options(path, "failed");
+  const StudyOutcome r = run_study(s, o, hooks, stop);
+  ASSERT_FALSE(r.interrupted);
+  EXPECT_EQ(r.units_stored, 4u * 2u);  // per group: run 0's drive and run 1's failed traffic
+  for (const char* g : {"all", "none", "only-turn_on", "only-arw"}) {
+    const results::StoredResults stored =
+        results::read_results_sqlite((fs::path(o.out) / "groups" / g / "results.sqlite").string());
+    ASSERT_EQ(stored.results.failed_units.size(), 1u) << g;
+    EXPECT_EQ(stored.results.failed_units[0].run, 1) << g;
+    EXPECT_EQ(stored.results.failed_units[0].reason, "SUMO was killed by signal 9") << g;
+    EXPECT_EQ(stored.results.vehicles.size(), 1u) << g;
+  }
+  ASSERT_EQ(warnings.size(), 4u);
+  EXPECT_EQ(warnings[1],
+            "none: traffic seed " + std::to_string(s.traffic.seed + 1) + " failed: SUMO was killed by signal 9");
 }
 
 TEST_F(AblationStudyTest, RefusesShardsAndASourceTheScenarioSwitchedOff) {

@@ -71,11 +71,12 @@ struct Tc3dConfig {
   double odo_scale_tau_s = 3600.0;       ///< GM correlation time [s]
   double odo_speed_psd_m2ps = 1.382e-3;  ///< white speed noise PSD [m^2/s^2 / Hz] (0.118 m/s at 10 Hz)
   int odo_diff_window = 3;               ///< OdometerDifferentiator window of the speed [samples]
-  /// The pitch's window [odometer samples, 2..32]: the pitch is taken from the forward specific
-  /// force averaged over the last pitch_window odometer samples' span less the least-squares
-  /// slope of their speeds, both estimates at that span's middle, so the window delays the
-  /// pitch (half the span) without biasing it when the acceleration changes. The default is
-  /// the tuning rule's for adi-mems and the default odometer (sim/filter_tuning.hpp).
+  /// The pitch's window [odometer samples, 2..32]: the pitch is taken from the least-squares
+  /// slope of the last pitch_window odometer speeds and the forward specific force averaged
+  /// over the intervals those speeds average (an odometer's speed is the mean over the
+  /// interval before it), both estimates at the span's middle, so the window delays the pitch
+  /// (half the span) without biasing it when the acceleration changes. The default is the
+  /// tuning rule's for adi-mems and the default odometer (sim/filter_tuning.hpp).
   int pitch_window = 21;
   // Accelerometers (forward y, transversal x).
   double accel_bias_f_sigma_mps2 = 4.42e-2;  ///< GM sigma, forward (4.5 mg: instability, warm-up)
@@ -266,7 +267,7 @@ class Tc3dFilter {
   // and the forward specific force averaged over each interval between them.
   OdometerDifferentiator pitch_diff_;
   std::array<double, OdometerDifferentiator::kMaxWindow> f_y_interval_mean_{};
-  int f_y_intervals_ = 0;  // filled slots (at most pitch_window - 1)
+  int f_y_intervals_ = 0;  // filled slots (at most pitch_window)
   int f_y_head_ = 0;       // next slot to write
   double f_y_window_mean_ = 0.0;
   double f_y_sum_ = 0.0;  // the current interval's samples

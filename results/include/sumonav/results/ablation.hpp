@@ -63,12 +63,15 @@ struct AblationTable {
 AblationTable ablation_table(const std::vector<std::string>& sources, const std::vector<AblationGroup>& groups,
                              const std::vector<const RunResults*>& results);
 
-/// summary.json of an ablation folder: the study ("ablation"), scenario, seed, runs, the
-/// sources and groups, and the table (docs/monte-carlo.md lists every key).
-nlohmann::json ablation_summary(const AblationTable& table, const RunResults& any_group, const std::string& program);
+/// summary.json of an ablation folder: the study ("ablation"), the scenario's name, the study
+/// description of `any_group` (file, seed, runs, ...), the sources and groups, and the table
+/// (docs/monte-carlo.md lists every key).
+nlohmann::json ablation_summary(const AblationTable& table, const std::string& scenario, const RunResults& any_group,
+                                const std::string& program);
 
 /// report.html of an ablation folder: the groups, the table per slice, a figure of every
 /// method's mean error per group with its interval, and links to the groups' own reports.
-std::string ablation_report_html(const AblationTable& table, const RunResults& any_group, bool group_reports);
+std::string ablation_report_html(const AblationTable& table, const std::string& scenario, const RunResults& any_group,
+                                 bool group_reports);
 
 }  // namespace sumonav::results

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sumonav/core/gps_time.hpp"
+#include "sumonav/sensors/error_sources.hpp"
 #include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/imu_config.hpp"
 #include "sumonav/sensors/odometer_config.hpp"
@@ -17,7 +18,6 @@
 #include "sumonav/sim/nav_session.hpp"
 #include "sumonav/sim/outage_placement.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
-#include "sumonav/sensors/error_sources.hpp"
 #include "sumonav/sim/truth_builder.hpp"
 
 namespace sumonav::scenarios {

@@ -82,7 +82,8 @@ struct StudyOutcome {
 };
 
 /// Runs (or resumes) the study of `s` (seed and monte_carlo already overridden by the command
-/// line); with study.ablation set, the error-source ablation of ablation_study.hpp. Returns with interrupted = true, the work store intact, when `stop` was raised.
+/// line); with study.ablation set, the error-source ablation of ablation_study.hpp. Returns
+/// with interrupted = true, the work store intact, when `stop` was raised.
 /// Throws ConfigError for bad input (the partial folder of another study, an unwritable
 /// folder), DataError / Error otherwise; a new study that fails on bad input leaves nothing.
 StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks,
