@@ -255,11 +255,11 @@ void print_outages(const std::vector<results::OutageResult>& scored, const std::
 // RMS error while GNSS is available, per method: (sum of squares, samples).
 using AidedErrors = std::map<std::string, std::pair<double, long long>, std::less<>>;
 
-// summary.json (with --truth: the run layout of results::summarize, one vehicle) and, with
-// --truth, outages.csv in the run's layout.
+// summary.json (with --truth: the run layout of results::summarize, one vehicle; always the
+// filters' `tuning`) and, with --truth, outages.csv in the run's layout.
 nlohmann::json replay_summary(const ReplayOptions& r, const ReplayInputs& in, const sim::NavSession& session,
                               const std::vector<std::string>& methods, const AidedErrors& aided,
-                              const StagedDirectory& dir) {
+                              const nav::MethodSettings& tuning, const StagedDirectory& dir) {
   results::RunResults run;
   run.scenario = "replay";
   run.scenario_file = r.imu_path;
@@ -294,6 +294,9 @@ nlohmann::json replay_summary(const ReplayOptions& r, const ReplayInputs& in, co
   }
   const long long epochs_in_gaps = session.epochs_skipped_in_imu_gaps();
   summary["gnss_epochs_skipped_in_imu_gaps"] = epochs_in_gaps;
+  summary["tuning"] = {{"imu_preset", r.imu_preset},
+                       {"odometer_rate_hz", 1.0 / tuning.lc2d_filter.odo_period_s},
+                       {"tc3d_pitch_window", tuning.tc3d.filter.pitch_window}};
   if (epochs_in_gaps > 0) {
     std::cerr << "warning: " << epochs_in_gaps << " GNSS epochs fell into IMU gaps and were not used\n";
   }
@@ -323,10 +326,13 @@ int run_replay(const std::vector<std::string>& args) {
   config.output_rate_hz = r.rate_hz;
   config.imu_step_s = in.imu.step_s;
   config.max_pdop = sensors::GnssConfig{}.max_pdop;
-  // The tuning `sumonav run` derives for a scenario with this preset and the default odometer.
+  // The tuning `sumonav run` derives for a scenario with this preset and the default odometer
+  // at the log's own rate (its sample interval sets the speed-noise PSD and the TC pitch window).
   const sensors::ImuConfig imu = sensors::imu_preset(r.imu_preset);
-  config.filters.lc2d_filter = sim::lc2d_tuning(imu, sensors::OdometerConfig{});
-  config.filters.tc3d.filter = sim::tc3d_tuning(imu, sensors::OdometerConfig{});
+  sensors::OdometerConfig odometer;
+  if (in.odo.step_s > 0.0) odometer.rate_hz = 1.0 / in.odo.step_s;
+  config.filters.lc2d_filter = sim::lc2d_tuning(imu, odometer);
+  config.filters.tc3d.filter = sim::tc3d_tuning(imu, odometer);
   std::vector<sensors::Outage> nav_outages;
   for (const OutageSpec& w : r.outages) nav_outages.push_back({w.start_s, w.duration_s, {w.visible}});
   sim::NavSession session(config, nav_outages, r.imu_path);
@@ -347,7 +353,7 @@ int run_replay(const std::vector<std::string>& args) {
   feed(session, in);
   files.close();
 
-  const nlohmann::json summary = replay_summary(r, in, session, methods, aided, dir);
+  const nlohmann::json summary = replay_summary(r, in, session, methods, aided, config.filters, dir);
   write_file_atomically(dir.file("summary.json"), summary.dump(2) + "\n");
   dir.commit();
   std::cout << "navigation solutions (" << r.scheme << ", " << joined_ids(methods) << ") in " << dir.final_path()

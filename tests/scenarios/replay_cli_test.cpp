@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
 #include "sumonav/core/csv.hpp"
@@ -123,6 +124,40 @@ TEST_F(ReplayCli, TightlyCoupledFromObservationsWithTheNavigationFile) {
                     " --scheme tc3d" + outage(40.0, 30.0, 2) + outage(90.0, 20.0, 0) + " --out " + out("tc"));
   ASSERT_EQ(r.code, 0) << r.output;
   expect_scored(out("tc"), 4, 50.0);
+}
+
+// The filters are tuned for the log's own odometer rate, and summary.json says so: at 5 Hz the
+// default odometer's white speed error is sqrt((2 pi 0.31 m 5 Hz / 48)^2 / 12 + 0.01^2) =
+// 0.0595 m/s, and the shortest pitch window whose slope noise 0.0595 sqrt(12 / (N (N^2 - 1))) /
+// 0.2 s is within adi-mems's 0.0442 m/s^2 is 9 (8 gives 0.0458).
+TEST_F(ReplayCli, FiltersAreTunedForTheLogsOdometerRate) {
+  const test::CommandResult ten =
+      test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --scheme tc3d --method kf" +
+                    outage(40.0, 20.0, 3) + " --out " + out("tc-10hz"));
+  ASSERT_EQ(ten.code, 0) << ten.output;
+  const nlohmann::json t10 = nlohmann::json::parse(read_file(out("tc-10hz") + "/summary.json"))["tuning"];
+  EXPECT_NEAR(t10["odometer_rate_hz"].get<double>(), 10.0, 1e-9);
+  EXPECT_EQ(t10["tc3d_pitch_window"], 21);
+  EXPECT_EQ(t10["imu_preset"], "adi-mems");
+  const std::string odo = read_file(log("odo_probe2.csv"));
+  std::string thinned;
+  std::size_t line = 0;
+  for (std::size_t at = 0; at < odo.size();) {
+    const std::size_t end = odo.find('\n', at);
+    const std::string row = odo.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
+    if (line == 0 || line % 2 == 1) thinned += row;  // the header, then every other sample
+    ++line;
+    at = end == std::string::npos ? odo.size() : end + 1;
+  }
+  write_file_atomically(out("odo_5hz.csv"), thinned);
+  const test::CommandResult five =
+      test::sumonav("replay --imu " + log("imu_probe2.csv") + " --odo " + out("odo_5hz.csv") + " --truth " +
+                    log("truth_probe2.csv") + " --gnss-obs " + log("gnss_obs_probe2.csv") +
+                    " --scheme tc3d --method kf" + outage(40.0, 20.0, 3) + " --out " + out("tc-5hz"));
+  ASSERT_EQ(five.code, 0) << five.output;
+  const nlohmann::json t5 = nlohmann::json::parse(read_file(out("tc-5hz") + "/summary.json"))["tuning"];
+  EXPECT_NEAR(t5["odometer_rate_hz"].get<double>(), 5.0, 1e-9);
+  EXPECT_EQ(t5["tc3d_pitch_window"], 9);
 }
 
 TEST_F(ReplayCli, TightlyCoupledFromTheLogsOwnSatelliteStates) {
