@@ -15,30 +15,18 @@ cd "$(dirname "$0")/.."
 runs="${1:-10}"
 out="${2:-results/runs/ablation-study}"
 bin="${SUMONAV:-build/apps/sumonav}"
-root="$PWD"
+source scripts/study_variants.sh
 rm -rf "$out"
 mkdir -p "$out/scenarios"
 
 sources="turn_on, bias_instability, arw, vrw, temperature, g_sensitivity, scale_factor, misalignment, quantisation, odometer, gnss"
 
 scenario() {  # SOURCE NAME MODEL -> path of the ablation variant of scenarios/SOURCE.yaml
-  local src="$1" name="$2" model="$3" file="$out/scenarios/$2.yaml"
-  python3 - "scenarios/$src.yaml" "$file" "$root" "$name" "$model" "$sources" <<'PY'
-import sys
-src, dst, root, name, model, sources = sys.argv[1:7]
-out = []
-for line in open(src).read().split("\n"):
-    line = line.replace("../maps/", root + "/maps/")
-    if line.startswith("name:"):
-        line = "name: " + name
-    elif line.startswith("  output_rate_hz:") and model == "gauss_markov":
-        line += ("\n  lc2d:\n    gyro_bias_model: gauss_markov\n"
-                 "    gyro: {bias_gm_sigma_deg_h: 72.19, bias_gm_tau_s: 600, bias_initial_sigma_deg_h: 1794.5,"
-                 " arw_deg_rt_h: 1.9939}\n    odometer: {speed_noise_mps: 0.1}")
-    out.append(line)
-out.append("study:\n  ablation: [%s]\n" % sources)
-open(dst, "w").write("\n".join(out))
-PY
+  local file="$out/scenarios/$2.yaml" nav=""
+  [[ "$3" == "gauss_markov" ]] && nav="$decaying_lc2d"
+  scenario_variant "$1" "$file" "$2" "$nav" "" "study:
+  ablation: [$sources]
+"
   echo "$file"
 }
 

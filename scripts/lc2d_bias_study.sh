@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 runs="${1:-10}"
 out="${2:-results/runs/lc2d-bias-study}"
 bin="${SUMONAV:-build/apps/sumonav}"
-root="$PWD"
+source scripts/study_variants.sh
 rm -rf "$out"
 mkdir -p "$out/scenarios"
 
@@ -36,25 +36,10 @@ only() {
 
 scenario() {  # NAME IMU MODEL -> path of the variant of paper-lc2d.yaml
   local name="$1" imu="$2" model="$3" file="$out/scenarios/$1.yaml"
-  local block=""
+  local block="" nav=""
   [[ "$imu" != "full" ]] && block="$(only "$imu")"
-  python3 - scenarios/paper-lc2d.yaml "$file" "$root" "$name" "$block" "$model" <<'PY'
-import sys
-src, dst, root, name, block, model = sys.argv[1:7]
-out = []
-for line in open(src).read().split("\n"):
-    line = line.replace("../maps/", root + "/maps/")
-    if line.startswith("name:"):
-        line = "name: " + name
-    elif line.startswith("  imu:") and block:
-        line = block.rstrip("\n")
-    elif line.startswith("  output_rate_hz:") and model == "gauss_markov":
-        line += ("\n  lc2d:\n    gyro_bias_model: gauss_markov\n"
-                 "    gyro: {bias_gm_sigma_deg_h: 72.19, bias_gm_tau_s: 600, bias_initial_sigma_deg_h: 1794.5,"
-                 " arw_deg_rt_h: 1.9939}\n    odometer: {speed_noise_mps: 0.1}")
-    out.append(line)
-open(dst, "w").write("\n".join(out))
-PY
+  [[ "$model" == "gauss_markov" ]] && nav="$decaying_lc2d"
+  scenario_variant paper-lc2d "$file" "$name" "$nav" "$block"
   echo "$file"
 }
 

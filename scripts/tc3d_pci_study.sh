@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 runs="${1:-10}"
 out="${2:-results/runs/tc3d-pci-study}"
 bin="${SUMONAV:-build/apps/sumonav}"
-root="$PWD"
+source scripts/study_variants.sh
 rm -rf "$out"
 mkdir -p "$out/scenarios"
 
@@ -28,20 +28,8 @@ earlier_filter="  tc3d:
     odometer: {scale_sigma: 0.01, speed_psd_m2ps: 0.0001, speed_white_sigma_mps: 0.12, pitch_window: 3}"
 
 variant() {  # NAME EXTRA-NAV-LINES -> path of the variant of paper-tc3d.yaml
-  local name="$1" extra="$2" file="$out/scenarios/$1.yaml"
-  python3 - scenarios/paper-tc3d.yaml "$file" "$root" "$name" "$extra" <<'PY'
-import sys
-src, dst, root, name, extra = sys.argv[1:6]
-out = []
-for line in open(src).read().split("\n"):
-    line = line.replace("../maps/", root + "/maps/")
-    if line.startswith("name:"):
-        line = "name: " + name
-    elif line.startswith("  output_rate_hz:") and extra:
-        line += "\n" + extra
-    out.append(line)
-open(dst, "w").write("\n".join(out))
-PY
+  local file="$out/scenarios/$1.yaml"
+  scenario_variant paper-tc3d "$file" "$1" "$2"
   echo "$file"
 }
 

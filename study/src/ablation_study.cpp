@@ -1,7 +1,6 @@
 #include "sumonav/study/ablation_study.hpp"
 
 #include <filesystem>
-#include <memory>
 
 #include "study_identity.hpp"
 #include "sumonav/core/errors.hpp"
@@ -28,9 +27,11 @@ sensors::SensorConfigs configs_of(scenarios::Scenario& s) {
 
 // A listed source the scenario itself switches off would make "all" and "without-x" the same.
 void check_sources_on(const scenarios::Scenario& s) {
-  scenarios::Scenario copy = s;
+  sensors::ImuConfig imu = s.sensors.imu;
+  sensors::OdometerConfig odometer = s.sensors.odometer;
+  sensors::GnssConfig gnss = s.gnss.receiver;
   for (const sensors::ErrorSource e : s.study.ablation) {
-    if (!sensors::error_source_on(e, configs_of(copy))) {
+    if (!sensors::error_source_on(e, {&imu, &odometer, &gnss})) {
       throw ConfigError(s.source + ": study.ablation",
                         "lists '" + std::string(sensors::error_source_name(e)) +
                             "', which the scenario switches off already" +
