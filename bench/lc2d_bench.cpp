@@ -1,6 +1,7 @@
 // LC 2D KF and KF-PCI throughput: vehicle-seconds per core-second at 100 Hz IMU, 10 Hz
 // odometer, 1 Hz GNSS, a 600 s drive with one 120 s outage (one PCI fit at its start).
-// Counter "veh_s_per_core_s" = simulated seconds / CPU seconds (docs/lc2d.md).
+// Counter "veh_s_per_core_s" = simulated seconds / CPU seconds (docs/lc2d.md); the KF-PCI
+// with the seed's target and with the pseudo-outage one.
 
 #include <benchmark/benchmark.h>
 
@@ -49,6 +50,7 @@ const Stream& stream() {
       ImuSample imu;
       imu.t_s = t;
       imu.w_ib_b.z() = u.w_z_radps + 1e-3;
+      imu.temp_c = 30.0 - 35.0 * std::exp(-t / 900.0);  // a cold start, for the temperature inputs
       out.imu.push_back(imu);
       if (k % 10 == 0) out.odo.push_back(OdoSample{t, u.odo_speed_mps + 0.05});
       if (k % 100 == 0) {
@@ -101,6 +103,33 @@ void BM_Lc2dKfAndKfPci(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Lc2dKfAndKfPci)->Unit(benchmark::kMillisecond);
+
+// The pseudo-outage KF-PCI of kfpci-warmup.yaml: epoch rows while GNSS is there, shadows in
+// closed form, one gated fit and one refit at the outage start.
+PciAidingConfig pseudo_outage_config() {
+  PciAidingConfig c;
+  c.target = LcPciTarget::pseudo_outage;
+  c.pseudo_outage.horizon_s = 120.0;
+  c.inputs = {LcPciInput::time_since_outage, LcPciInput::temperature_change, LcPciInput::temperature_integral};
+  c.fit.max_lag = 0;
+  c.window_s = 600.0;
+  c.validation_s = 60.0;
+  c.validation_max_ratio = 0.7;
+  return c;
+}
+
+void BM_Lc2dKfAndKfPciPseudoOutage(benchmark::State& state) {
+  const Stream& s = stream();
+  Lc2dKfPci f{Lc2dConfig{}, pseudo_outage_config()};
+  for (auto _ : state) run(f, s);
+  state.counters["veh_s_per_core_s"] =
+      benchmark::Counter(kDuration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  if (!f.outage_reports().empty()) {
+    state.counters["fit_us"] = f.outage_reports().back().fit_time_us;
+    state.counters["training_samples"] = f.outage_reports().back().training_samples;
+  }
+}
+BENCHMARK(BM_Lc2dKfAndKfPciPseudoOutage)->Unit(benchmark::kMillisecond);
 
 void BM_Lc2dPciFitAtOutageStart(benchmark::State& state) {
   const Stream& s = stream();

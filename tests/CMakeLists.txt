@@ -28,7 +28,7 @@ sumonav_test(core_tests
 sumonav_test(nav_pci_tests
   SOURCES
     nav/pci_kernels_test.cpp nav/pci_fit_test.cpp nav/pci_predict_test.cpp nav/pci_json_test.cpp
-    nav/pci_errors_test.cpp
+    nav/pci_errors_test.cpp nav/pci_segments_test.cpp
   DEPS sumonav::nav)
 target_include_directories(nav_pci_tests PRIVATE "${PROJECT_SOURCE_DIR}/nav/src/pci")
 sumonav_test(nav_riss_tests SOURCES nav/riss_test.cpp DEPS sumonav::nav)
@@ -43,7 +43,7 @@ sumonav_test(nav_kf_tests
     nav/kalman_discretisation_error_test.cpp nav/kalman_consistency_test.cpp
     nav/kalman_gating_test.cpp nav/kalman_guards_test.cpp nav/kalman_allocation_test.cpp
   DEPS sumonav::nav)
-sumonav_test(nav_lc_tests SOURCES nav/lc2d_test.cpp DEPS sumonav::nav)
+sumonav_test(nav_lc_tests SOURCES nav/lc2d_test.cpp nav/lc2d_pseudo_outage_test.cpp DEPS sumonav::nav)
 sumonav_test(nav_tc_tests SOURCES nav/tc3d_test.cpp DEPS sumonav::nav)
 
 sumonav_test(cli_tests SOURCES apps/cli_test.cpp DEPS sumonav::nav)

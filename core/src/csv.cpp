@@ -25,6 +25,29 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::size_t start = 0;
   while (true) {
+    const std::size_t first = line.find_first_not_of(" \t", start);
+    if (first != std::string::npos && line[first] == '"') {
+      // A quoted field (RFC 4180, as csv_quoted writes it): commas inside, quotes doubled.
+      std::string cell;
+      std::size_t i = first + 1;
+      while (i < line.size()) {
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            cell += '"';
+            i += 2;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        cell += line[i++];
+      }
+      const std::size_t comma = line.find(',', i);
+      cells.push_back(cell + trim(line.substr(i, comma == std::string::npos ? comma : comma - i)));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+      continue;
+    }
     const std::size_t comma = line.find(',', start);
     cells.push_back(trim(line.substr(start, comma == std::string::npos ? comma : comma - start)));
     if (comma == std::string::npos) break;

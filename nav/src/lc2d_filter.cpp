@@ -192,6 +192,7 @@ void Lc2dFilter::initialize(const NavSolution& start, double speed_mps) {
   f_at_cov_ = e.f;
   qc_at_cov_ = e.qc;
   azimuth_correction_sum_ = 0.0;
+  bias_integral_ = 0.0;
   last_fused_t_s_ = -std::numeric_limits<double>::infinity();
   in_outage_ = false;
   imu_seen_ = false;
@@ -241,7 +242,9 @@ void Lc2dFilter::on_imu(const ImuSample& imu) {
   sensors_.odo_speed_error_mps += sensors_.odo_accel_error_mps2 * config_.odo_accel_gm_tau_s * (1.0 - ea);
   sensors_.odo_accel_error_mps2 *= ea;
   sensors_.gyro_bias_gm_radps *= std::exp(-dt / config_.gyro_bias_gm_tau_s);
-  azimuth_correction_sum_ += 0.5 * (bias0 + sensors_.gyro_bias_total_radps()) * dt;
+  const double bias_step = 0.5 * (bias0 + sensors_.gyro_bias_total_radps()) * dt;
+  azimuth_correction_sum_ += bias_step;
+  bias_integral_ += bias_step;
 
   gyro_raw_radps_ = imu.w_ib_b.z();
   if (config_.odo_extrapolate && odo_count_ >= 2 && odo_t_s_ > odo_prev_t_s_) {

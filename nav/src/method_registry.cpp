@@ -50,6 +50,9 @@ std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
     d.corrections_applied = r.predictions;
     d.corrections_guarded = r.corrections_guarded;
     d.max_abs_correction = r.max_abs_correction_rad;
+    d.models_gated = r.gated ? 1 : 0;
+    d.validation_ratio = r.validation_ratio;
+    d.reason = r.reason;
     out.push_back(d);
   }
   return out;

@@ -9,6 +9,10 @@
 
 namespace sumonav::nav {
 
+std::string to_string(Tc3dPciTarget target) {
+  return target == Tc3dPciTarget::posterior_residual ? "posterior_residual" : "prior_residual";
+}
+
 Tc3dKfPci::Tc3dKfPci(const Tc3dKfPciConfig& config) : config_(config), kf_(config.filter) {
   if (!(config_.window_s > 0.0)) throw ConfigError("tc3d_pci.window_s", "must be > 0");
   if (!(config_.gap_reset_s > 0.0)) throw ConfigError("tc3d_pci.gap_reset_s", "must be > 0");
@@ -119,14 +123,22 @@ Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
         kv.second.last_correction.reset();
       }
     }
+    // The prior target's predictions come from the KF before the update.
+    std::vector<double> prior;
+    if (config_.target == Tc3dPciTarget::prior_residual) {
+      for (const GnssSatObservation& o : epoch.observations) {
+        prior.push_back(kf_.usable(o) ? kf_.predicted_pseudorange(o) : 0.0);
+      }
+    }
     const Tc3dEpochSummary sum = kf_.on_gnss(epoch);
-    for (const GnssSatObservation& o : epoch.observations) {
+    for (std::size_t i = 0; i < epoch.observations.size(); ++i) {
+      const GnssSatObservation& o = epoch.observations[i];
       if (!kf_.usable(o)) continue;
       Track& tr = tracks_[o.prn];
       if (!tr.window.empty() && epoch.t_s - tr.window.back().t_s > config_.gap_reset_s) {
         tr.window.clear();
       }
-      const double pred = kf_.predicted_pseudorange(o);
+      const double pred = prior.empty() ? kf_.predicted_pseudorange(o) : prior[i];
       tr.window.push_back(Sample{epoch.t_s, o.elevation_rad, pred, o.pseudorange_m - pred});
       while (!tr.window.empty() && tr.window.front().t_s < epoch.t_s - config_.window_s) {
         tr.window.pop_front();

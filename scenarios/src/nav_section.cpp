@@ -118,9 +118,29 @@ std::vector<std::size_t> name_list(const YamlReader& rd, const YAML::Node& node,
   return out;
 }
 
-void load_lc_pci(const YamlReader& rd, const YAML::Node& node, nav::PciAidingConfig& c) {
+// The longest outage the scenario schedules [s] (0: none): the pseudo-outage horizon's default.
+double longest_outage_s(const Scenario& s) {
+  double longest = 0.0;
+  for (const sensors::Outage& o : s.outages) longest = std::max(longest, o.duration_s);
+  for (const AutoOutages& a : s.auto_outages) longest = std::max(longest, a.duration_s);
+  return longest;
+}
+
+void load_pseudo_outage(const YamlReader& rd, const YAML::Node& node, nav::PseudoOutageConfig& c) {
+  rd.expect_keys(node, "nav.pci.pseudo_outage", {"every_s", "horizon_s", "reference"});
+  if (const YAML::Node v = node["every_s"]) c.every_s = rd.number(v, "every_s", 0.01, 3600.0);
+  if (const YAML::Node v = node["horizon_s"]) c.horizon_s = rd.number(v, "horizon_s", 1.0, 3600.0);
+  if (const YAML::Node v = node["reference"]) {
+    c.reference = one_of(rd, v, "reference", "nav.pci.pseudo_outage.reference", {"posterior", "course"}) == 0
+                      ? nav::PseudoOutageReference::posterior
+                      : nav::PseudoOutageReference::course;
+  }
+}
+
+void load_lc_pci(const YamlReader& rd, const YAML::Node& node, const Scenario& s, nav::PciAidingConfig& c) {
   const std::vector<std::string> keys =
-      with_fit_keys({"window_s", "min_training_s", "min_speed_mps", "inputs", "refit", "refit_period_s"});
+      with_fit_keys({"window_s", "min_training_s", "min_speed_mps", "inputs", "refit", "refit_period_s", "target",
+                     "pseudo_outage", "validation_s", "validation_max_ratio"});
   rd.expect_keys(node, "nav.pci", keys);
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
@@ -134,24 +154,38 @@ void load_lc_pci(const YamlReader& rd, const YAML::Node& node, nav::PciAidingCon
       c.min_speed_mps = rd.number(v, key, 0.0, 50.0);
     } else if (key == "refit_period_s") {
       c.refit_period_s = rd.number(v, key, 1.0, 86400.0);
+    } else if (key == "validation_s") {
+      c.validation_s = rd.number(v, key, 0.0, 86400.0);
+    } else if (key == "validation_max_ratio") {
+      c.validation_max_ratio = rd.number(v, key, 1e-6, 1e6);
     } else if (key == "refit") {
       c.refit = one_of(rd, v, key, "nav.pci.refit", {"at_outage_start", "periodic"}) == 0
                     ? nav::LcPciRefit::at_outage_start
                     : nav::LcPciRefit::periodic;
+    } else if (key == "target") {
+      const std::vector<nav::LcPciTarget> all = {nav::LcPciTarget::posterior_residual, nav::LcPciTarget::prior_residual,
+                                                 nav::LcPciTarget::pseudo_outage};
+      std::vector<std::string> names;
+      for (nav::LcPciTarget t : all) names.push_back(nav::to_string(t));
+      c.target = all[one_of(rd, v, key, "nav.pci.target", names)];
+    } else if (key == "pseudo_outage") {
+      load_pseudo_outage(rd, v, c.pseudo_outage);
     } else if (key == "inputs") {
-      const std::vector<nav::LcPciInput> all = {nav::LcPciInput::kf_azimuth_correction, nav::LcPciInput::gyro_rate,
-                                                nav::LcPciInput::forward_speed, nav::LcPciInput::time_since_outage};
+      const std::vector<nav::LcPciInput>& all = nav::all_lc_pci_inputs();
       std::vector<std::string> names;
       for (nav::LcPciInput in : all) names.push_back(nav::to_string(in));
       c.inputs.clear();
       for (std::size_t i : name_list(rd, v, "pci.inputs", names)) c.inputs.push_back(all[i]);
     }
   }
+  const YAML::Node po = node["pseudo_outage"];
+  const bool horizon_given = po && po.IsMap() && po["horizon_s"];
+  if (c.target == nav::LcPciTarget::pseudo_outage && !horizon_given) c.pseudo_outage.horizon_s = longest_outage_s(s);
 }
 
 void load_tc_pci(const YamlReader& rd, const YAML::Node& node, nav::Tc3dKfPciConfig& c) {
   const std::vector<std::string> keys =
-      with_fit_keys({"window_s", "min_samples", "gap_reset_s", "inputs", "max_abs_correction_m"});
+      with_fit_keys({"window_s", "min_samples", "gap_reset_s", "inputs", "max_abs_correction_m", "target"});
   rd.expect_keys(node, "nav.tc3d_pci", keys);
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
@@ -165,6 +199,10 @@ void load_tc_pci(const YamlReader& rd, const YAML::Node& node, nav::Tc3dKfPciCon
       c.gap_reset_s = rd.number(v, key, 0.01, 86400.0);
     } else if (key == "max_abs_correction_m") {
       c.max_abs_correction_m = rd.number(v, key, 0.01, 1e6);
+    } else if (key == "target") {
+      const std::vector<nav::Tc3dPciTarget> all = {nav::Tc3dPciTarget::posterior_residual,
+                                                   nav::Tc3dPciTarget::prior_residual};
+      c.target = all[one_of(rd, v, key, "nav.tc3d_pci.target", {nav::to_string(all[0]), nav::to_string(all[1])})];
     } else if (key == "inputs") {
       const std::vector<unsigned> bits = {nav::kPciInputElevation, nav::kPciInputTime, nav::kPciInputPredictedRange};
       c.inputs = 0u;
@@ -219,7 +257,7 @@ void load_nav(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
   if (const YAML::Node v = node["lc2d"]) load_lc_filter(rd, v, n.filters.lc2d_filter);
   if (const YAML::Node v = node["tc3d"])
     apply_fields(rd, v, "nav.tc3d", sim::tc3d_filter_fields(), {}, n.filters.tc3d.filter);
-  if (const YAML::Node v = node["pci"]) load_lc_pci(rd, v, n.filters.lc2d_pci);
+  if (const YAML::Node v = node["pci"]) load_lc_pci(rd, v, s, n.filters.lc2d_pci);
   if (const YAML::Node v = node["tc3d_pci"]) load_tc_pci(rd, v, n.filters.tc3d);
   // The filters' own checks (cross-field ones included), at the section they concern.
   try {

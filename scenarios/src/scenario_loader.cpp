@@ -136,6 +136,7 @@ Scenario load_scenario(const std::string& path) {
   if (doc["sensors"]) detail::load_sensors(rd, doc["sensors"], s);
   s.gnss.constellation = detail::nominal_constellation(s);
   if (doc["gnss"]) detail::load_gnss(rd, doc["gnss"], s);
+  detail::apply_error_sources(rd, doc, s);
   if (doc["outages"]) detail::load_outages(rd, doc["outages"], s);
   // The LC PCI's ring buffer holds window_s of GNSS epochs.
   s.nav.filters.lc2d_pci.sample_interval_s = 1.0 / s.gnss.receiver.rate_hz;

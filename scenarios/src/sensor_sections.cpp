@@ -30,7 +30,7 @@ sensors::GnssConstellation nominal_constellation(const Scenario& s) {
 }
 
 void load_sensors(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
-  rd.expect_keys(node, "sensors", {"imu", "odometer"});
+  rd.expect_keys(node, "sensors", {"imu", "odometer", "errors"});
   if (const YAML::Node imu = node["imu"]) {
     if (!imu.IsMap()) rd.fail(imu, "sensors.imu must be a mapping (preset: NAME, then any field to override)");
     if (imu["preset"]) {
@@ -48,6 +48,35 @@ void load_sensors(const YamlReader& rd, const YAML::Node& node, Scenario& s) {
   if (const YAML::Node odo = node["odometer"]) {
     apply_fields(rd, odo, "sensors.odometer", sensors::odometer_fields(), {}, s.sensors.odometer);
     sensors::validate(s.sensors.odometer, rd.where(odo));
+  }
+  if (const YAML::Node v = node["errors"]) {
+    if (!v.IsSequence()) rd.fail(v, "'sensors.errors' must be a list of error sources (an empty one: none acts)");
+    std::vector<std::string> known;
+    for (sensors::ErrorSource e : sensors::error_sources()) known.emplace_back(sensors::error_source_name(e));
+    std::vector<sensors::ErrorSource> acting;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string name = rd.text(v[i], "sensors.errors");
+      const std::optional<sensors::ErrorSource> e = sensors::error_source_named(name);
+      if (!e) rd.unknown_key(v[i], name, "the error sources", known);
+      if (std::find(acting.begin(), acting.end(), *e) != acting.end()) {
+        rd.fail(v[i], "'sensors.errors' lists '" + name + "' twice");
+      }
+      acting.push_back(*e);
+    }
+    s.sensors.errors = acting;
+  }
+}
+
+void apply_error_sources(const YamlReader& rd, const YAML::Node& doc, Scenario& s) {
+  if (!s.sensors.errors) return;
+  const YAML::Node gnss = doc["gnss"];
+  if (gnss && gnss.IsMap() && gnss["errors"]) {
+    rd.fail(gnss["errors"], "give the GNSS errors in one place: 'sensors.errors' names the sources that act");
+  }
+  const sensors::SensorConfigs configs{&s.sensors.imu, &s.sensors.odometer, &s.gnss.receiver};
+  for (sensors::ErrorSource e : sensors::error_sources()) {
+    const bool on = std::find(s.sensors.errors->begin(), s.sensors.errors->end(), e) != s.sensors.errors->end();
+    sensors::set_error_source(e, on, configs);
   }
 }
 

@@ -17,6 +17,9 @@ namespace sumonav::scenarios::detail {
 sensors::GnssConstellation nominal_constellation(const Scenario& s);
 
 void load_sensors(const YamlReader& rd, const YAML::Node& node, Scenario& s);
+/// Switches the error sources sensors.errors leaves out off (after the gnss section, which may
+/// not set `errors` as well).
+void apply_error_sources(const YamlReader& rd, const YAML::Node& doc, Scenario& s);
 /// Also loads the constellation (nominal, RINEX navigation or YUMA file) for s.start_gps.
 void load_gnss(const YamlReader& rd, const YAML::Node& node, Scenario& s);
 /// A `visible` count: an integer from 0 to the constellation's satellite count (s.gnss loaded).

@@ -56,6 +56,7 @@ ImuConfig adi_mems() {
   a.quantisation = 3.33 * kMilliG;                                       // ADIS16405: 3.33 mg/LSB
   c.gyro_g_sensitivity_sigma = 0.05 * kDegPerSecond / kStandardGravity;  // ADIS16405: 0.05 deg/s/g
   c.temperature = TemperatureProfile{15.0, 30.0, 900.0};                 // assumption: cabin warm-up
+  c.temperature_sensor = TemperatureSensorSpec{0.1, 0.14};  // ADIS16405: TEMP_OUT 0.14 degC/LSB; noise assumed
   return c;
 }
 
@@ -76,9 +77,10 @@ ImuConfig hg1700() {
   a.bias_instability = 0.02 * kMilliG;   // assumption (Allan floor; 1 mg is not one)
   a.bias_instability_tau_min_s = 20.0;
   a.bias_instability_tau_max_s = 3000.0;
-  a.white_noise_density = 0.065 * kFeet * kMpsPerRootHour;  // AG58: VRW 0.065 ft/s/sqrt(h)
-  a.scale_factor_sigma = 300.0 * kPpm;                      // seed Table 1
-  a.misalignment_sigma = 0.5 * kMilliRad;                   // assumption
+  a.white_noise_density = 0.065 * kFeet * kMpsPerRootHour;    // AG58: VRW 0.065 ft/s/sqrt(h)
+  a.scale_factor_sigma = 300.0 * kPpm;                        // seed Table 1
+  a.misalignment_sigma = 0.5 * kMilliRad;                     // assumption
+  c.temperature_sensor = TemperatureSensorSpec{0.1, 0.0625};  // assumption: a 1/16 degC digital sensor
   return c;
 }
 
@@ -99,9 +101,10 @@ ImuConfig imu_cpt() {
   a.bias_instability = 0.05 * kMilliG;    // assumption (Allan floor; 0.75 mg is not one)
   a.bias_instability_tau_min_s = 20.0;
   a.bias_instability_tau_max_s = 3000.0;
-  a.white_noise_density = 0.0413 * kMpsPerRootHour;  // IMU-CPT sheet: VRW 0.0413 m/s/sqrt(h) (recalled)
-  a.scale_factor_sigma = 300.0 * kPpm;               // seed Table 1
-  a.misalignment_sigma = 0.5 * kMilliRad;            // assumption
+  a.white_noise_density = 0.0413 * kMpsPerRootHour;           // IMU-CPT sheet: VRW 0.0413 m/s/sqrt(h) (recalled)
+  a.scale_factor_sigma = 300.0 * kPpm;                        // seed Table 1
+  a.misalignment_sigma = 0.5 * kMilliRad;                     // assumption
+  c.temperature_sensor = TemperatureSensorSpec{0.1, 0.0625};  // assumption: a 1/16 degC digital sensor
   return c;
 }
 
@@ -138,6 +141,7 @@ ImuConfig consumer() {
   a.quantisation = 8.0 * kStandardGravity / 32768.0;  // 16 bit over +-8 g
   c.gyro_g_sensitivity_sigma = 0.1 * kDegPerSecond / kStandardGravity;  // assumption
   c.temperature = TemperatureProfile{20.0, 30.0, 300.0};                // assumption: phone warm-up
+  c.temperature_sensor = TemperatureSensorSpec{0.2, 0.0625};            // assumption: phone IMU die sensor
   return c;
 }
 
@@ -281,6 +285,13 @@ std::vector<ImuField> build_fields() {
   out.push_back(field(
       "temperature.warmup_tau_s", "s", 1.0, 1e-3, 1e9,
       [](ImuConfig& c) -> double& { return c.temperature.warmup_tau_s; }, "warm-up time constant"));
+  out.push_back(field(
+      "temperature_sensor.noise_c", "degC", 1.0, 0.0, 100.0,
+      [](ImuConfig& c) -> double& { return c.temperature_sensor.noise_c; }, "white noise of the temperature reading"));
+  out.push_back(field(
+      "temperature_sensor.resolution_c", "degC", 1.0, 0.0, 100.0,
+      [](ImuConfig& c) -> double& { return c.temperature_sensor.resolution_c; },
+      "LSB of the temperature reading (0: continuous)"));
   return out;
 }
 
@@ -310,6 +321,10 @@ void validate(const ImuConfig& config, const std::string& where) {
           "must be finite");
   require(std::isfinite(config.temperature.warmup_tau_s) && config.temperature.warmup_tau_s > 0.0, where,
           "temperature.warmup_tau_s", config.temperature.warmup_tau_s, "must be > 0");
+  require(std::isfinite(config.temperature_sensor.noise_c) && config.temperature_sensor.noise_c >= 0.0, where,
+          "temperature_sensor.noise_c", config.temperature_sensor.noise_c, "must be finite and >= 0");
+  require(std::isfinite(config.temperature_sensor.resolution_c) && config.temperature_sensor.resolution_c >= 0.0, where,
+          "temperature_sensor.resolution_c", config.temperature_sensor.resolution_c, "must be finite and >= 0");
 }
 
 const std::vector<ImuField>& imu_fields() {

@@ -94,7 +94,14 @@ std::string time_message(std::uint64_t index, double t_s, double expected_s) {
 
 }  // namespace
 
-ImuModel::ImuModel(const ImuConfig& config, RngStream rng) : config_(config), rng_(rng) {
+namespace {
+// A stream of its own for the temperature reading, keyed off the model's stream without
+// consuming it (a copy's first output, hashed with the component's name).
+RngStream temperature_stream(RngStream rng) { return RngStream(rng.next_u64() ^ hash_name("imu temperature reading")); }
+}  // namespace
+
+ImuModel::ImuModel(const ImuConfig& config, RngStream rng)
+    : config_(config), rng_(rng), temp_rng_(temperature_stream(rng)) {
   validate(config_, "imu");
   dt_s_ = 1.0 / config_.rate_hz;
   realisation_.gyro = draw_triad(config_.gyro, rng_);
@@ -253,6 +260,10 @@ ImuSample ImuModel::measure(const TruthSample& truth) {
   error_.gyro_scale_factor = gyro_sf;
   error_.accel_scale_factor = accel_sf;
   error_.temperature_c = config_.temperature.start_c + temp_rise_c;
+  const TemperatureSensorSpec& ts = config_.temperature_sensor;
+  double reading_c = error_.temperature_c;
+  if (ts.noise_c > 0.0) reading_c += ts.noise_c * temp_rng_.normal();
+  out.temp_c = ts.resolution_c > 0.0 ? ts.resolution_c * std::round(reading_c / ts.resolution_c) : reading_c;
 
   advance_slow(gyro_);
   advance_slow(accel_);

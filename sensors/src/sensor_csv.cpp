@@ -40,7 +40,7 @@ const char* system_name(GnssSystem s) { return s == GnssSystem::gps ? "G" : "E";
 }  // namespace
 
 const char* const kImuCsvHeader =
-    "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2,"
+    "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2,temp_c,"
     "err_w_x_radps,err_w_y_radps,err_w_z_radps,err_f_x_mps2,err_f_y_mps2,err_f_z_mps2,"
     "gyro_bias_x_radps,gyro_bias_y_radps,gyro_bias_z_radps,accel_bias_x_mps2,accel_bias_y_mps2,"
     "accel_bias_z_mps2,temperature_c,saturated";
@@ -85,6 +85,11 @@ void ImuCsvWriter::write(const ImuSample& s, const ImuTrueError& e) {
   cell(line_, s.t_s);
   cells(line_, s.w_ib_b);
   cells(line_, s.f_b);
+  if (std::isnan(s.temp_c)) {
+    line_ += ',';  // an IMU that reports no temperature: an empty cell, as a log without one has
+  } else {
+    cell(line_, s.temp_c);
+  }
   cells(line_, e.w_ib_b_error);
   cells(line_, e.f_b_error);
   cells(line_, e.gyro_bias);

@@ -73,11 +73,20 @@ ImuLog read_imu_log(const std::string& path, const LogReadOptions& options) {
   ImuLog log;
   log.step_s = check_times(csv, m.col(0), options, log.warnings);
   log.samples.resize(static_cast<std::size_t>(m.rows()));
+  // The unit's temperature reading is optional: a log without the column, or an empty cell,
+  // is an IMU that reports none.
+  const bool temperature = has_column(csv, "temp_c");
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     ImuSample& s = log.samples[static_cast<std::size_t>(i)];
     s.t_s = m(i, 0);
     s.w_ib_b = m.block<1, 3>(i, 1).transpose();
     s.f_b = m.block<1, 3>(i, 4).transpose();
+    if (temperature) s.temp_c = optional_cell(csv, static_cast<std::size_t>(i), "temp_c");
+    // A MEMS unit's operating range; beyond it the reading is not a temperature.
+    if (std::isfinite(s.temp_c) && !(s.temp_c >= -60.0 && s.temp_c <= 150.0)) {
+      throw DataError(row_where(csv, static_cast<std::size_t>(i), "temp_c"),
+                      "temperature " + format_number(s.temp_c) + " degC is outside -60 .. 150 degC");
+    }
   }
   return log;
 }

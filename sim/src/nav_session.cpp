@@ -70,6 +70,9 @@ std::optional<results::PciOutageMetrics> pci_in(const nav::NavMethod& m, const s
     p.corrections_applied = d.corrections_applied;
     p.corrections_guarded = d.corrections_guarded;
     p.max_abs_correction = d.max_abs_correction;
+    p.models_gated = d.models_gated;
+    p.validation_ratio = d.validation_ratio;
+    p.reason = d.reason;
     break;
   }
   return p;

@@ -104,6 +104,16 @@ TEST(CsvQuoted, QuotesOnlyWhatNeedsIt) {
   EXPECT_EQ(csv_quoted("cr\r"), "\"cr\r\"");
 }
 
+// What csv_quoted writes, split_csv_line reads back (outages.csv quotes vehicle ids and the
+// PCI's reasons).
+TEST(CsvQuoted, SplitReadsQuotedCellsBack) {
+  const std::vector<std::string> texts = {"plain", "a,b", "say \"hi\"", "", "x, \"y\", z"};
+  std::string line;
+  for (const std::string& t : texts) line += (line.empty() ? "" : ",") + csv_quoted(t);
+  EXPECT_EQ(split_csv_line(line), texts);
+  EXPECT_EQ(split_csv_line(" \"a,b\" , c\r"), (std::vector<std::string>{"a,b", "c"}));
+}
+
 TEST(ParseNumber, WholeTextFiniteOnly) {
   EXPECT_EQ(parse_finite_number("25"), 25.0);
   EXPECT_EQ(parse_finite_number("-1.5e3"), -1500.0);

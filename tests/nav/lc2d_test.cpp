@@ -31,28 +31,7 @@ const Drive& drive_900s() {
   return d;
 }
 
-/// The filter's own stochastic model, from its configuration: a random-constant bias plus a
-/// stationary Gauss-Markov one, or (GyroBiasModel::gauss_markov) one Gauss-Markov bias
-/// starting at the initial sigma.
-SensorErrorModel model_errors(const Lc2dConfig& c) {
-  SensorErrorModel e;
-  e.enabled = true;
-  const bool constant = c.gyro_bias_model == GyroBiasModel::constant_plus_gm;
-  e.gyro_bias_const_sigma = constant ? c.gyro_bias_initial_sigma_radps : 0.0;
-  e.gyro_bias_sigma0 = constant ? c.gyro_bias_gm_sigma_radps : c.gyro_bias_initial_sigma_radps;
-  e.gyro_bias_gm_sigma = c.gyro_bias_gm_sigma_radps;
-  e.gyro_bias_tau_s = c.gyro_bias_gm_tau_s;
-  e.gyro_arw = c.gyro_arw_radpsqrts;
-  e.odo_speed_sigma0 = c.odo_speed_initial_sigma_mps;
-  e.odo_accel_sigma = c.odo_accel_gm_sigma_mps2;
-  e.odo_accel_tau_s = c.odo_accel_gm_tau_s;
-  e.odo_white = c.odo_speed_noise_mps;
-  e.gnss_pos_sigma = 2.5;
-  e.gnss_vel_sigma = 0.1;
-  e.init_pos_sigma = c.initial_position_sigma_m;
-  e.init_azimuth_sigma = c.initial_azimuth_sigma_rad;
-  return e;
-}
+SensorErrorModel model_errors(const Lc2dConfig& c) { return test::filter_model_errors(c); }
 
 TEST(Lc2dModel, AnalyticJacobianMatchesNumericalJacobianOfRissRates) {
   const Lc2dConfig cfg;

@@ -173,7 +173,7 @@ TEST(ResultsStoreWork, RefusesAnotherStudysFile) {
     sqlite3_close(db);
   }
   EXPECT_EQ(error_of([&] { ResultsStore::open(v1, test::study_header(), test::study_keys()); }),
-            v1 + ": is not a work store of this sumonav (schema 3; the file has schema 1): choose another output or "
+            v1 + ": is not a work store of this sumonav (schema 4; the file has schema 1): choose another output or "
                  "delete it");
   EXPECT_THROW(ResultsStore::open(v1, test::study_header(), test::study_keys()), ConfigError);
   // Unchanged by the refusals.

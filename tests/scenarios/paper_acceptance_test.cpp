@@ -7,6 +7,8 @@
 // The error-source ablation of paper-lc2d with the older decaying bias model (10 runs, as the
 // figures it reproduces; about 40 s) brings back what each source alone did to that filter, and
 // KF-PCI's output guard holds in the groups where the unguarded KF-PCI lost 140-155 %.
+// kfpci-warmup and kfpci-negative-control, 5 runs each (about 25 s), pose the KF-PCI targets'
+// two questions.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -64,6 +66,23 @@ TEST(PaperAcceptance, TcKfPciWithThreeSatellitesNoWorseThanKf) {
         << g.dump();
   }
   EXPECT_TRUE(seen);
+}
+
+// The KF-PCI targets' two questions in their reduced form (5 runs each; the 20-run figures of
+// docs/lc2d.md, "KF-PCI targets": 53.5 % [46.6, 59.4] and -0.2 % [-0.6, 0.2]): on the cold
+// start the pseudo-outage KF-PCI is far better than the KF and below its ceiling; on the
+// negative control it changes nothing.
+TEST(PaperAcceptance, PseudoOutageKfPciLearnsTheWarmUpAndNothingElse) {
+  const nlohmann::json warm = study("kfpci-warmup", 5)["schemes"]["lc2d"]["monte_carlo"];
+  ASSERT_EQ(warm["kf"]["n"], 40);
+  EXPECT_GE(warm["improvement_pct"]["kf-pci"]["value"].get<double>(), 40.0) << warm["improvement_pct"].dump();
+  EXPECT_GT(warm["improvement_pct"]["kf-oracle"]["value"].get<double>(),
+            warm["improvement_pct"]["kf-pci"]["value"].get<double>());
+  const nlohmann::json control = study("kfpci-negative-control", 5)["schemes"]["lc2d"]["monte_carlo"];
+  const nlohmann::json& gain = control["improvement_pct"]["kf-pci"];
+  const double lo = gain["ci95"][0].get<double>();
+  const double hi = gain["ci95"][1].get<double>();
+  EXPECT_TRUE((lo <= 0.0 && hi >= 0.0) || (lo >= -5.0 && hi <= 5.0)) << gain.dump();
 }
 
 // paper-lc2d with the LC filter of before the sensor-derived tuning (the decaying bias and its

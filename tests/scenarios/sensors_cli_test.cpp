@@ -66,7 +66,8 @@ TEST_F(SensorsCli, WritesEveryFileWithDocumentedColumnsAndSameSeedSameBytes) {
   }
   const CsvFile imu = CsvFile::read(path("a") + "/imu_probe2.csv");
   EXPECT_EQ(imu.columns()[1], "w_x_radps");
-  EXPECT_EQ(imu.columns()[7], "err_w_x_radps");
+  EXPECT_EQ(imu.columns()[7], "temp_c");  // the unit's temperature reading
+  EXPECT_EQ(imu.columns()[8], "err_w_x_radps");
   const Eigen::MatrixXd t = imu.numeric({"t_s"}, {0, imu.rows()});
   EXPECT_NEAR(t(1, 0) - t(0, 0), 0.01, 1e-9);
   const CsvFile odo = CsvFile::read(path("a") + "/odo_probe2.csv");

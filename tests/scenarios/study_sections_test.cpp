@@ -284,6 +284,57 @@ TEST_F(StudySections, NavValidateErrorsComeBackAtTheScenarioKey) {
   EXPECT_NE(empty.find("'schemes' must not be empty"), std::string::npos) << empty;
 }
 
+// The KF-PCI targets' keys: the LC target with its pseudo-outage block (horizon defaulted to
+// the longest outage scheduled), the hold-out gate, the TC target, and sensors.errors.
+TEST_F(StudySections, ReadsTheKfPciTargetsAndTheErrorSourcesThatAct) {
+  const Scenario s = load_scenario(
+      write(base() +
+            "outages:\n  - {start_s: 100, duration_s: 60, visible: 0}\n"
+            "  - {auto: {count: 2, duration_s: 90, min_gap_s: 60, earliest_s: 300}}\n"
+            "nav:\n  pci:\n    target: pseudo_outage\n    pseudo_outage: {every_s: 5, reference: course}\n"
+            "    inputs: [time_since_outage, bias_integral, heading_change, abs_heading_change, imu_temperature,\n"
+            "             temperature_change, temperature_integral]\n"
+            "    validation_s: 45\n    validation_max_ratio: 0.6\n"
+            "  tc3d_pci: {target: prior_residual}\n"));
+  const nav::PciAidingConfig& lc = s.nav.filters.lc2d_pci;
+  EXPECT_EQ(lc.target, nav::LcPciTarget::pseudo_outage);
+  EXPECT_EQ(lc.pseudo_outage.every_s, 5.0);
+  EXPECT_EQ(lc.pseudo_outage.horizon_s, 90.0);  // the longest outage
+  EXPECT_EQ(lc.pseudo_outage.reference, nav::PseudoOutageReference::course);
+  EXPECT_EQ(lc.inputs.size(), 7u);
+  EXPECT_EQ(lc.inputs.back(), nav::LcPciInput::temperature_integral);
+  EXPECT_EQ(lc.validation_s, 45.0);
+  EXPECT_EQ(lc.validation_max_ratio, 0.6);
+  EXPECT_EQ(s.nav.filters.tc3d.target, nav::Tc3dPciTarget::prior_residual);
+  EXPECT_FALSE(s.sensors.errors.has_value());
+  const Scenario given =
+      load_scenario(write(base() + "nav:\n  pci: {target: pseudo_outage, pseudo_outage: {horizon_s: 30}}\n"));
+  EXPECT_EQ(given.nav.filters.lc2d_pci.pseudo_outage.horizon_s, 30.0);
+
+  const Scenario only = load_scenario(write(base() + "sensors:\n  errors: [temperature, gnss]\n"));
+  ASSERT_TRUE(only.sensors.errors.has_value());
+  EXPECT_TRUE(only.sensors.imu.errors.temperature);
+  EXPECT_FALSE(only.sensors.imu.errors.arw);
+  EXPECT_FALSE(only.sensors.imu.errors.turn_on);
+  EXPECT_FALSE(only.sensors.odometer.errors_enabled);
+  EXPECT_TRUE(only.gnss.receiver.errors_enabled);
+  // The filters keep the tuning of the sensors configured.
+  EXPECT_EQ(only.nav.filters.lc2d_filter.gyro_arw_radpsqrts,
+            sim::lc2d_tuning(only.sensors.imu, only.sensors.odometer).gyro_arw_radpsqrts);
+
+  const std::string no_horizon = error_of(base() + "nav:\n  pci: {target: pseudo_outage}\n");
+  EXPECT_NE(no_horizon.find("horizon_s"), std::string::npos) << no_horizon;
+  EXPECT_NE(no_horizon.find("no outage length to take it from"), std::string::npos) << no_horizon;
+  const std::string target = error_of(base() + "nav:\n  pci: {target: pseudo}\n");
+  EXPECT_NE(target.find("unknown key 'pseudo' in nav.pci.target"), std::string::npos) << target;
+  const std::string twice = error_of(base() + "sensors:\n  errors: [arw, arw]\n");
+  EXPECT_NE(twice.find("lists 'arw' twice"), std::string::npos) << twice;
+  const std::string source = error_of(base() + "sensors:\n  errors: [temprature]\n");
+  EXPECT_NE(source.find("did you mean 'temperature'"), std::string::npos) << source;
+  const std::string both = error_of(base() + "sensors:\n  errors: [arw]\ngnss:\n  errors: true\n");
+  EXPECT_NE(both.find("give the GNSS errors in one place"), std::string::npos) << both;
+}
+
 // `sumonav sensors` applies one satellite count per window inside the receiver; study
 // variants and auto outages are for `sumonav run`.
 TEST_F(StudySections, SensorsRefusesStudyVariantsAndAutoOutages) {

@@ -435,6 +435,37 @@ TEST(ImuModel, TemperatureDriftsBiasAndScaleFactorAlongWarmUp) {
   }
 }
 
+// The temperature reading: the warm-up profile plus its noise, on its LSB, from a stream of
+// its own (the inertial outputs do not change with its settings).
+TEST(ImuModel, TemperatureReadingFollowsTheProfileOnItsLsb) {
+  ImuConfig c = imu_preset("adi-mems");
+  c.temperature = TemperatureProfile{-5.0, 30.0, 900.0};
+  ImuConfig quiet = c;
+  quiet.temperature_sensor = TemperatureSensorSpec{0.0, 0.0};
+  ImuModel imu(c, RngStream(9));
+  ImuModel exact(quiet, RngStream(9));
+  TruthSample t = stationary_truth(0.0);
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    t.t_s = k / c.rate_hz;
+    const ImuSample a = imu.measure(t);
+    const ImuSample b = exact.measure(t);
+    ASSERT_EQ(a.w_ib_b, b.w_ib_b) << k;
+    ASSERT_EQ(a.f_b, b.f_b) << k;
+    EXPECT_EQ(b.temp_c, exact.last_error().temperature_c);
+    EXPECT_NEAR(a.temp_c / 0.14, std::round(a.temp_c / 0.14), 1e-9);
+    const double e = a.temp_c - imu.last_error().temperature_c;
+    sum += e;
+    sum2 += e * e;
+  }
+  const double mean = sum / n;
+  const double sd = std::sqrt(sum2 / n - mean * mean);
+  // 0.1 degC of noise and a 0.14 degC LSB: sqrt(0.1^2 + 0.14^2 / 12) = 0.108 degC.
+  EXPECT_NEAR(mean, 0.0, 4.0 * 0.108 / std::sqrt(static_cast<double>(n)));
+  EXPECT_NEAR(sd, std::sqrt(0.01 + 0.14 * 0.14 / 12.0), 0.004);
+}
+
 TEST(ImuModel, GyroGSensitivityAddsGTimesSpecificForce) {
   ImuConfig c = perfect_imu();
   c.gyro_g_sensitivity_sigma = 1e-4;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <sstream>
 
@@ -50,6 +52,7 @@ TEST_F(LogReader, ImuWriterOutputReadsBackExactly) {
     s.t_s = 10.0 + 0.01 * i;
     s.w_ib_b = Eigen::Vector3d(1e-5 * i, -0.3 + 1e-3 * i, 0.1 / (i + 1));
     s.f_b = Eigen::Vector3d(0.01 * i, 0.2, 9.80665 - 1e-4 * i);
+    if (i % 2 == 0) s.temp_c = -5.0 + 0.14 * i;  // the others report none: an empty cell
     w.write(s, ImuTrueError{});
     in.push_back(s);
   }
@@ -61,6 +64,11 @@ TEST_F(LogReader, ImuWriterOutputReadsBackExactly) {
     EXPECT_EQ(log.samples[i].t_s, in[i].t_s);
     EXPECT_EQ(log.samples[i].w_ib_b, in[i].w_ib_b);
     EXPECT_EQ(log.samples[i].f_b, in[i].f_b);
+    if (std::isnan(in[i].temp_c)) {
+      EXPECT_TRUE(std::isnan(log.samples[i].temp_c)) << i;
+    } else {
+      EXPECT_EQ(log.samples[i].temp_c, in[i].temp_c) << i;
+    }
   }
 }
 
@@ -139,6 +147,14 @@ TEST_F(LogReader, BadLogsNameRowAndColumn) {
   msg = error_of([&] { read_imu_log(gap); });
   EXPECT_NE(msg.find("data row 21"), std::string::npos) << msg;
   EXPECT_NE(msg.find("gap of 4.5 s"), std::string::npos) << msg;
+  // The temperature reading: optional, but a number within a MEMS unit's range when given.
+  const std::string hot = write("t.csv",
+                                "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2,temp_c\n"
+                                "0,0,0,0,0,0,9.8,21\n0.01,0,0,0,0,0,9.8,400\n");
+  msg = error_of([&] { read_imu_log(hot); });
+  EXPECT_NE(msg.find("data row 1, column 'temp_c'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("400 degC"), std::string::npos) << msg;
+  EXPECT_TRUE(std::isnan(read_imu_log(write("c.csv", head + rows)).samples[0].temp_c));  // no column: none
 }
 
 TEST_F(LogReader, ShortGapsAreToleratedWithAWarning) {

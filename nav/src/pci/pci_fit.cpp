@@ -42,7 +42,26 @@ std::vector<std::string> input_names_of(const Record& record) {
   return names;
 }
 
-void check_record(const Record& record, const std::vector<std::string>& names, const FitConfig& config) {
+// Indices (relative to row R) of the rows that enter the fit.
+std::vector<Index> scored_rows(const Record& record, Index r) {
+  const Index rows = record.x.rows();
+  std::vector<Index> out;
+  if (record.scored.empty()) {
+    for (Index n = r; n < rows; ++n) out.push_back(n - r);
+    return out;
+  }
+  if (static_cast<Index>(record.scored.size()) != rows) {
+    throw DataError("pci record",
+                    std::to_string(record.scored.size()) + " scored flags for " + std::to_string(rows) + " rows");
+  }
+  for (Index n = r; n < rows; ++n) {
+    if (record.scored[static_cast<std::size_t>(n)]) out.push_back(n - r);
+  }
+  return out;
+}
+
+void check_record(const Record& record, const std::vector<std::string>& names, const FitConfig& config,
+                  const std::vector<Index>& scored) {
   const Index rows = record.x.rows();
   if (record.x.cols() < 1) throw DataError("pci record", "record has no input column");
   if (record.y.size() != rows) {
@@ -55,11 +74,15 @@ void check_record(const Record& record, const std::vector<std::string>& names, c
                                       " rows, R = " + std::to_string(r) + " needs at least " + std::to_string(r + 2) +
                                       " (T - R + 1 >= 2 usable samples)");
   }
-  const Index t_minus_r = rows - 1 - r;
-  if (config.degree > t_minus_r) {
+  const auto used = static_cast<Index>(scored.size());
+  if (used < 2) {
+    throw DataError("pci record", std::to_string(used) + " scored rows at or after row R = " + std::to_string(r) +
+                                      ": at least 2 are needed");
+  }
+  if (config.degree > used - 1) {
     throw DataError("pci record", "polynomial degree D = " + std::to_string(config.degree) +
                                       " is too large for the record: D may not exceed T - R = " +
-                                      std::to_string(t_minus_r) + " (seed section 4)");
+                                      std::to_string(used - 1) + " (seed section 4)");
   }
   for (Index p = 0; p < record.x.cols(); ++p) {
     for (Index n = 0; n < rows; ++n) {
@@ -69,8 +92,11 @@ void check_record(const Record& record, const std::vector<std::string>& names, c
       }
     }
   }
+  // Without a mask every output is checked, the first R included (a record with a bad value
+  // anywhere is a bad record); with one, only the outputs the fit reads.
   for (Index n = 0; n < rows; ++n) {
-    if (!std::isfinite(record.y[n])) {
+    const bool read = record.scored.empty() || (n >= r && record.scored[static_cast<std::size_t>(n)]);
+    if (read && !std::isfinite(record.y[n])) {
       throw DataError("pci record row " + std::to_string(n) + " output '" + record.output_name + "'",
                       "value is not finite");
     }
@@ -78,11 +104,13 @@ void check_record(const Record& record, const std::vector<std::string>& names, c
 }
 
 // Candidate evaluation state, allocated once per fit.
+// N = T - R + 1 rows R .. T; S <= N of them scored (S = N without Record::scored).
 struct Workspace {
-  Eigen::MatrixXd g;  // (R + 1) x channels
-  Eigen::VectorXd w;  // N, weighted residual for the correlation slice
-  Eigen::VectorXd u;  // N, linear element output
-  Eigen::VectorXd r;  // N, residual after the candidate's polynomial
+  Eigen::MatrixXd g;   // (R + 1) x channels
+  Eigen::VectorXd w;   // N, weighted residual for the correlation slice (0 at unscored rows)
+  Eigen::VectorXd u;   // N, linear element output
+  Eigen::VectorXd us;  // S, u at the scored rows (unused when S = N)
+  Eigen::VectorXd r;   // S, residual after the candidate's polynomial
   detail::PolyWorkspace poly;
 };
 
@@ -90,17 +118,21 @@ class Fitter {
  public:
   Fitter(const Record& record, const FitConfig& config)
       : config_(config), names_(input_names_of(record)), rng_(config.seed) {
-    check_record(record, names_, config);
     r_ = config.max_lag;
+    scored_ = scored_rows(record, r_);
+    check_record(record, names_, config, scored_);
     channels_ = static_cast<int>(record.x.cols());
     const Index rows = record.x.rows();
     n_ = rows - r_;
+    ns_ = static_cast<Index>(scored_.size());
+    masked_ = ns_ != n_;
     standardize(record);
     ws_.g.resize(r_ + 1, channels_);
     ws_.w.resize(n_);
     ws_.u.resize(n_);
-    ws_.r.resize(n_);
-    ws_.poly.resize(n_, config.degree);
+    if (masked_) ws_.us.resize(ns_);
+    ws_.r.resize(ns_);
+    ws_.poly.resize(ns_, config.degree);
     const int element_channels = config.linear_element == LinearElement::per_input ? 1 : channels_;
     if (config.acceptance == Acceptance::paper) {
       threshold_ = config.paper_factor;
@@ -112,11 +144,11 @@ class Fitter {
 
   FitResult run() {
     FitReport& rep = result_.report;
-    rep.samples_used = static_cast<int>(n_);
+    rep.samples_used = static_cast<int>(ns_);
     rep.output_ms = y_scale_ * y_scale_;
     const double mean_ys = ys_.mean();
     rep.output_variance = (ys_.array() - mean_ys).square().mean() * rep.output_ms;
-    double ms_resid = resid_.squaredNorm() / static_cast<double>(n_);
+    double ms_resid = resid_.squaredNorm() / static_cast<double>(ns_);
     initial_ms_ = ms_resid;
     rep.mse.push_back(ms_resid * rep.output_ms);
     reset_first_order_queue();
@@ -148,8 +180,8 @@ class Fitter {
       double normalization = 0.0;
       detail::PolyFit poly;
       const bool usable = evaluate(origin, ms_resid, normalization, poly);
-      const double ms_after = ws_.r.squaredNorm() / static_cast<double>(n_);
-      rec.reduction = usable ? static_cast<double>(n_) * (ms_resid - ms_after) / ms_resid : 0.0;
+      const double ms_after = ws_.r.squaredNorm() / static_cast<double>(ns_);
+      rec.reduction = usable ? static_cast<double>(ns_) * (ms_resid - ms_after) / ms_resid : 0.0;
       rec.accepted = usable && rec.reduction > threshold_;
       rep.candidates.push_back(rec);
       if (!rec.accepted) {
@@ -158,7 +190,7 @@ class Fitter {
       }
       consecutive_rejections = 0;
       accept(origin, normalization, poly);
-      ms_resid = resid_.squaredNorm() / static_cast<double>(n_);
+      ms_resid = resid_.squaredNorm() / static_cast<double>(ns_);
       rep.mse.push_back(ms_resid * rep.output_ms);
       ++rep.cascades_accepted;
       reset_first_order_queue();
@@ -188,12 +220,13 @@ class Fitter {
       m.inputs.push_back({name, mean, sd});
       xs_.col(p) = (col.array() - mean) / sd;
     }
-    const Eigen::VectorXd y_used = record.y.segment(r_, n_);
-    const double ms_y = y_used.squaredNorm() / static_cast<double>(n_);
+    Eigen::VectorXd y_used(ns_);
+    for (Index k = 0; k < ns_; ++k) y_used[k] = record.y[scored_[static_cast<std::size_t>(k)] + r_];
+    const double ms_y = y_used.squaredNorm() / static_cast<double>(ns_);
     if (!(ms_y > 0.0) || !std::isfinite(ms_y)) {
       throw DataError("pci record output '" + record.output_name + "'",
-                      "output is identically zero over rows " + std::to_string(r_) + ".." + std::to_string(rows - 1) +
-                          ": there is nothing to identify");
+                      "output is identically zero over the scored rows " + std::to_string(r_) + ".." +
+                          std::to_string(rows - 1) + ": there is nothing to identify");
     }
     y_scale_ = std::sqrt(ms_y);
     m.output_scale = y_scale_;
@@ -202,7 +235,7 @@ class Fitter {
     // before any cascade, so an output that is noise around a mean gets no cascade.
     resid_ = ys_;
     if (config_.refit == Refit::joint) {
-      joint_.add(Eigen::VectorXd::Ones(n_), -1, 0, resid_);
+      joint_.add(Eigen::VectorXd::Ones(ns_), -1, 0, resid_);
     } else {
       m.constant = ys_.mean();
       resid_.array() -= m.constant;
@@ -248,7 +281,12 @@ class Fitter {
   // both to unit mean square and fits the polynomial (eqs. 9-10). Returns false when the
   // linear output vanishes (no usable candidate).
   bool evaluate(const CandidateOrigin& o, double ms_resid, double& normalization, detail::PolyFit& poly) {
-    ws_.w = resid_;
+    if (masked_) {
+      ws_.w.setZero();
+      for (Index k = 0; k < ns_; ++k) ws_.w[scored_[static_cast<std::size_t>(k)]] = resid_[k];
+    } else {
+      ws_.w = resid_;
+    }
     if (o.order >= 2) ws_.w.array() *= xs_.col(o.channel_a1).segment(r_ - o.lag_a1, n_).array();
     if (o.order >= 3) ws_.w.array() *= xs_.col(o.channel_a2).segment(r_ - o.lag_a2, n_).array();
     ws_.g.setZero();
@@ -257,6 +295,8 @@ class Fitter {
     for (int p = first; p < last; ++p) {
       detail::correlate(ws_.w.data(), xs_.col(p).data(), r_, n_, ws_.g.col(p).data());
     }
+    // correlate() averages over all N rows; the correlation is the mean over the scored ones.
+    if (masked_) ws_.g *= static_cast<double>(n_) / static_cast<double>(ns_);
     // c -> 0 as the residual vanishes: c = mean(y_{k-1}^2) / mean(y_0^2), y_0 the output
     // less its mean.
     const double c = ms_resid / initial_ms_;
@@ -266,17 +306,24 @@ class Fitter {
     for (int p = first; p < last; ++p) {
       detail::convolve_add(ws_.g.col(p).data(), xs_.col(p).data(), r_, n_, ws_.u.data());
     }
-    const double m = ws_.u.squaredNorm() / static_cast<double>(n_);
+    if (masked_) {
+      for (Index k = 0; k < ns_; ++k) ws_.us[k] = ws_.u[scored_[static_cast<std::size_t>(k)]];
+    }
+    Eigen::VectorXd& u = scored_u();
+    const double m = u.squaredNorm() / static_cast<double>(ns_);
     if (!(m > 1e-24) || !std::isfinite(m)) {
       ws_.r = resid_;
       return false;
     }
     normalization = std::sqrt(m);
     ws_.g /= normalization;
-    ws_.u /= normalization;
-    poly = detail::fit_polynomial(ws_.u, resid_, config_.degree, ws_.poly, ws_.r);
+    u /= normalization;
+    poly = detail::fit_polynomial(u, resid_, config_.degree, ws_.poly, ws_.r);
     return true;
   }
+
+  // The candidate's linear output at the scored rows.
+  Eigen::VectorXd& scored_u() { return masked_ ? ws_.us : ws_.u; }
 
   void accept(const CandidateOrigin& o, double normalization, const detail::PolyFit& poly) {
     Cascade c;
@@ -290,10 +337,10 @@ class Fitter {
       resid_.swap(ws_.r);
       return;
     }
-    Eigen::VectorXd power = ws_.u;
+    Eigen::VectorXd power = scored_u();
     for (int d = 1; d <= config_.degree; ++d) {
       joint_.add(power, k, d, resid_);
-      power.array() *= ws_.u.array();
+      power.array() *= scored_u().array();
     }
   }
 
@@ -320,13 +367,16 @@ class Fitter {
   RngStream rng_;
   int r_ = 0;
   int channels_ = 0;
-  Index n_ = 0;
+  Index n_ = 0;                // rows R .. T
+  Index ns_ = 0;               // of them scored
+  bool masked_ = false;        // ns_ < n_
+  std::vector<Index> scored_;  // their indices relative to row R
   double y_scale_ = 1.0;
   double threshold_ = 0.0;
   double initial_ms_ = 0.0;  // residual mean square before any cascade (output variance)
   Eigen::MatrixXd xs_;       // standardised inputs, all rows
-  Eigen::VectorXd ys_;       // standardised output, rows R .. T
-  Eigen::VectorXd resid_;    // current residual, rows R .. T
+  Eigen::VectorXd ys_;       // standardised output, scored rows
+  Eigen::VectorXd resid_;    // current residual, scored rows
   std::deque<int> first_order_queue_;
   Workspace ws_;
   detail::JointBasis joint_;

@@ -19,6 +19,7 @@
 #include "riss_test_support.hpp"
 #include "sumonav/core/rng.hpp"
 #include "sumonav/core/types.hpp"
+#include "sumonav/nav/lc2d_filter.hpp"
 
 namespace sumonav::nav::test {
 
@@ -135,6 +136,8 @@ inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::
     imu.t_s = p.t_s;
     imu.w_ib_b = p.w_ib_b;
     imu.f_b = p.f_b;
+    // The unit's temperature reading: the profile the drift follows, read exactly.
+    if (e.enabled) imu.temp_c = 20.0 + temperature_c(p.t_s);
     if (e.enabled) {
       const double w = p.w_ib_b.z();
       imu.w_ib_b.z() += s.gyro_bias_const + b + sg * rng.normal() +
@@ -182,6 +185,29 @@ inline SensorStream make_stream(const Drive& d, const SensorErrorModel& e, std::
   }
   s.start_speed = s.odo.front().speed_mps;
   return s;
+}
+
+/// The filter's own stochastic model, from its configuration: a random-constant bias plus a
+/// stationary Gauss-Markov one, or (GyroBiasModel::gauss_markov) one Gauss-Markov bias
+/// starting at the initial sigma.
+inline SensorErrorModel filter_model_errors(const Lc2dConfig& c) {
+  SensorErrorModel e;
+  e.enabled = true;
+  const bool constant = c.gyro_bias_model == GyroBiasModel::constant_plus_gm;
+  e.gyro_bias_const_sigma = constant ? c.gyro_bias_initial_sigma_radps : 0.0;
+  e.gyro_bias_sigma0 = constant ? c.gyro_bias_gm_sigma_radps : c.gyro_bias_initial_sigma_radps;
+  e.gyro_bias_gm_sigma = c.gyro_bias_gm_sigma_radps;
+  e.gyro_bias_tau_s = c.gyro_bias_gm_tau_s;
+  e.gyro_arw = c.gyro_arw_radpsqrts;
+  e.odo_speed_sigma0 = c.odo_speed_initial_sigma_mps;
+  e.odo_accel_sigma = c.odo_accel_gm_sigma_mps2;
+  e.odo_accel_tau_s = c.odo_accel_gm_tau_s;
+  e.odo_white = c.odo_speed_noise_mps;
+  e.gnss_pos_sigma = 2.5;
+  e.gnss_vel_sigma = 0.1;
+  e.init_pos_sigma = c.initial_position_sigma_m;
+  e.init_azimuth_sigma = c.initial_azimuth_sigma_rad;
+  return e;
 }
 
 /// Outage intervals [start, end) in seconds; GNSS epochs inside them are invalid fixes.

@@ -56,7 +56,8 @@ class CsvFile {
 /// values; non-finite values print as nan, inf, -inf).
 std::string format_number(double value);
 
-/// Splits one CSV line on commas and trims blanks and a trailing '\r' from every cell.
+/// Splits one CSV line on commas and trims blanks and a trailing '\r' from every cell; a cell
+/// that starts with a double quote is read as csv_quoted writes it (commas inside, "" for ").
 std::vector<std::string> split_csv_line(const std::string& line);
 
 /// A CSV field as RFC 4180 writes it: unchanged, or in double quotes (quotes doubled) when it

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,11 +45,13 @@ struct TruthSample {
   double forward_speed_mps = 0.0;                    ///< along body y [m/s]
 };
 
-/// One IMU output: angular rate and specific force in the body frame.
+/// One IMU output: angular rate and specific force in the body frame, and the unit's own
+/// temperature reading (most MEMS IMUs report one, the ADIS16405's TEMP_OUT among them).
 struct ImuSample {
   double t_s = 0.0;
-  Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();  ///< [rad/s]
-  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();     ///< [m/s^2]
+  Eigen::Vector3d w_ib_b = Eigen::Vector3d::Zero();          ///< [rad/s]
+  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();             ///< [m/s^2]
+  double temp_c = std::numeric_limits<double>::quiet_NaN();  ///< reported temperature [degC]; NaN: none
 };
 
 /// One odometer output: forward speed from wheel pulses.

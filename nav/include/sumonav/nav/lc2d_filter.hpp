@@ -199,6 +199,9 @@ class Lc2dFilter {
   /// mechanization: sum of the azimuth corrections fed back plus the integral of the gyro
   /// bias estimate [rad]. Evolves during outages through the bias estimate.
   double accumulated_azimuth_correction_rad() const noexcept { return azimuth_correction_sum_; }
+  /// Integral of the gyro-bias estimate removed from the gyro since initialize() [rad]: the
+  /// accumulated correction without the corrections fed back.
+  double bias_integral_rad() const noexcept { return bias_integral_; }
   /// Time of the last epoch at which a GNSS update was fused (-inf before) [s].
   double last_fused_t_s() const noexcept { return last_fused_t_s_; }
   bool in_outage() const noexcept { return in_outage_; }
@@ -225,6 +228,7 @@ class Lc2dFilter {
   Lc2dMat qc_at_cov_ = Lc2dMat::Zero();
   double cov_interval_s_ = 0.1;
   double azimuth_correction_sum_ = 0.0;
+  double bias_integral_ = 0.0;
   double last_fused_t_s_ = 0.0;
   bool in_outage_ = false;
   int position_rejections_ = 0;  // consecutive epochs with the position rejected

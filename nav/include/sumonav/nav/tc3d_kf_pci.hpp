@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sumonav/nav/pci/pci_config.hpp"
@@ -33,8 +34,21 @@ enum Tc3dPciInput : unsigned {
   kPciInputPredictedRange = 4u  ///< KF-predicted pseudorange [m] (closest to the seed's Fig. 12)
 };
 
+/// What the TC KF-PCI learns per satellite (docs/tc3d.md, "KF-PCI targets"). There is no
+/// pseudo-outage target here: the TC PCI corrects the measurement, and a measurement's own
+/// error (multipath, NLOS, the atmosphere's residual) does not grow with the outage's age;
+/// what grows is the state's prediction error, which the kept satellites' updates are there
+/// to remove, so a target that contained it would take from the measurement the very
+/// information it brings.
+enum class Tc3dPciTarget {
+  posterior_residual,  ///< measured - predicted from the KF after the epoch's update (the seed's)
+  prior_residual,      ///< measured - predicted from the KF before the update (the innovation)
+};
+std::string to_string(Tc3dPciTarget target);
+
 struct Tc3dKfPciConfig {
   Tc3dConfig filter;
+  Tc3dPciTarget target = Tc3dPciTarget::posterior_residual;
   double window_s = 300.0;   ///< training window per PRN [s]
   double gap_reset_s = 5.0;  ///< a PRN's window restarts after a gap longer than this [s]
   int min_samples = 60;      ///< fewer samples in the window: no model for that PRN

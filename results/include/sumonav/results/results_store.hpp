@@ -96,7 +96,7 @@
 namespace sumonav::results {
 
 /// The schema version written to PRAGMA user_version.
-inline constexpr int kResultsSchemaVersion = 3;
+inline constexpr int kResultsSchemaVersion = 4;
 /// PRAGMA application_id of every file written here ("SNAV" in ASCII).
 inline constexpr int kResultsApplicationId = 0x534E4156;
 

@@ -35,6 +35,10 @@ struct SensorSettings {
   std::string imu_preset = "adi-mems";
   sensors::ImuConfig imu = sensors::imu_preset("adi-mems");  ///< the preset with the overrides
   sensors::OdometerConfig odometer;
+  /// sensors.errors: the error sources that act (nullopt: all). The others are switched off
+  /// after their draws, as the error-source ablation does; the filters keep the tuning of the
+  /// sensors configured.
+  std::optional<std::vector<sensors::ErrorSource>> errors;
 };
 
 /// The vehicles' GNSS receivers and what they receive.

@@ -50,6 +50,14 @@ struct TemperatureProfile {
   double warmup_tau_s = 600.0;  ///< warm-up time constant [s], > 0
 };
 
+/// The unit's temperature reading (imu_<id>.csv column temp_c, ImuSample::temp_c): the
+/// sensor temperature plus white noise, rounded to the resolution. Not an error source of the
+/// inertial output: the ablation leaves it on.
+struct TemperatureSensorSpec {
+  double noise_c = 0.1;        ///< white noise of one reading [degC], >= 0
+  double resolution_c = 0.14;  ///< LSB of the reading [degC]; 0 = continuous
+};
+
 /// Which of the error sources reach the output; all by default. A source switched off still
 /// draws every number it would draw, so switching one off never changes the values of another
 /// (the error-source ablation's common random numbers, docs/monte-carlo.md).
@@ -75,6 +83,7 @@ struct ImuConfig {
   /// once [(rad/s) / (m/s^2)].
   double gyro_g_sensitivity_sigma = 0.0;
   TemperatureProfile temperature;
+  TemperatureSensorSpec temperature_sensor;
   ImuErrorSwitches errors;
 };
 

@@ -7,6 +7,7 @@
 //   y_i = (1 + s_i + k_s,i dT) x_m,i + a_i |x_m,i| + q_i x_m,i^2 + b_i(t) + n_i
 //   b_i = b_on,i + b_flicker,i(t) + b_gm,i(t) + b_rrw,i(t) + k_b,i dT  (+ (G f_b)_i for gyros)
 //   output = quantise(clamp(y, +-range))
+//   temperature reading = round(T(t) + n_T, resolution)
 //
 // with dT = T(t) - T_start along the warm-up profile and n_i white noise of density N (sample
 // sigma N / sqrt(dt)). ImuConfig::errors switches sources off after their draws. One call
@@ -115,6 +116,7 @@ class ImuModel {
 
   ImuConfig config_;
   RngStream rng_;
+  RngStream temp_rng_;  // the temperature reading's noise, apart so the inertial draws stay as they were
   ImuRealisation realisation_;
   TriadState gyro_;
   TriadState accel_;

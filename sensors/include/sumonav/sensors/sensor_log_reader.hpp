@@ -60,7 +60,8 @@ struct TruthLog {
   double step_s = 0.0;
 };
 
-/// imu_<id>.csv: t_s, w_{x,y,z}_radps, f_{x,y,z}_mps2.
+/// imu_<id>.csv: t_s, w_{x,y,z}_radps, f_{x,y,z}_mps2, and optionally temp_c (the unit's
+/// temperature reading [degC]; empty or absent: none; DataError outside -60 .. 150 degC).
 ImuLog read_imu_log(const std::string& path, const LogReadOptions& options = {});
 /// odo_<id>.csv: t_s, speed_mps.
 OdoLog read_odo_log(const std::string& path, const LogReadOptions& options = {});

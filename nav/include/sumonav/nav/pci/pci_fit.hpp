@@ -16,6 +16,11 @@ struct Record {
   Eigen::VectorXd y;                     ///< T + 1
   std::vector<std::string> input_names;  ///< one per column of x (defaults x0, x1, ...)
   std::string output_name = "y";
+  /// Which rows enter the fit: empty = every row R .. T; else one flag per row, and only rows
+  /// n >= R flagged true are scored. Unscored rows still serve as lagged history, so a record
+  /// may be several segments, each led by R unscored rows of its own history (the pseudo-outage
+  /// targets of the LC KF-PCI), or have rows without a target.
+  std::vector<bool> scored;
 };
 
 /// Why the fit stopped (seed section 4, the four stopping conditions).
@@ -59,7 +64,8 @@ struct FitResult {
 /// Identifies a parallel-cascade model of `record` (seed eqs. 1-11). Deterministic for a
 /// config (same seed => same model, bit for bit). Throws ConfigError for an invalid config and
 /// DataError for an unusable record: non-finite values, a constant input channel, an output
-/// identically zero, fewer than R + 1 rows, or D > T - R (too few samples for the polynomial).
+/// identically zero, fewer than R + 1 rows, or D > T - R (too few samples for the polynomial);
+/// with Record::scored, T - R counts the scored rows (the output of unscored rows is not read).
 FitResult fit(const Record& record, const FitConfig& config);
 
 }  // namespace sumonav::pci
