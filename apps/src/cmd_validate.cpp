@@ -59,27 +59,8 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
   out << "  nav:       schemes " << joined(schemes) << "; methods " << joined(sim::method_ids(s.nav, s.source))
       << "; output " << format_number(s.nav.output_rate_hz) << " Hz; start at " << format_number(s.nav.start_speed_mps)
       << " m/s\n";
-  if (s.nav.runs(nav::Scheme::lc2d) && s.nav.runs("kf-pci")) {
-    const nav::PciAidingConfig& pc = s.nav.filters.lc2d_pci;
-    std::vector<std::string> inputs;
-    for (const nav::LcPciInput in : pc.inputs) inputs.push_back(nav::to_string(in));
-    out << "  lc2d pci:  target " << nav::to_string(pc.target);
-    if (pc.target == nav::LcPciTarget::pseudo_outage) {
-      out << " (every " << format_number(pc.pseudo_outage.every_s) << " s for "
-          << format_number(pc.pseudo_outage.horizon_s) << " s, reference " << nav::to_string(pc.pseudo_outage.reference)
-          << ")";
-    }
-    out << "; inputs " << joined(inputs) << "; memory " << pc.fit.max_lag << "; window " << format_number(pc.window_s)
-        << " s";
-    if (pc.validation_s > 0.0) {
-      out << "; hold-out gate " << format_number(pc.validation_s)
-          << " s, ratio <= " << format_number(pc.validation_max_ratio);
-    }
-    out << "\n";
-  }
-  if (s.nav.runs(nav::Scheme::tc3d) && s.nav.runs("kf-pci")) {
-    out << "  tc3d pci:  target " << nav::to_string(s.nav.filters.tc3d.target) << "\n";
-  }
+  const std::string pci = sim::pci_settings_text(s.nav);
+  if (!pci.empty()) out << "  kf-pci:    " << pci << "\n";
   out << "  outages:   " << s.outages.size() << " explicit, " << s.auto_outages.size() << " auto "
       << (s.auto_outages.size() == 1 ? "entry" : "entries") << ", " << s.outage_zones.size() << " zone"
       << (s.outage_zones.size() == 1 ? "" : "s") << "\n";

@@ -151,6 +151,9 @@ std::string ablation_report_html(const AblationTable& t, const std::string& scen
           "scenario sets them in every group. A source switched off still draws its random numbers, so every group "
           "sees the same numbers for the sources it shares with another (common random numbers), and the same "
           "outage can be compared across groups.</p>\n";
+  if (!any_group.pci_settings.empty()) {
+    body += "<p>What KF-PCI learns: " + html::escape(any_group.pci_settings) + ".</p>\n";
+  }
   body +=
       "<p class=\"note\">The filters keep the tuning the scenario's full sensor model gives them in every group "
       "(the model a user would tune from the data sheet): in a group with sources off they model errors that are "

@@ -151,6 +151,9 @@ std::string header_section(const json& summary) {
             std::to_string(summary.at("gps_week").get<int>()) + ", " + html::trimmed(number(summary, "gps_tow_s"), 3));
   s += fact("Duration (s)", html::trimmed(number(summary, "duration_s"), 3));
   s += fact("IMU preset", summary.at("imu_preset").get<std::string>());
+  if (summary.contains("pci_settings") && !summary.at("pci_settings").get<std::string>().empty()) {
+    s += fact("What KF-PCI learns", summary.at("pci_settings").get<std::string>());
+  }
   s += fact("Schemes", schemes.empty() ? "\u2014" : schemes);
   s += fact("Methods", methods.empty() ? "\u2014" : methods);
   s += fact("Monte Carlo runs", std::to_string(runs));

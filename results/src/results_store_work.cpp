@@ -38,6 +38,7 @@ RunResults description_of(const RunResults& header) {
   d.gps_tow_s = header.gps_tow_s;
   d.duration_s = header.duration_s;
   d.imu_preset = header.imu_preset;
+  d.pci_settings = header.pci_settings;
   d.schemes = header.schemes;
   d.methods = header.methods;
   d.runs = header.runs;

@@ -249,6 +249,7 @@ nlohmann::json summarize(const RunResults& run) {
           {"gps_tow_s", number_or_null(run.gps_tow_s)},
           {"duration_s", number_or_null(run.duration_s)},
           {"imu_preset", run.imu_preset},
+          {"pci_settings", run.pci_settings},
           {"methods", run.methods},
           {"scheme_order", run.schemes},
           {"runs", run.runs},

@@ -80,6 +80,31 @@ std::optional<results::PciOutageMetrics> pci_in(const nav::NavMethod& m, const s
 
 }  // namespace
 
+std::string pci_settings_text(const NavSettings& n) {
+  if (!n.runs("kf-pci")) return "";
+  std::string out;
+  if (n.runs(nav::Scheme::lc2d)) {
+    const nav::PciAidingConfig& pc = n.filters.lc2d_pci;
+    out += "lc2d: target " + nav::to_string(pc.target);
+    if (pc.target == nav::LcPciTarget::pseudo_outage) {
+      out += " (every " + format_number(pc.pseudo_outage.every_s) + " s for " +
+             format_number(pc.pseudo_outage.horizon_s) + " s, reference " + nav::to_string(pc.pseudo_outage.reference) +
+             ")";
+    }
+    out += ", inputs";
+    for (std::size_t i = 0; i < pc.inputs.size(); ++i) out += (i == 0 ? " " : ", ") + nav::to_string(pc.inputs[i]);
+    out += ", memory " + std::to_string(pc.fit.max_lag) + ", window " + format_number(pc.window_s) + " s";
+    if (pc.validation_s > 0.0) {
+      out += ", hold-out gate " + format_number(pc.validation_s) +
+             " s, ratio <= " + format_number(pc.validation_max_ratio);
+    }
+  }
+  if (n.runs(nav::Scheme::tc3d)) {
+    out += std::string(out.empty() ? "" : "; ") + "tc3d: target " + nav::to_string(n.filters.tc3d.target);
+  }
+  return out;
+}
+
 bool NavSettings::runs(nav::Scheme s) const noexcept {
   return std::find(schemes.begin(), schemes.end(), s) != schemes.end();
 }

@@ -100,6 +100,7 @@ results::RunResults results_header(const scenarios::Scenario& s) {
   header.gps_tow_s = s.start_gps.tow_s;
   header.duration_s = s.duration_s;
   header.imu_preset = s.sensors.imu_preset;
+  header.pci_settings = sim::pci_settings_text(s.nav);
   for (const nav::Scheme scheme : s.nav.schemes) header.schemes.emplace_back(nav::scheme_id(scheme));
   header.methods = sim::method_ids(s.nav, s.source + ": nav.methods");
   header.runs = s.monte_carlo.runs;

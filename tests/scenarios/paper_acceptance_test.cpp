@@ -73,7 +73,11 @@ TEST(PaperAcceptance, TcKfPciWithThreeSatellitesNoWorseThanKf) {
 // start the pseudo-outage KF-PCI is far better than the KF and below its ceiling; on the
 // negative control it changes nothing.
 TEST(PaperAcceptance, PseudoOutageKfPciLearnsTheWarmUpAndNothingElse) {
-  const nlohmann::json warm = study("kfpci-warmup", 5)["schemes"]["lc2d"]["monte_carlo"];
+  const nlohmann::json summary = study("kfpci-warmup", 5);
+  // The target is named wherever the results are (summary.json, the report's facts).
+  EXPECT_NE(summary["pci_settings"].get<std::string>().find("lc2d: target pseudo_outage"), std::string::npos)
+      << summary["pci_settings"];
+  const nlohmann::json& warm = summary["schemes"]["lc2d"]["monte_carlo"];
   ASSERT_EQ(warm["kf"]["n"], 40);
   EXPECT_GE(warm["improvement_pct"]["kf-pci"]["value"].get<double>(), 40.0) << warm["improvement_pct"].dump();
   EXPECT_GT(warm["improvement_pct"]["kf-oracle"]["value"].get<double>(),

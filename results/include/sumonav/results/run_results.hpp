@@ -180,6 +180,9 @@ struct RunResults {
   double gps_tow_s = 0.0;
   double duration_s = 0.0;
   std::string imu_preset;
+  /// What each scheme's KF-PCI learns ("lc2d: target pseudo_outage, ..."; "" without KF-PCI):
+  /// the report names it with every table, so a target other than the seed's is never silent.
+  std::string pci_settings;
   std::vector<std::string> schemes;  ///< in the order the scenario lists them
   /// The ids of the methods run, in the study's order ("kf", "kf-pci", ...). Every other
   /// method's improvement is measured against kBaselineMethod, when it ran.

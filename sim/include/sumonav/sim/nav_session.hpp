@@ -52,6 +52,11 @@ std::vector<const nav::MethodRow*> method_rows(const NavSettings& n, const std::
 /// The method ids `n` runs, in registry order (the order of RunResults::methods).
 std::vector<std::string> method_ids(const NavSettings& n, const std::string& where);
 
+/// What each scheme's KF-PCI learns, in one line ("lc2d: target pseudo_outage (every 10 s for
+/// 120 s, reference posterior), inputs time_since_outage, memory 0, window 600 s, hold-out
+/// gate 60 s, ratio <= 0.7; tc3d: target posterior_residual"); "" when kf-pci does not run.
+std::string pci_settings_text(const NavSettings& n);
+
 /// A session's settings: the scenario's, and what the feeding path knows of its streams.
 struct NavSessionConfig : NavSettings {
   double imu_step_s = 0.01;    ///< nominal IMU interval; epochs inside larger gaps are skipped [s]
