@@ -7,6 +7,7 @@
 #include "sumonav/sim/filter_tuning.hpp"
 #include "sensor_sections.hpp"
 #include "study_sections.hpp"
+#include "yaml_document.hpp"
 #include "yaml_reader.hpp"
 
 namespace sumonav::scenarios {
@@ -99,15 +100,7 @@ void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) 
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path, "cannot read the scenario file (does it exist?)");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-                      "not valid YAML: " + e.msg);
-  }
+  const YAML::Node doc = detail::load_strict_yaml(path);
   const YamlReader rd(path);
   if (!doc.IsMap()) throw ConfigError(path, "a scenario must be a YAML mapping (key: value lines)");
   rd.expect_keys(doc, "the scenario",

@@ -74,9 +74,19 @@ double YamlReader::number(const YAML::Node& node, const std::string& key, double
 }
 
 long long YamlReader::integer(const YAML::Node& node, const std::string& key, long long lo, long long hi) const {
+  if (!node.IsScalar()) fail(node, "'" + key + "' must be an integer, got a collection");
+  // Decimal only: yaml-cpp reads YAML 1.1, where 010 is octal 8 and 0x2A hexadecimal.
+  const std::string& t = node.Scalar();
+  const std::size_t digits = (!t.empty() && (t[0] == '+' || t[0] == '-')) ? 1 : 0;
+  const bool decimal = t.size() > digits && t.find_first_not_of("0123456789", digits) == std::string::npos;
+  if (!decimal) fail(node, "'" + key + "' must be a decimal integer, got '" + t + "'");
+  if (t.size() > digits + 1 && t[digits] == '0') {
+    fail(node, "'" + key + "' must be a decimal integer without leading zeros, got '" + t +
+                   "' (YAML 1.1 reads a leading 0 as octal)");
+  }
   long long v = 0;
-  if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v)) {
-    fail(node, "'" + key + "' must be an integer, got '" + (node.IsScalar() ? node.Scalar() : "a collection") + "'");
+  if (!YAML::convert<long long>::decode(node, v)) {
+    fail(node, "'" + key + "' must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + t);
   }
   if (v < lo || v > hi) {
     fail(node, "'" + key + "' must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + node.Scalar());
