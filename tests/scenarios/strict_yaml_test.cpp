@@ -6,46 +6,18 @@
 #include <filesystem>
 #include <string>
 
-#include "sumonav/core/errors.hpp"
-#include "sumonav/core/file_io.hpp"
-#include "sumonav/scenarios/scenario.hpp"
+#include "scenario_yaml_fixture.hpp"
 
 namespace sumonav::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Lines 1-6 of a valid scenario; a test's YAML follows from line 7.
-std::string base() {
-  const std::string sumocfg =
-      (fs::path(SUMONAV_SCENARIOS_DIR).parent_path() / "maps" / "kingston" / "kingston.sumocfg").lexically_normal();
-  return "name: strict\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 1000\ntraffic:\n  sumocfg: " + sumocfg +
-         "\n  equipped: {vehicles: [rmc-downtown-loop]}\n";
-}
+std::string base() { return fixture::scenario_start("strict"); }
 
-class StrictYaml : public ::testing::Test {
+class StrictYaml : public fixture::ScenarioYamlTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("sumonav_strict_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& text) const {
-    const std::string p = (dir_ / "s.yaml").string();
-    write_file_atomically(p, text);
-    return p;
-  }
-  std::string error_of(const std::string& text) const {
-    try {
-      (void)load_scenario(write(text));
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "no ConfigError";
-  }
-  fs::path dir_;
+  StrictYaml() : ScenarioYamlTest("sumonav_strict_") {}
 };
 
 TEST_F(StrictYaml, ADuplicateKeyNamesBothPlaces) {

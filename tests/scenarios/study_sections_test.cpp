@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "run_command.hpp"
+#include "scenario_yaml_fixture.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
@@ -20,50 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The shipped Kingston configuration, found from the scenarios folder.
-std::string kingston_sumocfg() {
-  return (fs::path(SUMONAV_SCENARIOS_DIR).parent_path() / "maps" / "kingston" / "kingston.sumocfg")
-      .lexically_normal()
-      .string();
-}
+using fixture::kingston_sumocfg;
 
 // Lines 1-6; a test's YAML follows from line 7.
-std::string base(const std::string& duration = "1000") {
-  return "name: study\n"
-         "start_time: 2021-06-16T14:00:00Z\n"
-         "duration_s: " +
-         duration +
-         "\n"
-         "traffic:\n"
-         "  sumocfg: " +
-         kingston_sumocfg() +
-         "\n"
-         "  equipped: {vehicles: [rmc-downtown-loop]}\n";
-}
+std::string base(const std::string& duration = "1000") { return fixture::scenario_start("study", duration); }
 
-class StudySections : public ::testing::Test {
+class StudySections : public fixture::ScenarioYamlTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("sumonav_study_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& text) const {
-    const std::string p = (dir_ / "s.yaml").string();
-    write_file_atomically(p, text);
-    return p;
-  }
-  std::string error_of(const std::string& text) const {
-    try {
-      (void)load_scenario(write(text));
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "no ConfigError";
-  }
-  fs::path dir_;
+  StudySections() : ScenarioYamlTest("sumonav_study_") {}
 };
 
 TEST_F(StudySections, ReadsEveryKeyOfOutagesNavAndOutputs) {
