@@ -53,6 +53,7 @@ std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
     d.models_gated = r.gated ? 1 : 0;
     d.validation_ratio = r.validation_ratio;
     d.reason = r.reason;
+    d.training_emptied_s = r.training_emptied_s;
     out.push_back(d);
   }
   return out;

@@ -121,6 +121,7 @@ CREATE TABLE pci_outages (
   models_gated INTEGER NOT NULL,
   validation_ratio REAL,
   reason TEXT NOT NULL,
+  training_emptied_s REAL,
   PRIMARY KEY (outage_row, method),
   FOREIGN KEY (outage_row, method) REFERENCES metrics (outage_row, method)
 );
@@ -495,8 +496,8 @@ RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
       pci_(db,
            "INSERT INTO pci_outages (outage_row, method, models_attempted, models_fitted, cascades, "
            "training_samples, training_span_s, target_rms, vaf_pct, inputs_clamped, corrections_applied, "
-           "corrections_guarded, max_abs_correction, models_gated, validation_ratio, reason) "
-           "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
+           "corrections_guarded, max_abs_correction, models_gated, validation_ratio, reason, "
+           "training_emptied_s) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
       track_(db, "INSERT INTO tracks (run, vehicle, scheme, method, visible_sats, points) VALUES (?,?,?,?,?,?)"),
       sky_(db, "INSERT INTO sky (run, vehicle, prn, points) VALUES (?,?,?,?)") {}
 
@@ -562,7 +563,8 @@ void RowWriter::outage(const OutageResult& o) {
       pci_.integer(row).text(id).integer(p.models_attempted).integer(p.models_fitted).integer(p.cascades);
       pci_.integer(p.training_samples).real(p.training_span_s).real(p.target_rms).real(p.vaf_pct);
       pci_.integer(p.inputs_clamped).integer(p.corrections_applied).integer(p.corrections_guarded);
-      pci_.real(p.max_abs_correction).integer(p.models_gated).real(p.validation_ratio).text(p.reason).run();
+      pci_.real(p.max_abs_correction).integer(p.models_gated).real(p.validation_ratio).text(p.reason);
+      pci_.real(p.training_emptied_s).run();
     }
   }
 }
@@ -801,7 +803,7 @@ Contents load_in_transaction(Database& db, bool with_units) {
     Statement st(db,
                  "SELECT outage_row, method, models_attempted, models_fitted, cascades, training_samples, "
                  "training_span_s, target_rms, vaf_pct, inputs_clamped, corrections_applied, corrections_guarded, "
-                 "max_abs_correction, models_gated, validation_ratio, reason FROM pci_outages "
+                 "max_abs_correction, models_gated, validation_ratio, reason, training_emptied_s FROM pci_outages "
                  "ORDER BY outage_row, method");
     while (st.next()) {
       const std::string where = where_row(db, "pci_outages", st.integer_at(0));
@@ -821,6 +823,7 @@ Contents load_in_transaction(Database& db, bool with_units) {
       p.models_gated = to_int(st.integer_at(13), where, "models_gated");
       p.validation_ratio = st.real_at(14);
       p.reason = st.text_at(15);
+      p.training_emptied_s = st.real_at(16);
       m.pci = p;
     }
   }

@@ -39,7 +39,8 @@ json pci_json(const PciOutageMetrics& p) {
           {"max_abs_correction", number_or_null(p.max_abs_correction)},
           {"models_gated", p.models_gated},
           {"validation_ratio", number_or_null(p.validation_ratio)},
-          {"reason", p.reason}};
+          {"reason", p.reason},
+          {"training_emptied_s", number_or_null(p.training_emptied_s)}};
 }
 
 json metrics_json(const MethodOutageMetrics* m) {
@@ -193,15 +194,16 @@ std::string csv_counts(const UpdateCounts& c) {
          csv_number(c.nis_per_dof());
 }
 
-// Fourteen cells; empty for a method without PCI.
+// Fifteen cells; empty for a method without PCI.
 std::string csv_pci(const std::optional<PciOutageMetrics>& p) {
-  if (!p) return ",,,,,,,,,,,,,";
+  if (!p) return ",,,,,,,,,,,,,,";
   return std::to_string(p->models_attempted) + ',' + std::to_string(p->models_fitted) + ',' +
          std::to_string(p->cascades) + ',' + std::to_string(p->training_samples) + ',' +
          csv_number(p->training_span_s) + ',' + csv_number(p->target_rms) + ',' + csv_number(p->vaf_pct) + ',' +
          std::to_string(p->inputs_clamped) + ',' + std::to_string(p->corrections_applied) + ',' +
          std::to_string(p->corrections_guarded) + ',' + csv_number(p->max_abs_correction) + ',' +
-         std::to_string(p->models_gated) + ',' + csv_number(p->validation_ratio) + ',' + csv_quoted(p->reason);
+         std::to_string(p->models_gated) + ',' + csv_number(p->validation_ratio) + ',' + csv_quoted(p->reason) + ',' +
+         csv_number(p->training_emptied_s);
 }
 
 std::string csv_metrics(const MethodOutageMetrics* m) {
@@ -269,7 +271,8 @@ std::string outages_csv(const RunResults& run) {
       "samples,before_fused,before_rejected,before_resets,before_nis_per_dof,during_fused,during_rejected,"
       "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,pci_training_samples,"
       "pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,pci_corrections_applied,"
-      "pci_corrections_guarded,pci_max_abs_correction,pci_models_gated,pci_validation_ratio,pci_reason\n";
+      "pci_corrections_guarded,pci_max_abs_correction,pci_models_gated,pci_validation_ratio,pci_reason,pci_training_"
+      "emptied_s\n";
   for (const OutageResult& o : run.outages) {
     const std::string head = std::to_string(o.run) + ',' + csv_quoted(o.scheme) + ',' + csv_quoted(o.vehicle) + ',' +
                              std::to_string(o.id) + ',' + csv_number(o.start_s) + ',' + csv_number(o.duration_s) + ',' +

@@ -73,6 +73,7 @@ std::optional<results::PciOutageMetrics> pci_in(const nav::NavMethod& m, const s
     p.models_gated = d.models_gated;
     p.validation_ratio = d.validation_ratio;
     p.reason = d.reason;
+    p.training_emptied_s = d.training_emptied_s;
     break;
   }
   return p;

@@ -209,6 +209,27 @@ TEST(Lc2dPseudoOutage, AnImuWithoutTemperatureGivesNoModelAndSaysWhy) {
       << f.outage_reports()[0].reason;
 }
 
+// A filter reset (three fixes 500 m off) empties the one-epoch targets' window, and the next
+// outage's report says when; the pseudo-outage rows are kept (no shadow spans the reset).
+TEST(Lc2dPseudoOutage, AResetEmptiesTheOneEpochWindowAndTheReportSaysWhen) {
+  const Lc2dConfig cfg;
+  const Drive& d = drive_900s();
+  SensorStream s = test::make_stream(d, errors(cfg, 0.0), 6);
+  for (std::size_t i = 200; i < 203; ++i) s.gnss[i].position.lat_rad += 500.0 / 6.37e6;
+  const std::vector<Outage> outage{{540.0, 660.0}};
+  Lc2dKfPci seed_target{cfg, PciAidingConfig{}};
+  Lc2dKfPci pseudo{cfg, pseudo_outage({LcPciInput::time_since_outage}, 0.0)};
+  test::run_stream(seed_target, s, kOdoEvery, kGnssEvery, outage, [](std::size_t, bool) {});
+  test::run_stream(pseudo, s, kOdoEvery, kGnssEvery, outage, [](std::size_t, bool) {});
+  ASSERT_EQ(seed_target.outage_reports().size(), 1u);
+  const double emptied = seed_target.outage_reports()[0].training_emptied_s;
+  EXPECT_GE(emptied, 202.0);
+  EXPECT_LE(emptied, 210.0);
+  ASSERT_EQ(pseudo.outage_reports().size(), 1u);
+  EXPECT_TRUE(std::isnan(pseudo.outage_reports()[0].training_emptied_s));
+  EXPECT_TRUE(pseudo.outage_reports()[0].fitted) << pseudo.outage_reports()[0].reason;
+}
+
 TEST(Lc2dPseudoOutage, ConfigurationIsChecked) {
   PciAidingConfig pc = pseudo_outage({LcPciInput::time_since_outage}, 0.0);
   pc.pseudo_outage.horizon_s = 0.0;

@@ -134,7 +134,7 @@ TEST(RunSummary, UpdateCountsPerOutageAndAddedUpPerScheme) {
 
   const std::string csv = outages_csv(r);
   EXPECT_NE(
-      csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,0,120,100,3,1,1.5,0,0,0," + std::string(14, ',') + "\n"),
+      csv.find("\n0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,0,120,100,3,1,1.5,0,0,0," + std::string(15, ',') + "\n"),
       std::string::npos)
       << csv;
 }
@@ -156,6 +156,7 @@ TEST(RunSummary, PciDiagnosticsOfAPciMethodOnly) {
   p.models_gated = 1;
   p.validation_ratio = 0.5;
   p.reason = "hold-out gate, \"quoted\"";
+  p.training_emptied_s = 812.0;
   test::method(r.outages[4], "kf-pci").pci = p;  // the first tc3d outage
   const json s = summarize(r);
   const json& o = s.at("schemes").at("tc3d").at("outages")[0];
@@ -173,10 +174,11 @@ TEST(RunSummary, PciDiagnosticsOfAPciMethodOnly) {
                                             {"max_abs_correction", 1.25},
                                             {"models_gated", 1},
                                             {"validation_ratio", 0.5},
-                                            {"reason", "hold-out gate, \"quoted\""}}));
+                                            {"reason", "hold-out gate, \"quoted\""},
+                                            {"training_emptied_s", 812.0}}));
   const std::string csv = outages_csv(r);
   EXPECT_NE(csv.find(",kf-pci,4,6,5,0,60,0,0,0,,0,0,0,,3,2,5,600,299,0.75,12.5,40,100,20,1.25,1,0.5,"
-                     "\"hold-out gate, \"\"quoted\"\"\"\n"),
+                     "\"hold-out gate, \"\"quoted\"\"\",812\n"),
             std::string::npos)
       << csv;
 }
@@ -489,7 +491,7 @@ TEST(RunSummary, RejectsRunNumbersOutsideTheStudy) {
 
 // The update columns of a metrics row without any update record, then the PCI columns of a
 // method without PCI (eleven empty cells).
-const std::string kNoUpdates = ",0,0,0,,0,0,0," + std::string(14, ',');
+const std::string kNoUpdates = ",0,0,0,,0,0,0," + std::string(15, ',');
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -510,7 +512,7 @@ TEST(OutagesCsv, OneRowPerOutageAndMethod) {
       "during_resets,during_nis_per_dof,pci_models_attempted,pci_models_fitted,pci_cascades,"
       "pci_training_samples,pci_training_span_s,pci_target_rms,pci_vaf_pct,pci_inputs_clamped,"
       "pci_corrections_applied,pci_corrections_guarded,pci_max_abs_correction,pci_models_gated,pci_validation_ratio,"
-      "pci_reason");
+      "pci_reason,pci_training_emptied_s");
   EXPECT_EQ(rows[1], "0,lc2d,veh1,1,100,120,0,explicit,kf,20,30,25,0,120" + kNoUpdates);
   EXPECT_EQ(rows[2], "0,lc2d,veh1,1,100,120,0,explicit,kf-pci,10,15,12.5,0,120" + kNoUpdates);
   EXPECT_EQ(rows[3], "0,lc2d,veh1,2,400,120,0,high_speed,kf,30,0.30000000000000004,37.5,0,120" + kNoUpdates);

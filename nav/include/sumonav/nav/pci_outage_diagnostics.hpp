@@ -9,21 +9,24 @@
 namespace sumonav::nav {
 
 struct PciOutageDiagnostics {
-  double start_s = 0.0;                    ///< when the PCI saw the outage begin [s]
-  int models_attempted = 0;                ///< LC: 1; TC: the satellites remaining at the outage start
-  int models_fitted = 0;                   ///< of those, models fitted and used
-  int cascades = 0;                        ///< cascades accepted, summed over the fitted models
-  int training_samples = 0;                ///< samples of the records fitted, summed
-  double training_span_s = 0.0;            ///< the longest record's time span [s]
-  double target_rms = std::nan("");        ///< RMS of every fitted record's targets [rad | m]
-  double vaf_pct = std::nan("");           ///< variance accounted for on the training records, mean over models [%]
-  int inputs_clamped = 0;                  ///< predictions whose inputs were held at their training range's edge
-  int corrections_applied = 0;             ///< predictions applied
-  int corrections_guarded = 0;             ///< predictions withheld by the output guard
-  double max_abs_correction = 0.0;         ///< largest correction applied [rad | m]
-  int models_gated = 0;                    ///< models the hold-out gate refused
-  double validation_ratio = std::nan("");  ///< held-out RMS error / RMS of no correction (NaN: no gate)
-  std::string reason;                      ///< why no model was used (empty when one was)
+  double start_s = 0.0;              ///< when the PCI saw the outage begin [s]
+  int models_attempted = 0;          ///< LC: 1; TC: the satellites remaining at the outage start
+  int models_fitted = 0;             ///< of those, models fitted and used
+  int cascades = 0;                  ///< cascades accepted, summed over the fitted models
+  int training_samples = 0;          ///< samples of the records fitted, summed
+  double training_span_s = 0.0;      ///< the longest record's time span [s]
+  double target_rms = std::nan("");  ///< RMS of every fitted record's targets [rad | m]
+  double vaf_pct = std::nan("");     ///< variance accounted for on the training records, mean over models [%]
+  int inputs_clamped = 0;            ///< predictions whose inputs were held at their training range's edge
+  int corrections_applied = 0;       ///< predictions applied
+  int corrections_guarded = 0;       ///< predictions withheld by the output guard
+  double max_abs_correction = 0.0;   ///< largest correction applied [rad | m]
+  int models_gated = 0;              ///< models the hold-out gate refused
+  /// Held-out RMS error / RMS of no correction (NaN: no gate).
+  double validation_ratio = std::nan("");
+  std::string reason;  ///< why no model was used (empty when one was)
+  /// When a filter reset last emptied the training window before this outage [s] (NaN: never).
+  double training_emptied_s = std::nan("");
 };
 
 }  // namespace sumonav::nav

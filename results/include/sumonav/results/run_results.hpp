@@ -57,11 +57,14 @@ struct PciOutageMetrics {
   double vaf_pct = std::nan("");     ///< on the training records, mean over the models [%]
   int inputs_clamped = 0;            ///< predictions with inputs held at their training range's edge
   int corrections_applied = 0;
-  int corrections_guarded = 0;             ///< withheld: beyond the largest training target
-  double max_abs_correction = 0.0;         ///< [rad | m]
-  int models_gated = 0;                    ///< refused by the hold-out gate
-  double validation_ratio = std::nan("");  ///< held-out RMS error / RMS of no correction (NaN: no gate)
-  std::string reason;                      ///< why no model was used (empty when one was)
+  int corrections_guarded = 0;      ///< withheld: beyond the largest training target
+  double max_abs_correction = 0.0;  ///< [rad | m]
+  int models_gated = 0;             ///< refused by the hold-out gate
+  /// Held-out RMS error / RMS of no correction (NaN: no gate).
+  double validation_ratio = std::nan("");
+  std::string reason;  ///< why no model was used (empty when one was)
+  /// When a filter reset last emptied the training window before the outage [s] (NaN: never).
+  double training_emptied_s = std::nan("");
   bool operator==(const PciOutageMetrics&) const = default;
 };
 
