@@ -174,6 +174,7 @@ nlohmann::json ablation_summary(const AblationTable& table, const std::string& s
           {"traffic_seeds", any_group.traffic_seeds},
           {"imu_preset", any_group.imu_preset},
           {"pci_settings", any_group.pci_settings},
+          {"error_sources", any_group.error_sources},
           {"methods", table.methods},
           {"scheme_order", any_group.schemes},
           {"sources", table.sources},

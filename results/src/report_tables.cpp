@@ -154,6 +154,11 @@ std::string header_section(const json& summary) {
   if (summary.contains("pci_settings") && !summary.at("pci_settings").get<std::string>().empty()) {
     s += fact("What KF-PCI learns", summary.at("pci_settings").get<std::string>());
   }
+  if (summary.contains("error_sources") && !summary.at("error_sources").get<std::string>().empty()) {
+    s += fact("Sensor errors acting",
+              "only " + summary.at("error_sources").get<std::string>() +
+                  " (the others switched off; the filters keep the full sensors' tuning: a deliberate mismatch)");
+  }
   s += fact("Schemes", schemes.empty() ? "\u2014" : schemes);
   s += fact("Methods", methods.empty() ? "\u2014" : methods);
   s += fact("Monte Carlo runs", std::to_string(runs));

@@ -27,6 +27,7 @@ CREATE TABLE runs (
   duration_s REAL,
   imu_preset TEXT NOT NULL,
   pci_settings TEXT NOT NULL,
+  error_sources TEXT NOT NULL,
   schemes TEXT NOT NULL,
   methods TEXT NOT NULL,
   created_by TEXT NOT NULL,
@@ -504,10 +505,11 @@ RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
 void RowWriter::header(const RunResults& h, const std::string& created_by, bool null_without_seeds) {
   Statement st(db_,
                "INSERT INTO runs (scenario, scenario_file, seed, start_utc, gps_week, gps_tow_s, duration_s, "
-               "imu_preset, pci_settings, schemes, methods, created_by, runs, traffic_seeds) "
-               "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+               "imu_preset, pci_settings, error_sources, schemes, methods, created_by, runs, traffic_seeds) "
+               "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   st.text(h.scenario).text(h.scenario_file).integer(seed_to_sql(h.seed)).text(h.start_utc).integer(h.gps_week);
-  st.real(h.gps_tow_s).real(h.duration_s).text(h.imu_preset).text(h.pci_settings).text(join(h.schemes));
+  st.real(h.gps_tow_s).real(h.duration_s).text(h.imu_preset).text(h.pci_settings).text(h.error_sources);
+  st.text(join(h.schemes));
   st.text(join(h.methods));
   st.text(created_by).integer(h.runs);
   if (!null_without_seeds || !h.traffic_seeds.empty()) {
@@ -602,7 +604,7 @@ void load_description(Database& db, Contents& c) {
   {
     Statement st(db,
                  "SELECT scenario, scenario_file, seed, start_utc, gps_week, gps_tow_s, duration_s, imu_preset, "
-                 "schemes, methods, created_by, runs, traffic_seeds, pci_settings FROM runs");
+                 "schemes, methods, created_by, runs, traffic_seeds, pci_settings, error_sources FROM runs");
     int rows = 0;
     while (st.next()) {
       ++rows;
@@ -616,6 +618,7 @@ void load_description(Database& db, Contents& c) {
       h.duration_s = st.real_at(6);
       h.imu_preset = st.text_at(7);
       h.pci_settings = st.text_at(13);
+      h.error_sources = st.text_at(14);
       h.schemes = split(st.text_at(8));
       h.methods = split(st.text_at(9));
       c.created_by = st.text_at(10);

@@ -51,6 +51,7 @@ std::string differing_field(const RunResults& a, const RunResults& b) {
   if (!same_number(a.duration_s, b.duration_s)) return "duration_s";
   if (a.imu_preset != b.imu_preset) return "imu_preset";
   if (a.pci_settings != b.pci_settings) return "pci_settings";
+  if (a.error_sources != b.error_sources) return "error_sources";
   if (a.schemes != b.schemes) return "schemes";
   if (a.methods != b.methods) return "methods";
   if (a.runs != b.runs) return "runs";

@@ -39,6 +39,7 @@ RunResults description_of(const RunResults& header) {
   d.duration_s = header.duration_s;
   d.imu_preset = header.imu_preset;
   d.pci_settings = header.pci_settings;
+  d.error_sources = header.error_sources;
   d.schemes = header.schemes;
   d.methods = header.methods;
   d.runs = header.runs;

@@ -252,6 +252,7 @@ nlohmann::json summarize(const RunResults& run) {
           {"duration_s", number_or_null(run.duration_s)},
           {"imu_preset", run.imu_preset},
           {"pci_settings", run.pci_settings},
+          {"error_sources", run.error_sources},
           {"methods", run.methods},
           {"scheme_order", run.schemes},
           {"runs", run.runs},

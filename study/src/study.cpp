@@ -101,6 +101,12 @@ results::RunResults results_header(const scenarios::Scenario& s) {
   header.duration_s = s.duration_s;
   header.imu_preset = s.sensors.imu_preset;
   header.pci_settings = sim::pci_settings_text(s.nav);
+  if (s.sensors.errors) {
+    for (const sensors::ErrorSource e : *s.sensors.errors) {
+      header.error_sources += (header.error_sources.empty() ? "" : ", ") + std::string(sensors::error_source_name(e));
+    }
+    if (header.error_sources.empty()) header.error_sources = "none";
+  }
   for (const nav::Scheme scheme : s.nav.schemes) header.schemes.emplace_back(nav::scheme_id(scheme));
   header.methods = sim::method_ids(s.nav, s.source + ": nav.methods");
   header.runs = s.monte_carlo.runs;

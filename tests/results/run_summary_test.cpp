@@ -41,6 +41,7 @@ TEST(RunSummary, DescribesTheRun) {
   EXPECT_EQ(s.at("imu_preset"), "adi-mems");
   EXPECT_EQ(s.at("pci_settings"),
             "lc2d: target posterior_residual, inputs kf_azimuth_correction, memory 10, window 300 s");
+  EXPECT_EQ(s.at("error_sources"), "temperature");
   EXPECT_EQ(s.at("methods"), json({"kf", "kf-pci"}));
   EXPECT_EQ(s.at("scheme_order"), json({"lc2d", "tc3d"}));
   ASSERT_EQ(s.at("vehicles").size(), 2u);

@@ -124,6 +124,7 @@ inline results::RunResults synthetic_results() {
   r.duration_s = 600.0;
   r.imu_preset = "adi-mems";
   r.pci_settings = "lc2d: target posterior_residual, inputs kf_azimuth_correction, memory 10, window 300 s";
+  r.error_sources = "temperature";
   r.schemes = {"lc2d", "tc3d"};
   r.methods = {"kf", "kf-pci"};
 

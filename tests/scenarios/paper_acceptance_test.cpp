@@ -77,6 +77,7 @@ TEST(PaperAcceptance, PseudoOutageKfPciLearnsTheWarmUpAndNothingElse) {
   // The target is named wherever the results are (summary.json, the report's facts).
   EXPECT_NE(summary["pci_settings"].get<std::string>().find("lc2d: target pseudo_outage"), std::string::npos)
       << summary["pci_settings"];
+  EXPECT_EQ(summary["error_sources"], "temperature");
   const nlohmann::json& warm = summary["schemes"]["lc2d"]["monte_carlo"];
   ASSERT_EQ(warm["kf"]["n"], 40);
   EXPECT_GE(warm["improvement_pct"]["kf-pci"]["value"].get<double>(), 40.0) << warm["improvement_pct"].dump();

@@ -186,6 +186,10 @@ struct RunResults {
   /// What each scheme's KF-PCI learns ("lc2d: target pseudo_outage, ..."; "" without KF-PCI):
   /// the report names it with every table, so a target other than the seed's is never silent.
   std::string pci_settings;
+  /// The sensor error sources that act when the scenario names them (sensors.errors: the others
+  /// are switched off while the filters keep the full sensors' tuning, a mismatch the report
+  /// states); "" when every source acts.
+  std::string error_sources;
   std::vector<std::string> schemes;  ///< in the order the scenario lists them
   /// The ids of the methods run, in the study's order ("kf", "kf-pci", ...). Every other
   /// method's improvement is measured against kBaselineMethod, when it ran.
