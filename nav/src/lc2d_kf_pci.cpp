@@ -144,6 +144,12 @@ Lc2dKfPci::Lc2dKfPci(const Lc2dConfig& kf_config, const PciAidingConfig& pci_con
   validate(pci_config_);
   channels_ = static_cast<int>(pci_config_.inputs.size());
   pseudo_ = pci_config_.target == LcPciTarget::pseudo_outage;
+  for (const LcPciInput in : pci_config_.inputs) {
+    follow_heading_ = follow_heading_ || in == LcPciInput::heading_change;
+    follow_turn_ = follow_turn_ || in == LcPciInput::abs_heading_change;
+    follow_temperature_ = follow_temperature_ || in == LcPciInput::imu_temperature ||
+                          in == LcPciInput::temperature_change || in == LcPciInput::temperature_integral;
+  }
   const double interval = pci_config_.sample_interval_s;
   if (pseudo_) {
     const double span = pci_config_.window_s + pci_config_.pseudo_outage.horizon_s;
@@ -193,11 +199,20 @@ void Lc2dKfPci::on_imu(const ImuSample& imu) {
   const double t0 = kf_.nominal().t_s;
   kf_.on_imu(imu);
   const double dt = kf_.nominal().t_s - t0;
-  const double gyro = kf_.corrected_gyro_radps();
-  unwrapped_azimuth_rad_ += wrap_pi(kf_.nominal().azimuth_rad - last_azimuth_rad_);
-  last_azimuth_rad_ = kf_.nominal().azimuth_rad;
-  if (dt > 0.0) abs_turn_rad_ += 0.5 * (std::abs(last_gyro_radps_) + std::abs(gyro)) * dt;
-  last_gyro_radps_ = gyro;
+  if (follow_heading_) {
+    unwrapped_azimuth_rad_ += wrap_pi(kf_.nominal().azimuth_rad - last_azimuth_rad_);
+    last_azimuth_rad_ = kf_.nominal().azimuth_rad;
+  }
+  if (follow_turn_) {
+    const double gyro = kf_.corrected_gyro_radps();
+    if (dt > 0.0) abs_turn_rad_ += 0.5 * (std::abs(last_gyro_radps_) + std::abs(gyro)) * dt;
+    last_gyro_radps_ = gyro;
+  }
+  if (follow_temperature_) follow_temperature(imu, dt);
+  if (pci_active_) pci_state_ = follow_kf_sensors(pci_state_, kf_);
+}
+
+void Lc2dKfPci::follow_temperature(const ImuSample& imu, double dt) {
   // A reading that goes missing (NaN) after others makes the integral NaN from then on; an IMU
   // that never reports one leaves the interval means NaN. Either gives no model with the
   // temperature inputs, and says so.
@@ -205,7 +220,6 @@ void Lc2dKfPci::on_imu(const ImuSample& imu) {
   temp_c_ = imu.temp_c;
   temp_sum_c_ += imu.temp_c;
   ++temp_count_;
-  if (pci_active_) pci_state_ = follow_kf_sensors(pci_state_, kf_);
 }
 
 Lc2dKfPci::PredictionStart Lc2dKfPci::start_now() const {
@@ -668,17 +682,19 @@ void Lc2dKfPci::outage_epoch(double) {
 
 Lc2dGnssResult Lc2dKfPci::on_gnss_fix(double t_s, const GnssFix& fix) {
   const double azimuth_prior = kf_.nominal().azimuth_rad;
-  close_temperature_interval();
+  if (follow_temperature_) close_temperature_interval();
   const Lc2dGnssResult r = kf_.on_gnss_fix(t_s, fix);
   if (r.outage) {
     if (!in_outage_) begin_outage(t_s);
     outage_epoch(t_s);
     return r;
   }
-  // The feedback (or a reset) moved the azimuth: the continuous azimuth follows.
-  unwrapped_azimuth_rad_ += wrap_pi(kf_.nominal().azimuth_rad - last_azimuth_rad_);
-  last_azimuth_rad_ = kf_.nominal().azimuth_rad;
-  last_gyro_radps_ = kf_.corrected_gyro_radps();
+  // The feedback (or a reset) moved the azimuth and the corrected gyro: what follows them too.
+  if (follow_heading_) {
+    unwrapped_azimuth_rad_ += wrap_pi(kf_.nominal().azimuth_rad - last_azimuth_rad_);
+    last_azimuth_rad_ = kf_.nominal().azimuth_rad;
+  }
+  if (follow_turn_) last_gyro_radps_ = kf_.corrected_gyro_radps();
   if (in_outage_) {
     in_outage_ = false;
     pci_active_ = false;

@@ -19,13 +19,9 @@ using test::Outage;
 using test::SensorErrorModel;
 using test::SensorStream;
 
-constexpr int kOdoEvery = 10;    // 10 Hz
-constexpr int kGnssEvery = 100;  // 1 Hz
-
-const Drive& drive_900s() {
-  static const Drive d = test::make_drive(900.0);
-  return d;
-}
+using test::drive_900s;
+using test::kGnssEvery;
+using test::kOdoEvery;
 
 // The filter's stochastic model (its Gauss-Markov bias at `gm_share` of the sigma the filter
 // assumes) plus a temperature-driven bias drift it does not model.

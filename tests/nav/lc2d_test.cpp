@@ -23,13 +23,9 @@ using test::SensorErrorModel;
 using test::SensorStream;
 using S = Lc2dStates;
 
-constexpr int kOdoEvery = 10;    // 10 Hz
-constexpr int kGnssEvery = 100;  // 1 Hz
-
-const Drive& drive_900s() {
-  static const Drive d = test::make_drive(900.0);
-  return d;
-}
+using test::drive_900s;
+using test::kGnssEvery;
+using test::kOdoEvery;
 
 SensorErrorModel model_errors(const Lc2dConfig& c) { return test::filter_model_errors(c); }
 

@@ -12,11 +12,7 @@ namespace {
 using test::make_record;
 using test::validation_nmse;
 
-LnSystem single_cascade() {
-  LnSystem s;
-  s.branches.push_back({0, damped_fir(10, 1.0, 3.0, 9.0), {0.1, 1.0, -0.3, 0.25}});
-  return s;
-}
+using test::single_cascade;
 
 TEST(PciFit, SingleLnCascadeWithWhiteInputIsIdentified) {
   RngStream train_rng(11);

@@ -16,11 +16,7 @@ namespace {
 using test::make_record;
 using test::validation_nmse;
 
-LnSystem cascade() {
-  LnSystem s;
-  s.branches.push_back({0, damped_fir(10, 1.0, 3.0, 9.0), {0.1, 1.0, -0.3, 0.25}});
-  return s;
-}
+using test::single_cascade;
 
 FitConfig config() {
   FitConfig c;
@@ -37,7 +33,7 @@ Record segments(int count, Eigen::Index length, int max_lag, bool masked, RngStr
   out.x.resize(count * length, 1);
   out.y.resize(count * length);
   for (int k = 0; k < count; ++k) {
-    const Record one = make_record(cascade(), length, 1, InputKind::white_gaussian, rng);
+    const Record one = make_record(single_cascade(), length, 1, InputKind::white_gaussian, rng);
     out.x.block(k * length, 0, length, 1) = one.x;
     out.y.segment(k * length, length) = one.y;
     for (Eigen::Index n = 0; n < length; ++n) out.scored.push_back(!masked || n >= max_lag);
@@ -48,7 +44,7 @@ Record segments(int count, Eigen::Index length, int max_lag, bool masked, RngStr
 
 TEST(PciSegments, AllRowsScoredIsTheUnmaskedFitBitForBit) {
   RngStream rng(31);
-  Record r = make_record(cascade(), 1500, 1, InputKind::white_gaussian, rng);
+  Record r = make_record(single_cascade(), 1500, 1, InputKind::white_gaussian, rng);
   const std::string plain = model_to_json(fit(r, config()).model);
   r.scored.assign(static_cast<std::size_t>(r.x.rows()), true);
   EXPECT_EQ(model_to_json(fit(r, config()).model), plain);
@@ -65,7 +61,7 @@ TEST(PciSegments, MaskedSegmentsIdentifyTheSystemUnmaskedOnesDoNot) {
   RngStream val_rng(33);
   const Record masked = segments(400, 30, c.max_lag, true, rng_a);
   const Record unmasked = segments(400, 30, c.max_lag, false, rng_b);
-  const Record val = make_record(cascade(), 4000, 1, InputKind::white_gaussian, val_rng);
+  const Record val = make_record(single_cascade(), 4000, 1, InputKind::white_gaussian, val_rng);
   const FitResult fm = fit(masked, c);
   const FitResult fu = fit(unmasked, c);
   const double e_masked = validation_nmse(fm.model, val);
@@ -89,7 +85,7 @@ TEST(PciSegments, UnscoredOutputsAreNotRead) {
 
 TEST(PciSegments, MalformedMasksAreRefused) {
   RngStream rng(35);
-  Record r = make_record(cascade(), 200, 1, InputKind::white_gaussian, rng);
+  Record r = make_record(single_cascade(), 200, 1, InputKind::white_gaussian, rng);
   r.scored.assign(10, true);
   EXPECT_THROW(fit(r, config()), DataError);
   r.scored.assign(200, false);

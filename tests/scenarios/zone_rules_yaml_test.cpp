@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "scenario_yaml_fixture.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
@@ -18,50 +18,15 @@
 namespace sumonav::scenarios {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string kingston_sumocfg() {
-  return (fs::path(SUMONAV_SCENARIOS_DIR).parent_path() / "maps" / "kingston" / "kingston.sumocfg")
-      .lexically_normal()
-      .string();
-}
-
 // Lines 1-7; a test's zones follow from line 8.
-std::string base() {
-  return "name: zones\n"
-         "start_time: 2021-06-16T14:00:00Z\n"
-         "duration_s: 600\n"
-         "traffic:\n"
-         "  sumocfg: " +
-         kingston_sumocfg() +
-         "\n"
-         "  equipped: {vehicles: [rmc-downtown-loop]}\n"
-         "outages:\n";
-}
+std::string base() { return fixture::scenario_start("zones", "600") + "outages:\n"; }
 
-class ZoneRulesYaml : public ::testing::Test {
+// Scenario texts are the zones under base()'s `outages:`.
+class ZoneRulesYaml : public fixture::ScenarioYamlTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("sumonav_zone_rules_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& zones) const {
-    const std::string p = (dir_ / "s.yaml").string();
-    write_file_atomically(p, base() + zones);
-    return p;
-  }
-  std::string error_of(const std::string& zones) const {
-    try {
-      (void)load_scenario(write(zones));
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "no ConfigError";
-  }
-  fs::path dir_;
+  ZoneRulesYaml() : ScenarioYamlTest("sumonav_zone_rules_") {}
+  std::string write(const std::string& zones) const { return ScenarioYamlTest::write(base() + zones); }
+  std::string error_of(const std::string& zones) const { return ScenarioYamlTest::error_of(base() + zones); }
 };
 
 TEST_F(ZoneRulesYaml, ReadsEveryRuleAndKey) {

@@ -69,6 +69,15 @@ inline Drive make_drive(double duration_s, double dt_s = 0.01) {
   return d;
 }
 
+inline constexpr int kOdoEvery = 10;    ///< odometer every 10th IMU sample: 10 Hz
+inline constexpr int kGnssEvery = 100;  ///< GNSS every 100th: 1 Hz
+
+/// The 900 s figure-eight drive, generated once per test binary.
+inline const Drive& drive_900s() {
+  static const Drive d = make_drive(900.0);
+  return d;
+}
+
 struct SensorErrorModel {
   bool enabled = false;
   double gyro_bias_sigma0 = 0.0, gyro_bias_gm_sigma = 0.0, gyro_bias_tau_s = 600.0, gyro_arw = 0.0;

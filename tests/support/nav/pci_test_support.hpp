@@ -17,6 +17,13 @@ inline Record make_record(const LnSystem& system, Eigen::Index rows, int channel
   return r;
 }
 
+/// One LN cascade on one input (memory 10 samples, a cubic): the simplest system to identify.
+inline LnSystem single_cascade() {
+  LnSystem s;
+  s.branches.push_back({0, damped_fir(10, 1.0, 3.0, 9.0), {0.1, 1.0, -0.3, 0.25}});
+  return s;
+}
+
 /// NMSE of a model on a record, over the rows with a full history.
 inline double validation_nmse(const Model& m, const Record& r) {
   const Eigen::VectorXd y_hat = predict(m, r.x);

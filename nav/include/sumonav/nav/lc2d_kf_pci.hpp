@@ -222,6 +222,7 @@ class Lc2dKfPci {
   /// The training record the last fit used (for tests and diagnostics).
   const pci::Record& last_record() const noexcept { return last_record_; }
 
+ private:
   /// What the KF-PCI keeps of every GNSS epoch with a fix under the pseudo-outage target.
   struct EpochRow {
     double t_s = 0.0;
@@ -244,7 +245,6 @@ class Lc2dKfPci {
     std::uint64_t run = 0;  // rows of one run have no reset or outage between them
   };
 
- private:
   // Where a prediction started: the quantities its inputs are differences from.
   struct PredictionStart {
     double t_s = 0.0;
@@ -278,6 +278,10 @@ class Lc2dKfPci {
   Lc2dFilter kf_;
   int channels_ = 0;
   bool pseudo_ = false;
+  // What the inputs need followed at the IMU rate (nothing, for the seed's default input).
+  bool follow_heading_ = false;      // heading_change: the continuous azimuth
+  bool follow_turn_ = false;         // abs_heading_change: the angle turned
+  bool follow_temperature_ = false;  // the temperature inputs: the readings' mean and integral
   // One-epoch targets: pairs of the window, oldest first from (head_ - count_).
   std::size_t capacity_ = 0;
   std::size_t head_ = 0;  // next write slot
@@ -314,6 +318,7 @@ class Lc2dKfPci {
   int temp_count_ = 0;
   double epoch_temp_c_ = std::numeric_limits<double>::quiet_NaN();
   void close_temperature_interval();
+  void follow_temperature(const ImuSample& imu, double dt);
   Riss2dState pci_state_;
   Eigen::VectorXd input_buffer_;
   Eigen::VectorXd input_lo_;  // per channel, the fitted record's range
