@@ -23,18 +23,24 @@
 #include "summary_tables.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/work_folder.hpp"
 
 namespace sumonav::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signals{0};
+std::atomic<int> g_first_signal{0};
+
+// 128 + the signal, the shell's convention: 130 after Ctrl-C, 143 after SIGTERM.
+int interrupted_exit_code() { return 128 + (g_first_signal.load() == SIGTERM ? SIGTERM : SIGINT); }
 
 // A first Ctrl-C (or SIGTERM) asks the study to stop after the drives running
 // now; a second one ends the process at once (the store keeps every unit
 // committed before).
-extern "C" void on_stop_signal(int) {
-  if (g_signals.fetch_add(1) >= 1) ::_exit(130);
+extern "C" void on_stop_signal(int sig) {
+  if (g_signals.fetch_add(1) >= 1) ::_exit(128 + sig);
+  g_first_signal.store(sig);
   g_stop.store(true);
 }
 
@@ -248,15 +254,33 @@ int run_run(const std::vector<std::string>& args) {
 
   g_stop.store(false);
   g_signals.store(0);
+  g_first_signal.store(0);
   const StopSignals signals;
   if (r.mpi) {
     check_mpi_outputs(s, cmd);
     return run_study_mpi(s, r.study, r.quiet, g_stop);
   }
-  const study::StudyOutcome outcome = run_cli_study(s, r.study, r.quiet, g_stop);
+  study::StudyOutcome outcome;
+  try {
+    outcome = run_cli_study(s, r.study, r.quiet, g_stop);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const DataError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A failure that may pass (a full disk, a killed SUMO worker): the work folder stays.
+    const std::string partial = study::partial_folder(r.study.out);
+    std::cerr << "sumonav: failed: " << e.what() << "\n";
+    if (std::filesystem::is_directory(partial)) {
+      std::cerr << "the work done is kept in " << partial
+                << "; once the cause is fixed, run the same command again with the same --out to resume:\n  "
+                << resume_command(r.study, args) << "\n";
+    }
+    return 1;
+  }
   if (outcome.interrupted) {
     print_interrupted(outcome, resume_command(r.study, args));
-    return 130;
+    return interrupted_exit_code();
   }
   print_outcome(s, outcome);
   return 0;

@@ -52,11 +52,14 @@ int run_traffic_worker(const std::vector<std::string>& args) {
   study::TrafficInput in = study::traffic_input(scenarios::load_scenario(input), vehicles);
   in.seed = seed;
   in.sumo.seed = traffic_seed;
-  const char* fault = std::getenv("SUMONAV_FAULT_ABORT_TRAFFIC_SEED");
-  const bool abort_after_first_step = fault != nullptr && std::to_string(traffic_seed) == fault;
+  const char* abort_fault = std::getenv("SUMONAV_FAULT_ABORT_TRAFFIC_SEED");
+  const char* kill_fault = std::getenv("SUMONAV_FAULT_KILL_TRAFFIC_SEED");
+  const bool abort_after_first_step = abort_fault != nullptr && std::to_string(traffic_seed) == abort_fault;
+  const bool kill_after_first_step = kill_fault != nullptr && std::to_string(traffic_seed) == kill_fault;
   double reported_s = -1e300;
   study::record_traffic(in, {}, input, out, [&](double t_s) {
     if (abort_after_first_step) std::abort();
+    if (kill_after_first_step) ::raise(SIGKILL);
     if (t_s - reported_s >= 5.0) {
       std::cout << "t " << t_s << std::endl;
       reported_s = t_s;
@@ -87,6 +90,12 @@ std::string describe_status(int status) {
     return "the SUMO worker was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
   }
   return "the SUMO worker exited with status " + std::to_string(WEXITSTATUS(status));
+}
+
+// The signals a process raises on itself when it fails (an assertion, a fault), as opposed to
+// those sent from outside.
+bool crash_signal(int sig) {
+  return sig == SIGABRT || sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL || sig == SIGTRAP;
 }
 
 // Closes the spawn attributes however the spawn ends.
@@ -199,6 +208,14 @@ study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest&
   outcome.reason = describe_status(status);
   const std::string tail = last_lines(log, 3);
   if (!tail.empty()) outcome.reason += ": " + tail;
+  if (WIFSIGNALED(status) && crash_signal(WTERMSIG(status))) {
+    // SUMO failed an assertion or crashed on this traffic: it would do so again.
+    outcome.bad_input = true;
+  } else {
+    // Killed from outside (SIGKILL, SIGTERM: the OOM killer, a user), or a runtime failure such
+    // as a full disk (exit 1): the next attempt may succeed.
+    outcome.retryable = true;
+  }
   return outcome;
 }
 

@@ -19,17 +19,19 @@ namespace sumonav::cli {
 /// Runs SUMO (seeded S) over the scenario's traffic, equips vehicles as `sumonav run` does
 /// (study seed N decides the random ones), records the equipped vehicles' states into FILE and
 /// writes "t <simulated seconds>" lines on stdout as it goes. When the environment variable
-/// SUMONAV_FAULT_ABORT_TRAFFIC_SEED equals S it calls std::abort() after the first step (the
-/// test of the supervision; documented in docs/monte-carlo.md).
+/// SUMONAV_FAULT_ABORT_TRAFFIC_SEED (SUMONAV_FAULT_KILL_TRAFFIC_SEED) equals S it calls
+/// std::abort() (raises SIGKILL on itself) after the first step: the tests of the supervision,
+/// documented in docs/monte-carlo.md.
 int run_traffic_worker(const std::vector<std::string>& args);
 
 /// Records `request` in the worker and waits for it, killing it when `stop` becomes true (the
 /// study's StudyHooks::record_traffic). `on_time` (optional) receives the child's simulated
 /// time. The recording appears only when the child succeeded (the recorder writes it
 /// atomically); the child's stderr is kept in the recording's name + ".log". A child that
-/// exits 2 is bad input (its message is the reason); any other failure (an exit status, a
-/// signal) is a failed traffic with the status and the child's last stderr lines. Throws
-/// Error when the child cannot be started.
+/// exits 2, or dies of a signal it raised itself (SUMO's assertions abort, a crash), is bad
+/// input; any other failure (exit 1 such as a full disk, SIGKILL or SIGTERM from outside) is
+/// retryable. The reason carries the status and the child's last stderr lines (SUMO's own
+/// message). Throws Error when the child cannot be started.
 study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request, const std::atomic<bool>& stop,
                                                   const std::function<void(double t_s)>& on_time);
 

@@ -71,11 +71,13 @@ class SumoSession {
     remove_logs();
     const std::string net = resolved_net_file(c);
     projection = maps::NetProjection::from_net_file(net, c.origin);
-    std::vector<std::string> routes = c.route_files;
+    std::vector<std::string> demand = c.route_files;
+    demand.insert(demand.end(), c.additional_files.begin(), c.additional_files.end());
     if (!c.sumocfg.empty()) {
-      for (const std::string& r : route_files_of_sumocfg(c.sumocfg)) routes.push_back(r);
+      for (const std::string& r : route_files_of_sumocfg(c.sumocfg)) demand.push_back(r);
+      for (const std::string& r : additional_files_of_sumocfg(c.sumocfg)) demand.push_back(r);
     }
-    for (const std::string& r : routes) validate_route_file(r);
+    for (const std::string& r : demand) validate_route_file(r);
   }
 
   void remove_logs() const {

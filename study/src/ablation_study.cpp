@@ -88,18 +88,17 @@ StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions
   StudyOutcome outcome;
   outcome.partial = partial_folder(o.out);
   const fs::path groups_dir = fs::path(outcome.partial) / "groups";
-  const bool fresh = !fs::exists(outcome.partial);
-  // A new ablation that fails before any group stored a unit leaves nothing (bad input); once
-  // one has, its work stays for the resume, as a plain study's does.
+  // A new ablation that fails on bad input before any group stored a unit leaves nothing; once
+  // one has, or on a failure that may pass, its work stays for the resume, as a plain study's does.
   const auto nothing_stored = [&groups_dir] {
     std::error_code ec;
     return !fs::exists(groups_dir, ec) || fs::is_empty(groups_dir, ec);
   };
+  const std::string scenario_text = read_file(o.input);
+  StudyOptions top = o;
+  top.variant = "ablation of " + source_list(s.study.ablation);
+  const WorkFolderClaim claim(outcome.partial, {fingerprint_of(study_identity_text(s, top, scenario_text)), 0, 1});
   try {
-    const std::string scenario_text = read_file(o.input);
-    StudyOptions top = o;
-    top.variant = "ablation of " + source_list(s.study.ablation);
-    claim_work_folder(outcome.partial, {fingerprint_of(study_identity_text(s, top, scenario_text)), 0, 1});
     write_file_atomically((fs::path(outcome.partial) / "scenario.yaml").string(), scenario_text);
     fs::create_directories(groups_dir);
 
@@ -163,8 +162,11 @@ StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions
     publish_run_folder(outcome.partial, o.out);
     outcome.final_path = o.out;
     return outcome;
-  } catch (const std::exception&) {
-    if (fresh && nothing_stored()) remove_quietly(outcome.partial);
+  } catch (const ConfigError&) {
+    if (nothing_stored()) claim.abandon();
+    throw;
+  } catch (const DataError&) {
+    if (nothing_stored()) claim.abandon();
     throw;
   }
 }

@@ -162,12 +162,22 @@ class StudyRun {
     return outcome_;
   }
 
+  /// Removes the work folder when this study began it (bad input found before anything of
+  /// value was stored); another process's or an earlier session's folder is never removed.
+  void abandon() const {
+    if (claim_) claim_->abandon();
+  }
+
  private:
   void claim_work_folder_and_scenario() {
     scenario_text_ = read_file(o_.input);
     me_ = StudyIdentity{fingerprint_of(study_identity_text(s_, o_, scenario_text_)), o_.shard_index, o_.shard_count};
     outcome_.partial = partial_folder(o_.out);
-    claim_work_folder(outcome_.partial, me_);
+    claim_ = std::make_unique<WorkFolderClaim>(outcome_.partial, me_);
+    if (!claim_->swept().empty()) {
+      info("resuming " + outcome_.partial + ": removed " + std::to_string(claim_->swept().size()) +
+           " temp files an interrupted process left");
+    }
     write_file_atomically((fs::path(outcome_.partial) / "scenario.yaml").string(), scenario_text_);
   }
 
@@ -272,16 +282,6 @@ class StudyRun {
     const std::uint64_t traffic_seed = s_.traffic.seed + static_cast<std::uint64_t>(g);
     const fs::path traffic_dir =
         o_.shared_traffic.empty() ? fs::path(outcome_.partial) / "traffic" : fs::path(o_.shared_traffic);
-    const std::string failed_marker = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".failed")).string();
-    if (fs::exists(failed_marker)) {
-      // Failed in an earlier session or, with shared traffic, in another study (an ablation's
-      // earlier group): this store gets its failed units too (once).
-      const std::string reason = trimmed_reason(read_file(failed_marker));
-      if (record_failed_units(g, traffic_seed, reason)) {
-        warning("traffic seed " + std::to_string(traffic_seed) + " failed: " + reason);
-      }
-      return true;
-    }
     TrafficInput in_g = in_;
     in_g.sumo.seed = traffic_seed;
     std::string recording = o_.source.replay;
@@ -291,10 +291,7 @@ class StudyRun {
         const RecordingOutcome r = record(in_g, g, recording);
         if (r.interrupted || stop_.load()) return false;
         if (r.bad_input) throw DataError(o_.input, "traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
-        if (!r.reason.empty()) {
-          record_failed_traffic(g, traffic_seed, failed_marker, r.reason);
-          return true;
-        }
+        if (r.retryable) throw Error("traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
       }
     }
     return replay_into_units(in_g, g, traffic_seed, recording);
@@ -322,41 +319,6 @@ class StudyRun {
       r.interrupted = true;
     }
     return r;
-  }
-
-  // Kept for the resume: a failed traffic is not run again (it would fail again).
-  void record_failed_traffic(int g, std::uint64_t traffic_seed, const std::string& marker, const std::string& reason) {
-    write_file_atomically(marker, reason + "\n");
-    record_failed_units(g, traffic_seed, reason);
-    warning("traffic seed " + std::to_string(traffic_seed) + " failed: " + reason);
-  }
-
-  // The failed units of traffic g's runs that this shard owns and has not stored yet; true
-  // when there were any.
-  bool record_failed_units(int g, std::uint64_t traffic_seed, const std::string& reason) {
-    bool added = false;
-    {
-      const std::lock_guard<std::mutex> lock(store_mutex_);
-      for (const int r : runs_of_traffic(s_.monte_carlo, g)) {
-        // Every shard runs this traffic; the failure of run r is recorded by one of them.
-        if (done_.count({r, std::string()}) || r % o_.shard_count != o_.shard_index) continue;
-        results::FailedUnit f;
-        f.run = r;
-        f.unit_order = unit_order(r, kMaxPosition);
-        f.traffic_seed = traffic_seed;
-        f.reason = reason;
-        store_->add_failed(f, f.unit_order);
-        done_.insert({r, std::string()});
-        ++stored_;
-        added = true;
-      }
-    }
-    return added;
-  }
-
-  static std::string trimmed_reason(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-    return text;
   }
 
   // Every equipped track of the recording becomes one work unit per run of this traffic that
@@ -412,6 +374,7 @@ class StudyRun {
   void write_and_publish() {
     results::RunResults r = store_->read();
     store_->close();
+    throw_if_nothing_succeeded(r);
     warn_unscored(r);
     if (s_.outputs.report) r.roads = scenario_road_lines(s_);
     results::RunFolderFiles files;
@@ -422,6 +385,30 @@ class StudyRun {
     outcome_.summary = results::write_run_folder_files(outcome_.partial, r, study_keys_, files, kProgramVersion);
     publish_run_folder(outcome_.partial, o_.out);
     outcome_.final_path = o_.out;
+  }
+
+  // A study none of whose drives was scored has no result to publish; with shards, another
+  // shard's drives may have been.
+  void throw_if_nothing_succeeded(const results::RunResults& r) const {
+    if (o_.shard_count > 1) return;
+    const results::VehicleResult* first_unscored = nullptr;
+    for (const results::VehicleResult& v : r.vehicles) {
+      if (v.skipped_reason.empty()) return;
+      if (first_unscored == nullptr) first_unscored = &v;
+    }
+    const std::string where = " (the work is in " + outcome_.partial + ")";
+    if (!r.failed_units.empty()) {
+      const results::FailedUnit& f = r.failed_units.front();
+      throw DataError(o_.input, "no work unit succeeded: " + std::to_string(r.failed_units.size()) +
+                                    " failed, the first (run " + std::to_string(f.run) + ", vehicle '" + f.vehicle +
+                                    "'): " + f.reason + where);
+    }
+    if (first_unscored != nullptr) {
+      throw DataError(o_.input, "no drive could be scored: " + std::to_string(r.vehicles.size()) +
+                                    " drives, the first (run " + std::to_string(first_unscored->run) +
+                                    "): " + first_unscored->skipped_reason + where);
+    }
+    throw DataError(o_.input, "no equipped vehicle drove in the traffic: nothing to score" + where);
   }
 
   void warn_unscored(const results::RunResults& r) {
@@ -464,6 +451,7 @@ class StudyRun {
   std::atomic<bool> failed_{false};
   std::map<int, std::set<std::string>> used_stems_;
   std::unique_ptr<sim::DrivePool> pool_;
+  std::unique_ptr<WorkFolderClaim> claim_;
 };
 
 }  // namespace
@@ -474,26 +462,22 @@ StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, cons
     check_study_options(s, o);
     return run_ablation_study(s, o, hooks, stop);
   }
-  const std::string partial = partial_folder(o.out);
-  const bool fresh = !fs::exists(partial);
   std::size_t stored = 0;
+  StudyRun run(s, o, hooks, stop, stored);
   try {
-    StudyRun run(s, o, hooks, stop, stored);
     return run.run();
   } catch (const ConfigError&) {
     // Bad input: a new study could never finish, so it leaves nothing behind.
-    if (fresh) remove_quietly(partial);
+    run.abandon();
     throw;
   } catch (const DataError&) {
     // Unusable data found before any unit was stored is bad input too; after, the stored units
     // are kept for the user to see (and to resume once the data is fixed).
-    if (fresh && stored == 0) remove_quietly(partial);
-    throw;
-  } catch (const std::exception&) {
-    // A runtime failure (disk full, ...) keeps the stored units for the resume.
-    if (fresh && stored == 0) remove_quietly(partial);
+    if (stored == 0) run.abandon();
     throw;
   }
+  // Any other failure (disk full, a SUMO worker killed) keeps the work folder: the same
+  // command resumes.
 }
 
 }  // namespace sumonav::study

@@ -1,6 +1,13 @@
 #include "sumonav/study/work_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -51,19 +58,104 @@ void check_identity(const std::string& partial, const std::string& path, const S
                                  "differ; remove it or choose another --out");
 }
 
+// "<name>.tmp.<pid>" or "<name>.tmp.<pid>.<n>" (write_file_atomically, the recorder, the
+// results store), optionally with SQLite's "-journal": what a killed writer leaves behind.
+bool is_temp_file_name(const std::string& name) {
+  std::string n = name;
+  const std::string journal = "-journal";
+  if (n.size() > journal.size() && n.compare(n.size() - journal.size(), journal.size(), journal) == 0) {
+    n.erase(n.size() - journal.size());
+  }
+  const std::size_t at = n.rfind(".tmp.");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string tail = n.substr(at + 5);
+  if (tail.empty() || tail.front() == '.' || tail.back() == '.') return false;
+  int dots = 0;
+  for (const char c : tail) {
+    if (c == '.') {
+      ++dots;
+    } else if (c < '0' || c > '9') {
+      return false;
+    }
+  }
+  return dots <= 1;
+}
+
+std::vector<std::string> sweep_temp_files(const std::string& folder) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec) && is_temp_file_name(it->path().filename().string())) {
+      found.push_back(it->path().string());
+    }
+  }
+  for (const std::string& f : found) {
+    std::error_code ignored;
+    fs::remove(f, ignored);
+  }
+  return found;
+}
+
+// The pid the lock's holder wrote into it, for the message.
+std::string holder_of(int fd) {
+  char buffer[32] = {};
+  const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
+  std::string pid = n > 0 ? std::string(buffer, static_cast<std::size_t>(n)) : "";
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid.empty() ? "unknown" : pid;
+}
+
 }  // namespace
 
-void claim_work_folder(const std::string& partial, const StudyIdentity& me) {
-  const std::string path = (fs::path(partial) / "study.json").string();
-  // Another study's folder is refused before anything in it is touched.
-  if (fs::exists(path)) check_identity(partial, path, me);
-  std::error_code ec;
-  fs::create_directories(fs::path(partial) / "traffic", ec);
-  if (ec) throw ConfigError(partial, "cannot create the study's work folder: " + ec.message());
-  if (fs::exists(path)) return;
-  const nlohmann::json j = {
-      {"fingerprint", me.fingerprint}, {"shard_index", me.shard_index}, {"shard_count", me.shard_count}};
-  write_file_atomically(path, j.dump(2) + "\n");
+WorkFolderClaim::WorkFolderClaim(const std::string& partial, const StudyIdentity& me) : partial_(partial) {
+  if (::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+    throw ConfigError(partial, std::string("cannot create the study's work folder: ") + std::strerror(errno));
+  }
+  if (!fs::is_directory(partial)) throw ConfigError(partial, "exists and is not a folder: choose another --out");
+  const std::string lock = (fs::path(partial) / "study.lock").string();
+  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (lock_fd_ < 0) throw ConfigError(lock, std::string("cannot open the study's lock: ") + std::strerror(errno));
+  try {
+    if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno == EWOULDBLOCK) {
+        throw ConfigError(partial, "is in use by another sumonav process (pid " + holder_of(lock_fd_) +
+                                       ") running a study in it: wait for it to end, or choose another --out");
+      }
+      throw ConfigError(lock, std::string("cannot lock the study's work folder: ") + std::strerror(errno));
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) {
+      throw ConfigError(lock, std::string("cannot write the study's lock: ") + std::strerror(errno));
+    }
+    const std::string path = (fs::path(partial) / "study.json").string();
+    // Another study's folder is refused before anything in it is touched.
+    if (fs::exists(path)) {
+      check_identity(partial, path, me);
+      swept_ = sweep_temp_files(partial);
+    } else {
+      began_ = true;
+    }
+    std::error_code ec;
+    fs::create_directories(fs::path(partial) / "traffic", ec);
+    if (ec) throw ConfigError(partial, "cannot create the study's work folder: " + ec.message());
+    if (began_) {
+      const nlohmann::json j = {
+          {"fingerprint", me.fingerprint}, {"shard_index", me.shard_index}, {"shard_count", me.shard_count}};
+      write_file_atomically(path, j.dump(2) + "\n");
+    }
+  } catch (...) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw;
+  }
+}
+
+WorkFolderClaim::~WorkFolderClaim() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+}
+
+void WorkFolderClaim::abandon() const noexcept {
+  if (began_) remove_quietly(partial_);
 }
 
 void publish_run_folder(const std::string& partial, const std::string& out) {
@@ -72,7 +164,7 @@ void publish_run_folder(const std::string& partial, const std::string& out) {
   fs::rename(partial, out, ec);
   if (ec) throw Error("cannot move '" + partial + "' to '" + out + "': " + ec.message());
   const fs::path final_dir(out);
-  for (const char* name : {"work.sqlite", "work.sqlite-journal", "study.json"}) {
+  for (const char* name : {"work.sqlite", "work.sqlite-journal", "study.json", "study.lock"}) {
     std::error_code ignored;
     fs::remove(final_dir / name, ignored);
   }

@@ -262,21 +262,37 @@ TEST_F(MonteCarloCli, CtrlCStopsCleanlyAndSaysHowToResume) {
   expect_same_files("long", "interrupted");
 }
 
-TEST_F(MonteCarloCli, AnAbortingSumoWorkerCostsOnlyItsTrafficsUnits) {
-  // Runs 0 and 2 use traffic seed s, run 1 uses s + 1; the worker of s + 1 aborts.
+// SUMO aborting (a failed assertion) on a traffic is bad input: exit 2 with SUMO's message,
+// no run folder; it would abort again, so nothing invites a resume.
+TEST_F(MonteCarloCli, AnAbortingSumoWorkerIsBadInputWithSumosMessage) {
   const nlohmann::json& seeds = summary_["traffic_seeds"];
   const std::string bad = std::to_string(seeds[1].get<long long>());
   const test::CommandResult r = test::sumonav("run " + path("mc.yaml") + " --quiet --out " + path("aborted"),
                                               "SUMONAV_FAULT_ABORT_TRAFFIC_SEED=" + bad);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const nlohmann::json s = nlohmann::json::parse(read_file(path("aborted/summary.json")));
-  ASSERT_EQ(s["failed_units"].size(), 1u) << s["failed_units"].dump();
-  const nlohmann::json& f = s["failed_units"][0];
-  EXPECT_EQ(f["run"], 1);
-  EXPECT_EQ(f["traffic_seed"].dump(), bad);
-  EXPECT_NE(f["reason"].get<std::string>().find("signal 6"), std::string::npos) << f.dump();
-  EXPECT_EQ(s["vehicles"].size(), 4u);  // runs 0 and 2 went on
-  for (const nlohmann::json& v : s["vehicles"]) EXPECT_NE(v["run"], 1);
+  ASSERT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("traffic seed " + bad + ": the SUMO worker was killed by signal 6"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(path("aborted")));
+}
+
+// A worker killed from outside (the OOM killer, a user) may succeed next time: exit 1, the work
+// folder kept, the resume command printed, and the same command ends with the files of an
+// uninterrupted study.
+TEST_F(MonteCarloCli, AKilledSumoWorkerExitsOneAndTheSameCommandResumes) {
+  const nlohmann::json& seeds = summary_["traffic_seeds"];
+  const std::string bad = std::to_string(seeds[1].get<long long>());
+  const std::string cmd = "run " + path("mc.yaml") + " --quiet --out " + path("killed-worker");
+  const test::CommandResult r = test::sumonav(cmd, "SUMONAV_FAULT_KILL_TRAFFIC_SEED=" + bad);
+  ASSERT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("traffic seed " + bad + ": the SUMO worker was killed by signal 9"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("run the same command again with the same --out to resume"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(path("killed-worker.partial/study.json")));
+  EXPECT_FALSE(fs::exists(path("killed-worker")));
+  const test::CommandResult again = test::sumonav(cmd);
+  ASSERT_EQ(again.code, 0) << again.output;
+  expect_same_files("mc", "killed-worker");
+  EXPECT_FALSE(fs::exists(path("killed-worker.partial")));
 }
 
 TEST_F(MonteCarloCli, ShardsMergeIntoTheSingleProcessFiles) {

@@ -193,6 +193,74 @@ TEST(SumoTraciSimulation, NoServerIsADataError) {
 namespace sumonav::sim {
 namespace {
 
+// Every spelling of a non-finite value SUMO's XML parser hands to std::stod (each of these made
+// libsumo abort its host, or SUMO refuse the file, in the hostile-input battery of issue 20),
+// in a route file or a vType of an additional file, is caught with its file, line and name.
+TEST(RouteValidation, SeesValuesAsSumosXmlParserDoes) {
+  const std::string dir = ::testing::TempDir();
+  const std::vector<std::pair<std::string, std::string>> cases = {{"departSpeed='nan'", "nan"},
+                                                                  {"departSpeed=\" nan\"", " nan"},
+                                                                  {"departSpeed = \"nan\"", "nan"},
+                                                                  {"departSpeed=\"&#110;an\"", "nan"},
+                                                                  {"departSpeed=\"&#x6E;AN\"", "nAN"},
+                                                                  {"departSpeed=\"nan(1)\"", "nan(1)"},
+                                                                  {"departSpeed=\"1e999\"", "1e999"},
+                                                                  {"departSpeed=\"-inf\"", "-inf"},
+                                                                  {"departSpeed=\"Infinity \"", "Infinity "},
+                                                                  {"departSpeed=\n    \"nan\"", "nan"}};
+  int k = 0;
+  for (const auto& [attribute, shown] : cases) {
+    const std::string file = dir + "/hostile" + std::to_string(k++) + ".rou.xml";
+    write_file_atomically(
+        file, "<routes>\n  <vehicle id=\"nancy\" depart=\"0\" route=\"r\"\n    " + attribute + "/>\n</routes>\n");
+    try {
+      validate_route_file(file);
+      ADD_FAILURE() << attribute << " passed";
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(file + ":3: attribute 'departSpeed' of <vehicle> is '" + shown + "'"), std::string::npos) << m;
+    }
+  }
+  const std::string additional = dir + "/vtypes.add.xml";
+  write_file_atomically(additional,
+                        "<additional>\n  <vType id=\"t\" decel=\"4.5\"\n         accel=\"NaN\"/>\n</additional>\n");
+  try {
+    validate_route_file(additional);
+    ADD_FAILURE() << "a NaN accel passed";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("vtypes.add.xml:3: attribute 'accel' of <vType> is 'NaN'"), std::string::npos)
+        << e.what();
+  }
+  const std::string entities = dir + "/entities.rou.xml";
+  write_file_atomically(entities,
+                        "<!DOCTYPE routes [<!ENTITY v \"nan\">]>\n<routes>\n  <vehicle id=\"a\" depart=\"0\" "
+                        "departSpeed=\"&v;\"/>\n</routes>\n");
+  try {
+    validate_route_file(entities);
+    ADD_FAILURE() << "an entity declaration passed";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("entities.rou.xml:1: a document type with its own declarations"),
+              std::string::npos)
+        << e.what();
+  }
+  // Names that begin like a non-finite number, and finite numbers in any spelling, pass.
+  const std::string fine = dir + "/fine.rou.xml";
+  write_file_atomically(fine,
+                        "<?xml version=\"1.0\"?>\n<routes>\n  <vType id=\"infantry\" accel=\" 2.6 \" "
+                        "decel='0x1.2p2'/>\n  <vehicle id=\"nancy\" type=\"infantry\" depart=\"1e1\" "
+                        "departSpeed=\"max\"/>\n</routes>\n");
+  EXPECT_NO_THROW(validate_route_file(fine));
+  // Through the adapter: the additional files of the config are screened too.
+  SumoConfig c = grid_config();
+  c.additional_files = {additional};
+  try {
+    SumoSimulation sim(c);
+    ADD_FAILURE() << "SUMO started on a NaN accel";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("vtypes.add.xml:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RouteValidation, CommentedOutDemandIsIgnored) {
   const std::string file = ::testing::TempDir() + "/commented.rou.xml";
   write_file_atomically(file,

@@ -180,38 +180,41 @@ TEST_F(AblationStudyTest, AnInterruptedAblationResumesToTheSameTable) {
   EXPECT_EQ(calls, 2);  // once per ablation: the resumed one found its recording
 }
 
-// A traffic seed that fails is recorded once, in the shared traffic folder: every group, not
-// only the first, must still record the failed units of its runs.
-TEST_F(AblationStudyTest, AFailedTrafficIsAFailedUnitInEveryGroup) {
+// A traffic seed whose recording fails for a reason that may pass stops the ablation with
+// Error; its work stays, and the same call resumes every group to the uninterrupted result.
+TEST_F(AblationStudyTest, ARetryableTrafficFailureKeepsTheWorkAndResumes) {
   const std::string path =
       write_scenario("study: {ablation: [turn_on, arw]}\n", "monte_carlo: {runs: 2, traffic_seeds: 2}\n");
   const scenarios::Scenario s = scenarios::load_scenario(path);
   int calls = 0;
   StudyHooks hooks = counting_recorder(calls);
   const auto record = hooks.record_traffic;
+  bool fail = true;
   hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>& stop,
                              const std::function<void(double)>& on_time) {
-    if (q.traffic_seed == s.traffic.seed + 1) return RecordingOutcome{false, false, "SUMO was killed by signal 9"};
+    if (fail && q.traffic_seed == s.traffic.seed + 1) {
+      RecordingOutcome killed;
+      killed.retryable = true;
+      killed.reason = "the SUMO worker was killed by signal 9 (Killed)";
+      return killed;
+    }
     return record(q, stop, on_time);
   };
-  std::vector<std::string> warnings;
-  hooks.warning = [&](const std::string& w) { warnings.push_back(w); };
   const std::atomic<bool> stop{false};
   const StudyOptions o = options(path, "failed");
+  EXPECT_THROW(run_study(s, o, hooks, stop), Error);
+  EXPECT_TRUE(fs::is_directory(partial_folder(o.out)));
+  EXPECT_FALSE(fs::exists(o.out));
+  fail = false;
   const StudyOutcome r = run_study(s, o, hooks, stop);
   ASSERT_FALSE(r.interrupted);
-  EXPECT_EQ(r.units_stored, 4u * 2u);  // per group: run 0's drive and run 1's failed traffic
+  EXPECT_EQ(r.units_stored, 4u * 2u);
   for (const char* g : {"all", "none", "only-turn_on", "only-arw"}) {
     const results::StoredResults stored =
         results::read_results_sqlite((fs::path(o.out) / "groups" / g / "results.sqlite").string());
-    ASSERT_EQ(stored.results.failed_units.size(), 1u) << g;
-    EXPECT_EQ(stored.results.failed_units[0].run, 1) << g;
-    EXPECT_EQ(stored.results.failed_units[0].reason, "SUMO was killed by signal 9") << g;
-    EXPECT_EQ(stored.results.vehicles.size(), 1u) << g;
+    EXPECT_EQ(stored.results.failed_units.size(), 0u) << g;
+    EXPECT_EQ(stored.results.vehicles.size(), 2u) << g;
   }
-  ASSERT_EQ(warnings.size(), 4u);
-  EXPECT_EQ(warnings[1],
-            "none: traffic seed " + std::to_string(s.traffic.seed + 1) + " failed: SUMO was killed by signal 9");
 }
 
 TEST_F(AblationStudyTest, RefusesShardsAndASourceTheScenarioSwitchedOff) {

@@ -1,6 +1,7 @@
 // The study without the binary: run_study on the test grid with SUMO embedded in the test
 // process or recorded by an injected recorder; the work folder's lifecycle (claimed, refused
-// when another study's, published complete, nothing left after bad input); a failed traffic;
+// when another study's or in use, published complete, nothing left after bad input); a failed
+// traffic (retryable, or bad input);
 // an interruption and its resume; the work units spread over shards.
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <unistd.h>
 
 #include "grid_study.hpp"
 #include "sumonav/core/errors.hpp"
@@ -100,15 +102,62 @@ TEST_F(StudyTest, InjectedRecorderIsAskedOncePerTrafficSeedWithTheStudysRequest)
   EXPECT_EQ(r.summary["runs"], 3);
 }
 
-TEST_F(StudyTest, AFailedTrafficBecomesFailedUnitsAndAWarning) {
+// A recording that failed for a reason that may pass (the worker killed from outside, a full
+// disk) stops the study with Error; its work stays, and the same call resumes to a full result.
+TEST_F(StudyTest, ARetryableTrafficFailureKeepsTheWorkAndTheSameCallResumes) {
+  const std::string path = write_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> stop{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, stop);
+  const StudyOptions o = options(path, "run");
+  bool fail_second = true;
+  StudyHooks hooks;
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
+    if (fail_second && q.traffic_seed == s.traffic.seed + 1) {
+      RecordingOutcome killed;
+      killed.retryable = true;
+      killed.reason = "the SUMO worker was killed by signal 9 (Killed)";
+      return killed;
+    }
+    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
+    in.seed = q.study_seed;
+    in.sumo.seed = q.traffic_seed;
+    record_traffic(in, {}, q.scenario_path, q.recording);
+    return RecordingOutcome{};
+  };
+  try {
+    run_study(s, o, hooks, stop);
+    FAIL() << "expected an Error";
+  } catch (const DataError& e) {
+    FAIL() << "a retryable failure is not bad input: " << e.what();
+  } catch (const ConfigError& e) {
+    FAIL() << "a retryable failure is not bad input: " << e.what();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "traffic seed " + std::to_string(s.traffic.seed + 1) +
+                                         ": the SUMO worker was killed by signal 9 (Killed)");
+  }
+  EXPECT_TRUE(fs::is_regular_file(fs::path(partial_folder(o.out)) / "study.json"));
+  EXPECT_FALSE(fs::exists(o.out));
+  fail_second = false;
+  const StudyOutcome resumed = run_study(s, o, hooks, stop);
+  ASSERT_FALSE(resumed.interrupted);
+  EXPECT_EQ(resumed.summary["failed_units"].size(), 0u);
+  EXPECT_EQ(resumed.summary["vehicles"], whole.summary["vehicles"]);
+  EXPECT_FALSE(fs::exists(partial_folder(o.out)));
+  EXPECT_FALSE(fs::exists(fs::path(o.out) / "study.lock"));
+}
+
+// SUMO aborting on a traffic (an assertion) is bad input: it would abort again.
+TEST_F(StudyTest, ASumoAbortIsBadInputNamingTheTrafficSeed) {
   const std::string path = write_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
   const scenarios::Scenario s = scenarios::load_scenario(path);
   const StudyOptions o = options(path, "run");
-  std::vector<std::string> warnings;
   StudyHooks hooks;
-  hooks.warning = [&](const std::string& w) { warnings.push_back(w); };
   hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
-    if (q.traffic_seed == s.traffic.seed + 1) return RecordingOutcome{false, false, "SUMO was killed by signal 6"};
+    RecordingOutcome aborted;
+    aborted.bad_input = true;
+    aborted.reason = "the SUMO worker was killed by signal 6 (Aborted): MSVehicle.cpp:5248 assertion";
+    if (q.traffic_seed == s.traffic.seed + 1) return aborted;
     TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
     in.seed = q.study_seed;
     in.sumo.seed = q.traffic_seed;
@@ -116,12 +165,44 @@ TEST_F(StudyTest, AFailedTrafficBecomesFailedUnitsAndAWarning) {
     return RecordingOutcome{};
   };
   const std::atomic<bool> stop{false};
-  const StudyOutcome r = run_study(s, o, hooks, stop);
-  ASSERT_EQ(r.summary["failed_units"].size(), 1u);
-  EXPECT_EQ(r.summary["failed_units"][0]["run"], 1);
-  EXPECT_EQ(r.summary["failed_units"][0]["reason"], "SUMO was killed by signal 6");
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(warnings[0], "traffic seed " + std::to_string(s.traffic.seed + 1) + " failed: SUMO was killed by signal 6");
+  try {
+    run_study(s, o, hooks, stop);
+    FAIL() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("traffic seed " + std::to_string(s.traffic.seed + 1) + ": the SUMO worker"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("MSVehicle.cpp:5248"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.out));
+}
+
+// A study in which no drive was scored has nothing to publish and says why: here the recorder
+// keeps only SUMO's first 0.3 s, too short a drive for the filters to start.
+TEST_F(StudyTest, AStudyWithNoSuccessfulUnitNeverSucceeds) {
+  const std::string path = write_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const StudyOptions o = options(path, "run");
+  StudyHooks hooks;
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
+    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
+    in.seed = q.study_seed;
+    in.sumo.seed = q.traffic_seed;
+    in.sumo.end_s = in.sumo.begin_s + 0.3;
+    record_traffic(in, {}, q.scenario_path, q.recording);
+    return RecordingOutcome{};
+  };
+  const std::atomic<bool> stop{false};
+  try {
+    run_study(s, o, hooks, stop);
+    FAIL() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("no drive could be scored: 1 drives, the first (run 0): vehicle 'probe': no "
+                                         "valid fix with the vehicle moving"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.out));
 }
 
 TEST_F(StudyTest, BadInputFromTheRecorderLeavesNothingBehind) {
@@ -130,7 +211,10 @@ TEST_F(StudyTest, BadInputFromTheRecorderLeavesNothingBehind) {
   const StudyOptions o = options(path, "run");
   StudyHooks hooks;
   hooks.record_traffic = [](const RecordingRequest&, const std::atomic<bool>&, const std::function<void(double)>&) {
-    return RecordingOutcome{false, true, "routes.xml:3: bad departSpeed"};
+    RecordingOutcome bad;
+    bad.bad_input = true;
+    bad.reason = "routes.xml:3: bad departSpeed";
+    return bad;
   };
   const std::atomic<bool> stop{false};
   try {
@@ -147,13 +231,55 @@ TEST_F(StudyTest, AnotherStudysWorkFolderIsRefusedAndLeftUntouched) {
   const std::string path = write_scenario();
   const scenarios::Scenario s = scenarios::load_scenario(path);
   const StudyOptions o = options(path, "run");
-  claim_work_folder(partial_folder(o.out), StudyIdentity{"0123456789abcdef", 0, 1});
+  { const WorkFolderClaim other(partial_folder(o.out), StudyIdentity{"0123456789abcdef", 0, 1}); }
   const std::string marker = (fs::path(partial_folder(o.out)) / "traffic" / "keep.me").string();
   std::ofstream(marker) << "x";
   const std::atomic<bool> stop{false};
   EXPECT_THROW(run_study(s, o, {}, stop), ConfigError);
   EXPECT_TRUE(fs::is_regular_file(marker));
   EXPECT_FALSE(fs::exists(o.out));
+}
+
+// Two claims of one folder at once (two studies given the same --out): the second is refused
+// with the holder's pid and touches nothing, and never removes the folder it did not begin.
+TEST_F(StudyTest, AWorkFolderInUseIsRefusedAndNeverRemovedByTheLoser) {
+  const std::string partial = (dir_ / "busy.partial").string();
+  const StudyIdentity me{"0123456789abcdef", 0, 1};
+  const WorkFolderClaim first(partial, me);
+  EXPECT_TRUE(first.began());
+  try {
+    const WorkFolderClaim second(partial, me);
+    ADD_FAILURE() << "a second claim of a held folder succeeded";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(partial + ": is in use by another sumonav process (pid " +
+                                         std::to_string(::getpid()) + ")"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_regular_file(fs::path(partial) / "study.json"));
+}
+
+// A resumed claim removes what killed writers left (temp files, their journals) and nothing
+// else: SQLite's hot journal of the store must survive for its rollback.
+TEST_F(StudyTest, AResumedClaimSweepsOnlyTempFiles) {
+  const std::string partial = (dir_ / "swept.partial").string();
+  const StudyIdentity me{"0123456789abcdef", 0, 1};
+  { const WorkFolderClaim first(partial, me); }
+  const fs::path p(partial);
+  const std::vector<std::string> temp = {"study.json.tmp.4242", "results.sqlite.tmp.4242.0",
+                                         "results.sqlite.tmp.4242.0-journal", "traffic/seed-7.trec.tmp.99"};
+  const std::vector<std::string> kept = {
+      "work.sqlite", "work.sqlite-journal",    "traffic/seed-7.trec", "notes.tmp.txt",
+      "a.tmp.",      "traffic/seed-7.trec.log"};
+  for (const std::string& f : temp) std::ofstream(p / f) << "x";
+  for (const std::string& f : kept) std::ofstream(p / f) << "x";
+  const WorkFolderClaim again(partial, me);
+  EXPECT_FALSE(again.began());
+  EXPECT_EQ(again.swept().size(), temp.size());
+  for (const std::string& f : temp) EXPECT_FALSE(fs::exists(p / f)) << f;
+  for (const std::string& f : kept) EXPECT_TRUE(fs::exists(p / f)) << f;
+  again.abandon();  // not begun here: nothing is removed
+  EXPECT_TRUE(fs::is_regular_file(p / "study.json"));
 }
 
 TEST_F(StudyTest, AnInterruptedStudyKeepsItsUnitsAndResumesToTheSameFiles) {

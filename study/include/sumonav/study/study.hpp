@@ -47,8 +47,12 @@ struct RecordingRequest {
 /// What became of one recording.
 struct RecordingOutcome {
   bool interrupted = false;  ///< the stop flag was raised; nothing recorded
-  bool bad_input = false;    ///< the traffic is bad input (the study throws DataError with `reason`)
-  std::string reason;        ///< non-empty (and not bad input): the traffic failed, e.g. SUMO aborted
+  /// The traffic is bad input, e.g. SUMO aborted on it (the study throws DataError with `reason`).
+  bool bad_input = false;
+  /// The recording failed for a reason that may pass (the worker killed, a full disk): the study
+  /// throws Error with `reason` and keeps its work folder for the resume.
+  bool retryable = false;
+  std::string reason;  ///< why, when bad_input or retryable
 };
 
 /// How the study reaches the world outside it. Every hook is optional.
@@ -84,8 +88,11 @@ struct StudyOutcome {
 /// Runs (or resumes) the study of `s` (seed and monte_carlo already overridden by the command
 /// line); with study.ablation set, the error-source ablation of ablation_study.hpp. Returns
 /// with interrupted = true, the work store intact, when `stop` was raised.
-/// Throws ConfigError for bad input (the partial folder of another study, an unwritable
-/// folder), DataError / Error otherwise; a new study that fails on bad input leaves nothing.
+/// Throws ConfigError for bad input (the partial folder of another study or in use by another
+/// process, an unwritable folder), DataError for bad data (also: a single-shard study in which
+/// no work unit produced a result), Error for a failure that may pass (its work folder is kept
+/// and the same call resumes). A study this call began that fails on bad input before storing
+/// a unit leaves nothing; a folder it did not begin is never removed.
 StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, const StudyHooks& hooks,
                        const std::atomic<bool>& stop);
 

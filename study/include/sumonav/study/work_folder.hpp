@@ -6,6 +6,7 @@
 // describes the folder and the resume.
 
 #include <string>
+#include <vector>
 
 namespace sumonav::study {
 
@@ -23,14 +24,40 @@ struct StudyIdentity {
 /// A stable 16-hex-digit FNV-1a fingerprint of `text`, the same in every process.
 std::string fingerprint_of(const std::string& text);
 
-/// Claims `partial` for `me`: creates it and its traffic/ folder and writes study.json, or, when
-/// it exists, checks that study.json names the same study and shard. Throws ConfigError for
-/// another study's folder (nothing in it is touched), a damaged study.json or a folder that
-/// cannot be created.
-void claim_work_folder(const std::string& partial, const StudyIdentity& me);
+/// An exclusive claim of a study's work folder, held until the claim is destroyed. Two
+/// processes given the same --out at the same instant cannot both work in it: the claim takes
+/// an advisory lock (flock) on `<partial>/study.lock` before it decides whether the folder is
+/// new, and only the claim that began the study (found no study.json) may remove the folder.
+class WorkFolderClaim {
+ public:
+  /// Creates `partial` (its parent must exist) and its traffic/ folder, locks it and writes
+  /// study.json; or, when study.json exists, checks that it names the same study and shard
+  /// and sweeps the temp files ("<name>.tmp.<pid>[.<n>]", with their journals) that killed
+  /// processes left in the folder tree. Throws ConfigError for a folder another process holds
+  /// (naming its pid), another study's folder (nothing in it is touched), a damaged
+  /// study.json or a folder that cannot be created.
+  WorkFolderClaim(const std::string& partial, const StudyIdentity& me);
+  ~WorkFolderClaim();
+  WorkFolderClaim(const WorkFolderClaim&) = delete;
+  WorkFolderClaim& operator=(const WorkFolderClaim&) = delete;
+
+  /// True when this claim began the study (the folder held no study.json): only then may a
+  /// failure remove the folder.
+  bool began() const noexcept { return began_; }
+  /// Removes the folder tree when this claim began it; otherwise leaves it untouched.
+  void abandon() const noexcept;
+  /// The temp files swept when the claim was taken (paths), for the resume's message.
+  const std::vector<std::string>& swept() const noexcept { return swept_; }
+
+ private:
+  std::string partial_;
+  int lock_fd_ = -1;
+  bool began_ = false;
+  std::vector<std::string> swept_;
+};
 
 /// Moves the finished `partial` into place as `out` (replacing an existing empty folder), then
-/// removes the work files (work.sqlite and its journal, study.json, traffic/) from it: a kill
+/// removes the work files (work.sqlite and its journal, study.json, study.lock, traffic/) from it: a kill
 /// before the rename resumes from the store. Throws Error when the rename fails.
 void publish_run_folder(const std::string& partial, const std::string& out);
 
