@@ -51,7 +51,7 @@ add_dependencies(cli_tests sumonav)
 target_compile_definitions(cli_tests PRIVATE SUMONAV_PROJECT_VERSION="${PROJECT_VERSION}")
 
 # Suites of the other modules live in their own folders, each with its own CMakeLists.txt.
-foreach(module maps sim scenarios sensors results study)
+foreach(module maps sim scenarios sensors results study hostile)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

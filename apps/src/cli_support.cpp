@@ -1,5 +1,7 @@
 #include "cli_support.hpp"
 
+#include <set>
+
 #include <cctype>
 #include <charconv>
 #include <chrono>
@@ -27,6 +29,12 @@ cxxopts::ParseResult parse(cxxopts::Options& options, const std::vector<std::str
 
 std::string required(const cxxopts::ParseResult& r, const std::string& name, const std::string& command) {
   if (r.count(name) == 0) throw UsageError(command, "missing required option --" + name);
+  return r[name].as<std::string>();
+}
+
+std::string required_argument(const cxxopts::ParseResult& r, const std::string& name, const std::string& shown,
+                              const std::string& command) {
+  if (r.count(name) == 0) throw UsageError(command, "missing the " + shown + " argument: " + command + " " + shown);
   return r[name].as<std::string>();
 }
 
@@ -64,8 +72,10 @@ RowRange parse_row_range(const std::string& text, std::size_t rows) {
 std::vector<std::string> parse_name_list(const std::string& text, const std::string& option,
                                          const std::string& command) {
   std::vector<std::string> names = split_csv_line(text);
+  std::set<std::string> seen;
   for (const std::string& n : names) {
-    if (n.empty()) throw UsageError(command, "--" + option + " has an empty column name in '" + text + "'");
+    if (n.empty()) throw UsageError(command, "--" + option + " has an empty name in '" + text + "'");
+    if (!seen.insert(n).second) throw UsageError(command, "--" + option + " names '" + n + "' twice in '" + text + "'");
   }
   return names;
 }

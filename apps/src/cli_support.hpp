@@ -31,12 +31,17 @@ cxxopts::ParseResult parse(cxxopts::Options& options, const std::vector<std::str
 /// The value of a required option, or UsageError naming it.
 std::string required(const cxxopts::ParseResult& r, const std::string& name, const std::string& command);
 
+/// The value of a required positional argument (declared as option `name`), or UsageError
+/// naming it as `shown` (e.g. "SCENARIO"), as the command's usage line does.
+std::string required_argument(const cxxopts::ParseResult& r, const std::string& name, const std::string& shown,
+                              const std::string& command);
+
 /// Parses "A:B" (0-based data rows, half-open; either side may be empty: "A:" to the end,
 /// ":B" from the start) against a file with `rows` data rows. Throws ConfigError naming
 /// --rows.
 RowRange parse_row_range(const std::string& text, std::size_t rows);
 
-/// Splits "a,b,c" into names; throws UsageError for an empty name.
+/// Splits "a,b,c" into names; throws UsageError for an empty or a repeated name.
 std::vector<std::string> parse_name_list(const std::string& text, const std::string& option,
                                          const std::string& command);
 

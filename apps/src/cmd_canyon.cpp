@@ -354,7 +354,7 @@ int run_canyon(const std::vector<std::string>& args) {
     return 0;
   }
   const std::string cmd = "sumonav canyon";
-  const std::string input = required(a, "input", cmd);
+  const std::string input = required_argument(a, "input", "SCENARIO", cmd);
   const std::string out = required(a, "out", cmd);
   if (a.count("time") && a.count("span")) throw UsageError(cmd, "--time and --span exclude each other");
   if (a.count("route") && a.count("edges")) throw UsageError(cmd, "--route and --edges exclude each other");

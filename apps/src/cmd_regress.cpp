@@ -23,6 +23,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "sumonav/study/work_folder.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/version.hpp"
 #include "sumonav/results/regression.hpp"
@@ -173,7 +174,7 @@ void add_regress_options(cxxopts::Options& o) {
 
 RegressOptions regress_options(const cxxopts::ParseResult& a, const std::string& cmd) {
   RegressOptions r;
-  r.input = required(a, "input", cmd);
+  r.input = required_argument(a, "input", "SCENARIO", cmd);
   r.baseline_path = required(a, "baseline", cmd);
   r.tolerance.rtol = double_in_range(a, "rtol", 0.0, 1e9);
   r.tolerance.atol = double_in_range(a, "atol", 0.0, 1e9);
@@ -231,7 +232,15 @@ int run_scenario(const RegressOptions& r, const std::string& out) {
   run_args.insert(run_args.end(), r.run_args.begin(), r.run_args.end());
   std::optional<SilencedStdout> silence;
   if (!r.verbose) silence.emplace();
-  return run_run(run_args);
+  const int code = run_run(run_args, false);
+  if (code == 0 || code == 2) return code;
+  if (!r.out) {
+    std::cerr << "the run in the temporary folder " << out << " is removed: nothing to resume; run the same command to "
+              << "start again\n";
+  } else if (std::filesystem::is_directory(study::partial_folder(out))) {
+    std::cerr << "to resume, run the same sumonav regress command again (same --out)\n";
+  }
+  return code;
 }
 
 // The run's metrics in the baseline's form.

@@ -131,7 +131,7 @@ void add_run_options(cxxopts::Options& o) {
 RunOptions run_options(const cxxopts::ParseResult& a, const std::string& cmd) {
   RunOptions r;
   study::StudyOptions& opt = r.study;
-  opt.input = required(a, "input", cmd);
+  opt.input = required_argument(a, "input", "SCENARIO", cmd);
   opt.threads = static_cast<int>(int_in_range(a, "threads", 1, 256));
   if (a.count("vehicles")) opt.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
   opt.source = source_choice(a, cmd);
@@ -233,7 +233,7 @@ void print_outcome(const scenarios::Scenario& s, const study::StudyOutcome& outc
 
 }  // namespace
 
-int run_run(const std::vector<std::string>& args) {
+int run_run(const std::vector<std::string>& args, bool resume_hint) {
   cxxopts::Options o("sumonav run",
                      "Run a scenario end to end: SUMO -> truth -> sensors -> KF and KF-PCI -> per-outage "
                      "errors; writes summary.json, outages.csv, results.sqlite, tracks.geojson and report.html. "
@@ -271,7 +271,7 @@ int run_run(const std::vector<std::string>& args) {
     // A failure that may pass (a full disk, a killed SUMO worker): the work folder stays.
     const std::string partial = study::partial_folder(r.study.out);
     std::cerr << "sumonav: failed: " << e.what() << "\n";
-    if (std::filesystem::is_directory(partial)) {
+    if (resume_hint && std::filesystem::is_directory(partial)) {
       std::cerr << "the work done is kept in " << partial
                 << "; once the cause is fixed, run the same command again with the same --out to resume:\n  "
                 << resume_command(r.study, args) << "\n";
@@ -279,7 +279,11 @@ int run_run(const std::vector<std::string>& args) {
     return 1;
   }
   if (outcome.interrupted) {
-    print_interrupted(outcome, resume_command(r.study, args));
+    if (resume_hint) {
+      print_interrupted(outcome, resume_command(r.study, args));
+    } else {
+      std::cerr << "\ninterrupted: " << outcome.units_stored << " work units are stored in " << outcome.partial << "\n";
+    }
     return interrupted_exit_code();
   }
   print_outcome(s, outcome);

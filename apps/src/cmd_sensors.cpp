@@ -189,7 +189,7 @@ void add_sensors_options(cxxopts::Options& o) {
 
 SensorsOptions sensors_options(const cxxopts::ParseResult& a, const std::string& cmd) {
   SensorsOptions r;
-  r.input = required(a, "input", cmd);
+  r.input = required_argument(a, "input", "SCENARIO", cmd);
   r.out = required(a, "out", cmd);
   if (a.count("vehicles")) r.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
   r.source = source_choice(a, cmd);

@@ -50,7 +50,7 @@ void add_common_options(cxxopts::Options& o, const std::string& out_help, const 
 
 CommonArgs common_args(const cxxopts::ParseResult& a, const std::string& cmd) {
   CommonArgs c;
-  c.input = required(a, "input", cmd);
+  c.input = required_argument(a, "input", "SCENARIO_OR_SUMOCFG", cmd);
   c.out = required(a, "out", cmd);
   if (a.count("vehicles")) c.vehicles = parse_name_list(a["vehicles"].as<std::string>(), "vehicles", cmd);
   if (a.count("duration")) c.duration_s = double_in_range(a, "duration", 1.0, 30.0 * 86400.0);

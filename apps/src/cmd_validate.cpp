@@ -115,7 +115,7 @@ int run_validate(const std::vector<std::string>& args) {
     std::cout << o.help() << "\n";
     return 0;
   }
-  const std::string input = required(a, "input", "sumonav validate");
+  const std::string input = required_argument(a, "input", "SCENARIO", "sumonav validate");
   const scenarios::Scenario s = scenarios::load_scenario(input);
   print_summary(s, std::cout);
   return 0;

@@ -16,7 +16,9 @@ int run_record(const std::vector<std::string>& args);
 int run_sensors(const std::vector<std::string>& args);
 int run_replay(const std::vector<std::string>& args);
 int run_validate(const std::vector<std::string>& args);
-int run_run(const std::vector<std::string>& args);
+/// `sumonav run`. `resume_hint` false (regress's run): an interruption or failure prints no
+/// `sumonav run` resume command, since the caller knows the command that resumes, if any.
+int run_run(const std::vector<std::string>& args, bool resume_hint = true);
 int run_canyon(const std::vector<std::string>& args);
 int run_regress(const std::vector<std::string>& args);
 int run_merge(const std::vector<std::string>& args);

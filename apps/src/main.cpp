@@ -8,6 +8,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "interrupt_cleanup.hpp"
 #include "traffic_worker.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/version.hpp"
@@ -35,7 +36,8 @@ constexpr const char* kUsage =
     "  merge         combine the results of shard runs (--shard I/N) into one run folder\n"
     "  canyon        where a scenario's GNSS canyons are: LOS/NLOS/blocked, PDOP, fix availability along the roads\n"
     "\n"
-    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage, 130 interrupted (run resumes)\n";
+    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage, 130/143 interrupted by Ctrl-C/SIGTERM (run\n"
+    "resumes; every other command removes what it had begun)\n";
 
 int dispatch(const std::vector<std::string>& args) {
   if (args.size() < 2) {
@@ -53,6 +55,8 @@ int dispatch(const std::vector<std::string>& args) {
   }
   std::vector<std::string> rest(args.begin() + 1, args.end());
   rest[0] = "sumonav " + cmd;
+  // The SUMO worker is stopped by its study with SIGKILL; every other command cleans up.
+  if (cmd != "_traffic-worker") sumonav::cli::install_interrupt_cleanup();
   if (cmd == "pci") return sumonav::cli::run_pci(rest);
   if (cmd == "demo") return sumonav::cli::run_demo(rest);
   if (cmd == "map") return sumonav::cli::run_map(rest);

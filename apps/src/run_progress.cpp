@@ -14,19 +14,18 @@ RunProgress::RunProgress(double total_s, bool quiet)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-void RunProgress::update(double t_s, std::size_t drives_done) {
-  last_t_s_ = t_s;
+void RunProgress::update(double position_s, std::size_t units_stored) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
   if (since < (terminal_ ? 0.25 : 10.0)) return;
   last_ = now;
-  draw(total_s_ > 0.0 ? std::clamp(t_s / total_s_, 0.0, 1.0) : 0.0, drives_done, false);
+  draw(total_s_ > 0.0 ? std::clamp(position_s / total_s_, 0.0, 1.0) : 0.0, units_stored, false);
 }
 
-void RunProgress::finish(std::size_t drives_done) {
+void RunProgress::finish(std::size_t units_stored) {
   if (quiet_) return;
-  draw(1.0, drives_done, true);
+  draw(1.0, units_stored, true);
 }
 
 void RunProgress::break_line() {
@@ -35,17 +34,19 @@ void RunProgress::break_line() {
   bar_drawn_ = false;
 }
 
-void RunProgress::draw(double fraction, std::size_t drives_done, bool final) {
+void RunProgress::draw(double fraction, std::size_t units_stored, bool final) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // The position runs over every traffic seed's recording and then its replay, so it is no
+  // simulated time: only the fraction is shown, with the units actually in the store.
   if (terminal_) {
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(fraction * kWidth + 0.5);
-    std::fprintf(stderr, "\r[%-*.*s] %5.1f %%  traffic %7.0f s  %zu drives done  %6.1f s elapsed%s", kWidth, filled,
-                 "##############################", 100.0 * fraction, last_t_s_, drives_done, wall, final ? "\n" : "");
+    std::fprintf(stderr, "\r[%-*.*s] %5.1f %%  %zu work units stored  %6.1f s elapsed%s", kWidth, filled,
+                 "##############################", 100.0 * fraction, units_stored, wall, final ? "\n" : "");
     bar_drawn_ = !final;
   } else {
-    std::fprintf(stderr, "progress: %5.1f %% of the traffic (%.0f s simulated), %zu drives done, %.1f s elapsed\n",
-                 100.0 * fraction, last_t_s_, drives_done, wall);
+    std::fprintf(stderr, "progress: %5.1f %%, %zu work units stored, %.1f s elapsed\n", 100.0 * fraction, units_stored,
+                 wall);
   }
   std::fflush(stderr);
 }

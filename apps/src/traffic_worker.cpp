@@ -92,6 +92,16 @@ std::string describe_status(int status) {
   return "the SUMO worker exited with status " + std::to_string(WEXITSTATUS(status));
 }
 
+// The logs a worker's SUMO session keeps in the temp folder (sim/src/sumo_session.hpp's
+// names): a worker that aborted or was killed could not remove them itself.
+void remove_sumo_logs_of(pid_t pid) {
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() / ("sumonav-sumo-" + std::to_string(pid) + ".log");
+  std::error_code ec;
+  std::filesystem::remove(log, ec);
+  std::filesystem::remove(log.string() + ".messages", ec);
+}
+
 // The signals a process raises on itself when it fails (an assertion, a fault), as opposed to
 // those sent from outside.
 bool crash_signal(int sig) {
@@ -187,6 +197,7 @@ study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest&
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw Error(std::string("cannot wait for the SUMO worker: ") + std::strerror(errno));
   }
+  remove_sumo_logs_of(pid);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::is_regular_file(recording)) {
     // Finished before the stop reached it: the recording is complete and worth keeping.
     return outcome;

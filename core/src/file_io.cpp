@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <signal.h>
 #include <unistd.h>
 
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/pending_outputs.hpp"
 
 namespace sumonav {
 
@@ -17,6 +19,8 @@ namespace fs = std::filesystem;
 
 void check_writable_target(const std::string& path, const std::string& option) {
   if (path.empty()) throw ConfigError(option, "output path is empty");
+  if (path.back() == '/')
+    throw ConfigError(option, "'" + path + "' ends in '/': a file name is expected, not a folder");
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
@@ -31,8 +35,10 @@ void check_writable_target(const std::string& path, const std::string& option) {
   }
 }
 
-void check_writable_folder(const std::string& path, const std::string& option) {
-  if (path.empty()) throw ConfigError(option, "output path is empty");
+void check_writable_folder(const std::string& given, const std::string& option) {
+  if (given.empty()) throw ConfigError(option, "output path is empty");
+  std::string path = given;
+  while (path.size() > 1 && path.back() == '/') path.pop_back();  // "new/" names the folder "new"
   const fs::path target(path);
   std::error_code ec;
   if (fs::exists(target, ec)) {
@@ -52,6 +58,7 @@ void check_writable_folder(const std::string& path, const std::string& option) {
 
 void write_file_atomically(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const pending_outputs::Guard pending(tmp);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
     throw Error("cannot create '" + tmp + "': " + std::strerror(errno));
@@ -72,6 +79,8 @@ void write_file_atomically(const std::string& path, std::string_view content) {
 }
 
 std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw DataError(path, "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path, "cannot open file (does it exist and is it readable?)");
   std::ostringstream ss;
@@ -82,6 +91,29 @@ std::string read_file(const std::string& path) {
 }  // namespace sumonav
 
 namespace sumonav {
+namespace {
+
+// "<final>.partial-<pid>" folders of processes that no longer exist (killed with SIGKILL, which
+// no handler sees) are removed before a new attempt at the same output.
+void remove_abandoned_staging(const std::string& final_path) {
+  const fs::path target(final_path);
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = target.filename().string() + ".partial-";
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.find_first_not_of("0123456789") != std::string::npos || pid_text.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    if (pid <= 0 || (::kill(pid, 0) != 0 && errno == ESRCH)) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+  }
+}
+
+}  // namespace
 
 StagedDirectory::StagedDirectory(std::string final_path, const std::string& option) : final_(std::move(final_path)) {
   if (final_.empty()) throw ConfigError(option, "output folder path is empty");
@@ -103,16 +135,22 @@ StagedDirectory::StagedDirectory(std::string final_path, const std::string& opti
   if (::access(parent.c_str(), W_OK) != 0) {
     throw ConfigError(option, "folder '" + parent.string() + "' is not writable");
   }
+  remove_abandoned_staging(final_);
   staging_ = final_ + ".partial-" + std::to_string(::getpid());
   fs::remove_all(staging_, ec);
+  pending_outputs::add(staging_);
   fs::create_directory(staging_, ec);
-  if (ec) throw Error("cannot create folder '" + staging_ + "': " + ec.message());
+  if (ec) {
+    pending_outputs::remove(staging_);
+    throw Error("cannot create folder '" + staging_ + "': " + ec.message());
+  }
 }
 
 StagedDirectory::~StagedDirectory() {
   if (!committed_) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
+    pending_outputs::remove(staging_);
   }
 }
 
@@ -124,6 +162,7 @@ void StagedDirectory::commit() {
   fs::rename(staging_, final_, ec);
   if (ec) throw Error("cannot move '" + staging_ + "' to '" + final_ + "': " + ec.message());
   committed_ = true;
+  pending_outputs::remove(staging_);
 }
 
 std::string unique_file_name(std::set<std::string>& used, const std::string& prefix, const std::string& id,

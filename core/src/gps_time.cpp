@@ -44,9 +44,22 @@ int days_in_month(int y, int m) {
   return m == 2 && is_leap_year(y) ? 29 : kDays[static_cast<std::size_t>(m - 1)];
 }
 
+// True when UTC day (y, m, d) ended with a leap second: GPS - UTC grew on the next day.
+bool ends_with_leap_second(int y, int m, int d) {
+  const std::int64_t next = days_from_civil(y, m, d) + 1;
+  for (const LeapStep& step : kLeapSteps) {
+    if (days_from_civil(step.year, step.month, step.day) == next) return true;
+  }
+  return false;
+}
+
 void check_calendar(const UtcTime& t, const std::string& where) {
-  const bool ok = t.month >= 1 && t.month <= 12 && t.day >= 1 && t.day <= days_in_month(t.year, t.month) &&
-                  t.hour >= 0 && t.hour <= 23 && t.minute >= 0 && t.minute <= 59 && t.second >= 0.0 && t.second < 60.0;
+  const bool date_ok = t.month >= 1 && t.month <= 12 && t.day >= 1 && t.day <= days_in_month(t.year, t.month);
+  // 23:59:60 exists on the days that ended with a leap second (IERS Bulletin C).
+  const double second_end =
+      date_ok && t.hour == 23 && t.minute == 59 && ends_with_leap_second(t.year, t.month, t.day) ? 61.0 : 60.0;
+  const bool ok = date_ok && t.hour >= 0 && t.hour <= 23 && t.minute >= 0 && t.minute <= 59 && t.second >= 0.0 &&
+                  t.second < second_end;
   if (!ok) throw ConfigError(where, "invalid UTC date/time " + format_utc_iso8601(t));
 }
 

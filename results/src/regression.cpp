@@ -408,7 +408,8 @@ Baseline parse_baseline(const std::string& text, const std::string& where) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e999).
     throw DataError(where, std::string("not a JSON file: ") + e.what());
   }
   const Fields top(j, where, "", {"format", "version", "scenario", "seed", "created_by", "metrics", "averages"});

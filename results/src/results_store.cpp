@@ -17,6 +17,7 @@
 
 #include "results_store_db.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/pending_outputs.hpp"
 #include "sumonav/results/outage_statistics.hpp"
 
 namespace sumonav::results {
@@ -135,6 +136,8 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
   // A name no other writer uses, created with the usual permissions (mkstemp's are 0600).
   static std::atomic<unsigned> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const pending_outputs::Guard pending(tmp);
+  const pending_outputs::Guard pending_journal(tmp + "-journal");
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) {
     const int err = errno;

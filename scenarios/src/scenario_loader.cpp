@@ -113,6 +113,17 @@ Scenario load_scenario(const std::string& path) {
     return doc[key];
   };
   s.name = rd.text(required("name"), "name");
+  // The name becomes part of file and folder names (the default run folder) and of every report.
+  constexpr std::size_t kMaxNameBytes = 120;
+  if (s.name.empty() || s.name.size() > kMaxNameBytes) {
+    rd.fail(doc["name"], "'name' must have 1 to " + std::to_string(kMaxNameBytes) + " characters, got " +
+                             std::to_string(s.name.size()));
+  }
+  for (const char c : s.name) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '/') {
+      rd.fail(doc["name"], "'name' must not contain '/' or control characters");
+    }
+  }
   if (doc["seed"]) s.seed = static_cast<std::uint64_t>(rd.integer(doc["seed"], "seed", 0, INT64_MAX));
   const YAML::Node start = required("start_time");
   s.start_utc = parse_utc_iso8601(rd.text(start, "start_time"), rd.where(start));

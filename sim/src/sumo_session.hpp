@@ -6,7 +6,10 @@
 
 #include <libsumo/TraCIConstants.h>
 #include <libsumo/TraCIDefs.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <filesystem>
 #include <fstream>
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/pending_outputs.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/sim/route_validation.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
@@ -65,10 +69,14 @@ class SumoSession {
     config = c;
     last_t = c.begin_s;
     selected.insert(c.only_vehicles.begin(), c.only_vehicles.end());
+    remove_abandoned_logs(log_tag);
     error_log =
         (std::filesystem::temp_directory_path() / ("sumonav-" + log_tag + "-" + std::to_string(::getpid()) + ".log"))
             .string();
     remove_logs();
+    pending_outputs::add(error_log);
+    pending_outputs::add(error_log + ".messages");
+    logs_registered = true;
     const std::string net = resolved_net_file(c);
     projection = maps::NetProjection::from_net_file(net, c.origin);
     std::vector<std::string> demand = c.route_files;
@@ -80,10 +88,39 @@ class SumoSession {
     for (const std::string& r : demand) validate_route_file(r);
   }
 
-  void remove_logs() const {
+  void remove_logs() {
     std::error_code ec;
     std::filesystem::remove(error_log, ec);
     std::filesystem::remove(error_log + ".messages", ec);
+    if (logs_registered) {
+      pending_outputs::remove(error_log);
+      pending_outputs::remove(error_log + ".messages");
+      logs_registered = false;
+    }
+  }
+
+  // The logs of sessions whose process died without removing them (an abort, SIGKILL).
+  static void remove_abandoned_logs(const std::string& log_tag) {
+    const std::string prefix = "sumonav-" + log_tag + "-";
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(std::filesystem::temp_directory_path(ec), ec), end; !ec && it != end;
+         it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::size_t dot = name.find(".log", prefix.size());
+      if (dot == std::string::npos) continue;
+      const std::string tail = name.substr(dot);
+      const std::string pid_text = name.substr(prefix.size(), dot - prefix.size());
+      if ((tail != ".log" && tail != ".log.messages") || pid_text.empty() || pid_text.size() > 9 ||
+          pid_text.find_first_not_of("0123456789") != std::string::npos) {
+        continue;
+      }
+      const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+      if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) {
+        std::error_code ignored;
+        std::filesystem::remove(it->path(), ignored);
+      }
+    }
   }
 
   /// SUMO's own words about what went wrong, or `fallback`.
@@ -142,6 +179,7 @@ class SumoSession {
 
   SumoConfig config;
   std::string error_log;
+  bool logs_registered = false;
   maps::NetProjection projection = maps::NetProjection::from_location("0,0", "!", "", Geodetic{});
   std::function<bool(const std::string&)> selector;
 

@@ -4,10 +4,13 @@
 #include "sumonav/sim/sumo_simulation.hpp"
 
 #include <libsumo/libsumo.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "sumo_session.hpp"
 #include "sumonav/core/file_io.hpp"
@@ -17,6 +20,49 @@ namespace sumonav::sim {
 namespace {
 
 std::atomic<bool> g_simulation_alive{false};
+
+// libsumo writes the reason of a failed load (a truncated network: "whitespace expected In
+// file ... At line/column ...") to stderr at once but to --error-log only when the process
+// ends, and throws a bare "Process Error". For the load, stderr goes to a temp file; what SUMO
+// wrote is handed back to stderr after a good load and becomes the message of a failed one.
+class CapturedStderr {
+ public:
+  CapturedStderr() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "sumonav-load-XXXXXX").string();
+    fd_ = ::mkstemp(pattern.data());
+    if (fd_ < 0) return;  // then nothing is captured: SUMO writes to stderr as always
+    path_ = pattern;
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    if (saved_ < 0 || ::dup2(fd_, STDERR_FILENO) < 0) restore();
+  }
+  ~CapturedStderr() {
+    restore();
+    if (fd_ >= 0) ::close(fd_);
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+  CapturedStderr(const CapturedStderr&) = delete;
+  CapturedStderr& operator=(const CapturedStderr&) = delete;
+
+  /// Restores stderr and returns what was written meanwhile.
+  std::string take() {
+    restore();
+    if (path_.empty()) return {};
+    return detail::read_log(path_);
+  }
+
+ private:
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+    saved_ = -1;
+  }
+  int fd_ = -1;
+  int saved_ = -1;
+  std::string path_;
+};
 
 std::string join(const std::vector<std::string>& v) {
   std::string out;
@@ -80,12 +126,18 @@ SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_uniqu
   }
   try {
     impl_->prepare(config, "sumo");
-    libsumo::Simulation::load(sumo_arguments(config, impl_->error_log));
-  } catch (const libsumo::TraCIException& e) {
-    const std::string msg = impl_->sumo_message(e.what());
-    impl_->remove_logs();
-    g_simulation_alive = false;
-    throw DataError("SUMO", msg);
+    CapturedStderr captured;
+    try {
+      libsumo::Simulation::load(sumo_arguments(config, impl_->error_log));
+    } catch (const libsumo::TraCIException& e) {
+      const std::string said = captured.take();
+      throw DataError("SUMO", said.empty() ? impl_->sumo_message(e.what()) : said);
+    }
+    const std::string said = captured.take();
+    if (!said.empty()) {
+      const std::string text = said + "\n";
+      [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text.data(), text.size());
+    }
   } catch (...) {
     impl_->remove_logs();
     g_simulation_alive = false;

@@ -20,6 +20,23 @@ TEST(GpsTime, LeapSecondsFollowTheTable) {
   EXPECT_EQ(gps_minus_utc_s(parse_utc_iso8601("2026-12-13T00:00:00Z", "t")), 18);
 }
 
+// A real leap second (2016-12-31T23:59:60Z) is a valid UTC time, one GPS second after
+// 23:59:59 and one before 00:00:00 (GPS week 1930, TOW 17 s at 2017-01-01T00:00:00Z, IS-GPS-200's
+// count); 23:59:60 on a day without one, or 23:59:61, is not.
+TEST(GpsTime, ARealLeapSecondIsAValidUtcTime) {
+  const GpsTime before = gps_from_utc(parse_utc_iso8601("2016-12-31T23:59:59Z", "t"));
+  const GpsTime leap = gps_from_utc(parse_utc_iso8601("2016-12-31T23:59:60Z", "t"));
+  const GpsTime after = gps_from_utc(parse_utc_iso8601("2017-01-01T00:00:00Z", "t"));
+  EXPECT_DOUBLE_EQ(leap.minus(before), 1.0);
+  EXPECT_DOUBLE_EQ(after.minus(leap), 1.0);
+  EXPECT_EQ(after.week, 1930);
+  EXPECT_DOUBLE_EQ(after.tow_s, 18.0);
+  EXPECT_NO_THROW(parse_utc_iso8601("2015-06-30T23:59:60.5Z", "t"));
+  EXPECT_THROW(parse_utc_iso8601("2016-12-30T23:59:60Z", "t"), ConfigError);
+  EXPECT_THROW(parse_utc_iso8601("2016-12-31T23:58:60Z", "t"), ConfigError);
+  EXPECT_THROW(parse_utc_iso8601("2016-12-31T23:59:61Z", "t"), ConfigError);
+}
+
 // External vector: the Android raw log in ../shared/data/gnss/device_gnss.csv records
 // utcTimeMillis 1619735725999 (2021-04-29T22:35:25.999Z) with ArrivalTimeNanosSinceGpsEpoch
 // 1.3037709439996923e18 ns, i.e. GPS week 2155, TOW 426943.9996923 s.

@@ -124,7 +124,8 @@ Model model_from_json(const std::string& text, const std::string& source) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e999).
     throw DataError(source, std::string("not valid JSON: ") + e.what());
   }
   const Reader rd(source);

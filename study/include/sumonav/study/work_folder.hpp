@@ -1,7 +1,8 @@
 #pragma once
 // The lifecycle of a study's folders. Work in progress lives in "<out>.partial": study.json
-// (which study and shard it holds), scenario.yaml, work.sqlite (the committed work units) and
-// traffic/ (one recording per traffic seed, or a ".failed" marker). The run folder appears
+// (which study and shard it holds), study.lock (held by the process working in it),
+// scenario.yaml, work.sqlite (the committed work units) and traffic/ (one recording per
+// traffic seed). The run folder appears
 // complete at the end, by one rename; the work files are removed after it. docs/monte-carlo.md
 // describes the folder and the resume.
 
