@@ -69,17 +69,25 @@ std::string list(const std::vector<long long>& values) {
 
 StoredResults merge_results_stores(const std::string& out_path, const std::vector<std::string>& inputs,
                                    const std::string& created_by) {
-  if (inputs.empty()) throw DataError(out_path, "no shard store to merge");
+  if (inputs.empty()) throw DataError("merge", "no shard store to merge into " + out_path);
   std::vector<store::Contents> shards;
   for (const std::string& file : inputs) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) {
-      throw Error("results database '" + file +
-                  "': cannot read: " + (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
+      throw DataError(file, std::string("cannot read the shard's results database: ") +
+                                (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
     }
-    store::Database db(file, file, store::Database::Mode::existing);
-    shards.push_back(store::load(db));
-    db.close();
+    try {
+      store::Database db(file, file, store::Database::Mode::existing);
+      shards.push_back(store::load(db));
+      db.close();
+    } catch (const DataError&) {
+      throw;
+    } catch (const Error& e) {
+      // A shard that cannot be read (not SQLite, damaged, another program's) is bad input;
+      // only a full disk or a lock may pass, and those concern the output, not the inputs.
+      throw DataError(file, std::string("not a readable sumonav results database: ") + e.what());
+    }
   }
 
   const store::Contents& first = shards.front();
@@ -134,7 +142,10 @@ StoredResults merge_results_stores(const std::string& out_path, const std::vecto
     if (!beyond.empty()) msg += " shard index(es) " + list(beyond) + " beyond shard_count;";
     if (!duplicate.empty()) msg += " duplicate " + duplicate + ";";
     msg.pop_back();
-    throw DataError(out_path, msg);
+    // The inputs are at fault, not the file being written.
+    std::string given;
+    for (const std::string& f : inputs) given += (given.empty() ? "" : ", ") + f;
+    throw DataError(given, msg);
   }
 
   store::Contents merged;

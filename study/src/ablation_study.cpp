@@ -99,6 +99,7 @@ StudyOutcome run_ablation_study(const scenarios::Scenario& s, const StudyOptions
   top.variant = "ablation of " + source_list(s.study.ablation);
   const WorkFolderClaim claim(outcome.partial, {fingerprint_of(study_identity_text(s, top, scenario_text)), 0, 1});
   try {
+    refuse_published_out(o.out);
     write_file_atomically((fs::path(outcome.partial) / "scenario.yaml").string(), scenario_text);
     fs::create_directories(groups_dir);
 

@@ -149,13 +149,14 @@ class StudyRun {
     bool interrupted_recording = false;
     for (int g = 0; g < s_.monte_carlo.traffic_seeds && !stop_.load() && !failed_.load(); ++g) {
       if (!run_traffic_seed(g)) {
-        // A recorder may report an interruption it saw before `stop` was set.
-        interrupted_recording = true;
+        // A recorder may report an interruption it saw before `stop` was set; a unit that
+        // failed to be stored (a full disk) ends the loop the same way, but is no interruption.
+        interrupted_recording = !failed_.load();
         break;
       }
     }
     if (stop_.load() || interrupted_recording) return interrupted();
-    pool_->finish();
+    pool_->finish();  // rethrows the failure of a unit that could not be stored
     pool_.reset();
     outcome_.units_stored = stored_;
     write_and_publish();
@@ -174,6 +175,7 @@ class StudyRun {
     me_ = StudyIdentity{fingerprint_of(study_identity_text(s_, o_, scenario_text_)), o_.shard_index, o_.shard_count};
     outcome_.partial = partial_folder(o_.out);
     claim_ = std::make_unique<WorkFolderClaim>(outcome_.partial, me_);
+    refuse_published_out(o_.out);
     if (!claim_->swept().empty()) {
       info("resuming " + outcome_.partial + ": removed " + std::to_string(claim_->swept().size()) +
            " temp files an interrupted process left");

@@ -158,6 +158,15 @@ void WorkFolderClaim::abandon() const noexcept {
   if (began_) remove_quietly(partial_);
 }
 
+void refuse_published_out(const std::string& out) {
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return;
+  if (fs::is_directory(out, ec) && fs::is_empty(out, ec)) return;
+  throw ConfigError(out,
+                    "already exists and is not empty (another process may have finished a study into it): "
+                    "choose another --out");
+}
+
 void publish_run_folder(const std::string& partial, const std::string& out) {
   std::error_code ec;
   if (fs::is_directory(out)) fs::remove(out, ec);  // an existing empty folder (checked before)

@@ -8,3 +8,8 @@ set(_hostile_defs
 sumonav_test(hostile_tests SOURCES hostile_inputs_test.cpp DEPS sumonav::core)
 add_dependencies(hostile_tests sumonav)
 target_compile_definitions(hostile_tests PRIVATE ${_hostile_defs})
+
+# Kills, a full disk, SIGTERM and concurrent launches of one small study (about a minute).
+sumonav_test(fault_injection_tests SOURCES fault_injection_test.cpp DEPS sumonav::core)
+add_dependencies(fault_injection_tests sumonav)
+target_compile_definitions(fault_injection_tests PRIVATE ${_hostile_defs})

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sumonav/core/file_io.hpp"
+
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -124,6 +126,7 @@ TEST(ResultsStoreMergeErrors, NamesAShardRunningOtherMethods) {
             b + ": its methods differs from " + a + "'s");
 }
 
+// The inputs are named, not the (internal) file being written.
 TEST(ResultsStoreMergeErrors, NamesMissingAndDuplicateShards) {
   const test::TempDir dir("merge-missing");
   const std::vector<std::string> shards = make_shards(dir, 3);
@@ -131,14 +134,28 @@ TEST(ResultsStoreMergeErrors, NamesMissingAndDuplicateShards) {
   EXPECT_EQ(data_error_of([&] {
               merge_results_stores(out, {shards[0], shards[2]}, "sumonav");
             }),
-            out + ": the inputs are not the 3 shards of one study: missing shard(s) 1");
+            shards[0] + ", " + shards[2] + ": the inputs are not the 3 shards of one study: missing shard(s) 1");
   EXPECT_EQ(data_error_of([&] {
               merge_results_stores(out, {shards[1], shards[0], shards[1]}, "sumonav");
             }),
-            out + ": the inputs are not the 3 shards of one study: missing shard(s) 2; duplicate shard 1 in " +
+            shards[1] + ", " + shards[0] + ", " + shards[1] +
+                ": the inputs are not the 3 shards of one study: missing shard(s) 2; duplicate shard 1 in " +
                 shards[1] + " " + shards[1]);
-  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {}, "sumonav"); }), out + ": no shard store to merge");
+  EXPECT_EQ(data_error_of([&] { merge_results_stores(out, {}, "sumonav"); }),
+            "merge: no shard store to merge into " + out);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A shard that is no SQLite file is bad input naming it (it was a runtime failure, exit 1).
+TEST(ResultsStoreMergeErrors, NamesAShardThatIsNoDatabase) {
+  const test::TempDir dir("merge-not-sqlite");
+  const std::vector<std::string> shards = make_shards(dir, 2);
+  write_file_atomically(shards[1], "not a database\n");
+  const std::string message = data_error_of([&] {
+    merge_results_stores(dir.file("merged.sqlite"), {shards[0], shards[1]}, "sumonav");
+  });
+  EXPECT_EQ(message.rfind(shards[1] + ": not a readable sumonav results database: ", 0), 0u) << message;
+  EXPECT_NE(message.find("file is not a database"), std::string::npos) << message;
 }
 
 TEST(ResultsStoreMergeErrors, NamesTheFileOfAnotherStudy) {

@@ -57,25 +57,6 @@ long long stored_units(const std::string& db_path) {
   return n;
 }
 
-// Starts sumonav in the background; returns its pid.
-pid_t spawn_sumonav(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string bin = SUMONAV_BINARY;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    std::FILE* f = std::freopen(log.c_str(), "w", stderr);
-    if (f == nullptr) ::_exit(99);
-    std::freopen("/dev/null", "w", stdout);
-    ::execv(bin.c_str(), argv.data());
-    ::_exit(98);
-  }
-  return pid;
-}
-
 // Waits until `file` exists (or the process ended). The work store is locked while the study
 // runs, so the tests watch the second traffic's recording: it appears once the first
 // traffic's units are all stored, before any unit of the second is.
@@ -88,13 +69,6 @@ bool wait_for_file(pid_t pid, const std::string& file) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return false;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
 }
 
 class MonteCarloCli : public ::testing::Test {
@@ -220,12 +194,12 @@ TEST_F(MonteCarloCli, KilledStudyResumesToTheSameFiles) {
   const std::string db = out + ".partial/work.sqlite";
   std::vector<std::string> args = {"run", path("mc.yaml"), "--quiet", "--out", out};
   for (const std::string& a : long_study()) args.push_back(a);
-  const pid_t pid = spawn_sumonav(args, path("killed.log"));
+  const pid_t pid = test::spawn_sumonav(args, path("killed.log"));
   const std::string second =
       out + ".partial/traffic/seed-" + std::to_string(summary_["traffic_seeds"][1].get<long long>()) + ".trec";
   ASSERT_TRUE(wait_for_file(pid, second)) << read_file(path("killed.log"));
   ::kill(pid, SIGKILL);
-  EXPECT_EQ(wait_exit(pid), 128 + SIGKILL);
+  EXPECT_EQ(test::wait_exit(pid), 128 + SIGKILL);
   const long long before = stored_units(db);
   // Runs 0, 2, 4, 6, 8 (the first traffic) x 2 vehicles are in; the second traffic's are not all.
   EXPECT_GE(before, 10);
@@ -244,12 +218,12 @@ TEST_F(MonteCarloCli, CtrlCStopsCleanlyAndSaysHowToResume) {
   const std::string db = out + ".partial/work.sqlite";
   std::vector<std::string> args = {"run", path("mc.yaml"), "--out", out};
   for (const std::string& a : long_study()) args.push_back(a);
-  const pid_t pid = spawn_sumonav(args, path("interrupted.log"));
+  const pid_t pid = test::spawn_sumonav(args, path("interrupted.log"));
   const std::string second =
       out + ".partial/traffic/seed-" + std::to_string(summary_["traffic_seeds"][1].get<long long>()) + ".trec";
   ASSERT_TRUE(wait_for_file(pid, second)) << read_file(path("interrupted.log"));
   ::kill(pid, SIGINT);
-  EXPECT_EQ(wait_exit(pid), 130);
+  EXPECT_EQ(test::wait_exit(pid), 130);
   const std::string log = read_file(path("interrupted.log"));
   EXPECT_NE(log.find("interrupted"), std::string::npos) << log;
   EXPECT_NE(log.find("to resume, run the same command again"), std::string::npos) << log;

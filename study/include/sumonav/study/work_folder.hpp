@@ -57,6 +57,10 @@ class WorkFolderClaim {
   std::vector<std::string> swept_;
 };
 
+/// Throws ConfigError when the run folder `out` exists and is not an empty folder: checked
+/// again under the claim, since another process may have finished into it meanwhile.
+void refuse_published_out(const std::string& out);
+
 /// Moves the finished `partial` into place as `out` (replacing an existing empty folder), then
 /// removes the work files (work.sqlite and its journal, study.json, study.lock, traffic/) from it: a kill
 /// before the rename resumes from the store. Throws Error when the rename fails.
