@@ -66,6 +66,8 @@ CsvFile CsvFile::read(const std::string& path) {
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_no;
+    // A UTF-8 byte order mark (spreadsheets write one) is not part of the first column's name.
+    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (trim(line).empty()) continue;
     std::vector<std::string> cells = split_csv_line(line);
     if (!have_header) {

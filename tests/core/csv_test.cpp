@@ -48,6 +48,19 @@ TEST_F(CsvTest, ReadsSelectedColumnsAndRows) {
   EXPECT_EQ(m(1, 1), 2.0);
 }
 
+// A spreadsheet's UTF-8 byte order mark is not part of the first column's name (the bug: an
+// invisible mismatch, "no column 't_s'; available columns: t_s, ..."). Only at the file's start.
+TEST_F(CsvTest, SkipsAUtf8ByteOrderMarkAtTheStart) {
+  const CsvFile f = CsvFile::read(write("bom.csv", "\xEF\xBB\xBFt_s,a\n0,1\n1,2\n"));
+  ASSERT_EQ(f.columns().size(), 2u);
+  EXPECT_EQ(f.columns()[0], "t_s");
+  EXPECT_EQ(f.numeric({"t_s"}, f.all_rows())(1, 0), 1.0);
+  const CsvFile later = CsvFile::read(write("bom2.csv",
+                                            "t_s,a\n\xEF\xBB\xBF"
+                                            "0,1\n"));
+  EXPECT_NE(message_of([&] { later.numeric({"t_s"}, later.all_rows()); }).find("is not a number"), std::string::npos);
+}
+
 TEST_F(CsvTest, NamesRowAndColumnOfNonNumericCell) {
   const CsvFile f = CsvFile::read(write("bad.csv", "a,b\n1,2\n3,abc\n"));
   const std::string msg = message_of([&] { f.numeric({"a", "b"}, f.all_rows()); });

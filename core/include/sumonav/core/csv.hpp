@@ -22,8 +22,9 @@ struct RowRange {
 /// A CSV file read into memory, converted on demand.
 class CsvFile {
  public:
-  /// Reads `path`. Throws DataError if it cannot be opened, is empty, has an empty or duplicate
-  /// header name, or a row whose number of cells differs from the header's.
+  /// Reads `path`. A UTF-8 byte order mark at the start of the file is skipped. Throws
+  /// DataError if it cannot be opened, is empty, has an empty or duplicate header name, or a
+  /// row whose number of cells differs from the header's.
   static CsvFile read(const std::string& path);
 
   const std::string& path() const noexcept { return path_; }
