@@ -51,6 +51,7 @@ Riss2dState riss2d_reevaluate(const Riss2dState& s) {
 Riss2dState riss2d_step(const Riss2dState& s, const RissInput& u, double dt_s) {
   constexpr const char* kWhere = "riss2d_step";
   riss_detail::require_dt(kWhere, dt_s);
+  riss_detail::require_resolvable_turn(kWhere, u.w_z_radps, dt_s);
   riss_detail::require_finite(kWhere, "w_z_radps", u.w_z_radps);
   riss_detail::require_finite(kWhere, "odo_speed_mps", u.odo_speed_mps);
 

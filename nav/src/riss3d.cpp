@@ -64,6 +64,7 @@ Riss3dState riss3d_reevaluate(const Riss3dState& s) {
 Riss3dState riss3d_step(const Riss3dState& s, const RissInput& u, double dt_s) {
   constexpr const char* kWhere = "riss3d_step";
   riss_detail::require_dt(kWhere, dt_s);
+  riss_detail::require_resolvable_turn(kWhere, u.w_z_radps, dt_s);
   // f_x, f_y, a_odo, w_z and the speed are checked through the asin arguments of tilt(): a
   // non-finite value in any of them makes an argument NaN or infinite.
   const double lat0 = s.position.lat_rad;

@@ -20,6 +20,15 @@ inline void require_dt(const char* where, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw_bad_value(where, "dt_s (must be finite and > 0)", dt_s);
 }
 
+/// A heading change of half a turn or more within one step cannot be told from its opposite
+/// (the sampled rate aliases): no vehicle turns so fast (pi rad in a 0.01 s step is 314 rad/s),
+/// so such a rate is bad input, refused whatever the speed.
+inline void require_resolvable_turn(const char* where, double w_z_radps, double dt_s) {
+  if (!(std::abs(w_z_radps * dt_s) < 3.14159265358979323846)) {
+    throw_bad_value(where, "w_z_radps (|w_z dt| must be below pi rad, half a turn per step)", w_z_radps);
+  }
+}
+
 /// Latitude beyond which RISS (1 / cos lat in the longitude rate) is refused.
 inline constexpr double kMaxAbsLatRad = 89.9 * 3.14159265358979323846 / 180.0;
 

@@ -329,6 +329,19 @@ TEST(Riss, BadInputThrowsDataError) {
   bad.odo_speed_mps = std::numeric_limits<double>::infinity();
   EXPECT_THROW(riss2d_step(s2, bad, 0.01), DataError);
   EXPECT_THROW(riss3d_step(s3, bad, 0.01), DataError);
+  // A finite rate no vehicle turns at (the bug: lc2d integrated a 1e308 rad/s sample, tc3d only
+  // refused it through the roll at speed): half a turn or more per step, at speed or standing.
+  for (const double speed : {10.0, 0.0}) {
+    bad = u;
+    bad.odo_speed_mps = speed;
+    bad.w_z_radps = 1e308;
+    EXPECT_THROW(riss2d_step(s2, bad, 0.01), DataError) << speed;
+    EXPECT_THROW(riss3d_step(s3, bad, 0.01), DataError) << speed;
+    bad.w_z_radps = -kPi / 0.01;
+    EXPECT_THROW(riss2d_step(s2, bad, 0.01), DataError) << speed;
+    bad.w_z_radps = 0.99 * kPi / 0.01;  // just below half a turn: integrated
+    EXPECT_NO_THROW(riss2d_step(s2, bad, 0.01)) << speed;
+  }
   bad = u;
   bad.f_y_mps2 = 12.0;  // (f_y - a_odo) / g > 1
   EXPECT_THROW(riss3d_step(s3, bad, 0.01), DataError);

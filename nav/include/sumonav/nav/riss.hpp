@@ -132,7 +132,8 @@ Riss2dState riss2d_reevaluate(const Riss2dState& s);
 
 /// Integrates from s.t_s to s.t_s + dt_s with the sample u taken at the end of the interval
 /// (u.t_s is not used; pass dt_s explicitly). Trapezoidal rule (Heun), second order.
-/// Throws DataError if dt_s is not finite and positive or u.w_z / u.odo_speed not finite.
+/// Throws DataError if dt_s is not finite and positive, u.w_z / u.odo_speed not finite, or
+/// |u.w_z dt_s| not below pi (half a turn within one step: not a vehicle's rate).
 Riss2dState riss2d_step(const Riss2dState& s, const RissInput& u, double dt_s);
 
 /// Same, with dt_s = u.t_s - s.t_s.
@@ -199,6 +200,7 @@ Riss3dState riss3d_reevaluate(const Riss3dState& s);
 /// Integrates from s.t_s to s.t_s + dt_s with the sample u at the end of the interval: pitch
 /// and roll from u's accelerometers (gravity at the predicted position), then the
 /// trapezoidal rule (Heun) for azimuth, latitude, longitude and height. Second order.
+/// Throws DataError as riss2d_step does, and for a tilt whose asin argument exceeds 1.
 Riss3dState riss3d_step(const Riss3dState& s, const RissInput& u, double dt_s);
 
 /// Same, with dt_s = u.t_s - s.t_s.
