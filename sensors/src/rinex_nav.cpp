@@ -34,12 +34,15 @@ RinexNav read_rinex_nav(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw DataError(path, "cannot open navigation file (does it exist and is it readable?)");
   RinexNav nav;
+  nav.path = path;
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) {
     if (!l.empty() && l.back() == '\r') l.pop_back();
     lines.push_back(l);
   }
   std::size_t i = 0;
+  char file_type = ' ';
+  std::size_t type_line = 0;
   const auto where = [&](std::size_t k) { return path + ":" + std::to_string(k + 1); };
   // Header.
   for (; i < lines.size(); ++i) {
@@ -47,6 +50,8 @@ RinexNav read_rinex_nav(const std::string& path) {
     const std::string label = l.size() > 60 ? l.substr(60) : "";
     if (label.rfind("RINEX VERSION / TYPE", 0) == 0) {
       nav.version_major = static_cast<int>(field(l, 0, 9, where(i)));
+      file_type = l.size() > 20 ? l[20] : ' ';
+      type_line = i;
     } else if (label.rfind("ION ALPHA", 0) == 0 || label.rfind("ION BETA", 0) == 0) {
       std::array<double, 4>& target = label.rfind("ION ALPHA", 0) == 0 ? nav.ion_alpha : nav.ion_beta;
       for (std::size_t k = 0; k < 4; ++k) target[k] = field(l, 2 + 12 * k, 12, where(i));
@@ -62,6 +67,17 @@ RinexNav read_rinex_nav(const std::string& path) {
   }
   if (nav.version_major != 2 && nav.version_major != 3) {
     throw DataError(path, "not a RINEX 2 or 3 navigation file (version " + std::to_string(nav.version_major) + ")");
+  }
+  // The file type (column 21 of RINEX VERSION / TYPE): N for GPS (RINEX 2) or GNSS (RINEX 3)
+  // navigation; RINEX 2's G (GLONASS) and H (SBAS) navigation files hold no GPS ephemeris.
+  if (file_type != 'N') {
+    const std::string what = file_type == 'O'   ? "an observation file"
+                             : file_type == 'M' ? "a meteorological file"
+                             : file_type == 'G' ? "a GLONASS navigation file (no GPS ephemerides)"
+                             : file_type == 'H' ? "an SBAS navigation file (no GPS ephemerides)"
+                                                : "of file type '" + std::string(1, file_type) + "'";
+    throw DataError(where(type_line),
+                    "RINEX VERSION / TYPE says this is " + what + ", not a GPS or mixed navigation file (type N)");
   }
   const bool v3 = nav.version_major == 3;
   const std::size_t head = v3 ? 23 : 22;  // width of the epoch part of a record's first line
@@ -125,6 +141,7 @@ RinexNav read_rinex_nav(const std::string& path) {
     nav.gps.push_back(e);
     i += count;
   }
+  if (nav.gps.empty()) throw DataError(path, "holds no GPS ephemeris");
   return nav;
 }
 

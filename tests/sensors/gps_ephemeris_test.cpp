@@ -6,11 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
+#include "sumonav/sensors/nominal_constellation.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
+#include "sumonav/sensors/rinex_nav_writer.hpp"
 
 namespace sumonav::sensors {
 namespace {
@@ -98,6 +101,51 @@ TEST(RinexNav, RejectsMissingAndForeignFiles) {
   const std::string path = ::testing::TempDir() + "/not_rinex.txt";
   { std::ofstream(path) << "hello\n"; }
   EXPECT_THROW(read_rinex_nav(path), DataError);
+}
+
+std::string message_of(const std::string& path) {
+  try {
+    read_rinex_nav(path);
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "no DataError";
+}
+
+// The header's file type decides (the bug: a RINEX observation file was accepted as
+// navigation); a navigation file must hold at least one GPS ephemeris; the SV health flag is
+// kept for its users (read_obs_log excludes the satellite).
+TEST(RinexNav, RefusesOtherFileTypesAndKeepsTheHealthFlag) {
+  RinexNav nominal;
+  nominal.gps = nominal_gps_constellation(GpsTime{2162, 309600.0}, NominalSlots::baseline24);
+  nominal.gps[3].health = 1.0;
+  std::ostringstream text;
+  write_rinex3_gps_nav(text, nominal);
+  const std::string dir = ::testing::TempDir();
+  const std::string good = dir + "/sumonav_good.nav";
+  { std::ofstream(good) << text.str(); }
+  const RinexNav back = read_rinex_nav(good);
+  EXPECT_EQ(back.path, good);
+  ASSERT_EQ(back.gps.size(), nominal.gps.size());
+  EXPECT_EQ(back.gps[3].health, 1.0);
+  EXPECT_EQ(back.gps[2].health, 0.0);
+  struct Case {
+    std::string type_line;
+    std::string says;
+  };
+  for (const Case& c : {Case{"     3.04           OBSERVATION DATA    G: GPS", "an observation file"},
+                        Case{"     2.11           M: METEOROLOGICAL DATA", "a meteorological file"},
+                        Case{"     2.11           G: GLONASS NAV DATA", "a GLONASS navigation file"}}) {
+    std::string other = text.str();
+    other.replace(0, 60, c.type_line + std::string(60 - c.type_line.size(), ' '));
+    const std::string path = dir + "/sumonav_other.rnx";
+    { std::ofstream(path) << other; }
+    const std::string msg = message_of(path);
+    EXPECT_NE(msg.find(path + ":1: RINEX VERSION / TYPE says this is " + c.says), std::string::npos) << msg;
+  }
+  const std::string empty = dir + "/sumonav_empty.nav";
+  { std::ofstream(empty) << text.str().substr(0, text.str().find("END OF HEADER") + 14); }
+  EXPECT_NE(message_of(empty).find("holds no GPS ephemeris"), std::string::npos) << message_of(empty);
 }
 
 }  // namespace

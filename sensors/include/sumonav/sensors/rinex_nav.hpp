@@ -11,6 +11,7 @@
 namespace sumonav::sensors {
 
 struct RinexNav {
+  std::string path;  ///< the file read (empty for one built in memory)
   int version_major = 0;
   std::vector<GpsEphemeris> gps;
   bool has_klobuchar = false;
@@ -18,8 +19,10 @@ struct RinexNav {
   std::array<double, 4> ion_beta{};   ///< [s, s/semicircle, ...]
 };
 
-/// Reads a RINEX 2 or 3 navigation file. Throws DataError naming the file and line for a
-/// missing file, an unknown version or a malformed record.
+/// Reads a RINEX 2 or 3 navigation file (file type N). Throws DataError naming the file and
+/// line for a missing file, an unknown version, another file type (an observation file, say),
+/// a malformed record or a file without any GPS ephemeris. Records flagged unhealthy are kept
+/// (GpsEphemeris::health); their users decide (read_obs_log excludes such satellites).
 RinexNav read_rinex_nav(const std::string& path);
 
 }  // namespace sumonav::sensors
