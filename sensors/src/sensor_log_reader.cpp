@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
@@ -20,12 +22,72 @@ std::string row_where(const CsvFile& csv, std::size_t row, const std::string& co
   return csv.path() + " data row " + std::to_string(row) + ", column '" + column + "'";
 }
 
+// A value's plausible interval [lo, hi], its unit and why (log_bounds in the header).
+struct Bound {
+  double lo;
+  double hi;
+  const char* unit;
+  const char* why;
+};
+
+namespace b = log_bounds;
+const Bound kTime{-b::kMaxAbsTime_s, b::kMaxAbsTime_s, "s", "beyond, a double resolves time to worse than 0.5 us"};
+const Bound kRate{-b::kMaxAbsRate_radps, b::kMaxAbsRate_radps, "rad/s",
+                  "8000 deg/s: 4 x the +-2000 deg/s of the widest-range MEMS gyros"};
+const Bound kForce{-b::kMaxAbsSpecificForce_mps2, b::kMaxAbsSpecificForce_mps2, "m/s^2",
+                   "64 g: 4 x the +-16 g of the widest-range MEMS accelerometers"};
+const Bound kSpeed{-b::kMaxAbsSpeed_mps, b::kMaxAbsSpeed_mps, "m/s", "540 km/h"};
+const Bound kLatitude{-90.0, 90.0, "deg", "a latitude"};
+const Bound kLongitude{-180.0, 180.0, "deg", "a longitude"};
+const Bound kHeight{b::kMinHeight_m, b::kMaxHeight_m, "m", "a land vehicle's ellipsoidal height"};
+const Bound kAngle{-90.0, 90.0, "deg", "an elevation, pitch or roll"};
+const Bound kAzimuth{-360.0, 360.0, "deg", "an azimuth"};
+const Bound kDop{0.0, 1000.0, "", "a dilution of precision"};
+const Bound kSigma{1e-3, 1e4, "m", "an accuracy estimate: 1 mm .. 10 km"};
+const Bound kSigmaRate{1e-4, 1e4, "m/s", "an accuracy estimate: 0.1 mm/s .. 10 km/s"};
+
+std::string bound_number(double v) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.6g", v);
+  return buf.data();
+}
+
+void check_bound(const CsvFile& csv, std::size_t row, const std::string& column, double v, const Bound& bound) {
+  if (v >= bound.lo && v <= bound.hi) return;
+  const std::string unit = *bound.unit != '\0' ? std::string(" ") + bound.unit : "";
+  throw DataError(row_where(csv, row, column), format_number(v) + unit + " is beyond the plausible " +
+                                                   bound_number(bound.lo) + " .. " + bound_number(bound.hi) + unit +
+                                                   " (" + bound.why + ")");
+}
+
+// Every row of m's columns [first, first + names.size()), named `names`.
+void check_columns(const CsvFile& csv, const Eigen::MatrixXd& m, Eigen::Index first,
+                   const std::vector<std::string>& names, const Bound& bound) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      check_bound(csv, static_cast<std::size_t>(i), names[k], m(i, first + static_cast<Eigen::Index>(k)), bound);
+    }
+  }
+}
+
+// A count or identifier: a whole number in [lo, hi] (checked before any conversion to int,
+// which is undefined for a double beyond int's range).
+int whole_in(const CsvFile& csv, std::size_t row, const std::string& column, double v, int lo, int hi,
+             const char* what) {
+  if (!(v >= lo && v <= hi && v == std::floor(v))) {
+    throw DataError(row_where(csv, row, column), format_number(v) + " is not " + what + " (a whole number in " +
+                                                     std::to_string(lo) + " .. " + std::to_string(hi) + ")");
+  }
+  return static_cast<int>(v);
+}
+
 // The median step of t, after checking that t strictly increases and that no gap exceeds the
 // limit; gaps beyond 1.5 median steps become warnings.
 double check_times(const CsvFile& csv, const Eigen::VectorXd& t, const LogReadOptions& options,
                    std::vector<std::string>& warnings) {
   const auto n = static_cast<std::size_t>(t.size());
   if (n < 2) throw DataError(csv.path(), "needs at least two rows, has " + std::to_string(n));
+  for (std::size_t i = 0; i < n; ++i) check_bound(csv, i, "t_s", t[static_cast<Eigen::Index>(i)], kTime);
   std::vector<double> steps;
   steps.reserve(n - 1);
   for (std::size_t i = 1; i < n; ++i) {
@@ -72,6 +134,8 @@ ImuLog read_imu_log(const std::string& path, const LogReadOptions& options) {
       csv.numeric({"t_s", "w_x_radps", "w_y_radps", "w_z_radps", "f_x_mps2", "f_y_mps2", "f_z_mps2"}, csv.all_rows());
   ImuLog log;
   log.step_s = check_times(csv, m.col(0), options, log.warnings);
+  check_columns(csv, m, 1, {"w_x_radps", "w_y_radps", "w_z_radps"}, kRate);
+  check_columns(csv, m, 4, {"f_x_mps2", "f_y_mps2", "f_z_mps2"}, kForce);
   log.samples.resize(static_cast<std::size_t>(m.rows()));
   // The unit's temperature reading is optional: a log without the column, or an empty cell,
   // is an IMU that reports none.
@@ -96,6 +160,7 @@ OdoLog read_odo_log(const std::string& path, const LogReadOptions& options) {
   const Eigen::MatrixXd m = csv.numeric({"t_s", "speed_mps"}, csv.all_rows());
   OdoLog log;
   log.step_s = check_times(csv, m.col(0), options, log.warnings);
+  check_columns(csv, m, 1, {"speed_mps"}, kSpeed);
   log.samples.resize(static_cast<std::size_t>(m.rows()));
   for (Eigen::Index i = 0; i < m.rows(); ++i) log.samples[static_cast<std::size_t>(i)] = {m(i, 0), m(i, 1)};
   return log;
@@ -108,6 +173,7 @@ FixLog read_fix_log(const std::string& path, const LogReadOptions& options) {
   log.step_s = check_times(csv, tv.col(0), options, log.warnings);
   const bool sats = has_column(csv, "satellites");
   const std::vector<std::string> extra = {"pdop", "hdop", "sigma_east_m", "sigma_north_m", "sigma_up_m", "sigma_v_mps"};
+  const std::array<const char*, 3> velocity_columns = {"v_east_mps", "v_north_mps", "v_up_mps"};
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     TimedFix f;
     f.t_s = tv(static_cast<Eigen::Index>(r), 0);
@@ -117,19 +183,22 @@ FixLog read_fix_log(const std::string& path, const LogReadOptions& options) {
     }
     if (sats) {
       const double n = optional_cell(csv, r, "satellites");
-      f.fix.satellites_used = std::isnan(n) ? 0 : static_cast<int>(n);
+      f.fix.satellites_used = std::isnan(n) ? 0 : whole_in(csv, r, "satellites", n, 0, 200, "a satellite count");
     }
     if (valid == 1.0) {
       const Eigen::MatrixXd p = csv.numeric({"lat_deg", "lon_deg", "h_m"}, {r, r + 1});
-      if (std::abs(p(0, 0)) > 90.0 || std::abs(p(0, 1)) > 180.0) {
-        throw DataError(row_where(csv, r, "lat_deg"), "latitude/longitude " + format_number(p(0, 0)) + ", " +
-                                                          format_number(p(0, 1)) + " deg out of range");
-      }
+      check_bound(csv, r, "lat_deg", p(0, 0), kLatitude);
+      check_bound(csv, r, "lon_deg", p(0, 1), kLongitude);
+      check_bound(csv, r, "h_m", p(0, 2), kHeight);
       f.fix.valid = true;
       f.fix.position = {units::deg_to_rad(p(0, 0)), units::deg_to_rad(p(0, 1)), p(0, 2)};
       // A fix without a velocity (its rate solution failed) leaves the velocity cells empty.
       const Eigen::Vector3d v_enu(optional_cell(csv, r, "v_east_mps"), optional_cell(csv, r, "v_north_mps"),
                                   optional_cell(csv, r, "v_up_mps"));
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double v = v_enu[static_cast<Eigen::Index>(k)];
+        if (!std::isnan(v)) check_bound(csv, r, velocity_columns[k], v, kSpeed);
+      }
       f.fix.velocity_valid = v_enu.allFinite();
       if (f.fix.velocity_valid) f.fix.v_enu = v_enu;
       double* targets[] = {&f.fix.pdop,          &f.fix.hdop,       &f.fix.sigma_east_m,
@@ -137,7 +206,9 @@ FixLog read_fix_log(const std::string& path, const LogReadOptions& options) {
       for (std::size_t k = 0; k < extra.size(); ++k) {
         if (!has_column(csv, extra[k])) continue;
         const double v = optional_cell(csv, r, extra[k]);
-        if (!std::isnan(v)) *targets[k] = v;
+        if (std::isnan(v)) continue;
+        check_bound(csv, r, extra[k], v, k < 2 ? kDop : k < 5 ? kSigma : kSigmaRate);
+        *targets[k] = v;
       }
     }
     log.fixes.push_back(f);
@@ -153,12 +224,28 @@ namespace {
 // A log without rates: the rate carries no information (the filters weigh it to nothing).
 constexpr double kNoRateSigma_mps = 1e6;
 
+const Bound kPseudorange{b::kMinPseudorange_m, b::kMaxPseudorange_m, "m",
+                         "a GPS satellite's range plus a receiver clock's"};
+const Bound kRangeRate{-1e4, 1e4, "m/s", "a range rate plus a receiver clock's drift"};
+const Bound kCn0{0.0, 100.0, "dB-Hz", "a carrier-to-noise density"};
+const Bound kSatRadius{b::kMinSatelliteRadius_m, b::kMaxSatelliteRadius_m, "m",
+                       "a GPS satellite's distance from the Earth's centre"};
+const Bound kSatSpeed{0.0, 1e4, "m/s", "a GPS satellite's speed"};
+const Bound kSatClock{-1e6, 1e6, "m", "c x a broadcast clock offset (at most 1 ms)"};
+const Bound kSatClockDrift{-100.0, 100.0, "m/s", "c x a broadcast clock drift"};
+const Bound kIono{0.0, 300.0, "m", "a Klobuchar delay"};
+const Bound kTropo{0.0, 3000.0, "m", "a tropospheric delay"};
+
+enum class Broadcast { ok, no_ephemeris, unhealthy };
+
 // Broadcast satellite state at the transmit time a receiver infers from its own pseudorange:
-// t_tx = t_rx - p / c, corrected by the satellite clock.
-bool broadcast_state(const std::vector<GpsEphemeris>& gps, int prn, const GpsTime& t_rx, double pseudorange_m,
-                     GnssSatObservation& o) {
+// t_tx = t_rx - p / c, corrected by the satellite clock. The ephemeris is the one nearest in
+// time (within 4 h); one flagged unhealthy excludes the satellite, as RTKLIB does.
+Broadcast broadcast_state(const std::vector<GpsEphemeris>& gps, int prn, const GpsTime& t_rx, double pseudorange_m,
+                          GnssSatObservation& o) {
   const GpsEphemeris* eph = nearest_ephemeris(gps, prn, t_rx);
-  if (eph == nullptr) return false;
+  if (eph == nullptr) return Broadcast::no_ephemeris;
+  if (eph->health != 0.0) return Broadcast::unhealthy;
   GpsTime t_tx = t_rx.plus(-pseudorange_m / units::kSpeedOfLight);
   const double dt_sv = gps_clock_correction_l1(*eph, t_tx);
   t_tx = t_tx.plus(-dt_sv);
@@ -166,7 +253,62 @@ bool broadcast_state(const std::vector<GpsEphemeris>& gps, int prn, const GpsTim
   o.v_sat_ecef = gps_satellite_velocity(*eph, t_tx);
   o.sat_clock_m = units::kSpeedOfLight * gps_clock_correction_l1(*eph, t_tx);
   o.sat_clock_drift_mps = units::kSpeedOfLight * gps_clock_drift(*eph, t_tx);
-  return true;
+  return Broadcast::ok;
+}
+
+// The satellite states a log carries (sumonav sensors' columns), checked for plausibility.
+const std::vector<std::string> kSatColumns = {"sat_x_m",       "sat_y_m",     "sat_z_m",      "sat_vx_mps",
+                                              "sat_vy_mps",    "sat_vz_mps",  "sat_clock_m",  "sat_clock_drift_mps",
+                                              "elevation_deg", "azimuth_deg", "iono_model_m", "tropo_model_m"};
+
+// A vector of three columns starting at `column` (x, y, z), bounded in length.
+void check_norm(const CsvFile& csv, std::size_t r, const std::string& column, const Eigen::Vector3d& v,
+                const Bound& bound) {
+  const double n = v.norm();
+  if (n >= bound.lo && n <= bound.hi) return;
+  throw DataError(row_where(csv, r, column), "(" + format_number(v.x()) + ", " + format_number(v.y()) + ", " +
+                                                 format_number(v.z()) + ") " + bound.unit + " has the length " +
+                                                 bound_number(n) + " " + bound.unit + ", beyond the plausible " +
+                                                 bound_number(bound.lo) + " .. " + bound_number(bound.hi) + " " +
+                                                 bound.unit + " (" + bound.why + ")");
+}
+
+void logged_state(const CsvFile& csv, std::size_t r, GnssSatObservation& o) {
+  const Eigen::MatrixXd s = csv.numeric(kSatColumns, {r, r + 1});
+  o.r_sat_ecef = s.block<1, 3>(0, 0).transpose();
+  o.v_sat_ecef = s.block<1, 3>(0, 3).transpose();
+  check_norm(csv, r, "sat_x_m", o.r_sat_ecef, kSatRadius);
+  check_norm(csv, r, "sat_vx_mps", o.v_sat_ecef, kSatSpeed);
+  const Bound* bounds[] = {&kSatClock, &kSatClockDrift, &kAngle, &kAzimuth, &kIono, &kTropo};
+  for (Eigen::Index k = 6; k < 12; ++k) {
+    check_bound(csv, r, kSatColumns[static_cast<std::size_t>(k)], s(0, k), *bounds[k - 6]);
+  }
+  o.sat_clock_m = s(0, 6);
+  o.sat_clock_drift_mps = s(0, 7);
+  o.elevation_rad = units::deg_to_rad(s(0, 8));
+  o.azimuth_rad = units::deg_to_rad(s(0, 9));
+  o.iono_model_m = s(0, 10);
+  o.tropo_model_m = s(0, 11);
+}
+
+// A log that carries the satellites' positions and a navigation file must agree: a navigation
+// file of another day, or a tampered one, puts the satellites hundreds of km away.
+void check_against_nav(const CsvFile& csv, std::size_t r, const RinexNav& nav, double t_s, const GpsTime& t_gps,
+                       const GnssSatObservation& o, const LogReadOptions& options) {
+  const Eigen::Vector3d logged(optional_cell(csv, r, "sat_x_m"), optional_cell(csv, r, "sat_y_m"),
+                               optional_cell(csv, r, "sat_z_m"));
+  if (!logged.allFinite()) return;
+  const double d = (logged - o.r_sat_ecef).norm();
+  if (d <= options.max_nav_disagreement_m) return;
+  throw DataError(row_where(csv, r, "sat_x_m"),
+                  "G" + std::to_string(o.prn) + " at the epoch t_s = " + format_number(t_s) + " s (GPS week " +
+                      std::to_string(t_gps.week) + ", " + format_number(t_gps.tow_s) +
+                      " s): the logged satellite position is " + bound_number(d / 1000.0) +
+                      " km from the navigation file's (" + nav.path +
+                      ", same transmit time, ECEF of transmit time); "
+                      "the tolerance is " +
+                      bound_number(options.max_nav_disagreement_m) +
+                      " m: the navigation file does not belong to these observations");
 }
 
 // Elevation, azimuth and the receiver's model delays at a receiver position.
@@ -195,14 +337,16 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
     return has_column(csv, name) ? optional_cell(csv, r, name) : std::nan("");
   };
   if (nav == nullptr) {
-    for (const char* c : {"sat_x_m", "sat_y_m", "sat_z_m", "sat_vx_mps", "sat_vy_mps", "sat_vz_mps", "sat_clock_m",
-                          "sat_clock_drift_mps", "elevation_deg", "azimuth_deg", "iono_model_m", "tropo_model_m"}) {
+    for (const std::string& c : kSatColumns) {
       if (!has_column(csv, c)) {
-        throw DataError(path, std::string("has no column '") + c +
-                                  "': give the navigation file (--nav) or a log with the satellites' states");
+        throw DataError(
+            path, "has no column '" + c + "': give the navigation file (--nav) or a log with the satellites' states");
       }
     }
   }
+  const bool logged_positions =
+      nav != nullptr && has_column(csv, "sat_x_m") && has_column(csv, "sat_y_m") && has_column(csv, "sat_z_m");
+  std::map<int, long long> unhealthy;  // observations excluded, per PRN
   ObsLog log;
   std::vector<double> times;
   Eigen::Vector3d last_fix = Eigen::Vector3d::Zero();
@@ -212,9 +356,15 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
       throw DataError(row_where(csv, r, "t_s"),
                       "epoch time " + format_number(t) + " s does not follow " + format_number(times.back()) + " s");
     }
+    check_bound(csv, r, "t_s", t, kTime);
     GnssEpoch epoch;
     epoch.t_s = t;
-    const GpsTime t_gps{static_cast<int>(base(static_cast<Eigen::Index>(r), 1)), base(static_cast<Eigen::Index>(r), 2)};
+    const int week = whole_in(csv, r, "gps_week", base(static_cast<Eigen::Index>(r), 1), 0, 9999, "a GPS week");
+    const double tow = base(static_cast<Eigen::Index>(r), 2);
+    if (!(tow >= 0.0 && tow < 604800.0)) {
+      throw DataError(row_where(csv, r, "gps_tow_s"), format_number(tow) + " s is not a time of week (0 .. 604800 s)");
+    }
+    const GpsTime t_gps{week, tow};
     if (r == 0) log.gps_start = t_gps.plus(-t);
     if (std::abs(t_gps.minus(log.gps_start) - t) > 1e-3) {
       throw DataError(row_where(csv, r, "gps_tow_s"),
@@ -229,35 +379,36 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
         continue;
       }
       GnssSatObservation o;
-      o.prn = static_cast<int>(base(static_cast<Eigen::Index>(r), 3));
+      o.prn = whole_in(csv, r, "prn", base(static_cast<Eigen::Index>(r), 3), 1, 63, "a GPS PRN");
       o.pseudorange_m = csv.numeric({"pseudorange_m"}, {r, r + 1})(0, 0);
+      check_bound(csv, r, "pseudorange_m", o.pseudorange_m, kPseudorange);
       const double rate = optional(r, "pseudorange_rate_mps");
       const bool has_rate = !std::isnan(rate);
+      if (has_rate) check_bound(csv, r, "pseudorange_rate_mps", rate, kRangeRate);
       o.pseudorange_rate_mps = has_rate ? rate : 0.0;
       o.sigma_m = optional(r, "sigma_m");  // nan: from the elevation below
+      if (!std::isnan(o.sigma_m)) check_bound(csv, r, "sigma_m", o.sigma_m, kSigma);
       o.sigma_rate_mps = has_rate ? optional(r, "sigma_rate_mps") : kNoRateSigma_mps;
+      if (has_rate && !std::isnan(o.sigma_rate_mps))
+        check_bound(csv, r, "sigma_rate_mps", o.sigma_rate_mps, kSigmaRate);
       const double cn0 = optional(r, "cn0_dbhz");
+      if (!std::isnan(cn0)) check_bound(csv, r, "cn0_dbhz", cn0, kCn0);
       o.cn0_dbhz = std::isnan(cn0) ? 0.0 : cn0;
       o.path = label == "nlos" ? SignalPath::nlos : SignalPath::los;
       if (nav != nullptr) {
-        if (!broadcast_state(nav->gps, o.prn, t_gps, o.pseudorange_m, o)) {
+        const Broadcast state = broadcast_state(nav->gps, o.prn, t_gps, o.pseudorange_m, o);
+        if (state == Broadcast::unhealthy) {
+          ++unhealthy[o.prn];
+          continue;
+        }
+        if (state == Broadcast::no_ephemeris) {
           log.warnings.push_back(path + " data row " + std::to_string(r) + ": no ephemeris for G" +
                                  std::to_string(o.prn) + " within 4 h; skipped");
           continue;
         }
+        if (logged_positions) check_against_nav(csv, r, *nav, t, t_gps, o, options);
       } else {
-        const Eigen::MatrixXd s =
-            csv.numeric({"sat_x_m", "sat_y_m", "sat_z_m", "sat_vx_mps", "sat_vy_mps", "sat_vz_mps", "sat_clock_m",
-                         "sat_clock_drift_mps", "elevation_deg", "azimuth_deg", "iono_model_m", "tropo_model_m"},
-                        {r, r + 1});
-        o.r_sat_ecef = s.block<1, 3>(0, 0).transpose();
-        o.v_sat_ecef = s.block<1, 3>(0, 3).transpose();
-        o.sat_clock_m = s(0, 6);
-        o.sat_clock_drift_mps = s(0, 7);
-        o.elevation_rad = units::deg_to_rad(s(0, 8));
-        o.azimuth_rad = units::deg_to_rad(s(0, 9));
-        o.iono_model_m = s(0, 10);
-        o.tropo_model_m = s(0, 11);
+        logged_state(csv, r, o);
       }
       epoch.observations.push_back(o);
     }
@@ -305,6 +456,11 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
     }
     log.warnings.insert(log.warnings.end(), gap_warnings.begin(), gap_warnings.end());
   }
+  for (const auto& [prn, count] : unhealthy) {
+    log.warnings.push_back(path + ": G" + std::to_string(prn) + " excluded from " + std::to_string(count) +
+                           " observations: the navigation file (" + nav->path +
+                           ") flags it unhealthy (SV health not 0) in the ephemeris nearest in time");
+  }
   return log;
 }
 
@@ -320,6 +476,14 @@ TruthLog read_truth_log(const std::string& path) {
   LogReadOptions options;
   options.max_gap_s = 1e9;
   log.step_s = check_times(csv, m.col(0), options, unused);
+  check_columns(csv, m, 1, {"lat_deg"}, kLatitude);
+  check_columns(csv, m, 2, {"lon_deg"}, kLongitude);
+  check_columns(csv, m, 3, {"h_m"}, kHeight);
+  check_columns(csv, m, 4, {"v_east_mps", "v_north_mps", "v_up_mps"}, kSpeed);
+  if (attitude) {
+    check_columns(csv, a, 0, {"roll_deg", "pitch_deg"}, kAngle);
+    check_columns(csv, a, 2, {"azimuth_deg"}, kAzimuth);
+  }
   log.samples.resize(static_cast<std::size_t>(m.rows()));
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     TruthSample& s = log.samples[static_cast<std::size_t>(i)];

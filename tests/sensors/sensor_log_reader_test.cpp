@@ -2,15 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-
 #include <filesystem>
 #include <sstream>
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/geodesy.hpp"
 #include "sumonav/core/units.hpp"
+#include "sumonav/sensors/gps_ephemeris.hpp"
+#include "sumonav/sensors/nominal_constellation.hpp"
 #include "sumonav/sensors/sensor_csv.hpp"
 
 namespace sumonav::sensors {
@@ -186,6 +189,200 @@ TEST_F(LogReader, FixLogKeepsInvalidRowsWithEmptyCells) {
                                 "1,1,44,-76,90,0,0,0\n2,1,,-76,90,0,0,0\n");
   const std::string msg = error_of([&] { read_fix_log(bad); });
   EXPECT_NE(msg.find("column 'lat_deg'"), std::string::npos) << msg;
+}
+
+// Every replayed value has a plausibility bound (the bug: lc2d integrated a 1e308 rad/s gyro
+// sample): beyond it the reader names the file, the data row, the column, the value and the bound;
+// at the bound the value is read.
+TEST_F(LogReader, ImplausibleValuesNameFileRowColumnAndBound) {
+  const std::string head = "t_s,w_x_radps,w_y_radps,w_z_radps,f_x_mps2,f_y_mps2,f_z_mps2\n";
+  int files = 0;
+  const auto imu = [&](const std::string& row) {
+    return write("imu" + std::to_string(++files) + ".csv", head + "0,0,0,0,0,0,9.8\n" + row + "\n0.02,0,0,0,0,0,9.8\n");
+  };
+  struct Case {
+    std::string path;
+    std::string column;
+    std::string value;
+  };
+  const std::vector<Case> cases = {
+      {imu("0.01,0,0,1e308,0,0,9.8"), "data row 1, column 'w_z_radps'",
+       "1e+308 rad/s is beyond the plausible -139.626 .. 139.626 rad/s"},
+      {imu("0.01,-140,0,0,0,0,9.8"), "data row 1, column 'w_x_radps'", "-140 rad/s is beyond the plausible"},
+      {imu("0.01,0,0,0,0,628,9.8"), "data row 1, column 'f_y_mps2'",
+       "628 m/s^2 is beyond the plausible -627.626 .. 627.626 m/s^2"},
+      {write("t.csv", head + "0,0,0,0,0,0,9.8\n5e9,0,0,0,0,0,9.8\n"), "data row 1, column 't_s'",
+       "5e+09 s is beyond the plausible -4e+09 .. 4e+09 s"},
+      {write("o.csv", "t_s,speed_mps\n0,5\n0.1,151\n"), "data row 1, column 'speed_mps'",
+       "151 m/s is beyond the plausible -150 .. 150 m/s"},
+      {write("f.csv",
+             "t_s,valid,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n1,1,44,-76,90,0,0,0\n2,1,44,-76,1e6,0,0,"
+             "0\n"),
+       "data row 1, column 'h_m'", "1e+06 m is beyond the plausible -1000 .. 20000 m"},
+      {write(
+           "f2.csv",
+           "t_s,valid,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n1,1,44,-76,90,0,0,0\n2,1,91,-76,90,0,0,0\n"),
+       "data row 1, column 'lat_deg'", "91 deg is beyond the plausible -90 .. 90 deg"},
+      {write("f3.csv",
+             "t_s,valid,satellites,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n"
+             "1,1,7,44,-76,90,0,0,0\n2,1,1e300,44,-76,90,0,0,0\n"),
+       "data row 1, column 'satellites'", "1e+300 is not a satellite count (a whole number in 0 .. 200)"},
+      {write("f4.csv",
+             "t_s,valid,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n1,1,44,-76,90,0,0,0\n2,1,44,-76,90,0,900,"
+             "0\n"),
+       "data row 1, column 'v_north_mps'", "900 m/s is beyond the plausible"},
+      {write("truth.csv",
+             "t_s,lat_deg,lon_deg,h_m,v_east_mps,v_north_mps,v_up_mps\n0,44,-76,90,0,0,0\n"
+             "0.1,44,-76,-5000,0,0,0\n"),
+       "data row 1, column 'h_m'", "-5000 m is beyond the plausible"},
+  };
+  for (const Case& c : cases) {
+    const std::string name = fs::path(c.path).filename().string();
+    const std::string msg = error_of([&] {
+      if (name.rfind("imu", 0) == 0 || name == "t.csv") read_imu_log(c.path);
+      if (name == "o.csv") read_odo_log(c.path);
+      if (name.rfind("f", 0) == 0) read_fix_log(c.path);
+      if (name == "truth.csv") read_truth_log(c.path);
+    });
+    EXPECT_NE(msg.find(c.path + " " + c.column), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.value), std::string::npos) << msg;
+  }
+  EXPECT_NE(error_of([&] { read_imu_log(imu("0.01,0,0,1e308,0,0,9.8")); }).find("4 x the +-2000 deg/s"),
+            std::string::npos);
+  // At the bounds: read.
+  const double w = log_bounds::kMaxAbsRate_radps;
+  const double f = log_bounds::kMaxAbsSpecificForce_mps2;
+  const ImuLog edge =
+      read_imu_log(imu("0.01," + format_number(w) + ",0," + format_number(-w) + ",0," + format_number(f) + ",9.8"));
+  EXPECT_EQ(edge.samples[1].w_ib_b.x(), w);
+  EXPECT_EQ(edge.samples[1].f_b.y(), f);
+  EXPECT_NEAR(w, 8000.0 * units::kDegPerSecond, 1e-12);
+  EXPECT_NEAR(f, 64.0 * units::kStandardGravity, 1e-12);
+  const OdoLog reversing = read_odo_log(write("r.csv", "t_s,speed_mps\n0,-2\n0.1,150\n"));
+  EXPECT_EQ(reversing.samples[0].speed_mps, -2.0);
+}
+
+// An observation log and its navigation file (the satellites of the nominal constellation
+// above a Kingston receiver, exact pseudoranges without clocks): the log's satellite positions
+// are the navigation file's at the transmit time t - p / c, as the reader computes them.
+class ObsLogReader : public LogReader {
+ protected:
+  void SetUp() override {
+    LogReader::SetUp();
+    nav_.path = "test.nav";
+    nav_.version_major = 3;
+    nav_.gps = nominal_gps_constellation(t0_, NominalSlots::baseline24);
+  }
+  // Two epochs 1 s apart; `shift` moves the logged positions of satellite `prn` [m].
+  std::string obs_csv(const RinexNav& truth_nav, int prn = 0, double shift = 0.0) {
+    const Eigen::Vector3d r_rx = geodetic_to_ecef({units::deg_to_rad(44.2312), units::deg_to_rad(-76.486), 80.0});
+    visible_.clear();
+    std::string text = "t_s,gps_week,gps_tow_s,prn,pseudorange_m,sat_x_m,sat_y_m,sat_z_m\n";
+    for (int k = 0; k < 2; ++k) {
+      const GpsTime t = t0_.plus(k);
+      for (const GpsEphemeris& e : truth_nav.gps) {
+        double p = 2.2e7;
+        Eigen::Vector3d r_sat;
+        for (int pass = 0; pass < 5; ++pass) {
+          r_sat = gps_satellite_position(e, t.plus(-p / units::kSpeedOfLight));
+          p = (r_sat - r_rx).norm();
+        }
+        const Eigen::Vector3d up = r_rx.normalized();
+        if ((r_sat - r_rx).normalized().dot(up) < std::sin(units::deg_to_rad(10.0))) continue;
+        if (e.prn == prn) r_sat += Eigen::Vector3d(shift, 0.0, 0.0);
+        text += std::to_string(k) + "," + std::to_string(t.week) + "," + format_number(t.tow_s) + "," +
+                std::to_string(e.prn) + "," + format_number(p) + "," + format_number(r_sat.x()) + "," +
+                format_number(r_sat.y()) + "," + format_number(r_sat.z()) + "\n";
+        if (k == 0) visible_.push_back(e.prn);
+      }
+    }
+    return write("obs.csv", text);
+  }
+  const GpsTime t0_{2162, 309600.0};
+  RinexNav nav_;
+  std::vector<int> visible_;
+};
+
+// The bug: a navigation file inconsistent with the observations (every mean anomaly +0.01 rad,
+// ~260 km) scored 66 km errors without a word although the log carries the satellites' positions.
+TEST_F(ObsLogReader, NavigationFileInconsistentWithTheLogsSatellitePositionsIsRefused) {
+  const std::string consistent = obs_csv(nav_);
+  const ObsLog log = read_obs_log(consistent, &nav_);
+  ASSERT_EQ(log.epochs.size(), 2u);
+  ASSERT_GE(log.epochs[0].observations.size(), 4u);
+  RinexNav tampered = nav_;
+  for (GpsEphemeris& e : tampered.gps) e.m0_rad += 0.01;
+  const std::string msg = error_of([&] { read_obs_log(consistent, &tampered); });
+  EXPECT_NE(msg.find(consistent + " data row 0, column 'sat_x_m'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("G" + std::to_string(visible_.front()) + " at the epoch t_s = 0 s (GPS week 2162, 309600 s)"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("km from the navigation file's (test.nav"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("does not belong to these observations"), std::string::npos) << msg;
+  // The tolerance: a position within it passes (a receiver's clock, another frame convention),
+  // one beyond it is refused.
+  const double tol = LogReadOptions{}.max_nav_disagreement_m;
+  EXPECT_NO_THROW(read_obs_log(obs_csv(nav_, visible_.back(), 0.9 * tol), &nav_));
+  EXPECT_NE(error_of([&] {
+              read_obs_log(obs_csv(nav_, visible_.back(), 1.1 * tol), &nav_);
+            }).find("G" + std::to_string(visible_.back()) + " at the epoch"),
+            std::string::npos);
+}
+
+// A record with a nonzero SV health excludes its satellite, as RTKLIB does, with one warning.
+TEST_F(ObsLogReader, UnhealthySatelliteIsExcludedWithAWarning) {
+  const std::string path = obs_csv(nav_);
+  RinexNav flagged = nav_;
+  const int sick = visible_.front();
+  for (GpsEphemeris& e : flagged.gps) {
+    if (e.prn == sick) e.health = 1.0;
+  }
+  const ObsLog all = read_obs_log(path, &nav_);
+  const ObsLog log = read_obs_log(path, &flagged);
+  ASSERT_EQ(log.epochs.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(log.epochs[k].observations.size() + 1, all.epochs[k].observations.size());
+    for (const GnssSatObservation& o : log.epochs[k].observations) EXPECT_NE(o.prn, sick);
+  }
+  std::string warnings;
+  for (const std::string& w : log.warnings) warnings += w + "\n";
+  EXPECT_NE(warnings.find("G" + std::to_string(sick) + " excluded from 2 observations"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("unhealthy"), std::string::npos) << warnings;
+}
+
+TEST_F(ObsLogReader, ImplausibleObservationsNameRowAndColumn) {
+  const std::string good = read_file(obs_csv(nav_));
+  const auto with = [&](std::size_t data_row, const std::string& column, const std::string& value) {
+    std::vector<std::string> lines;
+    for (std::size_t at = 0; at < good.size();) {
+      const std::size_t end = good.find('\n', at);
+      lines.push_back(good.substr(at, end - at));
+      at = end + 1;
+    }
+    std::vector<std::string> head = split_csv_line(lines[0]);
+    std::vector<std::string> row = split_csv_line(lines[data_row + 1]);
+    const auto c = static_cast<std::size_t>(std::find(head.begin(), head.end(), column) - head.begin());
+    row[c] = value;
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (i == data_row + 1) {
+        for (std::size_t k = 0; k < row.size(); ++k) text += (k ? "," : "") + row[k];
+      } else {
+        text += lines[i];
+      }
+      text += "\n";
+    }
+    return write("bad_obs.csv", text);
+  };
+  for (const auto& [column, value] : std::vector<std::pair<std::string, std::string>>{
+           {"pseudorange_m", "1000"}, {"prn", "1e300"}, {"sat_x_m", "1e308"}}) {
+    const std::string path = with(1, column, value);
+    const std::string msg = error_of([&] { read_obs_log(path, &nav_); });
+    EXPECT_NE(msg.find(path + " data row 1, column '" + column + "'"), std::string::npos) << msg;
+  }
+  // The first row of an epoch carries its GPS time: a week beyond int is refused, not converted.
+  const std::string week = with(0, "gps_week", "1e300");
+  EXPECT_NE(error_of([&] { read_obs_log(week, &nav_); }).find("column 'gps_week'"), std::string::npos);
 }
 
 }  // namespace

@@ -2,23 +2,58 @@
 // Readers of drive logs in the formats `sumonav sensors` writes (docs/formats.md "Sensor
 // files"), so that users run the filters on their own drives: only the measurement columns
 // are required, true-error columns are ignored. Every problem is a DataError naming the file,
-// the data row and the column: a missing column, a non-numeric or non-finite cell, time not
-// strictly increasing, a gap longer than allowed. Shorter gaps are tolerated and reported in
-// the log's warnings (the caller decides whether to print them).
+// the data row and the column: a missing column, a non-numeric or non-finite cell, a value
+// beyond its plausibility bound (log_bounds below; the table is in docs/formats.md,
+// "Navigation replay"), time not strictly increasing, a gap longer than allowed. Shorter gaps
+// are tolerated and reported in the log's warnings (the caller decides whether to print them).
 
 #include <string>
 #include <vector>
 
 #include "sumonav/core/gps_time.hpp"
 #include "sumonav/core/types.hpp"
+#include "sumonav/core/units.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
 
 namespace sumonav::sensors {
+
+/// Plausibility bounds of replayed values: beyond them a cell is not a measurement of a land
+/// vehicle (a corrupted or mislabelled file, a unit mix-up), and the reader refuses it.
+namespace log_bounds {
+/// |t_s| [s]: GPS seconds since 1980 and Unix time fit; beyond, a double resolves time more
+/// coarsely than 0.5 us, and samples no longer pair with each other to the replay's 1 us.
+inline constexpr double kMaxAbsTime_s = 4e9;
+/// |w| per axis [rad/s]: 4 x the +-2000 deg/s of the widest-range MEMS gyros (every shipped
+/// preset's range is within it: hg1700 +-1000 deg/s).
+inline constexpr double kMaxAbsRate_radps = 4.0 * 2000.0 * units::kDegPerSecond;
+/// |f| per axis [m/s^2]: 4 x the +-16 g of the widest-range consumer MEMS accelerometers
+/// (hg1700's +-50 g is within it).
+inline constexpr double kMaxAbsSpecificForce_mps2 = 4.0 * 16.0 * units::kStandardGravity;
+/// |speed| [m/s] of the odometer and of every velocity component (540 km/h; a negative
+/// odometer speed is a vehicle reversing).
+inline constexpr double kMaxAbsSpeed_mps = 150.0;
+/// Ellipsoidal height [m] of a fix or truth sample: the lowest road (by the Dead Sea) is about
+/// 430 m below sea level, the highest below 6,000 m; the geoid is within 110 m of the ellipsoid.
+inline constexpr double kMinHeight_m = -1000.0;
+inline constexpr double kMaxHeight_m = 20000.0;
+/// Pseudorange [m]: a GPS satellite is 20,000 to 26,000 km away, a receiver clock adds at most
+/// a few hundred km (1 ms).
+inline constexpr double kMinPseudorange_m = 1e7;
+inline constexpr double kMaxPseudorange_m = 5e7;
+/// Distance of a logged GPS satellite position from the Earth's centre [m] (orbit radius
+/// 26,560 km, eccentricity below 0.03).
+inline constexpr double kMinSatelliteRadius_m = 2e7;
+inline constexpr double kMaxSatelliteRadius_m = 3e7;
+}  // namespace log_bounds
 
 struct LogReadOptions {
   /// Longest tolerated gap between consecutive samples [s]; a longer one is an error. IMU
   /// gaps beyond 1.5 nominal steps and GNSS gaps beyond 1.5 nominal epochs are warnings.
   double max_gap_s = 1.0;
+  /// read_obs_log with a navigation file and a log that carries the satellites' positions: the
+  /// largest tolerated distance between the log's position and the navigation file's [m]
+  /// (docs/formats.md, "Navigation replay": what a consistent pair gives and why this value).
+  double max_nav_disagreement_m = 1000.0;
 };
 
 struct ImuLog {
@@ -81,6 +116,11 @@ FixLog read_fix_log(const std::string& path, const LogReadOptions& options = {})
 /// where fewer than four satellites); without it the log must carry them (sat_x_m ...
 /// sat_clock_drift_mps, elevation_deg, azimuth_deg, iono_model_m, tropo_model_m), as
 /// `sumonav sensors` writes. Missing sigmas become 1 m / sin(el) and 0.1 m/s / sin(el).
+/// With `nav`: a satellite whose nearest ephemeris has a nonzero SV health is excluded (as
+/// RTKLIB does; one warning per satellite), and where the log also carries sat_x_m, sat_y_m,
+/// sat_z_m, a logged position farther than options.max_nav_disagreement_m from the navigation
+/// file's (same transmit time, ECEF of transmit time) is a DataError naming the row, the
+/// satellite, the epoch, the distance and nav->path.
 ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadOptions& options = {});
 
 /// truth_<id>.csv: t_s, lat_deg, lon_deg, h_m, v_east_mps, v_north_mps, v_up_mps and, if
