@@ -3,9 +3,10 @@
 // post-processing as the seed's experiments did, scored against a truth file when given.
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -37,6 +38,7 @@ struct OutageSpec {
   double start_s = 0.0;
   double duration_s = 0.0;
   int visible = 0;
+  std::string text;  ///< as given, for messages ("--outage <text>")
 };
 
 OutageSpec parse_outage(const std::string& text) {
@@ -58,7 +60,7 @@ OutageSpec parse_outage(const std::string& text) {
   if (parts.size() == 3 && (parts[2] < 0.0 || parts[2] != std::floor(parts[2]) || parts[2] > 99.0)) {
     throw ConfigError(where, "VISIBLE must be a whole number of satellites in 0..99");
   }
-  return OutageSpec{parts[0], parts[1], parts.size() == 3 ? static_cast<int>(parts[2]) : 0};
+  return OutageSpec{parts[0], parts[1], parts.size() == 3 ? static_cast<int>(parts[2]) : 0, text};
 }
 
 // The truth at t_s, linear between the log's samples (nullopt outside it).
@@ -207,11 +209,95 @@ ReplayInputs read_inputs(const ReplayOptions& r, const cxxopts::ParseResult& a) 
   return in;
 }
 
+// The time span [first, last] of a log [s].
+struct Span {
+  double first = 0.0;
+  double last = 0.0;
+  std::string path;
+};
+
+// Seconds for a message: 9 significant digits (a log's 139.79999999999998 reads 139.8).
+std::string seconds(double t_s) {
+  std::array<char, 32> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.9g", t_s);
+  return buf.data();
+}
+
+std::string span_text(const Span& s) { return seconds(s.first) + " .. " + seconds(s.last) + " s"; }
+
+// The logs' spans, the IMU's first; each must overlap the IMU log (one time base).
+std::vector<Span> log_spans(const ReplayOptions& r, const ReplayInputs& in, const cxxopts::ParseResult& a) {
+  std::vector<Span> spans = {{in.imu.samples.front().t_s, in.imu.samples.back().t_s, r.imu_path},
+                             {in.odo.samples.front().t_s, in.odo.samples.back().t_s, r.odo_path}};
+  if (in.obs && !in.obs->epochs.empty()) {
+    spans.push_back({in.obs->epochs.front().t_s, in.obs->epochs.back().t_s, in.gnss_path});
+  }
+  if (in.fixes) spans.push_back({in.fixes->fixes.front().t_s, in.fixes->fixes.back().t_s, in.gnss_path});
+  if (in.truth) {
+    spans.push_back({in.truth->samples.front().t_s, in.truth->samples.back().t_s, a["truth"].as<std::string>()});
+  }
+  for (std::size_t i = 1; i < spans.size(); ++i) {
+    if (spans[i].last < spans[0].first || spans[i].first > spans[0].last) {
+      throw DataError(spans[i].path, "covers t_s = " + span_text(spans[i]) + ", the IMU log (" + spans[0].path + ") " +
+                                         span_text(spans[0]) +
+                                         ": they do not overlap (all logs share one time base t_s, docs/formats.md)");
+    }
+  }
+  return spans;
+}
+
+// Every outage inside the span all logs cover (else it would score nothing, or a part), and
+// removing something (a VISIBLE at least every epoch's satellite count keeps them all).
+void check_outage_spans(const ReplayOptions& r, const ReplayInputs& in, const cxxopts::ParseResult& a) {
+  const std::vector<Span> spans = log_spans(r, in, a);
+  Span covered = spans[0];
+  std::string names;
+  for (const Span& s : spans) {
+    covered.first = std::max(covered.first, s.first);
+    covered.last = std::min(covered.last, s.last);
+    names += (names.empty() ? "" : ", ") + s.path + " " + span_text(s);
+  }
+  for (const OutageSpec& w : r.outages) {
+    const std::string where = "--outage " + w.text;
+    const double end = w.start_s + w.duration_s;
+    if (w.start_s < covered.first || end > covered.last) {
+      const bool outside = end <= covered.first || w.start_s >= covered.last;
+      throw ConfigError(where, "the window " + seconds(w.start_s) + " .. " + seconds(end) + " s is " +
+                                   (outside ? "outside" : "only partly inside") + " the span every log covers, " +
+                                   (covered.first < covered.last ? span_text(covered) : std::string("none")) + " (" +
+                                   names + "): an outage must lie inside it to take effect and be scored");
+    }
+    if (!in.obs) continue;
+    std::size_t most = 0;
+    for (const GnssEpoch& e : in.obs->epochs) {
+      if (e.t_s >= w.start_s && e.t_s < end) most = std::max(most, e.observations.size());
+    }
+    if (static_cast<std::size_t>(w.visible) >= most) {
+      throw ConfigError(where, "keeps " + std::to_string(w.visible) + " satellites, but no epoch of " + in.gnss_path +
+                                   " in " + seconds(w.start_s) + " .. " + seconds(end) + " s has more than " +
+                                   std::to_string(most) + ": the outage removes nothing");
+    }
+  }
+}
+
+// An outage that begins before the filters start is before their initialisation: nothing of it
+// can be scored (the filters start at the first fix outside every outage, at speed).
+void check_outages_after_start(const ReplayOptions& r, double start_s) {
+  for (const OutageSpec& w : r.outages) {
+    if (w.start_s >= start_s) continue;
+    throw ConfigError("--outage " + w.text,
+                      "begins at " + seconds(w.start_s) + " s, before the filters start (at " + seconds(start_s) +
+                          " s, the first valid fix outside every outage with the vehicle at >= 3 m/s): nothing "
+                          "before their start can be scored; an outage must begin after a fix they start from");
+  }
+}
+
 // The logs fed in time order, as the sensor pipeline feeds a run.
-void feed(sim::NavSession& session, const ReplayInputs& in) {
+void feed(sim::NavSession& session, const ReplayInputs& in, const ReplayOptions& r) {
   std::size_t odo_next = 0;
   std::size_t gnss_next = 0;
   std::size_t truth_cursor = 0;
+  bool start_checked = false;
   const std::size_t gnss_count = in.obs ? in.obs->epochs.size() : in.fixes->fixes.size();
   const auto gnss_time = [&](std::size_t i) { return in.obs ? in.obs->epochs[i].t_s : in.fixes->fixes[i].t_s; };
   for (const ImuSample& m : in.imu.samples) {
@@ -231,6 +317,10 @@ void feed(sim::NavSession& session, const ReplayInputs& in) {
     }
     const std::optional<TruthSample> t = in.truth ? truth_at(*in.truth, m.t_s, truth_cursor) : std::nullopt;
     session.on_imu(m, t ? &*t : nullptr);
+    if (!start_checked && session.started()) {
+      check_outages_after_start(r, session.start_s());
+      start_checked = true;
+    }
   }
   if (!session.started()) {
     throw DataError(in.gnss_path,
@@ -319,6 +409,7 @@ int run_replay(const std::vector<std::string>& args) {
   const std::string cmd = "sumonav replay";
   const ReplayOptions r = replay_options(a, cmd);
   const ReplayInputs in = read_inputs(r, a);
+  check_outage_spans(r, in, a);
 
   sim::NavSessionConfig config;
   config.schemes = {scheme_of(r.scheme)};
@@ -350,7 +441,7 @@ int run_replay(const std::vector<std::string>& args) {
     }
     files.write(row);
   });
-  feed(session, in);
+  feed(session, in, r);
   files.close();
 
   const nlohmann::json summary = replay_summary(r, in, session, methods, aided, config.filters, dir);

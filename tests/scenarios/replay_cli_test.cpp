@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -200,6 +204,186 @@ TEST_F(ReplayCli, BadInputExitsTwoAndWritesNothing) {
     EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out("bad")));
   }
+}
+
+// The lines of a text file, and back.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    lines.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  return lines;
+}
+
+std::string joined_lines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  return text;
+}
+
+// A CSV log with one cell replaced (data row `row`, column `column`).
+std::string with_cell(const std::string& csv_text, std::size_t row, const std::string& column,
+                      const std::string& value) {
+  std::vector<std::string> lines = lines_of(csv_text);
+  const std::vector<std::string> head = split_csv_line(lines[0]);
+  std::vector<std::string> cells = split_csv_line(lines[row + 1]);
+  cells[static_cast<std::size_t>(std::find(head.begin(), head.end(), column) - head.begin())] = value;
+  std::string line;
+  for (std::size_t k = 0; k < cells.size(); ++k) line += (k ? "," : "") + cells[k];
+  lines[row + 1] = line;
+  return joined_lines(lines);
+}
+
+// A RINEX 3 navigation file with field `field` (0..3) of line `line` (1..7) of every GPS record
+// changed by `edit` (the fields are 19 wide from column 4, D exponents).
+std::string with_nav_field(const std::string& nav_text, std::size_t line, std::size_t field,
+                           const std::function<double(int prn, double)>& edit) {
+  std::vector<std::string> lines = lines_of(nav_text);
+  std::size_t i = 0;
+  while (lines[i].find("END OF HEADER") == std::string::npos) ++i;
+  for (++i; i + 7 < lines.size(); i += 8) {
+    if (lines[i].empty() || lines[i][0] != 'G') break;
+    const int prn = std::stoi(lines[i].substr(1, 2));
+    std::string& l = lines[i + line];
+    std::string cell = l.substr(4 + 19 * field, 19);
+    std::replace(cell.begin(), cell.end(), 'D', 'E');
+    std::array<char, 32> buf{};
+    std::snprintf(buf.data(), buf.size(), "%19.12E", edit(prn, std::stod(cell)));
+    std::string out = buf.data();
+    std::replace(out.begin(), out.end(), 'E', 'D');
+    l.replace(4 + 19 * field, 19, out);
+  }
+  return joined_lines(lines);
+}
+
+// Issue 20, defect 3: replay scored nothing or nonsense without a word (a truth that does not
+// overlap, an outage outside the logs, one over the filters' start: exit 0, 'nan / nan / nan').
+// Each is now refused (exit 2) naming the file or the option, the spans and why; nothing written.
+TEST_F(ReplayCli, OutagesAndTruthTheLogsDoNotCoverExitTwo) {
+  const std::string truth = read_file(log("truth_probe2.csv"));
+  std::vector<std::string> lines = lines_of(truth);
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::size_t comma = lines[i].find(',');
+    lines[i] = format_number(std::stod(lines[i].substr(0, comma)) + 1000.0) + lines[i].substr(comma);
+  }
+  write_file_atomically(out("late_truth.csv"), joined_lines(lines));
+  const CsvFile fix = CsvFile::read(log("gnss_fix_probe2.csv"));
+  const double first_fix = fix.numeric({"t_s"}, {0, 1})(0, 0);
+  const std::string imu_odo = "replay --imu " + log("imu_probe2.csv") + " --odo " + log("odo_probe2.csv");
+  const std::string lc = " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d";
+  const std::string late = std::to_string(end_ - 10.0) + ":30";
+  const std::string early = format_number(first_fix) + ":20";
+  struct Case {
+    std::string args;
+    std::vector<std::string> messages;
+  };
+  const std::vector<Case> cases = {
+      {imu_odo + " --truth " + out("late_truth.csv") + lc,
+       {out("late_truth.csv") + ": covers t_s = ", "the IMU log (" + log("imu_probe2.csv") + ")", "do not overlap"}},
+      {common() + lc + " --outage 9999:30",
+       {"--outage 9999:30: the window 9999 .. 10029 s is outside the span every log covers, ",
+        log("truth_probe2.csv")}},
+      {common() + lc + " --outage 0:400", {"--outage 0:400: the window 0 .. 400 s is only partly inside the span"}},
+      {common() + lc + " --outage " + late, {"--outage " + late + ": ", "only partly inside the span"}},
+      {common() + lc + " --outage " + early,
+       {"--outage " + early + ": begins at " + format_number(first_fix) + " s, before the filters start"}},
+      // A third field is VISIBLE (documented): one that keeps every satellite does nothing.
+      {common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --scheme tc3d" + outage(40.0, 30.0, 99),
+       {"keeps 99 satellites, but no epoch of " + log("gnss_obs_probe2.csv"), "the outage removes nothing"}},
+  };
+  for (const Case& c : cases) {
+    const test::CommandResult r = test::sumonav(c.args + " --out " + out("bad"));
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+    for (const std::string& m : c.messages) EXPECT_NE(r.output.find(m), std::string::npos) << m << "\n" << r.output;
+    EXPECT_EQ(r.output.find("nan / nan"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out("bad")));
+  }
+}
+
+// Issue 20, defect 6b: a navigation file inconsistent with the observations (every mean anomaly
+// +0.01 rad, ~260 km) scored 66 km errors without a warning although the log carries the
+// receiver's own satellite positions. The pair `sumonav sensors` writes agrees to 0.5 m.
+TEST_F(ReplayCli, NavigationFileInconsistentWithTheObservationsExitsTwo) {
+  const std::string nav = read_file(log("gnss.nav"));
+  write_file_atomically(out("shifted.nav"), with_nav_field(nav, 1, 3, [](int, double m0) { return m0 + 0.01; }));
+  const test::CommandResult r =
+      test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --nav " + out("shifted.nav") +
+                    " --scheme tc3d" + outage(40.0, 30.0, 2) + " --out " + out("bad"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(log("gnss_obs_probe2.csv") + " data row "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("column 'sat_x_m': G"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" at the epoch t_s = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("km from the navigation file's (" + out("shifted.nav")), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out("bad")));
+  // A RINEX observation file given as the navigation file.
+  const test::CommandResult obs = test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --nav " +
+                                                log("gnss_probe2.obs") + " --scheme tc3d --out " + out("bad"));
+  EXPECT_EQ(obs.code, 2) << obs.output;
+  EXPECT_NE(obs.output.find(log("gnss_probe2.obs") + ":1: RINEX VERSION / TYPE says this is an observation file"),
+            std::string::npos)
+      << obs.output;
+  EXPECT_FALSE(fs::exists(out("bad")));
+}
+
+// A satellite whose ephemeris flags it unhealthy is excluded, as RTKLIB does, and stderr says so.
+TEST_F(ReplayCli, UnhealthySatelliteIsExcludedAndNamed) {
+  const CsvFile obs = CsvFile::read(log("gnss_obs_probe2.csv"));
+  std::size_t r = 0;
+  while (obs.cell(r, obs.column_index("label")) != "los") ++r;
+  const int sick = std::stoi(obs.cell(r, obs.column_index("prn")));
+  const std::string nav = read_file(log("gnss.nav"));
+  write_file_atomically(out("sick.nav"),
+                        with_nav_field(nav, 6, 1, [&](int prn, double h) { return prn == sick ? 1.0 : h; }));
+  const test::CommandResult run =
+      test::sumonav(common() + " --gnss-obs " + log("gnss_obs_probe2.csv") + " --nav " + out("sick.nav") +
+                    " --scheme tc3d --method kf" + outage(40.0, 20.0, 3) + " --out " + out("sick"));
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: " + log("gnss_obs_probe2.csv") + ": G" + std::to_string(sick) + " excluded from"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("flags it unhealthy"), std::string::npos) << run.output;
+}
+
+// Item 7: every replayed value within its plausibility bound, named with file, row and column
+// (the bug: lc2d integrated a 1e308 rad/s gyro sample, tc3d refused it). A spreadsheet's UTF-8
+// byte order mark is skipped: the run is the same as without it.
+TEST_F(ReplayCli, ImplausibleSamplesExitTwoAndAByteOrderMarkIsSkipped) {
+  const std::string imu = read_file(log("imu_probe2.csv"));
+  write_file_atomically(out("imu_1e308.csv"), with_cell(imu, 500, "w_z_radps", "1e308"));
+  write_file_atomically(out("odo_fast.csv"), with_cell(read_file(log("odo_probe2.csv")), 40, "speed_mps", "1e5"));
+  const std::string fix = " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d --out " + out("bad");
+  for (const std::string scheme : {"lc2d", "tc3d"}) {
+    const std::string gnss =
+        scheme == "lc2d" ? fix : " --gnss-obs " + log("gnss_obs_probe2.csv") + " --scheme tc3d --out " + out("bad");
+    const test::CommandResult r =
+        test::sumonav("replay --imu " + out("imu_1e308.csv") + " --odo " + log("odo_probe2.csv") + gnss);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(out("imu_1e308.csv") + " data row 500, column 'w_z_radps': 1e+308 rad/s is beyond"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out("bad")));
+  }
+  const test::CommandResult odo =
+      test::sumonav("replay --imu " + log("imu_probe2.csv") + " --odo " + out("odo_fast.csv") + fix);
+  EXPECT_EQ(odo.code, 2) << odo.output;
+  EXPECT_NE(odo.output.find(out("odo_fast.csv") + " data row 40, column 'speed_mps': 1e+05 m/s is beyond"),
+            std::string::npos)
+      << odo.output;
+  // The same file name in another folder: the vehicle is named after it.
+  fs::create_directories(out("bom_in"));
+  write_file_atomically(out("bom_in/imu_probe2.csv"), "\xEF\xBB\xBF" + imu);
+  const std::string rest = " --odo " + log("odo_probe2.csv") + " --truth " + log("truth_probe2.csv") + " --gnss-fix " +
+                           log("gnss_fix_probe2.csv") + " --scheme lc2d --method kf" + outage(40.0, 30.0, 0);
+  const test::CommandResult bom =
+      test::sumonav("replay --imu " + out("bom_in/imu_probe2.csv") + rest + " --out " + out("bom"));
+  ASSERT_EQ(bom.code, 0) << bom.output;
+  const test::CommandResult plain =
+      test::sumonav("replay --imu " + log("imu_probe2.csv") + rest + " --out " + out("plain"));
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_EQ(read_file(out("bom") + "/outages.csv"), read_file(out("plain") + "/outages.csv"));
+  EXPECT_EQ(read_file(out("bom") + "/nav_lc2d_kf.csv"), read_file(out("plain") + "/nav_lc2d_kf.csv"));
 }
 
 }  // namespace
