@@ -5,7 +5,7 @@ set(_hostile_defs
   SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data"
   SUMONAV_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
-sumonav_test(hostile_tests SOURCES hostile_inputs_test.cpp DEPS sumonav::core)
+sumonav_test(hostile_tests SOURCES hostile_inputs_test.cpp hostile_logs_test.cpp DEPS sumonav::core)
 add_dependencies(hostile_tests sumonav)
 target_compile_definitions(hostile_tests PRIVATE ${_hostile_defs})
 

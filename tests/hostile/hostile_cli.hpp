@@ -175,6 +175,8 @@ inline void run_case(const Case& c, const std::string& fixtures) {
   if (!::testing::Test::HasFailure()) {
     fs::remove_all(dir);
     fs::remove_all(tmp);
+    std::error_code ec;
+    fs::remove(root, ec);  // when no other case of this process left its folder
   }
 }
 
