@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sumonav/core/pending_outputs.hpp"
+#include "sumonav/sim/sumo_simulation.hpp"
 
 namespace sumonav::cli {
 namespace {
@@ -51,7 +52,29 @@ void watch() {
   ::_exit(128 + sig);
 }
 
+extern "C" void on_abort(int) {
+  // The clean-up allocates; after an abort in a broken heap it could hang, which the alarm
+  // ends (SIGALRM's default action terminates).
+  ::alarm(5);
+  pending_outputs::discard_all();
+  if (sim::SumoSimulation::alive_in_process()) {
+    static const char kLine[] =
+        "sumonav: error: SUMO aborted (SIGABRT) on this input; its own message is above. Nothing was written.\n";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kLine, sizeof kLine - 1);
+    ::_exit(2);
+  }
+  ::signal(SIGABRT, SIG_DFL);
+  ::raise(SIGABRT);
+}
+
 }  // namespace
+
+void install_sumo_abort_cleanup() {
+  struct sigaction sa {};
+  sa.sa_handler = on_abort;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGABRT, &sa, nullptr);
+}
 
 void install_interrupt_cleanup() {
   if (::pipe2(g_pipe, O_CLOEXEC) != 0) return;  // without it, the default handlers stay

@@ -11,4 +11,10 @@ namespace sumonav::cli {
 /// Signals arriving before are handled by the defaults.
 void install_interrupt_cleanup();
 
+/// For the commands that embed SUMO (truth, record, sensors): libsumo aborts its host on some
+/// inputs (a failed assertion, SIGABRT). While SUMO is loaded, an abort removes the unfinished
+/// outputs and exits 2 with a line saying SUMO aborted (its own message is printed just
+/// before); an abort elsewhere removes them too and then aborts as it would have.
+void install_sumo_abort_cleanup();
+
 }  // namespace sumonav::cli

@@ -57,6 +57,8 @@ int dispatch(const std::vector<std::string>& args) {
   rest[0] = "sumonav " + cmd;
   // The SUMO worker is stopped by its study with SIGKILL; every other command cleans up.
   if (cmd != "_traffic-worker") sumonav::cli::install_interrupt_cleanup();
+  // The worker's abort is read by its study; these commands run SUMO in this process.
+  if (cmd == "truth" || cmd == "record" || cmd == "sensors") sumonav::cli::install_sumo_abort_cleanup();
   if (cmd == "pci") return sumonav::cli::run_pci(rest);
   if (cmd == "demo") return sumonav::cli::run_demo(rest);
   if (cmd == "map") return sumonav::cli::run_map(rest);

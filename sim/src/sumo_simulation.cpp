@@ -155,6 +155,8 @@ SumoSimulation::~SumoSimulation() {
   g_simulation_alive = false;
 }
 
+bool SumoSimulation::alive_in_process() noexcept { return g_simulation_alive.load(); }
+
 bool SumoSimulation::step(TrafficStep& out) { return impl_->step(out); }
 int SumoSimulation::bare_step() { return impl_->bare_step(); }
 void SumoSimulation::select(std::function<bool(const std::string&)> selector) { impl_->selector = std::move(selector); }
