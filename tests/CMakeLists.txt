@@ -22,7 +22,7 @@ endfunction()
 sumonav_test(core_tests
   SOURCES
     core/rng_test.cpp core/chi_square_test.cpp core/earth_test.cpp core/geodesy_test.cpp
-    core/gps_time_test.cpp core/csv_test.cpp core/file_io_test.cpp
+    core/gps_time_test.cpp core/csv_test.cpp core/file_io_test.cpp core/crc32c_test.cpp
   DEPS sumonav::core)
 
 sumonav_test(nav_pci_tests
