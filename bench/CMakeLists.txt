@@ -51,3 +51,9 @@ sumonav_warnings(lc2d_bench)
 add_executable(tc3d_bench tc3d_bench.cpp)
 target_link_libraries(tc3d_bench PRIVATE sumonav::nav sumonav::test_support benchmark::benchmark benchmark::benchmark_main)
 sumonav_warnings(tc3d_bench)
+
+add_executable(traffic_replay_bench traffic_replay_bench.cpp)
+target_link_libraries(traffic_replay_bench PRIVATE sumonav::sim benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(traffic_replay_bench PRIVATE
+  SUMONAV_KINGSTON_SUMOCFG="${PROJECT_SOURCE_DIR}/maps/kingston/kingston.sumocfg")
+sumonav_warnings(traffic_replay_bench)
