@@ -3,7 +3,8 @@
 // then opened (read whole and checked) and replayed step by step, states converted to
 // geodetic as a study's replay does.
 // Run: build/bench/traffic_replay_bench [--benchmark_repetitions=N]
-// SUMONAV_BENCH_RECORDING=FILE replays FILE instead (made by `sumonav record`) and records nothing.
+// SUMONAV_BENCH_RECORDING=FILE replays FILE instead (made by `sumonav record`, or by this
+// benchmark when FILE does not exist yet: it then records into FILE and keeps it).
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -34,11 +35,13 @@ const std::string& recording_path() {
     Recording r;
     if (const char* given = std::getenv("SUMONAV_BENCH_RECORDING")) {
       r.path = given;
-      return r;
+      if (std::filesystem::exists(r.path)) return r;
+    } else {
+      r.path =
+          (std::filesystem::temp_directory_path() / ("sumonav_replay_bench_" + std::to_string(::getpid()) + ".trec"))
+              .string();
+      r.owned = true;
     }
-    r.path = (std::filesystem::temp_directory_path() / ("sumonav_replay_bench_" + std::to_string(::getpid()) + ".trec"))
-                 .string();
-    r.owned = true;
     sim::SumoConfig c;
     c.sumocfg = SUMONAV_KINGSTON_SUMOCFG;
     c.end_s = 1200.0;
@@ -77,5 +80,20 @@ void BM_TrafficReplayWhole(benchmark::State& state) {
   state.counters["states"] = benchmark::Counter(states / static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_TrafficReplayWhole)->Unit(benchmark::kMillisecond);
+
+/// Every step of an opened replay (opening untimed): the decoding alone.
+void BM_TrafficReplaySteps(benchmark::State& state) {
+  const std::string& path = recording_path();
+  double states = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::TrafficReplay replay(path);
+    state.ResumeTiming();
+    sim::TrafficStep step;
+    while (replay.step(step)) states += static_cast<double>(step.vehicles.size());
+  }
+  state.counters["states_per_s"] = benchmark::Counter(states, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TrafficReplaySteps)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "sumonav/core/crc32c.hpp"
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
@@ -17,7 +18,12 @@ namespace sumonav::sim {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'N', 'T', 'R', 'A', 'F', '0', '1'};
-constexpr std::uint32_t kVersion = 1;
+// Format 2 wraps the records of format 1 in checksummed blocks.
+constexpr std::uint32_t kVersion = 2;
+constexpr std::size_t kPrefixBytes = sizeof kMagic + 4;  // magic, u32 version
+constexpr std::size_t kBlockFrameBytes = 8;              // u32 length before, u32 CRC-32C after
+// A step record takes at least 12 bytes (tag, f64 time, three counts); an end record at most 11.
+constexpr std::uint32_t kMinStepPayload = 12;
 constexpr std::uint8_t kTagVehicle = 1;
 constexpr std::uint8_t kTagEdge = 2;
 constexpr std::uint8_t kTagStep = 3;
@@ -46,6 +52,42 @@ void put_f64(std::string& out, double v) {
 void put_string(std::string& out, const std::string& s) {
   put_uvarint(out, s.size());
   out += s;
+}
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+std::uint32_t get_u32(const std::string& data, std::size_t pos) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i)
+    v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data[pos + static_cast<std::size_t>(i)])) << (8 * i);
+  return v;
+}
+
+/// Decodes the unsigned varint at data[p, end) into `v` and moves `p` past it; false when it
+/// does not end before `end` or is longer than 64 bits.
+bool get_uvarint(const std::string& data, std::size_t& p, std::size_t end, std::uint64_t& v) {
+  v = 0;
+  for (int shift = 0; shift < 64 && p < end; shift += 7) {
+    const auto b = static_cast<std::uint8_t>(data[p++]);
+    v |= static_cast<std::uint64_t>(b & 0x7f) << shift;
+    if ((b & 0x80) == 0) return true;
+  }
+  return false;
+}
+
+/// `payload` framed as a block: its u32 length, the payload, then the CRC-32C of both.
+std::string block(const std::string& payload) {
+  if (payload.size() > std::numeric_limits<std::uint32_t>::max() - kBlockFrameBytes) {
+    throw Error("a traffic recording block of " + std::to_string(payload.size()) + " bytes exceeds the format's 4 GiB");
+  }
+  std::string out;
+  out.reserve(payload.size() + kBlockFrameBytes);
+  put_u32(out, static_cast<std::uint32_t>(payload.size()));
+  out += payload;
+  put_u32(out, crc32c(out));
+  return out;
 }
 
 std::int64_t quantum(double value, double scale) { return std::llround(value * scale); }
@@ -85,8 +127,9 @@ TrafficRecorder::TrafficRecorder(const std::string& path, double step_s, const m
   check_writable_target(path, "--out");
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw Error("cannot create '" + tmp_ + "'");
-  std::string header(kMagic, sizeof kMagic);
-  for (int i = 0; i < 4; ++i) header.push_back(static_cast<char>((kVersion >> (8 * i)) & 0xff));
+  std::string prefix(kMagic, sizeof kMagic);
+  put_u32(prefix, kVersion);
+  std::string header;
   put_f64(header, step_s);
   put_string(header, format_number(projection.net_offset().x()) + "," + format_number(projection.net_offset().y()));
   put_string(header, projection.proj_parameter());
@@ -94,7 +137,7 @@ TrafficRecorder::TrafficRecorder(const std::string& path, double step_s, const m
   put_f64(header, o.lat_rad);
   put_f64(header, o.lon_rad);
   put_f64(header, o.h_m);
-  write_bytes(header);
+  write_bytes(prefix + block(header));
 }
 
 TrafficRecorder::~TrafficRecorder() {
@@ -147,8 +190,7 @@ void TrafficRecorder::record(const TrafficStep& step) {
     put_uvarint(body, e);
     put_svarint(body, s.lane_index);
   }
-  write_bytes(names);
-  write_bytes(body);
+  write_bytes(block(names + body));
   ++steps_;
 }
 
@@ -156,7 +198,7 @@ void TrafficRecorder::finish() {
   std::string end;
   end.push_back(static_cast<char>(kTagEnd));
   put_uvarint(end, steps_);
-  write_bytes(end);
+  write_bytes(block(end));
   out_.flush();
   out_.close();
   if (!out_) throw Error("cannot write '" + tmp_ + "'");
@@ -169,19 +211,85 @@ void TrafficRecorder::finish() {
 struct TrafficReplay::Impl {
   std::string path;
   std::string data;
-  std::size_t pos = 0;
+  std::size_t pos = 0;        // the next byte to decode
+  std::size_t block_end = 0;  // the end of the current block's payload
+  std::uint64_t block = 0;    // the current block: 0 the header, k >= 1 step k (or the end record)
   std::vector<std::string> vehicles;
   std::vector<std::string> edges;
   std::unordered_map<std::uint64_t, std::array<std::int64_t, 7>> last;
   bool ended = false;
-  std::uint64_t steps = 0;
   double last_t = -std::numeric_limits<double>::infinity();
 
-  [[noreturn]] void damaged(const std::string& what) const {
-    throw DataError(path, "damaged traffic recording at byte " + std::to_string(pos) + ": " + what);
+  /// "header", "step k" or "end record": the name of block k (0 the header), whose payload
+  /// has `n` bytes, starting at byte `at`.
+  static std::string block_name(std::uint64_t k, std::uint32_t n, std::size_t at) {
+    const std::string name = k == 0 ? "header" : n < kMinStepPayload ? "end record" : "step " + std::to_string(k);
+    return name + " (byte " + std::to_string(at) + ")";
   }
+  [[noreturn]] void refuse(const std::string& where, const std::string& what) const {
+    throw UnusableRecording(path + " " + where, what + ": the recording is damaged; record it again");
+  }
+  [[noreturn]] void truncated(const std::string& where, const std::string& what) const {
+    throw UnusableRecording(path + " " + where, what + ": the recording is truncated; record it again");
+  }
+  [[noreturn]] void damaged(const std::string& what) const {
+    refuse(
+        (block == 0 ? std::string("header") : "step " + std::to_string(block)) + " (byte " + std::to_string(pos) + ")",
+        "damaged traffic recording: " + what);
+  }
+
+  /// Walks every block from byte `at` on: its length within the file, its CRC-32C, and the
+  /// end record (its step count, nothing after it). Nothing is decoded before this passed.
+  void verify_blocks(std::size_t at) const {
+    for (std::uint64_t k = 0;; ++k) {
+      if (at == data.size()) {
+        const std::string after = k == 0 ? "the format" : k == 1 ? "the header" : "step " + std::to_string(k - 1);
+        truncated("byte " + std::to_string(at) + " (after " + after + ")", "the file ends without its end record");
+      }
+      if (data.size() - at < 4) truncated(block_name(k, kMinStepPayload, at), "the file ends inside its length");
+      const std::uint32_t n = get_u32(data, at);
+      const std::size_t follow = data.size() - at - 4;
+      if (std::size_t{n} + 4 > follow) {
+        truncated(block_name(k, n, at), "the file ends inside this block (its length announces " + std::to_string(n) +
+                                            " bytes and a 4-byte checksum; " + std::to_string(follow) + " follow)");
+      }
+      if (crc32c(data.data() + at, 4 + std::size_t{n}) != get_u32(data, at + 4 + n)) {
+        refuse(block_name(k, n, at), "checksum mismatch");
+      }
+      const std::size_t next = at + kBlockFrameBytes + n;
+      if (k > 0 && n < kMinStepPayload) {
+        std::uint64_t count = 0;
+        std::size_t p = at + 5;
+        if (n == 0 || static_cast<std::uint8_t>(data[at + 4]) != kTagEnd || !get_uvarint(data, p, at + 4 + n, count) ||
+            p != at + 4 + n || count != k - 1) {
+          refuse(block_name(k, n, at),
+                 "the end record does not count the " + std::to_string(k - 1) + " steps before it");
+        }
+        if (next != data.size()) {
+          refuse("byte " + std::to_string(next), std::to_string(data.size() - next) + " bytes after the end record");
+        }
+        return;
+      }
+      at = next;
+    }
+  }
+
+  /// Enters the block at `pos` (verified by verify_blocks()); returns its payload's length.
+  std::uint32_t enter_block() {
+    const std::uint32_t n = get_u32(data, pos);
+    pos += 4;
+    block_end = pos + n;
+    return n;
+  }
+  /// Leaves the current block, whose payload must have been decoded whole.
+  void leave_block() {
+    if (pos != block_end) damaged("the block holds " + std::to_string(block_end - pos) + " bytes after its records");
+    pos = block_end + 4;
+    ++block;
+  }
+
   std::uint8_t byte() {
-    if (pos >= data.size()) damaged("unexpected end of file (truncated recording?)");
+    if (pos >= block_end) damaged("a record runs past the end of its block");
     return static_cast<std::uint8_t>(data[pos++]);
   }
   std::uint64_t uvarint() {
@@ -204,7 +312,7 @@ struct TrafficReplay::Impl {
   }
   std::string string() {
     const std::uint64_t n = uvarint();
-    if (n > data.size() - pos) damaged("string runs past the end");
+    if (n > block_end - pos) damaged("string runs past the end of its block");
     std::string s = data.substr(pos, n);
     pos += n;
     return s;
@@ -220,15 +328,23 @@ TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<I
   m.path = path;
   m.data = read_file(path);
   if (m.data.size() < sizeof kMagic || std::memcmp(m.data.data(), kMagic, sizeof kMagic) != 0) {
-    throw DataError(path, "not a sumonav traffic recording (bad magic)");
+    throw UnusableRecording(path, "not a sumonav traffic recording (bad magic)");
   }
-  m.pos = sizeof kMagic;
-  std::uint32_t version = 0;
-  for (int i = 0; i < 4; ++i) version |= static_cast<std::uint32_t>(m.byte()) << (8 * i);
+  if (m.data.size() < kPrefixBytes)
+    m.truncated("byte " + std::to_string(sizeof kMagic), "the file ends inside the version");
+  const std::uint32_t version = get_u32(m.data, sizeof kMagic);
+  if (version == 1) {
+    throw UnusableRecording(path, "traffic recording of format 1, which has no checksums; this build reads format " +
+                                      std::to_string(kVersion) + " only: record it again");
+  }
   if (version != kVersion) {
-    throw DataError(path, "traffic recording version " + std::to_string(version) +
-                              " is not supported (this build reads " + std::to_string(kVersion) + ")");
+    throw UnusableRecording(path, "traffic recording format " + std::to_string(version) +
+                                      " is not supported (this build reads " + std::to_string(kVersion) +
+                                      "): record it again with this build");
   }
+  m.verify_blocks(kPrefixBytes);
+  m.pos = kPrefixBytes;
+  m.enter_block();
   step_s_ = m.f64();
   if (!(std::isfinite(step_s_) && step_s_ > 0.0)) m.damaged("step length is not a positive number");
   const std::string offset = m.string();
@@ -237,6 +353,7 @@ TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<I
   origin.lat_rad = m.f64();
   origin.lon_rad = m.f64();
   origin.h_m = m.f64();
+  m.leave_block();
   projection_ = std::make_unique<maps::NetProjection>(maps::NetProjection::from_location(offset, proj, path, origin));
 }
 
@@ -247,56 +364,54 @@ bool TrafficReplay::step(TrafficStep& out) {
   out.vehicles.clear();
   out.departed.clear();
   out.arrived.clear();
-  while (!m.ended) {
-    const std::uint8_t tag = m.byte();
-    if (tag == kTagVehicle || tag == kTagEdge) {
-      std::vector<std::string>& table = tag == kTagVehicle ? m.vehicles : m.edges;
-      const std::uint64_t index = m.uvarint();
-      if (index != table.size()) m.damaged("name table out of order");
-      table.push_back(m.string());
-      continue;
-    }
-    if (tag == kTagEnd) {
-      if (m.uvarint() != m.steps) m.damaged("step count does not match");
-      m.ended = true;
-      return false;
-    }
-    if (tag != kTagStep) m.damaged("unknown record type " + std::to_string(tag));
-    out.t_s = m.f64();
-    if (!std::isfinite(out.t_s) || out.t_s <= m.last_t) m.damaged("step times must be finite and increase");
-    m.last_t = out.t_s;
-    for (std::vector<std::string>* list : {&out.departed, &out.arrived}) {
-      const std::uint64_t n = m.uvarint();
-      if (n > m.data.size() - m.pos) m.damaged("count " + std::to_string(n) + " exceeds the file");
-      for (std::uint64_t i = 0; i < n; ++i) list->push_back(m.name(m.vehicles, m.uvarint()));
-    }
-    const std::uint64_t n = m.uvarint();
-    // A state takes at least 10 bytes.
-    if (n > (m.data.size() - m.pos) / 10) m.damaged("state count " + std::to_string(n) + " exceeds the file");
-    out.vehicles.reserve(n);
-    for (std::uint64_t i = 0; i < n; ++i) {
-      const std::uint64_t v = m.uvarint();
-      VehicleState s;
-      s.t_s = out.t_s;
-      s.vehicle_id = m.name(m.vehicles, v);
-      auto& last = m.last.try_emplace(v, std::array<std::int64_t, 7>{}).first->second;
-      std::int64_t q[7];
-      for (int k = 0; k < 7; ++k) {
-        // Wrapping (unsigned) addition: garbage deltas must not be undefined behaviour.
-        auto& value = last[static_cast<std::size_t>(k)];
-        value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) + static_cast<std::uint64_t>(m.svarint()));
-        q[k] = value;
-      }
-      assign(s, q);
-      s.edge_id = m.name(m.edges, m.uvarint());
-      s.lane_index = static_cast<int>(m.svarint());
-      s.position = projection_->to_geodetic(s.x_m, s.y_m, s.z_m);
-      out.vehicles.push_back(std::move(s));
-    }
-    ++m.steps;
-    return true;
+  if (m.ended) return false;
+  if (m.enter_block() < kMinStepPayload) {
+    // The end record, checked with its step count by verify_blocks().
+    m.ended = true;
+    return false;
   }
-  return false;
+  std::uint8_t tag = m.byte();
+  while (tag == kTagVehicle || tag == kTagEdge) {
+    std::vector<std::string>& table = tag == kTagVehicle ? m.vehicles : m.edges;
+    const std::uint64_t index = m.uvarint();
+    if (index != table.size()) m.damaged("name table out of order");
+    table.push_back(m.string());
+    tag = m.byte();
+  }
+  if (tag != kTagStep) m.damaged("unknown record type " + std::to_string(tag));
+  out.t_s = m.f64();
+  if (!std::isfinite(out.t_s) || out.t_s <= m.last_t) m.damaged("step times must be finite and increase");
+  m.last_t = out.t_s;
+  for (std::vector<std::string>* list : {&out.departed, &out.arrived}) {
+    const std::uint64_t n = m.uvarint();
+    if (n > m.block_end - m.pos) m.damaged("count " + std::to_string(n) + " exceeds the block");
+    for (std::uint64_t i = 0; i < n; ++i) list->push_back(m.name(m.vehicles, m.uvarint()));
+  }
+  const std::uint64_t n = m.uvarint();
+  // A state takes at least 10 bytes.
+  if (n > (m.block_end - m.pos) / 10) m.damaged("state count " + std::to_string(n) + " exceeds the block");
+  out.vehicles.reserve(n);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const std::uint64_t v = m.uvarint();
+    VehicleState s;
+    s.t_s = out.t_s;
+    s.vehicle_id = m.name(m.vehicles, v);
+    auto& last = m.last.try_emplace(v, std::array<std::int64_t, 7>{}).first->second;
+    std::int64_t q[7];
+    for (int k = 0; k < 7; ++k) {
+      // Wrapping (unsigned) addition: garbage deltas must not be undefined behaviour.
+      auto& value = last[static_cast<std::size_t>(k)];
+      value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) + static_cast<std::uint64_t>(m.svarint()));
+      q[k] = value;
+    }
+    assign(s, q);
+    s.edge_id = m.name(m.edges, m.uvarint());
+    s.lane_index = static_cast<int>(m.svarint());
+    s.position = projection_->to_geodetic(s.x_m, s.y_m, s.z_m);
+    out.vehicles.push_back(std::move(s));
+  }
+  m.leave_block();
+  return true;
 }
 
 }  // namespace sumonav::sim

@@ -1,5 +1,6 @@
 #include "sumonav/study/study.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "sumonav/results/results_store.hpp"
 #include "sumonav/results/run_folder_files.hpp"
 #include "sumonav/sim/drive_pool.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/sim/vehicle_pipeline.hpp"
 #include "study_identity.hpp"
 #include "sumonav/study/ablation_study.hpp"
@@ -295,6 +297,15 @@ class StudyRun {
           record_failed_traffic(g, traffic_seed, failed_marker, r.reason);
           return true;
         }
+      }
+      try {
+        return replay_into_units(in_g, g, traffic_seed, recording);
+      } catch (const sim::UnusableRecording& e) {
+        // The study's own recording, which it makes again when the file is gone.
+        const std::string what = e.what();
+        throw sim::UnusableRecording(e.where(), what.substr(std::min(what.size(), e.where().size() + 2)) +
+                                                    " (this study's own recording: delete it and run the same "
+                                                    "command again, which records it anew and resumes)");
       }
     }
     return replay_into_units(in_g, g, traffic_seed, recording);

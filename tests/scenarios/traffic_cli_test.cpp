@@ -107,5 +107,30 @@ TEST_F(TrafficCli, BadInputExitsTwoAndLeavesNothing) {
   }
 }
 
+// Issue 20: one bit flipped in a step of a recording moved truth or split a drive in two;
+// now the replay refuses the file before writing anything, naming the step and its byte.
+TEST_F(TrafficCli, ADamagedRecordingExitsTwoNamingTheStep) {
+  CommandResult r = run("record " + kGrid + " --duration 30 --out " + path("traffic.bin"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::string bytes = read_file(path("traffic.bin"));
+  // Walk the blocks (12-byte prefix; u32 length, payload, u32 CRC) to step 100's.
+  std::size_t at = 12;
+  for (int k = 0; k < 100; ++k) {
+    std::uint32_t n = 0;
+    for (std::size_t i = 0; i < 4; ++i)
+      n |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+    at += 8 + n;
+  }
+  bytes[at + 9] = static_cast<char>(bytes[at + 9] ^ 0x01);  // a byte of its payload
+  write_file_atomically(path("traffic.bin"), bytes);
+  r = run("truth " + kGrid + " --vehicles probe --replay " + path("traffic.bin") + " --out " + path("o"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(path("traffic.bin") + " step 100 (byte " + std::to_string(at) +
+                          "): checksum mismatch: the recording is damaged; record it again"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(path("o")));
+}
+
 }  // namespace
 }  // namespace sumonav

@@ -1,11 +1,16 @@
 #include "sumonav/sim/traffic_recording.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
+#include "sumonav/core/crc32c.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
@@ -20,24 +25,95 @@ std::string temp_path(const std::string& name) {
   return (fs::temp_directory_path() / ("sumonav_rec_" + std::to_string(::getpid()) + "_" + name)).string();
 }
 
+/// The message of the DataError `f` throws, "no error" when it throws none.
+template <class F>
+std::string data_error_of(F&& f) {
+  try {
+    f();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+/// Writes `bytes` to `path` in place (quicker than write_file_atomically, for many trials).
+void overwrite(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// Records the test grid's traffic, every vehicle, until `end_s`; returns the live steps.
+std::vector<TrafficStep> record_grid(const std::string& path, double end_s) {
+  SumoConfig c;
+  c.sumocfg = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+  c.end_s = end_s;
+  SumoSimulation sim(c);
+  TrafficRecorder rec(path, sim.step_length_s(), sim.projection());
+  std::vector<TrafficStep> live;
+  TrafficStep s;
+  while (sim.step(s)) {
+    rec.record(s);
+    live.push_back(s);
+  }
+  rec.finish();
+  return live;
+}
+
+/// A recording of one step at t = 0.1 s holding `vehicles` (states all zero, edge "e").
+std::string tiny_recording(const std::string& path, const std::vector<std::string>& vehicles) {
+  TrafficRecorder rec(path, 0.1, maps::NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
+  TrafficStep s;
+  s.t_s = 0.1;
+  for (const std::string& id : vehicles) {
+    VehicleState v;
+    v.vehicle_id = id;
+    v.edge_id = "e";
+    s.vehicles.push_back(v);
+  }
+  rec.record(s);
+  rec.finish();
+  return read_file(path);
+}
+
+std::uint32_t u32_at(const std::string& data, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    v |= static_cast<std::uint32_t>(static_cast<unsigned char>(data[at + i])) << (8 * i);
+  return v;
+}
+
+/// One block of a format-2 file: where it starts (its length field) and its payload's length.
+struct Block {
+  std::size_t at = 0;
+  std::uint32_t n = 0;
+};
+
+/// The blocks after the 12-byte prefix, walked by docs/formats.md's layout alone (no CRC check).
+std::vector<Block> blocks_of(const std::string& data) {
+  std::vector<Block> out;
+  for (std::size_t at = 12; at + 8 <= data.size();) {
+    const Block b{at, u32_at(data, at)};
+    out.push_back(b);
+    at += 8 + b.n;
+  }
+  return out;
+}
+
+/// `data` with block `b`'s payload replaced by `payload`, length and CRC-32C made to match.
+std::string reframed(const std::string& data, const Block& b, const std::string& payload) {
+  std::string frame;
+  for (std::size_t i = 0; i < 4; ++i) frame.push_back(static_cast<char>((payload.size() >> (8 * i)) & 0xff));
+  frame += payload;
+  const std::uint32_t crc = crc32c(frame);
+  for (std::size_t i = 0; i < 4; ++i) frame.push_back(static_cast<char>((crc >> (8 * i)) & 0xff));
+  return data.substr(0, b.at) + frame + data.substr(b.at + 8 + b.n);
+}
+
 TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {
   const std::string path = temp_path("grid.bin");
-  std::vector<TrafficStep> live;
+  const std::vector<TrafficStep> live = record_grid(path, 300.0);
   std::size_t vehicle_steps = 0;
-  {
-    SumoConfig c;
-    c.sumocfg = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
-    c.end_s = 300.0;
-    SumoSimulation sim(c);
-    TrafficRecorder rec(path, sim.step_length_s(), sim.projection());
-    TrafficStep s;
-    while (sim.step(s)) {
-      rec.record(s);
-      vehicle_steps += s.vehicles.size();
-      live.push_back(s);
-    }
-    rec.finish();
-  }
+  for (const TrafficStep& s : live) vehicle_steps += s.vehicles.size();
   TrafficReplay replay(path);
   EXPECT_EQ(replay.step_length_s(), 0.1);
   TrafficStep s;
@@ -46,10 +122,149 @@ TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {
     test::expect_same_step(expected, s);
   }
   EXPECT_FALSE(replay.step(s));
+  EXPECT_FALSE(replay.step(s));
   const auto bytes = fs::file_size(path);
   RecordProperty("bytes_per_vehicle_step",
                  std::to_string(static_cast<double>(bytes) / static_cast<double>(vehicle_steps)));
   EXPECT_LT(static_cast<double>(bytes) / static_cast<double>(vehicle_steps), 20.0);
+  fs::remove(path);
+}
+
+// docs/formats.md: the prefix, then blocks of u32 length, payload, CRC-32C of both; a header
+// block, one block per step, and an end record counting the steps; nothing after it.
+TEST(TrafficRecording, FileIsChecksummedBlocksAsDocumented) {
+  const std::string path = temp_path("layout.bin");
+  const std::vector<TrafficStep> live = record_grid(path, 20.0);
+  const std::string data = read_file(path);
+  ASSERT_EQ(data.substr(0, 8), "SNTRAF01");
+  EXPECT_EQ(u32_at(data, 8), 2u);
+  const std::vector<Block> blocks = blocks_of(data);
+  ASSERT_EQ(blocks.size(), live.size() + 2);
+  for (const Block& b : blocks) {
+    EXPECT_EQ(u32_at(data, b.at + 4 + b.n), crc32c(data.data() + b.at, 4 + std::size_t{b.n})) << "byte " << b.at;
+  }
+  EXPECT_EQ(blocks.back().at + 8 + blocks.back().n, data.size());
+  // Step blocks end with a step record (tag 3) and start with it or with name records (1, 2).
+  for (std::size_t k = 1; k + 1 < blocks.size(); ++k) {
+    const auto tag = static_cast<unsigned char>(data[blocks[k].at + 4]);
+    EXPECT_TRUE(tag == 1 || tag == 2 || tag == 3) << "step " << k;
+  }
+  const Block& end = blocks.back();
+  ASSERT_EQ(live.size(), 200u);  // a two-byte count: 0xc8 0x01
+  EXPECT_EQ(end.n, 3u);
+  EXPECT_EQ(data.substr(end.at + 4, 3), "\x04\xc8\x01");
+  fs::remove(path);
+}
+
+// Issue 20: of 20 single-bit flips in a recording of format 1, 4 passed silently. Every single
+// bit of the first 10 s of the grid's traffic (header, vehicle and edge name records,
+// departures, states, end record: about 66,000 bits) is flipped in turn: each is refused when the
+// replay opens the file, before any state is handed out, naming the block and its first byte.
+TEST(TrafficRecording, EveryBitFlipIsRefusedAtOpening) {
+  const std::string path = temp_path("flip.bin");
+  const std::vector<TrafficStep> live = record_grid(path, 10.0);
+  std::size_t departures = 0;
+  for (const TrafficStep& s : live) departures += s.departed.size();
+  ASSERT_GE(departures, 3u);
+  const std::string good = read_file(path);
+  const std::vector<Block> blocks = blocks_of(good);
+  ASSERT_EQ(blocks.size(), live.size() + 2);
+
+  // What the error must name for a flip in byte `i` outside the length fields.
+  std::vector<std::string> expected(good.size());
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const std::string name = k == 0 ? "header" : k + 1 == blocks.size() ? "end record" : "step " + std::to_string(k);
+    for (std::size_t i = blocks[k].at; i < blocks[k].at + 8 + blocks[k].n; ++i) {
+      expected[i] = path + " " + name + " (byte " + std::to_string(blocks[k].at) +
+                    "): checksum mismatch: the recording is damaged; record it again";
+    }
+  }
+  const auto started = std::chrono::steady_clock::now();
+  std::size_t flips = 0;
+  std::size_t refused = 0;
+  std::size_t named = 0;
+  // The byte is flipped in place (pwrite), which the next open reads from the page cache.
+  const int fd = ::open(path.c_str(), O_WRONLY);
+  ASSERT_GE(fd, 0);
+  const auto put = [&](std::size_t i, char c) { ASSERT_EQ(::pwrite(fd, &c, 1, static_cast<off_t>(i)), 1); };
+  for (std::size_t i = 0; i < good.size(); ++i) {
+    const auto length = std::find_if(blocks.begin(), blocks.end(), [&](const Block& b) { return i - b.at < 4; });
+    for (int bit = 0; bit < 8; ++bit) {
+      put(i, static_cast<char>(good[i] ^ (1 << bit)));
+      const std::string message = data_error_of([&] { TrafficReplay r(path); });
+      ++flips;
+      if (message == "no error") continue;
+      ++refused;
+      if (i < 8) {
+        named += message == path + ": not a sumonav traffic recording (bad magic)";
+      } else if (i < 12) {
+        named += message.find("record it again") != std::string::npos;
+      } else if (length != blocks.end()) {
+        // A length that now points elsewhere: the block's CRC, or the file's end, says so.
+        named += message.find("(byte " + std::to_string(length->at) + "): ") != std::string::npos &&
+                 message.find("record it again") != std::string::npos;
+      } else {
+        named += message == expected[i];
+        EXPECT_EQ(message, expected[i]) << "byte " << i << " bit " << bit;
+      }
+    }
+    put(i, good[i]);
+  }
+  ::close(fd);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  RecordProperty("bits_flipped", std::to_string(flips));
+  RecordProperty("bits_refused", std::to_string(refused));
+  RecordProperty("seconds", std::to_string(seconds));
+  EXPECT_EQ(flips, 8 * good.size());
+  EXPECT_EQ(refused, flips);
+  EXPECT_EQ(named, flips);
+  // The undamaged file still replays.
+  ASSERT_EQ(read_file(path), good);
+  TrafficReplay replay(path);
+  TrafficStep s;
+  for (const TrafficStep& expected_step : live) {
+    ASSERT_TRUE(replay.step(s));
+    test::expect_same_step(expected_step, s);
+  }
+  fs::remove(path);
+}
+
+TEST(TrafficRecording, EveryTruncationIsRefusedAtOpening) {
+  const std::string path = temp_path("cut.bin");
+  record_grid(path, 10.0);
+  const std::string good = read_file(path);
+  const std::vector<Block> blocks = blocks_of(good);
+  // Cut in place from the end (ftruncate), shortest last.
+  const int fd = ::open(path.c_str(), O_WRONLY);
+  ASSERT_GE(fd, 0);
+  for (std::size_t size = good.size(); size-- > 0;) {
+    ASSERT_EQ(::ftruncate(fd, static_cast<off_t>(size)), 0);
+    const std::string message = data_error_of([&] { TrafficReplay r(path); });
+    if (size < 8) {
+      EXPECT_EQ(message, path + ": not a sumonav traffic recording (bad magic)") << size;
+    } else {
+      EXPECT_NE(message.find("the recording is truncated; record it again"), std::string::npos)
+          << size << ": " << message;
+    }
+  }
+  ::close(fd);
+  // At a block boundary: the file ends without its end record, after the step before.
+  const std::size_t cut = blocks[3].at;
+  overwrite(path, good.substr(0, cut));
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path + " byte " + std::to_string(cut) +
+                " (after step 2): the file ends without its end record: the recording is truncated; record it again");
+  // Inside one: the length runs past the end.
+  overwrite(path, good.substr(0, cut + 10));
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path + " step 3 (byte " + std::to_string(cut) +
+                "): the file ends inside this block (its length announces " + std::to_string(blocks[3].n) +
+                " bytes and a 4-byte checksum; 6 follow): the recording is truncated; record it again");
+  // Inside a length.
+  overwrite(path, good.substr(0, cut + 3));
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path + " step 3 (byte " + std::to_string(cut) +
+                "): the file ends inside its length: the recording is truncated; record it again");
   fs::remove(path);
 }
 
@@ -68,50 +283,56 @@ TEST(TrafficRecording, UnfinishedRecordingLeavesNothing) {
   }
 }
 
-TEST(TrafficRecording, DamagedFilesAreDataErrors) {
+TEST(TrafficRecording, ForeignOldAndOverlongFilesAreDataErrors) {
   const std::string path = temp_path("bad.bin");
   write_file_atomically(path, "not a recording");
-  EXPECT_THROW(TrafficReplay r(path), DataError);
-  // A truncated recording: the header survives, the steps do not.
-  {
-    TrafficRecorder rec(path, 0.1, maps::NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
-    TrafficStep s;
-    s.t_s = 0.1;
-    VehicleState v;
-    v.vehicle_id = "a";
-    v.edge_id = "e";
-    s.vehicles.push_back(v);
-    rec.record(s);
-    rec.finish();
-  }
-  std::string data = read_file(path);
-  data.resize(data.size() - 4);
-  write_file_atomically(path, data);
-  TrafficReplay r(path);
-  TrafficStep s;
-  try {
-    while (r.step(s)) {
-    }
-    FAIL() << "truncation not detected";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("damaged traffic recording"), std::string::npos);
-  }
-  // A count far beyond the file's size is damage, not an allocation failure.
-  {
-    TrafficRecorder rec(path, 0.1, maps::NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
-    TrafficStep empty;
-    empty.t_s = 0.1;
-    rec.record(empty);
-    rec.finish();
-  }
-  data = read_file(path);
-  // ... 03 <t> 00 00 00 | 04 01: replace the state count (third 00) by 2^58.
-  data.replace(data.size() - 3, 1, std::string("\x80\x80\x80\x80\x80\x80\x80\x80\x04", 9));
-  write_file_atomically(path, data);
-  TrafficReplay huge(path);
-  EXPECT_THROW(while (huge.step(s)){}, DataError);
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }), path + ": not a sumonav traffic recording (bad magic)");
+  // Format 1 (no checksums): recorded by an older sumonav.
+  write_file_atomically(path, std::string("SNTRAF01\x01\0\0\0", 12) + std::string(40, '\0'));
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path +
+                ": traffic recording of format 1, which has no checksums; this build reads format 2 only: record "
+                "it again");
+  EXPECT_THROW(TrafficReplay r(path), UnusableRecording);
+  write_file_atomically(path, std::string("SNTRAF01\x07\0\0\0", 12));
+  EXPECT_EQ(
+      data_error_of([&] { TrafficReplay r(path); }),
+      path + ": traffic recording format 7 is not supported (this build reads 2): record it again with this build");
+  // Bytes after the end record.
+  std::string data = tiny_recording(path, {"a"});
+  write_file_atomically(path, data + "x");
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path + " byte " + std::to_string(data.size()) +
+                ": 1 bytes after the end record: the recording is damaged; record it again");
   fs::remove(path);
-  EXPECT_THROW(TrafficReplay r2(path), DataError);
+  EXPECT_NE(data_error_of([&] { TrafficReplay r(path); }).find("cannot open file"), std::string::npos);
+}
+
+// A block whose checksum holds (a writer's bug, or a crafted file) is still decoded with care.
+TEST(TrafficRecording, ABlockWithAValidChecksumButBadRecordsIsADataError) {
+  const std::string path = temp_path("crafted.bin");
+  const std::string data = tiny_recording(path, {});
+  const std::vector<Block> blocks = blocks_of(data);
+  ASSERT_EQ(blocks.size(), 3u);
+  // The step block is 03 <t> 00 00 00: its state count (the last 00) becomes 2^58.
+  std::string payload = data.substr(blocks[1].at + 4, blocks[1].n);
+  ASSERT_EQ(payload.size(), 12u);
+  payload.replace(11, 1, std::string("\x80\x80\x80\x80\x80\x80\x80\x80\x04", 9));
+  write_file_atomically(path, reframed(data, blocks[1], payload));
+  TrafficReplay huge(path);
+  TrafficStep s;
+  EXPECT_EQ(data_error_of([&] { huge.step(s); }),
+            path +
+                " step 1 (byte 99): damaged traffic recording: state count 288230376151711744 exceeds the block: "
+                "the recording is damaged; record it again");
+  // An end record counting other steps than the file holds.
+  std::string end = data.substr(blocks[2].at + 4, blocks[2].n);
+  end[1] = 5;
+  write_file_atomically(path, reframed(data, blocks[2], end));
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path + " end record (byte " + std::to_string(blocks[2].at) +
+                "): the end record does not count the 1 steps before it: the recording is damaged; record it again");
+  fs::remove(path);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/study/study.hpp"
 #include "sumonav/study/work_folder.hpp"
 #include "sumonav/study/work_units.hpp"
@@ -180,6 +181,50 @@ TEST_F(StudyTest, AnInterruptedStudyKeepsItsUnitsAndResumesToTheSameFiles) {
   EXPECT_FALSE(second.interrupted);
   EXPECT_EQ(second.units_resumed, 1u);
   EXPECT_EQ(second.units_stored, 2u);
+  for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
+    EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
+  }
+}
+
+// Issue 20: a recording in the work folder damaged between sessions (one bit) stops the resume
+// before any of its states is used, naming the file and the step; deleted, it is recorded
+// anew and the study ends with an uninterrupted run's files.
+TEST_F(StudyTest, ADamagedRecordingStopsTheResumeAndIsRecordedAnewOnceDeleted) {
+  const std::string path = write_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> never{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
+
+  const StudyOptions o = options(path, "resumed");
+  std::atomic<bool> stop{false};
+  StudyHooks hooks;
+  hooks.progress = [&](double position_s, std::size_t stored) {
+    if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
+  };
+  ASSERT_TRUE(run_study(s, o, hooks, stop).interrupted);
+  const std::string recording =
+      (fs::path(partial_folder(o.out)) / "traffic" / ("seed-" + std::to_string(s.traffic.seed) + ".trec")).string();
+  std::string bytes = read_file(recording);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+  write_file_atomically(recording, bytes);
+
+  try {
+    run_study(s, o, {}, never);
+    FAIL() << "the damaged recording was replayed";
+  } catch (const sim::UnusableRecording& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(recording + " step ", 0), 0u) << what;
+    EXPECT_NE(what.find("): checksum mismatch: the recording is damaged; record it again (this study's own "
+                        "recording: delete it and run the same command again, which records it anew and resumes)"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_TRUE(fs::is_regular_file(fs::path(partial_folder(o.out)) / "work.sqlite"));
+  EXPECT_FALSE(fs::exists(o.out));
+
+  fs::remove(recording);
+  const StudyOutcome resumed = run_study(s, o, {}, never);
+  EXPECT_EQ(resumed.units_resumed, 1u);
   for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
     EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
   }

@@ -2,7 +2,9 @@
 // Recording of a traffic run and its replay without SUMO (format: docs/formats.md, "traffic
 // recording"). States are stored at the resolution the adapter delivers them (quantize()):
 // 1 mm, 1e-4 m/s, 1e-4 m/s^2, 1e-6 rad, delta-coded per vehicle with variable-length
-// integers, so a replay reproduces the live run's states bit for bit.
+// integers, so a replay reproduces the live run's states bit for bit. The header, every step
+// and the end record (the step count) are blocks with a CRC-32C each; a replay checks them all
+// when it opens the file, so a damaged or truncated recording yields no state at all.
 
 #include <cstdint>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sumonav/core/errors.hpp"
 #include "sumonav/sim/traffic_source.hpp"
 
 namespace sumonav::sim {
@@ -52,13 +55,27 @@ class TrafficRecorder {
   bool finished_ = false;
 };
 
+/// A file that cannot be replayed as it is: not a recording, of another format, damaged (a
+/// checksum mismatch) or truncated. Its where() is the file, then (for damage) the block and its
+/// first byte, e.g. "t.trec step 1234 (byte 56789)"; the message says what to do.
+class UnusableRecording : public DataError {
+ public:
+  using DataError::DataError;
+};
+
 /// Replays a recording as a TrafficSource.
 class TrafficReplay final : public TrafficSource {
  public:
-  /// Reads the header. Throws DataError for a missing, foreign or damaged file.
+  /// Reads the whole file and checks it: the format, every block's CRC-32C, the end record and
+  /// its step count, nothing after it. Throws UnusableRecording naming the file, the block
+  /// ("header", "step k" counted from 1, "end record") and the byte where the block starts,
+  /// e.g. "t.trec step 1234 (byte 56789): checksum mismatch: the recording is damaged; record
+  /// it again", or for a foreign file; DataError for a missing or unreadable one.
   explicit TrafficReplay(const std::string& path);
   ~TrafficReplay() override;
 
+  /// The next step; false after the last. Throws UnusableRecording for records that
+  /// contradict themselves inside a block whose checksum holds (a writer's bug, or a crafted file).
   bool step(TrafficStep& out) override;
   double step_length_s() const override { return step_s_; }
   const maps::NetProjection& projection() const override { return *projection_; }
