@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sumonav/core/crc32c.hpp"
 #include "sumonav/core/errors.hpp"
 
 namespace sumonav::results::store {
@@ -280,6 +281,62 @@ long long pragma_value(Database& db, const char* pragma) {
   return v;
 }
 
+// The work store's checksum columns, one per payload column; finished files have none.
+struct ChecksumColumn {
+  const char* table;
+  const char* column;
+};
+constexpr ChecksumColumn kChecksumColumns[] = {
+    {"error_series", "error_1hz_m_crc32c"}, {"tracks", "points_crc32c"}, {"sky", "points_crc32c"}};
+
+constexpr const char* kDamagedStore =
+    ": the work store is damaged; delete it and run the study again, which runs its units anew";
+
+/// CRC-32C of a row's key and payload: integers as 8 bytes little-endian (two's complement),
+/// texts and blobs as their length in 8 bytes little-endian, then their bytes.
+class RowChecksum {
+ public:
+  RowChecksum& integer(long long v) {
+    unsigned char bytes[8];
+    const auto bits = static_cast<std::uint64_t>(v);
+    for (std::size_t i = 0; i < 8; ++i) bytes[i] = static_cast<unsigned char>(bits >> (8 * i));
+    crc_ = crc32c(bytes, sizeof bytes, crc_);
+    return *this;
+  }
+  RowChecksum& bytes(const void* data, std::size_t size) {
+    integer(static_cast<long long>(size));
+    crc_ = crc32c(data, size, crc_);
+    return *this;
+  }
+  RowChecksum& text(const std::string& s) { return bytes(s.data(), s.size()); }
+  RowChecksum& blob(const std::vector<unsigned char>& b) { return bytes(b.data(), b.size()); }
+  long long value() const noexcept { return crc_; }
+
+ private:
+  std::uint32_t crc_ = 0;
+};
+
+long long series_checksum(long long outage_row, const std::string& method, const std::vector<unsigned char>& blob) {
+  return RowChecksum().integer(outage_row).text(method).blob(blob).value();
+}
+long long track_checksum(long long run, const std::string& vehicle, const std::string& scheme,
+                         const std::string& method, long long visible_sats, const std::vector<unsigned char>& blob) {
+  return RowChecksum().integer(run).text(vehicle).text(scheme).text(method).integer(visible_sats).blob(blob).value();
+}
+long long sky_checksum(long long run, const std::string& vehicle, long long prn, const std::string& points) {
+  return RowChecksum().integer(run).text(vehicle).integer(prn).text(points).value();
+}
+
+/// DataError naming `where` unless column `col` of the current row holds `computed`.
+void expect_checksum(const Statement& st, int col, long long computed, const std::string& where) {
+  if (st.is_null(col)) throw DataError(where, std::string("no checksum") + kDamagedStore);
+  if (st.integer_at(col) != computed) throw DataError(where, std::string("checksum mismatch") + kDamagedStore);
+}
+
+std::string unit_part(long long run, const std::string& vehicle) {
+  return "run " + std::to_string(run) + ", vehicle '" + vehicle + "'";
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -429,6 +486,60 @@ void create_schema(Database& db) {
           "create the schema");
 }
 
+void add_checksum_columns(Database& db) {
+  for (const ChecksumColumn& c : kChecksumColumns) {
+    db.exec(std::string("ALTER TABLE ") + c.table + " ADD COLUMN " + c.column + " INTEGER", "create the schema");
+  }
+}
+
+bool has_checksum_columns(Database& db) {
+  std::size_t found = 0;
+  for (const ChecksumColumn& c : kChecksumColumns) {
+    Statement st(db, "SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");
+    st.text(c.table).text(c.column);
+    while (st.next()) found += st.integer_at(0) > 0 ? 1u : 0u;
+  }
+  if (found != 0 && found != std::size(kChecksumColumns)) {
+    throw DataError(db.shown(), "has " + std::to_string(found) + " of the work store's " +
+                                    std::to_string(std::size(kChecksumColumns)) + " checksum columns" + kDamagedStore);
+  }
+  return found != 0;
+}
+
+void verify_checksums(Database& db) {
+  {
+    Statement st(db,
+                 "SELECT e.outage_row, e.method, e.error_1hz_m, e.error_1hz_m_crc32c, o.run, o.vehicle "
+                 "FROM error_series e LEFT JOIN outages o ON o.id = e.outage_row ORDER BY e.outage_row, e.method");
+    while (st.next()) {
+      const std::string method = st.text_at(1);
+      const std::string unit = st.is_null(4) ? "no outages row" : unit_part(st.integer_at(4), st.text_at(5));
+      expect_checksum(st, 3, series_checksum(st.integer_at(0), method, st.blob_at(2)),
+                      where_row(db, "error_series", st.integer_at(0)) + " (method '" + method + "', " + unit + ")");
+    }
+  }
+  {
+    Statement st(
+        db, "SELECT id, run, vehicle, scheme, method, visible_sats, points, points_crc32c FROM tracks ORDER BY id");
+    while (st.next()) {
+      const std::string vehicle = st.text_at(2);
+      expect_checksum(
+          st, 7,
+          track_checksum(st.integer_at(1), vehicle, st.text_at(3), st.text_at(4), st.integer_at(5), st.blob_at(6)),
+          where_row(db, "tracks", st.integer_at(0)) + " (" + unit_part(st.integer_at(1), vehicle) + ")");
+    }
+  }
+  {
+    Statement st(db, "SELECT rowid, run, vehicle, prn, points, points_crc32c FROM sky ORDER BY rowid");
+    while (st.next()) {
+      const std::string vehicle = st.text_at(2);
+      expect_checksum(st, 5, sky_checksum(st.integer_at(1), vehicle, st.integer_at(3), st.text_at(4)),
+                      where_row(db, "sky", st.integer_at(0)) + " (" + unit_part(st.integer_at(1), vehicle) + ", PRN " +
+                          std::to_string(st.integer_at(3)) + ")");
+    }
+  }
+}
+
 long long seed_to_sql(std::uint64_t seed) noexcept { return static_cast<long long>(static_cast<std::int64_t>(seed)); }
 std::uint64_t seed_from_sql(long long v) noexcept { return static_cast<std::uint64_t>(static_cast<std::int64_t>(v)); }
 
@@ -478,9 +589,10 @@ std::vector<std::uint64_t> seeds_in_order_of_use(const std::vector<StoredUnit>& 
 
 // ---------------------------------------------------------------------------------------------
 
-RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
+RowWriter::RowWriter(Database& db, std::vector<std::string> methods, bool checksums)
     : db_(db),
       methods_(std::move(methods)),
+      checksums_(checksums),
       unit_(db, "INSERT INTO units (run, vehicle, unit_order, status, traffic_seed, reason) VALUES (?,?,?,?,?,?)"),
       vehicle_(db,
                "INSERT INTO vehicles (run, vehicle, start_s, end_s, nav_start_s, gnss_epochs, fixes, "
@@ -493,14 +605,20 @@ RowWriter::RowWriter(Database& db, std::vector<std::string> methods)
               "before_fused, "
               "before_rejected, before_resets, before_nis_sum, before_nis_dof, during_fused, during_rejected, "
               "during_resets, during_nis_sum, during_nis_dof) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
-      series_(db, "INSERT INTO error_series (outage_row, method, error_1hz_m) VALUES (?,?,?)"),
+      series_(db, checksums ? "INSERT INTO error_series (outage_row, method, error_1hz_m, error_1hz_m_crc32c) "
+                              "VALUES (?,?,?,?)"
+                            : "INSERT INTO error_series (outage_row, method, error_1hz_m) VALUES (?,?,?)"),
       pci_(db,
            "INSERT INTO pci_outages (outage_row, method, models_attempted, models_fitted, cascades, "
            "training_samples, training_span_s, target_rms, vaf_pct, inputs_clamped, corrections_applied, "
            "corrections_guarded, max_abs_correction, models_gated, validation_ratio, reason, "
            "training_emptied_s) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
-      track_(db, "INSERT INTO tracks (run, vehicle, scheme, method, visible_sats, points) VALUES (?,?,?,?,?,?)"),
-      sky_(db, "INSERT INTO sky (run, vehicle, prn, points) VALUES (?,?,?,?)") {}
+      track_(db, checksums ? "INSERT INTO tracks (run, vehicle, scheme, method, visible_sats, points, points_crc32c) "
+                             "VALUES (?,?,?,?,?,?,?)"
+                           : "INSERT INTO tracks (run, vehicle, scheme, method, visible_sats, points) "
+                             "VALUES (?,?,?,?,?,?)"),
+      sky_(db, checksums ? "INSERT INTO sky (run, vehicle, prn, points, points_crc32c) VALUES (?,?,?,?,?)"
+                         : "INSERT INTO sky (run, vehicle, prn, points) VALUES (?,?,?,?)") {}
 
 void RowWriter::header(const RunResults& h, const std::string& created_by, bool null_without_seeds) {
   Statement st(db_,
@@ -559,7 +677,10 @@ void RowWriter::outage(const OutageResult& o) {
       metric_.integer(c->fused).integer(c->rejected).integer(c->resets).real(c->nis_sum).integer(c->nis_dof);
     }
     metric_.run();
-    series_.integer(row).text(id).blob(encode_series(v.error_1hz_m)).run();
+    const std::vector<unsigned char> series = encode_series(v.error_1hz_m);
+    series_.integer(row).text(id).blob(series);
+    if (checksums_) series_.integer(series_checksum(row, id, series));
+    series_.run();
     if (v.pci) {
       const PciOutageMetrics& p = *v.pci;
       pci_.integer(row).text(id).integer(p.models_attempted).integer(p.models_fitted).integer(p.cascades);
@@ -572,12 +693,17 @@ void RowWriter::outage(const OutageResult& o) {
 }
 
 void RowWriter::track(int run, const Track& t) {
-  track_.integer(run).text(t.vehicle).text(t.scheme).text(t.method).integer(t.visible_sats);
-  track_.blob(encode_track(t.points)).run();
+  const std::vector<unsigned char> points = encode_track(t.points);
+  track_.integer(run).text(t.vehicle).text(t.scheme).text(t.method).integer(t.visible_sats).blob(points);
+  if (checksums_) track_.integer(track_checksum(run, t.vehicle, t.scheme, t.method, t.visible_sats, points));
+  track_.run();
 }
 
 void RowWriter::sky(int run, const std::string& vehicle, const SkyTrack& s) {
-  sky_.integer(run).text(vehicle).integer(s.prn).text(encode_sky(s.points, s.prn)).run();
+  const std::string points = encode_sky(s.points, s.prn);
+  sky_.integer(run).text(vehicle).integer(s.prn).text(points);
+  if (checksums_) sky_.integer(sky_checksum(run, vehicle, s.prn, points));
+  sky_.run();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -670,6 +796,7 @@ Contents load_in_transaction(Database& db, bool with_units) {
   Contents c;
   load_description(db, c);
   if (!with_units) return c;
+  if (has_checksum_columns(db)) verify_checksums(db);
   {
     Statement st(db,
                  "SELECT run, vehicle, unit_order, status, traffic_seed, reason FROM units "

@@ -84,6 +84,17 @@ class Statement {
 /// The schema-3 tables, views and the two PRAGMAs of a fresh file.
 void create_schema(Database& db);
 
+/// Adds the work store's checksum columns to a fresh schema: error_series.error_1hz_m_crc32c,
+/// tracks.points_crc32c and sky.points_crc32c, each the CRC-32C of the row's key and payload
+/// (results_store.hpp). Finished files (write_results_sqlite) have none.
+void add_checksum_columns(Database& db);
+/// True when the file has the checksum columns (a work store), false when it has none (a
+/// finished file); DataError when it has some only.
+bool has_checksum_columns(Database& db);
+/// Checks every checksum of a file that has them: DataError naming the file, the table, the
+/// row and its unit (run, vehicle) for a mismatch or a missing checksum.
+void verify_checksums(Database& db);
+
 /// A seed's 64 bits as the signed integer SQLite stores, and back.
 long long seed_to_sql(std::uint64_t seed) noexcept;
 std::uint64_t seed_from_sql(long long v) noexcept;
@@ -128,8 +139,9 @@ std::vector<std::uint64_t> seeds_in_order_of_use(const std::vector<StoredUnit>& 
 /// transaction. Statements are prepared once and reused.
 class RowWriter {
  public:
-  /// `methods`: the ids of the methods run (methods_run()), the metrics rows of each outage.
-  RowWriter(Database& db, std::vector<std::string> methods);
+  /// `methods`: the ids of the methods run (methods_run()), the metrics rows of each outage;
+  /// `checksums`: fill the work store's checksum columns (add_checksum_columns()).
+  RowWriter(Database& db, std::vector<std::string> methods, bool checksums = false);
 
   /// The runs row; traffic_seeds NULL when `null_without_seeds` and the header lists none.
   void header(const RunResults& header, const std::string& created_by, bool null_without_seeds);
@@ -145,6 +157,7 @@ class RowWriter {
  private:
   Database& db_;
   std::vector<std::string> methods_;
+  bool checksums_;
   Statement unit_;
   Statement vehicle_;
   Statement outage_;
@@ -155,8 +168,9 @@ class RowWriter {
   Statement sky_;
 };
 
-/// Loads a schema-3 file (its description and study keys only unless `with_units`).
-/// DataError naming `db.shown()` for another schema or an inconsistent content.
+/// Loads a schema-3 file (its description and study keys only unless `with_units`; with them,
+/// after verify_checksums() when the file has checksums). DataError naming `db.shown()` for
+/// another schema, an inconsistent content or a damaged blob.
 Contents load(Database& db, bool with_units = true);
 
 /// RunResults from loaded contents (see ResultsStore::read()).

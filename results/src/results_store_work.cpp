@@ -117,6 +117,7 @@ ResultsStore ResultsStore::open(const std::string& path, const RunResults& heade
     }
     if (tables == 0) {
       store::create_schema(db);
+      store::add_checksum_columns(db);
       store::RowWriter w(db, methods_run(description));
       w.header(description, created_by, true);
       w.study(study);
@@ -146,10 +147,17 @@ ResultsStore ResultsStore::open(const std::string& path, const RunResults& heade
             path, "holds another shard of the study (" + std::string(key) + " " + a + " in the file, " + b + " given)");
       }
     }
+    if (!store::has_checksum_columns(db)) {
+      throw ConfigError(path,
+                        "is a work store without checksums (made by an older sumonav): choose another output or "
+                        "delete it");
+    }
+    // Resuming: every blob of the committed units is checked before the study trusts them.
+    store::verify_checksums(db);
     impl->header = c.header;
     impl->study = c.study;
   });
-  impl->writer.emplace(db, methods_run(impl->header));
+  impl->writer.emplace(db, methods_run(impl->header), true);
   return ResultsStore(std::move(impl));
 }
 

@@ -1,6 +1,7 @@
 // ResultsStore, the incremental work store: units added in any order read back in study
-// order, resuming, refusing another study or a duplicate unit, the lock, kill -9 at any
-// moment, and a full disk (a file-size limit in a child process).
+// order, resuming, refusing another study or a duplicate unit, the lock, the blobs' checksums
+// (a damaged or older store refused), kill -9 at any moment, and a full disk (a file-size
+// limit in a child process).
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "results_store_study.hpp"
+#include "sumonav/core/crc32c.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/results/results_store.hpp"
 #include "temp_dir.hpp"
@@ -249,6 +251,201 @@ TEST(ResultsStoreWork, NamesTheFileWhenItCannotBeCreated) {
   std::filesystem::create_directory(folder);
   EXPECT_EQ(error_of([&] { ResultsStore::open(folder, test::study_header(), test::study_keys()); }),
             "results store '" + folder + "': is a folder");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Damage between sessions (issue 20): the blobs carry checksums in the work store only.
+
+/// Runs `sql` on the file at `path` from outside the store, as the sqlite3 shell would; returns
+/// SQLite's error, "" when it succeeds.
+std::string sql_exec(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  std::string error;
+  if (sqlite3_open(path.c_str(), &db) != SQLITE_OK) {
+    error = sqlite3_errmsg(db);
+  } else {
+    char* message = nullptr;
+    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) error = message;
+    sqlite3_free(message);
+  }
+  sqlite3_close(db);
+  return error;
+}
+
+/// Flips bit `bit` of byte `byte` of `column` in row `rowid` of `table` with an UPDATE, keeping
+/// the value's type (BLOB or TEXT); returns SQLite's error, "" when it succeeds.
+std::string flip_bit(const std::string& path, const std::string& table, const std::string& column, long long rowid,
+                     std::size_t byte, int bit) {
+  sqlite3* db = nullptr;
+  std::string error;
+  sqlite3_stmt* get = nullptr;
+  sqlite3_stmt* put = nullptr;
+  if (sqlite3_open(path.c_str(), &db) != SQLITE_OK ||
+      sqlite3_prepare_v2(db, ("SELECT " + column + " FROM " + table + " WHERE rowid = ?").c_str(), -1, &get, nullptr) !=
+          SQLITE_OK ||
+      sqlite3_prepare_v2(db, ("UPDATE " + table + " SET " + column + " = ? WHERE rowid = ?").c_str(), -1, &put,
+                         nullptr) != SQLITE_OK) {
+    error = sqlite3_errmsg(db);
+  } else {
+    sqlite3_bind_int64(get, 1, rowid);
+    if (sqlite3_step(get) != SQLITE_ROW) {
+      error = "no row " + std::to_string(rowid);
+    } else {
+      const bool text = sqlite3_column_type(get, 0) == SQLITE_TEXT;
+      const auto* p = static_cast<const char*>(sqlite3_column_blob(get, 0));
+      std::string value(p, static_cast<std::size_t>(sqlite3_column_bytes(get, 0)));
+      value.at(byte) = static_cast<char>(value.at(byte) ^ (1 << bit));
+      const int n = static_cast<int>(value.size());
+      if (text) {
+        sqlite3_bind_text(put, 1, value.data(), n, SQLITE_TRANSIENT);
+      } else {
+        sqlite3_bind_blob(put, 1, value.data(), n, SQLITE_TRANSIENT);
+      }
+      sqlite3_bind_int64(put, 2, rowid);
+      if (sqlite3_step(put) != SQLITE_DONE) error = sqlite3_errmsg(db);
+    }
+  }
+  sqlite3_finalize(get);
+  sqlite3_finalize(put);
+  sqlite3_close(db);
+  return error;
+}
+
+constexpr const char* kDamaged =
+    ": the work store is damaged; delete it and run the study again, which runs its units anew";
+
+/// A work store holding the study's units, closed.
+void make_store(const std::string& path) {
+  ResultsStore store = ResultsStore::open(path, test::study_header(), test::study_keys());
+  add_scrambled(store);
+}
+
+TEST(ResultsStoreWork, ChecksumsLiveInTheWorkStoreOnly) {
+  const test::TempDir dir("work-checksums");
+  const std::string path = dir.file("work.sqlite");
+  make_store(path);
+  const std::string finished = dir.file("results.sqlite");
+  write_results_sqlite(finished, read_results_sqlite(path).results, "sumonav", test::study_keys());
+  for (const std::string table : {"error_series", "tracks", "sky"}) {
+    const std::string sql =
+        "SELECT group_concat(name) FROM pragma_table_info('" + table + "') WHERE name LIKE '%crc32c'";
+    EXPECT_EQ(test::sql_text(path, sql), table == "error_series" ? "error_1hz_m_crc32c" : "points_crc32c");
+    EXPECT_EQ(test::sql_text(finished, sql), "<null>") << table;
+    EXPECT_EQ(test::sql_text(path, "SELECT COUNT(*) FROM " + table + " WHERE " +
+                                       (table == "error_series" ? "error_1hz_m_crc32c" : "points_crc32c") + " IS NULL"),
+              "0");
+  }
+  // The CRC-32C of the key and the payload, each integer in 8 bytes little-endian and each
+  // text or blob after its length in 8 bytes: an empty series (its length 0 only) of outage
+  // row r, method m.
+  const std::string row = test::sql_text(path, "SELECT outage_row FROM error_series WHERE length(error_1hz_m) = 0");
+  ASSERT_NE(row, "<no row>");
+  const std::string method =
+      test::sql_text(path, "SELECT method FROM error_series WHERE length(error_1hz_m) = 0 AND outage_row = " + row);
+  std::string key;
+  const auto put_integer = [&key](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) key.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  };
+  put_integer(std::stoull(row));
+  put_integer(method.size());
+  key += method;
+  put_integer(0);
+  EXPECT_EQ(test::sql_text(path, "SELECT error_1hz_m_crc32c FROM error_series WHERE outage_row = " + row +
+                                     " AND method = '" + method + "'"),
+            std::to_string(crc32c(key)));
+  // A finished file is read without checks (it has none) as before.
+  test::expect_same_results(read_results_sqlite(finished).results, test::study_results());
+}
+
+// One bit flipped by an UPDATE in an error series, a track's points or a sky's points of a
+// committed unit: the resume (open) and every reader refuse the file, naming the table, the
+// row and its unit, and leave it untouched.
+TEST(ResultsStoreWork, ADamagedBlobIsRefusedOnResumeNamingTheTableRowAndUnit) {
+  const test::TempDir dir("work-damaged");
+  const std::string good = dir.file("good.sqlite");
+  make_store(good);
+  struct Damage {
+    std::string table;
+    std::string column;
+    std::string pick;      // the rowid of the row to damage
+    std::string describe;  // its naming in the error, after "'<file>' <table> row "
+  };
+  const std::vector<Damage> damages = {
+      {"error_series", "error_1hz_m",
+       "SELECT rowid FROM error_series WHERE length(error_1hz_m) > 8 ORDER BY outage_row DESC, method LIMIT 1",
+       "SELECT e.outage_row || ' (method ''' || e.method || ''', run ' || o.run || ', vehicle ''' || o.vehicle || "
+       "''')' FROM error_series e JOIN outages o ON o.id = e.outage_row WHERE e.rowid = "},
+      {"tracks", "points", "SELECT id FROM tracks WHERE length(points) > 28 ORDER BY id DESC LIMIT 1",
+       "SELECT id || ' (run ' || run || ', vehicle ''' || vehicle || ''')' FROM tracks WHERE id = "},
+      {"sky", "points", "SELECT rowid FROM sky ORDER BY rowid DESC LIMIT 1",
+       "SELECT rowid || ' (run ' || run || ', vehicle ''' || vehicle || ''', PRN ' || prn || ')' FROM sky WHERE "
+       "rowid = "},
+  };
+  for (const Damage& d : damages) {
+    const std::string path = dir.file(d.table + ".sqlite");
+    std::filesystem::copy_file(good, path);
+    const std::string row = test::sql_text(path, d.pick);
+    ASSERT_EQ(flip_bit(path, d.table, d.column, std::stoll(row), 9, 2), "") << d.table;
+    const std::string expected = "'" + path + "' " + d.table + " row " + test::sql_text(path, d.describe + row) +
+                                 ": checksum mismatch" + kDamaged;
+    const std::string before = test::file_bytes(path);
+    EXPECT_EQ(error_of([&] { ResultsStore::open(path, test::study_header(), test::study_keys()); }), expected);
+    EXPECT_THROW(ResultsStore::open(path, test::study_header(), test::study_keys()), DataError);
+    EXPECT_EQ(test::file_bytes(path), before) << d.table;  // refused, not touched
+    EXPECT_EQ(error_of([&] { read_results_sqlite(path); }), expected);
+    EXPECT_EQ(error_of([&] { merge_results_stores(dir.file("merged.sqlite"), {path}, "sumonav"); }), expected);
+    // Flipped back, the store resumes.
+    ASSERT_EQ(flip_bit(path, d.table, d.column, std::stoll(row), 9, 2), "");
+    EXPECT_EQ(ResultsStore::open(path, test::study_header(), test::study_keys()).done_units(), all_study_units());
+  }
+}
+
+// The checksum covers the row's key too: a key edited is damage as well; so is a payload
+// emptied, or a checksum gone.
+TEST(ResultsStoreWork, AnEditedKeyOrAMissingChecksumIsRefused) {
+  const test::TempDir dir("work-keys");
+  const std::string good = dir.file("good.sqlite");
+  make_store(good);
+  const std::string path = dir.file("work.sqlite");
+  const auto fresh_copy = [&] {
+    std::filesystem::remove(path);
+    std::filesystem::copy_file(good, path);
+  };
+  fresh_copy();
+  ASSERT_EQ(sql_exec(path, "UPDATE tracks SET visible_sats = visible_sats + 1 WHERE id = 1"), "");
+  const std::string unit =
+      test::sql_text(path, "SELECT 'run ' || run || ', vehicle ''' || vehicle || '''' FROM tracks WHERE id = 1");
+  EXPECT_EQ(error_of([&] { ResultsStore::open(path, test::study_header(), test::study_keys()); }),
+            "'" + path + "' tracks row 1 (" + unit + "): checksum mismatch" + kDamaged);
+
+  fresh_copy();
+  ASSERT_EQ(sql_exec(path, "UPDATE error_series SET error_1hz_m = X'' WHERE length(error_1hz_m) > 0"), "");
+  EXPECT_NE(error_of([&] {
+              ResultsStore::open(path, test::study_header(), test::study_keys());
+            }).find("): checksum mismatch" + std::string(kDamaged)),
+            std::string::npos);
+
+  fresh_copy();
+  ASSERT_EQ(sql_exec(path, "UPDATE sky SET points_crc32c = NULL WHERE rowid = 1"), "");
+  const std::string sky_unit = test::sql_text(
+      path, "SELECT 'run ' || run || ', vehicle ''' || vehicle || ''', PRN ' || prn FROM sky WHERE rowid = 1");
+  EXPECT_EQ(error_of([&] { read_results_sqlite(path); }),
+            "'" + path + "' sky row 1 (" + sky_unit + "): no checksum" + kDamaged);
+}
+
+// A work store made before the checksums (a finished file stands for one: the same schema
+// without them) is not resumed.
+TEST(ResultsStoreWork, AStoreWithoutChecksumsIsNotResumed) {
+  const test::TempDir dir("work-old");
+  const std::string path = dir.file("work.sqlite");
+  write_results_sqlite(path, test::study_results(), "sumonav", test::study_keys());
+  EXPECT_EQ(
+      error_of([&] { ResultsStore::open(path, test::study_header(), test::study_keys()); }),
+      path + ": is a work store without checksums (made by an older sumonav): choose another output or delete it");
+  EXPECT_THROW(ResultsStore::open(path, test::study_header(), test::study_keys()), ConfigError);
+  ASSERT_EQ(sql_exec(path, "ALTER TABLE tracks ADD COLUMN points_crc32c INTEGER"), "");
+  EXPECT_EQ(error_of([&] { read_results_sqlite(path); }),
+            path + ": has 1 of the work store's 3 checksum columns" + kDamaged);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,9 +1,11 @@
 // The study without the binary: run_study on the test grid with SUMO embedded in the test
 // process or recorded by an injected recorder; the work folder's lifecycle (claimed, refused
 // when another study's, published complete, nothing left after bad input); a failed traffic;
-// an interruption and its resume; the work units spread over shards.
+// an interruption and its resume, and a resume refused for a damaged recording or work store;
+// the work units spread over shards.
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <atomic>
 #include <filesystem>
@@ -225,6 +227,55 @@ TEST_F(StudyTest, ADamagedRecordingStopsTheResumeAndIsRecordedAnewOnceDeleted) {
   fs::remove(recording);
   const StudyOutcome resumed = run_study(s, o, {}, never);
   EXPECT_EQ(resumed.units_resumed, 1u);
+  for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
+    EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
+  }
+}
+
+// Issue 20: a blob of the work store damaged between sessions stops the resume, naming the
+// file, the table, the row and its unit; deleted, the store is made anew and its units run
+// again, to an uninterrupted run's files.
+TEST_F(StudyTest, ADamagedWorkStoreStopsTheResumeAndIsRunAnewOnceDeleted) {
+  const std::string path = write_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> never{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
+
+  const StudyOptions o = options(path, "resumed");
+  std::atomic<bool> stop{false};
+  StudyHooks hooks;
+  hooks.progress = [&](double position_s, std::size_t stored) {
+    if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
+  };
+  ASSERT_TRUE(run_study(s, o, hooks, stop).interrupted);
+  const std::string store = (fs::path(partial_folder(o.out)) / "work.sqlite").string();
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(store.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "UPDATE error_series SET error_1hz_m = zeroblob(length(error_1hz_m)) "
+                         "WHERE rowid = (SELECT MIN(rowid) FROM error_series WHERE length(error_1hz_m) > 0)",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  EXPECT_EQ(sqlite3_changes(db), 1);
+  sqlite3_close(db);
+
+  try {
+    run_study(s, o, {}, never);
+    FAIL() << "the damaged store was resumed";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("'" + store + "' error_series row ", 0), 0u) << what;
+    EXPECT_NE(what.find(", run 0, vehicle 'probe'): checksum mismatch: the work store is damaged; delete it and run "
+                        "the study again, which runs its units anew"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_TRUE(fs::is_regular_file(store));
+  EXPECT_FALSE(fs::exists(o.out));
+
+  fs::remove(store);
+  const StudyOutcome again = run_study(s, o, {}, never);
+  EXPECT_EQ(again.units_resumed, 0u);
   for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
     EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
   }

@@ -81,6 +81,16 @@
 //                    gives before_nis_per_dof and during_nis_per_dof (NULL without a fused
 //                    update) instead of the sums
 //
+// A work store (ResultsStore) has three more columns, which finished files never have, so that
+// a finished file is the same whether written from a store or directly:
+// error_series.error_1hz_m_crc32c, tracks.points_crc32c and sky.points_crc32c (INTEGER), each
+// the CRC-32C (core/crc32c.hpp) of the row's key and payload: (outage_row, method,
+// error_1hz_m); (run, vehicle, scheme, method, visible_sats, points); (run, vehicle, prn,
+// points), every integer as 8 bytes little-endian (two's complement), every text and blob as
+// its length in 8 bytes little-endian, then its bytes. They are verified whenever units are
+// read from a file that has them (ResultsStore::open on resume, read(), read_results_sqlite(),
+// merge_results_stores()).
+//
 // Roads (RunResults::roads) are not stored: they come from the scenario's network.
 
 #include <cstdint>
@@ -150,7 +160,11 @@ class ResultsStore {
   /// the study table when the file is created. An existing file must be a schema-3 store
   /// whose study key "fingerprint" equals study["fingerprint"] (and, when both carry them,
   /// whose shard_index and shard_count equal the given ones), else ConfigError naming the
-  /// file and both values; its stored header and study are kept. Throws DataError for an
+  /// file and both values, and must have the checksum columns (else ConfigError: a store of
+  /// an older sumonav); its stored header and study are kept, and every checksum is verified:
+  /// DataError naming the file, the table, the row and its unit (run, vehicle) for a mismatch
+  /// ("... checksum mismatch: the work store is damaged; delete it and run the study again,
+  /// which runs its units anew"), the file left as it was. Throws DataError for an
   /// inconsistent header (as scheme_statistics() does, or a scheme containing a comma), and
   /// Error naming the path with SQLite's or the system's message (missing folder, disk
   /// full, file in use, not a database, ...).
@@ -186,7 +200,8 @@ class ResultsStore {
   /// each unit's in the order stored; failed_units in unit order, with their unit_order;
   /// traffic_seeds as opened (else the units' in order of first use); sky and sky_vehicle of
   /// the first run-0 unit in unit order having a sky and an outage scored by some method
-  /// (finite rms_2d_m), else of the first having a sky; no roads.
+  /// (finite rms_2d_m), else of the first having a sky; no roads. Verifies every checksum
+  /// first (DataError as open() says).
   RunResults read() const;
 
   /// The study keys stored in the file.
@@ -231,7 +246,8 @@ void write_results_sqlite(const std::string& path, const RunResults& run, const 
 
 /// Reads a schema-3 file (a finished results.sqlite or a work store) back, ordered as
 /// ResultsStore::read() describes; runs.traffic_seeds when set, else the units' seeds in order
-/// of first use. Throws DataError naming the path for a file of another schema version
+/// of first use. A work store's checksums are verified first (DataError as ResultsStore::open
+/// says). Throws DataError naming the path for a file of another schema version
 /// ("written by an older sumonav (schema 2); re-run the study") or inconsistent content (a
 /// method that is not a method id, such as the 'kf_pci' of files written before method ids,
 /// or metrics of a method runs.methods does not list), and Error with SQLite's message when
