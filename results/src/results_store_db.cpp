@@ -327,10 +327,11 @@ long long sky_checksum(long long run, const std::string& vehicle, long long prn,
   return RowChecksum().integer(run).text(vehicle).integer(prn).text(points).value();
 }
 
-/// DataError naming `where` unless column `col` of the current row holds `computed`.
-void expect_checksum(const Statement& st, int col, long long computed, const std::string& where) {
-  if (st.is_null(col)) throw DataError(where, std::string("no checksum") + kDamagedStore);
-  if (st.integer_at(col) != computed) throw DataError(where, std::string("checksum mismatch") + kDamagedStore);
+/// DataError naming where() unless column `col` of the current row holds `computed`.
+template <class Where>
+void expect_checksum(const Statement& st, int col, long long computed, Where&& where) {
+  if (st.is_null(col)) throw DataError(where(), std::string("no checksum") + kDamagedStore);
+  if (st.integer_at(col) != computed) throw DataError(where(), std::string("checksum mismatch") + kDamagedStore);
 }
 
 std::string unit_part(long long run, const std::string& vehicle) {
@@ -513,9 +514,10 @@ void verify_checksums(Database& db) {
                  "FROM error_series e LEFT JOIN outages o ON o.id = e.outage_row ORDER BY e.outage_row, e.method");
     while (st.next()) {
       const std::string method = st.text_at(1);
-      const std::string unit = st.is_null(4) ? "no outages row" : unit_part(st.integer_at(4), st.text_at(5));
-      expect_checksum(st, 3, series_checksum(st.integer_at(0), method, st.blob_at(2)),
-                      where_row(db, "error_series", st.integer_at(0)) + " (method '" + method + "', " + unit + ")");
+      expect_checksum(st, 3, series_checksum(st.integer_at(0), method, st.blob_at(2)), [&] {
+        const std::string unit = st.is_null(4) ? "no outages row" : unit_part(st.integer_at(4), st.text_at(5));
+        return where_row(db, "error_series", st.integer_at(0)) + " (method '" + method + "', " + unit + ")";
+      });
     }
   }
   {
@@ -526,16 +528,19 @@ void verify_checksums(Database& db) {
       expect_checksum(
           st, 7,
           track_checksum(st.integer_at(1), vehicle, st.text_at(3), st.text_at(4), st.integer_at(5), st.blob_at(6)),
-          where_row(db, "tracks", st.integer_at(0)) + " (" + unit_part(st.integer_at(1), vehicle) + ")");
+          [&] {
+            return where_row(db, "tracks", st.integer_at(0)) + " (" + unit_part(st.integer_at(1), vehicle) + ")";
+          });
     }
   }
   {
     Statement st(db, "SELECT rowid, run, vehicle, prn, points, points_crc32c FROM sky ORDER BY rowid");
     while (st.next()) {
       const std::string vehicle = st.text_at(2);
-      expect_checksum(st, 5, sky_checksum(st.integer_at(1), vehicle, st.integer_at(3), st.text_at(4)),
-                      where_row(db, "sky", st.integer_at(0)) + " (" + unit_part(st.integer_at(1), vehicle) + ", PRN " +
-                          std::to_string(st.integer_at(3)) + ")");
+      expect_checksum(st, 5, sky_checksum(st.integer_at(1), vehicle, st.integer_at(3), st.text_at(4)), [&] {
+        return where_row(db, "sky", st.integer_at(0)) + " (" + unit_part(st.integer_at(1), vehicle) + ", PRN " +
+               std::to_string(st.integer_at(3)) + ")";
+      });
     }
   }
 }

@@ -211,9 +211,10 @@ void TrafficRecorder::finish() {
 struct TrafficReplay::Impl {
   std::string path;
   std::string data;
-  std::size_t pos = 0;        // the next byte to decode
-  std::size_t block_end = 0;  // the end of the current block's payload
-  std::uint64_t block = 0;    // the current block: 0 the header, k >= 1 step k (or the end record)
+  std::size_t pos = 0;          // the next byte to decode
+  std::size_t block_start = 0;  // where the current block starts (its length field)
+  std::size_t block_end = 0;    // the end of the current block's payload
+  std::uint64_t block = 0;      // the current block: 0 the header, k >= 1 step k (or the end record)
   std::vector<std::string> vehicles;
   std::vector<std::string> edges;
   std::unordered_map<std::uint64_t, std::array<std::int64_t, 7>> last;
@@ -233,9 +234,9 @@ struct TrafficReplay::Impl {
     throw UnusableRecording(path + " " + where, what + ": the recording is truncated; record it again");
   }
   [[noreturn]] void damaged(const std::string& what) const {
-    refuse(
-        (block == 0 ? std::string("header") : "step " + std::to_string(block)) + " (byte " + std::to_string(pos) + ")",
-        "damaged traffic recording: " + what);
+    refuse((block == 0 ? std::string("header") : "step " + std::to_string(block)) + " (byte " +
+               std::to_string(block_start) + ")",
+           "damaged traffic recording at byte " + std::to_string(pos) + ": " + what);
   }
 
   /// Walks every block from byte `at` on: its length within the file, its CRC-32C, and the
@@ -276,6 +277,7 @@ struct TrafficReplay::Impl {
 
   /// Enters the block at `pos` (verified by verify_blocks()); returns its payload's length.
   std::uint32_t enter_block() {
+    block_start = pos;
     const std::uint32_t n = get_u32(data, pos);
     pos += 4;
     block_end = pos + n;

@@ -322,9 +322,9 @@ TEST(TrafficRecording, ABlockWithAValidChecksumButBadRecordsIsADataError) {
   TrafficReplay huge(path);
   TrafficStep s;
   EXPECT_EQ(data_error_of([&] { huge.step(s); }),
-            path +
-                " step 1 (byte 99): damaged traffic recording: state count 288230376151711744 exceeds the block: "
-                "the recording is damaged; record it again");
+            path + " step 1 (byte " + std::to_string(blocks[1].at) +
+                "): damaged traffic recording at byte 99: state count 288230376151711744 exceeds the block: the "
+                "recording is damaged; record it again");
   // An end record counting other steps than the file holds.
   std::string end = data.substr(blocks[2].at + 4, blocks[2].n);
   end[1] = 5;
