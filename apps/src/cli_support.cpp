@@ -83,7 +83,14 @@ std::vector<std::string> parse_name_list(const std::string& text, const std::str
 long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo, long long hi) {
   const std::string text = r[name].as<std::string>();
   const std::optional<long long> parsed = parse_integer(text);
-  if (!parsed) throw ConfigError("--" + name, "expected an integer, got '" + text + "'");
+  if (!parsed) {
+    // Digits that do not fit a 64-bit integer are an integer out of range, not a non-integer.
+    const std::size_t first = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+    if (text.size() > first && text.find_first_not_of("0123456789", first) == std::string::npos) {
+      throw ConfigError("--" + name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + text);
+    }
+    throw ConfigError("--" + name, "expected an integer, got '" + text + "'");
+  }
   const long long v = *parsed;
   if (v < lo || v > hi) {
     throw ConfigError("--" + name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + text);

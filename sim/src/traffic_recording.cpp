@@ -123,7 +123,7 @@ void quantize(VehicleState& state, const maps::NetProjection& projection) {
 }
 
 TrafficRecorder::TrafficRecorder(const std::string& path, double step_s, const maps::NetProjection& projection)
-    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())) {
+    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())), pending_(tmp_) {
   check_writable_target(path, "--out");
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw Error("cannot create '" + tmp_ + "'");

@@ -9,6 +9,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -234,6 +236,57 @@ TEST_F(FaultInjection, SigtermStopsWithExit143AndResumes) {
     EXPECT_NE(log.find("to resume, run the same command again"), std::string::npos) << log;
   }
   resume_and_check(name);
+}
+
+// Ctrl-C or SIGTERM of a command that writes output: the staging folder, temp files and SUMO's
+// logs are removed, a line says so, and the exit code is 128 + the signal. An abort while SUMO
+// runs in the command is bad input (exit 2), with the same clean-up.
+TEST_F(FaultInjection, InterruptedCommandsLeaveNothing) {
+  const fs::path tmp = dir_ / "tmp";
+  fs::create_directories(tmp);
+  const std::string yaml = out("long.yaml");
+  std::string text = study_yaml();
+  text.replace(text.find("duration_s: 200"), 15, "duration_s: 900");
+  write_file_atomically(yaml, text);
+  struct Trial {
+    std::vector<std::string> args;
+    int sig;
+    int code;
+    std::string says;
+  };
+  // SIGABRT stands for libsumo failing an assertion, which it does on some inputs.
+  const std::vector<Trial> trials = {
+      {{"sensors", yaml, "--out", out("sensors-int")}, SIGINT, 130, "interrupted by SIGINT"},
+      {{"sensors", yaml, "--out", out("sensors-term")}, SIGTERM, 143, "interrupted by SIGTERM"},
+      {{"truth", yaml, "--out", out("truth-int")}, SIGINT, 130, "interrupted by SIGINT"},
+      {{"truth", yaml, "--out", out("truth-term")}, SIGTERM, 143, "interrupted by SIGTERM"},
+      {{"record", kGrid, "--out", out("rec.trec")}, SIGTERM, 143, "interrupted by SIGTERM"},
+      {{"truth", yaml, "--out", out("truth-abort")}, SIGABRT, 2, "SUMO aborted (SIGABRT) on this input"},
+      {{"sensors", yaml, "--out", out("sensors-abort")}, SIGABRT, 2, "SUMO aborted (SIGABRT) on this input"},
+  };
+  int landed = 0;
+  for (const Trial& t : trials) {
+    const std::set<std::string> before = tree_of(dir_);
+    const std::string log = out("signal.log");
+    const pid_t pid = test::spawn_sumonav(t.args, log, [&tmp] { ::setenv("TMPDIR", tmp.c_str(), 1); });
+    // Once SUMO runs (its log exists), the command is writing.
+    const bool alive = wait_until(pid, [&] { return !tree_of(tmp).empty(); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (alive) ::kill(pid, t.sig);
+    const int code = test::wait_exit(pid);
+    const std::string said = read_file(log);
+    fs::remove(log);
+    if (code == 0) continue;  // finished before the signal
+    ++landed;
+    EXPECT_EQ(code, t.code) << t.args[0] << ": " << said;
+    EXPECT_NE(said.find(t.says), std::string::npos) << said;
+    std::string extra;
+    for (const std::string& f : tree_of(dir_)) {
+      if (before.count(f) == 0 && f != "signal.log") extra += " " + f;
+    }
+    EXPECT_TRUE(extra.empty()) << t.args[0] << " left:" << extra << "\n" << said;
+  }
+  EXPECT_GE(landed, 6);
 }
 
 // Two studies started at once on one --out: one works, the other refuses (the folder is in use,

@@ -267,7 +267,7 @@ std::vector<Case> command_line_cases() {
        yaml(valid()),
        "run {d}/s.yaml --seed 99999999999999999999999 --out {d}/out",
        2,
-       {"--seed"}},
+       {"--seed: must be in 0..", "got 99999999999999999999999"}},
       {"cli_out_not_empty",
        [](const fs::path& d) {
          write(d / "s.yaml", valid());

@@ -211,6 +211,15 @@ std::vector<Case> log_cases() {
        "truth " + kGrid + " --vehicles probe --replay {d}/x.trec --out {d}/out",
        2,
        {"x.trec"}},
+      {"recording_one_bit_flipped",
+       [](const fs::path& d) {
+         std::string r = read_file(fixtures() + "/grid.trec");
+         r[r.size() / 2] = static_cast<char>(r[r.size() / 2] ^ 0x10);
+         write_file_atomically((d / "x.trec").string(), r);
+       },
+       "truth " + kGrid + " --vehicles probe --replay {d}/x.trec --out {d}/out",
+       2,
+       {"x.trec", "checksum mismatch: the recording is damaged"}},
       {"recording_missing",
        {},
        "truth " + kGrid + " --vehicles probe --replay {d}/none.trec --out {d}/out",

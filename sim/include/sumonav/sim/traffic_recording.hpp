@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/pending_outputs.hpp"
 #include "sumonav/sim/traffic_source.hpp"
 
 namespace sumonav::sim {
@@ -47,6 +48,7 @@ class TrafficRecorder {
                          std::uint8_t tag, std::string& out);
   std::string path_;
   std::string tmp_;
+  pending_outputs::Guard pending_;  // an interrupted process removes the temp file
   std::ofstream out_;
   std::unordered_map<std::string, std::uint64_t> vehicles_;
   std::unordered_map<std::string, std::uint64_t> edges_;
