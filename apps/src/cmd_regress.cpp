@@ -23,6 +23,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "sumonav/core/pending_outputs.hpp"
 #include "sumonav/study/work_folder.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/version.hpp"
@@ -41,10 +42,12 @@ class TemporaryFolder {
       throw Error("cannot create a temporary folder from '" + pattern + "': " + std::strerror(errno));
     }
     path_ = pattern;
+    pending_outputs::add(path_);  // an interrupt removes it too
   }
   ~TemporaryFolder() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
+    pending_outputs::remove(path_);
   }
   TemporaryFolder(const TemporaryFolder&) = delete;
   TemporaryFolder& operator=(const TemporaryFolder&) = delete;

@@ -32,10 +32,14 @@ std::atomic<bool> g_stop{false};
 std::atomic<int> g_signals{0};
 std::atomic<int> g_first_signal{0};
 
-// 128 + the signal, the shell's convention: 130 after Ctrl-C, 143 after SIGTERM.
-int interrupted_exit_code() { return 128 + (g_first_signal.load() == SIGTERM ? SIGTERM : SIGINT); }
+// 128 + the signal, the shell's convention: 130 after Ctrl-C, 143 after SIGTERM, 129 after
+// SIGHUP (a closed terminal).
+int interrupted_exit_code() {
+  const int sig = g_first_signal.load();
+  return 128 + (sig == SIGTERM || sig == SIGHUP ? sig : SIGINT);
+}
 
-// A first Ctrl-C (or SIGTERM) asks the study to stop after the drives running
+// A first Ctrl-C (or SIGTERM, SIGHUP) asks the study to stop after the drives running
 // now; a second one ends the process at once (the store keeps every unit
 // committed before).
 extern "C" void on_stop_signal(int sig) {
@@ -55,10 +59,12 @@ class StopSignals {
     sigemptyset(&sa.sa_mask);
     ::sigaction(SIGINT, &sa, &old_int_);
     ::sigaction(SIGTERM, &sa, &old_term_);
+    ::sigaction(SIGHUP, &sa, &old_hup_);
   }
   ~StopSignals() {
     ::sigaction(SIGINT, &old_int_, nullptr);
     ::sigaction(SIGTERM, &old_term_, nullptr);
+    ::sigaction(SIGHUP, &old_hup_, nullptr);
   }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
@@ -66,6 +72,7 @@ class StopSignals {
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_hup_ {};
 };
 
 // "I/N" with 0 <= I < N.

@@ -54,13 +54,17 @@ void watch() {
 
 extern "C" void on_abort(int) {
   // The clean-up allocates; after an abort in a broken heap it could hang, which the alarm
-  // ends (SIGALRM's default action terminates).
+  // ends (SIGALRM's default action terminates). A register held by the aborting thread is
+  // left alone.
   ::alarm(5);
-  pending_outputs::discard_all();
-  if (sim::SumoSimulation::alive_in_process()) {
+  pending_outputs::discard_all_if_free();
+  if (sim::SumoSimulation::inside_sumo()) {
     static const char kLine[] =
         "sumonav: error: SUMO aborted (SIGABRT) on this input; its own message is above. Nothing was written.\n";
     [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kLine, sizeof kLine - 1);
+    // During SUMO's load stderr runs through a thread that passes it on; it gets a moment.
+    const timespec pause{0, 200'000'000};
+    ::nanosleep(&pause, nullptr);
     ::_exit(2);
   }
   ::signal(SIGABRT, SIG_DFL);

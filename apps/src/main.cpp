@@ -1,6 +1,8 @@
 // sumonav: the command-line front end. The only place that prints for the library and picks
 // exit codes: 0 ok, 1 runtime failure, 2 bad input or usage.
 
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,6 +13,7 @@
 #include "interrupt_cleanup.hpp"
 #include "traffic_worker.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/pending_outputs.hpp"
 #include "sumonav/core/version.hpp"
 
 namespace {
@@ -77,23 +80,40 @@ int dispatch(const std::vector<std::string>& args) {
 
 }  // namespace
 
+namespace {
+
+// An interrupt is being handled (its watcher removes the outputs and exits 128 + the signal):
+// whatever the command's thread does now (a failed rename of a removed file, a normal end)
+// must not exit with its own code and message first.
+int unless_interrupted(int code) {
+  while (sumonav::pending_outputs::discarding()) ::pause();
+  return code;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
   try {
-    return dispatch(args);
+    return unless_interrupted(dispatch(args));
   } catch (const sumonav::cli::UsageError& e) {
+    unless_interrupted(0);
     std::cerr << e.command() << ": " << e.what() << "\n(see '" << e.command() << " --help')\n";
     return 2;
   } catch (const sumonav::ConfigError& e) {
+    unless_interrupted(0);
     std::cerr << "sumonav: error: " << e.what() << "\n";
     return 2;
   } catch (const sumonav::DataError& e) {
+    unless_interrupted(0);
     std::cerr << "sumonav: error: " << e.what() << "\n";
     return 2;
   } catch (const sumonav::Error& e) {
+    unless_interrupted(0);
     std::cerr << "sumonav: failed: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
+    unless_interrupted(0);
     std::cerr << "sumonav: failed: " << e.what() << "\n";
     return 1;
   }

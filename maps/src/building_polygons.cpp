@@ -16,14 +16,10 @@
 #include "sumonav/maps/footprint_ring.hpp"
 #include "sumonav/maps/net_projection.hpp"
 #include "sumo_shape.hpp"
-#include "xml_scanner.hpp"
+#include "sumonav/maps/xml_scanner.hpp"
 
 namespace sumonav::maps {
 namespace {
-
-using detail::XmlAttribute;
-using detail::XmlScanner;
-using detail::XmlTag;
 
 // Below this a footprint encloses nothing a ray could hit sensibly (1 cm x 0.1 mm).
 constexpr double kMinFootprintArea_m2 = 1e-6;

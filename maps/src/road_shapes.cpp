@@ -10,14 +10,10 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumo_shape.hpp"
-#include "xml_scanner.hpp"
+#include "sumonav/maps/xml_scanner.hpp"
 
 namespace sumonav::maps {
 namespace {
-
-using detail::XmlAttribute;
-using detail::XmlScanner;
-using detail::XmlTag;
 
 // "x,y x,y,z ..." -> points; `what` names the element in errors.
 std::vector<Eigen::Vector2d> parse_shape(const XmlScanner& xml, const XmlAttribute& shape, const std::string& what) {

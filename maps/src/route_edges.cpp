@@ -10,14 +10,10 @@
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
-#include "xml_scanner.hpp"
+#include "sumonav/maps/xml_scanner.hpp"
 
 namespace sumonav::maps {
 namespace {
-
-using detail::XmlAttribute;
-using detail::XmlScanner;
-using detail::XmlTag;
 
 std::vector<std::string> split_edges(const std::string& text) {
   std::vector<std::string> out;

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "xml_scanner.hpp"
+#include "sumonav/maps/xml_scanner.hpp"
 
 namespace sumonav::maps::detail {
 

@@ -1,10 +1,10 @@
-#include "xml_scanner.hpp"
+#include "sumonav/maps/xml_scanner.hpp"
 
 #include <charconv>
 
 #include "sumonav/core/errors.hpp"
 
-namespace sumonav::maps::detail {
+namespace sumonav::maps {
 namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -194,4 +194,4 @@ bool XmlScanner::next(XmlTag& tag) {
   }
 }
 
-}  // namespace sumonav::maps::detail
+}  // namespace sumonav::maps

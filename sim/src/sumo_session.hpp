@@ -79,13 +79,14 @@ class SumoSession {
     logs_registered = true;
     const std::string net = resolved_net_file(c);
     projection = maps::NetProjection::from_net_file(net, c.origin);
-    std::vector<std::string> demand = c.route_files;
-    demand.insert(demand.end(), c.additional_files.begin(), c.additional_files.end());
+    std::vector<std::string> routes = c.route_files;
+    std::vector<std::string> additional = c.additional_files;
     if (!c.sumocfg.empty()) {
-      for (const std::string& r : route_files_of_sumocfg(c.sumocfg)) demand.push_back(r);
-      for (const std::string& r : additional_files_of_sumocfg(c.sumocfg)) demand.push_back(r);
+      for (const std::string& r : route_files_of_sumocfg(c.sumocfg)) routes.push_back(r);
+      for (const std::string& a : additional_files_of_sumocfg(c.sumocfg)) additional.push_back(a);
     }
-    for (const std::string& r : demand) validate_route_file(r);
+    for (const std::string& r : routes) validate_sumo_input(r, SumoInput::routes);
+    for (const std::string& a : additional) validate_sumo_input(a, SumoInput::additional);
   }
 
   void remove_logs() {
@@ -148,7 +149,11 @@ class SumoSession {
       if (past_end || Simulation::getMinExpectedNumber() <= 0) finished = true;
     } catch (const Error&) {
       throw;
-    } catch (const std::exception& e) {  // TraCIException, or a lost TraCI connection
+    } catch (const libsumo::TraCIException& e) {
+      // SUMO's own refusal of its input (a route it cannot use, an unknown vType): it would
+      // fail the same way again, so it is bad input.
+      throw DataError("SUMO", "failed at t = " + format_seconds(out.t_s) + " s: " + sumo_message(e.what()));
+    } catch (const std::exception& e) {  // a lost TraCI connection (FatalTraCIError), memory
       throw Error("SUMO failed at t = " + format_seconds(out.t_s) + " s: " + sumo_message(e.what()));
     }
     return true;
@@ -167,6 +172,9 @@ class SumoSession {
         if (selecting()) update_tracked(departed, Simulation::getArrivedIDList());
       }
       return Vehicle::getIDCount();
+    } catch (const libsumo::TraCIException& e) {
+      throw DataError("SUMO",
+                      "failed at t = " + format_seconds(last_t + config.step_s) + " s: " + sumo_message(e.what()));
     } catch (const std::exception& e) {
       throw Error("SUMO failed at t = " + format_seconds(last_t + config.step_s) + " s: " + sumo_message(e.what()));
     }

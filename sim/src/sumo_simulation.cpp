@@ -3,6 +3,7 @@
 
 #include "sumonav/sim/sumo_simulation.hpp"
 
+#include <fcntl.h>
 #include <libsumo/libsumo.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "sumo_session.hpp"
 #include "sumonav/core/file_io.hpp"
@@ -23,45 +25,76 @@ std::atomic<bool> g_simulation_alive{false};
 
 // libsumo writes the reason of a failed load (a truncated network: "whitespace expected In
 // file ... At line/column ...") to stderr at once but to --error-log only when the process
-// ends, and throws a bare "Process Error". For the load, stderr goes to a temp file; what SUMO
-// wrote is handed back to stderr after a good load and becomes the message of a failed one.
-class CapturedStderr {
+// ends, and throws a bare "Process Error". For the load, stderr goes through a pipe whose
+// reader passes every byte on to the real stderr at once (so nothing SUMO says is hidden,
+// even if it aborts) and keeps a copy, which becomes the message of a failed load.
+class TeedStderr {
  public:
-  CapturedStderr() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "sumonav-load-XXXXXX").string();
-    fd_ = ::mkstemp(pattern.data());
-    if (fd_ < 0) return;  // then nothing is captured: SUMO writes to stderr as always
-    path_ = pattern;
+  TeedStderr() {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) return;  // then nothing is copied: stderr as always
     std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    if (saved_ < 0 || ::dup2(fd_, STDERR_FILENO) < 0) restore();
+    saved_ = ::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 3);
+    if (saved_ < 0 || ::dup2(fds[1], STDERR_FILENO) < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      if (saved_ >= 0) ::close(saved_);
+      saved_ = -1;
+      return;
+    }
+    ::close(fds[1]);
+    read_fd_ = fds[0];
+    reader_ = std::thread([this] { copy(); });
   }
-  ~CapturedStderr() {
-    restore();
-    if (fd_ >= 0) ::close(fd_);
-    if (!path_.empty()) ::unlink(path_.c_str());
-  }
-  CapturedStderr(const CapturedStderr&) = delete;
-  CapturedStderr& operator=(const CapturedStderr&) = delete;
+  ~TeedStderr() { take(); }
+  TeedStderr(const TeedStderr&) = delete;
+  TeedStderr& operator=(const TeedStderr&) = delete;
 
   /// Restores stderr and returns what was written meanwhile.
   std::string take() {
-    restore();
-    if (path_.empty()) return {};
-    return detail::read_log(path_);
+    if (saved_ >= 0) {
+      std::fflush(stderr);
+      ::dup2(saved_, STDERR_FILENO);  // the pipe's last write end closes: the reader ends
+      reader_.join();
+      ::close(read_fd_);
+      ::close(saved_);
+      saved_ = -1;
+    }
+    return copied_;
   }
 
  private:
-  void restore() {
-    if (saved_ < 0) return;
-    std::fflush(stderr);
-    ::dup2(saved_, STDERR_FILENO);
-    ::close(saved_);
-    saved_ = -1;
+  void copy() {
+    char buffer[4096];
+    for (;;) {
+      const ssize_t n = ::read(read_fd_, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return;
+      copied_.append(buffer, static_cast<std::size_t>(n));
+      for (ssize_t done = 0; done < n;) {
+        const ssize_t w = ::write(saved_, buffer + done, static_cast<std::size_t>(n - done));
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) break;
+        done += w;
+      }
+    }
   }
-  int fd_ = -1;
+
   int saved_ = -1;
-  std::string path_;
+  int read_fd_ = -1;
+  std::thread reader_;
+  std::string copied_;  // written by the reader only, read after it has been joined
+};
+
+// While a thread is inside libsumo: an abort then is SUMO's (SumoSimulation::inside_sumo).
+std::atomic<int> g_inside_sumo{0};
+
+class InsideSumo {
+ public:
+  InsideSumo() { g_inside_sumo.fetch_add(1); }
+  ~InsideSumo() { g_inside_sumo.fetch_sub(1); }
+  InsideSumo(const InsideSumo&) = delete;
+  InsideSumo& operator=(const InsideSumo&) = delete;
 };
 
 std::string join(const std::vector<std::string>& v) {
@@ -126,17 +159,14 @@ SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_uniqu
   }
   try {
     impl_->prepare(config, "sumo");
-    CapturedStderr captured;
+    TeedStderr teed;
     try {
+      const InsideSumo inside;
       libsumo::Simulation::load(sumo_arguments(config, impl_->error_log));
     } catch (const libsumo::TraCIException& e) {
-      const std::string said = captured.take();
+      std::string said = teed.take();
+      while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
       throw DataError("SUMO", said.empty() ? impl_->sumo_message(e.what()) : said);
-    }
-    const std::string said = captured.take();
-    if (!said.empty()) {
-      const std::string text = said + "\n";
-      [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text.data(), text.size());
     }
   } catch (...) {
     impl_->remove_logs();
@@ -155,10 +185,16 @@ SumoSimulation::~SumoSimulation() {
   g_simulation_alive = false;
 }
 
-bool SumoSimulation::alive_in_process() noexcept { return g_simulation_alive.load(); }
+bool SumoSimulation::inside_sumo() noexcept { return g_inside_sumo.load() > 0; }
 
-bool SumoSimulation::step(TrafficStep& out) { return impl_->step(out); }
-int SumoSimulation::bare_step() { return impl_->bare_step(); }
+bool SumoSimulation::step(TrafficStep& out) {
+  const InsideSumo inside;
+  return impl_->step(out);
+}
+int SumoSimulation::bare_step() {
+  const InsideSumo inside;
+  return impl_->bare_step();
+}
 void SumoSimulation::select(std::function<bool(const std::string&)> selector) { impl_->selector = std::move(selector); }
 int SumoSimulation::vehicles_in_network() const { return libsumo::Vehicle::getIDCount(); }
 double SumoSimulation::time_s() const { return libsumo::Simulation::getTime(); }

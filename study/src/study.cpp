@@ -165,8 +165,16 @@ class StudyRun {
     return outcome_;
   }
 
+  /// After a failure: stops the drives (those running finish; the queued are dropped) and
+  /// closes the store, so that nothing of this process writes in the work folder any more.
+  void stop_workers() noexcept {
+    pool_.reset();
+    store_.reset();
+  }
+
   /// Removes the work folder when this study began it (bad input found before anything of
   /// value was stored); another process's or an earlier session's folder is never removed.
+  /// Call stop_workers() first.
   void abandon() const {
     if (claim_) claim_->abandon();
   }
@@ -421,7 +429,7 @@ class StudyRun {
                                     " drives, the first (run " + std::to_string(first_unscored->run) +
                                     "): " + first_unscored->skipped_reason + where);
     }
-    throw DataError(o_.input, "no equipped vehicle drove in the traffic: nothing to score" + where);
+    throw DataError(o_.input, "no equipped vehicle drove in the traffic: nothing to score");
   }
 
   void warn_unscored(const results::RunResults& r) {
@@ -443,6 +451,8 @@ class StudyRun {
     if (hooks_.warning) hooks_.warning(line);
   }
 
+  // Destroyed last: the folder stays locked until the pool and the store are gone.
+  std::unique_ptr<WorkFolderClaim> claim_;
   const scenarios::Scenario& s_;
   const StudyOptions& o_;
   const StudyHooks& hooks_;
@@ -464,7 +474,6 @@ class StudyRun {
   std::atomic<bool> failed_{false};
   std::map<int, std::set<std::string>> used_stems_;
   std::unique_ptr<sim::DrivePool> pool_;
-  std::unique_ptr<WorkFolderClaim> claim_;
 };
 
 }  // namespace
@@ -481,11 +490,13 @@ StudyOutcome run_study(const scenarios::Scenario& s, const StudyOptions& o, cons
     return run.run();
   } catch (const ConfigError&) {
     // Bad input: a new study could never finish, so it leaves nothing behind.
+    run.stop_workers();
     run.abandon();
     throw;
   } catch (const DataError&) {
     // Unusable data found before any unit was stored is bad input too; after, the stored units
     // are kept for the user to see (and to resume once the data is fixed).
+    run.stop_workers();
     if (stored == 0) run.abandon();
     throw;
   }

@@ -96,6 +96,27 @@ std::vector<std::string> sweep_temp_files(const std::string& folder) {
   return found;
 }
 
+// A folder that cannot be made or written: a full disk or an I/O error may pass (Error, exit
+// 1); anything else (permissions, a file in the way) is bad input (ConfigError, exit 2).
+[[noreturn]] void fail_on_folder(const std::string& where, const std::string& what, int err) {
+  const std::string message = what + ": " + std::strerror(err);
+  if (err == ENOSPC || err == EDQUOT || err == EIO || err == EFBIG) throw Error(where + ": " + message);
+  throw ConfigError(where, message);
+}
+
+// Nothing but study.lock and an empty traffic/: what a claim leaves when its process dies
+// before it writes study.json.
+bool holds_only_claim_files(const std::string& folder) {
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name == "study.lock") continue;
+    if (name == "traffic" && fs::is_directory(it->path(), ec) && fs::is_empty(it->path(), ec)) continue;
+    return false;
+  }
+  return !ec;
+}
+
 // The pid the lock's holder wrote into it, for the message.
 std::string holder_of(int fd) {
   char buffer[32] = {};
@@ -108,13 +129,12 @@ std::string holder_of(int fd) {
 }  // namespace
 
 WorkFolderClaim::WorkFolderClaim(const std::string& partial, const StudyIdentity& me) : partial_(partial) {
-  if (::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
-    throw ConfigError(partial, std::string("cannot create the study's work folder: ") + std::strerror(errno));
-  }
+  const bool made = ::mkdir(partial.c_str(), 0777) == 0;
+  if (!made && errno != EEXIST) fail_on_folder(partial, "cannot create the study's work folder", errno);
   if (!fs::is_directory(partial)) throw ConfigError(partial, "exists and is not a folder: choose another --out");
   const std::string lock = (fs::path(partial) / "study.lock").string();
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (lock_fd_ < 0) throw ConfigError(lock, std::string("cannot open the study's lock: ") + std::strerror(errno));
+  if (lock_fd_ < 0) fail_on_folder(lock, "cannot open the study's lock", errno);
   try {
     if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno == EWOULDBLOCK) {
@@ -125,7 +145,7 @@ WorkFolderClaim::WorkFolderClaim(const std::string& partial, const StudyIdentity
     }
     const std::string pid = std::to_string(::getpid()) + "\n";
     if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) {
-      throw ConfigError(lock, std::string("cannot write the study's lock: ") + std::strerror(errno));
+      fail_on_folder(lock, "cannot write the study's lock", errno);
     }
     const std::string path = (fs::path(partial) / "study.json").string();
     // Another study's folder is refused before anything in it is touched.
@@ -133,11 +153,13 @@ WorkFolderClaim::WorkFolderClaim(const std::string& partial, const StudyIdentity
       check_identity(partial, path, me);
       swept_ = sweep_temp_files(partial);
     } else {
-      began_ = true;
+      // Only a folder made here, or one holding nothing but what a claim makes (a process
+      // killed before it wrote study.json), is this claim's to remove; a user's folder is not.
+      began_ = made || holds_only_claim_files(partial);
     }
     std::error_code ec;
     fs::create_directories(fs::path(partial) / "traffic", ec);
-    if (ec) throw ConfigError(partial, "cannot create the study's work folder: " + ec.message());
+    if (ec) fail_on_folder(partial, "cannot create the study's work folder", ec.value());
     if (began_) {
       const nlohmann::json j = {
           {"fingerprint", me.fingerprint}, {"shard_index", me.shard_index}, {"shard_count", me.shard_count}};
@@ -155,7 +177,13 @@ WorkFolderClaim::~WorkFolderClaim() {
 }
 
 void WorkFolderClaim::abandon() const noexcept {
-  if (began_) remove_quietly(partial_);
+  if (!began_) return;
+  // Renamed away under the lock first: a process arriving meanwhile makes a folder of its own
+  // instead of locking a study.lock this removal then deletes.
+  const std::string doomed = partial_ + ".abandoned-" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::rename(partial_, doomed, ec);
+  remove_quietly(ec ? partial_ : doomed);
 }
 
 void refuse_published_out(const std::string& out) {

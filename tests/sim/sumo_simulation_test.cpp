@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 
 #include "sumonav/core/errors.hpp"
@@ -239,17 +240,24 @@ TEST(RouteValidation, SeesValuesAsSumosXmlParserDoes) {
     validate_route_file(entities);
     ADD_FAILURE() << "an entity declaration passed";
   } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("entities.rou.xml:1: a document type with its own declarations"),
-              std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("entities.rou.xml:3: unknown entity '&v;'"), std::string::npos) << e.what();
   }
-  // Names that begin like a non-finite number, and finite numbers in any spelling, pass.
+  // Names that begin like a non-finite number or are one (text attributes), and finite numbers
+  // in any spelling, pass.
   const std::string fine = dir + "/fine.rou.xml";
   write_file_atomically(fine,
                         "<?xml version=\"1.0\"?>\n<routes>\n  <vType id=\"infantry\" accel=\" 2.6 \" "
                         "decel='0x1.2p2'/>\n  <vehicle id=\"nancy\" type=\"infantry\" depart=\"1e1\" "
-                        "departSpeed=\"max\"/>\n</routes>\n");
+                        "departSpeed=\"max\"/>\n  <vehicle id=\"Infinity\" type=\"infantry\" depart=\"11\" "
+                        "route=\"NaN\"/>\n</routes>\n");
   EXPECT_NO_THROW(validate_route_file(fine));
+  // SUMO loads an additional file whole: its vehicles need no order.
+  const std::string unordered = dir + "/unordered.add.xml";
+  write_file_atomically(unordered,
+                        "<additional>\n  <vehicle id=\"b\" depart=\"9\"/>\n  <vehicle id=\"a\" "
+                        "depart=\"1\"/>\n</additional>\n");
+  EXPECT_NO_THROW(validate_sumo_input(unordered, SumoInput::additional));
+  EXPECT_THROW(validate_sumo_input(unordered, SumoInput::routes), DataError);
   // Through the adapter: the additional files of the config are screened too.
   SumoConfig c = grid_config();
   c.additional_files = {additional};
@@ -259,6 +267,20 @@ TEST(RouteValidation, SeesValuesAsSumosXmlParserDoes) {
   } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find("vtypes.add.xml:3"), std::string::npos) << e.what();
   }
+}
+
+// The file lists of a .sumocfg are read as SUMO reads them: a commented-out option is no
+// option, and either quote holds a value.
+TEST(RouteValidation, TheSumocfgsFileListsAreReadAsSumoReadsThem) {
+  const std::string dir = ::testing::TempDir();
+  const std::string cfg = dir + "/lists.sumocfg";
+  write_file_atomically(cfg,
+                        "<configuration>\n  <!-- <additional-files value=\"old.add.xml\"/> -->\n  <input>\n"
+                        "    <route-files value = 'a.rou.xml, b.rou.xml'/>\n    <additional-files "
+                        "value=\"new.add.xml\"/>\n  </input>\n</configuration>\n");
+  const auto in_dir = [&dir](const char* f) { return (std::filesystem::path(dir) / f).lexically_normal().string(); };
+  EXPECT_EQ(route_files_of_sumocfg(cfg), (std::vector<std::string>{in_dir("a.rou.xml"), in_dir("b.rou.xml")}));
+  EXPECT_EQ(additional_files_of_sumocfg(cfg), std::vector<std::string>{in_dir("new.add.xml")});
 }
 
 TEST(RouteValidation, CommentedOutDemandIsIgnored) {

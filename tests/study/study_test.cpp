@@ -242,6 +242,30 @@ TEST_F(StudyTest, AnotherStudysWorkFolderIsRefusedAndLeftUntouched) {
   EXPECT_FALSE(fs::exists(o.out));
 }
 
+// A `<out>.partial` that holds a user's files but no study.json is not this study's to remove,
+// even when the study fails on bad input.
+TEST_F(StudyTest, BadInputNeverRemovesAFolderItDidNotMake) {
+  const std::string path = write_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const StudyOptions o = options(path, "run");
+  fs::create_directories(partial_folder(o.out));
+  const std::string mine = (fs::path(partial_folder(o.out)) / "notes.txt").string();
+  std::ofstream(mine) << "mine";
+  StudyHooks hooks;
+  hooks.record_traffic = [](const RecordingRequest&, const std::atomic<bool>&, const std::function<void(double)>&) {
+    RecordingOutcome bad;
+    bad.bad_input = true;
+    bad.reason = "routes.xml:3: bad departSpeed";
+    return bad;
+  };
+  const std::atomic<bool> stop{false};
+  EXPECT_THROW(run_study(s, o, hooks, stop), DataError);
+  EXPECT_TRUE(fs::is_regular_file(mine));
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find(".abandoned-"), std::string::npos) << e.path();
+  }
+}
+
 // Two claims of one folder at once (two studies given the same --out): the second is refused
 // with the holder's pid and touches nothing, and never removes the folder it did not begin.
 TEST_F(StudyTest, AWorkFolderInUseIsRefusedAndNeverRemovedByTheLoser) {

@@ -15,8 +15,16 @@ void add(const std::string& path);
 void remove(const std::string& path);
 
 /// Removes every registered path from disk (best effort, whole trees) and returns them.
-/// Meant for the last moments of an interrupted process.
+/// Meant for the last moments of an interrupted process: from then on discarding() is true.
 std::vector<std::string> discard_all();
+
+/// The same, unless the register is held at this moment (by the thread that is failing):
+/// then nothing is removed. For a handler of a fatal signal.
+std::vector<std::string> discard_all_if_free();
+
+/// True once discard_all has begun: the process is ending for an interrupt, and no other path
+/// of it should exit (its exit code and message are the interrupt's).
+bool discarding() noexcept;
 
 /// Registers a path for the lifetime of a scope.
 class Guard {

@@ -11,12 +11,21 @@
 
 namespace sumonav::sim {
 
+/// What a SUMO input file is to SUMO: route files are read as the simulation goes (their
+/// departures must be sorted), additional files whole at the start.
+enum class SumoInput { routes, additional };
+
 /// Throws DataError ("file:line") when a route or additional file has an attribute whose value
 /// reads as a non-finite number (NaN in any spelling, infinity, or beyond the range of a
-/// double such as 1e999), numeric departure times (vehicle/trip/person/container depart, flow
-/// begin) that decrease, a document type with its own entity declarations (which the screen
-/// cannot expand as SUMO's parser would), or an unterminated tag, comment or attribute value.
-/// Throws DataError when the file cannot be read.
+/// double such as 1e999; names, ids, types and other text attributes excepted), in a route
+/// file numeric departure times (vehicle/trip/person/container depart, flow begin) that
+/// decrease, or malformed XML (maps::XmlScanner: an unterminated tag, comment or
+/// value, tags that do not nest, an unknown entity such as one a document type declares,
+/// which the screen cannot expand as SUMO's parser would). Throws DataError when the file
+/// cannot be read.
+void validate_sumo_input(const std::string& path, SumoInput kind);
+
+/// validate_sumo_input(path, SumoInput::routes).
 void validate_route_file(const std::string& path);
 
 /// The route files a .sumocfg names (<route-files value="a,b"/>), resolved against its folder.

@@ -63,9 +63,9 @@ class SumoSimulation final : public TrafficSource {
   SumoSimulation(const SumoSimulation&) = delete;
   SumoSimulation& operator=(const SumoSimulation&) = delete;
 
-  /// True while a simulation is loaded in this process (libsumo's state, which an abort
-  /// inside SUMO leaves set). Async-signal-safe: a signal handler may ask it.
-  static bool alive_in_process() noexcept;
+  /// True while a thread of this process is inside libsumo (loading or stepping a
+  /// simulation): an abort then is SUMO's. Async-signal-safe: a signal handler may ask it.
+  static bool inside_sumo() noexcept;
 
   bool step(TrafficStep& out) override;
   double step_length_s() const override;

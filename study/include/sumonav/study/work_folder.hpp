@@ -36,16 +36,18 @@ class WorkFolderClaim {
   /// and sweeps the temp files ("<name>.tmp.<pid>[.<n>]", with their journals) that killed
   /// processes left in the folder tree. Throws ConfigError for a folder another process holds
   /// (naming its pid), another study's folder (nothing in it is touched), a damaged
-  /// study.json or a folder that cannot be created.
+  /// study.json or a folder that cannot be created; Error when a full disk or an I/O error
+  /// stops it.
   WorkFolderClaim(const std::string& partial, const StudyIdentity& me);
   ~WorkFolderClaim();
   WorkFolderClaim(const WorkFolderClaim&) = delete;
   WorkFolderClaim& operator=(const WorkFolderClaim&) = delete;
 
-  /// True when this claim began the study (the folder held no study.json): only then may a
-  /// failure remove the folder.
+  /// True when this claim began the study: it made the folder (or found only what a killed
+  /// claim leaves: study.lock, an empty traffic/). Only then may a failure remove the folder.
   bool began() const noexcept { return began_; }
-  /// Removes the folder tree when this claim began it; otherwise leaves it untouched.
+  /// Removes the folder tree when this claim began it (renamed away first, under the lock);
+  /// otherwise leaves it untouched. Call it only once nothing in this process writes there.
   void abandon() const noexcept;
   /// The temp files swept when the claim was taken (paths), for the resume's message.
   const std::vector<std::string>& swept() const noexcept { return swept_; }

@@ -1,9 +1,10 @@
 #pragma once
-// A small, strict XML tag scanner for flat SUMO data files (polygons, additionals): it yields
-// start, end and empty-element tags with their attributes (entities decoded) and the line of
-// each, skips comments, processing instructions, DOCTYPE and CDATA, checks that tags nest,
-// and throws DataError "source:line" on anything malformed. Character data is ignored. No
-// namespaces, no DTD entities; that is all SUMO writes.
+// A small, strict XML tag scanner for SUMO's data files (networks, polygons, routes,
+// additionals): it yields start, end and empty-element tags with their attributes (character
+// and the five predefined entity references decoded) and the line of each, skips comments,
+// processing instructions, DOCTYPE and CDATA, checks that tags nest, and throws DataError
+// "source:line" on anything malformed (an unknown entity too: DTD entities are not expanded).
+// Character data is ignored; no namespaces. That is all SUMO writes.
 
 #include <cstddef>
 #include <string>
@@ -11,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace sumonav::maps::detail {
+namespace sumonav::maps {
 
 struct XmlAttribute {
   std::string name;
@@ -54,4 +55,4 @@ class XmlScanner {
   std::vector<std::pair<std::string, std::size_t>> open_;  // element names and their lines
 };
 
-}  // namespace sumonav::maps::detail
+}  // namespace sumonav::maps
