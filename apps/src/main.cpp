@@ -39,8 +39,8 @@ constexpr const char* kUsage =
     "  merge         combine the results of shard runs (--shard I/N) into one run folder\n"
     "  canyon        where a scenario's GNSS canyons are: LOS/NLOS/blocked, PDOP, fix availability along the roads\n"
     "\n"
-    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage, 130/143 interrupted by Ctrl-C/SIGTERM (run\n"
-    "resumes; every other command removes what it had begun)\n";
+    "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage, 130/143/129 interrupted by Ctrl-C/SIGTERM/\n"
+    "SIGHUP (run resumes; every other command removes what it had begun)\n";
 
 int dispatch(const std::vector<std::string>& args) {
   if (args.size() < 2) {
