@@ -269,7 +269,11 @@ TEST_F(FaultInjection, InterruptedCommandsLeaveNothing) {
   for (const Trial& t : trials) {
     const std::set<std::string> before = tree_of(dir_);
     const std::string log = out("signal.log");
-    const pid_t pid = test::spawn_sumonav(t.args, log, [&tmp] { ::setenv("TMPDIR", tmp.c_str(), 1); });
+    const pid_t pid = test::spawn_sumonav(t.args, log, [&tmp] {
+      ::setenv("TMPDIR", tmp.c_str(), 1);
+      const rlimit no_core{0, 0};  // an abort's core file would be a leftover of the test's own
+      ::setrlimit(RLIMIT_CORE, &no_core);
+    });
     // Once SUMO runs (its log exists), the command is writing.
     const bool alive = wait_until(pid, [&] { return !tree_of(tmp).empty(); });
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -279,8 +283,14 @@ TEST_F(FaultInjection, InterruptedCommandsLeaveNothing) {
     fs::remove(log);
     if (code == 0) continue;  // finished before the signal
     ++landed;
-    EXPECT_EQ(code, t.code) << t.args[0] << ": " << said;
-    EXPECT_NE(said.find(t.says), std::string::npos) << said;
+    // An abort sent from outside lands inside a libsumo call (SUMO's abort: exit 2) or between
+    // two (the command's own: SIGABRT's default after the clean-up).
+    if (t.sig == SIGABRT && code == 128 + SIGABRT) {
+      EXPECT_EQ(said.find(t.says), std::string::npos) << said;
+    } else {
+      EXPECT_EQ(code, t.code) << t.args[0] << ": " << said;
+      EXPECT_NE(said.find(t.says), std::string::npos) << said;
+    }
     std::string extra;
     for (const std::string& f : tree_of(dir_)) {
       if (before.count(f) == 0 && f != "signal.log") extra += " " + f;
