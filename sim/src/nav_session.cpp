@@ -274,8 +274,10 @@ void NavSession::on_imu(const ImuSample& m, const TruthSample* truth) {
   }
   const double previous_imu_t_s = last_imu_t_s_;
   last_imu_t_s_ = m.t_s;
-  // An IMU interval longer than 1.5 nominal steps is a gap in the stream.
-  const bool gap = m.t_s - previous_imu_t_s > 1.5 * config_.imu_step_s + 1e-9;
+  // An IMU interval longer than 1.5 nominal steps is a gap in the stream; the time before the
+  // first sample is none (an epoch there is taken at the first sample, as between two).
+  const bool first = previous_imu_t_s <= -1e299;
+  const bool gap = !first && m.t_s - previous_imu_t_s > 1.5 * config_.imu_step_s + 1e-9;
   while (!pending_.empty() && pending_.front().first.t_s <= m.t_s + 1e-6) {
     const auto [e, has_obs] = std::move(pending_.front());
     pending_.pop_front();

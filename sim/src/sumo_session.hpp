@@ -135,17 +135,20 @@ class SumoSession {
     out.departed.clear();
     out.arrived.clear();
     if (finished) return false;
-    out.t_s = last_t + config.step_s;  // for the message should SUMO fail in this step
+    out.t_s = last_t;  // for the message should SUMO fail in this step
     try {
+      // SUMO's clock: the step that starts at time t moves the vehicles to their states of time
+      // t, which FCD output and sumo-gui label t; after it, getTime() already says t + step.
+      const double t_state = Simulation::getTime();
       Simulation::step();
-      out.t_s = Simulation::getTime();
+      out.t_s = t_state;
       out.departed = Simulation::getDepartedIDList();
       out.arrived = Simulation::getArrivedIDList();
       if (config.extraction == StateExtraction::subscriptions) subscribe(out.departed);
       if (selecting()) update_tracked(out.departed, out.arrived);
       read_states(out.t_s, out);
-      last_t = out.t_s;
-      const bool past_end = config.end_s >= 0.0 && out.t_s >= config.end_s - 1e-9;
+      last_t = Simulation::getTime();
+      const bool past_end = config.end_s >= 0.0 && last_t >= config.end_s - 1e-9;
       if (past_end || Simulation::getMinExpectedNumber() <= 0) finished = true;
     } catch (const Error&) {
       throw;
@@ -173,10 +176,9 @@ class SumoSession {
       }
       return Vehicle::getIDCount();
     } catch (const libsumo::TraCIException& e) {
-      throw DataError("SUMO",
-                      "failed at t = " + format_seconds(last_t + config.step_s) + " s: " + sumo_message(e.what()));
+      throw DataError("SUMO", "failed at t = " + format_seconds(last_t) + " s: " + sumo_message(e.what()));
     } catch (const std::exception& e) {
-      throw Error("SUMO failed at t = " + format_seconds(last_t + config.step_s) + " s: " + sumo_message(e.what()));
+      throw Error("SUMO failed at t = " + format_seconds(last_t) + " s: " + sumo_message(e.what()));
     }
   }
 
@@ -257,7 +259,7 @@ class SumoSession {
   std::unordered_set<std::string> selected;
   std::vector<std::string> tracked;  // with a selection: the selected vehicles, in departure order
   bool finished = false;
-  double last_t = 0.0;  // simulation time after the last step [s]
+  double last_t = 0.0;  // SUMO's time after the last step [s]: the next step's state time
 };
 
 }  // namespace sumonav::sim::detail

@@ -19,7 +19,7 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'N', 'T', 'R', 'A', 'F', '0', '1'};
 // Format 2 wraps the records of format 1 in checksummed blocks.
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 constexpr std::size_t kPrefixBytes = sizeof kMagic + 4;  // magic, u32 version
 constexpr std::size_t kBlockFrameBytes = 8;              // u32 length before, u32 CRC-32C after
 // A step record takes at least 12 bytes (tag, f64 time, three counts); an end record at most 11.
@@ -338,6 +338,12 @@ TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<I
   if (version == 1) {
     throw UnusableRecording(path, "traffic recording of format 1, which has no checksums; this build reads format " +
                                       std::to_string(kVersion) + " only: record it again");
+  }
+  if (version == 2) {
+    throw UnusableRecording(path,
+                            "traffic recording of format 2, whose states are one SUMO step late against "
+                            "SUMO's own clock (FCD); this build reads format " +
+                                std::to_string(kVersion) + " only: record it again");
   }
   if (version != kVersion) {
     throw UnusableRecording(path, "traffic recording format " + std::to_string(version) +

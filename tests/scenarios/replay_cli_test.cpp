@@ -270,7 +270,10 @@ TEST_F(ReplayCli, OutagesAndTruthTheLogsDoNotCoverExitTwo) {
   }
   write_file_atomically(out("late_truth.csv"), joined_lines(lines));
   const CsvFile fix = CsvFile::read(log("gnss_fix_probe2.csv"));
-  const double first_fix = fix.numeric({"t_s"}, {0, 1})(0, 0);
+  const CsvFile odo = CsvFile::read(log("odo_probe2.csv"));
+  // The first instant every log covers (the odometer's first count comes one interval after
+  // the drive's first state): an outage there begins inside the logs, before the filters start.
+  const double first_fix = std::max(fix.numeric({"t_s"}, {0, 1})(0, 0), odo.numeric({"t_s"}, {0, 1})(0, 0));
   const std::string imu_odo = "replay --imu " + log("imu_probe2.csv") + " --odo " + log("odo_probe2.csv");
   const std::string lc = " --gnss-fix " + log("gnss_fix_probe2.csv") + " --scheme lc2d";
   const std::string late = std::to_string(end_ - 10.0) + ":30";

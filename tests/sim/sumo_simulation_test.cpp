@@ -31,7 +31,7 @@ TEST(SumoSimulation, StepsVehiclesAppearAndLeave) {
   std::set<std::string> arrived;
   std::size_t max_vehicles = 0;
   int steps = 0;
-  double last_t = 0.0;
+  double last_t = -0.1;  // the first step's states are those of the begin time, 0 s (SUMO's clock)
   while (sim.step(step)) {
     ++steps;
     EXPECT_NEAR(step.t_s - last_t, 0.1, 1e-9);

@@ -137,7 +137,7 @@ TEST(TrafficRecording, FileIsChecksummedBlocksAsDocumented) {
   const std::vector<TrafficStep> live = record_grid(path, 20.0);
   const std::string data = read_file(path);
   ASSERT_EQ(data.substr(0, 8), "SNTRAF01");
-  EXPECT_EQ(u32_at(data, 8), 2u);
+  EXPECT_EQ(u32_at(data, 8), 3u);
   const std::vector<Block> blocks = blocks_of(data);
   ASSERT_EQ(blocks.size(), live.size() + 2);
   for (const Block& b : blocks) {
@@ -291,13 +291,19 @@ TEST(TrafficRecording, ForeignOldAndOverlongFilesAreDataErrors) {
   write_file_atomically(path, std::string("SNTRAF01\x01\0\0\0", 12) + std::string(40, '\0'));
   EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
             path +
-                ": traffic recording of format 1, which has no checksums; this build reads format 2 only: record "
+                ": traffic recording of format 1, which has no checksums; this build reads format 3 only: record "
                 "it again");
+  // Format 2: its states are stamped one SUMO step late.
+  write_file_atomically(path, std::string("SNTRAF01\x02\0\0\0", 12) + std::string(40, '\0'));
+  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+            path +
+                ": traffic recording of format 2, whose states are one SUMO step late against SUMO's own clock "
+                "(FCD); this build reads format 3 only: record it again");
   EXPECT_THROW(TrafficReplay r(path), UnusableRecording);
   write_file_atomically(path, std::string("SNTRAF01\x07\0\0\0", 12));
   EXPECT_EQ(
       data_error_of([&] { TrafficReplay r(path); }),
-      path + ": traffic recording format 7 is not supported (this build reads 2): record it again with this build");
+      path + ": traffic recording format 7 is not supported (this build reads 3): record it again with this build");
   // Bytes after the end record.
   std::string data = tiny_recording(path, {"a"});
   write_file_atomically(path, data + "x");

@@ -12,7 +12,9 @@ namespace sumonav::sim {
 
 /// Everything one traffic step produced.
 struct TrafficStep {
-  double t_s = 0.0;                    ///< simulation time after the step [s]
+  /// SUMO's time of the states [s]: what its FCD output stamps them with, the time at which
+  /// the step began (libsumo's getTime() after the step is one step later).
+  double t_s = 0.0;
   std::vector<VehicleState> vehicles;  ///< every vehicle (or every selected one) in the net
   std::vector<std::string> departed;   ///< vehicles that entered during the step
   std::vector<std::string> arrived;    ///< vehicles that left during the step
