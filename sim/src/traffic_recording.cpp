@@ -18,7 +18,8 @@ namespace sumonav::sim {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'N', 'T', 'R', 'A', 'F', '0', '1'};
-// Format 2 wraps the records of format 1 in checksummed blocks.
+// Format 2 wraps the records of format 1 in checksummed blocks; format 3 stamps the states on
+// SUMO's clock (the FCD time), where format 2 was one step late.
 constexpr std::uint32_t kVersion = 3;
 constexpr std::size_t kPrefixBytes = sizeof kMagic + 4;  // magic, u32 version
 constexpr std::size_t kBlockFrameBytes = 8;              // u32 length before, u32 CRC-32C after

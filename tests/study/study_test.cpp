@@ -31,6 +31,15 @@ namespace fs = std::filesystem;
 
 using test::grid_scenario;
 
+// What the CLI's worker does for a recording request, in this process: SUMO embedded.
+RecordingOutcome record_here(const RecordingRequest& q, const std::function<void(double)>& on_time = {}) {
+  TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
+  in.seed = q.study_seed;
+  in.sumo.seed = q.traffic_seed;
+  record_traffic(in, {}, q.scenario_path, q.recording, on_time);
+  return RecordingOutcome{};
+}
+
 class StudyTest : public test::ScratchFolderTest {
  protected:
   // A 200 s study of the grid's probe vehicle: one outage, LC with KF and KF-PCI.
@@ -86,11 +95,7 @@ TEST_F(StudyTest, InjectedRecorderIsAskedOncePerTrafficSeedWithTheStudysRequest)
   hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&,
                              const std::function<void(double)>& on_time) {
     asked.push_back(q);
-    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
-    in.seed = q.study_seed;
-    in.sumo.seed = q.traffic_seed;
-    record_traffic(in, {}, q.scenario_path, q.recording, on_time);
-    return RecordingOutcome{};
+    return record_here(q, on_time);
   };
   const std::atomic<bool> stop{false};
   const StudyOutcome r = run_study(s, o, hooks, stop);
@@ -121,11 +126,7 @@ TEST_F(StudyTest, ARetryableTrafficFailureKeepsTheWorkAndTheSameCallResumes) {
       killed.reason = "the SUMO worker was killed by signal 9 (Killed)";
       return killed;
     }
-    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
-    in.seed = q.study_seed;
-    in.sumo.seed = q.traffic_seed;
-    record_traffic(in, {}, q.scenario_path, q.recording);
-    return RecordingOutcome{};
+    return record_here(q);
   };
   try {
     run_study(s, o, hooks, stop);
@@ -160,11 +161,7 @@ TEST_F(StudyTest, ASumoAbortIsBadInputNamingTheTrafficSeed) {
     aborted.bad_input = true;
     aborted.reason = "the SUMO worker was killed by signal 6 (Aborted): MSVehicle.cpp:5248 assertion";
     if (q.traffic_seed == s.traffic.seed + 1) return aborted;
-    TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
-    in.seed = q.study_seed;
-    in.sumo.seed = q.traffic_seed;
-    record_traffic(in, {}, q.scenario_path, q.recording);
-    return RecordingOutcome{};
+    return record_here(q);
   };
   const std::atomic<bool> stop{false};
   try {
