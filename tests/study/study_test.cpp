@@ -50,6 +50,24 @@ class StudyTest : public test::ScratchFolderTest {
                                                  extra));
   }
 
+  // Runs the study `o` of `s` until the first unit of its second traffic's run is stored, and
+  // stops it there (its work folder stays for a resume).
+  static void interrupt_after_first_unit(const scenarios::Scenario& s, const StudyOptions& o) {
+    std::atomic<bool> stop{false};
+    StudyHooks hooks;
+    hooks.progress = [&](double position_s, std::size_t stored) {
+      if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
+    };
+    ASSERT_TRUE(run_study(s, o, hooks, stop).interrupted);
+  }
+
+  // The run folder of `o` holds the files of the uninterrupted study `whole`.
+  static void expect_files_of(const StudyOutcome& whole, const StudyOptions& o) {
+    for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
+      EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
+    }
+  }
+
   StudyOptions options(const std::string& scenario, const std::string& out_name) const {
     StudyOptions o;
     o.input = scenario;
@@ -329,9 +347,7 @@ TEST_F(StudyTest, AnInterruptedStudyKeepsItsUnitsAndResumesToTheSameFiles) {
   EXPECT_FALSE(second.interrupted);
   EXPECT_EQ(second.units_resumed, 1u);
   EXPECT_EQ(second.units_stored, 2u);
-  for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
-    EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
-  }
+  expect_files_of(whole, o);
 }
 
 // Issue 20: a recording in the work folder damaged between sessions (one bit) stops the resume
@@ -344,12 +360,7 @@ TEST_F(StudyTest, ADamagedRecordingStopsTheResumeAndIsRecordedAnewOnceDeleted) {
   const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
 
   const StudyOptions o = options(path, "resumed");
-  std::atomic<bool> stop{false};
-  StudyHooks hooks;
-  hooks.progress = [&](double position_s, std::size_t stored) {
-    if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
-  };
-  ASSERT_TRUE(run_study(s, o, hooks, stop).interrupted);
+  interrupt_after_first_unit(s, o);
   const std::string recording =
       (fs::path(partial_folder(o.out)) / "traffic" / ("seed-" + std::to_string(s.traffic.seed) + ".trec")).string();
   std::string bytes = read_file(recording);
@@ -373,9 +384,7 @@ TEST_F(StudyTest, ADamagedRecordingStopsTheResumeAndIsRecordedAnewOnceDeleted) {
   fs::remove(recording);
   const StudyOutcome resumed = run_study(s, o, {}, never);
   EXPECT_EQ(resumed.units_resumed, 1u);
-  for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
-    EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
-  }
+  expect_files_of(whole, o);
 }
 
 // Issue 20: a blob of the work store damaged between sessions stops the resume, naming the
@@ -388,12 +397,7 @@ TEST_F(StudyTest, ADamagedWorkStoreStopsTheResumeAndIsRunAnewOnceDeleted) {
   const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
 
   const StudyOptions o = options(path, "resumed");
-  std::atomic<bool> stop{false};
-  StudyHooks hooks;
-  hooks.progress = [&](double position_s, std::size_t stored) {
-    if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
-  };
-  ASSERT_TRUE(run_study(s, o, hooks, stop).interrupted);
+  interrupt_after_first_unit(s, o);
   const std::string store = (fs::path(partial_folder(o.out)) / "work.sqlite").string();
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(store.c_str(), &db), SQLITE_OK);
@@ -422,9 +426,7 @@ TEST_F(StudyTest, ADamagedWorkStoreStopsTheResumeAndIsRunAnewOnceDeleted) {
   fs::remove(store);
   const StudyOutcome again = run_study(s, o, {}, never);
   EXPECT_EQ(again.units_resumed, 0u);
-  for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
-    EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
-  }
+  expect_files_of(whole, o);
 }
 
 TEST(WorkUnits, ShardsPartitionTheUnitsAndAgreeOnFileStems) {
