@@ -12,6 +12,7 @@
 
 #include "sumonav/core/crc32c.hpp"
 #include "sumonav/core/errors.hpp"
+#include "error_message.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
 #include "traffic_step_equality.hpp"
@@ -23,17 +24,6 @@ namespace fs = std::filesystem;
 
 std::string temp_path(const std::string& name) {
   return (fs::temp_directory_path() / ("sumonav_rec_" + std::to_string(::getpid()) + "_" + name)).string();
-}
-
-/// The message of the DataError `f` throws, "no error" when it throws none.
-template <class F>
-std::string data_error_of(F&& f) {
-  try {
-    f();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 /// Writes `bytes` to `path` in place (quicker than write_file_atomically, for many trials).
@@ -191,9 +181,9 @@ TEST(TrafficRecording, EveryBitFlipIsRefusedAtOpening) {
     const auto length = std::find_if(blocks.begin(), blocks.end(), [&](const Block& b) { return i - b.at < 4; });
     for (int bit = 0; bit < 8; ++bit) {
       put(i, static_cast<char>(good[i] ^ (1 << bit)));
-      const std::string message = data_error_of([&] { TrafficReplay r(path); });
+      const std::string message = sumonav::test::data_error([&] { TrafficReplay r(path); });
       ++flips;
-      if (message == "no error") continue;
+      if (message.empty()) continue;  // no DataError
       ++refused;
       if (i < 8) {
         named += message == path + ": not a sumonav traffic recording (bad magic)";
@@ -239,7 +229,7 @@ TEST(TrafficRecording, EveryTruncationIsRefusedAtOpening) {
   ASSERT_GE(fd, 0);
   for (std::size_t size = good.size(); size-- > 0;) {
     ASSERT_EQ(::ftruncate(fd, static_cast<off_t>(size)), 0);
-    const std::string message = data_error_of([&] { TrafficReplay r(path); });
+    const std::string message = sumonav::test::data_error([&] { TrafficReplay r(path); });
     if (size < 8) {
       EXPECT_EQ(message, path + ": not a sumonav traffic recording (bad magic)") << size;
     } else {
@@ -251,18 +241,18 @@ TEST(TrafficRecording, EveryTruncationIsRefusedAtOpening) {
   // At a block boundary: the file ends without its end record, after the step before.
   const std::size_t cut = blocks[3].at;
   overwrite(path, good.substr(0, cut));
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path + " byte " + std::to_string(cut) +
                 " (after step 2): the file ends without its end record: the recording is truncated; record it again");
   // Inside one: the length runs past the end.
   overwrite(path, good.substr(0, cut + 10));
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path + " step 3 (byte " + std::to_string(cut) +
                 "): the file ends inside this block (its length announces " + std::to_string(blocks[3].n) +
                 " bytes and a 4-byte checksum; 6 follow): the recording is truncated; record it again");
   // Inside a length.
   overwrite(path, good.substr(0, cut + 3));
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path + " step 3 (byte " + std::to_string(cut) +
                 "): the file ends inside its length: the recording is truncated; record it again");
   fs::remove(path);
@@ -286,32 +276,33 @@ TEST(TrafficRecording, UnfinishedRecordingLeavesNothing) {
 TEST(TrafficRecording, ForeignOldAndOverlongFilesAreDataErrors) {
   const std::string path = temp_path("bad.bin");
   write_file_atomically(path, "not a recording");
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }), path + ": not a sumonav traffic recording (bad magic)");
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
+            path + ": not a sumonav traffic recording (bad magic)");
   // Format 1 (no checksums): recorded by an older sumonav.
   write_file_atomically(path, std::string("SNTRAF01\x01\0\0\0", 12) + std::string(40, '\0'));
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path +
                 ": traffic recording of format 1, which has no checksums; this build reads format 3 only: record "
                 "it again");
   // Format 2: its states are stamped one SUMO step late.
   write_file_atomically(path, std::string("SNTRAF01\x02\0\0\0", 12) + std::string(40, '\0'));
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path +
                 ": traffic recording of format 2, whose states are one SUMO step late against SUMO's own clock "
                 "(FCD); this build reads format 3 only: record it again");
   EXPECT_THROW(TrafficReplay r(path), UnusableRecording);
   write_file_atomically(path, std::string("SNTRAF01\x07\0\0\0", 12));
   EXPECT_EQ(
-      data_error_of([&] { TrafficReplay r(path); }),
+      sumonav::test::data_error([&] { TrafficReplay r(path); }),
       path + ": traffic recording format 7 is not supported (this build reads 3): record it again with this build");
   // Bytes after the end record.
   std::string data = tiny_recording(path, {"a"});
   write_file_atomically(path, data + "x");
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path + " byte " + std::to_string(data.size()) +
                 ": 1 bytes after the end record: the recording is damaged; record it again");
   fs::remove(path);
-  EXPECT_NE(data_error_of([&] { TrafficReplay r(path); }).find("cannot open file"), std::string::npos);
+  EXPECT_NE(sumonav::test::data_error([&] { TrafficReplay r(path); }).find("cannot open file"), std::string::npos);
 }
 
 // A block whose checksum holds (a writer's bug, or a crafted file) is still decoded with care.
@@ -327,7 +318,7 @@ TEST(TrafficRecording, ABlockWithAValidChecksumButBadRecordsIsADataError) {
   write_file_atomically(path, reframed(data, blocks[1], payload));
   TrafficReplay huge(path);
   TrafficStep s;
-  EXPECT_EQ(data_error_of([&] { huge.step(s); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { huge.step(s); }),
             path + " step 1 (byte " + std::to_string(blocks[1].at) +
                 "): damaged traffic recording at byte 99: state count 288230376151711744 exceeds the block: the "
                 "recording is damaged; record it again");
@@ -335,7 +326,7 @@ TEST(TrafficRecording, ABlockWithAValidChecksumButBadRecordsIsADataError) {
   std::string end = data.substr(blocks[2].at + 4, blocks[2].n);
   end[1] = 5;
   write_file_atomically(path, reframed(data, blocks[2], end));
-  EXPECT_EQ(data_error_of([&] { TrafficReplay r(path); }),
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path + " end record (byte " + std::to_string(blocks[2].at) +
                 "): the end record does not count the 1 steps before it: the recording is damaged; record it again");
   fs::remove(path);
