@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/pending_outputs.hpp"
 #include "sumonav/core/units.hpp"
@@ -195,7 +197,23 @@ class SumoSession {
     return {units::deg_to_rad(p.y), units::deg_to_rad(p.x), 0.0};
   }
 
+  /// Takes SUMO's own step length (Simulation::getDeltaT() once loaded), which must be the
+  /// configuration's: SUMO keeps its clock in milliseconds and rounds 0.1234 s to 0.123 s,
+  /// while 0.1 s is 100 ms / 1000 exactly, so the same step agrees to the bit. Throws
+  /// DataError naming `where` and both values.
+  void adopt_server_step(const std::string& where) {
+    const double server_step_s = Simulation::getDeltaT();
+    if (std::abs(server_step_s - config.step_s) > 1e-9) {
+      throw DataError(where, "SUMO steps at " + format_number(server_step_s) + " s, the sumonav configuration at " +
+                                 format_number(config.step_s) +
+                                 " s (the scenario's traffic.step_s, else the .sumocfg's step-length, else 0.1 s): "
+                                 "make them agree");
+    }
+    step_s = server_step_s;
+  }
+
   SumoConfig config;
+  double step_s = 0.0;  // SUMO's own step length once loaded [s]
   std::string error_log;
   bool logs_registered = false;
   maps::NetProjection projection = maps::NetProjection::from_location("0,0", "!", "", Geodetic{});

@@ -168,7 +168,13 @@ SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_uniqu
       while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
       throw DataError("SUMO", said.empty() ? impl_->sumo_message(e.what()) : said);
     }
+    impl_->adopt_server_step("SUMO (libsumo)");
   } catch (...) {
+    try {
+      if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+    } catch (const std::exception&) {
+      // The error being raised says what went wrong; a failing close adds nothing.
+    }
     impl_->remove_logs();
     g_simulation_alive = false;
     throw;
@@ -199,7 +205,7 @@ void SumoSimulation::select(std::function<bool(const std::string&)> selector) { 
 int SumoSimulation::vehicles_in_network() const { return libsumo::Vehicle::getIDCount(); }
 double SumoSimulation::time_s() const { return libsumo::Simulation::getTime(); }
 Geodetic SumoSimulation::sumo_geo(double x_m, double y_m) const { return impl_->sumo_geo(x_m, y_m); }
-double SumoSimulation::step_length_s() const { return impl_->config.step_s; }
+double SumoSimulation::step_length_s() const { return impl_->step_s; }
 const maps::NetProjection& SumoSimulation::projection() const { return impl_->projection; }
 
 }  // namespace sumonav::sim

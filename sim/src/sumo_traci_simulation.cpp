@@ -110,8 +110,7 @@ struct SumoTraciSimulation::Impl : detail::SumoSession<libtraci::Simulation, lib
   int number = 0;     // this session's number in the process
   std::string label;  // its libtraci connection: "sumonav-<number>"
   bool connected = false;
-  pid_t child = 0;      // a SUMO started by launch()
-  double step_s = 0.0;  // the server's step length [s]
+  pid_t child = 0;  // a SUMO started by launch()
 
   Impl() {
     const std::lock_guard<std::mutex> lock(g_traci);
@@ -145,17 +144,11 @@ struct SumoTraciSimulation::Impl : detail::SumoSession<libtraci::Simulation, lib
       throw DataError(where, sumo_message(refused + e.what()));
     }
     try {
-      step_s = libtraci::Simulation::getDeltaT();
+      adopt_server_step(where);
+    } catch (const DataError&) {
+      throw;
     } catch (const std::exception& e) {
       throw DataError(where, sumo_message(e.what()));
-    }
-    // SUMO keeps its clock in milliseconds (it rounds 0.1234 s to 0.123 s), and 0.1 s is 100 ms
-    // / 1000 exactly: the same step agrees to the bit.
-    if (std::abs(step_s - config.step_s) > 1e-9) {
-      throw DataError(where, "SUMO steps at " + format_number(step_s) + " s, the sumonav configuration at " +
-                                 format_number(config.step_s) +
-                                 " s (the scenario's traffic.step_s, else the .sumocfg's step-length, else 0.1 s): "
-                                 "make them agree");
     }
   }
 };

@@ -102,6 +102,33 @@ TEST(SumoSimulation, SelectedVehiclesOnly) {
   }
 }
 
+// The step length is SUMO's own, read once loaded: 0.5 s is exact, and 0.1234 s, which SUMO's
+// millisecond clock rounds to 0.123 s, is refused rather than run on a clock that is not the
+// configuration's; the process can load SUMO again afterwards.
+TEST(SumoSimulation, TheStepLengthIsSumosOwn) {
+  SumoConfig half = grid_config();
+  half.step_s = 0.5;
+  {
+    SumoSimulation sim(half);
+    EXPECT_EQ(sim.step_length_s(), 0.5);
+  }
+  SumoConfig rounded = grid_config();
+  rounded.step_s = 0.1234;
+  try {
+    SumoSimulation sim(rounded);
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("SUMO (libsumo): SUMO steps at 0.123 s, the sumonav configuration at 0.1234 s"),
+        std::string::npos)
+        << e.what();
+  }
+  SumoSimulation ok(grid_config());
+  EXPECT_EQ(ok.step_length_s(), 0.1);
+  TrafficStep s;
+  EXPECT_TRUE(ok.step(s));
+}
+
 TEST(SumoSimulation, BrokenInputGivesSumosMessage) {
   SumoConfig c;
   c.net_file = kGridDir + "/grid.net.xml";

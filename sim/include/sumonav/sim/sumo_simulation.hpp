@@ -68,6 +68,8 @@ class SumoSimulation final : public TrafficSource {
   static bool inside_sumo() noexcept;
 
   bool step(TrafficStep& out) override;
+  /// SUMO's own step length (getDeltaT() once loaded) [s]; the constructor throws DataError
+  /// when it is not the configuration's (SUMO rounds to milliseconds).
   double step_length_s() const override;
   const maps::NetProjection& projection() const override;
 
