@@ -271,7 +271,11 @@ ReplayInputs read_inputs(const ReplayOptions& r, const cxxopts::ParseResult& a, 
   in.odo = sensors::read_odo_log(
       r.odo_path, log_format<sensors::OdoLogFormat>(a, "odo", sensors::odo_column_keys(), {"time", "speed"}));
   std::optional<sensors::RinexNav> nav_file;
-  if (a.count("nav")) nav_file = sensors::read_rinex_nav(a["nav"].as<std::string>());
+  if (a.count("nav")) {
+    nav_file = sensors::read_rinex_nav(a["nav"].as<std::string>());
+    for (const std::string& line : sensors::rinex_nav_skipped_lines(*nav_file))
+      std::cerr << "warning: " << line << "\n";
+  }
   if (a.count("gnss-fix")) {
     in.gnss_path = a["gnss-fix"].as<std::string>();
     in.fixes = read_fixes(in.gnss_path, a, t0, cmd);

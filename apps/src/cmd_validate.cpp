@@ -144,6 +144,7 @@ void print_files(const scenarios::Scenario& s, const scenarios::ScenarioFiles& f
   if (f.nav) {
     out << "    navigation " << f.nav->path << ": " << plural(f.nav->satellites, "satellite") << ", "
         << plural(f.nav->ephemerides, "ephemeris record") << "\n";
+    for (const std::string& line : s.gnss.constellation.skipped) out << "      warning: " << line << "\n";
   }
 }
 

@@ -163,6 +163,7 @@ sensors::GnssConstellation load_constellation(const YamlReader& rd, const YAML::
       if (lists(systems, GnssSystem::beidou)) out.beidou = nav.beidou;
       if (lists(systems, GnssSystem::qzss)) out.qzss = nav.qzss;
       if (lists(systems, GnssSystem::glonass)) out.glonass = nav.glonass;
+      out.skipped = sensors::rinex_nav_skipped_lines(nav);
       out.ion_alpha = nav.has_klobuchar ? nav.ion_alpha : sensors::default_ion_alpha();
       out.ion_beta = nav.has_klobuchar ? nav.ion_beta : sensors::default_ion_beta();
     } else {

@@ -257,6 +257,20 @@ std::size_t record_lines(char s, double version) {
 
 }  // namespace
 
+std::vector<std::string> rinex_nav_skipped_lines(const RinexNav& nav) {
+  std::vector<std::string> out;
+  for (const auto& [letter, count] : nav.skipped_records) {
+    const std::string what = letter == 'S' ? "SBAS" : letter == 'I' ? "IRNSS/NavIC" : std::string(1, letter);
+    out.push_back(nav.path + ": " + std::to_string(count) + " " + what + " (" + std::string(1, letter) +
+                  ") navigation records skipped: the system is not modelled");
+  }
+  if (!nav.galileo_fnav.empty()) {
+    out.push_back(nav.path + ": " + std::to_string(nav.galileo_fnav.size()) +
+                  " Galileo F/NAV records not used: the E1 user takes the I/NAV records (BGD E5b/E1)");
+  }
+  return out;
+}
+
 RinexNav read_rinex_nav(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw DataError(path, "cannot open navigation file (does it exist and is it readable?)");

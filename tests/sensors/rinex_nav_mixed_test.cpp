@@ -30,6 +30,11 @@ TEST(RinexNavMixed, ReadsEverySystemOfTheIgsMergedFile) {
   EXPECT_EQ(nav.skipped_records.at('S'), 6);
   EXPECT_EQ(nav.skipped_records.at('I'), 6);
   EXPECT_EQ(nav.skipped_records.size(), 2u);
+  // The callers' warnings: one line per system left out, none for F/NAV (the file has none).
+  const std::vector<std::string> skipped = rinex_nav_skipped_lines(nav);
+  ASSERT_EQ(skipped.size(), 2u);
+  EXPECT_EQ(skipped[0], nav.path + ": 6 IRNSS/NavIC (I) navigation records skipped: the system is not modelled");
+  EXPECT_EQ(skipped[1], nav.path + ": 6 SBAS (S) navigation records skipped: the system is not modelled");
   ASSERT_EQ(nav.time_corrections.size(), 10u);
   const TimeSystemCorrection& gagp = nav.time_corrections[1];
   EXPECT_EQ(gagp.type, "GAGP");
@@ -125,6 +130,9 @@ TEST(RinexNavMixed, GalileoInavAndFnavRecordsKeepTheirOwnGroupDelay) {
   EXPECT_DOUBLE_EQ(nav.galileo.front().tgd_s, 2e-9);       // BGD(E5b,E1)
   EXPECT_DOUBLE_EQ(nav.galileo_fnav.front().tgd_s, 1e-9);  // BGD(E5a,E1)
   EXPECT_EQ(nav.galileo_fnav.front().system, GnssSystem::galileo);
+  ASSERT_EQ(rinex_nav_skipped_lines(nav).size(), 1u);
+  EXPECT_EQ(rinex_nav_skipped_lines(nav)[0],
+            path + ": 1 Galileo F/NAV records not used: the E1 user takes the I/NAV records (BGD E5b/E1)");
   const std::string neither = write("gal0", header() + kepler("E05", 2253, 0));
   EXPECT_NE(message_of(neither).find(neither + ":8: data sources 0 name neither I/NAV nor F/NAV"), std::string::npos)
       << message_of(neither);

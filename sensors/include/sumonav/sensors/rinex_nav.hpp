@@ -59,6 +59,11 @@ struct RinexNav {
   std::array<double, 4> ion_beta{};   ///< [s, s/semicircle, ...]
 };
 
+/// What a reader of `nav` leaves out, one line each, for the warnings its callers print: the
+/// records of systems not modelled (per letter) and the Galileo F/NAV records (the simulated
+/// E1 user takes I/NAV's). Empty when nothing is left out.
+std::vector<std::string> rinex_nav_skipped_lines(const RinexNav& nav);
+
 /// Reads a RINEX 2 or 3 navigation file (file type N). Throws DataError naming the file and
 /// line for a missing file, an unknown version, another file type (an observation file, say),
 /// an unknown satellite system letter, a malformed or missing field, a record cut short (by

@@ -32,6 +32,9 @@ struct GnssConstellation {
   std::array<double, 4> ion_alpha{};
   std::array<double, 4> ion_beta{};
   std::string source;  ///< "nominal-gps", a file name, ...
+  /// What the source held that the constellation leaves out (rinex_nav_skipped_lines), for
+  /// the warnings the commands print.
+  std::vector<std::string> skipped;
 };
 
 /// Klobuchar coefficients used when a constellation source carries none (the nominal
