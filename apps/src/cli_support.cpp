@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <iostream>
 #include <optional>
 
 namespace sumonav::cli {
@@ -25,6 +26,10 @@ cxxopts::ParseResult parse(cxxopts::Options& options, const std::vector<std::str
   } catch (const cxxopts::exceptions::exception& e) {
     throw UsageError(args[0], e.what());
   }
+}
+
+void print_warnings(const std::vector<std::string>& lines) {
+  for (const std::string& line : lines) std::cerr << "warning: " << line << "\n";
 }
 
 std::string required(const cxxopts::ParseResult& r, const std::string& name, const std::string& command) {

@@ -48,6 +48,10 @@ std::vector<std::string> parse_name_list(const std::string& text, const std::str
 /// An integer option value within [lo, hi]; throws ConfigError naming the option.
 long long int_in_range(const cxxopts::ParseResult& r, const std::string& name, long long lo, long long hi);
 
+/// Prints each of `lines` to stderr as "warning: <line>" (warnings are not progress: --quiet
+/// keeps them).
+void print_warnings(const std::vector<std::string>& lines);
+
 /// Current UTC time as "YYYYMMDDTHHMMSSZ", for default output folder names.
 std::string utc_timestamp();
 

@@ -13,6 +13,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <utility>
 
 #include "building_report_text.hpp"
 #include "cli_support.hpp"
@@ -482,7 +483,9 @@ int run_canyon(const std::vector<std::string>& args) {
   const double step_min = double_in_range(a, "step-min", 1.0, 360.0);
   check_writable_folder(out, "--out");
 
-  const CanyonRun c(scenarios::load_scenario(input), a, step_m);
+  scenarios::Scenario s = scenarios::load_scenario(input);
+  print_warnings(s.gnss.constellation.skipped);
+  const CanyonRun c(std::move(s), a, step_m);
   results::CanyonSummary summary = canyon_summary(c);
   results::CanyonReport report = canyon_report(c, summary);
   OverDay day;

@@ -210,6 +210,7 @@ RegressInputs read_inputs(const RegressOptions& r) {
     in.baseline = results::read_baseline(r.baseline_path);
   }
   in.s = scenarios::load_scenario(r.input);
+  print_warnings(in.s.gnss.constellation.skipped);
   if (!in.s.outputs.sqlite) {
     throw ConfigError(r.input, "outputs.sqlite is false, but regress reads the run's results.sqlite");
   }

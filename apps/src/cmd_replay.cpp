@@ -20,6 +20,7 @@
 #include "replay_gnss_inputs.hpp"
 #include "replay_time_origin.hpp"
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/core/gnss_system.hpp"
 #include "sumonav/core/geodesy.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/nav/method_registry.hpp"
@@ -105,6 +106,7 @@ struct ReplayOptions {
   std::string config_path;           ///< --config (empty: none)
   std::vector<OutageSpec> outages;
   std::string imu_preset = "adi-mems";  ///< the filters' tuning follows this IMU (sim/filter_tuning.hpp)
+  std::vector<GnssSystem> systems;      ///< --systems (empty: every system with observations and records)
 };
 
 // The logs, read and checked.
@@ -115,6 +117,7 @@ struct ReplayInputs {
   std::optional<sensors::ObsLog> obs;
   std::optional<sensors::TruthLog> truth;
   std::string gnss_path;
+  std::vector<GnssSystem> systems;  ///< of the observations read (--gnss-obs)
 };
 
 void add_replay_options(cxxopts::Options& o) {
@@ -141,6 +144,8 @@ void add_replay_options(cxxopts::Options& o) {
      cxxopts::value<std::string>())
     ("nav", "RINEX navigation file for --gnss-obs (satellite orbits and clocks); required for RINEX observations",
      cxxopts::value<std::string>())
+    ("systems", "GNSS systems of --gnss-obs used, comma-separated (gps, galileo, beidou, glonass, qzss; default: every "
+     "system with observations and, with --nav, navigation records)", cxxopts::value<std::string>())
     ("gnss-latency", "the GNSS time tags are late by S [s] against the IMU clock (measured at t - S)",
      cxxopts::value<std::string>()->default_value("0"))
     ("lever-arm", "IMU to GNSS antenna x,y,z [m] in the body frame (x right, y forward, z up)",
@@ -214,6 +219,10 @@ ReplayOptions replay_options(const cxxopts::ParseResult& a, const std::string& c
   if (a.count("config")) r.config_path = a["config"].as<std::string>();
   if (a.count("gnss-fix") == a.count("gnss-obs")) throw UsageError(cmd, "give one of --gnss-fix and --gnss-obs");
   if (r.scheme == "tc3d" && !a.count("gnss-obs")) throw UsageError(cmd, "--scheme tc3d needs --gnss-obs");
+  if (a.count("systems")) {
+    if (!a.count("gnss-obs")) throw UsageError(cmd, "--systems selects observations: it needs --gnss-obs");
+    r.systems = parse_replay_systems(a["systems"].as<std::string>(), cmd);
+  }
   r.imu_preset = a["imu-preset"].as<std::string>();
   const std::vector<std::string> presets = sensors::imu_preset_names();
   if (std::find(presets.begin(), presets.end(), r.imu_preset) == presets.end()) {
@@ -273,8 +282,7 @@ ReplayInputs read_inputs(const ReplayOptions& r, const cxxopts::ParseResult& a, 
   std::optional<sensors::RinexNav> nav_file;
   if (a.count("nav")) {
     nav_file = sensors::read_rinex_nav(a["nav"].as<std::string>());
-    for (const std::string& line : sensors::rinex_nav_skipped_lines(*nav_file))
-      std::cerr << "warning: " << line << "\n";
+    print_warnings(sensors::rinex_nav_skipped_lines(*nav_file));
   }
   if (a.count("gnss-fix")) {
     in.gnss_path = a["gnss-fix"].as<std::string>();
@@ -282,18 +290,17 @@ ReplayInputs read_inputs(const ReplayOptions& r, const cxxopts::ParseResult& a, 
   }
   if (a.count("gnss-obs")) {
     in.gnss_path = a["gnss-obs"].as<std::string>();
-    in.obs = read_replay_obs(in.gnss_path, nav_file ? &*nav_file : nullptr, t0, cmd);
+    in.obs = read_replay_obs(in.gnss_path, nav_file ? &*nav_file : nullptr, t0, r.systems, cmd);
+    check_replay_systems(r.systems, nav_file ? &*nav_file : nullptr, *in.obs, in.gnss_path);
+    in.systems = systems_observed(*in.obs);
   }
   apply_gnss_latency(double_in_range(a, "gnss-latency", -1.0, 1.0), in.fixes ? &*in.fixes : nullptr,
                      in.obs ? &*in.obs : nullptr);
   if (a.count("truth")) in.truth = sensors::read_truth_log(a["truth"].as<std::string>());
-  for (const std::vector<std::string>* w : {&in.imu.warnings, &in.odo.warnings}) {
-    for (const std::string& line : *w) std::cerr << "warning: " << line << "\n";
-  }
-  if (in.fixes)
-    for (const std::string& line : in.fixes->warnings) std::cerr << "warning: " << line << "\n";
-  if (in.obs)
-    for (const std::string& line : in.obs->warnings) std::cerr << "warning: " << line << "\n";
+  print_warnings(in.imu.warnings);
+  print_warnings(in.odo.warnings);
+  if (in.fixes) print_warnings(in.fixes->warnings);
+  if (in.obs) print_warnings(in.obs->warnings);
   return in;
 }
 
@@ -537,6 +544,11 @@ nlohmann::json replay_summary(const ReplayOptions& r, const ReplayInputs& in, co
               : nlohmann::json(nullptr);
     }
     write_file_atomically(dir.file("outages.csv"), results::outages_csv(run));
+  }
+  if (in.obs) {
+    nlohmann::json systems = nlohmann::json::array();
+    for (const GnssSystem s : in.systems) systems.push_back(system_name(s));
+    summary["gnss_systems"] = systems;
   }
   summary["gnss_epochs_skipped_in_imu_gaps"] = session.epochs_skipped_in_imu_gaps();
   summary["gnss_epochs_before_imu"] = session.epochs_before_imu();

@@ -256,7 +256,7 @@ int run_run(const std::vector<std::string>& args, bool resume_hint) {
   RunOptions r = run_options(a, cmd);
 
   scenarios::Scenario s = scenarios::load_scenario(r.study.input);
-  for (const std::string& line : s.gnss.constellation.skipped) std::cerr << "warning: " << line << "\n";
+  print_warnings(s.gnss.constellation.skipped);
   apply_overrides(s, r, cmd);
   r.study.out = r.out ? *r.out : default_run_folder(s);
 

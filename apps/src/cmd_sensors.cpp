@@ -470,7 +470,7 @@ int run_sensors(const std::vector<std::string>& args) {
   const SensorsOptions r = sensors_options(a, cmd);
 
   const scenarios::Scenario s = scenarios::load_scenario(r.input);
-  for (const std::string& line : s.gnss.constellation.skipped) std::cerr << "warning: " << line << "\n";
+  print_warnings(s.gnss.constellation.skipped);
   const std::vector<sensors::Outage> windows = receiver_windows(s);
   const study::TrafficInput in = study::traffic_input(s, r.vehicles);
   const study::ScenarioWorld env(s, windows);

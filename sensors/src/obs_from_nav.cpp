@@ -52,9 +52,9 @@ bool ObsFromNav::has_records(GnssSystem system) const noexcept {
   return true;
 }
 
-int ObsFromNav::glonass_channel(int slot, const GpsTime& t) const {
+std::optional<int> ObsFromNav::glonass_channel(int slot, const GpsTime& t) const {
   const GlonassEphemeris* eph = nearest_glonass_ephemeris(nav_.glonass, slot, t);
-  return eph == nullptr ? 0 : eph->frequency_channel;
+  return eph == nullptr ? std::nullopt : std::optional<int>(eph->frequency_channel);
 }
 
 bool ObsFromNav::satellite(GnssSatObservation& o, const GpsTime& t_rx, double t_s, std::size_t row,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,8 +30,8 @@ class ObsFromNav {
   /// Whether observations of `system` are computed: GPS always (a GPS satellite without an
   /// ephemeris is a warning), the other systems when the navigation file has records of them.
   bool has_records(GnssSystem system) const noexcept;
-  /// The FDMA channel of GLONASS `slot` in its record nearest to t (0 when there is none).
-  int glonass_channel(int slot, const GpsTime& t) const;
+  /// The FDMA channel of GLONASS `slot` in its record nearest to t (nullopt when there is none).
+  std::optional<int> glonass_channel(int slot, const GpsTime& t) const;
   /// Broadcast state of o (system, prn, pseudorange_m set) received at t_rx into o: transmit
   /// time t_rx - p / c, corrected by the satellite clock; the system's record nearest in time
   /// (Keplerian within 4 h, GLONASS within 30 min, integrated per the ICD). False when the

@@ -258,15 +258,19 @@ std::size_t record_lines(char s, double version) {
 }  // namespace
 
 std::vector<std::string> rinex_nav_skipped_lines(const RinexNav& nav) {
+  const auto counted = [](std::size_t n, const std::string& what) {
+    return std::to_string(n) + " " + what + (n == 1 ? " record" : " records");
+  };
   std::vector<std::string> out;
   for (const auto& [letter, count] : nav.skipped_records) {
-    const std::string what = letter == 'S' ? "SBAS" : letter == 'I' ? "IRNSS/NavIC" : std::string(1, letter);
-    out.push_back(nav.path + ": " + std::to_string(count) + " " + what + " (" + std::string(1, letter) +
-                  ") navigation records skipped: the system is not modelled");
+    const std::string name = letter == 'S' ? "SBAS" : letter == 'I' ? "IRNSS/NavIC" : "system";
+    out.push_back(nav.path + ": " +
+                  counted(static_cast<std::size_t>(count), name + " (" + std::string(1, letter) + ")") +
+                  " skipped (not modelled)");
   }
   if (!nav.galileo_fnav.empty()) {
-    out.push_back(nav.path + ": " + std::to_string(nav.galileo_fnav.size()) +
-                  " Galileo F/NAV records not used: the E1 user takes the I/NAV records (BGD E5b/E1)");
+    out.push_back(nav.path + ": " + counted(nav.galileo_fnav.size(), "Galileo F/NAV") +
+                  " read but not used (the simulated signal is E1, whose group delay is I/NAV's BGD(E5b,E1))");
   }
   return out;
 }

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <optional>
+#include <string>
 
 #include "obs_from_nav.hpp"
 #include "sumonav/core/csv.hpp"
@@ -302,6 +304,30 @@ std::vector<std::string> records_after(Lines& lines, std::size_t count, std::siz
   return out;
 }
 
+// One warning per GLONASS slot whose channels disagree, by slot.
+using ChannelWarnings = std::map<int, std::string>;
+
+std::string signed_channel(int k) { return (k > 0 ? "+" : "") + std::to_string(k); }
+
+// The FDMA channel of GLONASS `slot` at t: the navigation record's (nearest in time), else the
+// header's GLONASS SLOT / FRQ #, else 0 (the satellite then has no ephemeris and is skipped).
+// The record wins, as in RTKLIB (sat2freq: the ephemeris' frq before the header's glo_fcn):
+// it comes with the orbit that is used, and a header line is typed by whoever made the file.
+// Where both exist and disagree, one warning per slot names both channels and both files.
+int glonass_channel(const RinexObsHeaderInfo& h, const detail::ObsFromNav& from_nav, int slot, const GpsTime& t,
+                    const std::string& obs_path, const std::string& nav_path, ChannelWarnings& warnings) {
+  const std::optional<int> record = from_nav.glonass_channel(slot, t);
+  const auto header = h.glonass_channels.find(slot);
+  if (!record) return header != h.glonass_channels.end() ? header->second : 0;
+  if (header != h.glonass_channels.end() && header->second != *record && !warnings.count(slot)) {
+    warnings[slot] = obs_path + ": GLONASS " + rinex_satellite_id(GnssSystem::glonass, slot).data() + " has channel " +
+                     signed_channel(header->second) + " in its GLONASS SLOT / FRQ # header line but " +
+                     signed_channel(*record) + " in the navigation record of " + nav_path +
+                     ": the navigation record's channel is used (as RTKLIB does)";
+  }
+  return *record;
+}
+
 }  // namespace
 
 bool is_rinex_obs(const std::string& path) {
@@ -369,6 +395,7 @@ ObsLog read_rinex_obs_log(const std::string& path, const RinexNav& nav, const Gp
   LogWarnings warnings(path, "line");
   detail::ObsFromNav from_nav(nav, path);
   std::map<char, long long> other_systems;
+  ChannelWarnings channel_warnings;
   for (const RinexObsEpoch& re : file.epochs) {
     GnssEpoch epoch;
     epoch.t_s = re.t_gps.minus(gps_at_t0);
@@ -381,6 +408,10 @@ ObsLog read_rinex_obs_log(const std::string& path, const RinexNav& nav, const Gp
       const RinexSatObs& s = re.satellites[k];
       const std::string where = path + " line " + std::to_string(re.line + 1 + k);
       const std::optional<GnssSystem> system = system_from_rinex_letter(s.system);
+      if (system && !options.reads(*system)) {
+        ++log.rows_skipped;
+        continue;
+      }
       if (!system || !from_nav.has_records(*system)) {
         ++other_systems[s.system];
         ++log.rows_skipped;
@@ -403,9 +434,7 @@ ObsLog read_rinex_obs_log(const std::string& path, const RinexNav& nav, const Gp
       o.system = *system;
       o.prn = s.prn;
       if (*system == GnssSystem::glonass) {
-        const auto channel = h.glonass_channels.find(s.prn);
-        o.frequency_channel =
-            channel != h.glonass_channels.end() ? channel->second : from_nav.glonass_channel(s.prn, re.t_gps);
+        o.frequency_channel = glonass_channel(h, from_nav, s.prn, re.t_gps, path, nav.path, channel_warnings);
       }
       o.pseudorange_m = s.pseudorange_m;
       const bool has_rate = !std::isnan(s.doppler_hz);
@@ -443,6 +472,7 @@ ObsLog read_rinex_obs_log(const std::string& path, const RinexNav& nav, const Gp
     }
   }
   log.warnings = warnings.lines();
+  for (const auto& [slot, line] : channel_warnings) log.warnings.push_back(line);
   from_nav.finish(log.warnings);
   if (!other_systems.empty()) {
     std::string counts;

@@ -500,13 +500,13 @@ ObsLog read_obs_log(const std::string& path, const RinexNav* nav, const LogReadO
     const std::size_t epoch_row = r;  // the epoch's first row, for its warnings
     for (; r < csv.rows() && base(static_cast<Eigen::Index>(r), 0) == t; ++r) {
       const std::string label = has_label ? csv.cell(r, csv.column_index("label")) : "los";
-      // Every system's rows (RINEX letters); with a navigation file, those of the systems it
-      // has records of (GPS always).
+      // Every system's rows (RINEX letters) the caller reads; with a navigation file, those of
+      // the systems it has records of (GPS always).
       const std::string letter = has_system ? csv.cell(r, csv.column_index("system")) : "G";
       const std::optional<GnssSystem> system =
           letter.size() == 1 ? system_from_rinex_letter(letter[0]) : std::optional<GnssSystem>();
-      if (!system || (from_nav && !from_nav->has_records(*system)) || csv.cell(r, pr_col).empty() ||
-          (label != "los" && label != "nlos")) {
+      if (!system || !options.reads(*system) || (from_nav && !from_nav->has_records(*system)) ||
+          csv.cell(r, pr_col).empty() || (label != "los" && label != "nlos")) {
         ++log.rows_skipped;
         continue;
       }

@@ -55,6 +55,12 @@ sumonav_test(replay_rinex_cli_tests SOURCES replay_rinex_cli_test.cpp DEPS sumon
 add_dependencies(replay_rinex_cli_tests sumonav)
 target_compile_definitions(replay_rinex_cli_tests PRIVATE SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data")
 
+# What the commands make of navigation files and observation systems: the warnings of records
+# left out (validate, replay --nav) and replay --systems on a GPS+Galileo drive of the test grid.
+sumonav_test(nav_inputs_cli_tests SOURCES nav_inputs_cli_test.cpp DEPS sumonav::sensors nlohmann_json::nlohmann_json)
+add_dependencies(nav_inputs_cli_tests sumonav)
+target_compile_definitions(nav_inputs_cli_tests PRIVATE SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data")
+
 # sumonav canyon --over-day end to end (the test grid against an independent satellite count,
 # Kingston's downtown against a plain run) and sumonav route on the test grid, driven by SUMO.
 sumonav_test(canyon_over_day_cli_tests SOURCES canyon_over_day_cli_test.cpp

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "rinex_nav_text.hpp"
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
@@ -103,15 +104,6 @@ TEST(RinexNav, RejectsMissingAndForeignFiles) {
   EXPECT_THROW(read_rinex_nav(path), DataError);
 }
 
-std::string message_of(const std::string& path) {
-  try {
-    read_rinex_nav(path);
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "no DataError";
-}
-
 // The header's file type decides (the bug: a RINEX observation file was accepted as
 // navigation); a navigation file must hold at least one record of a system it reads; the SV
 // health flag is kept for its users (read_obs_log excludes the satellite).
@@ -140,14 +132,14 @@ TEST(RinexNav, RefusesOtherFileTypesAndKeepsTheHealthFlag) {
     other.replace(0, 60, c.type_line + std::string(60 - c.type_line.size(), ' '));
     const std::string path = dir + "/sumonav_other.rnx";
     { std::ofstream(path) << other; }
-    const std::string msg = message_of(path);
+    const std::string msg = test::rinex_nav_error(path);
     EXPECT_NE(msg.find(path + ":1: RINEX VERSION / TYPE says this is " + c.says), std::string::npos) << msg;
   }
   const std::string empty = dir + "/sumonav_empty.nav";
   { std::ofstream(empty) << text.str().substr(0, text.str().find("END OF HEADER") + 14); }
-  EXPECT_NE(message_of(empty).find("holds no GPS, Galileo, BeiDou, GLONASS or QZSS navigation record"),
+  EXPECT_NE(test::rinex_nav_error(empty).find("holds no GPS, Galileo, BeiDou, GLONASS or QZSS navigation record"),
             std::string::npos)
-      << message_of(empty);
+      << test::rinex_nav_error(empty);
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -181,6 +183,41 @@ TEST(RinexMultiGnssReplay, EverySystemComesBackWithItsStates) {
   for (const GnssEpoch& e : partial.epochs) {
     for (const GnssSatObservation& o : e.observations) EXPECT_NE(o.system, GnssSystem::beidou);
   }
+}
+
+// A header channel that disagrees with the navigation record: the record's is used (as RTKLIB's
+// sat2freq does), so the rates still come back through the right wavelength, and one warning
+// names the slot, both channels and both files.
+TEST(RinexMultiGnssReplay, TheNavigationRecordsChannelWinsOverTheHeadersWithAWarning) {
+  const GpsTime start = gps_from_calendar({2023, 3, 14, 1, 0, 0.0});
+  const Drive d = drive(start);
+  // The first GLONASS satellite received, its header entry ("R07 -4") given another channel.
+  int slot = 0;
+  for (const GnssSatObservation& o : d.epochs.front().observations) {
+    if (o.system == GnssSystem::glonass && slot == 0) slot = o.prn;
+  }
+  ASSERT_NE(slot, 0) << "no GLONASS satellite received";
+  const auto record = std::find_if(d.nav.glonass.begin(), d.nav.glonass.end(),
+                                   [&](const GlonassEphemeris& g) { return g.slot == slot; });
+  ASSERT_NE(record, d.nav.glonass.end());
+  const int k = record->frequency_channel;
+  const int wrong = k <= 3 ? k + 3 : k - 3;
+  const auto entry = [slot](int channel) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "R%02d %2d", slot, channel);
+    return std::string(buf);
+  };
+  const std::string path = temp_file("wrong_slot.rnx", replaced(d.rinex, entry(k), entry(wrong)));
+  ASSERT_EQ(parse_rinex_obs(path).header.glonass_channels.at(slot), wrong);
+  const ObsLog log = read_rinex_obs_log(path, d.nav, start);
+  expect_agreement(compare(d, log), "GLONASS SLOT / FRQ # disagreeing with the navigation record");
+  const auto sign = [](int c) { return (c > 0 ? "+" : "") + std::to_string(c); };
+  const std::string id = rinex_satellite_id(GnssSystem::glonass, slot).data();
+  ASSERT_EQ(log.warnings.size(), 1u);
+  EXPECT_EQ(log.warnings[0], path + ": GLONASS " + id + " has channel " + sign(wrong) +
+                                 " in its GLONASS SLOT / FRQ # header line but " + sign(k) +
+                                 " in the navigation record of in memory: the navigation record's channel is used "
+                                 "(as RTKLIB does)");
 }
 
 TEST(RinexMultiGnssReplay, GlonassSlotLinesAreCheckedAndNamed) {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "rinex_nav_text.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/sensors/rinex_nav.hpp"
 
@@ -33,8 +33,8 @@ TEST(RinexNavMixed, ReadsEverySystemOfTheIgsMergedFile) {
   // The callers' warnings: one line per system left out, none for F/NAV (the file has none).
   const std::vector<std::string> skipped = rinex_nav_skipped_lines(nav);
   ASSERT_EQ(skipped.size(), 2u);
-  EXPECT_EQ(skipped[0], nav.path + ": 6 IRNSS/NavIC (I) navigation records skipped: the system is not modelled");
-  EXPECT_EQ(skipped[1], nav.path + ": 6 SBAS (S) navigation records skipped: the system is not modelled");
+  EXPECT_EQ(skipped[0], nav.path + ": 6 IRNSS/NavIC (I) records skipped (not modelled)");
+  EXPECT_EQ(skipped[1], nav.path + ": 6 SBAS (S) records skipped (not modelled)");
   ASSERT_EQ(nav.time_corrections.size(), 10u);
   const TimeSystemCorrection& gagp = nav.time_corrections[1];
   EXPECT_EQ(gagp.type, "GAGP");
@@ -69,40 +69,11 @@ TEST(RinexNavMixed, ReadsEverySystemOfTheIgsMergedFile) {
 
 // --- small files written here ------------------------------------------------------------
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%19.12e", v);
-  return buf;
-}
-
-std::string row(double a, double b, double c, double d) { return "    " + num(a) + num(b) + num(c) + num(d) + "\n"; }
-
-std::string label_line(std::string content, const std::string& label) {
-  content.resize(60, ' ');
-  return content + label + "\n";
-}
-
-std::string header(const std::string& extra = "", const std::string& version = "3.04") {
-  std::string first = "     " + version + "           N: GNSS NAV DATA    M: MIXED";
-  first.resize(60, ' ');
-  return first + "RINEX VERSION / TYPE\n" + extra + std::string(60, ' ') + "END OF HEADER\n";
-}
-
-// A Keplerian record (the GPS/Galileo/BeiDou/QZSS layout) with plausible MEO values; `word`
-// is the Galileo data sources (spare for the others), bgd_a/bgd_b row 6's third and fourth.
-std::string kepler(const std::string& id, double week, double word = 0.0, double bgd_a = 1e-9, double bgd_b = 2e-9) {
-  return id + " 2023 03 14 00 00 00" + num(-1.6e-5) + num(3.7e-12) + num(0.0) + "\n" + row(32.0, 119.8, 2.9e-9, 2.1) +
-         row(5.7e-6, 2.5e-4, 8.6e-6, 5440.6) + row(172800.0, 2.6e-8, 1.49, 2.0e-8) + row(0.97, 160.6, 0.716, -5.5e-9) +
-         row(3.3e-11, word, week, 0.0) + row(3.12, 0.0, bgd_a, bgd_b) + row(173464.0, 0.0, 0.0, 0.0);
-}
-
-std::string glonass(const std::string& id, bool v305 = false) {
-  std::string r = id + " 2023 03 14 00 15 00" + num(2.47e-5) + num(0.0) + num(172830.0) + "\n" +
-                  row(5763.75, -1.299, 0.0, 0.0) + row(11834.3, 2.6938, -9.3e-10, 1.0) +
-                  row(21858.9, -1.1149, -2.79e-9, 0.0);
-  if (v305) r += row(0.0, 0.0, 0.0, 0.0);
-  return r;
-}
+using test::nav_glonass;
+using test::nav_header;
+using test::nav_kepler;
+using test::nav_label_line;
+using test::nav_number;
 
 std::string write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/sumonav_navmixed_" + name + ".rnx";
@@ -110,19 +81,10 @@ std::string write(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string message_of(const std::string& path) {
-  try {
-    read_rinex_nav(path);
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "no DataError";
-}
-
 // The data sources word tells I/NAV (bits 0, 2, 9) from F/NAV (bits 1, 8); each keeps the
 // group delay of its E1 single-frequency user. A mixed file without GPS is read.
 TEST(RinexNavMixed, GalileoInavAndFnavRecordsKeepTheirOwnGroupDelay) {
-  const std::string path = write("gal", header() + kepler("E05", 2253, 517) + kepler("E05", 2253, 258));
+  const std::string path = write("gal", nav_header() + nav_kepler("E05", 2253, 517) + nav_kepler("E05", 2253, 258));
   const RinexNav nav = read_rinex_nav(path);
   EXPECT_TRUE(nav.gps.empty());
   ASSERT_EQ(nav.galileo.size(), 1u);
@@ -132,16 +94,19 @@ TEST(RinexNavMixed, GalileoInavAndFnavRecordsKeepTheirOwnGroupDelay) {
   EXPECT_EQ(nav.galileo_fnav.front().system, GnssSystem::galileo);
   ASSERT_EQ(rinex_nav_skipped_lines(nav).size(), 1u);
   EXPECT_EQ(rinex_nav_skipped_lines(nav)[0],
-            path + ": 1 Galileo F/NAV records not used: the E1 user takes the I/NAV records (BGD E5b/E1)");
-  const std::string neither = write("gal0", header() + kepler("E05", 2253, 0));
-  EXPECT_NE(message_of(neither).find(neither + ":8: data sources 0 name neither I/NAV nor F/NAV"), std::string::npos)
-      << message_of(neither);
+            path +
+                ": 1 Galileo F/NAV record read but not used (the simulated signal is E1, whose group delay is I/NAV's "
+                "BGD(E5b,E1))");
+  const std::string neither = write("gal0", nav_header() + nav_kepler("E05", 2253, 0));
+  EXPECT_NE(test::rinex_nav_error(neither).find(neither + ":8: data sources 0 name neither I/NAV nor F/NAV"),
+            std::string::npos)
+      << test::rinex_nav_error(neither);
 }
 
 // BeiDou: BDT week + 1356, + 14 s; GLONASS: UTC + the header's leap seconds, or core's table
 // when the header has none, or BDT - UTC + 14 s when the header's leap seconds are BDS's.
 TEST(RinexNavMixed, SystemTimesGoToTheGpsScale) {
-  const RinexNav a = read_rinex_nav(write("times", header() + kepler("C11", 897) + glonass("R07")));
+  const RinexNav a = read_rinex_nav(write("times", nav_header() + nav_kepler("C11", 897) + nav_glonass("R07")));
   ASSERT_EQ(a.beidou.size(), 1u);
   EXPECT_EQ(a.beidou[0].toe.week, 2253);
   EXPECT_DOUBLE_EQ(a.beidou[0].toe.tow_s, 172814.0);
@@ -149,14 +114,15 @@ TEST(RinexNavMixed, SystemTimesGoToTheGpsScale) {
   EXPECT_FALSE(a.has_leap_seconds);
   ASSERT_EQ(a.glonass.size(), 1u);
   EXPECT_DOUBLE_EQ(a.glonass[0].toe.tow_s, 172800.0 + 900.0 + 18.0);  // core's table: 18 s in 2023
-  const std::string leap = label_line("    17", "LEAP SECONDS");
-  const RinexNav b = read_rinex_nav(write("leap", header(leap) + glonass("R07")));
+  const std::string leap = nav_label_line("    17", "LEAP SECONDS");
+  const RinexNav b = read_rinex_nav(write("leap", nav_header(leap) + nav_glonass("R07")));
   EXPECT_DOUBLE_EQ(b.glonass[0].toe.tow_s, 172800.0 + 900.0 + 17.0);  // the header's word wins
-  const std::string bds = label_line("     4                  BDS", "LEAP SECONDS");
-  const RinexNav c = read_rinex_nav(write("leapbds", header(bds) + glonass("R07")));
+  const std::string bds = nav_label_line("     4                  BDS", "LEAP SECONDS");
+  const RinexNav c = read_rinex_nav(write("leapbds", nav_header(bds) + nav_glonass("R07")));
   EXPECT_EQ(c.leap_seconds_s, 18);
   // RINEX 3.05 GLONASS records have a fifth line.
-  const RinexNav d = read_rinex_nav(write("v305", header("", "3.05") + glonass("R07", true) + kepler("G03", 2253)));
+  const RinexNav d =
+      read_rinex_nav(write("v305", nav_header("", "3.05") + nav_glonass("R07", true) + nav_kepler("G03", 2253)));
   EXPECT_EQ(d.glonass.size(), 1u);
   EXPECT_EQ(d.gps.size(), 1u);
 }
@@ -167,34 +133,32 @@ TEST(RinexNavMixed, BadRecordsNameTheFileAndLine) {
     std::string text;
     std::string says;  // after "path:"
   };
-  std::string no_sqrt_a = kepler("E05", 2253, 517);
-  no_sqrt_a.replace(no_sqrt_a.find(num(5440.6)), 19, std::string(19, ' '));
-  std::string not_a_number = kepler("G05", 2253);
-  not_a_number.replace(not_a_number.find(num(119.8)), 19, "      1.198x+02    ");
-  const std::string sbas = "S22 2023 03 14 00 00 48" + num(0.0) + num(0.0) + num(172867.0) + "\n" +
-                           row(-33893.9, 0, 0, 1) + row(25080.2, 0, 0, 32767) + row(0, 0, 0, 3);
+  std::string no_sqrt_a = nav_kepler("E05", 2253, 517);
+  no_sqrt_a.replace(no_sqrt_a.find(nav_number(5440.6)), 19, std::string(19, ' '));
+  std::string not_a_number = nav_kepler("G05", 2253);
+  not_a_number.replace(not_a_number.find(nav_number(119.8)), 19, "      1.198x+02    ");
   for (const Case& c : {
-           Case{"letter", header() + kepler("G05", 2253) + kepler("X05", 2253),
+           Case{"letter", nav_header() + nav_kepler("G05", 2253) + nav_kepler("X05", 2253),
                 "11: unknown satellite system letter 'X'"},
-           Case{"missing", header() + no_sqrt_a, "5: missing sqrt(A) (columns 62-80 are blank)"},
-           Case{"nan", header() + not_a_number, "4: '      1.198x+02    ' is not a number"},
-           Case{"eof", header() + glonass("R07").substr(0, 200),
+           Case{"missing", nav_header() + no_sqrt_a, "5: missing sqrt(A) (columns 62-80 are blank)"},
+           Case{"nan", nav_header() + not_a_number, "4: '      1.198x+02    ' is not a number"},
+           Case{"eof", nav_header() + nav_glonass("R07").substr(0, 200),
                 "3: navigation record cut short: the file ends after 3 of its 4 lines"},
-           Case{"next", header() + kepler("C11", 897).substr(0, 4 * 81) + kepler("C12", 897),
+           Case{"next", nav_header() + nav_kepler("C11", 897).substr(0, 4 * 81) + nav_kepler("C12", 897),
                 "7: navigation record of line 3 cut short: line 5 of its 8 lines starts a new record"},
            Case{"channel",
-                header() +
+                nav_header() +
                     [] {
-                      std::string r = glonass("R07");
-                      r.replace(r.find(num(1.0)), 19, num(15.0));
+                      std::string r = nav_glonass("R07");
+                      r.replace(r.find(nav_number(1.0)), 19, nav_number(15.0));
                       return r;
                     }(),
                 "3: implausible GLONASS record (R7, frequency number 15"},
-           Case{"sbas", header() + sbas,
+           Case{"sbas", nav_header() + test::nav_sbas(),
                 " holds no GPS, Galileo, BeiDou, GLONASS or QZSS navigation record (skipped: 1 S)"},
        }) {
     const std::string path = write(c.name, c.text);
-    const std::string msg = message_of(path);
+    const std::string msg = test::rinex_nav_error(path);
     EXPECT_NE(msg.find(path + ":" + c.says), std::string::npos) << c.name << ": " << msg;
   }
 }

@@ -1,6 +1,7 @@
 # Test support shared by the suites and the benchmarks: the analytic trajectories (riss_), the
 # LC/TC drive and sensor helpers (lc_, tc_), the PCI reference systems (pci_) and the Kalman
-# filter fixtures (kalman_test_common.hpp) in nav/, and the CLI runner (run_command.hpp).
+# filter fixtures (kalman_test_common.hpp) in nav/, the CLI runner (run_command.hpp) and RINEX
+# navigation records written by tests (rinex_nav_text.hpp; its users link sumonav::sensors).
 # Header-only; built when the tests or the benchmarks are.
 add_library(sumonav_test_support INTERFACE)
 target_include_directories(sumonav_test_support INTERFACE

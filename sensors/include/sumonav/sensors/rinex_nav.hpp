@@ -59,9 +59,11 @@ struct RinexNav {
   std::array<double, 4> ion_beta{};   ///< [s, s/semicircle, ...]
 };
 
-/// What a reader of `nav` leaves out, one line each, for the warnings its callers print: the
-/// records of systems not modelled (per letter) and the Galileo F/NAV records (the simulated
-/// E1 user takes I/NAV's). Empty when nothing is left out.
+/// What of `nav` the models leave out, one line each for the warnings the commands print
+/// (library code does not print): per system letter of skipped_records, "<path>: 6 SBAS (S)
+/// records skipped (not modelled)", and for galileo_fnav, "<path>: 2 Galileo F/NAV records
+/// read but not used (...)": the simulated signal is E1, whose group delay is I/NAV's
+/// BGD(E5b,E1). Empty when nothing is left out.
 std::vector<std::string> rinex_nav_skipped_lines(const RinexNav& nav);
 
 /// Reads a RINEX 2 or 3 navigation file (file type N). Throws DataError naming the file and

@@ -20,8 +20,9 @@
 //   C     C2I, else C1I (B1I as RINEX 3.02 coded it)
 //   R     C1C, else C1P
 // The Doppler becomes a pseudorange rate = -lambda D with the signal's wavelength (GLONASS:
-// of the slot's channel, from GLONASS SLOT / FRQ #, else from the navigation record; RINEX:
-// positive Doppler for an approaching satellite); C/N0 in dB-Hz. A satellite without a
+// of the slot's channel, from the navigation record, else from GLONASS SLOT / FRQ #, as
+// RTKLIB orders them; where both give one and they disagree, one warning per slot names both;
+// RINEX: positive Doppler for an approaching satellite); C/N0 in dB-Hz. A satellite without a
 // pseudorange is skipped (counted).
 
 #include <Eigen/Core>
@@ -86,7 +87,8 @@ bool is_rinex_obs(const std::string& path);
 RinexObsFile parse_rinex_obs(const std::string& path);
 
 /// The ObsLog read_obs_log gives for the same observations: the satellites with a pseudorange
-/// of every system `nav` has records of (GPS, Galileo, BeiDou, GLONASS, QZSS), their states
+/// of every system `nav` has records of (GPS, Galileo, BeiDou, GLONASS, QZSS) and
+/// options.systems reads (the others counted in rows_skipped, without a warning), their states
 /// from `nav` (as read_obs_log with a navigation file), t_s = epoch GPS time - `gps_at_t0` (the
 /// GPS time of t_s = 0, shared with the other logs). rows_skipped counts the observations of
 /// other systems (one warning with the count per system letter) and those without a

@@ -14,6 +14,7 @@
 // are the default maps. NMEA fixes: nmea_reader.hpp.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,14 @@ struct LogReadOptions {
   /// largest tolerated distance between the log's position and the navigation file's [m]
   /// (docs/formats.md, "Navigation replay": what a consistent pair gives and why this value).
   double max_nav_disagreement_m = 1000.0;
+  /// read_obs_log and read_rinex_obs_log: the systems whose observations are read; those of
+  /// the others are skipped (counted in rows_skipped, without a warning: the caller chose).
+  /// Empty: every system.
+  std::vector<GnssSystem> systems;
+  /// Whether observations of `s` are read.
+  bool reads(GnssSystem s) const {
+    return systems.empty() || std::find(systems.begin(), systems.end(), s) != systems.end();
+  }
 };
 
 struct ImuLog {
@@ -156,8 +165,8 @@ FixLog read_fix_log(const std::string& path, const FixLogFormat& format, const L
 /// gnss_obs_<id>.csv, or a user's log with at least t_s, gps_week, gps_tow_s, prn,
 /// pseudorange_m (every row's GPS time must be the first row's minus its t_s plus t_s: one
 /// time base, shared with the IMU and odometer logs) (optional: system, label, pseudorange_rate_mps, cn0_dbhz, sigma_m,
-/// sigma_rate_mps). Rows of other systems than G and rows without a pseudorange are skipped
-/// (counted). With `nav`, the satellites' broadcast positions, velocities and clocks are
+/// sigma_rate_mps). Rows of a system options.systems leaves out (with `nav`: of a system it has
+/// no records of, GPS aside) and rows without a pseudorange are skipped (counted). With `nav`, the satellites' broadcast positions, velocities and clocks are
 /// computed from it (transmit time t - p / c, as a receiver does), and elevation, azimuth,
 /// Klobuchar and Saastamoinen delays at each epoch's own least-squares position (the last one
 /// where fewer than four satellites); without it the log must carry them (sat_x_m ...
