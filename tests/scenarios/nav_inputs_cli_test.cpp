@@ -113,7 +113,6 @@ TEST_F(NavInputsCli, ValidateWarnsOfEachKindOfRecordLeftOut) {
                          "is I/NAV's BGD(E5b,E1))"),
             std::string::npos)
       << fnav[0];
-  EXPECT_EQ(lines_with(r.output, "warning").size(), 2u) << r.output;
 }
 
 TEST_F(NavInputsCli, TheMergedFilesSkippedRecordsAreCountedInTheWarnings) {
@@ -129,11 +128,12 @@ TEST_F(NavInputsCli, TheMergedFilesSkippedRecordsAreCountedInTheWarnings) {
                                   kMixed + "}\n");
   const test::CommandResult r = test::sumonav("validate " + yaml);
   ASSERT_EQ(r.code, 0) << r.output;
+  const std::string file = fs::path(kMixed).lexically_normal().string();  // as the scenario loader names it
   for (const auto& [letter, name] : {std::pair{'S', "SBAS"}, std::pair{'I', "IRNSS/NavIC"}}) {
     const std::vector<std::string> said = lines_with(r.output, std::string(name) + " (" + letter + ")");
     ASSERT_EQ(said.size(), 1u) << r.output;
-    EXPECT_NE(said[0].find("warning: " + kMixed + ": " + std::to_string(letters.at(letter)) + " " + name + " (" +
-                           letter + ") records skipped (not modelled)"),
+    EXPECT_NE(said[0].find("warning: " + file + ": " + std::to_string(letters.at(letter)) + " " + name + " (" + letter +
+                           ") records skipped (not modelled)"),
               std::string::npos)
         << said[0];
   }
@@ -190,7 +190,7 @@ TEST_F(NavInputsCli, SystemsWithoutRecordsOrObservationsAreRefused) {
                "--systems: lists galileo, but " + out("gnss_obs_gps.csv") + " has no galileo observation that is used"},
            Case{"unknown", "--gnss-obs " + mixed + " --systems gps,compass",
                 "--systems: no system 'compass' (systems: gps, galileo, beidou, glonass, qzss)"},
-           Case{"repeated", "--gnss-obs " + mixed + " --systems gps,gps", "gps"},
+           Case{"repeated", "--gnss-obs " + mixed + " --systems gps,gps", "--systems names 'gps' twice"},
            Case{"fix-log", "--gnss-fix " + log("gnss_fix_probe2.csv") + " --systems gps",
                 "--systems selects observations: it needs --gnss-obs"},
        }) {

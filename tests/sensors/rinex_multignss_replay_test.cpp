@@ -1,9 +1,10 @@
 // The replay path of a multi-GNSS RINEX file (issue 18, item 6): what the writer puts in for
 // GPS, Galileo, BeiDou and GLONASS comes back through read_rinex_obs_log with a mixed
 // navigation file: every system's pseudorange, its rate through the signal's own wavelength
-// (GLONASS: the channel from GLONASS SLOT / FRQ #, else from the navigation record), and the
-// satellites' broadcast states computed again from the records (Keplerian and GLONASS
-// integration) as the receiver had them. BeiDou's B1I is read as C2I (3.04) and as C1I (3.02).
+// (GLONASS: the channel from the navigation record, else from GLONASS SLOT / FRQ #; a header
+// that disagrees is warned of), and the satellites' broadcast states computed again from the
+// records (Keplerian and GLONASS integration) as the receiver had them. BeiDou's B1I is read
+// as C2I (3.04) and as C1I (3.02).
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -34,6 +33,7 @@
 #include "sumonav/sensors/rinex_nav_writer.hpp"
 #include "sumonav/sensors/rinex_obs_writer.hpp"
 #include "multignss_sky.hpp"
+#include "rtklib_run.hpp"
 
 namespace sumonav::sensors {
 namespace {
@@ -44,8 +44,6 @@ const std::string kData = SUMONAV_GNSS_DATA_DIR;
 const Geodetic kOrigin{deg_to_rad(44.2312), deg_to_rad(-76.4860), 80.0};
 constexpr double kDuration_s = 300.0;  // at most 15 min: the stand-in GLONASS records' validity
 constexpr double kSpeed_mps = 2.5;     // north along the street, from 375 m south of the origin
-
-bool have_rnx2rtkp() { return std::system("command -v rnx2rtkp > /dev/null 2>&1") == 0; }
 
 maps::BuildingMap street() {
   std::vector<maps::ExtrudedBuilding> b;
@@ -126,29 +124,15 @@ Outcome drive(const GnssConstellation& c, const CanyonVisibility* canyon, const 
     o.leap_seconds = 18;
     write_rinex3_nav(nav_out, nav, o);
   }
-  std::ofstream(dir / "single.conf") << "pos1-posmode       =single\n"
-                                        "pos1-ionoopt       =brdc\n"
-                                        "pos1-tropopt       =saas\n"
-                                        "pos1-navsys        =15\n"
-                                        "out-timeform       =tow\n";
-  const std::string command = "cd '" + dir.string() +
-                              "' && rnx2rtkp -k single.conf -p 0 -e -sys G,R,E,C -m 9 -y 2 -x 2 -o out.pos rover.obs "
-                              "rover.nav > rnx2rtkp.log 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream pos(dir / "out.pos");
-  for (std::string line; std::getline(pos, line);) {
-    if (line.empty() || line[0] == '%') continue;
-    std::istringstream in(line);
-    double week = 0.0, tow = 0.0, x = 0.0, y = 0.0, z = 0.0;
-    int quality = 0;
-    in >> week >> tow >> x >> y >> z >> quality;
-    const auto it = truth_at_ms.find(std::llround(tow * 1e3));
-    if (!in || it == truth_at_ms.end()) {
-      ADD_FAILURE() << "unparsed solution line or unknown epoch: " << line;
+  for (const sumonav::test::RtklibSolution& s :
+       sumonav::test::run_rnx2rtkp(dir, "-sys G,R,E,C -m 9 -y 2 -x 2", "pos1-navsys =15\n")) {
+    const auto it = truth_at_ms.find(std::llround(s.tow_s * 1e3));
+    if (it == truth_at_ms.end()) {
+      ADD_FAILURE() << "a solution at an unknown epoch: " << s.tow_s << " s";
       continue;
     }
-    EXPECT_EQ(quality, 5) << "5 = single-point solution: " << line;
-    out.rtklib_errors_m.push_back((Eigen::Vector3d(x, y, z) - it->second).norm());
+    EXPECT_EQ(s.quality, 5) << "5 = single-point solution, at " << s.tow_s << " s";
+    out.rtklib_errors_m.push_back((s.r_ecef_m - it->second).norm());
   }
   // $SAT,week,tow,sat,frq,az,el,resp,resc,...: single point mode leaves vsat 0, but a
   // satellite in the solution has its pseudorange residual resp, an excluded one 0.
@@ -205,7 +189,7 @@ class RtklibMultiGnss : public ::testing::Test {
   void SetUp() override {
     const std::string nav_path = kData + "/BRDM00DLR_S_20230730000_01D_MN.rnx";
     if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << nav_path;
-    if (!have_rnx2rtkp())
+    if (!sumonav::test::have_rnx2rtkp())
       GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
     start_ = gps_from_calendar({2023, 3, 14, 1, 0, 0.0});
     sky_ = test::multi_gnss_sky(read_rinex_nav(nav_path), start_);

@@ -9,12 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
+#include "rtklib_run.hpp"
 #include "sumonav/core/geodesy.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/sensors/atmosphere.hpp"
@@ -33,8 +32,6 @@ constexpr double kC = units::kSpeedOfLight;
 constexpr double kMask_deg = 10.0;
 constexpr double kReceiverClock_s = 1e-4;
 constexpr double kHumidity = 0.7;  // RTKLIB's REL_HUMI for its Saastamoinen model
-
-bool have_rnx2rtkp() { return std::system("command -v rnx2rtkp > /dev/null 2>&1") == 0; }
 
 // Open-sky observations of a static receiver at truth position r_rx, receiver clock fast by
 // kReceiverClock_s, at receiver time t_tag (whole seconds).
@@ -111,31 +108,9 @@ RunResult run_rtklib(const RinexNav& nav, const Geodetic& site, const GpsTime& s
     o.leap_seconds = 18;
     write_rinex3_nav(nav_out, nav, o);
   }
-  // rnx2rtkp's own defaults switch the ionosphere and troposphere models off (its trace shows
-  // ionocorr/tropcorr opt=0); the options file selects the broadcast Klobuchar and the
-  // Saastamoinen models of a standard single-frequency receiver.
-  std::ofstream(dir / "single.conf") << "pos1-posmode       =single\n"
-                                        "pos1-ionoopt       =brdc\n"
-                                        "pos1-tropopt       =saas\n"
-                                        "out-timeform       =tow\n";
-  const std::string command = "rnx2rtkp -k '" + (dir / "single.conf").string() + "' -p 0 -e -sys G -m " +
-                              std::to_string(kMask_deg - 1.0) + " -o '" + (dir / "out.pos").string() + "' '" +
-                              (dir / "rover.obs").string() + "' '" + (dir / "rover.nav").string() + "' > '" +
-                              (dir / "rnx2rtkp.log").string() + "' 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream pos(dir / "out.pos");
-  for (std::string line; std::getline(pos, line);) {
-    if (line.empty() || line[0] == '%') continue;
-    std::istringstream in(line);
-    double week = 0.0, tow = 0.0, x = 0.0, y = 0.0, z = 0.0;
-    int quality = 0, ns = 0;
-    in >> week >> tow >> x >> y >> z >> quality >> ns;
-    if (!in) {
-      ADD_FAILURE() << "unparsed solution line: " << line;
-      continue;
-    }
-    EXPECT_EQ(quality, 5) << "5 = single-point solution: " << line;
-    result.worst_error_m = std::max(result.worst_error_m, (Eigen::Vector3d(x, y, z) - r_true).norm());
+  for (const test::RtklibSolution& s : test::run_rnx2rtkp(dir, "-sys G -m " + std::to_string(kMask_deg - 1.0))) {
+    EXPECT_EQ(s.quality, 5) << "5 = single-point solution, at " << s.tow_s << " s";
+    result.worst_error_m = std::max(result.worst_error_m, (s.r_ecef_m - r_true).norm());
     ++result.epochs;
   }
   // Kept for inspection when the solution is off.
@@ -148,7 +123,7 @@ const Geodetic kKingston{units::deg_to_rad(44.23), units::deg_to_rad(-76.49), 10
 TEST(RtklibRoundTrip, BroadcastEphemeridesFromBrdc) {
   const std::string nav_path = kData + "/brdc1190.21n";
   if (!std::filesystem::exists(nav_path)) GTEST_SKIP() << "sumonav-skip: reference data absent: " << kData;
-  if (!have_rnx2rtkp())
+  if (!test::have_rnx2rtkp())
     GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   const RinexNav nav = read_rinex_nav(nav_path);
   const GpsTime start = gps_from_calendar({2021, 4, 29, 22, 10, 0.0});
@@ -162,7 +137,7 @@ TEST(RtklibRoundTrip, BroadcastEphemeridesFromBrdc) {
 }
 
 TEST(RtklibRoundTrip, NominalConstellationWrittenAsNavFile) {
-  if (!have_rnx2rtkp())
+  if (!test::have_rnx2rtkp())
     GTEST_SKIP() << "sumonav-skip: rnx2rtkp not on PATH (Debian package rtklib; scripts/bootstrap.sh installs it)";
   const GpsTime start = gps_from_utc({2024, 6, 16, 14, 0, 0.0});
   RinexNav nav;
