@@ -257,6 +257,24 @@ std::size_t record_lines(char s, double version) {
 
 }  // namespace
 
+std::vector<std::string> rinex_nav_skipped_lines(const RinexNav& nav) {
+  const auto counted = [](std::size_t n, const std::string& what) {
+    return std::to_string(n) + " " + what + (n == 1 ? " record" : " records");
+  };
+  std::vector<std::string> out;
+  for (const auto& [letter, count] : nav.skipped_records) {
+    const std::string name = letter == 'S' ? "SBAS" : letter == 'I' ? "IRNSS/NavIC" : "system";
+    out.push_back(nav.path + ": " +
+                  counted(static_cast<std::size_t>(count), name + " (" + std::string(1, letter) + ")") +
+                  " skipped (not modelled)");
+  }
+  if (!nav.galileo_fnav.empty()) {
+    out.push_back(nav.path + ": " + counted(nav.galileo_fnav.size(), "Galileo F/NAV") +
+                  " read but not used (the simulated signal is E1, whose group delay is I/NAV's BGD(E5b,E1))");
+  }
+  return out;
+}
+
 RinexNav read_rinex_nav(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw DataError(path, "cannot open navigation file (does it exist and is it readable?)");
