@@ -9,7 +9,7 @@ sumonav_module(sensors
     src/nominal_orbit.cpp src/nominal_gnss_constellations.cpp src/nominal_glonass_constellation.cpp
     src/rinex_nav_writer.cpp src/nmea_writer.cpp src/nmea_reader.cpp src/log_columns.cpp src/imu_frame.cpp
     src/log_warnings.cpp src/log_time_checks.cpp
-    src/canyon_survey.cpp src/canyon_road_survey.cpp src/canyon_over_day.cpp
+    src/canyon_survey.cpp src/canyon_road_survey.cpp src/canyon_over_day.cpp src/gnss_availability.cpp
     src/config_field.cpp src/imu_config.cpp src/bias_instability.cpp src/imu_model.cpp
     src/odometer_config.cpp src/odometer_model.cpp src/error_sources.cpp src/allan_deviation.cpp src/ziggurat_normal.cpp
   DEPS sumonav::core sumonav::maps)

@@ -3,6 +3,7 @@
 // to, without running anything. A bad scenario exits 2 with file:line:column, a bad file with
 // its file and line; nothing is called valid before every file has been read.
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "sumonav/scenarios/day_constellation.hpp"
 #include "sumonav/scenarios/scenario.hpp"
 #include "sumonav/scenarios/scenario_files.hpp"
+#include "sumonav/sim/filter_tuning.hpp"
 #include "sumonav/study/ablation_study.hpp"
 
 namespace sumonav::cli {
@@ -36,6 +38,21 @@ const char* yes_no(bool b) { return b ? "yes" : "no"; }
 
 std::string selection_name(sensors::OutageSelection s) {
   return s == sensors::OutageSelection::random ? "random" : "highest";
+}
+
+// The TC filter's inter-system bias states, for a multi-system receiver and the tc3d scheme:
+// the prior derived from the receiver's bias spread, or the scenario's own.
+void print_isb_tuning(const scenarios::Scenario& s, std::ostream& out) {
+  const bool tc3d = std::find(s.nav.schemes.begin(), s.nav.schemes.end(), nav::Scheme::tc3d) != s.nav.schemes.end();
+  if (!tc3d || s.gnss.receiver.systems.size() < 2) return;
+  const nav::Tc3dConfig& c = s.nav.filters.tc3d.filter;
+  const bool derived = c.init_isb_sigma_m == sim::isb_sigma_m(s.gnss.receiver);
+  out << "  tc3d isb:  " << s.gnss.receiver.systems.size() - 1 << " inter-system bias states, initial sigma "
+      << format_number(c.init_isb_sigma_m) << " m "
+      << (derived ? "(c x the receiver's inter_system_bias_sigma_ns " +
+                        format_number(s.gnss.receiver.inter_system_bias_sigma_s * 1e9) + ")"
+                  : std::string("(nav.tc3d.initial.isb_sigma_m)"))
+      << ", random walk " << format_number(c.isb_psd_m2ps) << " m^2/s\n";
 }
 
 void print_summary(const scenarios::Scenario& s, std::ostream& out) {
@@ -74,6 +91,7 @@ void print_summary(const scenarios::Scenario& s, std::ostream& out) {
       << " m/s\n";
   const std::string pci = sim::pci_settings_text(s.nav);
   if (!pci.empty()) out << "  kf-pci:    " << pci << "\n";
+  print_isb_tuning(s, out);
   out << "  outages:   " << s.outages.size() << " explicit, " << s.auto_outages.size() << " auto "
       << (s.auto_outages.size() == 1 ? "entry" : "entries") << ", " << s.outage_zones.size() << " zone"
       << (s.outage_zones.size() == 1 ? "" : "s") << "\n";

@@ -166,6 +166,7 @@ std::string report_html(const RunResults& run, const nlohmann::json& summary, co
   std::string body;
   try {
     body += report::header_section(summary);
+    body += report::gnss_availability_section(summary, run.runs > 1);
     body += monte_carlo_section(run, stats, summary, methods);
     for (const SchemeStatistics& s : stats) body += scheme_section(run, s, summary, methods, options);
   } catch (const nlohmann::json::exception& e) {

@@ -62,4 +62,10 @@ std::string paper_table2(const nlohmann::json& lc2d_summary);
 /// The paper's Table 3 (tc3d, 60 s partial outages) beside this run's averages per satellite count.
 std::string paper_table3(const nlohmann::json& tc3d_summary);
 
+/// The section "GNSS availability" of a multi-system run (summary.json's `gnss_availability`):
+/// the fleet's table, one row per system and combined, then each drive's LC fix share and
+/// satellites received per system (with a Run column when `with_run`). "" when the summary has
+/// no such key (a receiver of one system).
+std::string gnss_availability_section(const nlohmann::json& summary, bool with_run);
+
 }  // namespace sumonav::results::report

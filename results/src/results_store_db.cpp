@@ -164,6 +164,32 @@ constexpr const char* kOutageSystemsTable = R"sql(CREATE TABLE IF NOT EXISTS out
   systems_remaining TEXT NOT NULL
 ))sql";
 
+// Each system's and the combined GNSS availability of multi-system drives
+// (VehicleResult::gnss_availability, in its order: `position`); absent from a file without one.
+constexpr const char* kGnssAvailabilityTable = R"sql(CREATE TABLE IF NOT EXISTS gnss_availability (
+  run INTEGER NOT NULL,
+  vehicle TEXT NOT NULL,
+  position INTEGER NOT NULL,
+  system TEXT NOT NULL,
+  epochs INTEGER NOT NULL,
+  lc_fix_epochs INTEGER NOT NULL,
+  tc_aiding_epochs INTEGER NOT NULL,
+  mean_received REAL,
+  pdop_epochs INTEGER NOT NULL,
+  mean_pdop REAL,
+  median_pdop REAL,
+  PRIMARY KEY (run, vehicle, position),
+  FOREIGN KEY (run, vehicle) REFERENCES units (run, vehicle)
+))sql";
+
+bool has_table(Database& db, const char* name) {
+  Statement tables(db, "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+  tables.text(name);
+  bool present = false;
+  while (tables.next()) present = tables.integer_at(0) > 0;
+  return present;
+}
+
 void put_f64(std::vector<unsigned char>& out, double v) {
   const auto bits = std::bit_cast<std::uint64_t>(v);
   for (int i = 0; i < 8; ++i) out.push_back(static_cast<unsigned char>(bits >> (8 * i)));
@@ -673,6 +699,19 @@ void RowWriter::unit(int run, const std::string& vehicle, std::int64_t unit_orde
 void RowWriter::vehicle(const VehicleResult& v) {
   vehicle_.integer(v.run).text(v.vehicle).real(v.start_s).real(v.end_s).real(v.nav_start_s).integer(v.gnss_epochs);
   vehicle_.integer(v.fixes).integer(v.gnss_epochs_in_imu_gaps).real(v.distance_m).text(v.skipped_reason).run();
+  if (v.gnss_availability.empty()) return;
+  // Multi-system drives only, as outage_systems: a GPS-only study's file keeps its schema.
+  db_.exec(kGnssAvailabilityTable, "create the gnss_availability table");
+  Statement row(
+      db_,
+      "INSERT INTO gnss_availability (run, vehicle, position, system, epochs, lc_fix_epochs, tc_aiding_epochs, "
+      "mean_received, pdop_epochs, mean_pdop, median_pdop) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  for (std::size_t i = 0; i < v.gnss_availability.size(); ++i) {
+    const GnssAvailability& a = v.gnss_availability[i];
+    row.integer(v.run).text(v.vehicle).integer(static_cast<long long>(i)).text(a.system).integer(a.epochs);
+    row.integer(a.lc_fix_epochs).integer(a.tc_aiding_epochs).real(a.mean_received).integer(a.pdop_epochs);
+    row.real(a.mean_pdop).real(a.median_pdop).run();
+  }
 }
 
 void RowWriter::outage(const OutageResult& o) {
@@ -878,6 +917,18 @@ Contents load_in_transaction(Database& db, bool with_units) {
     }
   }
 
+  if (has_table(db, "gnss_availability")) {
+    Statement st(db,
+                 "SELECT run, vehicle, system, epochs, lc_fix_epochs, tc_aiding_epochs, mean_received, pdop_epochs, "
+                 "mean_pdop, median_pdop FROM gnss_availability ORDER BY run, vehicle, position");
+    while (st.next()) {
+      const std::string where = "'" + db.shown() + "' gnss_availability of vehicle '" + st.text_at(1) + "'";
+      StoredUnit& u = find_unit(to_int(st.integer_at(0), where, "run"), st.text_at(1), where);
+      u.result.gnss_availability.push_back({st.text_at(2), st.integer_at(3), st.integer_at(4), st.integer_at(5),
+                                            st.real_at(6), st.integer_at(7), st.real_at(8), st.real_at(9)});
+    }
+  }
+
   std::map<long long, std::pair<std::size_t, std::size_t>> outage_of;  // row -> (unit, index)
   {
     Statement st(db,
@@ -944,10 +995,7 @@ Contents load_in_transaction(Database& db, bool with_units) {
     }
   }
   {
-    Statement tables(db, "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = 'outage_systems'");
-    bool present = false;
-    while (tables.next()) present = tables.integer_at(0) > 0;
-    if (present) {
+    if (has_table(db, "outage_systems")) {
       Statement st(db, "SELECT outage_row, systems_remaining FROM outage_systems ORDER BY outage_row");
       while (st.next()) {
         outage_at(st.integer_at(0), where_row(db, "outage_systems", st.integer_at(0))).systems_remaining =

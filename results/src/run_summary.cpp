@@ -5,6 +5,7 @@
 
 #include "html_text.hpp"
 #include "sumonav/core/csv.hpp"
+#include "sumonav/results/gnss_availability_summary.hpp"
 #include "sumonav/results/monte_carlo_statistics.hpp"
 #include "sumonav/results/outage_statistics.hpp"
 
@@ -179,16 +180,19 @@ json scheme_json(const SchemeStatistics& s, const MonteCarloStatistics& mc, cons
 }
 
 json vehicle_json(const VehicleResult& v) {
-  return {{"run", v.run},
-          {"vehicle", v.vehicle},
-          {"start_s", number_or_null(v.start_s)},
-          {"end_s", number_or_null(v.end_s)},
-          {"nav_start_s", number_or_null(v.nav_start_s)},
-          {"gnss_epochs", v.gnss_epochs},
-          {"fixes", v.fixes},
-          {"gnss_epochs_in_imu_gaps", v.gnss_epochs_in_imu_gaps},
-          {"distance_m", number_or_null(v.distance_m)},
-          {"skipped_reason", v.skipped_reason}};
+  json j = {{"run", v.run},
+            {"vehicle", v.vehicle},
+            {"start_s", number_or_null(v.start_s)},
+            {"end_s", number_or_null(v.end_s)},
+            {"nav_start_s", number_or_null(v.nav_start_s)},
+            {"gnss_epochs", v.gnss_epochs},
+            {"fixes", v.fixes},
+            {"gnss_epochs_in_imu_gaps", v.gnss_epochs_in_imu_gaps},
+            {"distance_m", number_or_null(v.distance_m)},
+            {"skipped_reason", v.skipped_reason}};
+  // Multi-system receivers only: a GPS-only summary keeps its keys.
+  if (!v.gnss_availability.empty()) j["gnss_availability"] = gnss_availability_json(v.gnss_availability);
+  return j;
 }
 
 std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
@@ -257,23 +261,26 @@ nlohmann::json summarize(const RunResults& run) {
   for (const FailedUnit& f : run.failed_units) {
     failed.push_back({{"run", f.run}, {"vehicle", f.vehicle}, {"traffic_seed", f.traffic_seed}, {"reason", f.reason}});
   }
-  return {{"scenario", run.scenario},
-          {"scenario_file", run.scenario_file},
-          {"seed", run.seed},
-          {"start_utc", run.start_utc},
-          {"gps_week", run.gps_week},
-          {"gps_tow_s", number_or_null(run.gps_tow_s)},
-          {"duration_s", number_or_null(run.duration_s)},
-          {"imu_preset", run.imu_preset},
-          {"pci_settings", run.pci_settings},
-          {"error_sources", run.error_sources},
-          {"methods", run.methods},
-          {"scheme_order", run.schemes},
-          {"runs", run.runs},
-          {"traffic_seeds", run.traffic_seeds},
-          {"failed_units", std::move(failed)},
-          {"vehicles", std::move(vehicles)},
-          {"schemes", std::move(schemes)}};
+  json out = {{"scenario", run.scenario},
+              {"scenario_file", run.scenario_file},
+              {"seed", run.seed},
+              {"start_utc", run.start_utc},
+              {"gps_week", run.gps_week},
+              {"gps_tow_s", number_or_null(run.gps_tow_s)},
+              {"duration_s", number_or_null(run.duration_s)},
+              {"imu_preset", run.imu_preset},
+              {"pci_settings", run.pci_settings},
+              {"error_sources", run.error_sources},
+              {"methods", run.methods},
+              {"scheme_order", run.schemes},
+              {"runs", run.runs},
+              {"traffic_seeds", run.traffic_seeds},
+              {"failed_units", std::move(failed)},
+              {"vehicles", std::move(vehicles)},
+              {"schemes", std::move(schemes)}};
+  const std::vector<GnssAvailability> fleet = fleet_gnss_availability(run);
+  if (!fleet.empty()) out["gnss_availability"] = gnss_availability_json(fleet);
+  return out;
 }
 
 std::string outages_csv(const RunResults& run) {

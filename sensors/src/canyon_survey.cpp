@@ -11,12 +11,9 @@
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/geodesy.hpp"
 #include "sumonav/core/units.hpp"
-#include "sumonav/sensors/gnss_pvt.hpp"
 
 namespace sumonav::sensors {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The receiver's local frame at a point: ECEF position and the ECEF -> ENU rotation.
 struct ReceiverFrame {
@@ -29,19 +26,8 @@ ReceiverFrame frame_at(const maps::NetProjection& projection, const SurveyPoint&
   return {geodetic_to_ecef(g), rot_ecef_to_enu(g.lat_rad, g.lon_rad)};
 }
 
-// Three coordinates and at most one clock per system.
-constexpr int kMaxUnknowns = 3 + static_cast<int>(kGnssSystemCount);
-using NormalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxUnknowns, kMaxUnknowns>;
-
 bool listed(const std::vector<GnssSystem>& systems, GnssSystem g) {
   return std::find(systems.begin(), systems.end(), g) != systems.end();
-}
-
-double median_of(std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 }  // namespace
@@ -58,62 +44,6 @@ const char* to_string(SurveySignal s) noexcept {
       return "outage";
   }
   return "?";
-}
-
-double pdop_of(const std::vector<double>& azimuth_rad, const std::vector<double>& elevation_rad) {
-  if (azimuth_rad.size() != elevation_rad.size()) {
-    throw DataError("pdop_of", std::to_string(azimuth_rad.size()) + " azimuths but " +
-                                   std::to_string(elevation_rad.size()) + " elevations");
-  }
-  if (azimuth_rad.size() < 4) return kNaN;
-  Eigen::Matrix4d n = Eigen::Matrix4d::Zero();
-  for (std::size_t i = 0; i < azimuth_rad.size(); ++i) {
-    const double ce = std::cos(elevation_rad[i]);
-    const Eigen::Vector4d g(-ce * std::sin(azimuth_rad[i]), -ce * std::cos(azimuth_rad[i]), -std::sin(elevation_rad[i]),
-                            1.0);
-    n += g * g.transpose();
-  }
-  // G^T G is symmetric positive semi-definite: invert it through its eigen decomposition.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(n);
-  if (eig.info() != Eigen::Success) return kNaN;
-  const Eigen::Vector4d lambda = eig.eigenvalues();  // ascending
-  if (!(lambda(3) > 0.0) || lambda(0) / lambda(3) < 1e-12) return kNaN;
-  const Eigen::Matrix4d q = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
-  return std::sqrt(q(0, 0) + q(1, 1) + q(2, 2));
-}
-
-double pdop_of(const std::vector<double>& azimuth_rad, const std::vector<double>& elevation_rad,
-               const std::vector<GnssSystem>& systems) {
-  if (systems.size() != azimuth_rad.size() || elevation_rad.size() != azimuth_rad.size()) {
-    throw DataError("pdop_of", std::to_string(azimuth_rad.size()) + " azimuths, " +
-                                   std::to_string(elevation_rad.size()) + " elevations and " +
-                                   std::to_string(systems.size()) + " systems");
-  }
-  // Clock columns in order of first appearance; a single system is pdop_of's 4 x 4 case.
-  std::vector<GnssSystem> clocks;
-  for (const GnssSystem g : systems) {
-    if (!listed(clocks, g)) clocks.push_back(g);
-  }
-  if (clocks.size() <= 1) return pdop_of(azimuth_rad, elevation_rad);
-  const int unknowns = 3 + static_cast<int>(clocks.size());
-  if (static_cast<int>(azimuth_rad.size()) < satellites_needed_for_fix(static_cast<int>(clocks.size()))) return kNaN;
-  NormalMatrix n = NormalMatrix::Zero(unknowns, unknowns);
-  for (std::size_t i = 0; i < azimuth_rad.size(); ++i) {
-    const double ce = std::cos(elevation_rad[i]);
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxUnknowns, 1> g =
-        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxUnknowns, 1>::Zero(unknowns);
-    g(0) = -ce * std::sin(azimuth_rad[i]);
-    g(1) = -ce * std::cos(azimuth_rad[i]);
-    g(2) = -std::sin(elevation_rad[i]);
-    g(3 + static_cast<int>(std::find(clocks.begin(), clocks.end(), systems[i]) - clocks.begin())) = 1.0;
-    n += g * g.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<NormalMatrix> eig(n);
-  if (eig.info() != Eigen::Success) return kNaN;
-  const Eigen::SelfAdjointEigenSolver<NormalMatrix>::RealVectorType& lambda = eig.eigenvalues();  // ascending
-  if (!(lambda(unknowns - 1) > 0.0) || lambda(0) / lambda(unknowns - 1) < 1e-12) return kNaN;
-  const NormalMatrix q = eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
-  return std::sqrt(q(0, 0) + q(1, 1) + q(2, 2));
 }
 
 CanyonSurvey::CanyonSurvey(const maps::NetProjection& projection, const CanyonVisibility& canyon,
@@ -203,11 +133,7 @@ std::vector<SurveySatellite> CanyonSurvey::satellites(const SurveyPoint& point, 
 
 SurveyEpoch CanyonSurvey::summarize(const std::vector<SurveySatellite>& satellites) const {
   SurveyEpoch e;
-  std::vector<double> az;
-  std::vector<double> el;
-  std::vector<GnssSystem> sys;
-  PerSystem<std::vector<double>> az_of{};
-  PerSystem<std::vector<double>> el_of{};
+  std::vector<ReceivedDirection> received;
   for (const SurveySatellite& s : satellites) {
     switch (s.signal) {
       case SurveySignal::los:
@@ -224,24 +150,10 @@ SurveyEpoch CanyonSurvey::summarize(const std::vector<SurveySatellite>& satellit
         break;
     }
     if (s.signal == SurveySignal::los || s.signal == SurveySignal::nlos) {
-      az.push_back(s.azimuth_rad);
-      el.push_back(s.elevation_rad);
-      sys.push_back(s.system);
-      const std::size_t k = system_index(s.system);
-      if (e.received_by_system[k]++ == 0) ++e.systems_received;
-      az_of[k].push_back(s.azimuth_rad);
-      el_of[k].push_back(s.elevation_rad);
+      received.push_back({s.system, s.azimuth_rad, s.elevation_rad});
     }
   }
-  e.pdop = pdop_of(az, el, sys);
-  e.tc_aiding = e.received() >= 1;
-  e.lc_fix = e.received() >= satellites_needed_for_fix(e.systems_received) && std::isfinite(e.pdop) &&
-             e.pdop <= receiver_.max_pdop;
-  for (std::size_t k = 0; k < kGnssSystemCount; ++k) {
-    e.pdop_by_system[k] = pdop_of(az_of[k], el_of[k]);
-    e.lc_fix_by_system[k] = e.received_by_system[k] >= satellites_needed_for_fix(1) &&
-                            std::isfinite(e.pdop_by_system[k]) && e.pdop_by_system[k] <= receiver_.max_pdop;
-  }
+  static_cast<EpochAvailability&>(e) = epoch_availability(received, receiver_.max_pdop);
   return e;
 }
 
@@ -256,11 +168,7 @@ PointSurvey CanyonSurvey::point(const SurveyPoint& point, const SatelliteSky& sk
   p.inside_building = antenna(point).inside_building;
   p.zone = zone_at(point);
   p.min_received = std::numeric_limits<int>::max();
-  std::vector<double> pdops;
-  PerSystem<std::vector<double>> pdops_of{};
-  PerSystem<int> lc_of{};
-  int lc = 0;
-  int tc = 0;
+  AvailabilityTally tally;
   for (const std::size_t k : epochs) {
     if (k >= sky.epochs()) {
       throw DataError("canyon survey", "epoch " + std::to_string(k) + " is past the sky's last epoch " +
@@ -271,30 +179,24 @@ PointSurvey CanyonSurvey::point(const SurveyPoint& point, const SatelliteSky& sk
     p.mean_nlos += e.nlos;
     p.mean_blocked += e.blocked;
     p.mean_outage += e.outage;
-    p.mean_received += e.received();
     p.min_received = std::min(p.min_received, e.received());
-    lc += e.lc_fix ? 1 : 0;
-    tc += e.tc_aiding ? 1 : 0;
-    if (std::isfinite(e.pdop)) pdops.push_back(e.pdop);
-    for (std::size_t g = 0; g < kGnssSystemCount; ++g) {
-      p.mean_received_by_system[g] += e.received_by_system[g];
-      lc_of[g] += e.lc_fix_by_system[g] ? 1 : 0;
-      if (std::isfinite(e.pdop_by_system[g])) pdops_of[g].push_back(e.pdop_by_system[g]);
-    }
+    tally.add(e);
   }
   const auto n = static_cast<double>(epochs.size());
   p.mean_los /= n;
   p.mean_nlos /= n;
   p.mean_blocked /= n;
   p.mean_outage /= n;
-  p.mean_received /= n;
-  p.lc_fix_fraction = lc / n;
-  p.tc_aiding_fraction = tc / n;
-  p.median_pdop = median_of(pdops);
-  for (std::size_t g = 0; g < kGnssSystemCount; ++g) {
-    p.mean_received_by_system[g] /= n;
-    p.lc_fix_fraction_by_system[g] = lc_of[g] / n;
-    p.median_pdop_by_system[g] = median_of(pdops_of[g]);
+  const AvailabilityShare& all = tally.combined();
+  p.mean_received = all.mean_received();
+  p.lc_fix_fraction = all.lc_fix_fraction();
+  p.tc_aiding_fraction = all.tc_aiding_fraction();
+  p.median_pdop = all.median_pdop();
+  for (const GnssSystem g : kAllGnssSystems) {
+    const AvailabilityShare& one = tally.system(g);
+    p.mean_received_by_system[system_index(g)] = one.mean_received();
+    p.lc_fix_fraction_by_system[system_index(g)] = one.lc_fix_fraction();
+    p.median_pdop_by_system[system_index(g)] = one.median_pdop();
   }
   return p;
 }

@@ -153,6 +153,9 @@ std::vector<Tc3dFilterField> tc3d_fields() {
       "clock.drift_psd_m2ps3", "m^2/s^3", 1.0, 1e-12, 1e6, [](T& c) -> double& { return c.clock_drift_psd_m2ps3; },
       "receiver clock random-walk frequency"));
   f.push_back(field<T>(
+      "clock.isb_psd_m2ps", "m^2/s", 1.0, 0.0, 1e6, [](T& c) -> double& { return c.isb_psd_m2ps; },
+      "random walk of each inter-system bias (multi-system receivers)"));
+  f.push_back(field<T>(
       "gnss.pseudorange_sigma_floor_m", "m", 1.0, 1e-3, 1e6,
       [](T& c) -> double& { return c.pseudorange_sigma_floor_m; }, "floor on each pseudorange sigma"));
   f.push_back(field<T>(
@@ -178,6 +181,9 @@ std::vector<Tc3dFilterField> tc3d_fields() {
   f.push_back(field<T>(
       "initial.clock_drift_sigma_mps", "m/s", 1.0, 1e-6, 1e6,
       [](T& c) -> double& { return c.init_clock_drift_sigma_mps; }, "initial clock drift uncertainty"));
+  f.push_back(field<T>(
+      "initial.isb_sigma_m", "m", 1.0, 1e-3, 1e9, [](T& c) -> double& { return c.init_isb_sigma_m; },
+      "each inter-system bias's uncertainty when its system first appears (default: the receiver's)"));
   f.push_back(int_field<T>(
       "reset.after_rejections", 0, 1000000, [](T& c) -> int& { return c.reset_after_rejections; },
       "consecutive mostly-rejected epochs before a reset (0: never)"));

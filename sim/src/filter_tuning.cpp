@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sumonav/core/units.hpp"
+
 namespace sumonav::sim {
 
 namespace {
@@ -21,6 +23,7 @@ constexpr double kMinAccelMps2 = 1e-7;     // bias sigmas [m/s^2]
 constexpr double kMinAccelDensity = 1e-7;  // [m/s/sqrt(s)]
 constexpr double kMinSpeedMps = 1e-4;      // odometer white noise [m/s]
 constexpr double kMinScale = 1e-9;         // odometer scale sigma [1]
+constexpr double kMinIsbM = 1e-3;          // inter-system bias sigma [m]
 
 struct GaussMarkov {
   double sigma = 0.0;
@@ -91,8 +94,14 @@ nav::Lc2dConfig lc2d_tuning(const sensors::ImuConfig& imu, const sensors::Odomet
   return c;
 }
 
-nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::OdometerConfig& odo) {
+double isb_sigma_m(const sensors::GnssConfig& receiver) {
+  return std::max(units::kSpeedOfLight * receiver.inter_system_bias_sigma_s, kMinIsbM);
+}
+
+nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::OdometerConfig& odo,
+                            const sensors::GnssConfig& receiver) {
   nav::Tc3dConfig c;
+  c.init_isb_sigma_m = isb_sigma_m(receiver);
   c.gyro_arw_radps_sqrthz = std::max(white_density(imu.gyro, imu.rate_hz), kMinGyroDensity);
   c.init_gyro_bias_sigma_radps = std::max(turn_on_gyro(imu), kMinGyroRadps);
   const GaussMarkov g = in_run_bias(imu.gyro, imu.temperature, imu.gyro_g_sensitivity_sigma);

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
+#include <utility>
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/rng.hpp"
 #include "sumonav/core/seed_tree.hpp"
+#include "sumonav/core/gnss_system.hpp"
 #include "sumonav/core/units.hpp"
+#include "sumonav/sensors/gnss_availability.hpp"
 #include "sumonav/sensors/sensor_csv.hpp"
 
 namespace sumonav::sim {
@@ -50,6 +54,22 @@ class SkyRecorder {
   double next_s_ = -1e300;
   std::map<std::pair<GnssSystem, int>, std::vector<results::SkyPoint>> by_satellite_;
 };
+
+// One row of VehicleResult::gnss_availability.
+results::GnssAvailability availability_row(std::string system, const sensors::AvailabilityShare& s) {
+  return {std::move(system),  s.epochs,          s.lc_fix_epochs,
+          s.tc_aiding_epochs, s.mean_received(), static_cast<long long>(s.pdops.size()),
+          s.mean_pdop(),      s.median_pdop()};
+}
+
+// Each of the receiver's systems alone, in its order, then all combined.
+std::vector<results::GnssAvailability> availability_rows(const sensors::AvailabilityTally& tally,
+                                                         const std::vector<GnssSystem>& systems) {
+  std::vector<results::GnssAvailability> rows;
+  for (const GnssSystem g : systems) rows.push_back(availability_row(std::string(system_name(g)), tally.system(g)));
+  rows.push_back(availability_row("combined", tally.combined()));
+  return rows;
+}
 
 }  // namespace
 
@@ -104,14 +124,20 @@ VehicleRun run_vehicle(const TruthTrajectory& truth, const VehicleTrack& track, 
   NavSession session(nav, std::move(outages), track.vehicle_id);
   if (config.rows) session.set_row_sink(config.rows);
   SkyRecorder sky(config.sky_interval_s);
+  // The report's availability per system: multi-system receivers only (GPS-only outputs keep
+  // their content).
+  const bool multi_system = suite.gnss.systems.size() > 1;
+  sensors::AvailabilityTally availability;
   SensorSinks sinks;
   sinks.imu = [&](const TruthSample& t, const ImuSample& m, const sensors::ImuTrueError&) { session.on_imu(m, &t); };
   sinks.odometer = [&](const OdoSample& m, const sensors::OdoTrueError&) { session.on_odometer(m); };
   sinks.gnss = [&](const TruthSample&, const GnssEpoch& e) {
     session.on_gnss(e);
     if (config.keep_sky) sky.add(e);
+    if (multi_system) availability.add(sensors::epoch_availability(e, suite.gnss.max_pdop));
   };
   synthesize_sensors(truth, track, suite, sinks);
+  if (multi_system) v.gnss_availability = availability_rows(availability, suite.gnss.systems);
   v.gnss_epochs = session.gnss_epochs();
   v.fixes = session.fixes();
   v.gnss_epochs_in_imu_gaps = session.epochs_skipped_in_imu_gaps();

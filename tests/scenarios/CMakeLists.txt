@@ -4,8 +4,9 @@ target_compile_definitions(scenario_tests PRIVATE
   SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data"
   SUMONAV_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
-# sumonav run end to end (SUMO on the test grid; about a minute).
-sumonav_test(run_tests SOURCES run_cli_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json)
+# sumonav run end to end (SUMO on the test grid; about a minute), and its GNSS availability
+# per system with two systems.
+sumonav_test(run_tests SOURCES run_cli_test.cpp run_availability_cli_test.cpp DEPS sumonav::core nlohmann_json::nlohmann_json)
 add_dependencies(run_tests sumonav)
 target_compile_definitions(run_tests PRIVATE SUMONAV_SIM_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/sim/data")
 

@@ -1,7 +1,7 @@
 // The filters' process models derived from the sensor models (sim/filter_tuning.hpp): every
 // derived number against arithmetic done by hand for the adi-mems preset and the default
-// odometer, the library defaults against that tuning, floors for error-free sensors, and the
-// scenario keys' units.
+// odometer, the library defaults against that tuning, the inter-system bias from the receiver,
+// floors for error-free sensors, and the scenario keys' units.
 
 #include "sumonav/sim/filter_tuning.hpp"
 
@@ -48,6 +48,8 @@ TEST(FilterTuning, LibraryDefaultsAreTheAdiMemsTuning) {
   const nav::Tc3dConfig tc = tc3d_tuning(sensors::imu_preset("adi-mems"), sensors::OdometerConfig{});
   const nav::Tc3dConfig tc_lib;
   for (const Tc3dFilterField& f : tc3d_filter_fields()) {
+    // A receiver term, not the IMU's or the odometer's: InterSystemBiasIsTheReceiversInMetres.
+    if (f.key == "initial.isb_sigma_m") continue;
     EXPECT_NEAR(f.get_si(tc_lib), f.get_si(tc), 0.01 * std::abs(f.get_si(tc))) << f.key;
   }
 }
@@ -95,6 +97,27 @@ TEST(FilterTuning, ErrorFreeSensorsGiveValidFilters) {
   EXPECT_NO_THROW(nav::validate(tc3d_tuning(imu, odo)));
 }
 
+// The receiver draws each further system's bias from N(0, inter_system_bias_sigma) once per
+// vehicle: the TC filter's prior on it is that sigma in metres, its walk stays small.
+TEST(FilterTuning, InterSystemBiasIsTheReceiversInMetres) {
+  const sensors::ImuConfig imu = sensors::imu_preset("adi-mems");
+  const sensors::OdometerConfig odo;
+  const sensors::GnssConfig receiver;
+  ASSERT_EQ(receiver.inter_system_bias_sigma_s, 20e-9);
+  EXPECT_NEAR(tc3d_tuning(imu, odo, receiver).init_isb_sigma_m, 299792458.0 * 20e-9, 1e-12);
+  EXPECT_NEAR(tc3d_tuning(imu, odo).init_isb_sigma_m, 5.99584916, 1e-9);  // the default receiver
+  sensors::GnssConfig wide;
+  wide.inter_system_bias_sigma_s = 100e-9;
+  EXPECT_NEAR(isb_sigma_m(wide), 29.9792458, 1e-9);
+  EXPECT_NEAR(tc3d_tuning(imu, odo, wide).init_isb_sigma_m, 29.9792458, 1e-9);
+  EXPECT_EQ(tc3d_tuning(imu, odo, wide).isb_psd_m2ps, nav::Tc3dConfig{}.isb_psd_m2ps);
+  // A receiver without inter-system biases keeps a valid (positive) prior.
+  sensors::GnssConfig none;
+  none.inter_system_bias_sigma_s = 0.0;
+  EXPECT_EQ(isb_sigma_m(none), 1e-3);
+  EXPECT_NO_THROW(nav::validate(tc3d_tuning(imu, odo, none)));
+}
+
 TEST(FilterTuning, ScenarioKeysConvertTheirUnits) {
   nav::Lc2dConfig c;
   const Lc2dFilterField* f = sensors::find_field(lc2d_filter_fields(), "gyro.bias_gm_sigma_deg_h");
@@ -107,6 +130,16 @@ TEST(FilterTuning, ScenarioKeysConvertTheirUnits) {
   nav::Tc3dConfig t;
   sensors::set_user_value(*mask, t, 15.0, "test");
   EXPECT_NEAR(t.elevation_mask_rad, 15.0 * kDeg, 1e-15);
+  const Tc3dFilterField* isb = sensors::find_field(tc3d_filter_fields(), "initial.isb_sigma_m");
+  const Tc3dFilterField* walk = sensors::find_field(tc3d_filter_fields(), "clock.isb_psd_m2ps");
+  ASSERT_NE(isb, nullptr);
+  ASSERT_NE(walk, nullptr);
+  sensors::set_user_value(*isb, t, 12.5, "test");
+  sensors::set_user_value(*walk, t, 0.0, "test");
+  EXPECT_EQ(t.init_isb_sigma_m, 12.5);
+  EXPECT_EQ(t.isb_psd_m2ps, 0.0);
+  EXPECT_THROW(sensors::set_user_value(*isb, t, 0.0, "test"), ConfigError);
+  EXPECT_THROW(sensors::set_user_value(*walk, t, -1e-6, "test"), ConfigError);
 }
 
 }  // namespace

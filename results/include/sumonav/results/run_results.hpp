@@ -159,6 +159,23 @@ struct RoadLine {
   std::vector<std::pair<double, double>> lat_lon_deg;
 };
 
+/// GNSS availability over one drive's receiver epochs (every epoch the receiver output over
+/// the drive, with the scenario's zones, before any study outage), for one system alone
+/// or for all the receiver's systems together (sensors/gnss_availability.hpp has the rules:
+/// an LC fix takes satellites_needed_for_fix(systems received) satellites and a PDOP within
+/// the receiver's max_pdop, one system alone 4 of its own; TC aiding >= 1 satellite).
+struct GnssAvailability {
+  std::string system;                   ///< "gps", "galileo", ... or "combined"
+  long long epochs = 0;                 ///< receiver epochs
+  long long lc_fix_epochs = 0;          ///< with an LC fix
+  long long tc_aiding_epochs = 0;       ///< with >= 1 satellite received (of that system)
+  double mean_received = std::nan("");  ///< satellites received, over the epochs
+  long long pdop_epochs = 0;            ///< epochs with a PDOP (enough satellites, a regular geometry)
+  double mean_pdop = std::nan("");      ///< over those epochs; NaN when none
+  double median_pdop = std::nan("");    ///< over those epochs; NaN when none
+  bool operator==(const GnssAvailability&) const = default;
+};
+
 /// Per vehicle: how its drive and its navigation went outside the outages.
 struct VehicleResult {
   int run = 0;  ///< Monte Carlo run (0 for a single run)
@@ -175,6 +192,9 @@ struct VehicleResult {
   double distance_m = 0.0;                ///< truth path length
   /// "" when the vehicle ran; otherwise why it was not scored (e.g. "no valid fix while moving").
   std::string skipped_reason;
+  /// For a receiver of more than one system: each of its systems alone, in the scenario's
+  /// order, then "combined"; empty for one system (GPS alone).
+  std::vector<GnssAvailability> gnss_availability;
 };
 
 /// A work unit (one vehicle's drive in one run) that produced no result, and why: its traffic

@@ -21,7 +21,9 @@ namespace sumonav::results {
 /// `by_visible_sats` and `by_duration_s` (averages over the outages scored by every method run;
 /// see outage_statistics.hpp), and its `monte_carlo` statistics over all runs and vehicles
 /// (monte_carlo_statistics.hpp; docs/monte-carlo.md lists the keys). Vehicles and outages carry
-/// their `run`. NaN and infinite values become null; the 1 Hz error series are left out.
+/// their `run`. A run whose receiver tracks more than one system adds `gnss_availability`, over
+/// the fleet and under each vehicle (gnss_availability_summary.hpp). NaN and infinite values
+/// become null; the 1 Hz error series are left out.
 /// Throws DataError for inconsistent results (a bad or repeated method id, an outage of a
 /// scheme not listed, a run number outside [0, runs), ...).
 nlohmann::json summarize(const RunResults& run);

@@ -31,6 +31,7 @@
 #include "sumonav/core/types.hpp"
 #include "sumonav/maps/net_projection.hpp"
 #include "sumonav/sensors/canyon_visibility.hpp"
+#include "sumonav/sensors/gnss_availability.hpp"
 #include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/outage_schedule.hpp"
 #include "sumonav/sensors/satellite_sky.hpp"
@@ -60,25 +61,13 @@ struct SurveySatellite {
   GnssSystem system = GnssSystem::gps;
 };
 
-/// Per-system figures, indexed by system_index.
-template <class T>
-using PerSystem = std::array<T, kGnssSystemCount>;
-
-/// One point at one epoch.
-struct SurveyEpoch {
+/// One point at one epoch: the counts by signal, and the availability of the received (LOS +
+/// NLOS) satellites (gnss_availability.hpp).
+struct SurveyEpoch : EpochAvailability {
   int los = 0;
   int nlos = 0;
   int blocked = 0;
   int outage = 0;
-  /// Of the received (LOS + NLOS) satellites, with one receiver clock per system received;
-  /// NaN with fewer than satellites_needed_for_fix(systems_received).
-  double pdop = 0.0;
-  bool lc_fix = false;                  ///< received >= satellites_needed_for_fix(systems_received), pdop <= max_pdop
-  bool tc_aiding = false;               ///< received >= 1
-  int systems_received = 0;             ///< distinct systems among the received satellites
-  PerSystem<int> received_by_system{};  ///< received satellites of each system
-  PerSystem<double> pdop_by_system{};   ///< of each system's received satellites alone; NaN below 4
-  PerSystem<bool> lc_fix_by_system{};   ///< each system alone: received >= 4 and its pdop <= max_pdop
   int received() const noexcept { return los + nlos; }
 };
 
@@ -105,20 +94,6 @@ struct MaskSample {
   double azimuth_rad = 0.0;    ///< clockwise from true north
   double elevation_rad = 0.0;  ///< 0: open down to the horizon; pi/2 inside a building
 };
-
-/// PDOP of satellites in the given directions (ENU azimuth, elevation [rad]) for the four
-/// unknowns position and clock: sqrt(trace of the position block of (G^T G)^-1), rows of G
-/// (-cos el sin az, -cos el cos az, -sin el, 1). NaN with fewer than four directions or a
-/// singular geometry (reciprocal condition number of G^T G below 1e-12).
-double pdop_of(const std::vector<double>& azimuth_rad, const std::vector<double>& elevation_rad);
-
-/// PDOP with one receiver clock per distinct system among `systems` (one per direction): rows
-/// of G (-cos el sin az, -cos el cos az, -sin el, then 1 in the column of the direction's
-/// system), sqrt(trace of the position block of (G^T G)^-1). The same as pdop_of for a single
-/// system; NaN with fewer directions than satellites_needed_for_fix(distinct systems) or a
-/// singular geometry (as pdop_of). Throws DataError when the three lists differ in length.
-double pdop_of(const std::vector<double>& azimuth_rad, const std::vector<double>& elevation_rad,
-               const std::vector<GnssSystem>& systems);
 
 class CanyonSurvey {
  public:

@@ -19,10 +19,14 @@
 // (3..32) whose speed slope noise white sqrt(12 / (N (N^2 - 1))) / T_odo is within the forward
 // accelerometer's Gauss-Markov sigma.
 // Accelerometers (TC, forward and transversal) follow the gyro's rules with their own terms.
+// Receiver (TC, multi-system only): each further system's inter-system bias starts with
+// sigma = c * inter_system_bias_sigma (the receiver draws it from N(0, that sigma) per vehicle,
+// at least 1 mm); it is constant over a run, so its random walk keeps Tc3dConfig's small PSD.
 
 #include "sumonav/nav/lc2d_filter.hpp"
 #include "sumonav/nav/tc3d_filter.hpp"
 #include "sumonav/sensors/config_field.hpp"
+#include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/imu_config.hpp"
 #include "sumonav/sensors/odometer_config.hpp"
 
@@ -39,8 +43,14 @@ nav::Lc2dConfig lc2d_tuning(const sensors::ImuConfig& imu, const sensors::Odomet
 
 /// The TC 3D filter for these sensors: Tc3dConfig's defaults with the gyro, accelerometer and
 /// odometer terms derived as above (its gyro bias is one Gauss-Markov state whose estimate is
-/// held: P0 from the random constant, steady state from the Gauss-Markov part).
-nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::OdometerConfig& odo);
+/// held: P0 from the random constant, steady state from the Gauss-Markov part) and the
+/// inter-system biases' initial sigma from the receiver's (isb_sigma_m).
+nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::OdometerConfig& odo,
+                            const sensors::GnssConfig& receiver = {});
+
+/// The receiver's inter-system bias sigma in metres: c * inter_system_bias_sigma_s, at least
+/// 1 mm (the filter needs a positive prior) [m].
+double isb_sigma_m(const sensors::GnssConfig& receiver);
 
 using Lc2dFilterField = sensors::ConfigField<nav::Lc2dConfig>;
 using Tc3dFilterField = sensors::ConfigField<nav::Tc3dConfig>;
