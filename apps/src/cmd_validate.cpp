@@ -4,6 +4,7 @@
 // its file and line; nothing is called valid before every file has been read.
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -47,10 +48,12 @@ void print_isb_tuning(const scenarios::Scenario& s, std::ostream& out) {
   if (!tc3d || s.gnss.receiver.systems.size() < 2) return;
   const nav::Tc3dConfig& c = s.nav.filters.tc3d.filter;
   const bool derived = c.init_isb_sigma_m == sim::isb_sigma_m(s.gnss.receiver);
+  // To a nanometre and a femtosecond: the unit conversions leave digits past the 16th.
+  const auto rounded = [](double v, double per_unit) { return format_number(std::round(v * per_unit) / per_unit); };
   out << "  tc3d isb:  " << s.gnss.receiver.systems.size() - 1 << " inter-system bias states, initial sigma "
-      << format_number(c.init_isb_sigma_m) << " m "
+      << rounded(c.init_isb_sigma_m, 1e9) << " m "
       << (derived ? "(c x the receiver's inter_system_bias_sigma_ns " +
-                        format_number(s.gnss.receiver.inter_system_bias_sigma_s * 1e9) + ")"
+                        rounded(s.gnss.receiver.inter_system_bias_sigma_s * 1e9, 1e6) + ")"
                   : std::string("(nav.tc3d.initial.isb_sigma_m)"))
       << ", random walk " << format_number(c.isb_psd_m2ps) << " m^2/s\n";
 }

@@ -32,15 +32,16 @@ const std::string kGrid = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocf
 constexpr double kMaxPdop = 25.0;  // the receiver's default PDOP mask
 constexpr double kPi = 3.14159265358979323846;
 
-std::string scenario(const std::string& systems, const std::string& nav) {
+// With `window`, a study outage at 150 s (the run's filters lose the GNSS, its receiver does
+// not; `sumonav sensors` would apply it inside the receiver, so its logs go without).
+std::string scenario(const std::string& systems, const std::string& nav, bool window = true) {
   return "name: grid-systems\nseed: 11\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 300\n"
          "traffic:\n  sumocfg: " +
          kGrid +
          "\n  equipped: {vehicles: [probe, probe2]}\n"
          "gnss:\n  systems: " +
-         systems +
-         "\noutages:\n  - {start_s: 150, duration_s: 20, visible: 0}\n"
-         "  - {zone: tunnel, edges: [e11_12], visible: 0}\n"
+         systems + "\noutages:\n" + std::string(window ? "  - {start_s: 150, duration_s: 20, visible: 0}\n" : "") +
+         "  - {zone: tunnel, edges: [e11_12, e20_30], visible: 0}\n"
          "  - {zone: plaza, polygon: [[-20, -20], [120, -20], [120, 120], [-20, 120]], visible: 5}\n"
          "nav:\n  schemes: [lc2d, tc3d]\n  methods: [kf]\n" +
          nav;
@@ -142,7 +143,8 @@ class RunAvailability : public ::testing::Test {
     write_file_atomically(path("two.yaml"), scenario("[gps, galileo]", ""));
     const test::CommandResult r = test::sumonav("run " + path("two.yaml") + " --quiet --out " + path("run"));
     ASSERT_EQ(r.code, 0) << r.output;
-    const test::CommandResult s = test::sumonav("sensors " + path("two.yaml") + " --out " + path("logs"));
+    write_file_atomically(path("logs.yaml"), scenario("[gps, galileo]", "", false));
+    const test::CommandResult s = test::sumonav("sensors " + path("logs.yaml") + " --out " + path("logs"));
     ASSERT_EQ(s.code, 0) << s.output;
     summary_ = nlohmann::json::parse(read_file(path("run/summary.json")));
   }
@@ -247,7 +249,7 @@ TEST_F(RunAvailability, ValidateNamesTheInterSystemBiasTuning) {
   EXPECT_NE(set.output.find("initial sigma 12.5 m (nav.tc3d.initial.isb_sigma_m), random walk 0 m^2/s"),
             std::string::npos)
       << set.output;
-  // Line 18: the tc3d section's `initial` (after 13 lines of scenario and nav's 4).
+  // Line 18: the tc3d section's `initial` (after 13 lines of scenario and nav's first 4).
   write_file_atomically(path("isbbad.yaml"), scenario("[gps, galileo]", "  tc3d:\n    initial: {isb_sigma_m: -1}\n"));
   const test::CommandResult bad = test::sumonav("validate " + path("isbbad.yaml"));
   EXPECT_EQ(bad.code, 2) << bad.output;
