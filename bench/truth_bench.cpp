@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "sumonav/sim/streaming_truth.hpp"
 #include "sumonav/sim/sumo_simulation.hpp"
 #include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/sim/truth_builder.hpp"
@@ -56,6 +57,30 @@ void BM_TruthBuildAndSample100Hz(benchmark::State& state) {
       benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TruthBuildAndSample100Hz)->Unit(benchmark::kMillisecond);
+
+// The same truth built as the states arrive (StreamingTruth, default look-ahead), every 100 Hz
+// sample emitted: the cost of bounded memory.
+void BM_StreamingTruthBuildAndSample100Hz(benchmark::State& state) {
+  const sim::VehicleTrack& track = probe_track();
+  std::vector<TruthSample> out;
+  for (auto _ : state) {
+    sim::StreamingTruth truth(track.vehicle_id, sim::TruthConfig{});
+    double checksum = 0.0;
+    for (const VehicleState& v : track.states) {
+      truth.push(v, out);
+      for (const TruthSample& s : out) checksum += s.f_b.y();
+      out.clear();
+    }
+    truth.finish(out);
+    for (const TruthSample& s : out) checksum += s.f_b.y();
+    out.clear();
+    benchmark::DoNotOptimize(checksum);
+  }
+  const double seconds = track.states.back().t_s - track.states.front().t_s;
+  state.counters["vehicle_s_per_s"] =
+      benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StreamingTruthBuildAndSample100Hz)->Unit(benchmark::kMillisecond);
 
 void BM_TruthSampleOne(benchmark::State& state) {
   const sim::TruthTrajectory truth(probe_track(), sim::TruthConfig{});

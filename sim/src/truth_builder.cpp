@@ -7,6 +7,7 @@
 #include "sumonav/core/earth.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/units.hpp"
+#include "truth_kinematics.hpp"
 #include "uniform_bspline.hpp"
 
 namespace sumonav::sim {
@@ -14,15 +15,6 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-// Below this travelled distance a vehicle is treated as never having moved [m].
-constexpr double kStationaryDistanceM = 0.05;
-
-double wrap_two_pi(double a) {
-  const double two_pi = 2.0 * units::kPi;
-  a = std::fmod(a, two_pi);
-  return a < 0.0 ? a + two_pi : a;
-}
 
 }  // namespace
 
@@ -46,23 +38,10 @@ struct TruthTrajectory::Impl {
   // (GeographicLib) at knots every kEarthKnotS and interpolated in between: geodetic position
   // by cubic Hermite with the exact rates at both knots (error below 0.1 mm at city dynamics),
   // gravity and radii of curvature linearly (error below 1e-9 m/s^2 and 1e-6 m).
-  struct EarthKnot {
-    double lat, lon, h, dlat, dlon, dh;
-    double sin_lat, cos_lat, sin_lon, cos_lon;
-    double rm, rn;
-    Vector3d g;
-  };
-  static constexpr double kEarthKnotS = 0.25;
-  std::vector<EarthKnot> knots;
+  std::vector<detail::EarthKnot> knots;
 
   void build_knots();
-  // Interpolated geodetic position with sin/cos of latitude and longitude, radii and gravity.
-  struct Earth {
-    Geodetic p;
-    double sin_lat, cos_lat, sin_lon, cos_lon, rm, rn;
-    Vector3d g;
-  };
-  Earth earth_at(double t) const;
+  detail::EarthAt earth_at(double t) const;
 
   void motion(double t, double& sigma, double& sigma_dot, double& sigma_ddot) const {
     if (stationary) {
@@ -137,7 +116,7 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
   m.sumo_s = s_at;
   m.sumo_p = p;
   const double total = s_at.back();
-  if (total < kStationaryDistanceM) {
+  if (total < detail::kStationaryDistanceM) {
     m.stationary = true;
     m.fixed_position = p.front();
     const double a = track.states.front().heading_rad;
@@ -174,7 +153,7 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
   for (std::size_t i = 0; i < real; ++i) {
     const double before = i > 0 ? xs[i] - xs[i - 1] : 0.0;
     const double after = i + 1 < real ? xs[i + 1] - xs[i] : 0.0;
-    weights[i] = 0.5 * (before + after) / config.path_knot_m;
+    weights[i] = detail::path_point_weight(before, after, config.path_knot_m);
   }
   // Lateral acceleration is v^2 times curvature, so the corners SUMO's polylines have must be
   // rounded more where the vehicle drives fast: the penalty grows as (v / v_ref)^2 above
@@ -189,7 +168,7 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
     const std::size_t a = i > 0 ? i - 1 : 0;
     const std::size_t b = std::min(i + 1, real - 1);
     const double v = b > a ? (xs[b] - xs[a]) / (ts[b] - ts[a]) : 0.0;
-    penalty[j] = std::max(1.0, (v / config.smoothing_speed_mps) * (v / config.smoothing_speed_mps));
+    penalty[j] = detail::path_penalty_scale(v, config);
   }
   m.path = detail::fit_pspline(xs, ymat, config.path_knot_m, config.path_smoothing, weights, penalty);
 
@@ -207,13 +186,13 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
   };
   const double x0 = m.t0 - 2.0 * h;
   // Cover the last Earth knot (up to one knot spacing past t1) with room to spare.
-  const double x_end = m.t1 + Impl::kEarthKnotS + 2.0 * h;
+  const double x_end = m.t1 + detail::kEarthKnotS + 2.0 * h;
   const auto intervals = static_cast<Eigen::Index>(std::ceil((x_end - x0) / h)) + 2;
   Eigen::MatrixXd coef(intervals + 3, 1);
   for (Eigen::Index j = 0; j < coef.rows(); ++j) {
     const double centre = x0 + static_cast<double>(j - 1) * h;
     const double d = s_of_t(centre + 0.5 * h) - s_of_t(centre - 0.5 * h);
-    coef(j, 0) = d > 0.0 ? d / h : 0.0;
+    coef(j, 0) = detail::speed_coefficient(d, h);
   }
   m.speed = detail::UniformCubicBSpline(x0, h, std::move(coef));
   m.distance = std::make_unique<detail::BSplineIntegral>(m.speed, m.t0, 0.0);
@@ -221,70 +200,22 @@ TruthTrajectory::TruthTrajectory(const VehicleTrack& track, const TruthConfig& c
 }
 
 void TruthTrajectory::Impl::build_knots() {
-  const auto count = static_cast<std::size_t>(std::ceil((t1 - t0) / kEarthKnotS)) + 2;
+  const auto count = static_cast<std::size_t>(std::ceil((t1 - t0) / detail::kEarthKnotS)) + 2;
   knots.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
-    const double t = t0 + static_cast<double>(k) * kEarthKnotS;
+    const double t = t0 + static_cast<double>(k) * detail::kEarthKnotS;
     double sigma = 0.0, sigma_dot = 0.0, sigma_ddot = 0.0;
     motion(t, sigma, sigma_dot, sigma_ddot);
     Vector3d r, r1, r2;
     geometry(sigma, r, r1, r2);
-    const Geodetic p = frame.to_geodetic(r);
-    const Vector3d v_n = rot_ecef_to_enu(p.lat_rad, p.lon_rad) * c_0_e * (r1 * sigma_dot);
-    EarthKnot& e = knots[k];
-    e.lat = p.lat_rad;
-    e.lon = p.lon_rad;
-    e.h = p.h_m;
-    e.rm = earth::r_meridian(p.lat_rad);
-    e.rn = earth::r_normal(p.lat_rad);
-    e.sin_lat = std::sin(p.lat_rad);
-    e.cos_lat = std::cos(p.lat_rad);
-    e.sin_lon = std::sin(p.lon_rad);
-    e.cos_lon = std::cos(p.lon_rad);
-    e.dlat = v_n.y() / (e.rm + p.h_m);
-    e.dlon = v_n.x() / ((e.rn + p.h_m) * e.cos_lat);
-    e.dh = v_n.z();
-    e.g = earth::gravity_enu(p.lat_rad, p.h_m);
+    knots[k] = detail::make_earth_knot(frame, c_0_e, r, r1, sigma_dot);
   }
 }
 
-TruthTrajectory::Impl::Earth TruthTrajectory::Impl::earth_at(double t) const {
-  const double u = std::max(0.0, (t - t0) / kEarthKnotS);
+detail::EarthAt TruthTrajectory::Impl::earth_at(double t) const {
+  const double u = std::max(0.0, (t - t0) / detail::kEarthKnotS);
   const std::size_t k = std::min(static_cast<std::size_t>(u), knots.size() - 2);
-  const double tau = u - static_cast<double>(k);
-  const EarthKnot& a = knots[k];
-  const EarthKnot& b = knots[k + 1];
-  const double tau2 = tau * tau;
-  const double tau3 = tau2 * tau;
-  const double h00 = 2.0 * tau3 - 3.0 * tau2 + 1.0;
-  const double h10 = (tau3 - 2.0 * tau2 + tau) * kEarthKnotS;
-  const double h01 = -2.0 * tau3 + 3.0 * tau2;
-  const double h11 = (tau3 - tau2) * kEarthKnotS;
-  Earth e;
-  e.p.lat_rad = h00 * a.lat + h10 * a.dlat + h01 * b.lat + h11 * b.dlat;
-  // Longitude difference across the antimeridian taken the short way.
-  double dlon = b.lon - a.lon;
-  if (dlon > units::kPi) dlon -= 2.0 * units::kPi;
-  if (dlon < -units::kPi) dlon += 2.0 * units::kPi;
-  e.p.lon_rad = a.lon + h10 * a.dlon + h01 * dlon + h11 * b.dlon;
-  e.p.h_m = h00 * a.h + h10 * a.dh + h01 * b.h + h11 * b.dh;
-  // sin/cos by angle addition from the knot: the offsets are below 1e-5 rad, so the series
-  // are exact to rounding.
-  const auto rotate = [](double s0, double c0, double d, double& s, double& c) {
-    const double d2 = d * d;
-    const double sd = d * (1.0 - d2 / 6.0);
-    const double cd = 1.0 - d2 / 2.0 + d2 * d2 / 24.0;
-    s = s0 * cd + c0 * sd;
-    c = c0 * cd - s0 * sd;
-  };
-  rotate(a.sin_lat, a.cos_lat, e.p.lat_rad - a.lat, e.sin_lat, e.cos_lat);
-  rotate(a.sin_lon, a.cos_lon, e.p.lon_rad - a.lon, e.sin_lon, e.cos_lon);
-  if (e.p.lon_rad > units::kPi) e.p.lon_rad -= 2.0 * units::kPi;
-  if (e.p.lon_rad <= -units::kPi) e.p.lon_rad += 2.0 * units::kPi;
-  e.rm = a.rm + tau * (b.rm - a.rm);
-  e.rn = a.rn + tau * (b.rn - a.rn);
-  e.g = a.g + tau * (b.g - a.g);
-  return e;
+  return detail::interpolate_earth(knots[k], knots[k + 1], u - static_cast<double>(k));
 }
 
 TruthTrajectory::~TruthTrajectory() = default;
@@ -302,55 +233,12 @@ TruthSample TruthTrajectory::at(double t_s) const {
                                                             " s is outside the trajectory [" + std::to_string(m.t0) +
                                                             ", " + std::to_string(m.t1) + "] s");
   }
-  double sigma = 0.0, sigma_dot = 0.0, sigma_ddot = 0.0;
-  m.motion(t_s, sigma, sigma_dot, sigma_ddot);
-  Vector3d r, r1, r2;
-  m.geometry(sigma, r, r1, r2);
-  const Vector3d r_dot = r1 * sigma_dot;
-  const Vector3d r_ddot = r2 * (sigma_dot * sigma_dot) + r1 * sigma_ddot;
-
-  TruthSample out;
-  out.t_s = t_s;
-  const Impl::Earth e = m.earth_at(t_s);
-  out.position = e.p;
-  const double h = e.p.h_m;
-  Matrix3d c_e_n;
-  c_e_n << -e.sin_lon, e.cos_lon, 0.0, -e.sin_lat * e.cos_lon, -e.sin_lat * e.sin_lon, e.cos_lat, e.cos_lat * e.cos_lon,
-      e.cos_lat * e.sin_lon, e.sin_lat;
-  const Matrix3d c_0_n = c_e_n * m.c_0_e;
-  out.v_enu = c_0_n * r_dot;
-  const Vector3d w_ie(0.0, earth::kOmegaIe * e.cos_lat, earth::kOmegaIe * e.sin_lat);
-  const double rn_h = e.rn + h;
-  const Vector3d w_en(-out.v_enu.y() / (e.rm + h), out.v_enu.x() / rn_h,
-                      out.v_enu.x() * (e.sin_lat / e.cos_lat) / rn_h);
-  const Vector3d& g = e.g;
-
-  // Attitude from the path tangent; its rate from the tangent's rate in the rotating frame.
-  const Vector3d u = c_0_n * r1;
-  const Vector3d du = -w_en.cross(u) + c_0_n * r2 * sigma_dot;
-  const double norm_u = u.norm();
-  const Vector3d f = u / norm_u;
-  const Vector3d df = (du - f * f.dot(du)) / norm_u;
-  const double horiz2 = f.x() * f.x() + f.y() * f.y();
-  const double azimuth = std::atan2(f.x(), f.y());
-  const double azimuth_rate = (f.y() * df.x() - f.x() * df.y()) / horiz2;
-  const double pitch = std::asin(std::clamp(f.z(), -1.0, 1.0));
-  const double pitch_rate = df.z() / std::sqrt(horiz2);
-  // Body axes in ENU: x right (horizontal, roll 0), y forward (the tangent), z = x cross y.
-  const double horiz = std::sqrt(horiz2);
-  Matrix3d c_b_n;
-  c_b_n.col(0) = Vector3d(f.y() / horiz, -f.x() / horiz, 0.0);
-  c_b_n.col(1) = f;
-  c_b_n.col(2) = c_b_n.col(0).cross(f);
-  const Vector3d w_nb_n = -azimuth_rate * Vector3d::UnitZ() + pitch_rate * c_b_n.col(0);
-  out.w_ib_b = c_b_n.transpose() * (w_nb_n + w_ie + w_en);
-  const Vector3d f_n = c_0_n * r_ddot + 2.0 * w_ie.cross(out.v_enu) - g;
-  out.f_b = c_b_n.transpose() * f_n;
-  out.roll_rad = 0.0;
-  out.pitch_rad = pitch;
-  out.azimuth_rad = wrap_two_pi(azimuth);
-  out.forward_speed_mps = r_dot.norm();
-  return out;
+  double sigma = 0.0;
+  detail::CurvePoint c;
+  m.motion(t_s, sigma, c.sigma_dot, c.sigma_ddot);
+  Vector3d r;
+  m.geometry(sigma, r, c.r1, c.r2);
+  return detail::kinematic_sample(t_s, c, m.earth_at(t_s), m.c_0_e);
 }
 
 std::vector<TruthSample> TruthTrajectory::sample_all() const {

@@ -7,10 +7,8 @@
 #include "sumonav/core/errors.hpp"
 
 namespace sumonav::sim::detail {
-namespace {
-
 // Cubic B-spline basis on one interval, local t in [0, 1], and its derivatives.
-void basis(double t, double b[4], double db[4], double d2b[4]) {
+void cubic_basis(double t, double b[4], double db[4], double d2b[4]) {
   const double u = 1.0 - t;
   b[0] = u * u * u / 6.0;
   b[1] = (3.0 * t * t * t - 6.0 * t * t + 4.0) / 6.0;
@@ -27,7 +25,7 @@ void basis(double t, double b[4], double db[4], double d2b[4]) {
 }
 
 // Integral of each basis function over [0, t].
-void basis_integral(double t, double ib[4]) {
+void cubic_basis_integral(double t, double ib[4]) {
   const double u = 1.0 - t;
   const double t2 = t * t;
   const double t3 = t2 * t;
@@ -38,7 +36,9 @@ void basis_integral(double t, double ib[4]) {
   ib[3] = t4 / 24.0;
 }
 
-}  // namespace
+double cubic_interval_integral(double c0, double c1, double c2, double c3) {
+  return (c0 + 11.0 * c1 + 11.0 * c2 + c3) / 24.0;
+}
 
 UniformCubicBSpline::UniformCubicBSpline(double x0, double h, Eigen::MatrixXd coef)
     : x0_(x0), h_(h), coef_(std::move(coef)) {}
@@ -56,7 +56,7 @@ void UniformCubicBSpline::evaluate(double x, Eigen::Ref<Eigen::MatrixXd> out) co
   double t = 0.0;
   const Eigen::Index i = locate(x, t);
   double b[4], db[4], d2b[4];
-  basis(t, b, db, d2b);
+  cubic_basis(t, b, db, d2b);
   const double inv_h = 1.0 / h_;
   out.setZero();
   for (int k = 0; k < 4; ++k) {
@@ -70,7 +70,7 @@ void UniformCubicBSpline::evaluate3(double x, double f[3], double df[3], double 
   double t = 0.0;
   const Eigen::Index i = locate(x, t);
   double b[4], db[4], d2b[4];
-  basis(t, b, db, d2b);
+  cubic_basis(t, b, db, d2b);
   const double inv_h = 1.0 / h_;
   const Eigen::Index m = coef_.rows();
   const double* c = coef_.data();
@@ -86,7 +86,7 @@ void UniformCubicBSpline::evaluate1(double x, int col, double& f, double& df, do
   double t = 0.0;
   const Eigen::Index i = locate(x, t);
   double b[4], db[4], d2b[4];
-  basis(t, b, db, d2b);
+  cubic_basis(t, b, db, d2b);
   const double inv_h = 1.0 / h_;
   f = df = d2f = 0.0;
   for (int k = 0; k < 4; ++k) {
@@ -118,7 +118,7 @@ UniformCubicBSpline fit_pspline(const std::vector<double>& x, const Eigen::Matri
     Eigen::Index i = std::clamp<Eigen::Index>(static_cast<Eigen::Index>(std::floor(u)), 0, intervals - 1);
     const double t = u - static_cast<double>(i);
     double b[4], db[4], d2b[4];
-    basis(t, b, db, d2b);
+    cubic_basis(t, b, db, d2b);
     const double w = weights.empty() ? 1.0 : weights[p];
     for (int a = 0; a < 4; ++a) {
       rhs.row(i + a) += (w * b[a]) * y.row(static_cast<Eigen::Index>(p));
@@ -157,7 +157,7 @@ BSplineIntegral::BSplineIntegral(const UniformCubicBSpline& f, double x_start, d
   at_knot_.assign(static_cast<std::size_t>(intervals + 1), 0.0);
   const Eigen::VectorXd c = f.coefficients().col(0);
   for (Eigen::Index i = 0; i < intervals; ++i) {
-    const double whole = (c[i] + 11.0 * c[i + 1] + 11.0 * c[i + 2] + c[i + 3]) / 24.0;
+    const double whole = cubic_interval_integral(c[i], c[i + 1], c[i + 2], c[i + 3]);
     at_knot_[static_cast<std::size_t>(i + 1)] = at_knot_[static_cast<std::size_t>(i)] + f.spacing() * whole;
   }
   const double offset = value_at_start - (*this)(x_start);
@@ -170,7 +170,7 @@ double BSplineIntegral::operator()(double x) const {
   Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(std::floor(u)), intervals - 1);
   const double t = u - static_cast<double>(i);
   double ib[4];
-  basis_integral(t, ib);
+  cubic_basis_integral(t, ib);
   const Eigen::MatrixXd& c = f_->coefficients();
   double partial = 0.0;
   for (int k = 0; k < 4; ++k) partial += ib[k] * c(i + k, 0);

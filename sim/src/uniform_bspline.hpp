@@ -8,6 +8,14 @@
 
 namespace sumonav::sim::detail {
 
+/// The four cubic B-spline basis functions on one interval at local t in [0, 1] and their
+/// first and second derivatives in t.
+void cubic_basis(double t, double b[4], double db[4], double d2b[4]);
+/// Integral of each basis function over [0, t] (in units of t).
+void cubic_basis_integral(double t, double ib[4]);
+/// Integral over one whole interval of the spline with coefficients c0..c3, in units of t.
+double cubic_interval_integral(double c0, double c1, double c2, double c3);
+
 /// Uniform cubic B-spline with knot spacing h whose first interval starts at x0: on interval i
 /// (x in [x0 + i h, x0 + (i + 1) h], local t = (x - x0) / h - i) it is
 /// f = sum_{k=0..3} c_{i+k} b_k(t); M coefficients span M - 3 intervals. Columns of `coef`

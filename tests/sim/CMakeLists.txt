@@ -7,3 +7,9 @@ sumonav_test(sim_tests
 target_compile_definitions(sim_tests PRIVATE
   SUMONAV_SIM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SUMONAV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+
+sumonav_test(streaming_truth_tests
+  SOURCES streaming_truth_test.cpp
+  DEPS sumonav::sim)
+target_compile_definitions(streaming_truth_tests PRIVATE
+  SUMONAV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")

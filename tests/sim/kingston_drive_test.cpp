@@ -7,26 +7,17 @@
 #include <iostream>
 #include <map>
 
+#include "kingston_tracks.hpp"
 #include "strapdown_reference.hpp"
 #include "sumonav/core/units.hpp"
-#include "sumonav/sim/sumo_simulation.hpp"
-#include "sumonav/sim/track_collector.hpp"
 #include "sumonav/sim/truth_builder.hpp"
 
 namespace sumonav::sim {
 namespace {
 
 TEST(KingstonDrives, TruthIsSelfConsistentAndSmoothOnEveryTestRoute) {
-  SumoConfig c;
-  c.sumocfg = std::string(SUMONAV_MAPS_DIR) + "/kingston/kingston.sumocfg";
-  const std::vector<std::string> routes = {"rmc-downtown-loop", "highway-run", "west-end-arterials"};
-  c.only_vehicles = routes;
-  SumoSimulation sim(c);
-  std::map<std::string, VehicleTrack> tracks;
-  TrackCollector collector(routes, 0, 42, [&](VehicleTrack&& t) { tracks[t.vehicle_id] = std::move(t); });
-  TrafficStep step;
-  while (sim.step(step)) collector.add(step);
-  collector.finish();
+  const std::vector<std::string>& routes = test::kingston_test_routes();
+  std::map<std::string, VehicleTrack> tracks = test::kingston_test_tracks();
   ASSERT_EQ(tracks.size(), routes.size());
   for (const std::string& id : routes) {
     ASSERT_TRUE(tracks.count(id)) << id;
