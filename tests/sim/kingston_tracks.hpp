@@ -10,7 +10,7 @@
 #include "sumonav/sim/track_collector.hpp"
 #include "sumonav/sim/truth_builder.hpp"
 
-namespace sumonav::test {
+namespace sumonav::sim::test {
 
 inline const std::vector<std::string>& kingston_test_routes() {
   static const std::vector<std::string> routes = {"rmc-downtown-loop", "highway-run", "west-end-arterials"};
@@ -18,18 +18,18 @@ inline const std::vector<std::string>& kingston_test_routes() {
 }
 
 /// The tracks of kingston_test_routes(), keyed by vehicle id.
-inline std::map<std::string, sim::VehicleTrack> kingston_test_tracks() {
-  sim::SumoConfig c;
+inline std::map<std::string, VehicleTrack> kingston_test_tracks() {
+  SumoConfig c;
   c.sumocfg = std::string(SUMONAV_MAPS_DIR) + "/kingston/kingston.sumocfg";
   c.only_vehicles = kingston_test_routes();
-  sim::SumoSimulation sim(c);
-  std::map<std::string, sim::VehicleTrack> tracks;
-  sim::TrackCollector collector(kingston_test_routes(), 0, 42,
-                                [&](sim::VehicleTrack&& t) { tracks[t.vehicle_id] = std::move(t); });
-  sim::TrafficStep step;
+  SumoSimulation sim(c);
+  std::map<std::string, VehicleTrack> tracks;
+  TrackCollector collector(kingston_test_routes(), 0, 42,
+                           [&](VehicleTrack&& t) { tracks[t.vehicle_id] = std::move(t); });
+  TrafficStep step;
   while (sim.step(step)) collector.add(step);
   collector.finish();
   return tracks;
 }
 
-}  // namespace sumonav::test
+}  // namespace sumonav::sim::test
