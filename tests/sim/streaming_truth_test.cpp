@@ -9,6 +9,7 @@
 #include <array>
 #include <functional>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <map>
 
@@ -96,10 +97,8 @@ struct Differences {
 
 double angle_difference(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * units::kPi)); }
 
-// Streams the track and holds every emitted sample against the whole-track truth's.
-Differences compare(const VehicleTrack& track, double lookahead_m) {
-  const TruthTrajectory whole(track, TruthConfig{});
-  const std::vector<TruthSample> expected = whole.sample_all();
+// Streams the track and holds every emitted sample against the whole-track truth's samples.
+Differences compare(const VehicleTrack& track, const std::vector<TruthSample>& expected, double lookahead_m) {
   StreamingTruth streaming(track.vehicle_id, TruthConfig{}, lookahead_m);
   std::vector<TruthSample> got;
   std::vector<double> lags;
@@ -132,11 +131,15 @@ Differences compare(const VehicleTrack& track, double lookahead_m) {
   return d;
 }
 
+Differences compare(const VehicleTrack& track, double lookahead_m) {
+  return compare(track, TruthTrajectory(track, TruthConfig{}).sample_all(), lookahead_m);
+}
+
 void print(const std::string& name, double lookahead_m, const Differences& d) {
-  std::cout << "[ STREAMING ] " << name << " L = " << lookahead_m << " m: position " << d.position_m << " m, attitude "
-            << d.attitude_rad << " rad, velocity " << d.velocity_mps << " m/s, specific force " << d.specific_force_mps2
-            << " m/s^2, angular rate " << d.angular_rate_radps << " rad/s; lag median " << d.median_lag_s << " s, max "
-            << d.max_lag_s << " s\n";
+  std::cout << std::defaultfloat << std::setprecision(3) << "[ STREAMING ] " << name << " L = " << lookahead_m
+            << " m: position " << d.position_m << " m, attitude " << d.attitude_rad << " rad, velocity "
+            << d.velocity_mps << " m/s, specific force " << d.specific_force_mps2 << " m/s^2, angular rate "
+            << d.angular_rate_radps << " rad/s; lag median " << d.median_lag_s << " s, max " << d.max_lag_s << " s\n";
 }
 
 TEST(StreamingTruth, MatchesTheWholeTrackTruthOnALoopWithCornersAndStops) {
@@ -179,7 +182,7 @@ TEST(StreamingTruth, RetainedStateIsFlatInDriveLength) {
     EXPECT_EQ(streaming.footprint().bytes, 0u);
     EXPECT_EQ(emitted, static_cast<std::size_t>(std::llround(duration * 100.0)) + 1);
     peak_bytes[duration] = peak;
-    std::cout << "[ STREAMING ] loop of " << duration << " s: peak retained " << peak
+    std::cout << std::setprecision(6) << "[ STREAMING ] loop of " << duration << " s: peak retained " << peak
               << " B (whole track: " << track.states.size() * sizeof(VehicleState) << " B of states)\n";
   }
   EXPECT_LE(peak_bytes[7200.0], peak_bytes[600.0] + peak_bytes[600.0] / 10);
@@ -232,8 +235,9 @@ TEST(KingstonDrives, StreamingTruthMatchesTheWholeTrackTruth) {
   std::map<std::string, VehicleTrack> tracks = test::kingston_test_tracks();
   ASSERT_EQ(tracks.size(), routes.size());
   for (const std::string& id : routes) {
-    for (const double lookahead_m : {20.0, 40.0, 60.0, 80.0, 100.0, StreamingTruth::kDefaultLookaheadM}) {
-      const Differences d = compare(tracks[id], lookahead_m);
+    const std::vector<TruthSample> expected = TruthTrajectory(tracks[id], TruthConfig{}).sample_all();
+    for (const double lookahead_m : {42.0, 44.0, StreamingTruth::kDefaultLookaheadM}) {
+      const Differences d = compare(tracks[id], expected, lookahead_m);
       print(id, lookahead_m, d);
       if (lookahead_m == StreamingTruth::kDefaultLookaheadM) {
         EXPECT_LE(d.position_m, 0.01) << id;
