@@ -229,7 +229,10 @@ NormalRow& StreamingTruth::Impl::row_for(std::size_t r, std::vector<NormalRow>* 
   return rows[r];
 }
 
-// Adds the weighted point to the normal equations (the rows it touches, as fit_pspline does).
+// Adds the weighted point to the normal equations (the rows it touches, as fit_pspline does):
+// point `index`, or the whole-track fit's pads: the one before the start for index 0 with a
+// negative weight, the one past the end (weight 1) for index points.end(). Into `tail` (rows
+// from tail_base on) for the provisional end of the fit so far, else into the open rows.
 void StreamingTruth::Impl::add_path_point(std::size_t index, double weight, std::vector<NormalRow>* tail,
                                           std::size_t tail_base) {
   double x = 0.0;

@@ -234,17 +234,19 @@ TEST(KingstonDrives, StreamingTruthMatchesTheWholeTrackTruth) {
   const std::vector<std::string>& routes = test::kingston_test_routes();
   std::map<std::string, VehicleTrack> tracks = test::kingston_test_tracks();
   ASSERT_EQ(tracks.size(), routes.size());
+  double worst_shorter = 0.0;  // of the shorter look-ahead: largest difference over its bound
   for (const std::string& id : routes) {
     const std::vector<TruthSample> expected = TruthTrajectory(tracks[id], TruthConfig{}).sample_all();
-    for (const double lookahead_m : {42.0, 44.0, StreamingTruth::kDefaultLookaheadM}) {
-      const Differences d = compare(tracks[id], expected, lookahead_m);
-      print(id, lookahead_m, d);
-      if (lookahead_m == StreamingTruth::kDefaultLookaheadM) {
-        EXPECT_LE(d.position_m, 0.01) << id;
-        EXPECT_LE(d.attitude_rad, 1e-3) << id;
-      }
-    }
+    // The default meets both bounds; one path knot less (42 m) does not: the smallest.
+    const Differences d = compare(tracks[id], expected, StreamingTruth::kDefaultLookaheadM);
+    print(id, StreamingTruth::kDefaultLookaheadM, d);
+    EXPECT_LE(d.position_m, 0.01) << id;
+    EXPECT_LE(d.attitude_rad, 1e-3) << id;
+    const Differences shorter = compare(tracks[id], expected, StreamingTruth::kDefaultLookaheadM - 2.0);
+    print(id, StreamingTruth::kDefaultLookaheadM - 2.0, shorter);
+    worst_shorter = std::max({worst_shorter, shorter.position_m / 0.01, shorter.attitude_rad / 1e-3});
   }
+  EXPECT_GT(worst_shorter, 1.0);
 }
 
 }  // namespace

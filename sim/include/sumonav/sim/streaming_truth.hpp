@@ -39,7 +39,7 @@ class StreamingTruth {
  public:
   /// Default path look-ahead [m]: the smallest meeting 1 cm and 1e-3 rad against the
   /// whole-track truth on the Kingston test drives (docs/truth.md, "Streaming").
-  static constexpr double kDefaultLookaheadM = 46.0;
+  static constexpr double kDefaultLookaheadM = 44.0;
 
   /// Throws ConfigError for a non-positive rate, knot spacing, smoothing or look-ahead.
   StreamingTruth(std::string vehicle_id, const TruthConfig& config, double lookahead_m = kDefaultLookaheadM);
