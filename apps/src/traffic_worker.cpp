@@ -15,10 +15,12 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include "cli_support.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/study/traffic_input.hpp"
 
 extern char** environ;
@@ -54,12 +56,14 @@ int run_traffic_worker(const std::vector<std::string>& args) {
   in.sumo.seed = traffic_seed;
   const char* abort_fault = std::getenv("SUMONAV_FAULT_ABORT_TRAFFIC_SEED");
   const char* kill_fault = std::getenv("SUMONAV_FAULT_KILL_TRAFFIC_SEED");
-  const bool abort_after_first_step = abort_fault != nullptr && std::to_string(traffic_seed) == abort_fault;
-  const bool kill_after_first_step = kill_fault != nullptr && std::to_string(traffic_seed) == kill_fault;
+  const char* fault_after = std::getenv("SUMONAV_FAULT_AFTER_S");
+  const bool abort_fault_here = abort_fault != nullptr && std::to_string(traffic_seed) == abort_fault;
+  const bool kill_fault_here = kill_fault != nullptr && std::to_string(traffic_seed) == kill_fault;
+  const double fault_at_s = fault_after != nullptr ? std::strtod(fault_after, nullptr) : -1e300;
   double reported_s = -1e300;
   study::record_traffic(in, {}, input, out, [&](double t_s) {
-    if (abort_after_first_step) std::abort();
-    if (kill_after_first_step) ::raise(SIGKILL);
+    if (abort_fault_here && t_s >= fault_at_s) std::abort();
+    if (kill_fault_here && t_s >= fault_at_s) ::raise(SIGKILL);
     if (t_s - reported_s >= 5.0) {
       std::cout << "t " << t_s << std::endl;
       reported_s = t_s;
@@ -122,6 +126,51 @@ struct SpawnSetup {
   }
 };
 
+// Passes on what the worker wrote to its temp recording since the last call (the study
+// consumes the traffic as it is produced). The worker creates the file once SUMO is loaded and
+// renames it when done: a follower that opened it keeps reading the same file.
+class RecordingFollower {
+ public:
+  RecordingFollower(std::string temp, std::function<void(std::string_view)> on_recorded)
+      : temp_(std::move(temp)), on_recorded_(std::move(on_recorded)) {}
+  ~RecordingFollower() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RecordingFollower(const RecordingFollower&) = delete;
+  RecordingFollower& operator=(const RecordingFollower&) = delete;
+
+  void pass_on() {
+    if (!on_recorded_) return;
+    if (fd_ < 0) fd_ = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) return;
+    for (;;) {
+      const ssize_t n = ::read(fd_, buffer_.data(), buffer_.size());
+      if (n <= 0) return;
+      on_recorded_(std::string_view(buffer_.data(), static_cast<std::size_t>(n)));
+    }
+  }
+  void remove_temp() const {
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+  }
+
+ private:
+  std::string temp_;
+  std::function<void(std::string_view)> on_recorded_;
+  int fd_ = -1;
+  std::vector<char> buffer_ = std::vector<char>(std::size_t{1} << 16);
+};
+
+// Reaps the worker and the SUMO logs it may have left; returns its wait status.
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw Error(std::string("cannot wait for the SUMO worker: ") + std::strerror(errno));
+  }
+  remove_sumo_logs_of(pid);
+  return status;
+}
+
 }  // namespace
 
 study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest& request, const std::atomic<bool>& stop,
@@ -168,40 +217,51 @@ study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest&
   }
 
   study::RecordingOutcome outcome;
+  RecordingFollower follower(sim::TrafficRecorder::temp_path_of(recording, static_cast<long>(pid)),
+                             request.on_recorded);
   std::string pending;
   bool killed = false;
-  for (;;) {
-    if (stop.load() && !killed) {
-      ::kill(pid, SIGKILL);
-      killed = true;
-    }
-    pollfd p{pipe_fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, 100);
-    if (ready > 0) {
-      char buffer[512];
-      const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
-      if (n <= 0) break;
-      pending.append(buffer, static_cast<std::size_t>(n));
-      std::size_t eol;
-      while ((eol = pending.find('\n')) != std::string::npos) {
-        const std::string line = pending.substr(0, eol);
-        pending.erase(0, eol + 1);
-        if (line.rfind("t ", 0) == 0 && on_time) on_time(std::strtod(line.c_str() + 2, nullptr));
+  try {
+    for (;;) {
+      if (stop.load() && !killed) {
+        ::kill(pid, SIGKILL);
+        killed = true;
       }
-    } else if (ready < 0 && errno != EINTR) {
-      break;
+      pollfd p{pipe_fds[0], POLLIN, 0};
+      const int ready = ::poll(&p, 1, 100);
+      if (ready > 0) {
+        char buffer[512];
+        const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+        if (n <= 0) break;
+        pending.append(buffer, static_cast<std::size_t>(n));
+        std::size_t eol;
+        while ((eol = pending.find('\n')) != std::string::npos) {
+          const std::string line = pending.substr(0, eol);
+          pending.erase(0, eol + 1);
+          if (line.rfind("t ", 0) == 0 && on_time) on_time(std::strtod(line.c_str() + 2, nullptr));
+        }
+      } else if (ready < 0 && errno != EINTR) {
+        break;
+      }
+      if (!killed) follower.pass_on();
     }
+  } catch (...) {
+    // The study cannot take the traffic (interrupted, or a failure of its own): the worker
+    // must not go on.
+    ::kill(pid, SIGKILL);
+    ::close(pipe_fds[0]);
+    wait_for(pid);
+    follower.remove_temp();
+    throw;
   }
   ::close(pipe_fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw Error(std::string("cannot wait for the SUMO worker: ") + std::strerror(errno));
-  }
-  remove_sumo_logs_of(pid);
+  const int status = wait_for(pid);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::is_regular_file(recording)) {
     // Finished before the stop reached it: the recording is complete and worth keeping.
     return outcome;
   }
+  // A worker that was killed or crashed could not remove its temp recording.
+  follower.remove_temp();
   if (killed) {
     outcome.interrupted = true;
     std::error_code ec;

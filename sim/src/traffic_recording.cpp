@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -123,8 +124,12 @@ void quantize(VehicleState& state, const maps::NetProjection& projection) {
   state.position = projection.to_geodetic(state.x_m, state.y_m, state.z_m);
 }
 
+std::string TrafficRecorder::temp_path_of(const std::string& path, long pid) {
+  return path + ".tmp." + std::to_string(pid);
+}
+
 TrafficRecorder::TrafficRecorder(const std::string& path, double step_s, const maps::NetProjection& projection)
-    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())), pending_(tmp_) {
+    : path_(path), tmp_(temp_path_of(path, static_cast<long>(::getpid()))), pending_(tmp_) {
   check_writable_target(path, "--out");
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw Error("cannot create '" + tmp_ + "'");
@@ -192,6 +197,9 @@ void TrafficRecorder::record(const TrafficStep& step) {
     put_svarint(body, s.lane_index);
   }
   write_bytes(block(names + body));
+  // A follower (the study consuming the traffic as it is produced) reads the temp file.
+  out_.flush();
+  if (!out_) throw Error("cannot write '" + tmp_ + "' (disk full?)");
   ++steps_;
 }
 
@@ -209,9 +217,15 @@ void TrafficRecorder::finish() {
   finished_ = true;
 }
 
-struct TrafficReplay::Impl {
+namespace detail {
+
+// The decoding shared by TrafficReplay (a whole file, checked before the first step) and
+// TrafficStream (bytes as they arrive, each block checked when it is complete).
+struct RecordingDecoder {
   std::string path;
   std::string data;
+  std::uint64_t base = 0;       // the file offset of data[0] (a stream drops what it decoded)
+  std::uint64_t appended = 0;   // bytes appended (a stream)
   std::size_t pos = 0;          // the next byte to decode
   std::size_t block_start = 0;  // where the current block starts (its length field)
   std::size_t block_end = 0;    // the end of the current block's payload
@@ -219,14 +233,20 @@ struct TrafficReplay::Impl {
   std::vector<std::string> vehicles;
   std::vector<std::string> edges;
   std::unordered_map<std::uint64_t, std::array<std::int64_t, 7>> last;
+  bool started = false;  // the prefix and the header are decoded
   bool ended = false;
   double last_t = -std::numeric_limits<double>::infinity();
+  double step_s = 0.1;
+  std::unique_ptr<maps::NetProjection> projection;
+  VehicleSelector keep;
+  std::vector<std::int8_t> kept;  // per vehicle index: -1 not asked yet, 0 skipped, 1 delivered
 
+  std::string byte_at(std::size_t at) const { return "byte " + std::to_string(base + at); }
   /// "header", "step k" or "end record": the name of block k (0 the header), whose payload
-  /// has `n` bytes, starting at byte `at`.
-  static std::string block_name(std::uint64_t k, std::uint32_t n, std::size_t at) {
+  /// has `n` bytes, starting at data[at].
+  std::string block_name(std::uint64_t k, std::uint32_t n, std::size_t at) const {
     const std::string name = k == 0 ? "header" : n < kMinStepPayload ? "end record" : "step " + std::to_string(k);
-    return name + " (byte " + std::to_string(at) + ")";
+    return name + " (" + byte_at(at) + ")";
   }
   [[noreturn]] void refuse(const std::string& where, const std::string& what) const {
     throw UnusableRecording(path + " " + where, what + ": the recording is damaged; record it again");
@@ -235,40 +255,77 @@ struct TrafficReplay::Impl {
     throw UnusableRecording(path + " " + where, what + ": the recording is truncated; record it again");
   }
   [[noreturn]] void damaged(const std::string& what) const {
-    refuse((block == 0 ? std::string("header") : "step " + std::to_string(block)) + " (byte " +
-               std::to_string(block_start) + ")",
-           "damaged traffic recording at byte " + std::to_string(pos) + ": " + what);
+    refuse((block == 0 ? std::string("header") : "step " + std::to_string(block)) + " (" + byte_at(block_start) + ")",
+           "damaged traffic recording at " + byte_at(pos) + ": " + what);
   }
 
-  /// Walks every block from byte `at` on: its length within the file, its CRC-32C, and the
-  /// end record (its step count, nothing after it). Nothing is decoded before this passed.
+  /// Checks the magic and the format version (data holds at least their bytes or the file ends).
+  void check_prefix() const {
+    if (data.size() < sizeof kMagic || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) {
+      throw UnusableRecording(path, "not a sumonav traffic recording (bad magic)");
+    }
+    if (data.size() < kPrefixBytes) truncated(byte_at(sizeof kMagic), "the file ends inside the version");
+    const std::uint32_t version = get_u32(data, sizeof kMagic);
+    if (version == 1) {
+      throw UnusableRecording(path, "traffic recording of format 1, which has no checksums; this build reads format " +
+                                        std::to_string(kVersion) + " only: record it again");
+    }
+    if (version == 2) {
+      throw UnusableRecording(path,
+                              "traffic recording of format 2, whose states are one SUMO step late against "
+                              "SUMO's own clock (FCD); this build reads format " +
+                                  std::to_string(kVersion) + " only: record it again");
+    }
+    if (version != kVersion) {
+      throw UnusableRecording(path, "traffic recording format " + std::to_string(version) +
+                                        " is not supported (this build reads " + std::to_string(kVersion) +
+                                        "): record it again with this build");
+    }
+  }
+
+  static bool is_end_record(std::uint64_t k, std::uint32_t n) { return k > 0 && n < kMinStepPayload; }
+
+  /// Checks block k at data[at]: its length within the data, its CRC-32C, and for the end
+  /// record its step count. Returns where the next block starts; 0 when the block is not
+  /// complete yet (`whole` false) or throws that the file is truncated (`whole` true).
+  std::size_t checked_block(std::uint64_t k, std::size_t at, bool whole) const {
+    if (data.size() - at < 4) {
+      if (!whole) return 0;
+      truncated(block_name(k, kMinStepPayload, at), "the file ends inside its length");
+    }
+    const std::uint32_t n = get_u32(data, at);
+    const std::size_t follow = data.size() - at - 4;
+    if (std::size_t{n} + 4 > follow) {
+      if (!whole) return 0;
+      truncated(block_name(k, n, at), "the file ends inside this block (its length announces " + std::to_string(n) +
+                                          " bytes and a 4-byte checksum; " + std::to_string(follow) + " follow)");
+    }
+    if (crc32c(data.data() + at, 4 + std::size_t{n}) != get_u32(data, at + 4 + n)) {
+      refuse(block_name(k, n, at), "checksum mismatch");
+    }
+    if (is_end_record(k, n)) {
+      std::uint64_t count = 0;
+      std::size_t p = at + 5;
+      if (n == 0 || static_cast<std::uint8_t>(data[at + 4]) != kTagEnd || !get_uvarint(data, p, at + 4 + n, count) ||
+          p != at + 4 + n || count != k - 1) {
+        refuse(block_name(k, n, at), "the end record does not count the " + std::to_string(k - 1) + " steps before it");
+      }
+    }
+    return at + kBlockFrameBytes + n;
+  }
+
+  /// Walks every block from byte `at` on (the whole file is in `data`) and checks that nothing
+  /// follows the end record. Nothing is decoded before this passed.
   void verify_blocks(std::size_t at) const {
     for (std::uint64_t k = 0;; ++k) {
       if (at == data.size()) {
         const std::string after = k == 0 ? "the format" : k == 1 ? "the header" : "step " + std::to_string(k - 1);
-        truncated("byte " + std::to_string(at) + " (after " + after + ")", "the file ends without its end record");
+        truncated(byte_at(at) + " (after " + after + ")", "the file ends without its end record");
       }
-      if (data.size() - at < 4) truncated(block_name(k, kMinStepPayload, at), "the file ends inside its length");
-      const std::uint32_t n = get_u32(data, at);
-      const std::size_t follow = data.size() - at - 4;
-      if (std::size_t{n} + 4 > follow) {
-        truncated(block_name(k, n, at), "the file ends inside this block (its length announces " + std::to_string(n) +
-                                            " bytes and a 4-byte checksum; " + std::to_string(follow) + " follow)");
-      }
-      if (crc32c(data.data() + at, 4 + std::size_t{n}) != get_u32(data, at + 4 + n)) {
-        refuse(block_name(k, n, at), "checksum mismatch");
-      }
-      const std::size_t next = at + kBlockFrameBytes + n;
-      if (k > 0 && n < kMinStepPayload) {
-        std::uint64_t count = 0;
-        std::size_t p = at + 5;
-        if (n == 0 || static_cast<std::uint8_t>(data[at + 4]) != kTagEnd || !get_uvarint(data, p, at + 4 + n, count) ||
-            p != at + 4 + n || count != k - 1) {
-          refuse(block_name(k, n, at),
-                 "the end record does not count the " + std::to_string(k - 1) + " steps before it");
-        }
+      const std::size_t next = checked_block(k, at, true);
+      if (is_end_record(k, get_u32(data, at))) {
         if (next != data.size()) {
-          refuse("byte " + std::to_string(next), std::to_string(data.size() - next) + " bytes after the end record");
+          refuse(byte_at(next), std::to_string(data.size() - next) + " bytes after the end record");
         }
         return;
       }
@@ -276,7 +333,7 @@ struct TrafficReplay::Impl {
     }
   }
 
-  /// Enters the block at `pos` (verified by verify_blocks()); returns its payload's length.
+  /// Enters the block at `pos` (checked); returns its payload's length.
   std::uint32_t enter_block() {
     block_start = pos;
     const std::uint32_t n = get_u32(data, pos);
@@ -324,103 +381,179 @@ struct TrafficReplay::Impl {
     if (i >= table.size()) damaged("reference to undefined name " + std::to_string(i));
     return table[i];
   }
+  /// Whether vehicle `v` (a valid index) is delivered.
+  bool wanted(std::uint64_t v) {
+    if (!keep) return true;
+    if (kept.size() <= v) kept.resize(vehicles.size(), -1);
+    std::int8_t& k = kept[v];
+    if (k < 0) k = keep(vehicles[v]) ? 1 : 0;
+    return k == 1;
+  }
+
+  /// Decodes the header block at kPrefixBytes (checked).
+  void decode_header() {
+    pos = kPrefixBytes;
+    enter_block();
+    step_s = f64();
+    if (!(std::isfinite(step_s) && step_s > 0.0)) damaged("step length is not a positive number");
+    const std::string offset = string();
+    const std::string proj = string();
+    Geodetic origin;
+    origin.lat_rad = f64();
+    origin.lon_rad = f64();
+    origin.h_m = f64();
+    leave_block();
+    projection = std::make_unique<maps::NetProjection>(maps::NetProjection::from_location(offset, proj, path, origin));
+    started = true;
+  }
+
+  /// Decodes the block at `pos` (checked): false for the end record, else its step into `out`.
+  bool decode_block(TrafficStep& out) {
+    if (enter_block() < kMinStepPayload) {
+      // The end record, checked with its step count by checked_block().
+      ended = true;
+      pos = block_end + 4;
+      return false;
+    }
+    std::uint8_t tag = byte();
+    while (tag == kTagVehicle || tag == kTagEdge) {
+      std::vector<std::string>& table = tag == kTagVehicle ? vehicles : edges;
+      const std::uint64_t index = uvarint();
+      if (index != table.size()) damaged("name table out of order");
+      table.push_back(string());
+      tag = byte();
+    }
+    if (tag != kTagStep) damaged("unknown record type " + std::to_string(tag));
+    out.t_s = f64();
+    if (!std::isfinite(out.t_s) || out.t_s <= last_t) damaged("step times must be finite and increase");
+    last_t = out.t_s;
+    for (std::vector<std::string>* list : {&out.departed, &out.arrived}) {
+      const std::uint64_t n = uvarint();
+      if (n > block_end - pos) damaged("count " + std::to_string(n) + " exceeds the block");
+      for (std::uint64_t i = 0; i < n; ++i) {
+        const std::uint64_t v = uvarint();
+        list->push_back(name(vehicles, v));
+        // Decided in departure order, as a live SUMO selector is asked.
+        if (list == &out.departed) wanted(v);
+      }
+    }
+    const std::uint64_t n = uvarint();
+    // A state takes at least 10 bytes.
+    if (n > (block_end - pos) / 10) damaged("state count " + std::to_string(n) + " exceeds the block");
+    out.vehicles.reserve(n);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const std::uint64_t v = uvarint();
+      name(vehicles, v);
+      auto& previous = last.try_emplace(v, std::array<std::int64_t, 7>{}).first->second;
+      std::int64_t q[7];
+      for (int k = 0; k < 7; ++k) {
+        // Wrapping (unsigned) addition: garbage deltas must not be undefined behaviour.
+        auto& value = previous[static_cast<std::size_t>(k)];
+        value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) + static_cast<std::uint64_t>(svarint()));
+        q[k] = value;
+      }
+      const std::uint64_t e = uvarint();
+      const std::string& edge = name(edges, e);
+      const int lane = static_cast<int>(svarint());
+      if (!wanted(v)) continue;
+      VehicleState s;
+      s.t_s = out.t_s;
+      s.vehicle_id = vehicles[v];
+      assign(s, q);
+      s.edge_id = edge;
+      s.lane_index = lane;
+      s.position = projection->to_geodetic(s.x_m, s.y_m, s.z_m);
+      out.vehicles.push_back(std::move(s));
+    }
+    leave_block();
+    return true;
+  }
 };
 
-TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
+}  // namespace detail
+
+namespace {
+
+void clear(TrafficStep& out) {
+  out.vehicles.clear();
+  out.departed.clear();
+  out.arrived.clear();
+}
+
+}  // namespace
+
+TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<detail::RecordingDecoder>()) {
+  detail::RecordingDecoder& m = *impl_;
   m.path = path;
   m.data = read_file(path);
-  if (m.data.size() < sizeof kMagic || std::memcmp(m.data.data(), kMagic, sizeof kMagic) != 0) {
-    throw UnusableRecording(path, "not a sumonav traffic recording (bad magic)");
-  }
-  if (m.data.size() < kPrefixBytes)
-    m.truncated("byte " + std::to_string(sizeof kMagic), "the file ends inside the version");
-  const std::uint32_t version = get_u32(m.data, sizeof kMagic);
-  if (version == 1) {
-    throw UnusableRecording(path, "traffic recording of format 1, which has no checksums; this build reads format " +
-                                      std::to_string(kVersion) + " only: record it again");
-  }
-  if (version == 2) {
-    throw UnusableRecording(path,
-                            "traffic recording of format 2, whose states are one SUMO step late against "
-                            "SUMO's own clock (FCD); this build reads format " +
-                                std::to_string(kVersion) + " only: record it again");
-  }
-  if (version != kVersion) {
-    throw UnusableRecording(path, "traffic recording format " + std::to_string(version) +
-                                      " is not supported (this build reads " + std::to_string(kVersion) +
-                                      "): record it again with this build");
-  }
+  m.check_prefix();
   m.verify_blocks(kPrefixBytes);
-  m.pos = kPrefixBytes;
-  m.enter_block();
-  step_s_ = m.f64();
-  if (!(std::isfinite(step_s_) && step_s_ > 0.0)) m.damaged("step length is not a positive number");
-  const std::string offset = m.string();
-  const std::string proj = m.string();
-  Geodetic origin;
-  origin.lat_rad = m.f64();
-  origin.lon_rad = m.f64();
-  origin.h_m = m.f64();
-  m.leave_block();
-  projection_ = std::make_unique<maps::NetProjection>(maps::NetProjection::from_location(offset, proj, path, origin));
+  m.decode_header();
 }
 
 TrafficReplay::~TrafficReplay() = default;
 
+double TrafficReplay::step_length_s() const { return impl_->step_s; }
+
+const maps::NetProjection& TrafficReplay::projection() const { return *impl_->projection; }
+
+void TrafficReplay::select(VehicleSelector keep) { impl_->keep = std::move(keep); }
+
 bool TrafficReplay::step(TrafficStep& out) {
-  Impl& m = *impl_;
-  out.vehicles.clear();
-  out.departed.clear();
-  out.arrived.clear();
-  if (m.ended) return false;
-  if (m.enter_block() < kMinStepPayload) {
-    // The end record, checked with its step count by verify_blocks().
-    m.ended = true;
-    return false;
+  clear(out);
+  if (impl_->ended) return false;
+  return impl_->decode_block(out);
+}
+
+TrafficStream::TrafficStream(std::string name) : impl_(std::make_unique<detail::RecordingDecoder>()) {
+  impl_->path = std::move(name);
+}
+
+TrafficStream::~TrafficStream() = default;
+
+void TrafficStream::append(std::string_view bytes) {
+  impl_->data.append(bytes);
+  impl_->appended += bytes.size();
+}
+
+void TrafficStream::select(VehicleSelector keep) { impl_->keep = std::move(keep); }
+
+std::uint64_t TrafficStream::bytes() const noexcept { return impl_->appended; }
+
+bool TrafficStream::next(TrafficStep& out) {
+  detail::RecordingDecoder& m = *impl_;
+  clear(out);
+  if (!m.started) {
+    if (m.data.size() < kPrefixBytes) return false;
+    m.check_prefix();
+    if (m.checked_block(0, kPrefixBytes, false) == 0) return false;
+    m.decode_header();
   }
-  std::uint8_t tag = m.byte();
-  while (tag == kTagVehicle || tag == kTagEdge) {
-    std::vector<std::string>& table = tag == kTagVehicle ? m.vehicles : m.edges;
-    const std::uint64_t index = m.uvarint();
-    if (index != table.size()) m.damaged("name table out of order");
-    table.push_back(m.string());
-    tag = m.byte();
+  if (m.ended || m.checked_block(m.block, m.pos, false) == 0) return false;
+  const bool step = m.decode_block(out);
+  // Decoded bytes are dropped once they are the larger part of the buffer.
+  if (m.pos > (std::size_t{1} << 20) && m.pos > m.data.size() / 2) {
+    m.data.erase(0, m.pos);
+    m.base += m.pos;
+    m.pos = 0;
   }
-  if (tag != kTagStep) m.damaged("unknown record type " + std::to_string(tag));
-  out.t_s = m.f64();
-  if (!std::isfinite(out.t_s) || out.t_s <= m.last_t) m.damaged("step times must be finite and increase");
-  m.last_t = out.t_s;
-  for (std::vector<std::string>* list : {&out.departed, &out.arrived}) {
-    const std::uint64_t n = m.uvarint();
-    if (n > m.block_end - m.pos) m.damaged("count " + std::to_string(n) + " exceeds the block");
-    for (std::uint64_t i = 0; i < n; ++i) list->push_back(m.name(m.vehicles, m.uvarint()));
+  return step;
+}
+
+void TrafficStream::finish() const {
+  const detail::RecordingDecoder& m = *impl_;
+  if (!m.started && m.data.size() < kPrefixBytes) m.check_prefix();
+  if (!m.ended) {
+    m.truncated("byte " + std::to_string(m.appended) + " (after " +
+                    (!m.started     ? std::string("the format")
+                     : m.block <= 1 ? std::string("the header")
+                                    : "step " + std::to_string(m.block - 1)) +
+                    ")",
+                "the file ends without its end record");
   }
-  const std::uint64_t n = m.uvarint();
-  // A state takes at least 10 bytes.
-  if (n > (m.block_end - m.pos) / 10) m.damaged("state count " + std::to_string(n) + " exceeds the block");
-  out.vehicles.reserve(n);
-  for (std::uint64_t i = 0; i < n; ++i) {
-    const std::uint64_t v = m.uvarint();
-    VehicleState s;
-    s.t_s = out.t_s;
-    s.vehicle_id = m.name(m.vehicles, v);
-    auto& last = m.last.try_emplace(v, std::array<std::int64_t, 7>{}).first->second;
-    std::int64_t q[7];
-    for (int k = 0; k < 7; ++k) {
-      // Wrapping (unsigned) addition: garbage deltas must not be undefined behaviour.
-      auto& value = last[static_cast<std::size_t>(k)];
-      value = static_cast<std::int64_t>(static_cast<std::uint64_t>(value) + static_cast<std::uint64_t>(m.svarint()));
-      q[k] = value;
-    }
-    assign(s, q);
-    s.edge_id = m.name(m.edges, m.uvarint());
-    s.lane_index = static_cast<int>(m.svarint());
-    s.position = projection_->to_geodetic(s.x_m, s.y_m, s.z_m);
-    out.vehicles.push_back(std::move(s));
+  if (m.pos != m.data.size()) {
+    m.refuse(m.byte_at(m.pos), std::to_string(m.data.size() - m.pos) + " bytes after the end record");
   }
-  m.leave_block();
-  return true;
 }
 
 }  // namespace sumonav::sim

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <string_view>
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
@@ -55,6 +59,13 @@ std::string study_identity_text(const scenarios::Scenario& s, const StudyOptions
 namespace {
 
 struct Interrupted {};
+
+// A drive's outcome, to be stored: its results or why it failed.
+struct FinishedUnit {
+  std::int64_t order = 0;
+  results::UnitRecord unit;
+  std::optional<results::FailedUnit> failed;
+};
 
 // Raises `flag` when the scope is left by an exception (a unit that could not be stored):
 // the traffic loop then stops feeding the pool, whose finish() rethrows the error.
@@ -242,13 +253,13 @@ class StudyRun {
       failed_.store(true);
       throw;
     }
-    const std::lock_guard<std::mutex> lock(store_mutex_);
-    const FlagOnThrow flag(failed_);
+    FinishedUnit done;
+    done.order = key.order;
     if (failure.empty()) {
       unit.vehicle.run = key.run;
       unit.vehicle.unit_order = key.order;
       for (results::OutageResult& x : unit.outages) x.run = key.run;
-      store_->add_unit(unit);
+      done.unit = std::move(unit);
     } else {
       results::FailedUnit f;
       f.run = key.run;
@@ -256,9 +267,35 @@ class StudyRun {
       f.vehicle = track.vehicle_id;
       f.traffic_seed = key.traffic_seed;
       f.reason = failure;
-      store_->add_failed(f, key.order);
+      done.failed = std::move(f);
+    }
+    const std::lock_guard<std::mutex> lock(store_mutex_);
+    if (following_ == key.traffic_seed) {
+      // Its traffic is still being recorded: stored once the recording is complete.
+      held_.push_back(std::move(done));
+      return;
+    }
+    commit(done);
+  }
+
+  // Stores one finished unit (store_mutex_ held).
+  void commit(const FinishedUnit& done) {
+    const FlagOnThrow flag(failed_);
+    if (done.failed) {
+      store_->add_failed(*done.failed, done.order);
+    } else {
+      store_->add_unit(done.unit);
     }
     ++stored_;
+  }
+
+  // The recording of the traffic followed is complete: its units finished so far are stored,
+  // and those to come are stored as they finish.
+  void confirm_followed_traffic() {
+    const std::lock_guard<std::mutex> lock(store_mutex_);
+    following_.reset();
+    for (const FinishedUnit& done : held_) commit(done);
+    held_.clear();
   }
 
   void drive(const sim::VehicleTrack& track, const UnitKey& key, results::UnitRecord& unit) const {
@@ -282,10 +319,12 @@ class StudyRun {
     unit.sky = std::move(v.sky);
   }
 
-  void report_progress(double position_s) {
+  // Progress through traffic seed g: its SUMO time recorded plus its time replayed, each up to
+  // the duration (recording and replay overlap when the recording is followed).
+  void report_progress(int g) {
     if (!hooks_.progress) return;
     const std::lock_guard<std::mutex> lock(store_mutex_);
-    hooks_.progress(position_s, stored_);
+    hooks_.progress(2.0 * s_.duration_s * g + recorded_s_ + replayed_s_, stored_);
   }
 
   // Records (or finds) traffic seed g's recording and replays it; false ends the loop (an
@@ -296,16 +335,18 @@ class StudyRun {
         o_.shared_traffic.empty() ? fs::path(outcome_.partial) / "traffic" : fs::path(o_.shared_traffic);
     TrafficInput in_g = in_;
     in_g.sumo.seed = traffic_seed;
+    recorded_s_ = 0.0;
+    replayed_s_ = 0.0;
     std::string recording = o_.source.replay;
     if (recording.empty()) {
       recording = (traffic_dir / ("seed-" + std::to_string(traffic_seed) + ".trec")).string();
-      if (!fs::is_regular_file(recording)) {
-        const RecordingOutcome r = record(in_g, g, recording);
-        if (r.interrupted || stop_.load()) return false;
-        if (r.bad_input) throw DataError(o_.input, "traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
-        if (r.retryable) throw Error("traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
-      }
       try {
+        if (!fs::is_regular_file(recording)) {
+          // SUMO in the recorder hook's process: its traffic is consumed as it is recorded.
+          if (!o_.source.over_traci() && hooks_.record_traffic) return follow_recording(in_g, g, recording);
+          if (!succeeded(record(in_g, g, recording, {}), traffic_seed)) return false;
+        }
+        recorded_s_ = s_.duration_s;
         return replay_into_units(in_g, g, traffic_seed, recording);
       } catch (const sim::UnusableRecording& e) {
         // The study's own recording, which it makes again when the file is gone.
@@ -315,15 +356,27 @@ class StudyRun {
                                                     "command again, which records it anew and resumes)");
       }
     }
+    recorded_s_ = s_.duration_s;
     return replay_into_units(in_g, g, traffic_seed, recording);
   }
 
-  RecordingOutcome record(const TrafficInput& in_g, int g, const std::string& recording) {
-    const double phase0_s = 2.0 * s_.duration_s * g;
-    const auto on_time = [this, phase0_s](double t_s) { report_progress(phase0_s + (t_s - s_.traffic.begin_s)); };
+  // False for an interruption; throws for a traffic that failed.
+  bool succeeded(const RecordingOutcome& r, std::uint64_t traffic_seed) const {
+    if (r.interrupted || stop_.load()) return false;
+    if (r.bad_input) throw DataError(o_.input, "traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
+    if (r.retryable) throw Error("traffic seed " + std::to_string(traffic_seed) + ": " + r.reason);
+    return true;
+  }
+
+  RecordingOutcome record(const TrafficInput& in_g, int g, const std::string& recording,
+                          const std::function<void(std::string_view)>& on_recorded) {
+    const auto on_time = [this, g](double t_s) {
+      recorded_s_ = t_s - s_.traffic.begin_s;
+      report_progress(g);
+    };
     // TraCI's SUMO is a process of its own already; embedded SUMO goes to the recorder hook.
     if (!o_.source.over_traci() && hooks_.record_traffic) {
-      const RecordingRequest request{o_.input, s_.seed, in_g.sumo.seed, o_.vehicles, recording};
+      RecordingRequest request{o_.input, s_.seed, in_g.sumo.seed, o_.vehicles, recording, on_recorded};
       return hooks_.record_traffic(request, stop_, on_time);
     }
     RecordingOutcome r;
@@ -342,46 +395,118 @@ class StudyRun {
     return r;
   }
 
-  // Every equipped track of the recording becomes one work unit per run of this traffic that
-  // belongs to this shard and is not stored yet.
+  // Turns each equipped track of traffic seed g into one work unit per run of this traffic that
+  // belongs to this shard and is not stored yet, and submits them to the pool.
+  class UnitFeed {
+   public:
+    UnitFeed(StudyRun& study, int g, std::uint64_t traffic_seed, std::string recording)
+        : study_(study),
+          group_runs_(runs_of_traffic(study.s_.monte_carlo, g)),
+          traffic_seed_(traffic_seed),
+          recording_(std::move(recording)),
+          planner_(study.s_.monte_carlo.runs, ShardChoice{study.o_.shard_index, study.o_.shard_count},
+                   study.s_.outputs.nav_csv, study.used_stems_) {}
+
+    void operator()(sim::VehicleTrack&& track) {
+      if (study_.stop_.load() || study_.failed_.load()) throw Interrupted{};
+      if (position_ >= kMaxPosition) {
+        throw DataError(recording_, "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
+      }
+      std::vector<UnitKey> mine =
+          planner_.units_of(track.vehicle_id, position_, group_runs_, traffic_seed_, study_.done_);
+      for (std::size_t k = 0; k < mine.size(); ++k) {
+        {
+          const std::lock_guard<std::mutex> lock(study_.unit_keys_mutex_);
+          study_.unit_keys_.push_back(std::move(mine[k]));
+        }
+        if (k + 1 == mine.size()) {
+          study_.pool_->submit(std::move(track));
+        } else {
+          sim::VehicleTrack copy = track;
+          study_.pool_->submit(std::move(copy));
+        }
+      }
+      ++position_;
+    }
+
+   private:
+    StudyRun& study_;
+    const std::vector<int> group_runs_;
+    const std::uint64_t traffic_seed_;
+    const std::string recording_;
+    UnitPlanner planner_;
+    std::int64_t position_ = 0;
+  };
+
+  // What the replay of traffic seed g reports of each step.
+  std::function<void(double t_s)> replay_progress(int g) {
+    return [this, g](double t_s) {
+      if (stop_.load() || failed_.load()) throw Interrupted{};
+      replayed_s_ = t_s - s_.traffic.begin_s;
+      report_progress(g);
+    };
+  }
+
+  // Replays the recording of traffic seed g into work units.
   bool replay_into_units(const TrafficInput& in_g, int g, std::uint64_t traffic_seed, const std::string& recording) {
-    const std::vector<int> group_runs = runs_of_traffic(s_.monte_carlo, g);
-    const double replay0_s = 2.0 * s_.duration_s * g + s_.duration_s;
-    UnitPlanner planner(s_.monte_carlo.runs, ShardChoice{o_.shard_index, o_.shard_count}, s_.outputs.nav_csv,
-                        used_stems_);
-    std::int64_t position = 0;
+    UnitFeed feed(*this, g, traffic_seed, recording);
     try {
-      run_traffic(
-          in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input,
-          [&](sim::VehicleTrack&& track) {
-            if (stop_.load() || failed_.load()) throw Interrupted{};
-            if (position >= kMaxPosition) {
-              throw DataError(recording,
-                              "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
-            }
-            std::vector<UnitKey> mine = planner.units_of(track.vehicle_id, position, group_runs, traffic_seed, done_);
-            for (std::size_t k = 0; k < mine.size(); ++k) {
-              {
-                const std::lock_guard<std::mutex> lock(unit_keys_mutex_);
-                unit_keys_.push_back(std::move(mine[k]));
-              }
-              if (k + 1 == mine.size()) {
-                pool_->submit(std::move(track));
-              } else {
-                sim::VehicleTrack copy = track;
-                pool_->submit(std::move(copy));
-              }
-            }
-            ++position;
-          },
-          [&](double t_s) {
-            if (stop_.load() || failed_.load()) throw Interrupted{};
-            report_progress(replay0_s + (t_s - s_.traffic.begin_s));
-          });
+      run_traffic(in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input, std::ref(feed), replay_progress(g));
     } catch (const Interrupted&) {
       return false;
     }
     return true;
+  }
+
+  // Records traffic seed g through the recorder hook and turns its steps into work units as
+  // the recorder passes them on, the drives running while SUMO goes on; the rest is read from
+  // the recording once it is complete. The units of this traffic are held (not stored) until
+  // then: a recording that fails, or an interruption, leaves none of them in the store.
+  bool follow_recording(const TrafficInput& in_g, int g, const std::string& recording) {
+    const std::uint64_t traffic_seed = in_g.sumo.seed;
+    UnitFeed feed(*this, g, traffic_seed, recording);
+    TrafficTracks tracks(in_g, o_.input, std::ref(feed), replay_progress(g));
+    sim::TrafficStream stream(recording);
+    stream.select([&tracks](const std::string& id) { return tracks.equips(id); });
+    const auto consume = [&](std::string_view bytes) {
+      stream.append(bytes);
+      sim::TrafficStep step;
+      // Steps past the end are still decoded: their blocks are checked.
+      while (stream.next(step)) tracks.add(step);
+    };
+    {
+      const std::lock_guard<std::mutex> lock(store_mutex_);
+      following_ = traffic_seed;
+    }
+    try {
+      if (!succeeded(record(in_g, g, recording, consume), traffic_seed)) return false;
+      recorded_s_ = s_.duration_s;
+      consume(read_file_from(recording, stream.bytes()));
+      stream.finish();
+      tracks.finish();
+    } catch (const Interrupted&) {
+      return false;
+    }
+    confirm_followed_traffic();
+    return true;
+  }
+
+  // The bytes of `path` from byte `offset` on; UnusableRecording when the file is shorter (it is
+  // not the file its recorder passed on).
+  static std::string read_file_from(const std::string& path, std::uint64_t offset) {
+    std::ifstream f(path, std::ios::binary);
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!f || ec) throw DataError(path, "cannot read the traffic recording");
+    if (size < offset) {
+      throw sim::UnusableRecording(path, "the file has " + std::to_string(size) + " bytes, fewer than the " +
+                                             std::to_string(offset) + " its recorder passed on");
+    }
+    f.seekg(static_cast<std::streamoff>(offset));
+    std::string rest(static_cast<std::size_t>(size - offset), '\0');
+    f.read(rest.data(), static_cast<std::streamsize>(rest.size()));
+    if (!f) throw DataError(path, "cannot read the traffic recording");
+    return rest;
   }
 
   StudyOutcome interrupted() {
@@ -476,6 +601,12 @@ class StudyRun {
   std::mutex store_mutex_;
   std::atomic<bool> failed_{false};
   std::map<int, std::set<std::string>> used_stems_;
+  // The traffic seed whose recording is being followed, and its units finished meanwhile
+  // (store_mutex_).
+  std::optional<std::uint64_t> following_;
+  std::vector<FinishedUnit> held_;
+  double recorded_s_ = 0.0;
+  double replayed_s_ = 0.0;
   std::unique_ptr<sim::DrivePool> pool_;
 };
 

@@ -49,27 +49,20 @@ namespace {
 
 // SUMO reads only the equipped vehicles' states (the collector decides at departure), which
 // keeps the adapter's cost small.
-template <class Simulation>
-std::unique_ptr<sim::TrafficSource> selecting(std::unique_ptr<Simulation> sumo, sim::TrackCollector& collector) {
+template <class Simulation, class Equipper>
+std::unique_ptr<sim::TrafficSource> selecting(std::unique_ptr<Simulation> sumo, Equipper& collector) {
   sumo->select([&collector](const std::string& id) { return collector.equips(id); });
   return sumo;
 }
 
-std::unique_ptr<sim::TrafficSource> open_sumo(const TrafficInput& in, const SourceChoice& choice,
-                                              sim::TrackCollector& collector) {
+template <class Equipper>
+std::unique_ptr<sim::TrafficSource> open_sumo(const TrafficInput& in, const SourceChoice& choice, Equipper& collector) {
   if (choice.traci_port > 0) {
     return selecting(std::make_unique<sim::SumoTraciSimulation>(in.sumo, choice.traci_port, choice.traci_host),
                      collector);
   }
   if (!choice.launch.empty()) return selecting(sim::SumoTraciSimulation::launch(in.sumo, choice.launch), collector);
   return selecting(std::make_unique<sim::SumoSimulation>(in.sumo), collector);
-}
-
-// A replay delivers what was recorded.
-std::unique_ptr<sim::TrafficSource> open_source(const TrafficInput& in, const SourceChoice& choice,
-                                                sim::TrackCollector& collector) {
-  if (!choice.replay.empty()) return std::make_unique<sim::TrafficReplay>(choice.replay);
-  return open_sumo(in, choice, collector);
 }
 
 void throw_if_missing(const sim::TrackCollector& collector, const std::string& input) {
@@ -80,23 +73,49 @@ void throw_if_missing(const sim::TrackCollector& collector, const std::string& i
   throw DataError(input, "these equipped vehicles never appeared in the traffic: " + list);
 }
 
-bool past_end(const TrafficInput& in, double t_s) { return in.sumo.end_s >= 0.0 && t_s > in.sumo.end_s + 1e-9; }
+bool past_end(double end_s, double t_s) { return end_s >= 0.0 && t_s > end_s + 1e-9; }
 
 }  // namespace
 
+TrafficTracks::TrafficTracks(const TrafficInput& in, std::string input, std::function<void(sim::VehicleTrack&&)> sink,
+                             std::function<void(double t_s)> on_step)
+    : end_s_(in.sumo.end_s),
+      input_(std::move(input)),
+      on_step_(std::move(on_step)),
+      collector_(in.equipped.vehicles, in.equipped.random, in.seed, std::move(sink)) {}
+
+bool TrafficTracks::add(const sim::TrafficStep& step) {
+  // A replay runs as long as its recording unless cut here.
+  if (!open_ || past_end(end_s_, step.t_s)) {
+    open_ = false;
+    return false;
+  }
+  collector_.add(step);
+  if (on_step_) on_step_(step.t_s);
+  return true;
+}
+
+void TrafficTracks::finish() {
+  collector_.finish();
+  throw_if_missing(collector_, input_);
+}
+
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
                  const std::function<void(sim::VehicleTrack&&)>& sink, const std::function<void(double t_s)>& on_step) {
-  sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, sink);
-  std::unique_ptr<sim::TrafficSource> source = open_source(in, choice, collector);
-  sim::TrafficStep step;
-  // A replay runs as long as its recording unless cut here.
-  while (source->step(step)) {
-    if (past_end(in, step.t_s)) break;
-    collector.add(step);
-    if (on_step) on_step(step.t_s);
+  TrafficTracks tracks(in, input, sink, on_step);
+  std::unique_ptr<sim::TrafficSource> source;
+  if (!choice.replay.empty()) {
+    // Only the equipped vehicles' states are delivered (and converted to geodetic).
+    auto replay = std::make_unique<sim::TrafficReplay>(choice.replay);
+    replay->select([&tracks](const std::string& id) { return tracks.equips(id); });
+    source = std::move(replay);
+  } else {
+    source = open_sumo(in, choice, tracks);
   }
-  collector.finish();
-  throw_if_missing(collector, input);
+  sim::TrafficStep step;
+  while (source->step(step) && tracks.add(step)) {
+  }
+  tracks.finish();
 }
 
 void record_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
@@ -107,7 +126,7 @@ void record_traffic(const TrafficInput& in, const SourceChoice& choice, const st
   sim::TrafficRecorder rec(recording, source->step_length_s(), source->projection());
   sim::TrafficStep step;
   while (source->step(step)) {
-    if (past_end(in, step.t_s)) break;
+    if (past_end(in.sumo.end_s, step.t_s)) break;
     rec.record(step);
     if (on_step) on_step(step.t_s);
   }

@@ -183,10 +183,14 @@ TEST_F(MonteCarloCli, RunZeroEqualsASingleRun) {
   }
 }
 
-TEST_F(MonteCarloCli, TwoThreadsGiveTheSameFiles) {
-  const test::CommandResult r = test::sumonav("run " + path("mc.yaml") + " --quiet --threads 2 --out " + path("mc2"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  expect_same_files("mc", "mc2");
+TEST_F(MonteCarloCli, TwoAndThreeThreadsGiveTheSameFiles) {
+  for (const char* threads : {"2", "3"}) {
+    const std::string out = std::string("mc-t") + threads;
+    const test::CommandResult r =
+        test::sumonav("run " + path("mc.yaml") + " --quiet --threads " + threads + " --out " + path(out));
+    ASSERT_EQ(r.code, 0) << r.output;
+    expect_same_files("mc", out);
+  }
 }
 
 TEST_F(MonteCarloCli, KilledStudyResumesToTheSameFiles) {
@@ -267,6 +271,36 @@ TEST_F(MonteCarloCli, AKilledSumoWorkerExitsOneAndTheSameCommandResumes) {
   ASSERT_EQ(again.code, 0) << again.output;
   expect_same_files("mc", "killed-worker");
   EXPECT_FALSE(fs::exists(path("killed-worker.partial")));
+}
+
+// The study drives the vehicles whose track has ended while SUMO goes on: a worker killed late
+// in its traffic (at 250 s of 300) leaves none of that traffic's units in the store, and the
+// same command resumes to the uninterrupted files.
+TEST_F(MonteCarloCli, AWorkerKilledLateLeavesNoneOfItsTrafficsUnits) {
+  const nlohmann::json& seeds = summary_["traffic_seeds"];
+  const std::string bad = std::to_string(seeds[1].get<long long>());
+  const std::string cmd = "run " + path("mc.yaml") + " --quiet --out " + path("killed-late");
+  const test::CommandResult r =
+      test::sumonav(cmd, "SUMONAV_FAULT_KILL_TRAFFIC_SEED=" + bad + " SUMONAV_FAULT_AFTER_S=250");
+  ASSERT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("traffic seed " + bad + ": the SUMO worker was killed by signal 9"), std::string::npos)
+      << r.output;
+  // Runs 0 and 2 drive in the first traffic, run 1 in the second.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path("killed-late.partial/work.sqlite").c_str(), &db, SQLITE_OPEN_READONLY, nullptr),
+            SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT run, count(*) FROM units GROUP BY run ORDER BY run", -1, &st, nullptr),
+            SQLITE_OK);
+  std::vector<std::pair<int, int>> units;
+  while (sqlite3_step(st) == SQLITE_ROW) units.emplace_back(sqlite3_column_int(st, 0), sqlite3_column_int(st, 1));
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  EXPECT_EQ(units, (std::vector<std::pair<int, int>>{{0, 2}, {2, 2}}));
+  EXPECT_FALSE(fs::exists(path("killed-late")));
+  const test::CommandResult again = test::sumonav(cmd);
+  ASSERT_EQ(again.code, 0) << again.output;
+  expect_same_files("mc", "killed-late");
 }
 
 TEST_F(MonteCarloCli, ShardsMergeIntoTheSingleProcessFiles) {

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string_view>
 
 #include "sumonav/core/crc32c.hpp"
 #include "sumonav/core/errors.hpp"
@@ -329,6 +331,178 @@ TEST(TrafficRecording, ABlockWithAValidChecksumButBadRecordsIsADataError) {
   EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
             path + " end record (byte " + std::to_string(blocks[2].at) +
                 "): the end record does not count the 1 steps before it: the recording is damaged; record it again");
+  fs::remove(path);
+}
+
+// Every step of a finished replay, from `replay` (selected or not).
+std::vector<TrafficStep> steps_of(TrafficReplay& replay) {
+  std::vector<TrafficStep> out;
+  TrafficStep s;
+  while (replay.step(s)) out.push_back(s);
+  return out;
+}
+
+// Feeds `bytes` to `stream` in pieces of 1, 7, 333 and 4096 bytes in turn, taking every step
+// as soon as its block is complete.
+std::vector<TrafficStep> streamed(TrafficStream& stream, const std::string& bytes) {
+  std::vector<TrafficStep> out;
+  const std::size_t pieces[] = {1, 7, 333, 4096};
+  TrafficStep s;
+  for (std::size_t at = 0, k = 0; at < bytes.size(); ++k) {
+    const std::size_t n = std::min(pieces[k % 4], bytes.size() - at);
+    stream.append(std::string_view(bytes).substr(at, n));
+    at += n;
+    while (stream.next(s)) out.push_back(s);
+  }
+  return out;
+}
+
+// The study follows a recording while its worker writes it: the bytes, in pieces that cut
+// blocks anywhere, give the replay's steps bit for bit, each as soon as its block is there.
+TEST(TrafficStream, PiecesOfTheFileGiveTheReplaysStepsBitForBit) {
+  const std::string path = temp_path("stream.bin");
+  const std::vector<TrafficStep> live = record_grid(path, 120.0);
+  const std::string bytes = read_file(path);
+  TrafficStream stream(path);
+  const std::vector<TrafficStep> got = streamed(stream, bytes);
+  EXPECT_EQ(stream.bytes(), bytes.size());
+  EXPECT_NO_THROW(stream.finish());
+  ASSERT_EQ(got.size(), live.size());
+  for (std::size_t i = 0; i < live.size(); ++i) test::expect_same_step(live[i], got[i]);
+  TrafficStep s;
+  EXPECT_FALSE(stream.next(s));
+  fs::remove(path);
+}
+
+// TrafficRecorder writes every step through to its temp file, so a reader of that file gets
+// each step right after record() returned.
+TEST(TrafficStream, FollowsTheRecordersTempFileStepByStep) {
+  const std::string path = temp_path("follow.bin");
+  SumoConfig c;
+  c.sumocfg = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+  c.end_s = 30.0;
+  SumoSimulation sim(c);
+  TrafficRecorder rec(path, sim.step_length_s(), sim.projection());
+  std::ifstream temp(TrafficRecorder::temp_path_of(path, static_cast<long>(::getpid())), std::ios::binary);
+  ASSERT_TRUE(temp.is_open());
+  TrafficStream stream(path);
+  const auto read_new = [&] {
+    temp.clear();
+    std::string chunk(1 << 16, '\0');
+    temp.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    chunk.resize(static_cast<std::size_t>(temp.gcount()));
+    stream.append(chunk);
+  };
+  TrafficStep live;
+  TrafficStep got;
+  std::size_t steps = 0;
+  while (sim.step(live)) {
+    rec.record(live);
+    read_new();
+    ASSERT_TRUE(stream.next(got)) << "t = " << live.t_s;
+    test::expect_same_step(live, got);
+    EXPECT_FALSE(stream.next(got));
+    ++steps;
+  }
+  EXPECT_EQ(steps, 300u);
+  rec.finish();
+  read_new();
+  EXPECT_FALSE(stream.next(got));
+  EXPECT_NO_THROW(stream.finish());
+  fs::remove(path);
+}
+
+// A selection asks once per vehicle, departed vehicles first in departure order, and gives
+// exactly the chosen vehicles' states of the whole replay, bit for bit; a stream the same.
+TEST(TrafficStream, ASelectionDeliversTheChosenVehiclesOnlyAskingOncePerVehicle) {
+  const std::string path = temp_path("select.bin");
+  record_grid(path, 200.0);
+  TrafficReplay whole(path);
+  const std::vector<TrafficStep> all = steps_of(whole);
+  // The order in which a TrackCollector meets the vehicles: departures, then states.
+  std::vector<std::string> first_seen;
+  std::set<std::string> seen;
+  for (const TrafficStep& s : all) {
+    for (const std::string& id : s.departed) {
+      if (seen.insert(id).second) first_seen.push_back(id);
+    }
+    for (const VehicleState& v : s.vehicles) {
+      if (seen.insert(v.vehicle_id).second) first_seen.push_back(v.vehicle_id);
+    }
+  }
+  ASSERT_GT(first_seen.size(), 20u);
+  const auto chosen = [](const std::string& id) { return id == "probe" || id.back() == '3' || id.back() == '7'; };
+  std::vector<std::string> asked;
+  const auto keep = [&](const std::string& id) {
+    asked.push_back(id);
+    return chosen(id);
+  };
+  TrafficReplay selected(path);
+  selected.select(keep);
+  const std::vector<TrafficStep> some = steps_of(selected);
+  EXPECT_EQ(asked, first_seen);
+  asked.clear();
+  TrafficStream stream(path);
+  stream.select(keep);
+  const std::vector<TrafficStep> some_streamed = streamed(stream, read_file(path));
+  EXPECT_EQ(asked, first_seen);
+  ASSERT_EQ(some.size(), all.size());
+  ASSERT_EQ(some_streamed.size(), all.size());
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    TrafficStep expected = all[i];
+    std::erase_if(expected.vehicles, [&](const VehicleState& v) { return !chosen(v.vehicle_id); });
+    kept += expected.vehicles.size();
+    test::expect_same_step(expected, some[i]);
+    test::expect_same_step(expected, some_streamed[i]);
+  }
+  EXPECT_GT(kept, all.size());
+  fs::remove(path);
+}
+
+// What a stream cannot know before its bytes are complete, finish() says; damage inside a
+// block is refused when the block is complete, as a replay refuses it at opening.
+TEST(TrafficStream, ATruncatedDamagedOrOverlongStreamIsRefused) {
+  const std::string path = temp_path("stream-bad.bin");
+  record_grid(path, 10.0);
+  const std::string good = read_file(path);
+  const std::vector<Block> blocks = blocks_of(good);
+  {
+    TrafficStream cut(path);
+    streamed(cut, good.substr(0, blocks[3].at + 10));
+    EXPECT_EQ(sumonav::test::data_error([&] { cut.finish(); }),
+              path + " byte " + std::to_string(blocks[3].at + 10) +
+                  " (after step 2): the file ends without its end record: the recording is truncated; record it "
+                  "again");
+  }
+  {
+    TrafficStream empty(path);
+    EXPECT_EQ(sumonav::test::data_error([&] { empty.finish(); }),
+              path + ": not a sumonav traffic recording (bad magic)");
+  }
+  {
+    std::string flipped = good;
+    const std::size_t i = blocks[5].at + 9;
+    flipped[i] = static_cast<char>(flipped[i] ^ 0x04);
+    TrafficStream damaged(path);
+    EXPECT_EQ(sumonav::test::data_error([&] { streamed(damaged, flipped); }),
+              path + " step 5 (byte " + std::to_string(blocks[5].at) +
+                  "): checksum mismatch: the recording is damaged; record it again");
+  }
+  {
+    TrafficStream overlong(path);
+    streamed(overlong, good + "xy");
+    EXPECT_EQ(sumonav::test::data_error([&] { overlong.finish(); }),
+              path + " byte " + std::to_string(good.size()) +
+                  ": 2 bytes after the end record: the recording is damaged; record it again");
+  }
+  {
+    std::string foreign = good;
+    foreign[0] = 'X';
+    TrafficStream other(path);
+    EXPECT_EQ(sumonav::test::data_error([&] { streamed(other, foreign); }),
+              path + ": not a sumonav traffic recording (bad magic)");
+  }
   fs::remove(path);
 }
 

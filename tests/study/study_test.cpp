@@ -13,6 +13,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <string_view>
 #include <unistd.h>
 
 #include "error_message.hpp"
@@ -41,6 +42,50 @@ RecordingOutcome record_here(const RecordingRequest& q, const std::function<void
   return RecordingOutcome{};
 }
 
+// Records `q` here at a scratch path next to q.recording; returns that path.
+std::string record_at_scratch_path(const RecordingRequest& q) {
+  RecordingRequest scratch = q;
+  scratch.recording = q.recording + ".scratch";
+  record_here(scratch);
+  return scratch.recording;
+}
+
+// Passes the recording of `q`, made at a scratch path, on to q.on_recorded in pieces of 4096
+// bytes as the CLI's worker passes on its temp file (`between` is called after each piece),
+// then moves it into place.
+RecordingOutcome record_and_pass_on(const RecordingRequest& q,
+                                    const std::function<void(std::size_t passed, std::size_t total)>& between) {
+  const std::string scratch = record_at_scratch_path(q);
+  const std::string bytes = read_file(scratch);
+  for (std::size_t at = 0; at < bytes.size(); at += 4096) {
+    q.on_recorded(std::string_view(bytes).substr(at, 4096));
+    if (between) between(std::min(at + 4096, bytes.size()), bytes.size());
+  }
+  fs::rename(scratch, q.recording);
+  return RecordingOutcome{};
+}
+
+std::size_t nav_files_in(const std::string& folder) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(folder)) n += e.path().filename().string().rfind("nav_", 0) == 0;
+  return n;
+}
+
+long long units_of_run(const std::string& store, int run) {
+  sqlite3* db = nullptr;
+  long long n = -1;
+  if (sqlite3_open_v2(store.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_stmt* st = nullptr;
+    const std::string sql = "SELECT count(*) FROM units WHERE run = " + std::to_string(run);
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
+      n = sqlite3_column_int64(st, 0);
+    }
+    sqlite3_finalize(st);
+  }
+  sqlite3_close(db);
+  return n;
+}
+
 class StudyTest : public test::ScratchFolderTest {
  protected:
   // A 200 s study of the grid's probe vehicle: one outage, LC with KF and KF-PCI.
@@ -67,6 +112,20 @@ class StudyTest : public test::ScratchFolderTest {
     for (const char* f : {"summary.json", "outages.csv", "results.sqlite"}) {
       EXPECT_EQ(read_file((fs::path(whole.final_path) / f).string()), read_file((fs::path(o.out) / f).string())) << f;
     }
+  }
+
+  // The probe and 6 vehicles of the background flows, whose crossings end long before the
+  // traffic does; LC with KF; the navigation files on (a drive writes them as it runs).
+  std::string write_fleet_scenario(const std::string& extra = "") const {
+    return write("fleet.yaml",
+                 "name: fleet\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\n"
+                 "traffic:\n  sumocfg: " +
+                     test::kGrid +
+                     "\n  equipped: {vehicles: [probe], random: 6}\n"
+                     "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n"
+                     "nav:\n  schemes: [lc2d]\n  methods: [kf]\n"
+                     "outputs: {report: false, tracks: false, nav_csv: true}\n" +
+                     extra);
   }
 
   StudyOptions options(const std::string& scenario, const std::string& out_name) const {
@@ -414,6 +473,117 @@ TEST_F(StudyTest, ADamagedWorkStoreStopsTheResumeAndIsRunAnewOnceDeleted) {
   fs::remove(store);
   const StudyOutcome again = run_study(s, o, {}, never);
   EXPECT_EQ(again.units_resumed, 0u);
+  expect_files_of(whole, o);
+}
+
+// A recorder that passes its bytes on (the CLI's worker): the vehicles whose drive has ended
+// are driven while the recording goes on, none of the traffic's units is stored before the
+// recording is complete, and the files are those of the study that records first and then
+// replays, for 1, 2 and 3 threads.
+TEST_F(StudyTest, AFollowedRecordingDrivesWhileItIsRecordedToTheSameFiles) {
+  const std::string path = write_fleet_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> never{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
+  ASSERT_GE(whole.units_stored, 5u);
+  for (const int threads : {1, 2, 3}) {
+    StudyOptions o = options(path, "followed-" + std::to_string(threads));
+    o.threads = threads;
+    bool passing = false;
+    std::size_t stored_while_passing = 0;
+    std::size_t nav_files_before_the_end = 0;
+    StudyHooks hooks;
+    hooks.progress = [&](double, std::size_t stored) {
+      if (passing) stored_while_passing = std::max(stored_while_passing, stored);
+    };
+    hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&,
+                               const std::function<void(double)>&) {
+      EXPECT_TRUE(q.on_recorded);
+      passing = true;
+      return record_and_pass_on(q, [&](std::size_t passed, std::size_t total) {
+        if (passed == total) {
+          nav_files_before_the_end = nav_files_in(partial_folder(o.out));
+          passing = false;
+        }
+      });
+    };
+    const StudyOutcome r = run_study(s, o, hooks, never);
+    ASSERT_FALSE(r.interrupted);
+    EXPECT_EQ(stored_while_passing, 0u) << threads;
+    // One thread drives inline, as the bytes arrive: the drives of the crossings have run.
+    if (threads == 1) {
+      EXPECT_GE(nav_files_before_the_end, 3u);
+    }
+    EXPECT_EQ(r.units_stored, whole.units_stored);
+    expect_files_of(whole, o);
+    EXPECT_EQ(nav_files_in(o.out), nav_files_in(whole.final_path));
+  }
+}
+
+// A followed recording that fails part way (the worker killed) leaves none of its traffic's
+// units in the store, though some of its drives ran; the resume ends with the files of an
+// uninterrupted study.
+TEST_F(StudyTest, AFollowedRecordingThatFailsLeavesNoneOfItsUnits) {
+  const std::string path = write_fleet_scenario("monte_carlo: {runs: 2, traffic_seeds: 2}\n");
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> never{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
+  const StudyOptions o = options(path, "failed");
+  std::size_t nav_files_first = 0;
+  std::size_t nav_files_second = 0;
+  StudyHooks hooks;
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
+    if (q.traffic_seed != s.traffic.seed + 1) return record_and_pass_on(q, {});
+    nav_files_first = nav_files_in(partial_folder(o.out));
+    const std::string scratch = record_at_scratch_path(q);
+    const std::string bytes = read_file(scratch);
+    q.on_recorded(std::string_view(bytes).substr(0, bytes.size() - 100));
+    nav_files_second = nav_files_in(partial_folder(o.out));
+    fs::remove(scratch);
+    RecordingOutcome killed;
+    killed.retryable = true;
+    killed.reason = "the SUMO worker was killed by signal 9 (Killed)";
+    return killed;
+  };
+  EXPECT_THROW(run_study(s, o, hooks, never), Error);
+  EXPECT_GT(nav_files_second, nav_files_first) << "no drive of the second traffic ran: the test proves nothing";
+  const std::string store = (fs::path(partial_folder(o.out)) / "work.sqlite").string();
+  const long long first_traffic_units = units_of_run(store, 0);
+  EXPECT_GE(first_traffic_units, 5);
+  EXPECT_EQ(units_of_run(store, 1), 0);
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
+    return record_and_pass_on(q, {});
+  };
+  const StudyOutcome resumed = run_study(s, o, hooks, never);
+  EXPECT_EQ(resumed.units_resumed, static_cast<std::size_t>(first_traffic_units));
+  expect_files_of(whole, o);
+}
+
+// Stopped while a followed recording is passed on: nothing of that traffic is stored, and
+// the resume records it again to the files of an uninterrupted study.
+TEST_F(StudyTest, AStudyStoppedWhileFollowingARecordingResumesToTheSameFiles) {
+  const std::string path = write_fleet_scenario();
+  const scenarios::Scenario s = scenarios::load_scenario(path);
+  const std::atomic<bool> never{false};
+  const StudyOutcome whole = run_study(s, options(path, "whole"), {}, never);
+  const StudyOptions o = options(path, "stopped");
+  std::atomic<bool> stop{false};
+  StudyHooks hooks;
+  hooks.record_traffic = [&](const RecordingRequest& q, const std::atomic<bool>&, const std::function<void(double)>&) {
+    return record_and_pass_on(q, [&](std::size_t passed, std::size_t total) {
+      if (passed > total / 2) stop.store(true);
+    });
+  };
+  try {
+    const StudyOutcome first = run_study(s, o, hooks, stop);
+    EXPECT_TRUE(first.interrupted);
+    EXPECT_EQ(first.units_stored, 0u);
+  } catch (...) {
+    FAIL() << "a stop is no failure";
+  }
+  stop.store(false);
+  const StudyOutcome second = run_study(s, o, hooks, never);
+  EXPECT_EQ(second.units_resumed, 0u);
   expect_files_of(whole, o);
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // A study (`sumonav run`): runs x equipped vehicles as work units. Each traffic seed's SUMO run
 // is recorded once (through an injected recorder: the CLI runs SUMO in a supervised worker
-// process) and replayed; every (run, vehicle) drive runs on the thread pool and is committed
-// to the work store in its own transaction, so an interrupted study resumes where it stopped
-// and ends with the results of an uninterrupted one. Work in progress lives in
+// process) and replayed, the recording consumed as the recorder produces it when the recorder
+// passes its bytes on (RecordingRequest::on_recorded), so drives run while SUMO does; every
+// (run, vehicle) drive runs on the thread pool and is committed to the work store in its own
+// transaction (a traffic's units once its recording is complete), so an interrupted study
+// resumes where it stopped and ends with the results of an uninterrupted one. Work in progress lives in
 // "<out>.partial" (work_folder.hpp); the run folder appears complete at the end.
 // docs/monte-carlo.md describes the folder, the seeds and the resume.
 
@@ -12,6 +14,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sumonav/scenarios/scenario.hpp"
@@ -42,6 +45,12 @@ struct RecordingRequest {
   std::uint64_t traffic_seed = 0;     ///< SUMO's seed
   std::vector<std::string> vehicles;  ///< StudyOptions::vehicles
   std::string recording;              ///< where the recording must appear (atomically) on success
+  /// Set by the study: a recorder may pass on the recording's bytes as they are written, in
+  /// order from the first byte (any prefix of the file: the study reads the rest from
+  /// `recording` after success). It runs the drives of the vehicles whose track is complete
+  /// and may block while they run. When it throws, the recorder stops its SUMO run (leaving no
+  /// recording) and rethrows.
+  std::function<void(std::string_view bytes)> on_recorded;
 };
 
 /// What became of one recording.

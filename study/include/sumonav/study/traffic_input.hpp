@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/sim/track_collector.hpp"
 #include "sumonav/sim/truth_builder.hpp"
 
 namespace sumonav::study {
@@ -46,6 +47,28 @@ struct SourceChoice {
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
                  const std::function<void(sim::VehicleTrack&&)>& sink,
                  const std::function<void(double t_s)>& on_step = {});
+
+/// run_traffic's loop for steps that arrive one at a time (a recording followed while it is
+/// written): the same tracks, in the same order.
+class TrafficTracks {
+ public:
+  TrafficTracks(const TrafficInput& in, std::string input, std::function<void(sim::VehicleTrack&&)> sink,
+                std::function<void(double t_s)> on_step = {});
+  /// Feeds one step; false (the step and all later ones ignored) once past in.sumo.end_s.
+  bool add(const sim::TrafficStep& step);
+  /// Hands over the running tracks. Throws DataError naming `input` when a named equipped
+  /// vehicle never appeared.
+  void finish();
+  /// Whether vehicle `id` is equipped (a source's selector).
+  bool equips(const std::string& id) { return collector_.equips(id); }
+
+ private:
+  double end_s_;
+  std::string input_;
+  std::function<void(double t_s)> on_step_;
+  sim::TrackCollector collector_;
+  bool open_ = true;
+};
 
 /// Records the equipped vehicles' states of SUMO's run (embedded, or over TraCI when `choice`
 /// says so; a replay is not recorded again) into `recording`, equipping as run_traffic does,
