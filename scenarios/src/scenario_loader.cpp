@@ -162,7 +162,7 @@ Scenario load_scenario(const std::string& path) {
   s.nav.filters.lc2d_pci.sample_interval_s = 1.0 / s.gnss.receiver.rate_hz;
   // The filters' process models follow the sensors configured (nav.lc2d / nav.tc3d override).
   s.nav.filters.lc2d_filter = sim::lc2d_tuning(s.sensors.imu, s.sensors.odometer);
-  s.nav.filters.tc3d.filter = sim::tc3d_tuning(s.sensors.imu, s.sensors.odometer, s.gnss.receiver);
+  s.nav.filters.tc3d.filter = sim::tc3d_tuning(s.sensors.imu, s.sensors.odometer, &s.gnss.receiver);
   if (doc["nav"]) {
     detail::load_nav(rd, doc["nav"], {s.sensors.imu.rate_hz, longest_outage_s(s)}, s.nav);
   } else if (s.nav.output_rate_hz > s.sensors.imu.rate_hz) {

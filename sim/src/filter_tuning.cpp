@@ -99,9 +99,9 @@ double isb_sigma_m(const sensors::GnssConfig& receiver) {
 }
 
 nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::OdometerConfig& odo,
-                            const sensors::GnssConfig& receiver) {
+                            const sensors::GnssConfig* receiver) {
   nav::Tc3dConfig c;
-  c.init_isb_sigma_m = isb_sigma_m(receiver);
+  if (receiver != nullptr) c.init_isb_sigma_m = isb_sigma_m(*receiver);
   c.gyro_arw_radps_sqrthz = std::max(white_density(imu.gyro, imu.rate_hz), kMinGyroDensity);
   c.init_gyro_bias_sigma_radps = std::max(turn_on_gyro(imu), kMinGyroRadps);
   const GaussMarkov g = in_run_bias(imu.gyro, imu.temperature, imu.gyro_g_sensitivity_sigma);

@@ -104,18 +104,20 @@ TEST(FilterTuning, InterSystemBiasIsTheReceiversInMetres) {
   const sensors::OdometerConfig odo;
   const sensors::GnssConfig receiver;
   ASSERT_EQ(receiver.inter_system_bias_sigma_s, 20e-9);
-  EXPECT_NEAR(tc3d_tuning(imu, odo, receiver).init_isb_sigma_m, 299792458.0 * 20e-9, 1e-12);
-  EXPECT_NEAR(tc3d_tuning(imu, odo).init_isb_sigma_m, 5.99584916, 1e-9);  // the default receiver
+  EXPECT_NEAR(tc3d_tuning(imu, odo, &receiver).init_isb_sigma_m, 299792458.0 * 20e-9, 1e-12);
+  EXPECT_NEAR(tc3d_tuning(imu, odo, &receiver).init_isb_sigma_m, 5.99584916, 1e-9);
+  // No receiver (a replay of a real log): the library's wide prior, not a drawn receiver's.
+  EXPECT_EQ(tc3d_tuning(imu, odo).init_isb_sigma_m, nav::Tc3dConfig{}.init_isb_sigma_m);
   sensors::GnssConfig wide;
   wide.inter_system_bias_sigma_s = 100e-9;
   EXPECT_NEAR(isb_sigma_m(wide), 29.9792458, 1e-9);
-  EXPECT_NEAR(tc3d_tuning(imu, odo, wide).init_isb_sigma_m, 29.9792458, 1e-9);
-  EXPECT_EQ(tc3d_tuning(imu, odo, wide).isb_psd_m2ps, nav::Tc3dConfig{}.isb_psd_m2ps);
+  EXPECT_NEAR(tc3d_tuning(imu, odo, &wide).init_isb_sigma_m, 29.9792458, 1e-9);
+  EXPECT_EQ(tc3d_tuning(imu, odo, &wide).isb_psd_m2ps, nav::Tc3dConfig{}.isb_psd_m2ps);
   // A receiver without inter-system biases keeps a valid (positive) prior.
   sensors::GnssConfig none;
   none.inter_system_bias_sigma_s = 0.0;
   EXPECT_EQ(isb_sigma_m(none), 1e-3);
-  EXPECT_NO_THROW(nav::validate(tc3d_tuning(imu, odo, none)));
+  EXPECT_NO_THROW(nav::validate(tc3d_tuning(imu, odo, &none)));
 }
 
 TEST(FilterTuning, ScenarioKeysConvertTheirUnits) {

@@ -43,10 +43,12 @@ nav::Lc2dConfig lc2d_tuning(const sensors::ImuConfig& imu, const sensors::Odomet
 
 /// The TC 3D filter for these sensors: Tc3dConfig's defaults with the gyro, accelerometer and
 /// odometer terms derived as above (its gyro bias is one Gauss-Markov state whose estimate is
-/// held: P0 from the random constant, steady state from the Gauss-Markov part) and the
-/// inter-system biases' initial sigma from the receiver's (isb_sigma_m).
+/// held: P0 from the random constant, steady state from the Gauss-Markov part) and, when the
+/// receiver is known (a simulated one), the inter-system biases' initial sigma from its
+/// (isb_sigma_m); without one (a replay of a real receiver's log, whose biases nobody drew)
+/// Tc3dConfig's wide default stays.
 nav::Tc3dConfig tc3d_tuning(const sensors::ImuConfig& imu, const sensors::OdometerConfig& odo,
-                            const sensors::GnssConfig& receiver = {});
+                            const sensors::GnssConfig* receiver = nullptr);
 
 /// The receiver's inter-system bias sigma in metres: c * inter_system_bias_sigma_s, at least
 /// 1 mm (the filter needs a positive prior) [m].
