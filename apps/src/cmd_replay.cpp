@@ -545,7 +545,8 @@ nlohmann::json replay_summary(const ReplayOptions& r, const ReplayInputs& in, co
     }
     write_file_atomically(dir.file("outages.csv"), results::outages_csv(run));
   }
-  if (in.obs) {
+  // Only with more than one system, so that a GPS-only replay's summary stays as it was.
+  if (in.obs && in.systems.size() > 1) {
     nlohmann::json systems = nlohmann::json::array();
     for (const GnssSystem s : in.systems) systems.push_back(system_name(s));
     summary["gnss_systems"] = systems;

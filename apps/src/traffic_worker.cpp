@@ -143,7 +143,9 @@ class RecordingFollower {
     if (!on_recorded_) return;
     if (fd_ < 0) fd_ = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd_ < 0) return;
-    for (;;) {
+    // A bounded amount per call, so that the worker's progress lines on the pipe are read
+    // between the drives this hands on (a full pipe would stall SUMO).
+    for (int reads = 0; reads < kReadsPerPass; ++reads) {
       const ssize_t n = ::read(fd_, buffer_.data(), buffer_.size());
       if (n <= 0) return;
       on_recorded_(std::string_view(buffer_.data(), static_cast<std::size_t>(n)));
@@ -157,6 +159,7 @@ class RecordingFollower {
  private:
   std::string temp_;
   std::function<void(std::string_view)> on_recorded_;
+  static constexpr int kReadsPerPass = 16;
   int fd_ = -1;
   std::vector<char> buffer_ = std::vector<char>(std::size_t{1} << 16);
 };
@@ -250,8 +253,13 @@ study::RecordingOutcome record_traffic_supervised(const study::RecordingRequest&
     // must not go on.
     ::kill(pid, SIGKILL);
     ::close(pipe_fds[0]);
-    wait_for(pid);
     follower.remove_temp();
+    try {
+      wait_for(pid);
+    } catch (const std::exception&) {
+      // The error being raised is the one to report; a failed reap of the killed worker adds
+      // nothing to it.
+    }
     throw;
   }
   ::close(pipe_fds[0]);

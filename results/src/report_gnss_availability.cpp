@@ -72,7 +72,8 @@ std::string gnss_availability_section(const json& summary, bool with_run) {
   return "<section id=\"gnss-availability\"><h2>GNSS availability</h2>\n<p class=\"note\">Over the receiver's epochs "
          "of every drive, with the scenario's zones and before any study outage: the share of epochs with a loosely "
          "coupled fix (three satellites plus one per system received, one receiver clock each, and a PDOP within the "
-         "receiver's mask; a system alone needs four of its own), the share with tightly coupled aiding (at least one "
+         "receiver's max_pdop; a system alone needs four of its own), the share with tightly coupled aiding (at least "
+         "one "
          "satellite), the satellites received, and the PDOP over the epochs with one (combined: one clock per "
          "system; a system alone: its own satellites). The fleet's median PDOP is the median of the drives' "
          "medians.</p>\n" +

@@ -163,12 +163,12 @@ SumoSimulation::SumoSimulation(const SumoConfig& config) : impl_(std::make_uniqu
     try {
       const InsideSumo inside;
       libsumo::Simulation::load(sumo_arguments(config, impl_->error_log));
+      impl_->adopt_server_step("SUMO (libsumo)");
     } catch (const libsumo::TraCIException& e) {
       std::string said = teed.take();
       while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
       throw DataError("SUMO", said.empty() ? impl_->sumo_message(e.what()) : said);
     }
-    impl_->adopt_server_step("SUMO (libsumo)");
   } catch (...) {
     try {
       if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();

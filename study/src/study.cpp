@@ -511,7 +511,8 @@ class StudyRun {
 
   StudyOutcome interrupted() {
     outcome_.interrupted = true;
-    // Dropping the pool drops what is queued; drives already running finish and commit.
+    // Dropping the pool drops what is queued; drives already running finish and commit, except
+    // those of a traffic still being followed, which are held and dropped with it.
     pool_.reset();
     outcome_.units_stored = stored_;
     return outcome_;

@@ -165,8 +165,9 @@ TEST_F(NavInputsCli, SystemsGpsGivesTheGpsOnlyLogsSolutions) {
       ASSERT_EQ(r.code, 0) << name << ": " << r.output;
     }
     EXPECT_EQ(summary(tag + "-all").at("gnss_systems"), nlohmann::json({"gps", "galileo"}));
-    EXPECT_EQ(summary(tag + "-gps").at("gnss_systems"), nlohmann::json({"gps"}));
-    EXPECT_EQ(summary(tag + "-gps-only").at("gnss_systems"), nlohmann::json({"gps"}));
+    // One system: no key, as a GPS-only replay had none before --systems existed.
+    EXPECT_FALSE(summary(tag + "-gps").contains("gnss_systems"));
+    EXPECT_FALSE(summary(tag + "-gps-only").contains("gnss_systems"));
     EXPECT_EQ(summary(tag + "-gps"), summary(tag + "-gps-only")) << tag;
     EXPECT_EQ(solutions(tag + "-gps"), solutions(tag + "-gps-only")) << tag;
     // Galileo changes the solutions: the option is not a no-op.
