@@ -9,9 +9,11 @@
 #include <array>
 #include <functional>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "kingston_tracks.hpp"
 #include "sumonav/core/errors.hpp"
@@ -142,6 +144,18 @@ void print(const std::string& name, double lookahead_m, const Differences& d) {
             << d.angular_rate_radps << " rad/s; lag median " << d.median_lag_s << " s, max " << d.max_lag_s << " s\n";
 }
 
+// The look-ahead distances [m] listed in SUMONAV_LOOKAHEAD_SWEEP (comma-separated), none
+// when unset.
+std::vector<double> lookahead_sweep_m() {
+  std::vector<double> out;
+  const char* list = std::getenv("SUMONAV_LOOKAHEAD_SWEEP");
+  if (list == nullptr) return out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
+  return out;
+}
+
 TEST(StreamingTruth, MatchesTheWholeTrackTruthOnALoopWithCornersAndStops) {
   const VehicleTrack track = loop_drive(900.0, 0.1);
   const Differences d = compare(track, StreamingTruth::kDefaultLookaheadM);
@@ -245,6 +259,9 @@ TEST(KingstonDrives, StreamingTruthMatchesTheWholeTrackTruth) {
     const Differences shorter = compare(tracks[id], expected, StreamingTruth::kDefaultLookaheadM - 2.0);
     print(id, StreamingTruth::kDefaultLookaheadM - 2.0, shorter);
     worst_shorter = std::max({worst_shorter, shorter.position_m / 0.01, shorter.attitude_rad / 1e-3});
+    // docs/truth.md's sweep: SUMONAV_LOOKAHEAD_SWEEP="30,40,..." [m] prints these too.
+    for (const double lookahead_m : lookahead_sweep_m())
+      print(id, lookahead_m, compare(tracks[id], expected, lookahead_m));
   }
   EXPECT_GT(worst_shorter, 1.0);
 }
