@@ -9,7 +9,8 @@
 # Environment:
 #   REPEAT=3        runs of each configuration; the table gives the medians
 #   THREADS="1 2"   thread counts to run
-#   MODES="sumo replay"
+#   MODES="sumo replay"  add "mpi" for `mpirun -np T sumonav run --mpi --threads 1` (T ranks of
+#                   one thread, each with its SUMO worker; T = 1 is skipped: the sumo row is it)
 #   WORK=DIR        work folder (default: a fresh mktemp -d, removed at the end unless KEEP=1)
 #   MAX_LOAD=1.2    if set, wait before each measured run until the 1-minute load is below it
 #
@@ -125,10 +126,16 @@ for mode in $modes; do
       rm -rf "$out" "$out.partial"
       extra=()
       [[ "$mode" == replay ]] && extra=(--replay "$recording")
+      launch=("$bin" run "$scenario" --threads "$t")
+      if [[ "$mode" == mpi ]]; then
+        (( t > 1 )) || continue
+        launch=(env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,tcp
+          OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo
+          mpirun --oversubscribe -np "$t" "$bin" run "$scenario" --threads 1 --mpi)
+      fi
       wait_for_load
       l="$(load1)"
-      /usr/bin/time -v -o "$out.time" "$bin" run "$scenario" --threads "$t" --quiet --out "$out" "${extra[@]}" \
-        > "$out.log" 2>&1 &
+      /usr/bin/time -v -o "$out.time" "${launch[@]}" --quiet --out "$out" "${extra[@]}" > "$out.log" 2>&1 &
       tpid=$!
       sample_hwm "$tpid" "$out.hwm" &
       spid=$!
@@ -142,6 +149,9 @@ for mode in $modes; do
       fi
       read -r w c m < <(parse_time "$out.time")
       read -r pm wm < "$out.hwm"
+      # Under mpirun the sampled parent is mpirun itself: GNU time's peak (the largest rank or
+      # worker) is the figure there.
+      [[ "$mode" == mpi ]] && pm=0 wm=0
       read -r n vs ns vss < <(vehicle_seconds "$out/summary.json")
       vpc="$(awk -v a="$vs" -v b="$c" 'BEGIN { printf "%.0f", a / b }')"
       vpw="$(awk -v a="$vs" -v b="$w" 'BEGIN { printf "%.0f", a / b }')"
@@ -159,8 +169,11 @@ echo "medians of $repeat run(s):"
 printf '%-7s %3s %9s %8s %8s %8s %8s %8s %8s %8s %8s\n' mode thr veh_s wall_s cpu_s vs/core vs/wall speedup rss_MiB par_MiB wrk_MiB
 for mode in $modes; do
   wall1=""
+  # Ranks are compared with one thread of SUMO mode, the one-process run.
+  [[ "$mode" == mpi ]] && wall1="$(awk '$1 == "sumo" && $2 == 1 { print $4 }' "$rows" | median)"
   for t in $threads_list; do
     col() { awk -v m="$mode" -v t="$t" -v c="$1" '$1 == m && $2 == t { print $c }' "$rows" | median; }
+    awk -v m="$mode" -v t="$t" '$1 == m && $2 == t { n++ } END { exit !n }' "$rows" || continue
     vs="$(col 3)"; w="$(col 4)"; c="$(col 5)"; vpc="$(col 6)"; vpw="$(col 7)"; m="$(col 8)"; pm="$(col 9)"; wm="$(col 10)"
     [[ -n "$wall1" ]] || wall1="$w"
     printf '%-7s %3s %9.0f %8.2f %8.2f %8.0f %8.0f %7.2fx %8.1f %8.1f %8.1f\n' "$mode" "$t" "$vs" "$w" "$c" "$vpc" "$vpw" \
@@ -168,6 +181,7 @@ for mode in $modes; do
       "$(awk -v k="$pm" 'BEGIN { print k / 1024 }')" "$(awk -v k="$wm" 'BEGIN { print k / 1024 }')"
   done
 done
-echo "(speedup: wall time of the first thread count over this one; rss: GNU time's peak of the process"
+echo "(speedup: wall time of the first thread count over this one, for mpi of sumo with one thread; thr is"
+echo " the rank count for mpi; rss: GNU time's peak of the process"
 echo " tree, i.e. the larger of parent and worker; par/wrk: VmHWM of the parent and of the SUMO worker,"
 echo " sampled every 0.2 s; wrk is 0 for replays, which have no worker)"

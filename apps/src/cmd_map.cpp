@@ -108,6 +108,7 @@ maps::CanyonConfig config_from(const cxxopts::ParseResult& a) {
   c.equipped_vehicles = static_cast<int>(int_in_range(a, "vehicles", 0, 10000));
   c.background_vehicles = static_cast<int>(int_in_range(a, "background", 0, 100000));
   c.duration_s = number_option(a, "duration");
+  c.equipped_drive_s = number_option(a, "equipped-drive");
   maps::validate(c);
   return c;
 }
@@ -215,6 +216,9 @@ void add_generate_options(cxxopts::Options& o) {
      cxxopts::value<std::string>()->default_value(std::to_string(d.background_vehicles)))
     ("duration", "scenario length [s]: departures in [0, duration], SUMO end time",
      cxxopts::value<std::string>()->default_value(format_number(d.duration_s)))
+    ("equipped-drive", "equipped drive [s]: 0 = to the end, departures 2 s apart; D > 0 = walks "
+     "for D s, departures spread over [0, duration - D]",
+     cxxopts::value<std::string>()->default_value(format_number(d.equipped_drive_s)))
     ("h,help", "show this help");
   // clang-format on
 }

@@ -3,7 +3,8 @@
 // Routes are random walks on the grid that never turn back on the street they came from, so
 // consecutive edges always meet at a junction and a grid always offers a next edge (every node
 // has at least two streets). Equipped vehicles get walks long enough to keep driving for the
-// whole scenario at the speed limit; background vehicles make short trips at random times.
+// whole scenario (or for --equipped-drive) at the speed limit; background vehicles make short
+// trips at random times.
 
 #include <algorithm>
 #include <cmath>
@@ -52,9 +53,16 @@ std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
   std::vector<Draft> drafts;
   drafts.reserve(static_cast<std::size_t>(c.equipped_vehicles + c.background_vehicles));
 
-  const std::int64_t spacing_ds =
-      c.equipped_vehicles > 0 ? std::min<std::int64_t>(kEquippedSpacing_ds, duration_ds / c.equipped_vehicles) : 0;
-  const double drive_m = c.duration_s * c.speed_limit_mps;
+  const bool whole_scenario = c.equipped_drive_s <= 0.0;
+  std::int64_t spacing_ds = 0;
+  if (c.equipped_vehicles > 0) {
+    const auto window_ds = whole_scenario
+                               ? duration_ds
+                               : static_cast<std::int64_t>(std::floor((c.duration_s - c.equipped_drive_s) * 10.0));
+    spacing_ds = whole_scenario ? std::min<std::int64_t>(kEquippedSpacing_ds, duration_ds / c.equipped_vehicles)
+                                : window_ds / c.equipped_vehicles;
+  }
+  const double drive_m = (whole_scenario ? c.duration_s : c.equipped_drive_s) * c.speed_limit_mps;
   const auto long_route = static_cast<std::size_t>(
       std::min(static_cast<double>(kMaxRouteEdges), std::ceil(drive_m / g.street_pitch_m) + 1.0));
   for (int k = 0; k < c.equipped_vehicles; ++k) {

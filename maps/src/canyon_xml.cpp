@@ -32,7 +32,8 @@ std::string provenance(const CanyonConfig& c, const std::string& what) {
          ", " + format_number(c.height_sd_m) + ") m truncated at >= " + format_number(kMinBuildingHeight_m) +
          " m, lanes " + std::to_string(c.lanes_per_direction) + " per direction, speed " +
          format_number(c.speed_limit_mps) + " m/s, vehicles " + std::to_string(c.equipped_vehicles) + " equipped + " +
-         std::to_string(c.background_vehicles) + " background, duration " + format_number(c.duration_s) + " s, seed " +
+         std::to_string(c.background_vehicles) + " background, duration " + format_number(c.duration_s) + " s" +
+         (c.equipped_drive_s > 0.0 ? ", equipped drive " + format_number(c.equipped_drive_s) + " s" : "") + ", seed " +
          std::to_string(c.seed) + ", origin " + deg(c.origin.lat_rad) + "," + deg(c.origin.lon_rad) + " -->\n";
 }
 

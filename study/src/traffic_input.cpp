@@ -68,9 +68,14 @@ std::unique_ptr<sim::TrafficSource> open_sumo(const TrafficInput& in, const Sour
 void throw_if_missing(const sim::TrackCollector& collector, const std::string& input) {
   const std::vector<std::string> missing = collector.missing_named();
   if (missing.empty()) return;
+  // A city-scale list can name thousands; the first ten and the count say what went wrong.
+  constexpr std::size_t kNamed = 10;
   std::string list;
-  for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
-  throw DataError(input, "these equipped vehicles never appeared in the traffic: " + list);
+  for (std::size_t k = 0; k < missing.size() && k < kNamed; ++k) list += (list.empty() ? "" : ", ") + missing[k];
+  if (missing.size() > kNamed) list += " and " + std::to_string(missing.size() - kNamed) + " more";
+  throw DataError(input, std::to_string(missing.size()) +
+                             (missing.size() == 1 ? " equipped vehicle" : " equipped vehicles") +
+                             " never appeared in the traffic: " + list);
 }
 
 bool past_end(double end_s, double t_s) { return end_s >= 0.0 && t_s > end_s + 1e-9; }

@@ -572,6 +572,40 @@ TEST(CanyonDemand, AddingBackgroundTrafficKeepsTheEquippedVehicles) {
   for (const auto& [id, r] : ra) EXPECT_EQ(rb.at(id), r) << id;
 }
 
+TEST(CanyonDemand, EquippedDriveSpreadsShortDrivesOverTheScenario) {
+  CanyonConfig c = small_config();
+  c.equipped_vehicles = 6;
+  c.background_vehicles = 0;
+  c.duration_s = 300.0;
+  c.equipped_drive_s = 100.0;
+  const CanyonLayout g = generate_canyon(c);
+  ASSERT_EQ(g.vehicles.size(), 6u);
+  // (300 - 100) s over 6 vehicles: 2000 / 6 = 333 tenths of a second apart.
+  const double drive_m = 100.0 * c.speed_limit_mps;
+  const auto edges = static_cast<std::size_t>(std::ceil(drive_m / g.street_pitch_m) + 1.0);
+  for (std::size_t k = 0; k < g.vehicles.size(); ++k) {
+    const DemandVehicle& v = g.vehicles[k];
+    EXPECT_EQ(v.id, "equipped_" + std::to_string(k));
+    EXPECT_NEAR(v.depart_s, 33.3 * static_cast<double>(k), 1e-9) << v.id;
+    EXPECT_EQ(v.route.size(), edges) << v.id;
+  }
+  // The walks start as those of the whole-scenario drives (the same stream), only shorter.
+  c.equipped_drive_s = 0.0;
+  const CanyonLayout whole = generate_canyon(c);
+  for (std::size_t k = 0; k < g.vehicles.size(); ++k) {
+    EXPECT_NEAR(whole.vehicles[k].depart_s, 2.0 * static_cast<double>(k), 1e-9);
+    ASSERT_GT(whole.vehicles[k].route.size(), edges);
+    EXPECT_TRUE(std::equal(g.vehicles[k].route.begin(), g.vehicles[k].route.end(), whole.vehicles[k].route.begin()));
+  }
+  const CanyonFiles f = render_canyon_files(generate_canyon([&] {
+    CanyonConfig d = c;
+    d.equipped_drive_s = 100.0;
+    return d;
+  }()));
+  EXPECT_NE(f.routes_xml.find("duration 300 s, equipped drive 100 s, seed 7"), std::string::npos);
+  EXPECT_EQ(render_canyon_files(whole).routes_xml.find("equipped drive"), std::string::npos);
+}
+
 TEST(CanyonValidation, ConfigErrorsNameTheOption) {
   const auto message = [](const CanyonConfig& c) {
     try {
@@ -604,6 +638,15 @@ TEST(CanyonValidation, ConfigErrorsNameTheOption) {
   c = small_config();
   c.street_width_m = std::nan("");
   EXPECT_NE(message(c).find("--street-width"), std::string::npos);
+  c = small_config();
+  c.equipped_drive_s = 601.0;
+  EXPECT_NE(message(c).find("--equipped-drive: must be 0 (the whole scenario) or in (0, --duration 600] s, got 601"),
+            std::string::npos)
+      << message(c);
+  c.equipped_drive_s = -1.0;
+  EXPECT_NE(message(c).find("--equipped-drive"), std::string::npos);
+  c.equipped_drive_s = 600.0;
+  EXPECT_EQ(message(c), "no error");
   c = small_config();
   c.blocks_east = 100;
   c.block_size_m = 400.0;

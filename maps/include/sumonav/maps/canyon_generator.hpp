@@ -58,8 +58,13 @@ struct CanyonConfig {
   int equipped_vehicles = 4;     ///< test vehicles that sumonav equips with sensors
   int background_vehicles = 50;  ///< other traffic
   double duration_s = 600.0;     ///< scenario length: departures lie in [0, duration]
-  double lot_target_m = 25.0;    ///< wanted lot side; a block side holds round((B+g)/(L+g)) lots
-  double lot_gap_m = 2.0;        ///< g, gap between neighbouring lots of one block
+  /// Equipped drive [s]: 0 (default) gives every equipped vehicle a walk for the rest of the
+  /// scenario and departures 2 s apart (fewer if they do not fit); D in (0, duration] gives walks
+  /// for D s at the speed limit and departures spread evenly over [0, duration - D], so a fleet
+  /// of short drives fills the whole scenario (a city-scale study's shape).
+  double equipped_drive_s = 0.0;
+  double lot_target_m = 25.0;  ///< wanted lot side; a block side holds round((B+g)/(L+g)) lots
+  double lot_gap_m = 2.0;      ///< g, gap between neighbouring lots of one block
 };
 
 /// Throws ConfigError naming the `sumonav map generate` option of the offending field (the
