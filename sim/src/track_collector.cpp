@@ -33,11 +33,11 @@ bool TrackCollector::equips(const std::string& id) {
 void TrackCollector::complete(const std::string& key) {
   auto it = running_.find(key);
   if (it == running_.end()) return;
-  VehicleTrack track = std::move(it->second);
+  Running done = std::move(it->second);
   running_.erase(it);
   order_.erase(std::find(order_.begin(), order_.end(), key));
   ++completed_;
-  if (track.states.size() >= 2) sink_(std::move(track));
+  if (done.states >= 2) sink_(std::move(done.track));
 }
 
 void TrackCollector::add(const TrafficStep& step) {
@@ -49,8 +49,8 @@ void TrackCollector::add(const TrafficStep& step) {
     if (!equips(s.vehicle_id)) continue;
     present.push_back(s.vehicle_id);
     auto it = running_.find(s.vehicle_id);
-    if (it != running_.end() && !it->second.states.empty()) {
-      const double gap = s.t_s - it->second.states.back().t_s;
+    if (it != running_.end() && it->second.states > 0) {
+      const double gap = s.t_s - it->second.last_t_s;
       if (step_s_ == 0.0) step_s_ = gap;
       if (std::abs(gap - step_s_) > 1e-6) {
         complete(s.vehicle_id);
@@ -59,12 +59,17 @@ void TrackCollector::add(const TrafficStep& step) {
     }
     if (it == running_.end()) {
       const int segment = ++segments_[s.vehicle_id];
-      VehicleTrack t;
-      t.vehicle_id = segment == 1 ? s.vehicle_id : s.vehicle_id + "#" + std::to_string(segment);
-      it = running_.emplace(s.vehicle_id, std::move(t)).first;
+      Running r;
+      r.track.vehicle_id = segment == 1 ? s.vehicle_id : s.vehicle_id + "#" + std::to_string(segment);
+      r.track.start_index = started_++;
+      r.kept = !keep_ || keep_(r.track.start_index);
+      it = running_.emplace(s.vehicle_id, std::move(r)).first;
       order_.push_back(s.vehicle_id);
     }
-    it->second.states.push_back(s);
+    Running& r = it->second;
+    ++r.states;
+    r.last_t_s = s.t_s;
+    if (r.kept) r.track.states.push_back(s);
   }
   for (const std::string& id : step.arrived) complete(id);
   // A tracked vehicle absent from this step (left without arriving) ends its track.

@@ -413,7 +413,7 @@ class StudyRun {
         throw DataError(recording_, "more than " + std::to_string(kMaxPosition) + " equipped tracks in one traffic");
       }
       std::vector<UnitKey> mine =
-          planner_.units_of(track.vehicle_id, position_, group_runs_, traffic_seed_, study_.done_);
+          planner_.units_of(track.vehicle_id, position_, track.start_index, group_runs_, traffic_seed_, study_.done_);
       for (std::size_t k = 0; k < mine.size(); ++k) {
         {
           const std::lock_guard<std::mutex> lock(study_.unit_keys_mutex_);
@@ -427,6 +427,12 @@ class StudyRun {
         }
       }
       ++position_;
+    }
+
+    // With shards, the tracks no run of this shard drives are followed without their states.
+    sim::TrackCollector::Keep keep() const {
+      if (study_.o_.shard_count <= 1) return {};
+      return [this](std::int64_t start_index) { return planner_.shard_drives(start_index, group_runs_); };
     }
 
    private:
@@ -451,7 +457,8 @@ class StudyRun {
   bool replay_into_units(const TrafficInput& in_g, int g, std::uint64_t traffic_seed, const std::string& recording) {
     UnitFeed feed(*this, g, traffic_seed, recording);
     try {
-      run_traffic(in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input, std::ref(feed), replay_progress(g));
+      run_traffic(in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input, std::ref(feed), replay_progress(g),
+                  feed.keep());
     } catch (const Interrupted&) {
       return false;
     }
@@ -465,7 +472,7 @@ class StudyRun {
   bool follow_recording(const TrafficInput& in_g, int g, const std::string& recording) {
     const std::uint64_t traffic_seed = in_g.sumo.seed;
     UnitFeed feed(*this, g, traffic_seed, recording);
-    TrafficTracks tracks(in_g, o_.input, std::ref(feed), replay_progress(g));
+    TrafficTracks tracks(in_g, o_.input, std::ref(feed), replay_progress(g), feed.keep());
     sim::TrafficStream stream(recording);
     stream.select([&tracks](const std::string& id) { return tracks.equips(id); });
     const auto consume = [&](std::string_view bytes) {

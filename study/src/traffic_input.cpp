@@ -83,11 +83,13 @@ bool past_end(double end_s, double t_s) { return end_s >= 0.0 && t_s > end_s + 1
 }  // namespace
 
 TrafficTracks::TrafficTracks(const TrafficInput& in, std::string input, std::function<void(sim::VehicleTrack&&)> sink,
-                             std::function<void(double t_s)> on_step)
+                             std::function<void(double t_s)> on_step, sim::TrackCollector::Keep keep)
     : end_s_(in.sumo.end_s),
       input_(std::move(input)),
       on_step_(std::move(on_step)),
-      collector_(in.equipped.vehicles, in.equipped.random, in.seed, std::move(sink)) {}
+      collector_(in.equipped.vehicles, in.equipped.random, in.seed, std::move(sink)) {
+  if (keep) collector_.keep_only(std::move(keep));
+}
 
 bool TrafficTracks::add(const sim::TrafficStep& step) {
   // A replay runs as long as its recording unless cut here.
@@ -106,8 +108,9 @@ void TrafficTracks::finish() {
 }
 
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
-                 const std::function<void(sim::VehicleTrack&&)>& sink, const std::function<void(double t_s)>& on_step) {
-  TrafficTracks tracks(in, input, sink, on_step);
+                 const std::function<void(sim::VehicleTrack&&)>& sink, const std::function<void(double t_s)>& on_step,
+                 const sim::TrackCollector::Keep& keep) {
+  TrafficTracks tracks(in, input, sink, on_step, keep);
   std::unique_ptr<sim::TrafficSource> source;
   if (!choice.replay.empty()) {
     // Only the equipped vehicles' states are delivered (and converted to geodetic).

@@ -10,7 +10,14 @@ std::vector<int> runs_of_traffic(const scenarios::MonteCarloSettings& mc, int g)
   return runs;
 }
 
-std::vector<UnitKey> UnitPlanner::units_of(const std::string& vehicle, std::int64_t position,
+bool UnitPlanner::shard_drives(std::int64_t start_index, const std::vector<int>& group_runs) const {
+  for (const int r : group_runs) {
+    if ((start_index * runs_ + r) % shard_.count == shard_.index) return true;
+  }
+  return false;
+}
+
+std::vector<UnitKey> UnitPlanner::units_of(const std::string& vehicle, std::int64_t position, std::int64_t start_index,
                                            const std::vector<int>& group_runs, std::uint64_t traffic_seed,
                                            const std::set<std::pair<int, std::string>>& done) {
   std::vector<UnitKey> mine;
@@ -18,7 +25,7 @@ std::vector<UnitKey> UnitPlanner::units_of(const std::string& vehicle, std::int6
     std::string stem;
     if (nav_files_)
       stem = (runs_ > 1 ? "r" + std::to_string(r) + "_" : "") + unique_file_name(used_stems_[r], "", vehicle, "");
-    const std::int64_t number = position * runs_ + r;
+    const std::int64_t number = start_index * runs_ + r;
     if (number % shard_.count != shard_.index) continue;
     if (done.count({r, vehicle})) continue;
     mine.push_back(UnitKey{r, unit_order(r, position), traffic_seed, std::move(stem)});

@@ -54,5 +54,42 @@ TEST(TrackCollector, GapStartsANewSegmentAndArrivalEndsTheTrack) {
   EXPECT_TRUE(c.missing_named().empty());
 }
 
+// A shard keeps the states of its own tracks only; the others are handed over at the same
+// moments, in the same order and with the same start indices, without states (one state is
+// still too short to hand over, kept or not).
+TEST(TrackCollector, KeepOnlyDropsTheStatesOfOtherTracksAndKeepsTheirOrder) {
+  const auto collect = [](bool keep_odd_out) {
+    std::vector<VehicleTrack> got;
+    TrackCollector c({}, 0, 1, [&](VehicleTrack&& t) { got.push_back(std::move(t)); });
+    if (keep_odd_out) c.keep_only([](std::int64_t k) { return k % 2 == 0; });
+    // b starts first, a second; c shows once only; a leaves for a step (a#2 is track 3).
+    const std::vector<std::vector<std::string>> present = {{"b"}, {"b", "a", "c"}, {"b", "a"},
+                                                           {"b"}, {"b", "a"},      {"a"}};
+    for (std::size_t k = 0; k < present.size(); ++k) {
+      TrafficStep s;
+      s.t_s = 0.1 * static_cast<double>(k + 1);
+      for (const std::string& id : present[k]) s.vehicles.push_back(state(id, s.t_s));
+      if (k == 4) s.arrived = {"b"};
+      c.add(s);
+    }
+    c.finish();
+    return got;
+  };
+  const std::vector<VehicleTrack> all = collect(false);
+  const std::vector<VehicleTrack> even = collect(true);
+  ASSERT_EQ(all.size(), 3u);
+  ASSERT_EQ(even.size(), all.size());
+  const std::vector<std::string> ids = {"a", "b", "a#2"};  // hand-over order
+  const std::vector<std::int64_t> starts = {1, 0, 3};      // c (track 2) had one state
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    EXPECT_EQ(all[k].vehicle_id, ids[k]);
+    EXPECT_EQ(even[k].vehicle_id, ids[k]);
+    EXPECT_EQ(all[k].start_index, starts[k]);
+    EXPECT_EQ(even[k].start_index, starts[k]);
+    EXPECT_GE(all[k].states.size(), 2u);
+    EXPECT_EQ(even[k].states.size(), starts[k] % 2 == 0 ? all[k].states.size() : 0u) << ids[k];
+  }
+}
+
 }  // namespace
 }  // namespace sumonav::sim

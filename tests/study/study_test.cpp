@@ -600,10 +600,15 @@ TEST(WorkUnits, ShardsPartitionTheUnitsAndAgreeOnFileStems) {
     UnitPlanner planner(mc.runs, ShardChoice{shard, 3}, true, stems);
     for (int g = 0; g < 2; ++g) {
       for (std::size_t p = 0; p < vehicles.size(); ++p) {
-        for (const UnitKey& k : planner.units_of(vehicles[p], static_cast<std::int64_t>(p), runs_of_traffic(mc, g),
-                                                 static_cast<unsigned>(100 + g), {})) {
+        // Tracks are handed over in another order than they started: the order of the outputs
+        // follows the hand-over (p), the shard the start (k).
+        const auto start = static_cast<std::int64_t>(vehicles.size() - 1 - p);
+        const std::vector<UnitKey> units = planner.units_of(vehicles[p], static_cast<std::int64_t>(p), start,
+                                                            runs_of_traffic(mc, g), static_cast<unsigned>(100 + g), {});
+        EXPECT_EQ(planner.shard_drives(start, runs_of_traffic(mc, g)), !units.empty()) << vehicles[p];
+        for (const UnitKey& k : units) {
           EXPECT_EQ(k.order, unit_order(k.run, static_cast<std::int64_t>(p)));
-          EXPECT_EQ((static_cast<std::int64_t>(p) * mc.runs + k.run) % 3, shard);
+          EXPECT_EQ((start * mc.runs + k.run) % 3, shard);
           EXPECT_TRUE(seen.emplace(std::make_pair(k.run, k.order), k.stem).second) << "unit in two shards";
         }
       }
@@ -618,7 +623,7 @@ TEST(WorkUnits, ShardsPartitionTheUnitsAndAgreeOnFileStems) {
 TEST(WorkUnits, StoredUnitsAreNotPlannedAgain) {
   std::map<int, std::set<std::string>> stems;
   UnitPlanner planner(2, ShardChoice{0, 1}, false, stems);
-  const std::vector<UnitKey> keys = planner.units_of("veh", 0, {0, 1}, 5, {{1, "veh"}});
+  const std::vector<UnitKey> keys = planner.units_of("veh", 0, 0, {0, 1}, 5, {{1, "veh"}});
   ASSERT_EQ(keys.size(), 1u);
   EXPECT_EQ(keys[0].run, 0);
   EXPECT_EQ(keys[0].stem, "");

@@ -22,6 +22,8 @@ bool equipped_by_draw(std::uint64_t seed, const std::string& id);
 class TrackCollector {
  public:
   using Sink = std::function<void(VehicleTrack&&)>;
+  /// Whether the track with this start index is wanted here (see keep_only).
+  using Keep = std::function<bool(std::int64_t start_index)>;
 
   /// Equips the named vehicles, plus `random` others chosen by equipped_by_draw in departure
   /// order; with no names and random == 0, every vehicle.
@@ -34,6 +36,11 @@ class TrackCollector {
   /// Whether vehicle `id` is equipped; decided at its first query and kept (suitable as a
   /// SumoSimulation selector, which asks at departure).
   bool equips(const std::string& id);
+  /// Keeps the states of the tracks `keep` accepts (asked once, when a track starts). The
+  /// others are still followed and handed over at the same moment and in the same order, with
+  /// their id and start index but no states, so a shard that drives only some tracks holds
+  /// only those in memory and still numbers every track as the others do.
+  void keep_only(Keep keep) { keep_ = std::move(keep); }
   /// Named vehicles never seen so far.
   std::vector<std::string> missing_named() const;
   std::size_t tracks_completed() const noexcept { return completed_; }
@@ -47,7 +54,15 @@ class TrackCollector {
   std::uint64_t seed_ = 0;
   Sink sink_;
   std::unordered_map<std::string, bool> decided_;
-  std::unordered_map<std::string, VehicleTrack> running_;
+  struct Running {
+    VehicleTrack track;
+    std::size_t states = 0;  // received, kept or not
+    double last_t_s = 0.0;
+    bool kept = true;
+  };
+  Keep keep_;
+  std::unordered_map<std::string, Running> running_;
+  std::int64_t started_ = 0;
   std::unordered_map<std::string, int> segments_;
   std::vector<std::string> order_;  // running track ids in start order (deterministic hand-over)
   std::size_t completed_ = 0;

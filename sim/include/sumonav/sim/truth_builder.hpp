@@ -17,6 +17,7 @@
 // so integrating the truth's own rates and forces reproduces its positions, and a waiting
 // vehicle reads exactly gravity and Earth rate.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,9 @@ struct TruthConfig {
 struct VehicleTrack {
   std::string vehicle_id;
   std::vector<VehicleState> states;
+  /// The track's rank among the tracks a TrackCollector started (0, 1, ...: the order in which
+  /// they started, the same in every process that reads the traffic); -1 when not collected.
+  std::int64_t start_index = -1;
 };
 
 /// Largest values a truth trajectory reaches, for the smoothness checks.

@@ -44,16 +44,18 @@ struct SourceChoice {
 /// Runs the traffic until it ends (or in.sumo.end_s) and hands every equipped vehicle's
 /// completed track to `sink`, in a deterministic order. Throws DataError naming `input` when
 /// a named equipped vehicle never appears. `on_step` (optional) sees the time of every step.
+/// `keep` (optional) picks the tracks whose states are kept (sim::TrackCollector::keep_only):
+/// the others reach `sink` with no states.
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
                  const std::function<void(sim::VehicleTrack&&)>& sink,
-                 const std::function<void(double t_s)>& on_step = {});
+                 const std::function<void(double t_s)>& on_step = {}, const sim::TrackCollector::Keep& keep = {});
 
 /// run_traffic's loop for steps that arrive one at a time (a recording followed while it is
 /// written): the same tracks, in the same order.
 class TrafficTracks {
  public:
   TrafficTracks(const TrafficInput& in, std::string input, std::function<void(sim::VehicleTrack&&)> sink,
-                std::function<void(double t_s)> on_step = {});
+                std::function<void(double t_s)> on_step = {}, sim::TrackCollector::Keep keep = {});
   /// Feeds one step; false (the step and all later ones ignored) once past in.sumo.end_s.
   bool add(const sim::TrafficStep& step);
   /// Hands over the running tracks. Throws DataError naming `input` when a named equipped

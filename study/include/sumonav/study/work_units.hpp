@@ -1,8 +1,10 @@
 #pragma once
 // The work units of a study and how they are spread. A unit is one (run, equipped vehicle)
 // drive; the track at position p of a traffic's replay in run r has the study-wide sort key
-// unit_order(r, p) = r * 2^20 + p, which orders every output, and the unit number p * runs + r,
-// which spreads the units over shards and MPI ranks (unit u belongs to shard u mod N).
+// unit_order(r, p) = r * 2^20 + p, which orders every output. The track that started k-th in
+// the traffic has, in run r, the unit number k * runs + r, which spreads the units over shards
+// and MPI ranks (unit u belongs to shard u mod N): known when the track starts, so a shard
+// keeps in memory only the tracks it will drive.
 
 #include <cstdint>
 #include <map>
@@ -49,10 +51,14 @@ class UnitPlanner {
   UnitPlanner(int runs, ShardChoice shard, bool nav_files, std::map<int, std::set<std::string>>& used_stems)
       : runs_(runs), shard_(shard), nav_files_(nav_files), used_stems_(used_stems) {}
 
-  /// The units of the track of `vehicle` at `position` over `group_runs` that belong to this
-  /// shard and are not in `done` (pairs of run and vehicle already stored).
-  std::vector<UnitKey> units_of(const std::string& vehicle, std::int64_t position, const std::vector<int>& group_runs,
-                                std::uint64_t traffic_seed, const std::set<std::pair<int, std::string>>& done);
+  /// The units of the track of `vehicle` at `position` (its hand-over order), started as
+  /// track `start_index`, over `group_runs` that belong to this shard and are not in `done`
+  /// (pairs of run and vehicle already stored).
+  std::vector<UnitKey> units_of(const std::string& vehicle, std::int64_t position, std::int64_t start_index,
+                                const std::vector<int>& group_runs, std::uint64_t traffic_seed,
+                                const std::set<std::pair<int, std::string>>& done);
+  /// Whether any run of `group_runs` of the track started as `start_index` belongs to this shard.
+  bool shard_drives(std::int64_t start_index, const std::vector<int>& group_runs) const;
 
  private:
   int runs_;
