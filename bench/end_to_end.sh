@@ -170,14 +170,21 @@ printf '%-7s %3s %9s %8s %8s %8s %8s %8s %8s %8s %8s\n' mode thr veh_s wall_s cp
 for mode in $modes; do
   wall1=""
   # Ranks are compared with one thread of SUMO mode, the one-process run.
-  [[ "$mode" == mpi ]] && wall1="$(awk '$1 == "sumo" && $2 == 1 { print $4 }' "$rows" | median)"
+  if [[ "$mode" == mpi ]]; then
+    wall1=none
+    if awk '$1 == "sumo" && $2 == 1 { n++ } END { exit !n }' "$rows"; then
+      wall1="$(awk '$1 == "sumo" && $2 == 1 { print $4 }' "$rows" | median)"
+    fi
+  fi
   for t in $threads_list; do
     col() { awk -v m="$mode" -v t="$t" -v c="$1" '$1 == m && $2 == t { print $c }' "$rows" | median; }
     awk -v m="$mode" -v t="$t" '$1 == m && $2 == t { n++ } END { exit !n }' "$rows" || continue
     vs="$(col 3)"; w="$(col 4)"; c="$(col 5)"; vpc="$(col 6)"; vpw="$(col 7)"; m="$(col 8)"; pm="$(col 9)"; wm="$(col 10)"
     [[ -n "$wall1" ]] || wall1="$w"
-    printf '%-7s %3s %9.0f %8.2f %8.2f %8.0f %8.0f %7.2fx %8.1f %8.1f %8.1f\n' "$mode" "$t" "$vs" "$w" "$c" "$vpc" "$vpw" \
-      "$(awk -v a="$wall1" -v b="$w" 'BEGIN { print a / b }')" "$(awk -v k="$m" 'BEGIN { print k / 1024 }')" \
+    speedup="n/a"
+    [[ "$wall1" == none ]] || speedup="$(awk -v a="$wall1" -v b="$w" 'BEGIN { printf "%.2fx", a / b }')"
+    printf '%-7s %3s %9.0f %8.2f %8.2f %8.0f %8.0f %8s %8.1f %8.1f %8.1f\n' "$mode" "$t" "$vs" "$w" "$c" "$vpc" "$vpw" \
+      "$speedup" "$(awk -v k="$m" 'BEGIN { print k / 1024 }')" \
       "$(awk -v k="$pm" 'BEGIN { print k / 1024 }')" "$(awk -v k="$wm" 'BEGIN { print k / 1024 }')"
   done
 done

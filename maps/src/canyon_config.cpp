@@ -88,10 +88,16 @@ void validate(const CanyonConfig& c) {
           "must be in 0..100000, got " + std::to_string(c.background_vehicles));
   require(std::isfinite(c.duration_s) && c.duration_s >= 1.0 && c.duration_s <= 86400.0, "--duration",
           "must be in [1, 86400] s, got " + num(c.duration_s));
-  require(std::isfinite(c.equipped_drive_s) && c.equipped_drive_s >= 0.0 && c.equipped_drive_s <= c.duration_s,
+  require(std::isfinite(c.equipped_drive_s) && c.equipped_drive_s >= 0.0 && c.equipped_drive_s < c.duration_s,
           "--equipped-drive",
-          "must be 0 (the whole scenario) or in (0, --duration " + num(c.duration_s) + "] s, got " +
+          "must be 0 (the whole scenario) or in (0, --duration " + num(c.duration_s) + ") s, got " +
               num(c.equipped_drive_s));
+  if (c.equipped_drive_s > 0.0 && c.equipped_vehicles > 0) {
+    const std::int64_t window_ds = equipped_window_ds(c);
+    require(window_ds >= c.equipped_vehicles, "--equipped-drive",
+            "leaves " + num(static_cast<double>(window_ds) / 10.0) + " s (--duration - --equipped-drive) for " +
+                std::to_string(c.equipped_vehicles) + " equipped departures; they need at least 0.1 s each");
+  }
   require(finite_positive(c.lot_target_m), "lot target", "must be positive, got " + num(c.lot_target_m));
   require(std::isfinite(c.lot_gap_m) && c.lot_gap_m >= 0.0, "lot gap", "must be >= 0, got " + num(c.lot_gap_m));
   const int k = lots_per_side(c);

@@ -41,6 +41,10 @@ std::vector<std::size_t> random_walk(const CanyonLayout& g, RngStream& rng, std:
 
 }  // namespace
 
+std::int64_t equipped_window_ds(const CanyonConfig& c) {
+  return static_cast<std::int64_t>(std::floor((c.duration_s - c.equipped_drive_s) * 10.0 + 1e-5));
+}
+
 std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
   const CanyonConfig& c = g.config;
   // Departures are whole tenths of a second, the simulation step, so no vehicle waits for
@@ -56,9 +60,7 @@ std::vector<DemandVehicle> generate_demand(const CanyonLayout& g) {
   const bool whole_scenario = c.equipped_drive_s <= 0.0;
   std::int64_t spacing_ds = 0;
   if (c.equipped_vehicles > 0) {
-    const auto window_ds = whole_scenario
-                               ? duration_ds
-                               : static_cast<std::int64_t>(std::floor((c.duration_s - c.equipped_drive_s) * 10.0));
+    const std::int64_t window_ds = whole_scenario ? duration_ds : equipped_window_ds(c);
     spacing_ds = whole_scenario ? std::min<std::int64_t>(kEquippedSpacing_ds, duration_ds / c.equipped_vehicles)
                                 : window_ds / c.equipped_vehicles;
   }

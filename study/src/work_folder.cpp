@@ -38,6 +38,8 @@ std::string fingerprint_of(const std::string& text) {
 
 namespace {
 
+constexpr const char* kUnitDealing = "track-start";  // study.json's mark of a shard's dealing rule
+
 void check_identity(const std::string& partial, const std::string& path, const StudyIdentity& me) {
   nlohmann::json j;
   try {
@@ -48,6 +50,14 @@ void check_identity(const std::string& partial, const std::string& path, const S
   }
   if (j.value("fingerprint", "") == me.fingerprint && j.value("shard_index", -1) == me.shard_index &&
       j.value("shard_count", -1) == me.shard_count) {
+    // Shards deal units by track start order since 2026-12-24 (work_units.hpp); a shard folder
+    // begun under the earlier dealing by hand-over position holds other units than this
+    // process would add to it.
+    if (me.shard_count > 1 && j.value("unit_dealing", "") != kUnitDealing) {
+      throw ConfigError(partial,
+                        "is a shard begun by an older sumonav, which dealt the work units by another rule; "
+                        "finish it with that version, or remove it and run the shard again");
+    }
     return;
   }
   throw ConfigError(partial, "holds the work of another study (fingerprint " + j.value("fingerprint", "?") +
@@ -161,8 +171,9 @@ WorkFolderClaim::WorkFolderClaim(const std::string& partial, const StudyIdentity
     fs::create_directories(fs::path(partial) / "traffic", ec);
     if (ec) fail_on_folder(partial, "cannot create the study's work folder", ec.value());
     if (began_) {
-      const nlohmann::json j = {
+      nlohmann::json j = {
           {"fingerprint", me.fingerprint}, {"shard_index", me.shard_index}, {"shard_count", me.shard_count}};
+      if (me.shard_count > 1) j["unit_dealing"] = kUnitDealing;
       write_file_atomically(path, j.dump(2) + "\n");
     }
   } catch (...) {

@@ -639,14 +639,21 @@ TEST(CanyonValidation, ConfigErrorsNameTheOption) {
   c.street_width_m = std::nan("");
   EXPECT_NE(message(c).find("--street-width"), std::string::npos);
   c = small_config();
-  c.equipped_drive_s = 601.0;
-  EXPECT_NE(message(c).find("--equipped-drive: must be 0 (the whole scenario) or in (0, --duration 600] s, got 601"),
+  c.equipped_drive_s = 600.0;
+  EXPECT_NE(message(c).find("--equipped-drive: must be 0 (the whole scenario) or in (0, --duration 600) s, got 600"),
             std::string::npos)
       << message(c);
   c.equipped_drive_s = -1.0;
   EXPECT_NE(message(c).find("--equipped-drive"), std::string::npos);
-  c.equipped_drive_s = 600.0;
+  // 4 equipped departures (small_config) need 0.4 s: 599.7 s leaves 0.3 s.
+  c.equipped_drive_s = 599.7;
+  EXPECT_NE(message(c).find("--equipped-drive: leaves 0.3 s (--duration - --equipped-drive) for 4 equipped "
+                            "departures; they need at least 0.1 s each"),
+            std::string::npos)
+      << message(c);
+  c.equipped_drive_s = 599.6;  // 0.4 s, not 0.39999... s rounded down to 0.3
   EXPECT_EQ(message(c), "no error");
+  EXPECT_EQ(equipped_window_ds(c), 4);
   c = small_config();
   c.blocks_east = 100;
   c.block_size_m = 400.0;

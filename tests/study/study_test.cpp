@@ -304,6 +304,32 @@ TEST_F(StudyTest, AnotherStudysWorkFolderIsRefusedAndLeftUntouched) {
   EXPECT_FALSE(fs::exists(o.out));
 }
 
+// A shard folder begun by a sumonav that dealt units by hand-over position (its study.json has
+// no unit_dealing) is refused: resuming it under the start-order dealing would store units
+// another shard also stores, or none would store them.
+TEST_F(StudyTest, AShardFolderOfTheOlderDealingIsRefused) {
+  const std::string partial = (dir_ / "shard.partial").string();
+  const StudyIdentity me{"0123456789abcdef", 1, 2};
+  { const WorkFolderClaim first(partial, me); }
+  { const WorkFolderClaim again(partial, me); }  // this version's own folder resumes
+  const fs::path record = fs::path(partial) / "study.json";
+  nlohmann::json j = nlohmann::json::parse(read_file(record.string()));
+  EXPECT_EQ(j.value("unit_dealing", ""), "track-start");
+  j.erase("unit_dealing");
+  write_file_atomically(record.string(), j.dump(2) + "\n");
+  try {
+    const WorkFolderClaim old(partial, me);
+    ADD_FAILURE() << "an older shard folder was resumed";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a shard begun by an older sumonav"), std::string::npos) << e.what();
+  }
+  // A single process deals as it always did: its record carries no mark and needs none.
+  const std::string single = (dir_ / "single.partial").string();
+  { const WorkFolderClaim first(single, StudyIdentity{"0123456789abcdef", 0, 1}); }
+  EXPECT_FALSE(nlohmann::json::parse(read_file((fs::path(single) / "study.json").string())).contains("unit_dealing"));
+  const WorkFolderClaim again(single, StudyIdentity{"0123456789abcdef", 0, 1});
+}
+
 // A `<out>.partial` that holds a user's files but no study.json is not this study's to remove,
 // even when the study fails on bad input.
 TEST_F(StudyTest, BadInputNeverRemovesAFolderItDidNotMake) {

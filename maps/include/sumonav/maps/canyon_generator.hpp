@@ -59,7 +59,7 @@ struct CanyonConfig {
   int background_vehicles = 50;  ///< other traffic
   double duration_s = 600.0;     ///< scenario length: departures lie in [0, duration]
   /// Equipped drive [s]: 0 (default) gives every equipped vehicle a walk for the rest of the
-  /// scenario and departures 2 s apart (fewer if they do not fit); D in (0, duration] gives walks
+  /// scenario and departures 2 s apart (fewer if they do not fit); D in (0, duration) gives walks
   /// for D s at the speed limit and departures spread evenly over [0, duration - D], so a fleet
   /// of short drives fills the whole scenario (a city-scale study's shape).
   double equipped_drive_s = 0.0;
@@ -70,6 +70,10 @@ struct CanyonConfig {
 /// Throws ConfigError naming the `sumonav map generate` option of the offending field (the
 /// command is how canyons are configured) with the value and the rule it breaks.
 void validate(const CanyonConfig& config);
+
+/// The equipped departures' window with equipped_drive_s > 0: (duration - drive) in whole
+/// tenths of a second (rounded down, within 1e-6 s of a tenth counting as that tenth).
+std::int64_t equipped_window_ds(const CanyonConfig& config);
 
 inline constexpr double kAspectSdFraction = 0.2;  ///< default height sd per mean with R given
 inline constexpr double kMaxAspectRatio = 20.0;   ///< largest accepted H / W
