@@ -38,6 +38,21 @@ add_subdirectory(scenarios)
 add_subdirectory(study)
 add_subdirectory(apps)
 
+# The city-scale benchmark's map (scenarios/bench-city-grid.yaml, maps/city-grid/README.md) is
+# too large to keep in git (the net alone is 4.4 MB): the build generates it into
+# maps/city-grid with the sumonav just built, byte for byte the same every time (build.sh).
+set(SUMONAV_CITY_GRID_FILES)
+foreach(f canyon.nod.xml canyon.edg.xml canyon.net.xml buildings.poly.xml routes.rou.xml canyon.sumocfg)
+  list(APPEND SUMONAV_CITY_GRID_FILES "${PROJECT_SOURCE_DIR}/maps/city-grid/${f}")
+endforeach()
+add_custom_command(
+  OUTPUT ${SUMONAV_CITY_GRID_FILES}
+  COMMAND bash "${PROJECT_SOURCE_DIR}/maps/city-grid/build.sh" "$<TARGET_FILE:sumonav>"
+  DEPENDS sumonav "${PROJECT_SOURCE_DIR}/maps/city-grid/build.sh"
+  COMMENT "Generating the city-scale benchmark map (maps/city-grid)"
+  VERBATIM)
+add_custom_target(city_grid_map ALL DEPENDS ${SUMONAV_CITY_GRID_FILES})
+
 # cmake --install: the module libraries, their headers, the CLI and lib/cmake/sumonav
 # (find_package(sumonav); docs/architecture.md "Using the libraries from your own code").
 sumonav_install_package()

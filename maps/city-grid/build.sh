@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Rebuild the city-scale benchmark's map (scenarios/bench-city-grid.yaml, docs/performance.md
-# "City scale") with `sumonav map generate`; writes only into this folder.
+# Build the city-scale benchmark's map (scenarios/bench-city-grid.yaml, docs/performance.md
+# "City scale") with `sumonav map generate`; writes only into this folder. The build runs it
+# (target city_grid_map); the files are not in git.
 #   usage: maps/city-grid/build.sh SUMONAV        (e.g. build/apps/sumonav)
 # A 16 x 16 grid of 100 m blocks (289 junctions, 285 with traffic lights), streets 20 m face to
 # face with 2 lanes per direction at 50 km/h, buildings 20 m high on average (aspect ratio 1,
