@@ -78,7 +78,8 @@ Eigen::VectorXd Tc3dKfPci::inputs_of(double t_s, double elevation_rad, double pr
 
 std::size_t Tc3dKfPci::window_size(GnssSystem system, int prn) const {
   const auto it = tracks_.find({system, prn});
-  return it == tracks_.end() ? 0 : it->second.window.size();
+  if (it == tracks_.end()) return 0;
+  return it->second.released > 0 ? it->second.released : it->second.window.size();
 }
 
 std::optional<double> Tc3dKfPci::last_correction(GnssSystem system, int prn) const {
@@ -109,8 +110,8 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
     }
     Track& tr = it->second;
     tr.predictor.reset();
-    const auto n = static_cast<Eigen::Index>(tr.window.size());
-    if (n < config_.min_samples || epoch.t_s - tr.window.back().t_s > config_.gap_reset_s) {
+    const auto n = static_cast<Eigen::Index>(tr.released > 0 ? tr.released : tr.window.size());
+    if (n < config_.min_samples || tr.released > 0 || epoch.t_s - tr.window.back().t_s > config_.gap_reset_s) {
       ++stats_.fit_failures;
       if (n < config_.min_samples) {
         ++short_windows;
@@ -166,6 +167,15 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
   stats_.max_fit_time_s = std::max(stats_.max_fit_time_s, dt);
 }
 
+void Tc3dKfPci::release_stale_windows(double t_s) {
+  for (auto& kv : tracks_) {
+    Track& tr = kv.second;
+    if (tr.window.empty() || t_s - tr.window.back().t_s <= config_.gap_reset_s) continue;
+    tr.released = tr.window.size();
+    std::deque<Sample>().swap(tr.window);
+  }
+}
+
 Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
   const Tc3dUsableCount usable = kf_.usable_count(epoch);
   if (usable.full()) {
@@ -191,12 +201,14 @@ Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
       if (!tr.window.empty() && epoch.t_s - tr.window.back().t_s > config_.gap_reset_s) {
         tr.window.clear();
       }
+      tr.released = 0;
       const double pred = prior.empty() ? kf_.predicted_pseudorange(o) : prior[i];
       tr.window.push_back(Sample{epoch.t_s, o.elevation_rad, pred, o.pseudorange_m - pred});
       while (!tr.window.empty() && tr.window.front().t_s < epoch.t_s - config_.window_s) {
         tr.window.pop_front();
       }
     }
+    release_stale_windows(epoch.t_s);
     return sum;
   }
   if (usable.satellites == 0) return kf_.on_gnss(epoch);

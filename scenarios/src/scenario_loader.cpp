@@ -1,6 +1,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
@@ -86,10 +87,13 @@ void load_traffic(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
   }
 }
 
-void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) {
-  rd.expect_keys(
-      t, "truth",
-      {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing", "smoothing_speed_mps", "height_offset_m"});
+void load_truth(const YamlReader& rd, const YAML::Node& t, Scenario& s) {
+  rd.expect_keys(t, "truth",
+                 {"rate_hz", "speed_knot_s", "path_knot_m", "path_smoothing", "smoothing_speed_mps", "height_offset_m",
+                  "streaming", "lookahead_m"});
+  sim::TruthConfig& c = s.truth;
+  if (t["streaming"]) s.truth_streaming = rd.boolean(t["streaming"], "streaming");
+  if (t["lookahead_m"]) s.truth_lookahead_m = rd.number(t["lookahead_m"], "lookahead_m", 0.0, 1000.0);
   if (t["rate_hz"]) c.rate_hz = rd.number(t["rate_hz"], "rate_hz", 1.0, 1000.0);
   if (t["speed_knot_s"]) c.speed_knot_s = rd.number(t["speed_knot_s"], "speed_knot_s", 0.05, 5.0);
   if (t["path_knot_m"]) c.path_knot_m = rd.number(t["path_knot_m"], "path_knot_m", 0.1, 50.0);
@@ -98,6 +102,39 @@ void load_truth(const YamlReader& rd, const YAML::Node& t, sim::TruthConfig& c) 
     c.smoothing_speed_mps = rd.number(t["smoothing_speed_mps"], "smoothing_speed_mps", 0.1, 100.0);
   }
   if (t["height_offset_m"]) c.height_offset_m = rd.number(t["height_offset_m"], "height_offset_m", -500.0, 9000.0);
+}
+
+// What a streaming drive cannot do: it is run before its end is known, and the nav files'
+// names are taken at that end.
+void check_streaming(const YamlReader& rd, const YAML::Node& doc, const Scenario& s) {
+  const YAML::Node& cdoc = doc;
+  const YAML::Node streaming = cdoc["truth"]["streaming"];
+  if (!s.auto_outages.empty()) {
+    rd.fail(cdoc["outages"],
+            "auto-placed outages are chosen over each whole drive, which truth.streaming does "
+            "not know before the drive ends: give the outages as scenario times (start_s, "
+            "duration_s), or leave truth.streaming off");
+  }
+  if (s.outputs.nav_csv) {
+    rd.fail(streaming, "outputs.nav_csv is not written by streaming drives (truth.streaming): leave one of them off");
+  }
+  if (!s.study.ablation.empty()) {
+    rd.fail(streaming, "study.ablation runs whole-track drives: leave truth.streaming off");
+  }
+  // A streaming drive observes each GNSS epoch at a truth sample, i.e. at an IMU instant of a
+  // drive that departs on SUMO's step grid.
+  const double imu_hz = s.sensors.imu.rate_hz;
+  const auto on_imu_grid = [imu_hz](double interval_s) {
+    const double n = interval_s * imu_hz;
+    return std::abs(n - std::round(n)) <= 1e-6 * std::max(1.0, std::abs(n));
+  };
+  const double epoch_s = 1.0 / s.gnss.receiver.rate_hz;
+  if (!on_imu_grid(s.traffic.step_s) || !on_imu_grid(s.traffic.begin_s) || !on_imu_grid(epoch_s)) {
+    rd.fail(streaming, "truth.streaming needs the SUMO step (" + format_number(s.traffic.step_s) + " s), its begin (" +
+                           format_number(s.traffic.begin_s) + " s) and the GNSS interval (" + format_number(epoch_s) +
+                           " s) to be whole numbers of IMU intervals (1 / " + format_number(imu_hz) +
+                           " Hz), so that every GNSS epoch falls on a truth sample");
+  }
 }
 
 // The longest outage the scenario schedules [s] (0: none): the pseudo-outage horizon's default.
@@ -152,7 +189,7 @@ Scenario load_scenario(const std::string& path) {
   load_traffic(rd, required("traffic"), s);
   s.traffic.end_s = s.traffic.begin_s + s.duration_s;
   if (doc["buildings"]) detail::load_buildings(rd, doc["buildings"], s);
-  if (doc["truth"]) load_truth(rd, doc["truth"], s.truth);
+  if (doc["truth"]) load_truth(rd, doc["truth"], s);
   if (doc["sensors"]) detail::load_sensors(rd, doc["sensors"], s);
   s.gnss.constellation = detail::nominal_constellation(s);
   if (doc["gnss"]) detail::load_gnss(rd, doc["gnss"], s);
@@ -179,6 +216,7 @@ Scenario load_scenario(const std::string& path) {
   if (doc["outputs"]) detail::load_outputs(rd, doc["outputs"], s);
   if (doc["monte_carlo"]) detail::load_monte_carlo(rd, doc["monte_carlo"], s);
   if (doc["study"]) detail::load_study(rd, doc["study"], s);
+  if (s.truth_streaming) check_streaming(rd, doc, s);
   return s;
 }
 

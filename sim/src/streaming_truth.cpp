@@ -123,7 +123,7 @@ struct StreamingTruth::Impl {
   bool motion(double t, double& sigma, double& sigma_dot, double& sigma_ddot) const;
   bool geometry(double s, Vector3d& r, Vector3d& r1, Vector3d& r2) const;
   bool knot_ready(std::size_t k);
-  void emit(std::vector<TruthSample>& out);
+  void emit(const StreamingTruth::Sink& out);
   void trim();
 };
 
@@ -424,7 +424,7 @@ bool StreamingTruth::Impl::knot_ready(std::size_t k) {
   return true;
 }
 
-void StreamingTruth::Impl::emit(std::vector<TruthSample>& out) {
+void StreamingTruth::Impl::emit(const StreamingTruth::Sink& out) {
   const double dt = 1.0 / config.rate_hz;
   while (!finished || next_sample < sample_total) {
     const double t = t0 + static_cast<double>(next_sample) * dt;
@@ -436,8 +436,8 @@ void StreamingTruth::Impl::emit(std::vector<TruthSample>& out) {
     detail::CurvePoint c;
     Vector3d r;
     if (!motion(t, sigma, c.sigma_dot, c.sigma_ddot) || !geometry(sigma, r, c.r1, c.r2)) return;
-    out.push_back(detail::kinematic_sample(
-        t, c, detail::interpolate_earth(knots[k], knots[k + 1], u - static_cast<double>(k)), c_0_e));
+    out(detail::kinematic_sample(t, c, detail::interpolate_earth(knots[k], knots[k + 1], u - static_cast<double>(k)),
+                                 c_0_e));
     ++next_sample;
     sigma_emitted = sigma;
     t_emitted = t;
@@ -485,6 +485,14 @@ StreamingTruth& StreamingTruth::operator=(StreamingTruth&&) noexcept = default;
 const std::string& StreamingTruth::vehicle_id() const noexcept { return impl_->id; }
 
 void StreamingTruth::push(const VehicleState& state, std::vector<TruthSample>& emitted) {
+  push(state, [&emitted](const TruthSample& x) { emitted.push_back(x); });
+}
+
+void StreamingTruth::finish(std::vector<TruthSample>& emitted) {
+  finish([&emitted](const TruthSample& x) { emitted.push_back(x); });
+}
+
+void StreamingTruth::push(const VehicleState& state, const Sink& emitted) {
   Impl& m = *impl_;
   m.check(state);
   const std::size_t points_before = m.points.end();
@@ -502,7 +510,7 @@ void StreamingTruth::push(const VehicleState& state, std::vector<TruthSample>& e
   m.trim();
 }
 
-void StreamingTruth::finish(std::vector<TruthSample>& emitted) {
+void StreamingTruth::finish(const Sink& emitted) {
   Impl& m = *impl_;
   if (m.finished) throw DataError(m.where, "finished twice");
   if (m.n_states < 2) {

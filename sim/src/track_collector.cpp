@@ -37,7 +37,11 @@ void TrackCollector::complete(const std::string& key) {
   running_.erase(it);
   order_.erase(std::find(order_.begin(), order_.end(), key));
   ++completed_;
-  if (done.states >= 2) sink_(std::move(done.track));
+  if (done.states >= 2) {
+    sink_(std::move(done.track));
+  } else if (done.kept && stream_.dropped) {
+    stream_.dropped(done.track.start_index);
+  }
 }
 
 void TrackCollector::add(const TrafficStep& step) {
@@ -69,7 +73,12 @@ void TrackCollector::add(const TrafficStep& step) {
     Running& r = it->second;
     ++r.states;
     r.last_t_s = s.t_s;
-    if (r.kept) r.track.states.push_back(s);
+    if (!r.kept) continue;
+    if (stream_.state) {
+      stream_.state(r.track.start_index, r.track.vehicle_id, s);
+    } else {
+      r.track.states.push_back(s);
+    }
   }
   for (const std::string& id : step.arrived) complete(id);
   // A tracked vehicle absent from this step (left without arriving) ends its track.

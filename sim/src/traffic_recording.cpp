@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "sumonav/core/crc32c.hpp"
@@ -240,6 +241,42 @@ struct RecordingDecoder {
   std::unique_ptr<maps::NetProjection> projection;
   VehicleSelector keep;
   std::vector<std::int8_t> kept;  // per vehicle index: -1 not asked yet, 0 skipped, 1 delivered
+  // A replay reads its file a chunk at a time (data holds the bytes from `base` on).
+  std::ifstream file;
+  bool file_read = false;  // every byte of the file is in data or behind it
+
+  /// Appends the file's next chunk to data; false when the file has no more bytes.
+  bool read_chunk() {
+    if (file_read) return false;
+    constexpr std::size_t kChunk = std::size_t{1} << 20;
+    const std::size_t had = data.size();
+    data.resize(had + kChunk);
+    file.read(data.data() + had, static_cast<std::streamsize>(kChunk));
+    const auto got = static_cast<std::size_t>(file.gcount());
+    data.resize(had + got);
+    if (got < kChunk) {
+      if (file.bad()) throw DataError(path, "cannot read the traffic recording");
+      file_read = true;
+    }
+    return got > 0;
+  }
+  /// Drops the bytes before data[at] once they are the larger part of more than a MiB;
+  /// returns where data[at] is afterwards.
+  std::size_t drop_before(std::size_t at) {
+    if (at <= (std::size_t{1} << 20) || at <= data.size() / 2) return at;
+    data.erase(0, at);
+    base += at;
+    return 0;
+  }
+  /// Reads until block k at data[at] is complete and checked (checked_block): returns where
+  /// the next block starts; throws at the file's end as checked_block(whole) does.
+  std::size_t complete_block(std::uint64_t k, std::size_t at) {
+    for (;;) {
+      const std::size_t next = checked_block(k, at, file_read);
+      if (next != 0) return next;
+      read_chunk();
+    }
+  }
 
   std::string byte_at(std::size_t at) const { return "byte " + std::to_string(base + at); }
   /// "header", "step k" or "end record": the name of block k (0 the header), whose payload
@@ -312,25 +349,6 @@ struct RecordingDecoder {
       }
     }
     return at + kBlockFrameBytes + n;
-  }
-
-  /// Walks every block from byte `at` on (the whole file is in `data`) and checks that nothing
-  /// follows the end record. Nothing is decoded before this passed.
-  void verify_blocks(std::size_t at) const {
-    for (std::uint64_t k = 0;; ++k) {
-      if (at == data.size()) {
-        const std::string after = k == 0 ? "the format" : k == 1 ? "the header" : "step " + std::to_string(k - 1);
-        truncated(byte_at(at) + " (after " + after + ")", "the file ends without its end record");
-      }
-      const std::size_t next = checked_block(k, at, true);
-      if (is_end_record(k, get_u32(data, at))) {
-        if (next != data.size()) {
-          refuse(byte_at(next), std::to_string(data.size() - next) + " bytes after the end record");
-        }
-        return;
-      }
-      at = next;
-    }
   }
 
   /// Enters the block at `pos` (checked); returns its payload's length.
@@ -482,12 +500,62 @@ void clear(TrafficStep& out) {
 
 }  // namespace
 
+namespace {
+
+// Reads the replay's file again from its first byte (the same open file both passes).
+void rewind(detail::RecordingDecoder& m) {
+  m.file.clear();
+  m.file.seekg(0);
+  if (!m.file) throw DataError(m.path, "cannot read the traffic recording");
+  m.data.clear();
+  m.base = 0;
+  m.file_read = false;
+  while (m.data.size() < kPrefixBytes && m.read_chunk()) {
+  }
+}
+
+// verify_blocks over a file read a chunk at a time: the same checks and messages, with only
+// a chunk or two in memory.
+void verify_file(detail::RecordingDecoder& m) {
+  std::size_t at = kPrefixBytes;
+  for (std::uint64_t k = 0;; ++k) {
+    while (at == m.data.size() && m.read_chunk()) {
+    }
+    if (at == m.data.size()) {
+      const std::string after = k == 0 ? "the format" : k == 1 ? "the header" : "step " + std::to_string(k - 1);
+      m.truncated(m.byte_at(at) + " (after " + after + ")", "the file ends without its end record");
+    }
+    const std::size_t next = m.complete_block(k, at);
+    if (detail::RecordingDecoder::is_end_record(k, get_u32(m.data, at))) {
+      // Whatever follows is counted, not kept.
+      std::uint64_t after = m.data.size() - next;
+      m.data.resize(next);
+      while (m.read_chunk()) {
+        after += m.data.size() - next;
+        m.data.resize(next);
+      }
+      if (after != 0) m.refuse(m.byte_at(next), std::to_string(after) + " bytes after the end record");
+      return;
+    }
+    at = m.drop_before(next);
+  }
+}
+
+}  // namespace
+
 TrafficReplay::TrafficReplay(const std::string& path) : impl_(std::make_unique<detail::RecordingDecoder>()) {
   detail::RecordingDecoder& m = *impl_;
   m.path = path;
-  m.data = read_file(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DataError(path, "is a folder, not a file");
+  m.file.open(path, std::ios::binary);
+  if (!m.file) throw DataError(path, "cannot open file (does it exist and is it readable?)");
+  rewind(m);
   m.check_prefix();
-  m.verify_blocks(kPrefixBytes);
+  // Every block is checked before anything is decoded, then the file is read again.
+  verify_file(m);
+  rewind(m);
+  m.complete_block(0, kPrefixBytes);
   m.decode_header();
 }
 
@@ -500,9 +568,12 @@ const maps::NetProjection& TrafficReplay::projection() const { return *impl_->pr
 void TrafficReplay::select(VehicleSelector keep) { impl_->keep = std::move(keep); }
 
 bool TrafficReplay::step(TrafficStep& out) {
+  detail::RecordingDecoder& m = *impl_;
   clear(out);
-  if (impl_->ended) return false;
-  return impl_->decode_block(out);
+  if (m.ended) return false;
+  m.pos = m.drop_before(m.pos);
+  m.complete_block(m.block, m.pos);
+  return m.decode_block(out);
 }
 
 TrafficStream::TrafficStream(std::string name) : impl_(std::make_unique<detail::RecordingDecoder>()) {

@@ -20,8 +20,10 @@
 #include "sumonav/results/results_store.hpp"
 #include "sumonav/results/run_folder_files.hpp"
 #include "sumonav/sim/drive_pool.hpp"
+#include "sumonav/sim/streaming_drive.hpp"
 #include "sumonav/sim/traffic_recording.hpp"
 #include "sumonav/sim/vehicle_pipeline.hpp"
+#include "streaming_units.hpp"
 #include "study_identity.hpp"
 #include "sumonav/study/ablation_study.hpp"
 #include "sumonav/study/scenario_world.hpp"
@@ -63,6 +65,7 @@ struct Interrupted {};
 // A drive's outcome, to be stored: its results or why it failed.
 struct FinishedUnit {
   std::int64_t order = 0;
+  std::uint64_t traffic_seed = 0;
   results::UnitRecord unit;
   std::optional<results::FailedUnit> failed;
 };
@@ -239,9 +242,6 @@ class StudyRun {
       key = unit_keys_.at(index);
     }
     results::UnitRecord unit;
-    unit.run = key.run;
-    unit.unit_order = key.order;
-    unit.traffic_seed = key.traffic_seed;
     std::string failure;
     try {
       drive(track, key, unit);
@@ -253,9 +253,19 @@ class StudyRun {
       failed_.store(true);
       throw;
     }
+    deliver(finished_unit(key, track.vehicle_id, std::move(unit), failure));
+  }
+
+  // A unit's results, or its failure (`failure` not empty), keyed for the store.
+  static FinishedUnit finished_unit(const UnitKey& key, const std::string& vehicle, results::UnitRecord unit,
+                                    const std::string& failure) {
     FinishedUnit done;
     done.order = key.order;
+    done.traffic_seed = key.traffic_seed;
     if (failure.empty()) {
+      unit.run = key.run;
+      unit.unit_order = key.order;
+      unit.traffic_seed = key.traffic_seed;
       unit.vehicle.run = key.run;
       unit.vehicle.unit_order = key.order;
       for (results::OutageResult& x : unit.outages) x.run = key.run;
@@ -264,13 +274,18 @@ class StudyRun {
       results::FailedUnit f;
       f.run = key.run;
       f.unit_order = key.order;
-      f.vehicle = track.vehicle_id;
+      f.vehicle = vehicle;
       f.traffic_seed = key.traffic_seed;
       f.reason = failure;
       done.failed = std::move(f);
     }
+    return done;
+  }
+
+  // Stores a finished unit, or holds it while its traffic's recording is still followed.
+  void deliver(FinishedUnit done) {
     const std::lock_guard<std::mutex> lock(store_mutex_);
-    if (following_ == key.traffic_seed) {
+    if (following_ == done.traffic_seed) {
       // Its traffic is still being recorded: stored once the recording is complete.
       held_.push_back(std::move(done));
       return;
@@ -298,25 +313,48 @@ class StudyRun {
     held_.clear();
   }
 
+  sim::SensorSuite run_suite(int run) const {
+    sim::SensorSuite suite = suite_;
+    suite.run = static_cast<std::uint64_t>(run);
+    return suite;
+  }
+
+  sim::PipelineConfig run_pipeline(int run) const {
+    sim::PipelineConfig c = pipeline_;
+    // The report draws run 0 only: later runs keep neither tracks nor sky. A streaming drive
+    // keeps the sky (which grows with the drive) only for the report's sky plot.
+    c.keep_sky = run == 0 && (!s_.truth_streaming || s_.outputs.report);
+    if (run != 0) c.nav.track_rate_hz = 0.0;
+    return c;
+  }
+
+  // A streaming drive (truth.streaming) of track `track_id` in `run`.
+  std::unique_ptr<sim::StreamingDrive> streaming_drive(const std::string& track_id, int run) const {
+    return std::make_unique<sim::StreamingDrive>(track_id, run_suite(run), run_pipeline(run), in_.truth,
+                                                 s_.truth_lookahead_m);
+  }
+
+  static results::UnitRecord unit_record(sim::VehicleRun&& v) {
+    results::UnitRecord unit;
+    unit.vehicle = std::move(v.vehicle);
+    unit.outages = std::move(v.outages);
+    unit.tracks = std::move(v.tracks);
+    unit.sky = std::move(v.sky);
+    return unit;
+  }
+
   void drive(const sim::VehicleTrack& track, const UnitKey& key, results::UnitRecord& unit) const {
     const sim::TruthTrajectory truth(track, in_.truth);
-    sim::SensorSuite run_suite = suite_;
-    run_suite.run = static_cast<std::uint64_t>(key.run);
-    sim::PipelineConfig c = pipeline_;
-    // The report draws run 0 only: later runs keep neither tracks nor sky.
-    c.keep_sky = key.run == 0;
-    if (key.run != 0) c.nav.track_rate_hz = 0.0;
+    const sim::SensorSuite suite = run_suite(key.run);
+    sim::PipelineConfig c = run_pipeline(key.run);
     std::unique_ptr<results::NavCsvWriter> files;
     if (s_.outputs.nav_csv) {
       files = std::make_unique<results::NavCsvWriter>(outcome_.partial, key.stem);
       c.rows = [&files](const results::NavRow& r) { files->write(r); };
     }
-    sim::VehicleRun v = sim::run_vehicle(truth, track, run_suite, c);
+    sim::VehicleRun v = sim::run_vehicle(truth, track, suite, c);
     if (files) files->close();
-    unit.vehicle = std::move(v.vehicle);
-    unit.outages = std::move(v.outages);
-    unit.tracks = std::move(v.tracks);
-    unit.sky = std::move(v.sky);
+    unit = unit_record(std::move(v));
   }
 
   // Progress through traffic seed g: its SUMO time recorded plus its time replayed, each up to
@@ -405,7 +443,18 @@ class StudyRun {
           traffic_seed_(traffic_seed),
           recording_(std::move(recording)),
           planner_(study.s_.monte_carlo.runs, ShardChoice{study.o_.shard_index, study.o_.shard_count},
-                   study.s_.outputs.nav_csv, study.used_stems_) {}
+                   study.s_.outputs.nav_csv, study.used_stems_) {
+      if (!study.s_.truth_streaming) return;
+      streaming_ = std::make_unique<StreamingUnits>(
+          study.o_.threads,
+          [this](std::int64_t start_index, const std::string& id) {
+            return planner_.runs_to_drive(id, start_index, group_runs_, study_.done_);
+          },
+          [this](const std::string& id, int run) { return study_.streaming_drive(id, run); },
+          [this](const UnitKey& key, const std::string& id, sim::VehicleRun&& run, const std::string& failure) {
+            study_.deliver(finished_unit(key, id, unit_record(std::move(run)), failure));
+          });
+    }
 
     void operator()(sim::VehicleTrack&& track) {
       if (study_.stop_.load() || study_.failed_.load()) throw Interrupted{};
@@ -414,6 +463,11 @@ class StudyRun {
       }
       std::vector<UnitKey> mine =
           planner_.units_of(track.vehicle_id, position_, track.start_index, group_runs_, traffic_seed_, study_.done_);
+      if (streaming_) {
+        streaming_->hand_over(track.start_index, std::move(mine));
+        ++position_;
+        return;
+      }
       for (std::size_t k = 0; k < mine.size(); ++k) {
         {
           const std::lock_guard<std::mutex> lock(study_.unit_keys_mutex_);
@@ -429,6 +483,28 @@ class StudyRun {
       ++position_;
     }
 
+    // Streaming drives take the kept tracks' states as they arrive.
+    sim::TrackCollector::StateStream states() {
+      if (!streaming_) return {};
+      return {[this](std::int64_t start_index, const std::string& id, const VehicleState& s) {
+                streaming_->state(start_index, id, s);
+              },
+              [this](std::int64_t start_index) { streaming_->dropped(start_index); }};
+    }
+
+    // The traffic's per-step hook, which also advances the streaming drives a batch at a time.
+    std::function<void(double t_s)> on_step(std::function<void(double t_s)> progress) {
+      return [this, progress = std::move(progress)](double t_s) {
+        progress(t_s);
+        if (streaming_) streaming_->after_step();
+      };
+    }
+
+    // The traffic ended: the streaming drives still buffered run and end.
+    void finish() {
+      if (streaming_) streaming_->flush();
+    }
+
     // With shards, the tracks no run of this shard drives are followed without their states.
     sim::TrackCollector::Keep keep() const {
       if (study_.o_.shard_count <= 1) return {};
@@ -442,6 +518,7 @@ class StudyRun {
     const std::string recording_;
     UnitPlanner planner_;
     std::int64_t position_ = 0;
+    std::unique_ptr<StreamingUnits> streaming_;
   };
 
   // What the replay of traffic seed g reports of each step.
@@ -457,8 +534,9 @@ class StudyRun {
   bool replay_into_units(const TrafficInput& in_g, int g, std::uint64_t traffic_seed, const std::string& recording) {
     UnitFeed feed(*this, g, traffic_seed, recording);
     try {
-      run_traffic(in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input, std::ref(feed), replay_progress(g),
-                  feed.keep());
+      run_traffic(in_g, SourceChoice{recording, 0, "localhost", ""}, o_.input, std::ref(feed),
+                  feed.on_step(replay_progress(g)), feed.keep(), feed.states());
+      feed.finish();
     } catch (const Interrupted&) {
       return false;
     }
@@ -472,7 +550,7 @@ class StudyRun {
   bool follow_recording(const TrafficInput& in_g, int g, const std::string& recording) {
     const std::uint64_t traffic_seed = in_g.sumo.seed;
     UnitFeed feed(*this, g, traffic_seed, recording);
-    TrafficTracks tracks(in_g, o_.input, std::ref(feed), replay_progress(g), feed.keep());
+    TrafficTracks tracks(in_g, o_.input, std::ref(feed), feed.on_step(replay_progress(g)), feed.keep(), feed.states());
     sim::TrafficStream stream(recording);
     stream.select([&tracks](const std::string& id) { return tracks.equips(id); });
     const auto consume = [&](std::string_view bytes) {
@@ -488,9 +566,10 @@ class StudyRun {
     try {
       if (!succeeded(record(in_g, g, recording, consume), traffic_seed)) return false;
       recorded_s_ = s_.duration_s;
-      consume(read_file_from(recording, stream.bytes()));
+      consume_file_from(recording, stream.bytes(), consume);
       stream.finish();
       tracks.finish();
+      feed.finish();
     } catch (const Interrupted&) {
       return false;
     }
@@ -498,9 +577,12 @@ class StudyRun {
     return true;
   }
 
-  // The bytes of `path` from byte `offset` on; UnusableRecording when the file is shorter (it is
-  // not the file its recorder passed on).
-  static std::string read_file_from(const std::string& path, std::uint64_t offset) {
+  // Passes the bytes of `path` from byte `offset` on to `consume` a MiB at a time (the rest of a
+  // recording the drives have not caught up with: its size grows with the traffic, so it is not
+  // read whole); UnusableRecording when the file is shorter (it is not the file its recorder
+  // passed on).
+  static void consume_file_from(const std::string& path, std::uint64_t offset,
+                                const std::function<void(std::string_view)>& consume) {
     std::ifstream f(path, std::ios::binary);
     std::error_code ec;
     const std::uintmax_t size = fs::file_size(path, ec);
@@ -510,10 +592,14 @@ class StudyRun {
                                              std::to_string(offset) + " its recorder passed on");
     }
     f.seekg(static_cast<std::streamoff>(offset));
-    std::string rest(static_cast<std::size_t>(size - offset), '\0');
-    f.read(rest.data(), static_cast<std::streamsize>(rest.size()));
-    if (!f) throw DataError(path, "cannot read the traffic recording");
-    return rest;
+    std::string chunk(std::size_t{1} << 20, '\0');
+    for (std::uintmax_t left = size - offset; left > 0;) {
+      const std::size_t n = static_cast<std::size_t>(std::min<std::uintmax_t>(left, chunk.size()));
+      f.read(chunk.data(), static_cast<std::streamsize>(n));
+      if (!f) throw DataError(path, "cannot read the traffic recording");
+      consume(std::string_view(chunk.data(), n));
+      left -= n;
+    }
   }
 
   StudyOutcome interrupted() {

@@ -83,12 +83,14 @@ bool past_end(double end_s, double t_s) { return end_s >= 0.0 && t_s > end_s + 1
 }  // namespace
 
 TrafficTracks::TrafficTracks(const TrafficInput& in, std::string input, std::function<void(sim::VehicleTrack&&)> sink,
-                             std::function<void(double t_s)> on_step, sim::TrackCollector::Keep keep)
+                             std::function<void(double t_s)> on_step, sim::TrackCollector::Keep keep,
+                             sim::TrackCollector::StateStream states)
     : end_s_(in.sumo.end_s),
       input_(std::move(input)),
       on_step_(std::move(on_step)),
       collector_(in.equipped.vehicles, in.equipped.random, in.seed, std::move(sink)) {
   if (keep) collector_.keep_only(std::move(keep));
+  if (states.state) collector_.stream_states(std::move(states));
 }
 
 bool TrafficTracks::add(const sim::TrafficStep& step) {
@@ -109,8 +111,8 @@ void TrafficTracks::finish() {
 
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
                  const std::function<void(sim::VehicleTrack&&)>& sink, const std::function<void(double t_s)>& on_step,
-                 const sim::TrackCollector::Keep& keep) {
-  TrafficTracks tracks(in, input, sink, on_step, keep);
+                 const sim::TrackCollector::Keep& keep, const sim::TrackCollector::StateStream& states) {
+  TrafficTracks tracks(in, input, sink, on_step, keep, states);
   std::unique_ptr<sim::TrafficSource> source;
   if (!choice.replay.empty()) {
     // Only the equipped vehicles' states are delivered (and converted to geodetic).

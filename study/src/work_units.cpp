@@ -17,6 +17,18 @@ bool UnitPlanner::shard_drives(std::int64_t start_index, const std::vector<int>&
   return false;
 }
 
+std::vector<int> UnitPlanner::runs_to_drive(const std::string& vehicle, std::int64_t start_index,
+                                            const std::vector<int>& group_runs,
+                                            const std::set<std::pair<int, std::string>>& done) const {
+  std::vector<int> runs;
+  for (const int r : group_runs) {
+    if ((start_index * runs_ + r) % shard_.count != shard_.index) continue;
+    if (done.count({r, vehicle})) continue;
+    runs.push_back(r);
+  }
+  return runs;
+}
+
 std::vector<UnitKey> UnitPlanner::units_of(const std::string& vehicle, std::int64_t position, std::int64_t start_index,
                                            const std::vector<int>& group_runs, std::uint64_t traffic_seed,
                                            const std::set<std::pair<int, std::string>>& done) {

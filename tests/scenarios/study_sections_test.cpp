@@ -10,6 +10,7 @@
 
 #include "run_command.hpp"
 #include "scenario_yaml_fixture.hpp"
+#include "sumonav/sim/streaming_drive.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/core/units.hpp"
@@ -211,6 +212,35 @@ TEST_F(StudySections, ReadsTheAblationAndNamesWhatIsWrongWithIt) {
   EXPECT_NE(one.find("bias_instability, arw, vrw"), std::string::npos) << one;  // the known names
   const std::string key = error_of(base() + "study:\n  ablations: [arw, vrw]\n");
   EXPECT_NE(key.find("did you mean 'ablation'"), std::string::npos) << key;
+}
+
+TEST_F(StudySections, ReadsTruthStreamingAndRefusesWhatAStreamingDriveCannotDo) {
+  const Scenario s = load_scenario(write(base() + "truth: {streaming: true, lookahead_m: 60}\n"
+                                                  "outages:\n  - {start_s: 100, duration_s: 60, visible: 0}\n"));
+  EXPECT_TRUE(s.truth_streaming);
+  EXPECT_EQ(s.truth_lookahead_m, 60.0);
+  const Scenario off = load_scenario(write(base()));
+  EXPECT_FALSE(off.truth_streaming);
+  EXPECT_EQ(off.truth_lookahead_m, sim::StreamingDrive::kDefaultLookaheadM);
+  const std::string with_auto =
+      error_of(base() + "truth: {streaming: true}\noutages:\n  - {auto: {count: 1, duration_s: 60}}\n");
+  EXPECT_NE(with_auto.find("s.yaml:9:"), std::string::npos) << with_auto;
+  EXPECT_NE(with_auto.find("auto-placed outages"), std::string::npos) << with_auto;
+  const std::string with_nav_csv = error_of(base() + "truth: {streaming: true}\noutputs: {nav_csv: true}\n");
+  EXPECT_NE(with_nav_csv.find("s.yaml:7:"), std::string::npos) << with_nav_csv;
+  EXPECT_NE(with_nav_csv.find("outputs.nav_csv"), std::string::npos) << with_nav_csv;
+  const std::string with_ablation = error_of(base() + "truth: {streaming: true}\nstudy: {ablation: [arw, vrw]}\n");
+  EXPECT_NE(with_ablation.find("study.ablation"), std::string::npos) << with_ablation;
+  const std::string bad = error_of(base() + "truth: {streaming: yes-please}\n");
+  EXPECT_NE(bad.find("streaming"), std::string::npos) << bad;
+  const std::string off_grid = error_of(base() + "truth: {streaming: true}\ngnss: {rate_hz: 3}\n");
+  EXPECT_NE(off_grid.find("s.yaml:7:"), std::string::npos) << off_grid;
+  EXPECT_NE(off_grid.find("GNSS interval (0.333333"), std::string::npos) << off_grid;
+  EXPECT_NE(error_of(base() + "truth: {streaming: true}\nsensors: {imu: {preset: adi-mems, rate_hz: 64}}\n")
+                .find("whole numbers of IMU intervals"),
+            std::string::npos);
+  const std::string far = error_of(base() + "truth: {streaming: true, lookahead_m: 5000}\n");
+  EXPECT_NE(far.find("lookahead_m"), std::string::npos) << far;
 }
 
 TEST_F(StudySections, AdjacentWindowsAndAnAutoSpecThatJustFitsAreAccepted) {

@@ -91,5 +91,38 @@ TEST(TrackCollector, KeepOnlyDropsTheStatesOfOtherTracksAndKeepsTheirOrder) {
   }
 }
 
+// Streamed, the kept tracks' states go to the stream as they arrive, every track is handed over
+// at the same moment with no states, and a kept track of one state is reported dropped.
+TEST(TrackCollector, StreamedStatesArriveAsTheyComeAndTracksAreHandedOverEmpty) {
+  std::vector<std::string> events;
+  TrackCollector c({}, 0, 1, [&](VehicleTrack&& t) {
+    EXPECT_TRUE(t.states.empty()) << t.vehicle_id;
+    events.push_back("end " + t.vehicle_id + " " + std::to_string(t.start_index));
+  });
+  c.keep_only([](std::int64_t k) { return k != 1; });
+  c.stream_states({[&](std::int64_t k, const std::string& id, const VehicleState& s) {
+                     events.push_back("state " + id + " " + std::to_string(k) + " " + std::to_string(s.t_s));
+                   },
+                   [&](std::int64_t k) { events.push_back("dropped " + std::to_string(k)); }});
+  // a (track 0) drives three steps, b (track 1, not kept) two, c (track 2) one.
+  const std::vector<std::vector<std::string>> present = {{"a", "b"}, {"a", "b", "c"}, {"a"}, {}};
+  for (std::size_t k = 0; k < present.size(); ++k) {
+    TrafficStep s;
+    s.t_s = 0.5 * static_cast<double>(k + 1);
+    for (const std::string& id : present[k]) s.vehicles.push_back(state(id, s.t_s));
+    c.add(s);
+  }
+  c.finish();
+  // The tracks absent from a step end after its states.
+  const std::vector<std::string> expected = {"state a 0 0.500000",
+                                             "state a 0 1.000000",
+                                             "state c 2 1.000000",
+                                             "state a 0 1.500000",
+                                             "end b 1",
+                                             "dropped 2",
+                                             "end a 0"};
+  EXPECT_EQ(events, expected);
+}
+
 }  // namespace
 }  // namespace sumonav::sim

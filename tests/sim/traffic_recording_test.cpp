@@ -221,6 +221,80 @@ TEST(TrafficRecording, EveryBitFlipIsRefusedAtOpening) {
   fs::remove(path);
 }
 
+// The replay reads its file a MiB at a time: a recording of several MiB, whose blocks straddle
+// the chunks, replays bit for bit, and damage past the first chunks is named with its file
+// offset as in a small file (a flipped bit, a truncation, bytes after the end record).
+TEST(TrafficRecording, ARecordingOfSeveralMebibytesReplaysAndIsCheckedInChunks) {
+  const std::string path = temp_path("large.bin");
+  std::vector<TrafficStep> steps;
+  {
+    TrafficRecorder rec(path, 0.1, maps::NetProjection::from_location("0,0", "+proj=utm +zone=18", "t"));
+    for (int k = 1; k <= 600; ++k) {
+      TrafficStep s;
+      s.t_s = 0.1 * k;
+      for (int v = 0; v < 400; ++v) {
+        VehicleState x;
+        x.vehicle_id = "v" + std::to_string(v);
+        x.edge_id = "e" + std::to_string((v + k / 50) % 37);
+        x.t_s = s.t_s;
+        // Positions and speeds that change every step, so no state repeats the last one.
+        x.x_m = 3.0 * v + 0.1 * k;
+        x.y_m = 2.0 * v - 0.07 * k;
+        x.z_m = 0.01 * k;
+        x.speed_mps = 0.001 * (v + k);
+        x.heading_rad = 1e-4 * (v * k % 60000);
+        s.vehicles.push_back(x);
+      }
+      rec.record(s);
+    }
+    rec.finish();
+  }
+  const std::string good = read_file(path);
+  ASSERT_GT(good.size(), std::size_t{3} << 20);
+  std::vector<TrafficStep> first_pass;
+  {
+    TrafficReplay replay(path);
+    TrafficStep s;
+    while (replay.step(s)) first_pass.push_back(s);
+  }
+  ASSERT_EQ(first_pass.size(), 600u);
+  // The same steps as a stream given the whole file at once (TrafficStream's decoding).
+  TrafficStream stream(path);
+  stream.append(good);
+  for (const TrafficStep& expected : first_pass) {
+    TrafficStep s;
+    ASSERT_TRUE(stream.next(s));
+    test::expect_same_step(expected, s);
+  }
+  EXPECT_EQ(first_pass.back().vehicles.size(), 400u);
+  EXPECT_EQ(first_pass.back().vehicles[399].vehicle_id, "v399");
+
+  const std::vector<Block> blocks = blocks_of(good);
+  ASSERT_EQ(blocks.size(), 602u);
+  // A flipped bit in a step block past the third MiB.
+  const auto late = std::find_if(blocks.begin(), blocks.end(), [](const Block& b) { return b.at > (3u << 20); });
+  ASSERT_NE(late, blocks.end());
+  const auto k = static_cast<std::size_t>(late - blocks.begin());
+  std::string bad = good;
+  bad[late->at + 20] = static_cast<char>(bad[late->at + 20] ^ 0x10);
+  overwrite(path, bad);
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
+            path + " step " + std::to_string(k) + " (byte " + std::to_string(late->at) +
+                "): checksum mismatch: the recording is damaged; record it again");
+  // Cut inside that block.
+  overwrite(path, good.substr(0, late->at + 10));
+  const std::string cut = sumonav::test::data_error([&] { TrafficReplay r(path); });
+  EXPECT_NE(cut.find("step " + std::to_string(k) + " (byte " + std::to_string(late->at) + "): the file ends inside "),
+            std::string::npos)
+      << cut;
+  // Bytes after the end record, counted.
+  overwrite(path, good + std::string(5000, 'x'));
+  EXPECT_EQ(sumonav::test::data_error([&] { TrafficReplay r(path); }),
+            path + " byte " + std::to_string(good.size()) +
+                ": 5000 bytes after the end record: the recording is damaged; record it again");
+  fs::remove(path);
+}
+
 TEST(TrafficRecording, EveryTruncationIsRefusedAtOpening) {
   const std::string path = temp_path("cut.bin");
   record_grid(path, 10.0);

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 
 #include "sumonav/core/file_io.hpp"
+#include "sumonav/scenarios/scenario.hpp"
+#include "sumonav/study/study.hpp"
 
 namespace sumonav::study::test {
 
@@ -21,6 +24,16 @@ inline std::string grid_scenario(const std::string& name, const std::string& res
          "\nseed: 7\nstart_time: 2021-06-16T14:00:00Z\nduration_s: 200\ntraffic:\n  sumocfg: " + kGrid +
          "\n  equipped: {vehicles: [probe]}\n" +
          (outage ? "outages:\n  - {start_s: 100, duration_s: 30, visible: 0}\n" : "") + rest;
+}
+
+/// Hooks that raise `stop` once a unit is stored while the study of `s` is in its second
+/// traffic seed (its progress is past the first's recording and replay).
+inline StudyHooks stop_in_second_traffic(const scenarios::Scenario& s, std::atomic<bool>& stop) {
+  StudyHooks hooks;
+  hooks.progress = [&stop, duration_s = s.duration_s](double position_s, std::size_t stored) {
+    if (position_s > 2.0 * duration_s + 10.0 && stored >= 1) stop.store(true);
+  };
+  return hooks;
 }
 
 /// A fixture whose dir_ is an empty folder of its own, removed after the test.

@@ -18,6 +18,7 @@
 
 #include "error_message.hpp"
 #include "grid_study.hpp"
+#include "recording_hooks.hpp"
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
 #include "sumonav/scenarios/scenario.hpp"
@@ -32,38 +33,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::grid_scenario;
-
-// What the CLI's worker does for a recording request, in this process: SUMO embedded.
-RecordingOutcome record_here(const RecordingRequest& q, const std::function<void(double)>& on_time = {}) {
-  TrafficInput in = traffic_input(scenarios::load_scenario(q.scenario_path), q.vehicles);
-  in.seed = q.study_seed;
-  in.sumo.seed = q.traffic_seed;
-  record_traffic(in, {}, q.scenario_path, q.recording, on_time);
-  return RecordingOutcome{};
-}
-
-// Records `q` here at a scratch path next to q.recording; returns that path.
-std::string record_at_scratch_path(const RecordingRequest& q) {
-  RecordingRequest scratch = q;
-  scratch.recording = q.recording + ".scratch";
-  record_here(scratch);
-  return scratch.recording;
-}
-
-// Passes the recording of `q`, made at a scratch path, on to q.on_recorded in pieces of 4096
-// bytes as the CLI's worker passes on its temp file (`between` is called after each piece),
-// then moves it into place.
-RecordingOutcome record_and_pass_on(const RecordingRequest& q,
-                                    const std::function<void(std::size_t passed, std::size_t total)>& between) {
-  const std::string scratch = record_at_scratch_path(q);
-  const std::string bytes = read_file(scratch);
-  for (std::size_t at = 0; at < bytes.size(); at += 4096) {
-    q.on_recorded(std::string_view(bytes).substr(at, 4096));
-    if (between) between(std::min(at + 4096, bytes.size()), bytes.size());
-  }
-  fs::rename(scratch, q.recording);
-  return RecordingOutcome{};
-}
+using test::record_and_pass_on;
+using test::record_at_scratch_path;
+using test::record_here;
 
 std::size_t nav_files_in(const std::string& folder) {
   std::size_t n = 0;
@@ -100,11 +72,7 @@ class StudyTest : public test::ScratchFolderTest {
   // stops it there (its work folder stays for a resume).
   static void interrupt_after_first_unit(const scenarios::Scenario& s, const StudyOptions& o) {
     std::atomic<bool> stop{false};
-    StudyHooks hooks;
-    hooks.progress = [&](double position_s, std::size_t stored) {
-      if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
-    };
-    ASSERT_TRUE(run_study(s, o, hooks, stop).interrupted);
+    ASSERT_TRUE(run_study(s, o, test::stop_in_second_traffic(s, stop), stop).interrupted);
   }
 
   // The run folder of `o` holds the files of the uninterrupted study `whole`.
@@ -406,11 +374,7 @@ TEST_F(StudyTest, AnInterruptedStudyKeepsItsUnitsAndResumesToTheSameFiles) {
   // drives on the pool meanwhile; a unit still queued at the stop is dropped).
   const StudyOptions o = options(path, "resumed");
   std::atomic<bool> stop{false};
-  StudyHooks hooks;
-  hooks.progress = [&](double position_s, std::size_t stored) {
-    if (position_s > 2.0 * s.duration_s + 10.0 && stored >= 1) stop.store(true);
-  };
-  const StudyOutcome first = run_study(s, o, hooks, stop);
+  const StudyOutcome first = run_study(s, o, test::stop_in_second_traffic(s, stop), stop);
   ASSERT_TRUE(first.interrupted);
   EXPECT_EQ(first.units_stored, 1u);
   EXPECT_TRUE(fs::is_regular_file(fs::path(partial_folder(o.out)) / "work.sqlite"));

@@ -122,6 +122,10 @@ class Tc3dKfPci {
   };
   struct Track {
     std::deque<Sample> window;
+    // The size of a window whose satellite has not been usable for longer than gap_reset_s:
+    // its samples are released (they would be cleared at the satellite's next sample, and a
+    // partial outage counts it stale without them), so satellites that set cost nothing.
+    std::size_t released = 0;
     std::unique_ptr<pci::StreamingPredictor> predictor;
     std::optional<double> last_correction;
     double training_max_abs_m = 0.0;     // largest |residual| in the window fitted
@@ -130,6 +134,7 @@ class Tc3dKfPci {
   Eigen::VectorXd inputs_of(double t_s, double elevation_rad, double predicted_m) const;
   int channels() const noexcept;
   void start_partial(const GnssEpoch& epoch);
+  void release_stale_windows(double t_s);
 
   using SatelliteKey = std::pair<GnssSystem, int>;  // (system, PRN)
 

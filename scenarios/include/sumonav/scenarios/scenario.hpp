@@ -98,6 +98,10 @@ struct Scenario {
   /// type_heights_m}` (the reader's defaults for a plain path); projection unset.
   maps::BuildingReadOptions building_rules;
   sim::TruthConfig truth;
+  /// `truth: {streaming: true}`: each drive runs as its states arrive, from a truth fitted with
+  /// a bounded look-ahead, instead of from its whole track (docs/truth.md, "Streaming drives").
+  bool truth_streaming = false;
+  double truth_lookahead_m = 80.0;  ///< the streaming fit's path look-ahead [m] (sim::StreamingDrive's default)
   SensorSettings sensors;
   GnssSettings gnss;
   std::vector<sensors::Outage> outages;           ///< explicit study outages, by start time

@@ -14,6 +14,7 @@
 // whole-track fit's end rules, so the last samples are the whole-track's exactly.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,13 @@ class StreamingTruth {
   /// Ends the track: appends the remaining samples up to the last state's time and releases
   /// everything. Throws DataError when fewer than two states came.
   void finish(std::vector<TruthSample>& emitted);
+
+  /// Receives each sample as it becomes final, in time order.
+  using Sink = std::function<void(const TruthSample&)>;
+  /// push() and finish() handing each sample to `emitted` instead of a vector: nothing is
+  /// buffered, however many samples a state makes final (a wait's come at once).
+  void push(const VehicleState& state, const Sink& emitted);
+  void finish(const Sink& emitted);
 
   const std::string& vehicle_id() const noexcept;
   StreamingTruthFootprint footprint() const noexcept;

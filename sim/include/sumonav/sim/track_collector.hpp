@@ -41,6 +41,17 @@ class TrackCollector {
   /// their id and start index but no states, so a shard that drives only some tracks holds
   /// only those in memory and still numbers every track as the others do.
   void keep_only(Keep keep) { keep_ = std::move(keep); }
+  /// Where the kept tracks' states go when they are streamed instead of kept (stream_states).
+  struct StateStream {
+    /// Each state of a kept track as it arrives, with the track's start index and id.
+    std::function<void(std::int64_t start_index, const std::string& track_id, const VehicleState&)> state;
+    /// A kept track that ended with fewer than two states, which is never handed over.
+    std::function<void(std::int64_t start_index)> dropped;
+  };
+  /// Passes the kept tracks' states to `stream` as they arrive instead of keeping them: the
+  /// tracks are still handed over at the same moments and in the same order, with no states
+  /// (streaming drives, docs/truth.md).
+  void stream_states(StateStream stream) { stream_ = std::move(stream); }
   /// Named vehicles never seen so far.
   std::vector<std::string> missing_named() const;
   std::size_t tracks_completed() const noexcept { return completed_; }
@@ -61,6 +72,7 @@ class TrackCollector {
     bool kept = true;
   };
   Keep keep_;
+  StateStream stream_;
   std::unordered_map<std::string, Running> running_;
   std::int64_t started_ = 0;
   std::unordered_map<std::string, int> segments_;

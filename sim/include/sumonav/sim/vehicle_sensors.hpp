@@ -4,12 +4,15 @@
 // RNG stream derived from (study seed, run, vehicle, component), so a vehicle's measurements
 // never depend on which other vehicles run or in which order.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "sumonav/core/types.hpp"
 #include "sumonav/sensors/canyon_visibility.hpp"
+#include "sumonav/sensors/gnss_receiver.hpp"
 #include "sumonav/sensors/gnss_config.hpp"
 #include "sumonav/sensors/imu_config.hpp"
 #include "sumonav/sensors/imu_model.hpp"
@@ -40,6 +43,36 @@ struct SensorSinks {
   std::function<void(const TruthSample&, const ImuSample&, const sensors::ImuTrueError&)> imu;
   std::function<void(const OdoSample&, const sensors::OdoTrueError&)> odometer;
   std::function<void(const TruthSample&, const GnssEpoch&)> gnss;
+};
+
+/// One vehicle's sensor models fed one truth instant at a time, for the whole-track and the
+/// streaming drives alike: the same models, RNG streams and order of outputs.
+class SensorStream {
+ public:
+  /// The truth at a GNSS epoch's time [s] (throws when it cannot give it).
+  using TruthAt = std::function<TruthSample(double t_s)>;
+  /// The SUMO edge the vehicle is on at a time [s] (for edge zones).
+  using EdgeAt = std::function<const std::string&(double t_s)>;
+
+  /// The sensors of `vehicle` for a drive from `start_s` to `end_s` [s] (end_s infinite when
+  /// not known yet: the caller then stops at the drive's last instant).
+  SensorStream(const std::string& vehicle, double start_s, double end_s, const SensorSuite& suite,
+               const SensorSinks& sinks);
+
+  /// Observes the GNSS epochs not observed yet whose time is <= t_s (within 1e-9 s).
+  void epochs_until(double t_s, const TruthAt& truth_at, const EdgeAt& edge_at);
+  /// The odometer (when a sample falls at s.t_s) and the IMU at one IMU instant.
+  void imu_instant(const TruthSample& s);
+
+ private:
+  const SensorSuite& suite_;
+  const SensorSinks& sinks_;
+  sensors::ImuModel imu_;
+  sensors::OdometerModel odo_;
+  std::optional<sensors::GnssReceiver> gnss_;
+  std::size_t epoch_ = 0;
+  std::size_t last_epoch_ = 0;
+  bool has_epochs_ = false;
 };
 
 /// Runs the sensors over `truth` (IMU samples at start + i / imu.rate_hz while inside the

@@ -45,17 +45,21 @@ struct SourceChoice {
 /// completed track to `sink`, in a deterministic order. Throws DataError naming `input` when
 /// a named equipped vehicle never appears. `on_step` (optional) sees the time of every step.
 /// `keep` (optional) picks the tracks whose states are kept (sim::TrackCollector::keep_only):
-/// the others reach `sink` with no states.
+/// the others reach `sink` with no states. `states` (optional) takes the kept tracks' states
+/// as they arrive (sim::TrackCollector::stream_states): every track then reaches `sink` with
+/// no states.
 void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::string& input,
                  const std::function<void(sim::VehicleTrack&&)>& sink,
-                 const std::function<void(double t_s)>& on_step = {}, const sim::TrackCollector::Keep& keep = {});
+                 const std::function<void(double t_s)>& on_step = {}, const sim::TrackCollector::Keep& keep = {},
+                 const sim::TrackCollector::StateStream& states = {});
 
 /// run_traffic's loop for steps that arrive one at a time (a recording followed while it is
 /// written): the same tracks, in the same order.
 class TrafficTracks {
  public:
   TrafficTracks(const TrafficInput& in, std::string input, std::function<void(sim::VehicleTrack&&)> sink,
-                std::function<void(double t_s)> on_step = {}, sim::TrackCollector::Keep keep = {});
+                std::function<void(double t_s)> on_step = {}, sim::TrackCollector::Keep keep = {},
+                sim::TrackCollector::StateStream states = {});
   /// Feeds one step; false (the step and all later ones ignored) once past in.sumo.end_s.
   bool add(const sim::TrafficStep& step);
   /// Hands over the running tracks. Throws DataError naming `input` when a named equipped

@@ -57,6 +57,12 @@ class UnitPlanner {
   std::vector<UnitKey> units_of(const std::string& vehicle, std::int64_t position, std::int64_t start_index,
                                 const std::vector<int>& group_runs, std::uint64_t traffic_seed,
                                 const std::set<std::pair<int, std::string>>& done);
+  /// The runs of `group_runs` whose units of the track of `vehicle` started as `start_index`
+  /// belong to this shard and are not in `done`: the runs units_of will give it, known when
+  /// the track starts (streaming drives).
+  std::vector<int> runs_to_drive(const std::string& vehicle, std::int64_t start_index,
+                                 const std::vector<int>& group_runs,
+                                 const std::set<std::pair<int, std::string>>& done) const;
   /// Whether any run of `group_runs` of the track started as `start_index` belongs to this shard.
   bool shard_drives(std::int64_t start_index, const std::vector<int>& group_runs) const;
 
