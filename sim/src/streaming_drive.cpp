@@ -70,7 +70,7 @@ void StreamingDrive::consume(const TruthSample& s) {
   sensors_->epochs_until(s.t_s, truth_at, edge_at);
   sensors_->imu_instant(s);
   // Only states after the newest sample can still name an epoch's edge.
-  while (edges_.size() > 1 && edges_[1].first <= s.t_s + 1e-9) edges_.pop_front();
+  edge_at(s.t_s);
   const double whole = std::round(s.t_s);
   if (std::abs(s.t_s - whole) <= 1e-6) {
     const double speed = std::hypot(s.v_enu.x(), s.v_enu.y());

@@ -602,12 +602,7 @@ bool TrafficStream::next(TrafficStep& out) {
   }
   if (m.ended || m.checked_block(m.block, m.pos, false) == 0) return false;
   const bool step = m.decode_block(out);
-  // Decoded bytes are dropped once they are the larger part of the buffer.
-  if (m.pos > (std::size_t{1} << 20) && m.pos > m.data.size() / 2) {
-    m.data.erase(0, m.pos);
-    m.base += m.pos;
-    m.pos = 0;
-  }
+  m.pos = m.drop_before(m.pos);
   return step;
 }
 
