@@ -102,7 +102,7 @@ for mode in $modes; do
         exit 1
       fi
       read -r w c m < <(parse_time "$out.time")
-      read -r pm wm < "$out.hwm"
+      read -r pm wm _ < "$out.hwm"
       # Under mpirun the sampled parent is mpirun itself: GNU time's peak (the largest rank or
       # worker) is the figure there.
       [[ "$mode" == mpi ]] && pm=0 wm=0

@@ -20,14 +20,19 @@ parse_time() {
 }
 
 # Largest VmHWM [kB] of the process under GNU time ($1 = time's pid) and of its first child
-# (the SUMO worker), sampled until time exits; written to $2 as "parent_kb worker_kb".
+# (the SUMO worker), and the parent's last VmRSS sample (its resident memory at the end, after
+# the set-up's transients went back to the system), sampled until time exits; written to $2 as
+# "parent_kb worker_kb parent_last_rss_kb".
 sample_hwm() {
-  local tpid="$1" out="$2" main="" worker="" pm=0 wm=0 k v rest
+  local tpid="$1" out="$2" main="" worker="" pm=0 wm=0 rss=0 k v rest
   while kill -0 "$tpid" 2>/dev/null; do
     [[ -n "$main" ]] || main="$(pgrep -P "$tpid" | head -n1 || true)"
     if [[ -n "$main" ]]; then
       if [[ -r /proc/$main/status ]]; then
-        while read -r k v rest; do [[ "$k" == VmHWM: ]] && (( v > pm )) && pm=$v; done < "/proc/$main/status" || true
+        while read -r k v rest; do
+          [[ "$k" == VmHWM: ]] && (( v > pm )) && pm=$v
+          [[ "$k" == VmRSS: ]] && rss=$v
+        done < "/proc/$main/status" || true
       fi
       [[ -n "$worker" ]] || worker="$(pgrep -P "$main" | head -n1 || true)"
       if [[ -n "$worker" && -r /proc/$worker/status ]]; then
@@ -36,7 +41,7 @@ sample_hwm() {
     fi
     sleep 0.2
   done
-  echo "$pm $wm" > "$out"
+  echo "$pm $wm $rss" > "$out"
 }
 
 # summary.json -> "vehicles all_vehicle_s scored_vehicles scored_vehicle_s"

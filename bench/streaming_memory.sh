@@ -13,7 +13,8 @@
 # Per row: drives, equipped vehicle-seconds, most equipped vehicles driving at once, wall and
 # CPU time, the parent's and the SUMO worker's peak RSS (VmHWM, sampled every 0.2 s), and the
 # parent's peak above the one-vehicle run of the same map, duration and methods (the sky over
-# the scenario, the buildings, the code) per equipped vehicle driving at once.
+# the scenario, the buildings, the code: that run's resident memory at its end, printed as
+# "base=") per further equipped vehicle driving at once.
 #   bench/streaming_memory.sh build/apps/sumonav [WORK]     # TABLES="duration count" COUNTS="100 1000 5000"
 set -euo pipefail
 
@@ -114,12 +115,16 @@ row() {
   wait "$spid" || true
   local w c m pm wm drives vs once per
   read -r w c m < <(parse_time "$out.time")
-  read -r pm wm < "$out.hwm"
+  local rss
+  read -r pm wm rss < "$out.hwm"
   read -r drives vs _ _ < <(vehicle_seconds "$out/summary.json")
   once="$(at_once "$out/summary.json")"
   if [[ "$table" == baseline ]]; then
-    base_kb="$pm"
-    per="base"
+    # Its resident memory at the end, not its peak: the set-up's transients (reading the
+    # buildings, 6.5 MB above what stays on the 16 x 16 grid) are given back before the drives,
+    # and a run of many vehicles peaks in its drives, not in its set-up.
+    base_kb="$rss"
+    per="base=$((rss / 1024))MiB"
   else
     per="$(( (pm - base_kb) / (once > 1 ? once - 1 : 1) ))"
   fi

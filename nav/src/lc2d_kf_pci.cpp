@@ -654,6 +654,8 @@ void Lc2dKfPci::begin_outage(double t_s) {
     report.reason = reason.empty() ? "no model" : reason;
     pci_active_ = false;
   }
+  // The previous outage has ended: its report goes if nobody will read it.
+  if (!reports_.empty() && !retention_.keeps(reports_.back().start_s)) reports_.pop_back();
   reports_.push_back(report);
 }
 

@@ -34,30 +34,40 @@ std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Filter&) {
   return std::nullopt;
 }
 std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Tc3dKfPci& f) { return f.outage_diagnostics(); }
-std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
+PciOutageDiagnostics diagnostics_of(const LcPciOutageReport& r) {
+  PciOutageDiagnostics d;
+  d.start_s = r.start_s;
+  d.models_attempted = 1;
+  d.models_fitted = r.fitted ? 1 : 0;
+  d.cascades = r.cascades;
+  d.training_samples = r.training_samples;
+  d.training_span_s = r.training_span_s;
+  d.target_rms = r.target_rms_rad;
+  d.vaf_pct = r.fitted ? r.fit_vaf_pct : std::nan("");  // a failed fit may leave its VAF
+  d.inputs_clamped = r.inputs_clamped;
+  d.corrections_applied = r.predictions;
+  d.corrections_guarded = r.corrections_guarded;
+  d.max_abs_correction = r.max_abs_correction_rad;
+  d.models_gated = r.gated ? 1 : 0;
+  d.validation_ratio = r.validation_ratio;
+  d.reason = r.reason;
+  d.training_emptied_s = r.training_emptied_s;
+  return d;
+}
+std::vector<PciOutageDiagnostics> diagnostics_of(const std::vector<LcPciOutageReport>& reports) {
   std::vector<PciOutageDiagnostics> out;
-  for (const LcPciOutageReport& r : f.outage_reports()) {
-    PciOutageDiagnostics d;
-    d.start_s = r.start_s;
-    d.models_attempted = 1;
-    d.models_fitted = r.fitted ? 1 : 0;
-    d.cascades = r.cascades;
-    d.training_samples = r.training_samples;
-    d.training_span_s = r.training_span_s;
-    d.target_rms = r.target_rms_rad;
-    d.vaf_pct = r.fitted ? r.fit_vaf_pct : std::nan("");  // a failed fit may leave its VAF
-    d.inputs_clamped = r.inputs_clamped;
-    d.corrections_applied = r.predictions;
-    d.corrections_guarded = r.corrections_guarded;
-    d.max_abs_correction = r.max_abs_correction_rad;
-    d.models_gated = r.gated ? 1 : 0;
-    d.validation_ratio = r.validation_ratio;
-    d.reason = r.reason;
-    d.training_emptied_s = r.training_emptied_s;
-    out.push_back(d);
-  }
+  out.reserve(reports.size());
+  for (const LcPciOutageReport& r : reports) out.push_back(diagnostics_of(r));
   return out;
 }
+std::optional<std::vector<PciOutageDiagnostics>> pci_of(const Lc2dKfPci& f) {
+  return diagnostics_of(f.outage_reports());
+}
+
+template <class Filter>
+void keep_of(Filter&, const PciOutageRetention&) {}
+void keep_of(Tc3dKfPci& f, const PciOutageRetention& r) { f.set_retention(r); }
+void keep_of(Lc2dKfPci& f, const PciOutageRetention& r) { f.set_retention(r); }
 
 // Only the oracles read the truth (the TC one reads its labels off the observations).
 template <class Filter>
@@ -101,6 +111,7 @@ class FilterMethod final : public NavMethod {
   NavSolution solution() const override { return f_.solution(); }
   void updates(UpdateSink& into) const override { hand_over(records_of(f_), into); }
   std::optional<std::vector<PciOutageDiagnostics>> pci_outages() const override { return pci_of(f_); }
+  void keep_pci_outages(const PciOutageRetention& r) override { keep_of(f_, r); }
   void truth(const TruthSample& t) override { truth_to(f_, t); }
   const Filter& filter() const noexcept { return f_; }
 

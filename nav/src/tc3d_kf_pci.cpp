@@ -14,6 +14,11 @@
 namespace sumonav::nav {
 namespace {
 
+// The inputs other than time, in the window's order: elevation, then the predicted range.
+std::size_t extra_inputs(unsigned inputs) {
+  return ((inputs & kPciInputElevation) != 0u ? 1u : 0u) + ((inputs & kPciInputPredictedRange) != 0u ? 1u : 0u);
+}
+
 // PRNs of one system stay below this (BeiDou's 63 are the most): the fit seeds of two systems'
 // satellites never meet.
 constexpr std::uint64_t kSeedsPerSystem = 256;
@@ -76,6 +81,26 @@ Eigen::VectorXd Tc3dKfPci::inputs_of(double t_s, double elevation_rad, double pr
   return x;
 }
 
+void Tc3dKfPci::Window::push_back(double t_s, double residual_m, const std::array<double, 2>& inputs) {
+  values_.push_back(t_s);
+  values_.push_back(residual_m);
+  for (std::size_t k = 2; k < stride_; ++k) values_.push_back(inputs[k - 2]);
+}
+
+void Tc3dKfPci::Window::pop_front() {
+  for (std::size_t k = 0; k < stride_; ++k) values_.pop_front();
+}
+
+Eigen::VectorXd Tc3dKfPci::inputs_of(const Window& w, std::size_t i) const {
+  const bool elevation = (config_.inputs & kPciInputElevation) != 0u;
+  const bool predicted = (config_.inputs & kPciInputPredictedRange) != 0u;
+  return inputs_of(w.t_s(i), elevation ? w.input(i, 0) : 0.0, predicted ? w.input(i, elevation ? 1 : 0) : 0.0);
+}
+
+Tc3dKfPci::Track& Tc3dKfPci::track(GnssSystem system, int prn) {
+  return tracks_.try_emplace({system, prn}, extra_inputs(config_.inputs)).first->second;
+}
+
 std::size_t Tc3dKfPci::window_size(GnssSystem system, int prn) const {
   const auto it = tracks_.find({system, prn});
   if (it == tracks_.end()) return 0;
@@ -111,7 +136,7 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
     Track& tr = it->second;
     tr.predictor.reset();
     const auto n = static_cast<Eigen::Index>(tr.released > 0 ? tr.released : tr.window.size());
-    if (n < config_.min_samples || tr.released > 0 || epoch.t_s - tr.window.back().t_s > config_.gap_reset_s) {
+    if (n < config_.min_samples || tr.released > 0 || epoch.t_s - tr.window.back_t_s() > config_.gap_reset_s) {
       ++stats_.fit_failures;
       if (n < config_.min_samples) {
         ++short_windows;
@@ -125,9 +150,8 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
     rec.x.resize(n, channels());
     rec.y.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      const Sample& s = tr.window[static_cast<std::size_t>(i)];
-      rec.x.row(i) = inputs_of(s.t_s, s.elevation_rad, s.predicted_m).transpose();
-      rec.y(i) = s.residual_m;
+      rec.x.row(i) = inputs_of(tr.window, static_cast<std::size_t>(i)).transpose();
+      rec.y(i) = tr.window.residual_m(static_cast<std::size_t>(i));
     }
     tr.training_max_abs_m = rec.y.cwiseAbs().maxCoeff();
     tr.input_lo = rec.x.colwise().minCoeff().transpose();
@@ -146,7 +170,7 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
       ++diag.models_fitted;
       diag.cascades += fr.report.cascades_accepted;
       diag.training_samples += static_cast<int>(n);
-      diag.training_span_s = std::max(diag.training_span_s, tr.window.back().t_s - tr.window.front().t_s);
+      diag.training_span_s = std::max(diag.training_span_s, tr.window.back_t_s() - tr.window.front_t_s());
       target_ss += rec.y.squaredNorm();
       vaf_sum += fr.report.vaf_pct;
     } catch (const DataError& e) {
@@ -161,6 +185,8 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
     diag.reason =
         no_model_reason(config_, diag.models_attempted, untracked, short_windows, longest_short, stale, fit_error);
   }
+  // The previous partial outage has ended: its entry goes if nobody will read it.
+  if (!outages_.empty() && !retention_.keeps(outages_.back().start_s)) outages_.pop_back();
   outages_.push_back(diag);
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stats_.fit_time_s += dt;
@@ -170,9 +196,9 @@ void Tc3dKfPci::start_partial(const GnssEpoch& epoch) {
 void Tc3dKfPci::release_stale_windows(double t_s) {
   for (auto& kv : tracks_) {
     Track& tr = kv.second;
-    if (tr.window.empty() || t_s - tr.window.back().t_s <= config_.gap_reset_s) continue;
+    if (tr.window.empty() || t_s - tr.window.back_t_s() <= config_.gap_reset_s) continue;
     tr.released = tr.window.size();
-    std::deque<Sample>().swap(tr.window);
+    tr.window.release();
   }
 }
 
@@ -197,14 +223,19 @@ Tc3dEpochSummary Tc3dKfPci::on_gnss(const GnssEpoch& epoch) {
     for (std::size_t i = 0; i < epoch.observations.size(); ++i) {
       const GnssSatObservation& o = epoch.observations[i];
       if (!kf_.usable(o)) continue;
-      Track& tr = tracks_[{o.system, o.prn}];
-      if (!tr.window.empty() && epoch.t_s - tr.window.back().t_s > config_.gap_reset_s) {
+      Track& tr = track(o.system, o.prn);
+      if (!tr.window.empty() && epoch.t_s - tr.window.back_t_s() > config_.gap_reset_s) {
         tr.window.clear();
       }
       tr.released = 0;
       const double pred = prior.empty() ? kf_.predicted_pseudorange(o) : prior[i];
-      tr.window.push_back(Sample{epoch.t_s, o.elevation_rad, pred, o.pseudorange_m - pred});
-      while (!tr.window.empty() && tr.window.front().t_s < epoch.t_s - config_.window_s) {
+      // The inputs other than time, in extra_inputs()'s order.
+      std::array<double, 2> inputs{};
+      std::size_t k = 0;
+      if ((config_.inputs & kPciInputElevation) != 0u) inputs[k++] = o.elevation_rad;
+      if ((config_.inputs & kPciInputPredictedRange) != 0u) inputs[k++] = pred;
+      tr.window.push_back(epoch.t_s, o.pseudorange_m - pred, inputs);
+      while (!tr.window.empty() && tr.window.front_t_s() < epoch.t_s - config_.window_s) {
         tr.window.pop_front();
       }
     }

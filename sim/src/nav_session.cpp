@@ -59,8 +59,10 @@ std::optional<results::PciOutageMetrics> pci_in(const nav::NavMethod& m, const s
   const std::optional<std::vector<nav::PciOutageDiagnostics>> all = m.pci_outages();
   if (!all) return std::nullopt;
   results::PciOutageMetrics p;
+  // The rule the methods' retention keeps entries by (NavSession's constructor).
+  const nav::PciOutageRetention in_outage({{o.start_s, o.duration_s}});
   for (const nav::PciOutageDiagnostics& d : *all) {
-    if (d.start_s < o.start_s || d.start_s >= o.start_s + o.duration_s) continue;
+    if (!in_outage.keeps(d.start_s)) continue;
     p.models_attempted = d.models_attempted;
     p.models_fitted = d.models_fitted;
     p.cascades = d.cascades;
@@ -222,6 +224,9 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
                                     " s) must be positive");
   }
   const std::vector<const nav::MethodRow*> rows = method_rows(config_, vehicle_);
+  std::vector<nav::PciOutageRetention::Window> windows;
+  for (const sensors::Outage& o : outages_) windows.push_back({o.start_s, o.duration_s});
+  const nav::PciOutageRetention retention(std::move(windows));
   for (int k = 0; k < variants_; ++k) {
     auto v = std::make_unique<Variant>();
     v->index = k;
@@ -253,6 +258,8 @@ NavSession::NavSession(const NavSessionConfig& config, std::vector<sensors::Outa
       } else {
         f.m = std::move(made[r]);
       }
+      // Only the PCI entries of outages begun in a study outage are reported (pci_in).
+      f.m->keep_pci_outages(retention);
       f.scores.resize(outages_.size());
       for (results::MethodOutageMetrics& sc : f.scores) sc.method = row.id;
       f.sum2.assign(outages_.size(), 0.0);

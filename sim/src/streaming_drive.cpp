@@ -43,7 +43,9 @@ void StreamingDrive::push(const VehicleState& state) {
         std::make_unique<SensorStream>(id_, state.t_s, std::numeric_limits<double>::infinity(), suite_, nav_->sinks());
   }
   end_s_ = state.t_s;
-  edges_.emplace_back(state.t_s, state.edge_id);
+  // One entry per run of states on the same edge: a vehicle waiting at a light for a minute
+  // adds 600 states and no entry.
+  if (edges_.empty() || edges_.back().second != state.edge_id) edges_.emplace_back(state.t_s, state.edge_id);
   // Each sample goes to the sensors as it is made: a wait's samples, which come at once when
   // the vehicle moves on (a minute: 6,000), are never held together.
   truth_.push(state, [this](const TruthSample& s) { consume(s); });

@@ -39,6 +39,7 @@ TEST(KalmanAllocation, PredictUpdateAndDiscretizeNeverAllocate) {
   model13(f, qc);
   ErrorStateKf<13> kf(Mat13::Identity());
   UpdateRecordRing<64> ring;
+  ring.reserve(64);  // a ring grows to what it holds; reserved, it records without allocating
   kf.set_sink(&ring);
   const GateConfig gate1 = GateConfig::chi_square(0.999, 1);
   const GateConfig gate3 = GateConfig::chi_square(0.999, 3);

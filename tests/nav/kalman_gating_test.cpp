@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "sumonav/core/chi_square.hpp"
 #include "sumonav/core/errors.hpp"
@@ -87,6 +88,87 @@ TEST(KalmanGating, VectorGateUsesMDegreesOfFreedom) {
   EXPECT_THROW((void)kf.update<2>(h, Vec2::Zero(), r, GateConfig::chi_square(0.99, 1), "pv"), ConfigError);
   EXPECT_THROW((void)GateConfig::chi_square(1.0, 1), ConfigError);
   EXPECT_THROW((void)GateConfig::chi_square(0.99, 0), ConfigError);
+}
+
+// The ring's storage grows to the most records held at once, never beyond its capacity, and
+// keeps the oldest-first order across growth after pop_front moved its start.
+TEST(KalmanRecords, RingGrowsToWhatItHoldsAndKeepsItsOrder) {
+  UpdateRecordRing<16> ring;
+  EXPECT_EQ(ring.allocated(), 0U);
+  UpdateRecord r;
+  for (int i = 0; i < 3; ++i) {
+    r.index = i;
+    ring.on_update(r);
+  }
+  EXPECT_EQ(ring.allocated(), 4U);
+  EXPECT_EQ(ring.pop_front().index, 0);
+  EXPECT_EQ(ring.pop_front().index, 1);
+  // Starts at slot 2 of 4; the next three wrap, the fourth makes it grow.
+  for (int i = 3; i < 7; ++i) {
+    r.index = i;
+    ring.on_update(r);
+  }
+  EXPECT_EQ(ring.allocated(), 8U);
+  ASSERT_EQ(ring.size(), 5U);
+  for (std::size_t k = 0; k < ring.size(); ++k) EXPECT_EQ(ring[k].index, static_cast<int>(k) + 2);
+  for (int i = 7; i < 40; ++i) {
+    r.index = i;
+    ring.on_update(r);
+  }
+  EXPECT_EQ(ring.allocated(), 16U);
+  EXPECT_EQ(ring.size(), 16U);
+  EXPECT_EQ(ring.overwritten(), 40U - 2U - 16U);
+  EXPECT_EQ(ring[0].index, 24);
+  EXPECT_EQ(ring.back().index, 39);
+  ring.clear();
+  r.index = 99;
+  ring.on_update(r);
+  EXPECT_EQ(ring.allocated(), 16U);
+  EXPECT_EQ(ring[0].index, 99);
+  UpdateRecordRing<16> reserved;
+  reserved.reserve(100);
+  EXPECT_EQ(reserved.allocated(), 16U);
+}
+
+// reserve() on a wrapped, partly filled ring keeps the order and grows only when asked for
+// more; a copy holds the same records; a moved-from ring is empty and takes records again.
+TEST(KalmanRecords, RingReserveCopyAndMoveKeepItsRecords) {
+  UpdateRecordRing<12> ring;
+  UpdateRecord r;
+  for (int i = 0; i < 4; ++i) {
+    r.index = i;
+    ring.on_update(r);
+  }
+  (void)ring.pop_front();
+  (void)ring.pop_front();
+  r.index = 4;
+  ring.on_update(r);  // slot 0 of 4: wrapped, 3 held
+  ring.reserve(3);
+  EXPECT_EQ(ring.allocated(), 4U);
+  ring.reserve(10);
+  EXPECT_EQ(ring.allocated(), 10U);
+  ring.reserve(10);
+  EXPECT_EQ(ring.allocated(), 10U);
+  ASSERT_EQ(ring.size(), 3U);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(ring[k].index, static_cast<int>(k) + 2);
+  for (int i = 5; i < 20; ++i) {  // grows to 12 (not 20), then overwrites
+    r.index = i;
+    ring.on_update(r);
+  }
+  EXPECT_EQ(ring.allocated(), 12U);
+  EXPECT_EQ(ring[0].index, 8);
+  const UpdateRecordRing<12> copy = ring;
+  ASSERT_EQ(copy.size(), ring.size());
+  for (std::size_t k = 0; k < copy.size(); ++k) EXPECT_EQ(copy[k].index, ring[k].index);
+  EXPECT_EQ(copy.overwritten(), ring.overwritten());
+  UpdateRecordRing<12> moved = std::move(ring);
+  EXPECT_EQ(moved.size(), 12U);
+  EXPECT_EQ(moved.back().index, 19);
+  EXPECT_EQ(ring.size(), 0U);  // NOLINT(bugprone-use-after-move): the moved-from state is specified
+  r.index = 42;
+  ring.on_update(r);
+  ASSERT_EQ(ring.size(), 1U);
+  EXPECT_EQ(ring[0].index, 42);
 }
 
 TEST(KalmanRecords, RingOverwritesOldestAndCounts) {

@@ -308,6 +308,43 @@ void print(const char* title, std::uint64_t seed, const OutageRms& r) {
   }
 }
 
+// Four outages, a retention window over the second: the first and third lose their reports
+// when the next begins, the last stays; the reports kept and the navigation are those of
+// keeping all.
+TEST(Lc2dKfPci, RetentionDropsTheReportsOfOutagesOutsideItsWindows) {
+  const Drive& d = drive_900s();
+  const SensorStream s = test::make_stream(d, model_errors(Lc2dConfig{}), 12);
+  const std::vector<Outage> four{{330.0, 390.0}, {450.0, 510.0}, {570.0, 630.0}, {690.0, 750.0}};
+  Lc2dKfPci all{Lc2dConfig{}, PciAidingConfig{}};
+  Lc2dKfPci kept{Lc2dConfig{}, PciAidingConfig{}};
+  kept.set_retention(PciOutageRetention({{445.0, 10.0}}));
+  std::vector<NavSolution> a, b;
+  test::run_stream(all, s, kOdoEvery, kGnssEvery, four, [&](std::size_t, bool) { a.push_back(all.solution()); });
+  test::run_stream(kept, s, kOdoEvery, kGnssEvery, four, [&](std::size_t, bool) { b.push_back(kept.solution()); });
+  ASSERT_EQ(all.outage_reports().size(), 4u);
+  ASSERT_EQ(kept.outage_reports().size(), 2u);
+  const std::size_t from[] = {1, 3};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const LcPciOutageReport& x = all.outage_reports()[from[k]];
+    const LcPciOutageReport& y = kept.outage_reports()[k];
+    EXPECT_EQ(y.start_s, x.start_s);
+    EXPECT_EQ(y.end_s, x.end_s);
+    EXPECT_EQ(y.fitted, x.fitted);
+    EXPECT_EQ(y.cascades, x.cascades);
+    EXPECT_EQ(y.training_samples, x.training_samples);
+    EXPECT_EQ(y.predictions, x.predictions);
+    EXPECT_EQ(y.max_abs_correction_rad, x.max_abs_correction_rad);
+  }
+  EXPECT_GE(kept.outage_reports()[0].start_s, 450.0);
+  EXPECT_LT(kept.outage_reports()[0].start_s, 455.0);
+  EXPECT_GE(kept.outage_reports()[1].start_s, 690.0);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].position.lat_rad, b[i].position.lat_rad) << i;
+    ASSERT_EQ(a[i].azimuth_rad, b[i].azimuth_rad) << i;
+  }
+}
+
 TEST(Lc2dKfPci, WithinFivePercentOfKfWhenErrorsFollowTheKfLinearModel) {
   const SensorErrorModel em = model_errors(Lc2dConfig{});
   double ss_kf = 0.0, ss_pci = 0.0;

@@ -494,6 +494,80 @@ TEST(Tc3dKfPci, CorrelatedPseudorangeErrorsDuringPartialOutagesReport) {
   }
 }
 
+// The training windows hold only the configured inputs (tc3d_kf_pci.hpp, Window): whatever
+// the inputs, the same samples, targets and spans go into every satellite's fit.
+TEST(Tc3dKfPci, WindowsHoldTheSameSamplesForEveryInputChoice) {
+  const Stream st = make_stream(400.0, realistic(), 5);
+  const unsigned choices[] = {kPciInputTime, kPciInputElevation, kPciInputPredictedRange,
+                              kPciInputElevation | kPciInputTime,
+                              kPciInputElevation | kPciInputTime | kPciInputPredictedRange};
+  std::vector<PciOutageDiagnostics> first;
+  std::vector<std::size_t> sizes;
+  for (const unsigned inputs : choices) {
+    Tc3dKfPciConfig pc;
+    pc.inputs = inputs;
+    Tc3dKfPci pci(pc);
+    run_outage(pci, st, 2, 330.0, 390.0);
+    ASSERT_EQ(pci.outage_diagnostics().size(), 1u) << inputs;
+    const PciOutageDiagnostics& d = pci.outage_diagnostics()[0];
+    std::vector<std::size_t> now;
+    for (int prn = 1; prn <= Constellation::kCount; ++prn) now.push_back(pci.window_size(GnssSystem::gps, prn));
+    if (first.empty()) {
+      first.push_back(d);
+      sizes = now;
+      EXPECT_EQ(d.models_attempted, 2);
+      EXPECT_GT(d.training_samples, 100);
+      continue;
+    }
+    EXPECT_EQ(now, sizes) << inputs;
+    EXPECT_EQ(d.models_attempted, first[0].models_attempted) << inputs;
+    EXPECT_EQ(d.training_span_s, first[0].training_span_s) << inputs;
+    if (d.models_fitted == first[0].models_fitted && d.models_fitted > 0) {
+      EXPECT_EQ(d.training_samples, first[0].training_samples) << inputs;
+      EXPECT_EQ(d.target_rms, first[0].target_rms) << inputs;
+    }
+  }
+}
+
+// Four partial outages of 10 s with 2 satellites: with a retention window over the second and
+// the fourth, the first and third lose their entries once the next begins; the entries kept
+// and the navigation are those of keeping all.
+TEST(Tc3dKfPci, RetentionDropsTheEntriesOfOutagesOutsideItsWindows) {
+  const Stream st = make_stream(400.0, realistic(), 5);
+  const auto partial = [](GnssEpoch& ep, std::size_t) {
+    for (const double t0 : {300.0, 320.0, 340.0, 360.0}) {
+      if (ep.t_s >= t0 && ep.t_s < t0 + 10.0) test::keep_highest(ep, 2);
+    }
+  };
+  Tc3dKfPci all{Tc3dKfPciConfig{}};
+  Tc3dKfPci kept{Tc3dKfPciConfig{}};
+  kept.set_retention(PciOutageRetention({{319.5, 1.0}, {359.5, 1.0}}));
+  std::vector<NavSolution> a, b;
+  drive(all, st, partial, [&](std::size_t) { a.push_back(all.solution()); });
+  drive(kept, st, partial, [&](std::size_t) { b.push_back(kept.solution()); });
+  ASSERT_EQ(all.outage_diagnostics().size(), 4u);
+  ASSERT_EQ(kept.outage_diagnostics().size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const PciOutageDiagnostics& x = all.outage_diagnostics()[2 * k + 1];
+    const PciOutageDiagnostics& y = kept.outage_diagnostics()[k];
+    EXPECT_EQ(y.start_s, x.start_s);
+    EXPECT_EQ(y.models_attempted, x.models_attempted);
+    EXPECT_EQ(y.models_fitted, x.models_fitted);
+    EXPECT_EQ(y.reason, x.reason);
+    EXPECT_EQ(y.training_samples, x.training_samples);
+    EXPECT_EQ(y.corrections_applied, x.corrections_applied);
+    EXPECT_EQ(y.max_abs_correction, x.max_abs_correction);
+  }
+  EXPECT_EQ(kept.outage_diagnostics()[0].start_s, 320.0);
+  EXPECT_EQ(kept.outage_diagnostics()[0].models_attempted, 2);
+  EXPECT_EQ(kept.outage_diagnostics()[1].start_s, 360.0);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].position.lat_rad, b[i].position.lat_rad) << i;
+    ASSERT_EQ(a[i].position.h_m, b[i].position.h_m) << i;
+  }
+}
+
 // The TC oracle (the ceiling of KF-PCI): the KF bit for bit outside partial outages, and with
 // each kept pseudorange corrected by its labelled error, better than the KF inside them.
 TEST(Tc3dKfOracle, KfOutsidePartialOutagesAndBelowItInside) {

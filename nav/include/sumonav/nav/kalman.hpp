@@ -22,6 +22,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -31,6 +32,8 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "sumonav/core/chi_square.hpp"
 #include "sumonav/core/errors.hpp"
@@ -110,7 +113,8 @@ struct UpdateRecord {
 static_assert(std::is_trivially_copyable_v<UpdateRecord>, "records are copied into rings");
 
 /// Receives every update record. Implementations must not throw and should not allocate per
-/// record (the filter promises an allocation-free update path only with such a sink).
+/// record (the filter promises an allocation-free update path only with such a sink;
+/// UpdateRecordRing allocates only while its storage grows, and not once reserved).
 class UpdateSink {
  public:
   virtual ~UpdateSink() = default;
@@ -122,15 +126,41 @@ class UpdateSink {
   UpdateSink& operator=(const UpdateSink&) = default;
 };
 
-/// Fixed-capacity ring of the most recent records; the oldest is overwritten when full (the
-/// owner drains it often enough, e.g. once per GNSS epoch, or reads `overwritten()`).
+/// Ring of the most recent records, at most Capacity; the oldest is overwritten when full (the
+/// owner drains it often enough, e.g. once per GNSS epoch, or reads `overwritten()`). Its
+/// storage grows to the most records it has held at once (never beyond Capacity) and stays
+/// there, so a filter's ring costs what its epochs need (a GPS-only TC epoch: two records per
+/// satellite, not the 128 four systems may take) and, once grown, records without allocating;
+/// reserve() grows it ahead. Growing is the only allocation; its failure terminates (a sink
+/// does not throw).
 template <std::size_t Capacity>
 class UpdateRecordRing final : public UpdateSink {
   static_assert(Capacity > 0, "ring capacity must be positive");
 
  public:
+  UpdateRecordRing() = default;
+  UpdateRecordRing(const UpdateRecordRing&) = default;
+  UpdateRecordRing& operator=(const UpdateRecordRing&) = default;
+  // A moved-from ring is empty (and counts nothing), not a size over no storage.
+  UpdateRecordRing(UpdateRecordRing&& o) noexcept
+      : buffer_(std::move(o.buffer_)),
+        first_(std::exchange(o.first_, 0)),
+        size_(std::exchange(o.size_, 0)),
+        total_(std::exchange(o.total_, 0)),
+        overwritten_(std::exchange(o.overwritten_, 0)) {}
+  UpdateRecordRing& operator=(UpdateRecordRing&& o) noexcept {
+    buffer_ = std::move(o.buffer_);
+    first_ = std::exchange(o.first_, 0);
+    size_ = std::exchange(o.size_, 0);
+    total_ = std::exchange(o.total_, 0);
+    overwritten_ = std::exchange(o.overwritten_, 0);
+    return *this;
+  }
+  ~UpdateRecordRing() override = default;
+
   void on_update(const UpdateRecord& record) noexcept override {
-    buffer_[(first_ + size_) % Capacity] = record;
+    if (size_ == buffer_.size() && size_ < Capacity) grow(size_ + 1);
+    buffer_[(first_ + size_) % buffer_.size()] = record;
     if (size_ < Capacity) {
       ++size_;
     } else {
@@ -143,22 +173,39 @@ class UpdateRecordRing final : public UpdateSink {
   static constexpr std::size_t capacity() noexcept { return Capacity; }
   bool empty() const noexcept { return size_ == 0; }
   /// i-th oldest record held, i < size().
-  const UpdateRecord& operator[](std::size_t i) const noexcept { return buffer_[(first_ + i) % Capacity]; }
+  const UpdateRecord& operator[](std::size_t i) const noexcept { return buffer_[(first_ + i) % buffer_.size()]; }
+  /// The newest record; size() must be > 0.
   const UpdateRecord& back() const noexcept { return (*this)[size_ - 1]; }
   /// Removes and returns the oldest record; size() must be > 0.
   UpdateRecord pop_front() noexcept {
     const UpdateRecord r = buffer_[first_];
-    first_ = (first_ + 1) % Capacity;
+    first_ = (first_ + 1) % buffer_.size();
     --size_;
     return r;
   }
   void clear() noexcept { first_ = size_ = 0; }
+  /// Grows the storage to hold min(records, Capacity) without allocating again.
+  void reserve(std::size_t records) {
+    if (records > buffer_.size()) grow(records);
+  }
+  /// Records the storage holds before it grows again (<= Capacity).
+  std::size_t allocated() const noexcept { return buffer_.size(); }
   /// Records ever received / lost to overwriting, since construction.
   std::uint64_t total() const noexcept { return total_; }
   std::uint64_t overwritten() const noexcept { return overwritten_; }
 
  private:
-  std::array<UpdateRecord, Capacity> buffer_{};
+  // Oldest first at index 0, then at least doubled (bounded by Capacity).
+  void grow(std::size_t records) {
+    const std::size_t target = std::min(Capacity, std::max({records, 2 * buffer_.size(), std::size_t{4}}));
+    if (target <= buffer_.size()) return;
+    std::rotate(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(first_), buffer_.end());
+    first_ = 0;
+    buffer_.reserve(target);  // exactly: resize alone may take more than Capacity
+    buffer_.resize(target);
+  }
+
+  std::vector<UpdateRecord> buffer_;
   std::size_t first_ = 0;
   std::size_t size_ = 0;
   std::uint64_t total_ = 0;

@@ -29,10 +29,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sumonav/core/types.hpp"
 #include "sumonav/nav/lc2d_filter.hpp"
+#include "sumonav/nav/pci_outage_diagnostics.hpp"
 #include "sumonav/nav/pci/pci_config.hpp"
 #include "sumonav/nav/pci/pci_fit.hpp"
 #include "sumonav/nav/pci/pci_model.hpp"
@@ -211,9 +213,14 @@ class Lc2dKfPci {
   bool pci_active() const noexcept { return pci_active_; }
   /// PCI prediction of the azimuth error in use (0 when not active) [rad].
   double azimuth_correction_rad() const noexcept { return pci_active_ ? current_correction_ : 0.0; }
-  /// One report per outage begun since construction or the last take_outage_reports().
+  /// One report per outage begun since construction or the last take_outage_reports() and kept
+  /// by the retention (set_retention).
   const std::vector<LcPciOutageReport>& outage_reports() const noexcept { return reports_; }
+  /// Removes and returns the reports of the outages that have ended, oldest first; the one in
+  /// progress stays (its counts still change).
   std::vector<LcPciOutageReport> take_outage_reports();
+  /// Which ended outages keep their report in outage_reports() (default: all).
+  void set_retention(PciOutageRetention retention) { retention_ = std::move(retention); }
   /// Training pairs currently held: one-epoch targets, pairs in the ring (<= its capacity);
   /// pseudo-outage, GNSS epochs in the epoch ring.
   std::size_t training_samples() const noexcept;
@@ -325,6 +332,7 @@ class Lc2dKfPci {
   Eigen::VectorXd input_hi_;
   double target_max_abs_rad_ = 0.0;  // the fitted record's largest |target|
   std::vector<LcPciOutageReport> reports_;
+  PciOutageRetention retention_;
 };
 
 }  // namespace sumonav::nav

@@ -66,6 +66,9 @@ class NavMethod {
   /// What the method's PCI did in each outage it saw since start(), oldest first; nullopt
   /// for a method without PCI (the default).
   virtual std::optional<std::vector<PciOutageDiagnostics>> pci_outages() const { return std::nullopt; }
+  /// Which outages' entries pci_outages() keeps once they have ended (the default keeps all;
+  /// a method without PCI ignores it).
+  virtual void keep_pci_outages(const PciOutageRetention& retention) { static_cast<void>(retention); }
 };
 
 /// One registry row.

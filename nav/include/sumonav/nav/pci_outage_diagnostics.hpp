@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sumonav::nav {
 
@@ -27,6 +29,33 @@ struct PciOutageDiagnostics {
   std::string reason;  ///< why no model was used (empty when one was)
   /// When a filter reset last emptied the training window before this outage [s] (NaN: never).
   double training_emptied_s = std::nan("");
+};
+
+/// Which outages' entries a KF-PCI keeps once they have ended: by default all; given windows
+/// [start_s, start_s + duration_s) (a session's study outages, the only ones it reports), only
+/// those of outages begun inside one. The entry of the outage in progress and of the last one
+/// are always held. Without it, a long drive through a canyon holds one entry per natural
+/// outage until it ends (about 10 KB per vehicle-hour for each KF-PCI method).
+class PciOutageRetention {
+ public:
+  struct Window {
+    double start_s = 0.0;
+    double duration_s = 0.0;
+  };
+  PciOutageRetention() = default;
+  explicit PciOutageRetention(std::vector<Window> windows) : all_(false), windows_(std::move(windows)) {}
+  /// True if an outage begun at start_s [s] is kept (the test a session applies to report it).
+  bool keeps(double start_s) const noexcept {
+    if (all_) return true;
+    for (const Window& w : windows_) {
+      if (start_s >= w.start_s && start_s < w.start_s + w.duration_s) return true;
+    }
+    return false;
+  }
+
+ private:
+  bool all_ = true;
+  std::vector<Window> windows_;
 };
 
 }  // namespace sumonav::nav

@@ -13,7 +13,9 @@
 // predicted residual is subtracted from its pseudorange before the KF update. With 0
 // satellites the epoch goes to the KF untouched (identical to the KF).
 
+#include <array>
 #include <chrono>
+#include <cstddef>
 #include <deque>
 #include <map>
 #include <memory>
@@ -110,18 +112,38 @@ class Tc3dKfPci {
   /// Correction applied to a satellite at the last partial-outage epoch [m] (nullopt if none).
   std::optional<double> last_correction(GnssSystem system, int prn) const;
   /// One entry per partial outage (fewer usable satellites than a fix needs, at least one)
-  /// begun since initialize(), in metres.
+  /// begun since initialize() and kept by the retention (set_retention), in metres.
   const std::vector<PciOutageDiagnostics>& outage_diagnostics() const noexcept { return outages_; }
+  /// Which ended partial outages keep their entry in outage_diagnostics() (default: all).
+  void set_retention(PciOutageRetention retention) { retention_ = std::move(retention); }
 
  private:
-  struct Sample {
-    double t_s;
-    double elevation_rad;
-    double predicted_m;
-    double residual_m;
+  // A satellite's training samples, oldest first, as (time, residual, then the configured
+  // inputs other than time) in one flat deque: 24 B a sample for the default inputs, not 32.
+  class Window {
+   public:
+    explicit Window(std::size_t extra_inputs) : stride_(2 + extra_inputs) {}
+    std::size_t size() const noexcept { return values_.size() / stride_; }
+    bool empty() const noexcept { return values_.empty(); }
+    double t_s(std::size_t i) const { return values_[i * stride_]; }
+    double residual_m(std::size_t i) const { return values_[i * stride_ + 1]; }
+    /// The k-th configured input other than time of sample i.
+    double input(std::size_t i, std::size_t k) const { return values_[i * stride_ + 2 + k]; }
+    double front_t_s() const { return values_.front(); }
+    double back_t_s() const { return values_[values_.size() - stride_]; }
+    void push_back(double t_s, double residual_m, const std::array<double, 2>& inputs);
+    void pop_front();
+    void clear() noexcept { values_.clear(); }
+    /// Gives the samples' memory back.
+    void release() { std::deque<double>().swap(values_); }
+
+   private:
+    std::size_t stride_;
+    std::deque<double> values_;
   };
   struct Track {
-    std::deque<Sample> window;
+    explicit Track(std::size_t extra_inputs) : window(extra_inputs) {}
+    Window window;
     // The size of a window whose satellite has not been usable for longer than gap_reset_s:
     // its samples are released (they would be cleared at the satellite's next sample, and a
     // partial outage counts it stale without them), so satellites that set cost nothing.
@@ -132,6 +154,9 @@ class Tc3dKfPci {
     Eigen::VectorXd input_lo, input_hi;  // per channel, the range of the window fitted
   };
   Eigen::VectorXd inputs_of(double t_s, double elevation_rad, double predicted_m) const;
+  // The inputs of sample i of `w` (inputs_of on what was stored).
+  Eigen::VectorXd inputs_of(const Window& w, std::size_t i) const;
+  Track& track(GnssSystem system, int prn);
   int channels() const noexcept;
   void start_partial(const GnssEpoch& epoch);
   void release_stale_windows(double t_s);
@@ -144,6 +169,7 @@ class Tc3dKfPci {
   bool in_partial_ = false;
   Tc3dKfPciStats stats_;
   std::vector<PciOutageDiagnostics> outages_;
+  PciOutageRetention retention_;
 };
 
 }  // namespace sumonav::nav

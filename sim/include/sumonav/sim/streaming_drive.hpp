@@ -61,7 +61,8 @@ class StreamingDrive {
   StreamingTruth truth_;
   std::unique_ptr<VehicleNav> nav_;
   std::unique_ptr<SensorStream> sensors_;
-  std::deque<std::pair<double, std::string>> edges_;  // (time, edge) of the states not yet sampled past
+  std::deque<std::pair<double, std::string>>
+      edges_;  // (first time, edge) of each run of states on one edge not yet sampled past
   double start_s_ = std::numeric_limits<double>::quiet_NaN();
   double end_s_ = std::numeric_limits<double>::quiet_NaN();
   // The drive profile's trapezoid distance over the truth at whole seconds (drive_profile).
