@@ -30,9 +30,10 @@ class StreamingUnits {
   using Finished = std::function<void(const UnitKey& key, const std::string& track_id, sim::VehicleRun&& run,
                                       const std::string& failure)>;
 
-  /// Traffic steps per batch: the states held per track (20 x 160 B; at 0.1 s steps, two
-  /// seconds of drive between the threads' hand-overs).
-  static constexpr int kBatchSteps = 20;
+  /// Traffic steps per batch: the states held per track (50 x 160 B, reserved once per batch).
+  /// 20 would hold 4.8 KB less per track but ran the fleet benchmark 5 % slower on 2 threads
+  /// (docs/performance.md, "Streaming drives").
+  static constexpr int kBatchSteps = 50;
 
   /// `batch_steps` >= 1 (the results do not depend on it).
   StreamingUnits(int threads, RunsOf runs_of, MakeDrive make_drive, Finished finished, int batch_steps = kBatchSteps);
