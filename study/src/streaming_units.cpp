@@ -36,8 +36,11 @@ void StreamingUnits::state(std::int64_t start_index, const std::string& track_id
     }
     it = tracks_.emplace(start_index, std::move(t)).first;
   }
-  // A track takes one state a step: reserved once per batch, its states take no more.
-  if (it->second.pending.capacity() == 0) it->second.pending.reserve(static_cast<std::size_t>(batch_steps_));
+  // A track takes one state a step: reserved once per batch, its states take no more (a very
+  // long batch, which only a test asks for, grows past kBatchSteps as a vector does).
+  if (it->second.pending.capacity() == 0) {
+    it->second.pending.reserve(static_cast<std::size_t>(std::min(batch_steps_, kBatchSteps)));
+  }
   it->second.pending.push_back(s);
 }
 
