@@ -1,6 +1,7 @@
 // BuildingMap cost on Kingston's downtown (docs/buildings.md): loading the building file, one
 // line-of-sight test, one reflection search for a blocked satellite, and a 12-satellite GNSS
-// epoch (line of sight for each, reflection search for each blocked one). Antennas stand at
+// epoch (line of sight for each, reflection search for each blocked one, one by one and
+// together). Antennas stand at
 // 1.5 m on the lane centrelines of the net inside the densest square kilometre.
 // Run: build/bench/building_map_bench [--benchmark_filter=Epoch]
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,8 @@ namespace {
 
 using namespace sumonav;
 using maps::BuildingMap;
+using maps::kDefaultReflectionRange_m;
+using maps::Reflection;
 
 const std::string kDir = SUMONAV_KINGSTON_DIR;
 constexpr double kAntennaHeight_m = 1.5;
@@ -145,5 +149,35 @@ void BM_Epoch12(benchmark::State& state) {
                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Epoch12)->Arg(10)->Arg(15)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+// The same epochs with the blocked satellites' reflections searched together
+// (BuildingMap::reflections, what the receiver does): the same results, one window walk.
+void BM_Epoch12Batched(benchmark::State& state) {
+  const BuildingMap& map = kingston_map(static_cast<double>(state.range(0)));
+  const auto& ants = antennas();
+  std::size_t n = 0;
+  std::size_t blocked = 0;
+  std::size_t reflected = 0;
+  std::vector<Eigen::Vector3d> dirs;
+  std::vector<std::optional<Reflection>> found;
+  for (auto _ : state) {
+    const Eigen::Vector3d& a = ants[n % ants.size()];
+    const std::size_t epoch = n / ants.size();
+    dirs.clear();
+    for (std::size_t k = 0; k < 12; ++k) {
+      const Eigen::Vector3d d = satellite(epoch, k);
+      if (!map.line_of_sight(a, d)) dirs.push_back(d);
+    }
+    found.assign(dirs.size(), std::nullopt);
+    map.reflections(a, dirs, kDefaultReflectionRange_m, found);
+    blocked += dirs.size();
+    for (const std::optional<Reflection>& r : found) reflected += r ? 1u : 0u;
+    benchmark::DoNotOptimize(found.data());
+    ++n;
+  }
+  state.counters["blocked_per_epoch"] = static_cast<double>(blocked) / static_cast<double>(n);
+  state.counters["nlos_per_epoch"] = static_cast<double>(reflected) / static_cast<double>(n);
+}
+BENCHMARK(BM_Epoch12Batched)->Arg(10)->Arg(15)->Arg(20)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

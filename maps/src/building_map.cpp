@@ -161,8 +161,9 @@ BuildingMap::BuildingMap(std::vector<ExtrudedBuilding> buildings, const Building
   const std::size_t n_cells = nx_ * ny_;
   facade_offsets_.assign(n_cells + 1, 0);
   cell_max_height_m_.assign(n_cells, 0.0);
-  for (const Facade& f : facades_) {
+  for (Facade& f : facades_) {
     for_cells_of_facade(f, [&](std::size_t c) {
+      ++f.cells;
       ++facade_offsets_[c + 1];
       cell_max_height_m_[c] = std::max(cell_max_height_m_[c], f.height_m);
     });

@@ -84,15 +84,25 @@ std::vector<SurveySatellite> CanyonSurvey::satellites(const SurveyPoint& point, 
     double az = std::atan2(e_enu.x(), e_enu.y());
     if (az < 0.0) az += 2.0 * units::kPi;
     SurveySatellite sat{s.prn, az, el, SurveySignal::los, s.system};
-    if (a.inside_building) {
-      sat.signal = SurveySignal::blocked;
-    } else if (canyon_->has_buildings()) {
-      const SignalGeometry g = canyon_->trace(a, az, el, reflect, receiver_.max_reflection_distance_m);
-      sat.signal = g.kind == SignalGeometry::Kind::los    ? SurveySignal::los
-                   : g.kind == SignalGeometry::Kind::nlos ? SurveySignal::nlos
-                                                          : SurveySignal::blocked;
-    }
+    if (a.inside_building) sat.signal = SurveySignal::blocked;
     out.push_back(sat);
+  }
+  if (!a.inside_building && canyon_->has_buildings() && !out.empty()) {
+    // Every satellite's signal at once: the blocked ones share one reflection search.
+    std::vector<double> az(out.size());
+    std::vector<double> el(out.size());
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      az[k] = out[k].azimuth_rad;
+      el[k] = out[k].elevation_rad;
+    }
+    std::vector<SignalGeometry> signals(out.size());
+    canyon_->trace_all(a, az, el, reflect, receiver_.max_reflection_distance_m, signals);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const SignalGeometry::Kind kind = signals[k].kind;
+      out[k].signal = kind == SignalGeometry::Kind::los    ? SurveySignal::los
+                      : kind == SignalGeometry::Kind::nlos ? SurveySignal::nlos
+                                                           : SurveySignal::blocked;
+    }
   }
   std::sort(out.begin(), out.end(), [](const SurveySatellite& x, const SurveySatellite& y) {
     return x.system != y.system ? system_index(x.system) < system_index(y.system) : x.prn < y.prn;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/geodesy.hpp"
@@ -27,6 +29,27 @@ double multipath_sigma_m(const GnssConfig& c, double elevation_rad) {
 struct Candidate {
   GnssSatObservation obs;
   std::size_t index = 0;  // position among the epoch's satellites
+};
+
+constexpr std::size_t kNotTraced = static_cast<std::size_t>(-1);
+
+// A satellite above the horizon after the first pass: its geometry and its draws.
+struct Sighting {
+  std::size_t index = 0;  // position among the epoch's satellites
+  Eigen::Vector3d r_tx = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_tx = Eigen::Vector3d::Zero();
+  Eigen::Vector3d e_enu = Eigen::Vector3d::Zero();
+  double rho_m = 0.0;
+  double lead_s = 0.0;  // reference lead minus the signal's travel time
+  double el_rad = 0.0;
+  double az_rad = 0.0;
+  double n_cn0 = 0.0;
+  double n_code = 0.0;
+  double n_rate = 0.0;
+  double n_mp_rate = 0.0;
+  double mp = 0.0;                        // the multipath process's value this epoch
+  std::optional<NotReceivedReason> lost;  // lost before the buildings are looked at
+  std::size_t traced = kNotTraced;        // index of its signal among the traced ones
 };
 
 }  // namespace
@@ -123,7 +146,16 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     zone = outages_->effects(sky.t_s, edge_id, antenna ? antenna->xy_m : Eigen::Vector2d::Zero());
   }
 
-  std::vector<Candidate> received;
+  // Two passes. The first solves every satellite's geometry and makes its draws, in the
+  // satellites' order, and lists those the buildings must decide; their signals are traced
+  // together (one reflection search for all the blocked ones); the second builds the
+  // observations in the same order. Nothing in the second pass draws.
+  std::vector<Sighting> sightings;
+  sightings.reserve(sky.satellites.size());
+  std::vector<double> traced_az;
+  std::vector<double> traced_el;
+  traced_az.reserve(sky.satellites.size());
+  traced_el.reserve(sky.satellites.size());
   for (std::size_t i = 0; i < sky.satellites.size(); ++i) {
     const SatelliteState& s = sky.satellites[i];
     const std::size_t sys = system_index(s.system);
@@ -171,25 +203,64 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     }
     mp_epoch = static_cast<long long>(k);
 
-    GnssSatMissing missing{s.system, s.prn, el, az, NotReceivedReason::below_mask};
+    Sighting& sight = sightings.emplace_back();
+    sight.index = i;
+    sight.r_tx = r_tx;
+    sight.v_tx = v_tx;
+    sight.e_enu = e_enu;
+    sight.rho_m = rho;
+    sight.lead_s = d;
+    sight.el_rad = el;
+    sight.az_rad = az;
+    sight.n_cn0 = n_cn0;
+    sight.n_code = n_code;
+    sight.n_rate = n_rate;
+    sight.n_mp_rate = n_mp_rate;
+    sight.mp = mp;
     if (zone.tunnel) {
-      missing.reason = NotReceivedReason::no_signal;
+      sight.lost = NotReceivedReason::no_signal;
+    } else if (el < mask_rad_[sys]) {
+      sight.lost = NotReceivedReason::below_mask;
+    } else if (el > zone.blocked_above_rad) {  // an underpass's deck
+      sight.lost = NotReceivedReason::blocked;
+    } else if (antenna && canyon_->has_buildings() && !antenna->inside_building) {
+      sight.traced = traced_az.size();
+      traced_az.push_back(az);
+      traced_el.push_back(el);
+    }
+  }
+  std::vector<SignalGeometry> traced(traced_az.size());
+  if (!traced.empty()) {
+    canyon_->trace_all(*antenna, traced_az, traced_el, config_.nlos == NlosMode::reflect,
+                       config_.max_reflection_distance_m, traced);
+  }
+
+  std::vector<Candidate> received;
+  received.reserve(sightings.size());
+  out.missing.reserve(sightings.size());
+  for (const Sighting& sight : sightings) {
+    const std::size_t i = sight.index;
+    const SatelliteState& s = sky.satellites[i];
+    const std::size_t sys = system_index(s.system);
+    const Eigen::Vector3d& r_tx = sight.r_tx;
+    const Eigen::Vector3d& v_tx = sight.v_tx;
+    const Eigen::Vector3d& e_enu = sight.e_enu;
+    const double rho = sight.rho_m;
+    const double d = sight.lead_s;
+    const double el = sight.el_rad;
+    const double az = sight.az_rad;
+    const double n_cn0 = sight.n_cn0;
+    const double n_code = sight.n_code;
+    const double n_rate = sight.n_rate;
+    const double n_mp_rate = sight.n_mp_rate;
+    const double mp = sight.mp;
+    GnssSatMissing missing{s.system, s.prn, el, az, NotReceivedReason::below_mask};
+    if (sight.lost) {
+      missing.reason = *sight.lost;
       out.missing.push_back(missing);
       continue;
     }
-    if (el < mask_rad_[sys]) {
-      out.missing.push_back(missing);
-      continue;
-    }
-    if (el > zone.blocked_above_rad) {  // an underpass's deck
-      missing.reason = NotReceivedReason::blocked;
-      out.missing.push_back(missing);
-      continue;
-    }
-    SignalGeometry geometry;
-    if (antenna && canyon_->has_buildings() && !antenna->inside_building) {
-      geometry = canyon_->trace(*antenna, az, el, config_.nlos == NlosMode::reflect, config_.max_reflection_distance_m);
-    }
+    const SignalGeometry geometry = sight.traced != kNotTraced ? traced[sight.traced] : SignalGeometry{};
     if (geometry.kind == SignalGeometry::Kind::blocked) {
       missing.reason = NotReceivedReason::blocked;
       out.missing.push_back(missing);
@@ -294,6 +365,7 @@ GnssEpoch GnssReceiver::observe(std::size_t k, const TruthSample& truth, std::st
     std::sort(received.begin(), received.end(),
               [](const Candidate& a, const Candidate& b) { return a.index < b.index; });
   }
+  out.observations.reserve(received.size());
   for (const Candidate& c : received) {
     if (no_signal) {
       out.missing.push_back(

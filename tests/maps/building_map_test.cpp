@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -484,6 +485,147 @@ TEST_F(KingstonMap, ReflectionEqualsBruteForceOverAllWalls) {
   EXPECT_GT(found, 40) << found;
   RecordProperty("reflections", found);
   RecordProperty("with_several_valid_walls", several);
+}
+
+// Every field of two reflections, compared exactly: the batch must be the same computation.
+bool same_reflection(const std::optional<Reflection>& a, const std::optional<Reflection>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  return a->building == b->building && a->edge == b->edge && a->facade == b->facade &&
+         a->point_xyz_m == b->point_xyz_m && a->arrival_dir == b->arrival_dir && a->normal_xy == b->normal_xy &&
+         a->incidence_angle_rad == b->incidence_angle_rad && a->extra_delay_m == b->extra_delay_m &&
+         a->distance_m == b->distance_m;
+}
+
+TEST_F(KingstonMap, ReflectionsOfManyDirectionsEqualOneByOne) {
+  for (const double cell : {15.0, 4.0}) {
+    const BuildingMap m(file_->buildings, BuildingMapConfig{cell});
+    RngStream rng(4242);
+    int mismatches = 0;
+    int found = 0;
+    int antennas_with_one = 0;
+    for (int k = 0; k < 150; ++k) {
+      Eigen::Vector3d a = random_antenna(rng);
+      if (k % 10 == 0) a.z() = m.max_height_m() + 0.5;  // above every roof: nothing
+      // Up to twice the batch, so a second walk happens; some directions cannot reflect.
+      const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform(0.0, 2.0 * BuildingMap::kBatchDirections));
+      std::vector<Eigen::Vector3d> dirs;
+      for (std::size_t q = 0; q < n; ++q) {
+        const double pick = rng.uniform(0.0, 1.0);
+        const double az = rng.uniform(0.0, 2.0 * units::kPi);
+        if (pick < 0.03) {
+          dirs.emplace_back(0.0, 0.0, 2.0);  // the zenith
+        } else if (pick < 0.06) {
+          dirs.emplace_back(1.0, 0.5, -0.1);  // below the horizon
+        } else if (pick < 0.10) {
+          dirs.push_back(sky(az, deg_to_rad(rng.uniform(0.01, 3.0))));  // grazing
+        } else if (pick < 0.14) {
+          dirs.push_back(sky(az, deg_to_rad(rng.uniform(85.0, 89.99))));  // near the zenith
+        } else if (pick < 0.20 && !dirs.empty()) {
+          // The elevation of the one before (a tie in the batch's order), another azimuth.
+          dirs.push_back(sky(az, std::asin(dirs.back().normalized().z())));
+        } else {
+          dirs.push_back(random_direction(rng) * rng.uniform(0.5, 3.0));  // not normalised
+        }
+      }
+      const double range_m = k % 3 == 0 ? 60.0 : kDefaultReflectionRange_m;
+      std::vector<std::optional<Reflection>> batch(n);
+      m.reflections(a, dirs, range_m, batch);
+      int here = 0;
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::optional<Reflection> one = m.reflection(a, dirs[q], range_m);
+        if (!same_reflection(one, batch[q])) ++mismatches;
+        here += one ? 1 : 0;
+      }
+      found += here;
+      antennas_with_one += here > 0 ? 1 : 0;
+    }
+    EXPECT_EQ(mismatches, 0) << "cell " << cell;
+    EXPECT_GT(found, 200) << "cell " << cell;
+    EXPECT_GT(antennas_with_one, 30) << "cell " << cell;
+  }
+}
+
+// More valid facades than a pass keeps, the earliest 16 failing their legs: the search must go
+// on to a second pass, alone and in a batch. A fan of 20 short walls south of the antenna, each
+// turned to reflect a satellite in the north (30 deg) from 8-55 m away, and a long building
+// north of the antenna whose height stops the sky legs of the 16 earliest echoes: a leg from a
+// later (further) reflection point meets it higher up.
+TEST(BuildingMapReflection, SecondPassFindsTheSeventeenthEcho) {
+  const Eigen::Vector3d a(0.0, 0.0, 1.5);
+  const double el = deg_to_rad(30.0);
+  const Eigen::Vector3d d = sky(0.0, el);
+  const double tan_el = std::tan(el);
+  std::vector<ExtrudedBuilding> buildings;
+  std::vector<double> height_north;  // where each echo's sky leg meets y = 30 m
+  for (int k = 0; k < 20; ++k) {
+    const double phi = deg_to_rad((k % 2 == 0 ? 1.0 : -1.0) * (1.0 + 1.2 * k));
+    const double r = 8.0 + 2.5 * k;
+    const Eigen::Vector2d p(-r * std::sin(2.0 * phi), -r * std::cos(2.0 * phi));  // the reflection point
+    const Eigen::Vector2d n(std::sin(phi), std::cos(phi));                        // the face's normal
+    const Eigen::Vector2d t(n.y(), -n.x());                                       // along the face
+    const double half = 0.4;
+    const double depth = 0.2;
+    // Counter-clockwise: the face (p - half t -> p + half t) then the back.
+    buildings.push_back({"w" + std::to_string(k),
+                         {p + half * t, p - half * t, p - half * t - depth * n, p + half * t - depth * n},
+                         a.z() + r * tan_el + 1.0});
+    height_north.push_back(a.z() + (30.0 - p.y() + r) * tan_el);
+  }
+  std::vector<double> sorted = height_north;
+  std::sort(sorted.begin(), sorted.end());
+  buildings.push_back(box("north", -200.0, 30.0, 200.0, 40.0, 0.5 * (sorted[15] + sorted[16])));
+  const std::vector<Wall> walls = walls_of(buildings);
+  const BuildingMap m(buildings);
+
+  const std::optional<BruteReflection> expected = brute_reflection(walls, a, d, kDefaultReflectionRange_m);
+  ASSERT_TRUE(expected.has_value());
+  // The winner comes after 16 geometric candidates (on their walls, below their roofs, in
+  // reach), all of which fail a leg.
+  int earlier = 0;
+  for (const Wall& w : walls) {
+    const double dn = d.x() * w.n.x() + d.y() * w.n.y();
+    const double dist = (a.head<2>() - w.p0).dot(w.n);
+    if (dn <= 0.0 || dist <= 0.0) continue;
+    const Eigen::Vector3d dp = d - 2.0 * dn * Eigen::Vector3d(w.n.x(), w.n.y(), 0.0);
+    const Eigen::Vector3d p = a + (dist / dn) * dp;
+    const Eigen::Vector2d e = w.p1 - w.p0;
+    const double u = (p.head<2>() - w.p0).dot(e) / e.squaredNorm();
+    if (u < 0.0 || u > 1.0 || !(p.z() < w.h)) continue;
+    earlier += 2.0 * dist * dn < expected->delay ? 1 : 0;
+  }
+  EXPECT_GE(earlier, 16);
+  const std::optional<Reflection> one = m.reflection(a, d);
+  ASSERT_TRUE(one.has_value());
+  const Wall& w = walls[expected->wall];
+  EXPECT_EQ(one->building, w.building);
+  EXPECT_EQ(one->edge, w.edge);
+  EXPECT_NEAR(one->extra_delay_m, expected->delay, 1e-9);
+  // In a batch too (with a second direction, so the shared walk runs), whatever its size.
+  for (const std::size_t others : {1U, 7U}) {
+    std::vector<Eigen::Vector3d> dirs{d};
+    for (std::size_t q = 0; q < others; ++q) {
+      const double fq = static_cast<double>(q);
+      dirs.push_back(sky(deg_to_rad(40.0 * fq + 10.0), deg_to_rad(20.0 + 5.0 * fq)));
+    }
+    std::vector<std::optional<Reflection>> batch(dirs.size());
+    m.reflections(a, dirs, kDefaultReflectionRange_m, batch);
+    EXPECT_TRUE(same_reflection(batch[0], one)) << others;
+    for (std::size_t q = 1; q < dirs.size(); ++q) EXPECT_TRUE(same_reflection(batch[q], m.reflection(a, dirs[q])));
+  }
+}
+
+TEST_F(KingstonMap, ReflectionsRejectMismatchedSpansAndBadDirections) {
+  const BuildingMap m(file_->buildings);
+  const Eigen::Vector3d a(8800.0, 800.0, 1.5);
+  const std::vector<Eigen::Vector3d> dirs{sky(1.0, 0.3), sky(2.0, 0.4)};
+  std::vector<std::optional<Reflection>> out(1);
+  EXPECT_THROW(m.reflections(a, dirs, kDefaultReflectionRange_m, out), DataError);
+  out.resize(2);
+  const std::vector<Eigen::Vector3d> bad{sky(1.0, 0.3), {std::nan(""), 0.0, 1.0}};
+  EXPECT_THROW(m.reflections(a, bad, kDefaultReflectionRange_m, out), DataError);
+  EXPECT_NO_THROW(m.reflections(a, std::span<const Eigen::Vector3d>{}, kDefaultReflectionRange_m,
+                                std::span<std::optional<Reflection>>{}));
 }
 
 // ---- the polygon reader ----

@@ -169,6 +169,13 @@ TEST(KalmanRecords, RingReserveCopyAndMoveKeepItsRecords) {
   ring.on_update(r);
   ASSERT_EQ(ring.size(), 1U);
   EXPECT_EQ(ring[0].index, 42);
+  // Moved into itself (through a reference, as generic code would): unchanged, not emptied.
+  UpdateRecordRing<12>& same = moved;
+  moved = std::move(same);
+  ASSERT_EQ(moved.size(), 12U);
+  EXPECT_EQ(moved.allocated(), 12U);
+  EXPECT_EQ(moved.back().index, 19);
+  EXPECT_EQ(moved[0].index, 8);
 }
 
 TEST(KalmanRecords, RingOverwritesOldestAndCounts) {

@@ -498,8 +498,12 @@ TEST(Tc3dKfPci, CorrelatedPseudorangeErrorsDuringPartialOutagesReport) {
 // the inputs, the same samples, targets and spans go into every satellite's fit.
 TEST(Tc3dKfPci, WindowsHoldTheSameSamplesForEveryInputChoice) {
   const Stream st = make_stream(400.0, realistic(), 5);
-  const unsigned choices[] = {kPciInputTime, kPciInputElevation, kPciInputPredictedRange,
+  const unsigned choices[] = {kPciInputTime,
+                              kPciInputElevation,
+                              kPciInputPredictedRange,
                               kPciInputElevation | kPciInputTime,
+                              kPciInputElevation | kPciInputPredictedRange,
+                              kPciInputTime | kPciInputPredictedRange,
                               kPciInputElevation | kPciInputTime | kPciInputPredictedRange};
   std::vector<PciOutageDiagnostics> first;
   std::vector<std::size_t> sizes;

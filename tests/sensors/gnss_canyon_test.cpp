@@ -11,7 +11,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "sumonav/core/errors.hpp"
+#include "sumonav/core/rng.hpp"
 #include "sumonav/core/units.hpp"
 #include "sumonav/maps/building_map.hpp"
 #include "sumonav/maps/net_projection.hpp"
@@ -131,6 +136,76 @@ TEST(GnssCanyon, NlosDelayIsInTheTrueErrorAndDropLosesIt) {
     }
   }
   EXPECT_GT(nlos, 0);
+}
+
+// A city of 8 x 8 blocks of 2-6 buildings each, turned 0-40 deg, 6-60 m tall: enough walls
+// that an epoch's blocked satellites often reflect, in one batch or alone.
+maps::BuildingMap city(RngStream& rng) {
+  std::vector<maps::ExtrudedBuilding> b;
+  for (int bx = 0; bx < 8; ++bx) {
+    for (int by = 0; by < 8; ++by) {
+      const double cx = -280.0 + 80.0 * bx;
+      const double cy = -280.0 + 80.0 * by;
+      const int n = 2 + static_cast<int>(rng.uniform(0.0, 5.0));
+      for (int k = 0; k < n; ++k) {
+        const double ox = cx + rng.uniform(-18.0, 18.0);
+        const double oy = cy + rng.uniform(-18.0, 18.0);
+        const double w = rng.uniform(6.0, 22.0);
+        const double d = rng.uniform(6.0, 22.0);
+        const double turn = deg_to_rad(rng.uniform(0.0, 40.0));
+        std::vector<Eigen::Vector2d> ring;
+        for (const auto& [u, v] : {std::pair{-w, -d}, std::pair{w, -d}, std::pair{w, d}, std::pair{-w, d}}) {
+          ring.emplace_back(ox + 0.5 * (u * std::cos(turn) - v * std::sin(turn)),
+                            oy + 0.5 * (u * std::sin(turn) + v * std::cos(turn)));
+        }
+        b.push_back({"b" + std::to_string(b.size()), ring, rng.uniform(6.0, 60.0)});
+      }
+    }
+  }
+  return maps::BuildingMap(std::move(b));
+}
+
+TEST(GnssCanyon, TraceAllEqualsTraceOneByOne) {
+  const maps::NetProjection projection = maps::NetProjection::from_location("0.00,0.00", "!", "test", kOrigin);
+  RngStream rng(8128);
+  const maps::BuildingMap map = city(rng);
+  const CanyonVisibility canyon(projection, &map);
+  int mismatches = 0;
+  int nlos = 0;
+  int blocked = 0;
+  for (int k = 0; k < 300; ++k) {
+    // Street points between the blocks, and some anywhere (indoors, in the open).
+    const double x = k % 4 == 0 ? rng.uniform(-330.0, 330.0) : -320.0 + 80.0 * std::floor(rng.uniform(0.0, 8.0)) + 40.0;
+    const double y = rng.uniform(-330.0, 330.0);
+    const CanyonAntenna antenna = canyon.locate(projection.to_geodetic(x, y, 80.0), 1.5);
+    const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform(0.0, 50.0));
+    std::vector<double> az(n);
+    std::vector<double> el(n);
+    for (std::size_t q = 0; q < n; ++q) {
+      az[q] = rng.uniform(0.0, 2.0 * units::kPi);
+      el[q] = deg_to_rad(rng.uniform(-2.0, 88.0));
+    }
+    for (const bool reflect : {true, false}) {
+      std::vector<SignalGeometry> all(n);
+      canyon.trace_all(antenna, az, el, reflect, 150.0, all);
+      for (std::size_t q = 0; q < n; ++q) {
+        const SignalGeometry one = canyon.trace(antenna, az[q], el[q], reflect, 150.0);
+        if (one.kind != all[q].kind || one.extra_delay_m != all[q].extra_delay_m ||
+            one.facade_normal_enu != all[q].facade_normal_enu) {
+          ++mismatches;
+        }
+        nlos += one.kind == SignalGeometry::Kind::nlos ? 1 : 0;
+        blocked += one.kind == SignalGeometry::Kind::blocked ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  // Both outcomes often enough for the comparison to mean something.
+  EXPECT_GT(nlos, 300);
+  EXPECT_GT(blocked, 300);
+  std::vector<SignalGeometry> two(2);
+  const std::vector<double> one_angle{0.5};
+  EXPECT_THROW(canyon.trace_all(CanyonAntenna{}, one_angle, one_angle, true, 150.0, two), DataError);
 }
 
 }  // namespace

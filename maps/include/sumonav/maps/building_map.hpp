@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,6 +62,7 @@ struct Facade {
   double inv_length2 = 0.0;  ///< 1 / |edge|^2 [1/m^2]
   std::uint32_t building = 0;
   std::uint32_t edge = 0;
+  std::uint32_t cells = 0;  ///< grid cells it is listed in (BuildingMap's index)
 };
 
 /// What stops a ray first.
@@ -141,8 +143,39 @@ class BuildingMap {
   /// inside a building or dir is at or below the horizon.
   std::optional<Reflection> reflection(const Eigen::Vector3d& antenna_xyz_m, const Eigen::Vector3d& dir,
                                        double max_distance_m = kDefaultReflectionRange_m) const;
+  /// reflection() for several directions from one antenna: out[k] is exactly
+  /// reflection(antenna_xyz_m, dirs[k], max_distance_m), bit for bit. One walk over the search
+  /// window's cells serves up to kBatchDirections directions at once (a facade's distance to
+  /// the antenna is computed once for all of them), so an epoch's blocked satellites cost
+  /// little more than its lowest one. Throws DataError as reflection() does (for the first
+  /// offending direction) and when out.size() != dirs.size().
+  void reflections(const Eigen::Vector3d& antenna_xyz_m, std::span<const Eigen::Vector3d> dirs, double max_distance_m,
+                   std::span<std::optional<Reflection>> out) const;
+  static constexpr std::size_t kBatchDirections = 32;
 
  private:
+  /// One direction's reflection search (building_reflection.cpp).
+  struct ReflectionSearch;
+  /// Sets up the search for unit-normalisable `dir` from an antenna that is below the tallest
+  /// roof and outside every building; false when no facade can be lit from there.
+  bool start_search(const Eigen::Vector3d& antenna_xyz_m, const Eigen::Vector3d& dir, double max_distance_m,
+                    ReflectionSearch& search) const;
+  /// Tests the kept candidates' legs, earliest first: the first whose both legs are clear.
+  std::optional<Reflection> resolve(const Eigen::Vector3d& antenna_xyz_m, const ReflectionSearch& search) const;
+  /// Whether a reflection search is pointless from this antenna: below the ground, at or above
+  /// the tallest roof, or inside a building.
+  bool no_reflection_from(const Eigen::Vector3d& antenna_xyz_m, double max_distance_m) const;
+  /// Walks the window [i0, i1] x [j0, j1]: for each cell (i, j) that holds a facade and whose
+  /// row comes within sqrt(reach2) [m] of the antenna, seeing = cell_filter(near2, rise)
+  /// (near2 the squared horizontal distance from the antenna to the cell [m^2], rise its
+  /// tallest wall above the antenna [m]); when seeing > 0, visit(facade, index, wall_m, near_m,
+  /// seeing) for each of its facades the antenna stands in front of (wall_m > 0 [m] from its
+  /// plane). With kNearestOnly, a facade is visited only from the cell of its point nearest the
+  /// antenna, near_m [m] away (once, however many cells it crosses); without, from every cell
+  /// it crosses, with near_m = 0. Defined where it is used.
+  template <bool kNearestOnly, class CellFilter, class Visit>
+  void for_window_facades(const Eigen::Vector3d& antenna_xyz_m, std::size_t i0, std::size_t i1, std::size_t j0,
+                          std::size_t j1, double reach2, CellFilter&& cell_filter, Visit&& visit) const;
   /// A horizontal ray o + s v (|v| = 1, s = horizontal distance [m]) rising as
   /// z = oz + s tan_el.
   struct Ray {

@@ -149,6 +149,7 @@ class UpdateRecordRing final : public UpdateSink {
         total_(std::exchange(o.total_, 0)),
         overwritten_(std::exchange(o.overwritten_, 0)) {}
   UpdateRecordRing& operator=(UpdateRecordRing&& o) noexcept {
+    if (this == &o) return *this;  // a vector moved into itself may be left empty
     buffer_ = std::move(o.buffer_);
     first_ = std::exchange(o.first_, 0);
     size_ = std::exchange(o.size_, 0);
@@ -184,7 +185,8 @@ class UpdateRecordRing final : public UpdateSink {
     return r;
   }
   void clear() noexcept { first_ = size_ = 0; }
-  /// Grows the storage to hold min(records, Capacity) without allocating again.
+  /// Grows the storage to hold at least min(records, Capacity) records without allocating
+  /// again (at least doubling it when it grows, never beyond Capacity).
   void reserve(std::size_t records) {
     if (records > buffer_.size()) grow(records);
   }

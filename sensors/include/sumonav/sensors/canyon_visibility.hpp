@@ -6,6 +6,7 @@
 // a blocked satellite is looked up for a single facade reflection (docs/buildings.md).
 
 #include <Eigen/Core>
+#include <span>
 
 #include "sumonav/core/geodesy.hpp"
 #include "sumonav/maps/building_map.hpp"
@@ -41,9 +42,22 @@ class CanyonVisibility {
   SignalGeometry trace(const CanyonAntenna& antenna, double azimuth_rad, double elevation_rad, bool reflect,
                        double max_reflection_m) const;
 
+  /// trace() for several satellites seen from one antenna: out[k] is exactly
+  /// trace(antenna, azimuth_rad[k], elevation_rad[k], reflect, max_reflection_m). The blocked
+  /// ones' reflections are searched together (maps::BuildingMap::reflections), which is what
+  /// makes a multi-constellation epoch affordable. Throws DataError when the spans' sizes differ.
+  void trace_all(const CanyonAntenna& antenna, std::span<const double> azimuth_rad,
+                 std::span<const double> elevation_rad, bool reflect, double max_reflection_m,
+                 std::span<SignalGeometry> out) const;
+
   bool has_buildings() const noexcept { return buildings_ != nullptr; }
 
  private:
+  /// The unit direction toward a satellite in the network frame at this antenna.
+  static Eigen::Vector3d grid_direction(const CanyonAntenna& antenna, double azimuth_rad, double elevation_rad);
+  /// The NLOS geometry of a reflection found for a satellite.
+  static SignalGeometry nlos_geometry(const CanyonAntenna& antenna, const maps::Reflection& r);
+
   const maps::NetProjection* projection_;
   const maps::BuildingMap* buildings_;
 };
