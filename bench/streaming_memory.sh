@@ -15,7 +15,9 @@
 # parent's peak above the one-vehicle run of the same map, duration and methods (the sky over
 # the scenario, the buildings, the code: that run's resident memory at its end, printed as
 # "base=") per further equipped vehicle driving at once.
-#   bench/streaming_memory.sh build/apps/sumonav [WORK]     # TABLES="duration count" COUNTS="100 1000 5000"
+# The 100-vehicle rows spread by tens of KB per vehicle from run to run (docs/performance.md):
+# REPEAT=N runs every row but the one-vehicle baselines N times, one line per run ("#k").
+#   bench/streaming_memory.sh build/apps/sumonav [WORK]     # TABLES="duration count" COUNTS="100 1000 5000" REPEAT=1
 set -euo pipefail
 
 bin="${1:?usage: bench/streaming_memory.sh SUMONAV [WORK]}"
@@ -29,6 +31,8 @@ threads="${THREADS:-2}"
 tables="${TABLES:-duration count}"
 counts="${COUNTS:-100 1000 5000}"
 modes="${MODES:-whole streaming}"
+repeat="${REPEAT:-1}"
+[[ "$repeat" =~ ^[1-9][0-9]*$ ]] || { echo "streaming_memory.sh: REPEAT must be a positive integer, not '$repeat'" >&2; exit 2; }
 # load1, wait_for_load, parse_time, sample_hwm, vehicle_seconds
 source "$here/measure.sh"
 
@@ -89,14 +93,28 @@ print(best)' "$1"
 
 echo "machine: $(nproc) cores; binary: $bin; threads: $threads; work: $work"
 base_kb=""
-printf '%-8s %5s %6s %-9s %6s %10s %7s %8s %8s %9s %9s %9s\n' table N dur_s mode drives veh_s at_once wall_s cpu_s parent_MiB worker_MiB KB/veh
-# row TABLE MAP N DURATION MODE [METHODS]: one run; KB/veh is its parent's peak above base_kb
-# (the one-vehicle run of the same map, duration and methods) per drive running at once.
+printf '%-11s %5s %6s %-9s %6s %10s %7s %8s %8s %9s %9s %9s\n' table N dur_s mode drives veh_s at_once wall_s cpu_s parent_MiB worker_MiB KB/veh
+# row TABLE MAP N DURATION MODE [METHODS]: REPEAT runs (one for a baseline), one line each.
 row() {
+  local runs="$repeat" k
+  [[ "$1" == baseline ]] && runs=1
+  for ((k = 1; k <= runs; ++k)); do run_once "$k" "$runs" "$@"; done
+}
+
+# run_once K RUNS TABLE MAP N DURATION MODE [METHODS]: one run; KB/veh is its parent's peak
+# above base_kb (the one-vehicle run of the same map, duration and methods) per drive running
+# at once.
+run_once() {
+  local k="$1" runs="$2"
+  shift 2
   local table="$1" folder="$2" n="$3" dur="$4" mode="$5" methods="${6:-kf, kf-pci}" streaming=false
   [[ "$mode" == streaming ]] && streaming=true
-  local name="$table-n$n-d$dur-$mode" out
+  local name="$table-n$n-d$dur-$mode" out label="$table"
   [[ "$methods" == "kf, kf-pci" ]] || name="$name-kf-only"
+  if ((runs > 1)); then
+    name="$name-r$k"
+    label="$table#$k"
+  fi
   out="$work/$name"
   scenario "$work/$name.yaml" "$folder" "$dur" "$n" "$streaming" "$methods"
   rm -rf "$out" "$out.partial"
@@ -120,15 +138,16 @@ row() {
   read -r drives vs _ _ < <(vehicle_seconds "$out/summary.json")
   once="$(at_once "$out/summary.json")"
   if [[ "$table" == baseline ]]; then
-    # Its resident memory at the end, not its peak: the set-up's transients (reading the
-    # buildings, 6.5 MB above what stays on the 16 x 16 grid) are given back before the drives,
-    # and a run of many vehicles peaks in its drives, not in its set-up.
+    # Its resident memory at the end, not its peak: a set-up transient would be given back
+    # before the drives, and a run of many vehicles peaks in its drives, not in its set-up
+    # (before 2026-12-25 reading the net whole for its <location> put 33 MB of set-up peak
+    # on the 32 x 32 grid's one-vehicle run).
     base_kb="$rss"
     per="base=$((rss / 1024))MiB"
   else
     per="$(( (pm - base_kb) / (once > 1 ? once - 1 : 1) ))"
   fi
-  printf '%-8s %5s %6s %-9s %6s %10.0f %7s %8s %8s %9s %9s %9s\n' "$table" "$n" "$dur" "$mode" "$drives" "$vs" \
+  printf '%-11s %5s %6s %-9s %6s %10.0f %7s %8s %8s %9s %9s %9s\n' "$label" "$n" "$dur" "$mode" "$drives" "$vs" \
     "$once" "$w" "$c" "$((pm / 1024))" "$((wm / 1024))" "$per"
 }
 

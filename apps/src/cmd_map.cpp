@@ -235,7 +235,19 @@ void write_canyon_files(const StagedDirectory& dir, const maps::CanyonLayout& la
 
 // The net's geo-reference, checked to cover the layout's junctions.
 maps::NetLocation checked_net_location(const maps::CanyonLayout& layout, const std::string& net_path) {
-  const maps::NetLocation loc = maps::parse_net_location(read_file(net_path), maps::kNetFile);
+  // A DataError here means netconvert misread our own files: a failure of this run, not input;
+  // named by the net's file name, not by the staging folder that is gone when it is read.
+  const auto unusable = [](const DataError& e) {
+    const std::string what = e.what();
+    const std::string reason = e.where().empty() ? what : what.substr(e.where().size() + 2);
+    return Error(std::string("netconvert produced an unusable net: ") + maps::kNetFile + ": " + reason);
+  };
+  maps::NetLocation loc;
+  try {
+    loc = maps::read_net_location(net_path);
+  } catch (const DataError& e) {
+    throw unusable(e);
+  }
   double lon_min = 1e9, lat_min = 1e9, lon_max = -1e9, lat_max = -1e9;
   for (const maps::GridNode& n : layout.nodes) {
     lon_min = std::min(lon_min, units::rad_to_deg(n.lon_rad));
@@ -243,11 +255,10 @@ maps::NetLocation checked_net_location(const maps::CanyonLayout& layout, const s
     lat_min = std::min(lat_min, units::rad_to_deg(n.lat_rad));
     lat_max = std::max(lat_max, units::rad_to_deg(n.lat_rad));
   }
-  // A DataError here means netconvert misread our own files: a failure of this run, not input.
   try {
-    maps::check_utm_location(loc, lon_min, lat_min, lon_max, lat_max, 1e-6, maps::kNetFile);
+    maps::check_utm_location(loc, lon_min, lat_min, lon_max, lat_max, 1e-6, "");
   } catch (const DataError& e) {
-    throw Error(std::string("netconvert produced an unusable net: ") + e.what());
+    throw unusable(e);
   }
   return loc;
 }

@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <signal.h>
 #include <unistd.h>
 
@@ -83,9 +82,36 @@ std::string read_file(const std::string& path) {
   if (fs::is_directory(path, ec)) throw DataError(path, "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path, "cannot open file (does it exist and is it readable?)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // One buffer of the file's size: copying the stream into a string stream held up to three
+  // times the file at once (the stream's doubling buffer, then its copy), 51 MB for an 18 MB net.
+  const auto read_error = [&path] { return DataError(path, "cannot read file (an input/output error)"); };
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size >= 0) {
+    if (!in.seekg(0, std::ios::beg)) throw read_error();
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad()) throw read_error();
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    // The usual end: all of it read, nothing after (no growth, so no copy of the buffer).
+    if (in && in.peek() == std::char_traits<char>::eof()) {
+      if (in.bad()) throw read_error();
+      return text;
+    }
+  }
+  // Not seekable (a pipe), sized 0 with content (/proc), or grown while being read: on to the
+  // end, a chunk at a time.
+  in.clear();
+  std::size_t have = text.size();
+  do {
+    text.resize(have + kReadChunkBytes);
+    in.read(text.data() + have, static_cast<std::streamsize>(kReadChunkBytes));
+    have += static_cast<std::size_t>(in.gcount());
+  } while (in);
+  if (in.bad()) throw read_error();
+  text.resize(have);
+  return text;
 }
 
 }  // namespace sumonav

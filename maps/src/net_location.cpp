@@ -3,11 +3,16 @@
 
 #include "sumonav/maps/net_location.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
 
 #include "sumonav/core/csv.hpp"
 #include "sumonav/core/errors.hpp"
+#include "sumonav/core/file_io.hpp"
 
 namespace sumonav::maps {
 namespace {
@@ -67,6 +72,37 @@ NetLocation parse_net_location(const std::string& net_xml, const std::string& wh
     }
   }
   return loc;
+}
+
+NetLocation read_net_location(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DataError(path, "is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path, "cannot open file (does it exist and is it readable?)");
+  const std::string key = "<location ";
+  // Before the element: the last key.size() - 1 bytes read (a key split between two chunks);
+  // once found: the text from the element's '<' on, until its '>' has been read.
+  std::string window;
+  bool found = false;
+  std::size_t unsearched = 0;  // where the search for the element's '>' goes on
+  std::string chunk(kReadChunkBytes, '\0');
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+    window.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (!found) {
+      const std::size_t at = window.find(key);
+      if (at == std::string::npos) {
+        window.erase(0, window.size() - std::min(window.size(), key.size() - 1));
+        continue;
+      }
+      window.erase(0, at);
+      found = true;
+    }
+    if (window.find('>', unsearched) != std::string::npos) break;
+    unsearched = window.size();
+  }
+  if (in.bad()) throw DataError(path, "cannot read file (an input/output error)");
+  // Not found, or not closed before the end: the parser's own messages.
+  return parse_net_location(found ? window : std::string(), path);
 }
 
 void check_utm_location(const NetLocation& loc, double lon_min_deg, double lat_min_deg, double lon_max_deg,

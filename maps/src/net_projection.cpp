@@ -93,8 +93,7 @@ NetProjection NetProjection::from_location(const std::string& net_offset, const 
 }
 
 NetProjection NetProjection::from_net_file(const std::string& net_path, const std::optional<Geodetic>& origin) {
-  // <location> is among the first elements netconvert writes.
-  const NetLocation loc = parse_net_location(read_head(net_path, 1 << 16), net_path);
+  const NetLocation loc = read_net_location(net_path);
   return from_location(format_number(loc.net_offset_x_m) + "," + format_number(loc.net_offset_y_m), loc.proj_parameter,
                        net_path, origin);
 }

@@ -1,6 +1,5 @@
 #include "sumonav/study/scenario_world.hpp"
 
-#include "sumonav/core/file_io.hpp"
 #include "sumonav/core/rng.hpp"
 #include "sumonav/maps/building_sources.hpp"
 #include "sumonav/maps/net_location.hpp"
@@ -14,7 +13,7 @@ namespace {
 
 // The scenario's area: the middle of the network's converted boundary.
 Geodetic region_centre(const std::string& net_file, const maps::NetProjection& projection) {
-  const maps::NetLocation loc = maps::parse_net_location(read_file(net_file), net_file);
+  const maps::NetLocation loc = maps::read_net_location(net_file);
   const double x = 0.5 * (loc.conv_boundary_m[0] + loc.conv_boundary_m[2]);
   const double y = 0.5 * (loc.conv_boundary_m[1] + loc.conv_boundary_m[3]);
   return projection.to_geodetic(x, y, 0.0);

@@ -1,10 +1,15 @@
 #include "sumonav/core/file_io.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 #include "sumonav/core/errors.hpp"
 
@@ -29,6 +34,58 @@ TEST(FileIo, AtomicWriteReplacesContentAndLeavesNoTemporary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1);
+  fs::remove_all(dir);
+}
+
+// Every byte value, over several of read_file's 64 KiB chunks and not a multiple of one.
+std::string all_bytes(std::size_t n) {
+  std::string text(n, '\0');
+  for (std::size_t i = 0; i < n; ++i) text[i] = static_cast<char>((i * 7 + i / 256) % 256);
+  return text;
+}
+
+TEST(FileIo, ReadFileReturnsEveryByteOfRegularEmptyAndSizelessFiles) {
+  const fs::path dir = scratch("read");
+  fs::create_directories(dir);
+  const std::string text = all_bytes(3 * 65536 + 4321);
+  write_file_atomically((dir / "binary").string(), text);
+  EXPECT_EQ(read_file((dir / "binary").string()), text);
+  write_file_atomically((dir / "empty").string(), "");
+  EXPECT_EQ(read_file((dir / "empty").string()), "");
+  // /proc files report size 0 and still have content.
+  EXPECT_EQ(read_file("/proc/self/status").rfind("Name:", 0), 0u);
+  // A pipe has no size at all: read to its end. (A reader that gave up early would make the
+  // writer's write fail, not kill the test: SIGPIPE is ignored meanwhile.)
+  const std::string fifo = (dir / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto previous = std::signal(SIGPIPE, SIG_IGN);
+  std::size_t written = 0;
+  std::thread writer([&] {
+    const int fd = ::open(fifo.c_str(), O_WRONLY);
+    if (fd < 0) return;
+    while (written < text.size()) {
+      const ::ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+      if (n <= 0) break;
+      written += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+  });
+  std::string piped;
+  EXPECT_NO_THROW(piped = read_file(fifo));
+  writer.join();
+  std::signal(SIGPIPE, previous);
+  EXPECT_EQ(written, text.size());
+  EXPECT_EQ(piped, text);
+  const auto message = [](const std::string& path) {
+    try {
+      read_file(path);
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(dir.string()), dir.string() + ": is a folder, not a file");
+  EXPECT_EQ(message((dir / "missing").string()).find((dir / "missing").string() + ": cannot open file"), 0u);
   fs::remove_all(dir);
 }
 

@@ -3,8 +3,11 @@
 #include <GeographicLib/Geodesic.hpp>
 #include <GeographicLib/TransverseMercator.hpp>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "sumonav/core/errors.hpp"
 #include "sumonav/core/file_io.hpp"
@@ -31,6 +34,23 @@ TEST(NetProjection, UtmNetworkPutsAuthoredNodeBackAtItsLonLat) {
   const Eigen::Vector2d back = p.to_net(p.to_geodetic(123.4, 234.5, 0.0));
   EXPECT_NEAR(back.x(), 123.4, 1e-6);
   EXPECT_NEAR(back.y(), 234.5, 1e-6);
+}
+
+// A net whose <location> follows 100 KB of comments (it used to be looked for in the first
+// 64 KiB only) gives the same projection.
+TEST(NetProjection, LocationAfterALongHeaderIsFound) {
+  const std::string text = read_file(kGrid);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("sumonav_longhead_" + std::to_string(::getpid()) + ".net.xml"))
+          .string();
+  write_file_atomically(path, "<!--" + std::string(100000, ' ') + "-->\n" + text);
+  const NetProjection a = NetProjection::from_net_file(kGrid);
+  const NetProjection b = NetProjection::from_net_file(path);
+  std::filesystem::remove(path);
+  const Geodetic ga = a.to_geodetic(123.4, 234.5, 0.0);
+  const Geodetic gb = b.to_geodetic(123.4, 234.5, 0.0);
+  EXPECT_EQ(ga.lat_rad, gb.lat_rad);
+  EXPECT_EQ(ga.lon_rad, gb.lon_rad);
 }
 
 TEST(NetProjection, UnprojectedNetworkNeedsAnOrigin) {

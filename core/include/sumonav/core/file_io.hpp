@@ -2,6 +2,7 @@
 // Writing result files so that a reader never sees half a file: content goes to a temporary
 // file in the same directory, is flushed, and is renamed over the target in one step.
 
+#include <cstddef>
 #include <set>
 #include <string>
 #include <string_view>
@@ -21,8 +22,13 @@ void check_writable_folder(const std::string& path, const std::string& option);
 /// then left as it was.
 void write_file_atomically(const std::string& path, std::string_view content);
 
-/// The whole content of a file. Throws DataError naming the path when it cannot be read.
+/// The whole content of a file, read into one buffer of its size (then on in chunks of
+/// kReadChunkBytes for a pipe or a file without a size). Throws DataError naming the path when
+/// it is a folder or cannot be opened or read.
 std::string read_file(const std::string& path);
+
+/// Bytes read at a time where a file's size is not known or not wanted whole [B].
+inline constexpr std::size_t kReadChunkBytes = std::size_t{1} << 16;
 
 /// "prefix<id>suffix" with characters a file name cannot carry replaced by '_', and "~2",
 /// "~3", ... appended before the suffix when `used` already holds the name; records it in

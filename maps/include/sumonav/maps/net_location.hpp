@@ -21,6 +21,12 @@ struct NetLocation {
 /// the element or one of its four attributes is missing or malformed.
 NetLocation parse_net_location(const std::string& net_xml, const std::string& where);
 
+/// The first <location .../> of the net file at `path`, as parse_net_location finds it in the
+/// whole text, read a chunk at a time only up to the end of that element: a city's net (tens of
+/// MB) is not held in memory for its geo-reference, wherever the element stands. Throws
+/// DataError naming `path` when the file cannot be read, and as parse_net_location.
+NetLocation read_net_location(const std::string& path);
+
 /// Throws DataError naming `where` unless the net is UTM-projected (a "+proj=utm" PROJ string
 /// with a zone) and its origBoundary equals [lon_min, lon_max] x [lat_min, lat_max] [deg]
 /// within `tolerance_deg` (SUMO writes origBoundary with 6 decimals), i.e. netconvert read the
