@@ -151,6 +151,7 @@ int run_record(const std::vector<std::string>& args) {
   in.sumo.only_vehicles = c.vehicles;
   check_writable_target(out, "--out");
   sim::SumoSimulation sim(in.sumo);
+  sim.skip_geodetic();
   sim::TrafficRecorder rec(out, sim.step_length_s(), sim.projection());
   sim::TrafficStep step;
   std::size_t vehicle_steps = 0;

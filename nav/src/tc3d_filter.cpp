@@ -22,23 +22,38 @@ using S = Tc3dStates;
 void require_positive(double v, const char* name) { detail::require_positive(v, "tc3d", name); }
 void require_non_negative(double v, const char* name) { detail::require_non_negative(v, "tc3d", name); }
 
+// Sines and cosines of azimuth, pitch and roll, taken once per linearization: the Jacobians
+// below all need them (36 sine and cosine calls of these angles per covariance step before,
+// now 6), and the same call on the same angle gives the same bits, so sharing them changes
+// nothing.
+struct AttitudeTrig {
+  double sa, ca, sp, cp, sr, cr;
+};
+AttitudeTrig attitude_trig(double a, double p, double r) {
+  return {std::sin(a), std::cos(a), std::sin(p), std::cos(p), std::sin(r), std::cos(r)};
+}
+AttitudeTrig attitude_trig(const Riss3dState& s) { return attitude_trig(s.azimuth_rad, s.pitch_rad, s.roll_rad); }
+
 // Direction of the forward axis and its partials: u = (sA cp, cA cp, sp).
 struct Direction {
   Eigen::Vector3d u, du_da, du_dp;
 };
-Direction direction(double a, double p) {
-  const double sa = std::sin(a), ca = std::cos(a), sp = std::sin(p), cp = std::cos(p);
+Direction direction(const AttitudeTrig& t) {
+  const double sa = t.sa, ca = t.ca, sp = t.sp, cp = t.cp;
   return {Eigen::Vector3d(sa * cp, ca * cp, sp), Eigen::Vector3d(ca * cp, -sa * cp, 0.0),
           Eigen::Vector3d(-sa * sp, -ca * sp, cp)};
+}
+Direction direction(double a, double p) {
+  return direction(AttitudeTrig{std::sin(a), std::cos(a), std::sin(p), std::cos(p), 0.0, 1.0});
 }
 
 // Body z in ENU and its partials (docs/riss.md).
 struct BodyZ {
   Eigen::Vector3d z, dz_da, dz_dp, dz_dr;
 };
-BodyZ body_z(double a, double p, double r) {
-  const double sa = std::sin(a), ca = std::cos(a), sp = std::sin(p), cp = std::cos(p);
-  const double sr = std::sin(r), cr = std::cos(r);
+BodyZ body_z(const AttitudeTrig& t) {
+  const double sa = t.sa, ca = t.ca, sp = t.sp, cp = t.cp;
+  const double sr = t.sr, cr = t.cr;
   BodyZ b;
   b.z = Eigen::Vector3d(ca * sr - sa * sp * cr, -sa * sr - ca * sp * cr, cp * cr);
   b.dz_da = Eigen::Vector3d(-sa * sr - ca * sp * cr, -ca * sr + sa * sp * cr, 0.0);
@@ -53,26 +68,100 @@ struct TiltJacobian {
   Tc3dRow dp = Tc3dRow::Zero();
   Tc3dRow dr = Tc3dRow::Zero();
 };
-TiltJacobian tilt_jacobian(const Tc3dLinearization& lin) {
+TiltJacobian tilt_jacobian(const Tc3dLinearization& lin, const AttitudeTrig& trig, const BodyZ& bz) {
   const Riss3dState& s = lin.riss;
   const double g = s.earth.gravity(s.position.lat_rad, s.position.h_m);
-  const double cp = std::cos(s.pitch_rad), cr = std::cos(s.roll_rad);
+  const double cp = trig.cp, cr = trig.cr;
   TiltJacobian t;
   // p = asin((f_y - a) / g): f_y = f_y_raw - (b + db), a = a_raw (1 - (s + ds)).
   t.dp(S::accel_bias_f) = -1.0 / (g * cp);
   t.dp(S::odo_scale) = lin.accel_raw_mps2 / (g * cp);
   // rho = (f_x + v (w + w_ie . z_b)) / (g cp) = -sin r.
-  const BodyZ bz = body_z(s.azimuth_rad, s.pitch_rad, s.roll_rad);
   const double wz_ie = earth::w_ie_enu(s.position.lat_rad).dot(bz.z);
   const double v = s.speed_mps, w = s.w_z_radps;
   Tc3dRow drho = Tc3dRow::Zero();
   drho(S::accel_bias_x) = -1.0 / (g * cp);
   drho(S::odo_scale) = -lin.speed_raw_mps * (w + wz_ie) / (g * cp);
   drho(S::gyro_bias) = -v / (g * cp);
-  const double rho = -std::sin(s.roll_rad);
+  const double rho = -trig.sr;
   drho += rho * std::tan(s.pitch_rad) * t.dp;
   t.dr = -drho / cr;
   return t;
+}
+
+Tc3dVelJac velocity_jacobian(const Tc3dLinearization& lin, const AttitudeTrig& trig, const TiltJacobian& t) {
+  const Riss3dState& s = lin.riss;
+  const Direction d = direction(trig);
+  const double v = s.speed_mps;
+  Tc3dVelJac j = Tc3dVelJac::Zero();
+  // v_enu = v u(A, p):  d v_enu = u dv + v du/dA dA + v du/dp dp,  dv = -v_raw ds.
+  j.col(S::odo_scale) = -lin.speed_raw_mps * d.u;
+  j.col(S::azimuth) = v * d.du_da;
+  const Eigen::Vector3d vdp = v * d.du_dp;
+  j += vdp * t.dp;
+  return j;
+}
+
+Tc3dMat f_matrix(const Tc3dLinearization& lin, const Tc3dConfig& c, const AttitudeTrig& trig) {
+  const Riss3dState& s = lin.riss;
+  Tc3dMat f = Tc3dMat::Zero();
+  const BodyZ bz = body_z(trig);
+  const TiltJacobian t = tilt_jacobian(lin, trig, bz);
+  const Tc3dVelJac jv = velocity_jacobian(lin, trig, t);
+  f.block<3, S::size>(S::pos_e, 0) = jv;
+
+  // dA/dt = -(w - w_in . z_b) / (cp cr).
+  const double lat = s.position.lat_rad, h = s.position.h_m;
+  const double cp = trig.cp, cr = trig.cr;
+  const double cpcr = cp * cr;
+  const double adot = s.rates.azimuth_rate_radps;
+  const double rn = s.earth.r_normal(lat) + h, rm = s.earth.r_meridian(lat) + h;
+  const double tl = std::tan(lat);
+  const Eigen::Vector3d w_in(-s.v_enu.y() / rm, earth::kOmegaIe * std::cos(lat) + s.v_enu.x() / rn,
+                             earth::kOmegaIe * std::sin(lat) + s.v_enu.x() * tl / rn);
+  const double dadot_dp = w_in.dot(bz.dz_dp) / cpcr + adot * std::tan(s.pitch_rad);
+  const double dadot_dr = w_in.dot(bz.dz_dr) / cpcr + adot * std::tan(s.roll_rad);
+  const double dadot_da = w_in.dot(bz.dz_da) / cpcr;
+  // Transport rate through the velocity error: d w_in / d v_e = (0, 1/rn, tan/rn),
+  // d w_in / d v_n = (-1/rm, 0, 0).
+  const Eigen::Matrix<double, 1, 3> dadot_dv(bz.z.y() / rn + bz.z.z() * tl / rn, -bz.z.x() / rm, 0.0);
+  Tc3dRow row = dadot_dp * t.dp + dadot_dr * t.dr;
+  row += (dadot_dv / cpcr) * jv;
+  row(S::azimuth) += dadot_da;
+  row(S::gyro_bias) += 1.0 / cpcr;  // w = w_raw - (b + db)
+  f.row(S::azimuth) = row;
+
+  f(S::gyro_bias, S::gyro_bias) = -1.0 / c.gyro_bias_tau_s;
+  f(S::odo_scale, S::odo_scale) = -1.0 / c.odo_scale_tau_s;
+  f(S::accel_bias_f, S::accel_bias_f) = -1.0 / c.accel_bias_f_tau_s;
+  f(S::accel_bias_x, S::accel_bias_x) = -1.0 / c.accel_bias_x_tau_s;
+  f(S::clock_bias, S::clock_drift) = 1.0;
+  return f;
+}
+
+Tc3dMat qc_matrix(const Tc3dLinearization& lin, const Tc3dConfig& c, const AttitudeTrig& trig) {
+  const Riss3dState& s = lin.riss;
+  Tc3dMat q = Tc3dMat::Zero();
+  const Direction d = direction(trig);
+  const double g = s.earth.gravity(s.position.lat_rad, s.position.h_m);
+  const double cp = trig.cp, cr = trig.cr;
+  // White odometer speed noise along the forward axis.
+  q.block<3, 3>(S::pos_e, S::pos_e) += c.odo_speed_psd_m2ps * (d.u * d.u.transpose());
+  // White forward specific-force noise through the pitch: d v_enu = v du/dp (-n_f / (g cp)).
+  const Eigen::Vector3d gp = (s.speed_mps / (g * cp)) * d.du_dp;
+  q.block<3, 3>(S::pos_e, S::pos_e) += c.accel_vrw_mps2_sqrthz * c.accel_vrw_mps2_sqrthz * (gp * gp.transpose());
+  // Gyro white noise.
+  q(S::azimuth, S::azimuth) = c.gyro_arw_radps_sqrthz * c.gyro_arw_radps_sqrthz / (cp * cr * cp * cr);
+  // Gauss-Markov drivers: q = 2 sigma^2 / tau.
+  q(S::gyro_bias, S::gyro_bias) = 2.0 * c.gyro_bias_sigma_radps * c.gyro_bias_sigma_radps / c.gyro_bias_tau_s;
+  q(S::odo_scale, S::odo_scale) = 2.0 * c.odo_scale_sigma * c.odo_scale_sigma / c.odo_scale_tau_s;
+  q(S::accel_bias_f, S::accel_bias_f) =
+      2.0 * c.accel_bias_f_sigma_mps2 * c.accel_bias_f_sigma_mps2 / c.accel_bias_f_tau_s;
+  q(S::accel_bias_x, S::accel_bias_x) =
+      2.0 * c.accel_bias_x_sigma_mps2 * c.accel_bias_x_sigma_mps2 / c.accel_bias_x_tau_s;
+  q(S::clock_bias, S::clock_bias) = c.clock_bias_psd_m2ps;
+  q(S::clock_drift, S::clock_drift) = c.clock_drift_psd_m2ps3;
+  return q;
 }
 
 }  // namespace
@@ -130,79 +219,16 @@ void validate(const Tc3dConfig& c) {
 // ---------------------------------------------------------------------------------------------
 
 Tc3dVelJac tc3d_velocity_jacobian(const Tc3dLinearization& lin) {
-  const Riss3dState& s = lin.riss;
-  const Direction d = direction(s.azimuth_rad, s.pitch_rad);
-  const TiltJacobian t = tilt_jacobian(lin);
-  const double v = s.speed_mps;
-  Tc3dVelJac j = Tc3dVelJac::Zero();
-  // v_enu = v u(A, p):  d v_enu = u dv + v du/dA dA + v du/dp dp,  dv = -v_raw ds.
-  j.col(S::odo_scale) = -lin.speed_raw_mps * d.u;
-  j.col(S::azimuth) = v * d.du_da;
-  const Eigen::Vector3d vdp = v * d.du_dp;
-  j += vdp * t.dp;
-  return j;
+  const AttitudeTrig trig = attitude_trig(lin.riss);
+  return velocity_jacobian(lin, trig, tilt_jacobian(lin, trig, body_z(trig)));
 }
 
 Tc3dMat tc3d_f_matrix(const Tc3dLinearization& lin, const Tc3dConfig& c) {
-  const Riss3dState& s = lin.riss;
-  Tc3dMat f = Tc3dMat::Zero();
-  const Tc3dVelJac jv = tc3d_velocity_jacobian(lin);
-  f.block<3, S::size>(S::pos_e, 0) = jv;
-
-  // dA/dt = -(w - w_in . z_b) / (cp cr).
-  const double lat = s.position.lat_rad, h = s.position.h_m;
-  const double cp = std::cos(s.pitch_rad), cr = std::cos(s.roll_rad);
-  const double cpcr = cp * cr;
-  const double adot = s.rates.azimuth_rate_radps;
-  const BodyZ bz = body_z(s.azimuth_rad, s.pitch_rad, s.roll_rad);
-  const double rn = s.earth.r_normal(lat) + h, rm = s.earth.r_meridian(lat) + h;
-  const double tl = std::tan(lat);
-  const Eigen::Vector3d w_in(-s.v_enu.y() / rm, earth::kOmegaIe * std::cos(lat) + s.v_enu.x() / rn,
-                             earth::kOmegaIe * std::sin(lat) + s.v_enu.x() * tl / rn);
-  const double dadot_dp = w_in.dot(bz.dz_dp) / cpcr + adot * std::tan(s.pitch_rad);
-  const double dadot_dr = w_in.dot(bz.dz_dr) / cpcr + adot * std::tan(s.roll_rad);
-  const double dadot_da = w_in.dot(bz.dz_da) / cpcr;
-  // Transport rate through the velocity error: d w_in / d v_e = (0, 1/rn, tan/rn),
-  // d w_in / d v_n = (-1/rm, 0, 0).
-  const Eigen::Matrix<double, 1, 3> dadot_dv(bz.z.y() / rn + bz.z.z() * tl / rn, -bz.z.x() / rm, 0.0);
-  const TiltJacobian t = tilt_jacobian(lin);
-  Tc3dRow row = dadot_dp * t.dp + dadot_dr * t.dr;
-  row += (dadot_dv / cpcr) * jv;
-  row(S::azimuth) += dadot_da;
-  row(S::gyro_bias) += 1.0 / cpcr;  // w = w_raw - (b + db)
-  f.row(S::azimuth) = row;
-
-  f(S::gyro_bias, S::gyro_bias) = -1.0 / c.gyro_bias_tau_s;
-  f(S::odo_scale, S::odo_scale) = -1.0 / c.odo_scale_tau_s;
-  f(S::accel_bias_f, S::accel_bias_f) = -1.0 / c.accel_bias_f_tau_s;
-  f(S::accel_bias_x, S::accel_bias_x) = -1.0 / c.accel_bias_x_tau_s;
-  f(S::clock_bias, S::clock_drift) = 1.0;
-  return f;
+  return f_matrix(lin, c, attitude_trig(lin.riss));
 }
 
 Tc3dMat tc3d_qc_matrix(const Tc3dLinearization& lin, const Tc3dConfig& c) {
-  const Riss3dState& s = lin.riss;
-  Tc3dMat q = Tc3dMat::Zero();
-  const Direction d = direction(s.azimuth_rad, s.pitch_rad);
-  const double g = s.earth.gravity(s.position.lat_rad, s.position.h_m);
-  const double cp = std::cos(s.pitch_rad), cr = std::cos(s.roll_rad);
-  // White odometer speed noise along the forward axis.
-  q.block<3, 3>(S::pos_e, S::pos_e) += c.odo_speed_psd_m2ps * (d.u * d.u.transpose());
-  // White forward specific-force noise through the pitch: d v_enu = v du/dp (-n_f / (g cp)).
-  const Eigen::Vector3d gp = (s.speed_mps / (g * cp)) * d.du_dp;
-  q.block<3, 3>(S::pos_e, S::pos_e) += c.accel_vrw_mps2_sqrthz * c.accel_vrw_mps2_sqrthz * (gp * gp.transpose());
-  // Gyro white noise.
-  q(S::azimuth, S::azimuth) = c.gyro_arw_radps_sqrthz * c.gyro_arw_radps_sqrthz / (cp * cr * cp * cr);
-  // Gauss-Markov drivers: q = 2 sigma^2 / tau.
-  q(S::gyro_bias, S::gyro_bias) = 2.0 * c.gyro_bias_sigma_radps * c.gyro_bias_sigma_radps / c.gyro_bias_tau_s;
-  q(S::odo_scale, S::odo_scale) = 2.0 * c.odo_scale_sigma * c.odo_scale_sigma / c.odo_scale_tau_s;
-  q(S::accel_bias_f, S::accel_bias_f) =
-      2.0 * c.accel_bias_f_sigma_mps2 * c.accel_bias_f_sigma_mps2 / c.accel_bias_f_tau_s;
-  q(S::accel_bias_x, S::accel_bias_x) =
-      2.0 * c.accel_bias_x_sigma_mps2 * c.accel_bias_x_sigma_mps2 / c.accel_bias_x_tau_s;
-  q(S::clock_bias, S::clock_bias) = c.clock_bias_psd_m2ps;
-  q(S::clock_drift, S::clock_drift) = c.clock_drift_psd_m2ps3;
-  return q;
+  return qc_matrix(lin, c, attitude_trig(lin.riss));
 }
 
 Eigen::Vector4d tc3d_true_rates(const Tc3dLinearization& lin, const Tc3dVec& x) {
@@ -378,8 +404,9 @@ Tc3dLinearization Tc3dFilter::linearization() const {
 template <int N>
 void Tc3dFilter::propagate(ErrorStateKf<N>& kf, double dt_s) {
   const Tc3dLinearization lin = linearization();
-  const Tc3dMat f = tc3d_f_matrix(lin, config_);
-  const Tc3dMat qc = tc3d_qc_matrix(lin, config_);
+  const AttitudeTrig trig = attitude_trig(lin.riss);
+  const Tc3dMat f = f_matrix(lin, config_, trig);
+  const Tc3dMat qc = qc_matrix(lin, config_, trig);
   if constexpr (N == S::size) {
     const Discrete<S::size> d = discretize_first_order<S::size>(f, qc, dt_s, true);
     kf.predict(d);
@@ -528,7 +555,8 @@ void Tc3dFilter::fuse(ErrorStateKf<N>& kf, const GnssEpoch& epoch, Tc3dEpochSumm
     if (!usable(o)) continue;
     const int system = static_cast<int>(system_index(o.system));
     const int slot = isb_slot(o.system);  // -1 for GPS (and in the 10-state filter, always)
-    const GnssJacobians j = gnss_jacobians(o, r, v);
+    const GnssRange range = gnss_range(o.r_sat_ecef, r);
+    const GnssJacobians j = gnss_jacobians(o, range, v);
     Row h = Row::Zero();
     h.template segment<3>(S::pos_e) = (c_n_e.transpose() * j.dpr_dr).transpose();
     h(S::clock_bias) = j.dpr_dclock;
@@ -536,7 +564,7 @@ void Tc3dFilter::fuse(ErrorStateKf<N>& kf, const GnssEpoch& epoch, Tc3dEpochSumm
       if (slot >= 0) h(S::size + slot) = 1.0;
     }
     const double sig = std::max(o.sigma_m, config_.pseudorange_sigma_floor_m);
-    const double innov = o.pseudorange_m - nav::predicted_pseudorange(o, r, clock_bias_m(o.system));
+    const double innov = o.pseudorange_m - nav::predicted_pseudorange(o, range, clock_bias_m(o.system));
     const UpdateRecord rec = kf.update_scalar(h, innov, sig * sig, gate_, "tc3d_pseudorange", o.prn, system);
     if (rec.fused) {
       ++sum.pr_fused;
@@ -555,7 +583,7 @@ void Tc3dFilter::fuse(ErrorStateKf<N>& kf, const GnssEpoch& epoch, Tc3dEpochSumm
     hr(S::clock_drift) += j.drate_ddrift;
     const double sr = std::hypot(std::max(o.sigma_rate_mps, config_.rate_sigma_floor_mps),
                                  config_.odo_speed_white_sigma_mps, (dv_enu * dv_pitch)(0));
-    const double innov_r = o.pseudorange_rate_mps - predicted_pseudorange_rate(o, r, v, clock_drift_mps_);
+    const double innov_r = o.pseudorange_rate_mps - predicted_pseudorange_rate(o, range, v, clock_drift_mps_);
     const UpdateRecord rr = kf.update_scalar(hr, innov_r, sr * sr, gate_, "tc3d_rate", o.prn, system);
     if (rr.fused) {
       ++sum.rate_fused;

@@ -43,21 +43,17 @@ GnssRange gnss_range(const Eigen::Vector3d& r_sat_ecef, const Eigen::Vector3d& r
   return g;
 }
 
-double predicted_pseudorange(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef, double clock_bias_m) {
-  const GnssRange g = gnss_range(obs.r_sat_ecef, r_rx_ecef);
+double predicted_pseudorange(const GnssSatObservation& obs, const GnssRange& g, double clock_bias_m) {
   return g.range_m + clock_bias_m - obs.sat_clock_m + obs.iono_model_m + obs.tropo_model_m;
 }
 
-double predicted_pseudorange_rate(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
-                                  const Eigen::Vector3d& v_rx_ecef, double clock_drift_mps) {
-  const GnssRange g = gnss_range(obs.r_sat_ecef, r_rx_ecef);
+double predicted_pseudorange_rate(const GnssSatObservation& obs, const GnssRange& g, const Eigen::Vector3d& v_rx_ecef,
+                                  double clock_drift_mps) {
   const Eigen::Vector3d v_sat_rot = rotate_z(obs.v_sat_ecef, kGpsOmegaEDot * g.tau_s);
   return g.los_ecef.dot(v_sat_rot - v_rx_ecef) + clock_drift_mps - obs.sat_clock_drift_mps;
 }
 
-GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
-                             const Eigen::Vector3d& v_rx_ecef) {
-  const GnssRange g = gnss_range(obs.r_sat_ecef, r_rx_ecef);
+GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const GnssRange& g, const Eigen::Vector3d& v_rx_ecef) {
   GnssJacobians j;
   j.dpr_dr = g.drange_dr;
   const Eigen::Vector3d v_rel = rotate_z(obs.v_sat_ecef, kGpsOmegaEDot * g.tau_s) - v_rx_ecef;
@@ -67,6 +63,20 @@ GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const Eigen::Vector3
   j.drate_dr = -(v_rel - e * e.dot(v_rel)) / g.range_m;
   j.drate_dv = -e;
   return j;
+}
+
+double predicted_pseudorange(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef, double clock_bias_m) {
+  return predicted_pseudorange(obs, gnss_range(obs.r_sat_ecef, r_rx_ecef), clock_bias_m);
+}
+
+double predicted_pseudorange_rate(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
+                                  const Eigen::Vector3d& v_rx_ecef, double clock_drift_mps) {
+  return predicted_pseudorange_rate(obs, gnss_range(obs.r_sat_ecef, r_rx_ecef), v_rx_ecef, clock_drift_mps);
+}
+
+GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
+                             const Eigen::Vector3d& v_rx_ecef) {
+  return gnss_jacobians(obs, gnss_range(obs.r_sat_ecef, r_rx_ecef), v_rx_ecef);
 }
 
 }  // namespace sumonav::nav

@@ -471,9 +471,12 @@ void NavSession::output(double t_s, const TruthSample* truth) {
   const bool scored = t_s + 1e-9 >= start_s_ + static_cast<double>(out_index_) * step;
   if (scored) out_index_ = static_cast<long long>(std::floor((t_s - start_s_) / step + 1e-6)) + 1;
   const int outage = outage_at(t_s);
+  // The errors are wanted at scored instants inside an outage and for the rows; elsewhere (most
+  // of a drive) no error is computed, and no solution either unless a track point is due.
+  const bool errors_wanted = scored && (outage >= 0 || static_cast<bool>(row_sink_));
   std::optional<Eigen::Vector3d> r_true;
   if (truth != nullptr) {
-    r_true = geodetic_to_ecef(truth->position);
+    if (errors_wanted) r_true = geodetic_to_ecef(truth->position);
     if (std::isnan(truth_first_t_s_)) truth_first_t_s_ = t_s;
     truth_last_t_s_ = t_s;
   }
@@ -484,11 +487,13 @@ void NavSession::output(double t_s, const TruthSample* truth) {
   }
   if (track_due && truth != nullptr) truth_track_.points.push_back(track_point(t_s, truth->position, outage + 1));
   for (auto& v : variant_states_) {
+    const bool track_point_due = track_due && v->index == 0;
+    if (!errors_wanted && !track_point_due) continue;
     for (Filter& f : v->filters) {
       const NavSolution n = f.m->solution();
+      if (track_point_due) f.track.points.push_back(track_point(t_s, n.position, outage + 1));
+      if (!errors_wanted) continue;
       const double err = r_true ? horizontal_error_m(n, *r_true) : std::nan("");
-      if (track_due && v->index == 0) f.track.points.push_back(track_point(t_s, n.position, outage + 1));
-      if (!scored) continue;
       if (r_true && outage >= 0) {
         const auto i = static_cast<std::size_t>(outage);
         results::MethodOutageMetrics& sc = f.scores[i];

@@ -218,6 +218,7 @@ class SumoSession {
   bool logs_registered = false;
   maps::NetProjection projection = maps::NetProjection::from_location("0,0", "!", "", Geodetic{});
   std::function<bool(const std::string&)> selector;
+  bool geodetic = true;  // false: states are only recorded, their position is left NaN
 
  private:
   bool selecting() const { return !selected.empty() || static_cast<bool>(selector); }
@@ -269,7 +270,11 @@ class SumoSession {
         s.lane_index = result_as<libsumo::TraCIInt>(r, libsumo::VAR_LANE_INDEX, id).value;
       }
       // Deliver states at the recording resolution, so that a replay equals the live run.
-      quantize(s, projection);
+      if (geodetic) {
+        quantize(s, projection);
+      } else {
+        quantize_planar(s);
+      }
       out.vehicles.push_back(std::move(s));
     }
   }

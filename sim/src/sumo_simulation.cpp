@@ -202,6 +202,7 @@ int SumoSimulation::bare_step() {
   return impl_->bare_step();
 }
 void SumoSimulation::select(std::function<bool(const std::string&)> selector) { impl_->selector = std::move(selector); }
+void SumoSimulation::skip_geodetic() { impl_->geodetic = false; }
 int SumoSimulation::vehicles_in_network() const { return libsumo::Vehicle::getIDCount(); }
 double SumoSimulation::time_s() const { return libsumo::Simulation::getTime(); }
 Geodetic SumoSimulation::sumo_geo(double x_m, double y_m) const { return impl_->sumo_geo(x_m, y_m); }

@@ -248,5 +248,6 @@ const maps::NetProjection& SumoTraciSimulation::projection() const { return impl
 void SumoTraciSimulation::select(std::function<bool(const std::string&)> selector) {
   impl_->selector = std::move(selector);
 }
+void SumoTraciSimulation::skip_geodetic() { impl_->geodetic = false; }
 
 }  // namespace sumonav::sim

@@ -118,10 +118,16 @@ void assign(VehicleState& s, const std::int64_t q[7]) {
 
 }  // namespace
 
-void quantize(VehicleState& state, const maps::NetProjection& projection) {
+void quantize_planar(VehicleState& state) {
   std::int64_t q[7];
   fields(state, q);
   assign(state, q);
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  state.position = Geodetic{kNan, kNan, kNan};
+}
+
+void quantize(VehicleState& state, const maps::NetProjection& projection) {
+  quantize_planar(state);
   state.position = projection.to_geodetic(state.x_m, state.y_m, state.z_m);
 }
 

@@ -49,20 +49,27 @@ namespace {
 
 // SUMO reads only the equipped vehicles' states (the collector decides at departure), which
 // keeps the adapter's cost small.
+// A source whose states are only recorded skips their geodetic positions (the recording keeps
+// x/y/z; the replay converts them).
 template <class Simulation, class Equipper>
-std::unique_ptr<sim::TrafficSource> selecting(std::unique_ptr<Simulation> sumo, Equipper& collector) {
+std::unique_ptr<sim::TrafficSource> selecting(std::unique_ptr<Simulation> sumo, Equipper& collector,
+                                              bool recording_only) {
   sumo->select([&collector](const std::string& id) { return collector.equips(id); });
+  if (recording_only) sumo->skip_geodetic();
   return sumo;
 }
 
 template <class Equipper>
-std::unique_ptr<sim::TrafficSource> open_sumo(const TrafficInput& in, const SourceChoice& choice, Equipper& collector) {
+std::unique_ptr<sim::TrafficSource> open_sumo(const TrafficInput& in, const SourceChoice& choice, Equipper& collector,
+                                              bool recording_only) {
   if (choice.traci_port > 0) {
     return selecting(std::make_unique<sim::SumoTraciSimulation>(in.sumo, choice.traci_port, choice.traci_host),
-                     collector);
+                     collector, recording_only);
   }
-  if (!choice.launch.empty()) return selecting(sim::SumoTraciSimulation::launch(in.sumo, choice.launch), collector);
-  return selecting(std::make_unique<sim::SumoSimulation>(in.sumo), collector);
+  if (!choice.launch.empty()) {
+    return selecting(sim::SumoTraciSimulation::launch(in.sumo, choice.launch), collector, recording_only);
+  }
+  return selecting(std::make_unique<sim::SumoSimulation>(in.sumo), collector, recording_only);
 }
 
 void throw_if_missing(const sim::TrackCollector& collector, const std::string& input) {
@@ -120,7 +127,7 @@ void run_traffic(const TrafficInput& in, const SourceChoice& choice, const std::
     replay->select([&tracks](const std::string& id) { return tracks.equips(id); });
     source = std::move(replay);
   } else {
-    source = open_sumo(in, choice, tracks);
+    source = open_sumo(in, choice, tracks, false);
   }
   sim::TrafficStep step;
   while (source->step(step) && tracks.add(step)) {
@@ -132,7 +139,7 @@ void record_traffic(const TrafficInput& in, const SourceChoice& choice, const st
                     const std::string& recording, const std::function<void(double t_s)>& on_step) {
   if (!choice.replay.empty()) throw ConfigError(input, "a replayed traffic is not recorded again");
   sim::TrackCollector collector(in.equipped.vehicles, in.equipped.random, in.seed, [](sim::VehicleTrack&&) {});
-  std::unique_ptr<sim::TrafficSource> source = open_sumo(in, choice, collector);
+  std::unique_ptr<sim::TrafficSource> source = open_sumo(in, choice, collector, true);
   sim::TrafficRecorder rec(recording, source->step_length_s(), source->projection());
   sim::TrafficStep step;
   while (source->step(step)) {

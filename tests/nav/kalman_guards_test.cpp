@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -27,6 +28,34 @@ std::string data_error(F&& f) {
     return e.what();
   }
   return "no DataError";
+}
+
+// The one-sum finiteness test agrees with an entry-by-entry std::isfinite wherever the bad
+// entry sits, whatever its kind, beside entries at the ends of the double range (whose sum
+// overflows, but not their products with 0), and names the entry through require_finite.
+TEST(KalmanGuards, TheWholeMatrixFinitenessTestFindsEveryNonFiniteEntry) {
+  using Mat10 = Eigen::Matrix<double, 10, 10>;
+  const double big = std::numeric_limits<double>::max();
+  Mat10 m;
+  for (int k = 0; k < 100; ++k) m(k % 10, k / 10) = (k % 3 == 0 ? big : k % 3 == 1 ? -5e-324 : 0.5 * big);
+  EXPECT_TRUE(detail::all_finite(m));
+  EXPECT_FALSE(std::isfinite(m.sum()));  // the entries' own sum overflows
+  EXPECT_TRUE(detail::all_finite(Eigen::Matrix<double, 0, 0>()));
+  for (const double bad : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN()}) {
+    for (int k = 0; k < 100; ++k) {
+      Mat10 b = m;
+      b(k % 10, k / 10) = bad;
+      ASSERT_FALSE(detail::all_finite(b)) << "entry " << k << " = " << bad;
+      const std::string msg = data_error([&] { detail::require_finite(b, "phi", "here"); });
+      ASSERT_NE(msg.find("phi(" + std::to_string(k % 10) + ", " + std::to_string(k / 10) + ")"), std::string::npos)
+          << msg;
+    }
+  }
+  Eigen::Matrix<double, 1, 7> row = Eigen::Matrix<double, 1, 7>::Constant(1.0);
+  row(6) = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(detail::all_finite(row));
+  EXPECT_TRUE(detail::all_finite(row.head<6>()));
 }
 
 TEST(KalmanGuards, NonFiniteInputsThrowDataErrorAndLeaveTheFilterUntouched) {
@@ -82,6 +111,23 @@ TEST(KalmanGuards, LossOfPositiveDefinitenessThrowsAndIsNeverRepaired) {
   EXPECT_EQ(chol.P(), Mat2::Identity());
   EXPECT_THROW(ErrorStateKf<2>(Mat2::Zero()), FilterError);
   EXPECT_THROW(ErrorStateKf<2>((Mat2() << 1.0, 0.5, 0.4, 1.0).finished()), FilterError);
+}
+
+// A predict whose diagonal stays finite and positive while an off-diagonal entry overflows:
+// phi = diag(1e150, 1e160) on P = [1e-300 1e10; 1e10 1e-320] gives P(0, 0) = P(1, 1) = 1 and
+// P(1, 0) = 1e170 * 1e150 = inf, which only the whole-matrix test after the diagonal sees.
+TEST(KalmanGuards, AnOverflowingOffDiagonalCovarianceEntryIsNamed) {
+  const Mat2 p0 = (Mat2() << 1e-300, 1e10, 1e10, 1e-320).finished();
+  ErrorStateKf<2> kf(p0);
+  const Mat2 phi = (Mat2() << 1e150, 0.0, 0.0, 1e160).finished();
+  try {
+    kf.predict(phi, Mat2::Zero());
+    ADD_FAILURE() << "no FilterError";
+  } catch (const FilterError& e) {
+    EXPECT_NE(std::string(e.what()).find("covariance not finite after predict: P(1, 0) = inf"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(kf.P(), p0);
 }
 
 }  // namespace

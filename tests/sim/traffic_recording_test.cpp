@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,57 @@ std::string reframed(const std::string& data, const Block& b, const std::string&
   const std::uint32_t crc = crc32c(frame);
   for (std::size_t i = 0; i < 4; ++i) frame.push_back(static_cast<char>((crc >> (8 * i)) & 0xff));
   return data.substr(0, b.at) + frame + data.substr(b.at + 8 + b.n);
+}
+
+// `sumonav record` and the traffic worker only record the states, so they skip the geodetic
+// conversion (skip_geodetic): the file is the same byte for byte, the states differ only in
+// their position, left NaN, and a replay of the file converts x/y/z as before.
+TEST(TrafficRecording, ARecordingWithoutGeodeticPositionsIsTheSameFile) {
+  const std::string with_path = temp_path("geo.bin");
+  const std::string without_path = temp_path("planar.bin");
+  struct Removed {  // also when an assertion returns early
+    std::vector<std::string> paths;
+    ~Removed() {
+      std::error_code ec;
+      for (const std::string& p : paths) fs::remove(p, ec);
+    }
+  } removed{{with_path, without_path}};
+  const std::vector<TrafficStep> with = record_grid(with_path, 120.0);
+  SumoConfig c;
+  c.sumocfg = std::string(SUMONAV_SIM_DATA_DIR) + "/grid/grid.sumocfg";
+  c.end_s = 120.0;
+  std::size_t states = 0;
+  {
+    SumoSimulation sim(c);
+    sim.skip_geodetic();
+    TrafficRecorder rec(without_path, sim.step_length_s(), sim.projection());
+    TrafficStep s;
+    std::size_t k = 0;
+    while (sim.step(s)) {
+      rec.record(s);
+      ASSERT_LT(k, with.size());
+      // Every field as the converting run's but the position, which is NaN.
+      TrafficStep converted = with[k++];
+      for (const VehicleState& v : s.vehicles) {
+        ASSERT_TRUE(std::isnan(v.position.lat_rad) && std::isnan(v.position.lon_rad) && std::isnan(v.position.h_m));
+        ++states;
+      }
+      TrafficStep planar = s;
+      for (VehicleState& v : planar.vehicles) v.position = Geodetic{};
+      for (VehicleState& v : converted.vehicles) v.position = Geodetic{};
+      test::expect_same_step(converted, planar);
+    }
+    EXPECT_EQ(k, with.size());
+    rec.finish();
+  }
+  EXPECT_GT(states, 1000u);
+  EXPECT_EQ(read_file(without_path), read_file(with_path));
+  TrafficReplay replay(without_path);
+  TrafficStep r;
+  for (const TrafficStep& live : with) {
+    ASSERT_TRUE(replay.step(r));
+    test::expect_same_step(live, r);
+  }
 }
 
 TEST(TrafficRecording, ReplayEqualsLiveRunBitForBit) {

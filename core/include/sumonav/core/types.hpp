@@ -24,7 +24,7 @@ struct VehicleState {
   double x_m = 0.0;          ///< network x (east-ish) [m]
   double y_m = 0.0;          ///< network y (north-ish) [m]
   double z_m = 0.0;          ///< network z [m]
-  Geodetic position;         ///< from the network's projection
+  Geodetic position;         ///< from the network's projection; NaN from a source told skip_geodetic()
   double speed_mps = 0.0;    ///< along the lane [m/s]
   double accel_mps2 = 0.0;   ///< along the lane [m/s^2]
   double heading_rad = 0.0;  ///< clockwise from north [rad]

@@ -226,8 +226,18 @@ struct Discrete {
 
 namespace detail {
 
+/// True when every entry is finite. An infinite or NaN entry times 0 is NaN, which no sum loses,
+/// so one packet-wise sum tests the whole matrix without a branch per entry (the filters test
+/// 10 x 10 matrices at 10 Hz; Eigen 3.4's allFinite(), an unrolled all() of the comparisons,
+/// measured no faster than the entry-by-entry loop in the fleet benchmark's profile).
+template <typename Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+  return !std::isnan((m.array() * 0.0).sum());
+}
+
 template <typename Derived>
 void require_finite(const Eigen::MatrixBase<Derived>& m, std::string_view what, std::string_view where) {
+  if (all_finite(m)) return;  // the loop below only finds the entry to name
   for (Eigen::Index j = 0; j < m.cols(); ++j) {
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       if (!std::isfinite(m(i, j))) {
@@ -484,13 +494,15 @@ class ErrorStateKf {
         throw FilterError(os.str());
       }
     }
-    for (int j = 0; j < N; ++j) {
-      for (int i = 0; i < N; ++i) {
-        if (!std::isfinite(p(i, j))) {
-          std::ostringstream os;
-          os.precision(17);
-          os << "covariance not finite after " << where << ": P(" << i << ", " << j << ") = " << p(i, j);
-          throw FilterError(os.str());
+    if (!detail::all_finite(p)) {  // the loop only finds the entry to name
+      for (int j = 0; j < N; ++j) {
+        for (int i = 0; i < N; ++i) {
+          if (!std::isfinite(p(i, j))) {
+            std::ostringstream os;
+            os.precision(17);
+            os << "covariance not finite after " << where << ": P(" << i << ", " << j << ") = " << p(i, j);
+            throw FilterError(os.str());
+          }
         }
       }
     }

@@ -195,6 +195,14 @@ struct GnssJacobians {
 GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const Eigen::Vector3d& r_rx_ecef,
                              const Eigen::Vector3d& v_rx_ecef);
 
+/// The three above from one `range` = gnss_range(obs.r_sat_ecef, r_rx_ecef), bit for bit what
+/// they give from r_rx_ecef: an update of a satellite needs all three at one receiver position,
+/// and the light-time iteration is most of their cost (five sine-cosine pairs).
+double predicted_pseudorange(const GnssSatObservation& obs, const GnssRange& range, double clock_bias_m);
+double predicted_pseudorange_rate(const GnssSatObservation& obs, const GnssRange& range,
+                                  const Eigen::Vector3d& v_rx_ecef, double clock_drift_mps);
+GnssJacobians gnss_jacobians(const GnssSatObservation& obs, const GnssRange& range, const Eigen::Vector3d& v_rx_ecef);
+
 // ---------------------------------------------------------------------------------------------
 // Error model; exposed for the Jacobian tests.
 // ---------------------------------------------------------------------------------------------

@@ -77,6 +77,10 @@ class SumoSimulation final : public TrafficSource {
   /// vehicle departs (together with SumoConfig::only_vehicles). Call before the first step.
   /// Reading fewer vehicles is what keeps the adapter cheap: see docs/performance.md.
   void select(std::function<bool(const std::string&)> selector);
+  /// From now on leaves each state's `position` NaN instead of converting its x/y/z to WGS84
+  /// (GeographicLib's transverse Mercator, about 0.5 us a state), for a caller that only
+  /// records the states: the recording keeps x/y/z and a replay converts them.
+  void skip_geodetic();
 
   /// One SUMO step without reading any state, for measuring SUMO's own cost (it keeps only
   /// the departure bookkeeping, so it may alternate with step()). Returns the number of

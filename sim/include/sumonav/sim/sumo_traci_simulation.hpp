@@ -42,6 +42,8 @@ class SumoTraciSimulation final : public TrafficSource {
   const maps::NetProjection& projection() const override;
   /// As SumoSimulation::select.
   void select(std::function<bool(const std::string&)> selector);
+  /// As SumoSimulation::skip_geodetic.
+  void skip_geodetic();
 
  private:
   SumoTraciSimulation();

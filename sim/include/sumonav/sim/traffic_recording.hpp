@@ -25,6 +25,9 @@ namespace sumonav::sim {
 /// Rounds a state to the recording resolution (what SumoSimulation delivers), recomputing its
 /// geodetic position from the rounded x/y/z with `projection`.
 void quantize(VehicleState& state, const maps::NetProjection& projection);
+/// Rounds a state to the recording resolution and leaves its geodetic position NaN: for states
+/// that are only recorded (the recording keeps x/y/z; a replay converts them).
+void quantize_planar(VehicleState& state);
 
 /// Writes a recording. The file appears (atomically) at finish(); a recorder destroyed
 /// without finish() leaves nothing behind. Until then it grows in temp_path_of(path, its
