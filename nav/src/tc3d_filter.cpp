@@ -43,6 +43,8 @@ Direction direction(const AttitudeTrig& t) {
   return {Eigen::Vector3d(sa * cp, ca * cp, sp), Eigen::Vector3d(ca * cp, -sa * cp, 0.0),
           Eigen::Vector3d(-sa * sp, -ca * sp, cp)};
 }
+// For angles other than the linearization's (the true-rate check, the pitch noise): the roll
+// does not enter the forward axis.
 Direction direction(double a, double p) {
   return direction(AttitudeTrig{std::sin(a), std::cos(a), std::sin(p), std::cos(p), 0.0, 1.0});
 }
